@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.20)
+# C is needed because Debian's VTK config (pulled in by PCL) exports VTK::mpi.
+project(Seamline VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SEAMLINE_BUILD_TESTS "Build the tests and benchmarks" ON)
+set(SEAMLINE_REAL_SCANS "${CMAKE_SOURCE_DIR}/../shared/real-scans" CACHE PATH
+    "Folder of real captures; the evaluation test is registered only when it exists")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+# Debian's VTK exports VTK::mpi; MPI must be known before PCL loads VTK.
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Warnings for our code only; third-party headers come in as SYSTEM includes.
+add_library(seamline_warnings INTERFACE)
+target_compile_options(seamline_warnings INTERFACE -Wall -Wextra)
+
+# PCL's include dirs are added as SYSTEM so its warnings do not hide ours.
+add_library(seamline_pcl INTERFACE)
+target_include_directories(seamline_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(seamline_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
+target_compile_definitions(seamline_pcl INTERFACE ${PCL_DEFINITIONS})
+
+add_subdirectory(src)
+
+if(SEAMLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

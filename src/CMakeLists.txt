@@ -1,0 +1,5 @@
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(edges)
+add_subdirectory(calib)
+add_subdirectory(cli)

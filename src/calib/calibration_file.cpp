@@ -1,0 +1,129 @@
+#include "calib/calibration_file.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+
+namespace seamline::calib {
+
+namespace {
+
+double number(const YAML::Node& n, const std::string& what, const std::string& name) {
+  try {
+    if (n.IsScalar()) {
+      const double v = n.as<double>();
+      if (std::isfinite(v)) return v;
+    }
+  } catch (const YAML::Exception&) {
+  }
+  throw Error("calibration '" + name + "': " + what + " must be a finite number");
+}
+
+Eigen::Vector3d vector3(const YAML::Node& n, const std::string& what, const std::string& name) {
+  if (!n || !n.IsSequence() || n.size() != 3)
+    throw Error("calibration '" + name + "': " + what + " must be a list of 3 numbers");
+  return {number(n[0], what, name), number(n[1], what, name), number(n[2], what, name)};
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+
+std::string fmt(const Eigen::Vector3d& v) { return "[" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + "]"; }
+
+}  // namespace
+
+CalibrationFile parseCalibrationText(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error("calibration '" + name + "' is not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw Error("calibration '" + name + "' must be a YAML map with rotation and translation");
+  CalibrationFile c;
+  if (root["rotation"]) {
+    const YAML::Node r = root["rotation"];
+    if (!r.IsSequence() || r.size() != 3) throw Error("calibration '" + name + "': rotation must be 3 rows of 3 numbers");
+    for (int i = 0; i < 3; ++i) c.transform.rotation.row(i) = vector3(r[i], "rotation row", name).transpose();
+  } else if (root["quaternion"]) {
+    const YAML::Node q = root["quaternion"];
+    if (!q.IsSequence() || q.size() != 4) throw Error("calibration '" + name + "': quaternion must be [w, x, y, z]");
+    Eigen::Quaterniond quat(number(q[0], "quaternion", name), number(q[1], "quaternion", name),
+                            number(q[2], "quaternion", name), number(q[3], "quaternion", name));
+    if (quat.norm() < 1e-9) throw Error("calibration '" + name + "': quaternion is zero");
+    c.transform.rotation = quat.normalized().toRotationMatrix();
+  } else {
+    throw Error("calibration '" + name + "' has no rotation (3x3) or quaternion");
+  }
+  const Eigen::Matrix3d& R = c.transform.rotation;
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-3 || std::abs(R.determinant() - 1) > 1e-3)
+    throw Error("calibration '" + name + "': rotation is not a rotation matrix (orthonormal, determinant 1)");
+  if (!root["translation"]) throw Error("calibration '" + name + "' has no translation");
+  c.transform.translation = vector3(root["translation"], "translation", name);
+  if (root["scale"]) c.transform.scale = number(root["scale"], "scale", name);
+  if (!(c.transform.scale > 0)) throw Error("calibration '" + name + "': scale must be greater than 0");
+  if (root["rms"]) c.rms = number(root["rms"], "rms", name);
+  if (root["pairs"] && root["pairs"].IsSequence()) {
+    for (const auto& p : root["pairs"]) {
+      PairResidual r;
+      r.sensor = vector3(p["sensor"], "pairs.sensor", name);
+      r.robot = vector3(p["robot"], "pairs.robot", name);
+      if (p["transformed"]) r.transformed = vector3(p["transformed"], "pairs.transformed", name);
+      if (p["error"]) r.error = number(p["error"], "pairs.error", name);
+      if (p["percent_error"]) r.percent_error = vector3(p["percent_error"], "pairs.percent_error", name);
+      if (p["leave_one_out_error"]) r.leave_one_out_error = number(p["leave_one_out_error"], "pairs.leave_one_out_error", name);
+      c.pairs.push_back(r);
+    }
+  }
+  return c;
+}
+
+CalibrationFile readCalibrationFile(const std::string& path) { return parseCalibrationText(readTextFile(path), path); }
+
+std::string formatCalibrationYaml(const CalibrationFile& c) {
+  const SimilarityTransform& t = c.transform;
+  const Eigen::Quaterniond q(t.rotation);
+  const Eigen::AngleAxisd aa(t.rotation);
+  const SimilarityTransform inv = t.inverse();
+  std::ostringstream s;
+  s << "# seamline calibration v1: robot = scale * rotation * sensor + translation (metres)\n";
+  s << "rotation:\n";
+  for (int i = 0; i < 3; ++i) s << "  - " << fmt(Eigen::Vector3d(t.rotation.row(i).transpose())) << "\n";
+  s << "quaternion: [" << fmt(q.w()) << ", " << fmt(q.x()) << ", " << fmt(q.y()) << ", " << fmt(q.z()) << "]  # w x y z\n";
+  s << "axis_angle: {axis: " << fmt(aa.axis()) << ", angle_deg: " << fmt(aa.angle() * 180.0 / M_PI) << "}\n";
+  s << "translation: " << fmt(t.translation) << "\n";
+  s << "scale: " << fmt(t.scale) << "\n";
+  s << "rms: " << fmt(c.rms) << "\n";
+  s << "inverse:  # sensor = scale * rotation * robot + translation\n  rotation:\n";
+  for (int i = 0; i < 3; ++i) s << "    - " << fmt(Eigen::Vector3d(inv.rotation.row(i).transpose())) << "\n";
+  s << "  translation: " << fmt(inv.translation) << "\n  scale: " << fmt(inv.scale) << "\n";
+  s << "pairs:\n";
+  if (c.pairs.empty()) s << "  []\n";
+  for (const auto& p : c.pairs) {
+    s << "  - {sensor: " << fmt(p.sensor) << ", robot: " << fmt(p.robot) << ", transformed: " << fmt(p.transformed)
+      << ", error: " << fmt(p.error) << ", percent_error: " << fmt(p.percent_error)
+      << ", leave_one_out_error: " << fmt(p.leave_one_out_error) << "}\n";
+  }
+  if (!c.warnings.empty()) {
+    s << "warnings:\n";
+    for (const auto& w : c.warnings) s << "  - \"" << w << "\"\n";
+  }
+  return s.str();
+}
+
+void writeCalibrationFile(const CalibrationFile& c, const std::string& path) {
+  const std::string text = formatCalibrationYaml(c);
+  writeFileAtomically(path, [&](std::ostream& o) { o << text; });
+}
+
+}  // namespace seamline::calib

@@ -1,0 +1,37 @@
+#pragma once
+// The calibration YAML (docs/file-formats.md): the sensor-to-robot transform
+// C_t = s R C_k + T and, when written by `calibrate`, the per-pair table.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace seamline::calib {
+
+struct PairResidual {
+  Eigen::Vector3d sensor = Eigen::Vector3d::Zero();
+  Eigen::Vector3d robot = Eigen::Vector3d::Zero();
+  Eigen::Vector3d transformed = Eigen::Vector3d::Zero();
+  double error = 0;                                              // m, |transformed - robot|
+  Eigen::Vector3d percent_error = Eigen::Vector3d::Zero();       // |(C_t - C_r) / C_r| x 100 per axis
+  double leave_one_out_error = 0;                                // m, predicted from the other pairs
+  bool suspicious = false;                                       // residual far above the rest
+};
+
+struct CalibrationFile {
+  SimilarityTransform transform;
+  double rms = 0;
+  std::vector<PairResidual> pairs;
+  std::vector<std::string> warnings;
+};
+
+// Throws Error naming the file and the problem (missing keys, a rotation that
+// is not a rotation, a non-positive scale).
+CalibrationFile readCalibrationFile(const std::string& path);
+CalibrationFile parseCalibrationText(const std::string& text, const std::string& name);
+void writeCalibrationFile(const CalibrationFile& calibration, const std::string& path);
+std::string formatCalibrationYaml(const CalibrationFile& calibration);
+
+}  // namespace seamline::calib

@@ -1,0 +1,60 @@
+// seamline-cli: the headless face of Seamline (see docs/cli.md).
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <pcl/console/print.h>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/errors.h"
+
+namespace {
+
+const char* kUsage =
+    "usage:\n"
+    "  seamline-cli detect-edges CLOUD [CLOUD...] -o LINES.txt [--config F] [--calibration F] [--json F]\n"
+    "  seamline-cli calibrate PAIRS.csv -o CALIB.yaml [--scale] [--json F]\n"
+    "  seamline-cli generate SCENE -o CLOUD.pcd [--truth F] [--config F] [--seed N] [--sensor kinect|d435|ideal]\n"
+    "                        [--distance M] [--azimuth DEG] [--elevation DEG] [--resolution WxH] [--no-table]\n"
+    "  seamline-cli --help\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // PCL's own console messages would repeat ours less clearly.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string command = args.front();
+  args.erase(args.begin());
+  try {
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (command == "detect-edges") return seamline::cli::runDetectEdges(args);
+    if (command == "generate") return seamline::cli::runGenerate(args);
+    if (command == "extract-seam" || command == "capture" || command == "calibrate") {
+      std::cerr << "seamline-cli: '" << command << "' is not available in this version yet\n";
+      return 1;
+    }
+    throw seamline::cli::UsageError("unknown command '" + command + "'");
+  } catch (const seamline::cli::UsageError& e) {
+    std::cerr << "seamline-cli: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const seamline::Error& e) {
+    std::cerr << "seamline-cli: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "seamline-cli: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "seamline-cli: error: " << e.what() << "\n";
+    return 1;
+  }
+}

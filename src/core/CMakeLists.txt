@@ -1,0 +1,11 @@
+add_library(seamline_core
+  atomic_file.cpp
+  cloud_io.cpp
+  config.cpp
+  lines_file.cpp
+  progress.cpp
+)
+target_include_directories(seamline_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(seamline_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE seamline_warnings seamline_pcl yaml-cpp)

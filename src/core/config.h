@@ -1,0 +1,126 @@
+#pragma once
+// Every tunable parameter, as plain structs with documented units. The defaults
+// here are the values of config/default.yaml (a test keeps the two equal).
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace seamline {
+
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool contains(double v) const { return v >= min && v <= max; }
+};
+
+// Step 2 of method A: keep only the workpiece.
+struct PassThroughParams {
+  bool enabled = true;
+  Range x, y, z;                                                 // m, in the cloud's frame
+  double max_range = std::numeric_limits<double>::infinity();    // m from the sensor origin (depth clip)
+};
+
+// Step 3: planes by RANSAC on a voxel subsample, with one full-resolution pass.
+struct PlaneParams {
+  double voxel_size = 0.005;          // m; hypotheses are scored on voxel centroids
+  double distance_threshold = 0.005;  // m; a point is an inlier within this of the plane
+  double normal_tolerance_deg = 30.0;  // deg; a voxel's local normal must agree (90 = off)
+  int hypotheses = 300;               // plane hypotheses per extracted plane
+  int score_samples = 4000;           // voxels scored per hypothesis before the full count
+  double sample_radius = 0.06;        // m; the 3 points of a hypothesis lie this close
+  double min_area = 0.002;            // m^2; smaller planes end the search
+  int max_planes = 30;
+  double min_remaining_fraction = 0.0;  // also stop when fewer voxels than this fraction are left
+  int refine_iterations = 3;          // least-squares refits of each plane's inliers
+  std::uint64_t seed = 42;
+};
+
+// Step 3's outlier removal, done as connectivity on the voxel grid: inlier voxels
+// not connected to a component of at least this area leave the plane.
+struct OutlierParams {
+  bool enabled = true;
+  double min_component_area = 0.0005;  // m^2
+};
+
+// Step 4: one surface sliced by noise into parallel, coincident planes.
+struct MergeParams {
+  bool enabled = true;
+  double max_angle_deg = 5.0;   // deg between normals
+  double max_distance = 0.012;  // m between the planes, measured at their centroids
+  double min_overlap = 0.2;     // fraction of the smaller plane's footprint the bigger one covers
+  bool refit = true;            // refit the union (true) or keep the biggest plane (false)
+};
+
+// Step 7: which planes touch.
+struct AdjacencyParams {
+  std::string method = "points";  // points | kf | both (either rule must hold) | all (both must)
+  double kf = 0.6;                // the paper's factor, 0.55-0.7
+  double near_distance = 0.015;   // m; points this close to the line count as touching it
+  int min_points = 8;             // voxels of each plane near the line
+};
+
+// Steps 6, 9 and the duplicate suppression.
+struct LineParams {
+  double min_plane_angle_deg = 20.0;  // planes closer to parallel than this give no line
+  double min_length = 0.02;           // m
+  double max_gap = 0.015;             // m; a gap this long along the line splits a segment
+  double duplicate_angle_deg = 3.0;
+  double duplicate_distance = 0.01;   // m
+};
+
+// Method D: a corner where three pairwise adjacent planes meet.
+struct CornerParams {
+  bool enabled = true;
+  double max_distance = 0.03;      // m from the corner to each of its three lines
+  double min_angle_deg = 30.0;     // each pair of the three planes at least this far from parallel
+};
+
+// Which side of a plane is free space: the side of the sensor.
+struct ViewpointParams {
+  bool from_file = true;  // use the cloud file's VIEWPOINT (sensor origin)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, used when from_file is false
+};
+
+struct EdgeConfig {
+  PassThroughParams passthrough;
+  PlaneParams planes;
+  OutlierParams outliers;
+  MergeParams merge;
+  AdjacencyParams adjacency;
+  LineParams lines;
+  CornerParams corners;
+  ViewpointParams viewpoint;
+};
+
+// The simulator (seamline-cli generate and the tests).
+struct SimParams {
+  std::string sensor = "kinect";  // kinect | d435 | ideal (no noise)
+  int width = 640;                // px
+  int height = 480;               // px
+  double focal_px = 0.0;          // px; 0 = the sensor's (525 Kinect, 462 D435) scaled to width
+  double distance = 0.75;         // m from the camera to the part
+  double azimuth_deg = 20.0;      // camera around the part's vertical axis
+  double elevation_deg = 55.0;    // camera above the part's top plane
+  bool table = true;              // a table under the part that fills the frame
+  double flying_pixel_rate = 0.3; // fraction of depth-edge pixels given a mixed depth
+  double outlier_rate = 0.0005;   // fraction of pixels with a random depth
+  std::uint64_t seed = 1;
+};
+
+struct Config {
+  EdgeConfig edges;
+  SimParams sim;
+};
+
+// Loads `path` over `base`. Unknown keys add a warning; a wrong type or an
+// impossible value throws Error naming the key.
+Config loadConfigFile(const std::string& path, Config base, std::vector<std::string>* warnings);
+Config parseConfigText(const std::string& text, const std::string& name, Config base,
+                       std::vector<std::string>* warnings);
+// Throws Error when values are inconsistent (inverted limits, non-positive sizes).
+void validateConfig(const Config& config);
+
+}  // namespace seamline

@@ -1,0 +1,91 @@
+#include "core/lines_file.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+
+namespace seamline {
+
+namespace {
+const char* kVersion = "# seamline lines v1";
+const char* kColumns =
+    "# columns: x0 y0 z0 x1 y1 z1 id n0x n0y n0z n1x n1y n1z concave length";
+}  // namespace
+
+std::string formatLinesFile(const LinesFile& file) {
+  std::ostringstream out;
+  out << kVersion << "\n# frame: " << file.frame << "\n" << kColumns << "\n";
+  char buf[512];
+  for (const auto& l : file.lines) {
+    std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.6f %d %.6f %.6f %.6f %.6f %.6f %.6f %d %.6f\n",
+                  l.p0.x(), l.p0.y(), l.p0.z(), l.p1.x(), l.p1.y(), l.p1.z(), l.id, l.normal0.x(),
+                  l.normal0.y(), l.normal0.z(), l.normal1.x(), l.normal1.y(), l.normal1.z(),
+                  l.concave ? 1 : 0, l.length());
+    out << buf;
+  }
+  return out.str();
+}
+
+void writeLinesFile(const LinesFile& file, const std::string& path) {
+  const std::string text = formatLinesFile(file);
+  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+LinesFile parseLinesFile(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  LinesFile file;
+  bool sawVersion = false;
+  std::size_t lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    if (!sawVersion) {
+      if (line.rfind(kVersion, 0) != 0)
+        throw Error("'" + name + "' is not a seamline lines v1 file (first line must be '" + kVersion + "')");
+      sawVersion = true;
+      continue;
+    }
+    if (line[0] == '#') {
+      const std::string key = "# frame:";
+      if (line.rfind(key, 0) == 0) {
+        std::istringstream fs(line.substr(key.size()));
+        fs >> file.frame;
+      }
+      continue;
+    }
+    std::istringstream ls(line.substr(0, line.find('#')));
+    std::vector<double> v;
+    std::string tok;
+    while (ls >> tok) {
+      char* end = nullptr;
+      const double d = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0')
+        throw Error("'" + name + "' line " + std::to_string(lineNo) + ": '" + tok + "' is not a number");
+      v.push_back(d);
+    }
+    if (v.size() < 6)
+      throw Error("'" + name + "' line " + std::to_string(lineNo) + ": a line needs 6 numbers (x0 y0 z0 x1 y1 z1), got " +
+                  std::to_string(v.size()));
+    LineRecord r;
+    r.p0 = {v[0], v[1], v[2]};
+    r.p1 = {v[3], v[4], v[5]};
+    if (v.size() >= 14) {
+      r.has_extra = true;
+      r.id = static_cast<int>(v[6]);
+      r.normal0 = {v[7], v[8], v[9]};
+      r.normal1 = {v[10], v[11], v[12]};
+      r.concave = v[13] != 0.0;
+    }
+    file.lines.push_back(r);
+  }
+  if (!sawVersion) throw Error("'" + name + "' is empty, not a seamline lines file");
+  return file;
+}
+
+LinesFile readLinesFile(const std::string& path) { return parseLinesFile(readTextFile(path), path); }
+
+}  // namespace seamline

@@ -1,0 +1,16 @@
+add_library(seamline_edges
+  corners.cpp
+  edge_pipeline.cpp
+  edge_report.cpp
+  intersection_lines.cpp
+  passthrough.cpp
+  plane_extraction.cpp
+  plane_merge.cpp
+  plane_model.cpp
+  point_assignment.cpp
+  voxel_grid.cpp
+)
+target_link_libraries(seamline_edges
+  PUBLIC seamline_core
+  PRIVATE seamline_warnings nlohmann_json::nlohmann_json
+  PUBLIC OpenMP::OpenMP_CXX)

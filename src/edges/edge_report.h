@@ -1,0 +1,19 @@
+#pragma once
+// The lines file and the --json report of detect-edges.
+#include <string>
+
+#include "core/lines_file.h"
+#include "core/types.h"
+#include "edges/edge_types.h"
+
+namespace seamline::edges {
+
+// Lines in the sensor frame, or in the robot frame when `robot` is given.
+LinesFile toLinesFile(const EdgeResult& result, const SimilarityTransform* robot);
+
+// The edge report of docs/file-formats.md: planes, lines, corners, frame, timings_ms.
+// `extra_timings` (e.g. load) come first; `total` covers the pipeline only.
+std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, const SimilarityTransform* robot,
+                           const std::vector<std::pair<std::string, double>>& extra_timings);
+
+}  // namespace seamline::edges

@@ -1,0 +1,55 @@
+#pragma once
+// What the edge pipeline produces, stage by stage.
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "edges/plane_model.h"
+#include "edges/voxel_grid.h"
+
+namespace seamline::edges {
+
+struct Plane {
+  int id = 0;
+  PlaneModel model;                       // normal points to free space (the sensor's side)
+  bool oriented_by_viewpoint = true;      // false: the viewpoint lay on the plane, side guessed
+  std::vector<std::uint32_t> voxels;      // indices into the voxel grid
+  std::vector<std::uint32_t> inliers;     // indices into the input cloud, full resolution
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+  double area = 0;                        // m^2, estimated from the voxels
+  double rms = 0;                         // m, inlier distance to the plane
+};
+
+struct EdgeLine {
+  int id = 0;
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p1 = Eigen::Vector3d::Zero();
+  std::array<int, 2> planes{0, 0};        // plane ids
+  double angle_deg = 0;                   // between the two oriented normals
+  bool concave = false;                   // an inside corner: a weld candidate
+  int support = 0;                        // points of the weaker plane near the line
+  double length() const { return (p1 - p0).norm(); }
+};
+
+struct Corner {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  std::array<int, 3> planes{0, 0, 0};
+};
+
+struct EdgeResult {
+  std::vector<std::uint32_t> kept;        // indices left by the pass-through, finite
+  VoxelGrid grid;
+  std::vector<Plane> raw_planes;          // before merging (for re-running the merge)
+  std::vector<Plane> planes;              // final, sorted by inlier count, id = position
+  std::vector<EdgeLine> lines;
+  std::vector<Corner> corners;
+  Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
+  std::vector<std::pair<std::string, double>> timings_ms;  // per stage, in order
+  double total_ms = 0;
+};
+
+}  // namespace seamline::edges

@@ -1,0 +1,258 @@
+#include "edges/intersection_lines.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seamline::edges {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct NearSet {
+  std::vector<double> t;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+};
+
+// Voxels of a plane within `near` of the line, as line parameters.
+void nearVoxels(const VoxelGrid& grid, const Plane& p, const Line3& line, double near, std::vector<double>& t) {
+  t.clear();
+  for (std::uint32_t v : p.voxels) {
+    const Eigen::Vector3d r = grid.centroid(v) - line.point;
+    const double s = r.dot(line.dir);
+    if ((r - s * line.dir).squaredNorm() < near * near) t.push_back(s);
+  }
+}
+
+// Full-resolution points of a plane within `near` of the line and with t in [lo, hi].
+void nearPoints(const PointCloud& cloud, const Plane& p, const Line3& line, double near, double lo, double hi,
+                std::vector<double>& t) {
+  t.clear();
+  for (std::uint32_t i : p.inliers) {
+    const Eigen::Vector3d r = cloud.points[i].cast<double>() - line.point;
+    const double s = r.dot(line.dir);
+    if (s < lo || s > hi) continue;
+    if ((r - s * line.dir).squaredNorm() < near * near) t.push_back(s);
+  }
+}
+
+// Mean of the voxel centroids of `p` near the line within [t0, t1].
+Eigen::Vector3d nearMean(const VoxelGrid& grid, const Plane& p, const Line3& line, double near, double t0,
+                         double t1, int& count) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  count = 0;
+  for (std::uint32_t v : p.voxels) {
+    const Eigen::Vector3d r = grid.centroid(v) - line.point;
+    const double s = r.dot(line.dir);
+    if (s < t0 || s > t1 || (r - s * line.dir).squaredNorm() >= near * near) continue;
+    sum += grid.centroid(v);
+    ++count;
+  }
+  return count ? Eigen::Vector3d(sum / count) : line.point;
+}
+
+// Step 9 with the plane limits only: the part of the line inside both boxes.
+bool clipToBoxes(const Line3& line, const Plane& a, const Plane& b, double margin, Interval& out) {
+  const Eigen::Vector3d lo = a.min.cwiseMax(b.min) - Eigen::Vector3d::Constant(margin);
+  const Eigen::Vector3d hi = a.max.cwiseMin(b.max) + Eigen::Vector3d::Constant(margin);
+  double t0 = -1e9, t1 = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(line.dir[k]) < 1e-12) {
+      if (line.point[k] < lo[k] || line.point[k] > hi[k]) return false;
+      continue;
+    }
+    double u0 = (lo[k] - line.point[k]) / line.dir[k], u1 = (hi[k] - line.point[k]) / line.dir[k];
+    if (u0 > u1) std::swap(u0, u1);
+    t0 = std::max(t0, u0);
+    t1 = std::min(t1, u1);
+  }
+  if (t0 >= t1) return false;
+  out = Interval{t0, t1, 0};
+  return true;
+}
+
+}  // namespace
+
+bool intersectPlanes(const PlaneModel& a, const PlaneModel& b, Line3& out) {
+  const Eigen::Vector3d u = a.normal.cross(b.normal);
+  const double u2 = u.squaredNorm();
+  if (u2 < 1e-10) return false;
+  // The point on both planes nearest the origin (the same line PCL's
+  // planeWithPlaneIntersection gives).
+  const double h1 = -a.d, h2 = -b.d;
+  out.point = (h1 * b.normal.cross(u) + h2 * u.cross(a.normal)) / u2;
+  out.dir = u / std::sqrt(u2);
+  return true;
+}
+
+std::vector<Interval> runsOf(std::vector<double> t, double max_gap) {
+  std::vector<Interval> runs;
+  if (t.empty()) return runs;
+  std::sort(t.begin(), t.end());
+  Interval cur{t[0], t[0], 1};
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t[i] - cur.t1 > max_gap) {
+      runs.push_back(cur);
+      cur = Interval{t[i], t[i], 0};
+    }
+    cur.t1 = t[i];
+    ++cur.count;
+  }
+  runs.push_back(cur);
+  return runs;
+}
+
+std::vector<Interval> denseRunsOf(std::vector<double> t, double max_gap, double bin) {
+  std::sort(t.begin(), t.end());
+  std::vector<Interval> runs = runsOf(t, max_gap);
+  std::size_t first = 0;
+  for (Interval& r : runs) {
+    const std::size_t last = first + static_cast<std::size_t>(r.count);
+    const int bins = std::max(1, static_cast<int>(std::ceil((r.t1 - r.t0) / bin)));
+    std::vector<int> hist(bins, 0);
+    for (std::size_t k = first; k < last; ++k)
+      ++hist[std::min(bins - 1, static_cast<int>((t[k] - r.t0) / bin))];
+    std::vector<int> sorted = hist;
+    std::nth_element(sorted.begin(), sorted.begin() + bins / 2, sorted.end());
+    const double minCount = 0.3 * sorted[bins / 2];
+    int lo = 0, hi = bins - 1;
+    while (lo < hi && hist[lo] < minCount) ++lo;
+    while (hi > lo && hist[hi] < minCount) --hi;
+    const double b0 = r.t0 + lo * bin, b1 = r.t0 + (hi + 1) * bin;
+    double n0 = r.t1, n1 = r.t0;
+    for (std::size_t k = first; k < last; ++k)
+      if (t[k] >= b0 && t[k] <= b1) {
+        n0 = std::min(n0, t[k]);
+        n1 = std::max(n1, t[k]);
+      }
+    if (n0 <= n1) {
+      r.t0 = n0;
+      r.t1 = n1;
+    }
+    first = last;
+  }
+  return runs;
+}
+
+std::vector<Interval> overlapRuns(const std::vector<Interval>& a, const std::vector<Interval>& b, double min_length) {
+  std::vector<Interval> out;
+  for (const auto& x : a)
+    for (const auto& y : b) {
+      const double t0 = std::max(x.t0, y.t0), t1 = std::min(x.t1, y.t1);
+      if (t1 - t0 >= min_length) out.push_back(Interval{t0, t1, std::min(x.count, y.count)});
+    }
+  return out;
+}
+
+bool kfAdjacent(const Plane& a, const Plane& b, double kf) {
+  const Eigen::Vector3d ea = a.max - a.min, eb = b.max - b.min;
+  const Eigen::Vector3d dc = (a.centroid - b.centroid).cwiseAbs();
+  for (int k = 0; k < 3; ++k)
+    if (dc[k] > kf * (ea[k] + eb[k])) return false;
+  return true;
+}
+
+std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes,
+                                const AdjacencyParams& adj, const LineParams& lp, Progress* progress) {
+  std::vector<EdgeLine> lines;
+  const double minAngle = lp.min_plane_angle_deg * kDeg;
+  const double near = adj.near_distance;
+  const bool usePoints = adj.method != "kf";
+  const bool useKf = adj.method != "points";
+  std::vector<double> ta, tb;
+  const std::size_t P = planes.size();
+  for (std::size_t i = 0; i < P; ++i) {
+    checkCancelled(progress);
+    for (std::size_t j = i + 1; j < P; ++j) {
+      const Plane& a = planes[i];
+      const Plane& b = planes[j];
+      const double cosang = std::clamp(a.model.normal.dot(b.model.normal), -1.0, 1.0);
+      const double angle = std::acos(cosang);
+      if (angle < minAngle || angle > M_PI - minAngle) continue;
+      Line3 line;
+      if (!intersectPlanes(a.model, b.model, line)) continue;
+      const bool kf = useKf && kfAdjacent(a, b, adj.kf);
+
+      std::vector<Interval> segments;
+      if (usePoints && (adj.method != "all" || kf)) {
+        nearVoxels(grid, a, line, near, ta);
+        nearVoxels(grid, b, line, near, tb);
+        if (static_cast<int>(ta.size()) >= adj.min_points && static_cast<int>(tb.size()) >= adj.min_points) {
+          for (const Interval& coarse :
+               overlapRuns(runsOf(ta, lp.max_gap), runsOf(tb, lp.max_gap), lp.min_length)) {
+            if (coarse.count < adj.min_points) continue;
+            // Endpoints from the full-resolution points near the coarse segment.
+            const double lo = coarse.t0 - 3 * lp.max_gap, hi = coarse.t1 + 3 * lp.max_gap;
+            nearPoints(cloud, a, line, near, lo, hi, ta);
+            nearPoints(cloud, b, line, near, lo, hi, tb);
+            Interval bestFine = coarse;
+            double bestCover = 0;
+            const double bin = 0.002;
+            for (const Interval& f : overlapRuns(denseRunsOf(ta, lp.max_gap, bin), denseRunsOf(tb, lp.max_gap, bin),
+                                                 lp.min_length)) {
+              const double cover = std::min(f.t1, coarse.t1) - std::max(f.t0, coarse.t0);
+              if (cover > bestCover) {
+                bestCover = cover;
+                bestFine = Interval{f.t0, f.t1, coarse.count};
+              }
+            }
+            segments.push_back(bestFine);
+          }
+        }
+      }
+      if (segments.empty() && kf && adj.method != "all") {
+        Interval box;
+        if (clipToBoxes(line, a, b, near, box) && box.length() >= lp.min_length) segments.push_back(box);
+      }
+
+      for (const Interval& s : segments) {
+        EdgeLine e;
+        e.p0 = line.point + s.t0 * line.dir;
+        e.p1 = line.point + s.t1 * line.dir;
+        e.planes = {a.id, b.id};
+        e.angle_deg = angle / kDeg;
+        // Concave when each plane's side of the line lies in front of the other plane.
+        int na = 0, nb = 0;
+        const Eigen::Vector3d ma = nearMean(grid, a, line, near, s.t0, s.t1, na);
+        const Eigen::Vector3d mb = nearMean(grid, b, line, near, s.t0, s.t1, nb);
+        e.concave = na > 0 && nb > 0 && a.model.signedDistance(mb) > 0 && b.model.signedDistance(ma) > 0;
+        e.support = std::min(na, nb);
+        lines.push_back(e);
+      }
+    }
+    reportProgress(progress, double(i + 1) / double(P), "lines");
+  }
+  return lines;
+}
+
+std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const LineParams& p) {
+  std::stable_sort(lines.begin(), lines.end(), [](const EdgeLine& a, const EdgeLine& b) {
+    return a.support != b.support ? a.support > b.support : a.length() > b.length();
+  });
+  const double cosMax = std::cos(p.duplicate_angle_deg * kDeg);
+  std::vector<EdgeLine> kept;
+  for (const auto& l : lines) {
+    bool duplicate = false;
+    const Eigen::Vector3d dl = (l.p1 - l.p0).normalized();
+    for (const auto& k : kept) {
+      const Eigen::Vector3d dk = (k.p1 - k.p0).normalized();
+      if (std::abs(dl.dot(dk)) < cosMax) continue;
+      auto distToLine = [&](const Eigen::Vector3d& q) {
+        const Eigen::Vector3d r = q - k.p0;
+        return (r - r.dot(dk) * dk).norm();
+      };
+      if (distToLine(l.p0) > p.duplicate_distance || distToLine(l.p1) > p.duplicate_distance) continue;
+      double s0 = (l.p0 - k.p0).dot(dk), s1 = (l.p1 - k.p0).dot(dk);
+      if (s0 > s1) std::swap(s0, s1);
+      const double overlap = std::min(s1, k.length()) - std::max(s0, 0.0);
+      if (overlap > 0.5 * std::min(l.length(), k.length())) {
+        duplicate = true;
+        break;
+      }
+    }
+    if (!duplicate) kept.push_back(l);
+  }
+  return kept;
+}
+
+}  // namespace seamline::edges

@@ -1,0 +1,48 @@
+#pragma once
+// Steps 6-9 of method A: which planes touch, their intersection lines, and the
+// segments of those lines where both planes really have points.
+#include <vector>
+
+#include "core/config.h"
+#include "core/progress.h"
+#include "core/types.h"
+#include "edges/edge_types.h"
+
+namespace seamline::edges {
+
+struct Line3 {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // the line's point nearest the origin
+  Eigen::Vector3d dir = Eigen::Vector3d::UnitX();   // unit
+};
+
+// False when the planes are (nearly) parallel.
+bool intersectPlanes(const PlaneModel& a, const PlaneModel& b, Line3& out);
+
+struct Interval {
+  double t0 = 0, t1 = 0;
+  int count = 0;
+  double length() const { return t1 - t0; }
+};
+
+// Sorts `t` and splits it where consecutive values are more than max_gap apart.
+std::vector<Interval> runsOf(std::vector<double> t, double max_gap);
+// runsOf, then each run's ends trimmed where the density of values (per `bin`)
+// falls below 30 % of the run's median: a few flying pixels or noisy extremes
+// should not stretch a seam past the part's end.
+std::vector<Interval> denseRunsOf(std::vector<double> t, double max_gap, double bin);
+// Pieces where a run of `a` and a run of `b` overlap by at least min_length.
+std::vector<Interval> overlapRuns(const std::vector<Interval>& a, const std::vector<Interval>& b, double min_length);
+
+// The paper's rule, read as "close enough to touch": the centroids are no
+// farther apart on any axis than kf times the sum of the two extents on it.
+bool kfAdjacent(const Plane& a, const Plane& b, double kf);
+
+// All lines between adjacent planes, trimmed, with angle and concavity; ids unset.
+std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes,
+                                const AdjacencyParams& adjacency, const LineParams& lines,
+                                Progress* progress = nullptr);
+
+// The paper's future work: of nearly collinear, overlapping lines keep the best supported.
+std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const LineParams& params);
+
+}  // namespace seamline::edges

@@ -1,0 +1,15 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/config.h"
+#include "core/types.h"
+
+namespace seamline::edges {
+
+// Step 2: indices of the finite points inside the x, y, z limits and within
+// max_range of `viewpoint`. Throws Error when nothing is left, saying why.
+std::vector<std::uint32_t> passThrough(const PointCloud& cloud, const PassThroughParams& params,
+                                       const Eigen::Vector3d& viewpoint);
+
+}  // namespace seamline::edges

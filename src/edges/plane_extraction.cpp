@@ -1,0 +1,189 @@
+#include "edges/plane_extraction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace seamline::edges {
+
+namespace {
+
+// Voxels grouped by a coarse cell of the sampling radius, so the three points of
+// a hypothesis come from one neighbourhood (far more often on one surface).
+struct CoarseCells {
+  std::vector<std::uint32_t> order;        // voxel indices sorted by coarse cell
+  std::vector<std::uint32_t> begin, end;   // per position in `order`: its cell's range
+};
+
+CoarseCells groupByCell(const VoxelGrid& grid, const std::vector<std::uint32_t>& pool, double radius) {
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  keyed.reserve(pool.size());
+  const double inv = 1.0 / radius;
+  for (std::uint32_t v : pool) {
+    const Eigen::Vector3d r = (grid.centroid(v) - grid.reference()) * inv;
+    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.x())) + (1 << 20));
+    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.y())) + (1 << 20));
+    const auto iz = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.z())) + (1 << 20));
+    keyed.emplace_back((ix << 42) | (iy << 21) | iz, v);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  CoarseCells cells;
+  const std::size_t n = keyed.size();
+  cells.order.resize(n);
+  cells.begin.resize(n);
+  cells.end.resize(n);
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    if (i == n || keyed[i].first != keyed[start].first) {
+      for (std::size_t k = start; k < i; ++k) {
+        cells.begin[k] = static_cast<std::uint32_t>(start);
+        cells.end[k] = static_cast<std::uint32_t>(i);
+      }
+      start = i;
+    }
+    if (i < n) cells.order[i] = keyed[i].second;
+  }
+  return cells;
+}
+
+}  // namespace
+
+double voxelArea(std::size_t voxels, double voxel_size, const Eigen::Vector3d& normal) {
+  // A plane crosses about (|nx| + |ny| + |nz|) voxels per voxel face of its area.
+  const double crossing = std::abs(normal.x()) + std::abs(normal.y()) + std::abs(normal.z());
+  return double(voxels) * voxel_size * voxel_size / std::max(1.0, crossing);
+}
+
+PlaneFit refitFromVoxels(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels) {
+  Moments m;
+  for (std::uint32_t v : voxels) m.add(grid.moments(v));
+  return fitPlane(m, grid.reference());
+}
+
+std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, const OutlierParams& o,
+                                 Progress* progress) {
+  std::vector<Plane> planes;
+  const std::size_t M = grid.size();
+  if (M < 3) return planes;
+  std::mt19937_64 rng(p.seed);
+  std::vector<std::uint8_t> used(M, 0);
+  std::vector<std::uint32_t> pool(M);
+  for (std::uint32_t v = 0; v < M; ++v) pool[v] = v;
+  const std::size_t minPool = std::max<std::size_t>(3, static_cast<std::size_t>(p.min_remaining_fraction * M));
+  const double thr = p.distance_threshold;
+  // Like PCL's normal-plane model: an inlier must also face the plane's way, so a
+  // narrow face (a bevel) is not swallowed by a big plane it crosses.
+  const std::vector<Eigen::Vector3f> normals = grid.neighbourhoodNormals();
+  const float cosTol = static_cast<float>(std::cos(p.normal_tolerance_deg * M_PI / 180.0));
+  // A voxel without a clear normal is an edge, a flying pixel, or noise thicker
+  // than its neighbourhood. When most voxels have one (a clean sensor), the
+  // unclear ones stay out; when most do not (thick noise), distance alone decides.
+  std::size_t flat = 0;
+  for (const auto& n : normals) flat += !n.isZero();
+  const bool unclearPasses = flat < M / 2;
+  auto agrees = [&](std::uint32_t v, const Eigen::Vector3f& n) {
+    if (p.normal_tolerance_deg >= 90.0) return true;
+    if (normals[v].isZero()) return unclearPasses;
+    return std::abs(normals[v].dot(n)) >= cosTol;
+  };
+
+  std::vector<std::uint32_t> stamp(M, 0), compOf(M, 0);
+  std::uint32_t round = 0;
+  std::vector<std::uint32_t> inliers, queue, sample;
+  int failures = 0;
+  const int maxFailures = 5;
+
+  // The pool must still be able to hold a plane of min_area (in the best case, a plane across voxel faces).
+  const std::size_t minVoxels = static_cast<std::size_t>(p.min_area / (grid.voxelSize() * grid.voxelSize()));
+  while (static_cast<int>(planes.size()) < p.max_planes && pool.size() >= std::max(minPool, minVoxels) &&
+         failures < maxFailures) {
+    checkCancelled(progress);
+    const CoarseCells cells = groupByCell(grid, pool, p.sample_radius);
+    const std::size_t S = std::min<std::size_t>(static_cast<std::size_t>(p.score_samples), pool.size());
+    sample.resize(S);
+    std::uniform_int_distribution<std::size_t> anyPos(0, pool.size() - 1);
+    for (auto& s : sample) s = pool[anyPos(rng)];
+
+    PlaneModel best;
+    std::size_t bestScore = 0;
+    for (int h = 0; h < p.hypotheses; ++h) {
+      const std::size_t pos = anyPos(rng);
+      const std::uint32_t b = cells.begin[pos], e = cells.end[pos];
+      if (e - b < 3) continue;
+      std::uniform_int_distribution<std::uint32_t> inCell(b, e - 1);
+      const std::uint32_t i1 = inCell(rng), i2 = inCell(rng);
+      if (i1 == pos || i2 == pos || i1 == i2) continue;
+      PlaneModel m;
+      if (!planeThrough(grid.centroid(cells.order[pos]), grid.centroid(cells.order[i1]),
+                        grid.centroid(cells.order[i2]), m))
+        continue;
+      const Eigen::Vector3f nf = m.normal.cast<float>();
+      std::size_t score = 0;
+      for (std::uint32_t v : sample) score += std::abs(m.signedDistance(grid.centroid(v))) < thr && agrees(v, nf);
+      if (score > bestScore) {
+        bestScore = score;
+        best = m;
+      }
+    }
+    if (bestScore < 3) break;
+
+    // Least-squares refinement on all pooled voxels.
+    PlaneModel model = best;
+    double rms = 0;
+    for (int it = 0; it <= p.refine_iterations; ++it) {
+      inliers.clear();
+      const Eigen::Vector3f nf = model.normal.cast<float>();
+      for (std::uint32_t v : pool)
+        if (std::abs(model.signedDistance(grid.centroid(v))) < thr && agrees(v, nf)) inliers.push_back(v);
+      if (it == p.refine_iterations || inliers.size() < 3) break;
+      const PlaneFit fit = refitFromVoxels(grid, inliers);
+      if (!fit.ok) break;
+      model = fit.plane;
+      rms = fit.rms;
+    }
+
+    // Outlier removal by connectivity: keep the inlier components that are large enough.
+    ++round;
+    for (std::uint32_t v : inliers) stamp[v] = round;
+    std::vector<std::uint32_t> kept, rejected;
+    const double voxelA = voxelArea(1, grid.voxelSize(), model.normal);
+    for (std::uint32_t seed : inliers) {
+      if (stamp[seed] != round) continue;
+      stamp[seed] = round - 1;  // visited (any value other than `round`)
+      queue.assign(1, seed);
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        for (auto it = grid.neighboursBegin(queue[q]); it != grid.neighboursEnd(queue[q]); ++it)
+          if (const std::uint32_t n = *it; stamp[n] == round) {
+            stamp[n] = round - 1;
+            queue.push_back(n);
+          }
+      }
+      const bool big = !o.enabled || double(queue.size()) * voxelA >= o.min_component_area;
+      auto& dst = big ? kept : rejected;
+      dst.insert(dst.end(), queue.begin(), queue.end());
+    }
+    ++round;  // keep stamps of this round distinct from the next
+
+    const double area = voxelArea(kept.size(), grid.voxelSize(), model.normal);
+    if (area < p.min_area || kept.size() < 3) {
+      // Too small: these voxels cannot form a plane; drop them from the search.
+      ++failures;
+      for (std::uint32_t v : inliers) used[v] = 1;
+    } else {
+      failures = 0;
+      const PlaneFit fit = refitFromVoxels(grid, kept);
+      Plane plane;
+      plane.model = fit.ok ? fit.plane : model;
+      plane.rms = fit.ok ? fit.rms : rms;
+      plane.voxels = std::move(kept);
+      plane.area = area;
+      for (std::uint32_t v : plane.voxels) used[v] = 1;
+      planes.push_back(std::move(plane));
+    }
+    pool.erase(std::remove_if(pool.begin(), pool.end(), [&](std::uint32_t v) { return used[v] != 0; }), pool.end());
+    reportProgress(progress, 1.0 - double(pool.size()) / double(M), "planes");
+  }
+  return planes;
+}
+
+}  // namespace seamline::edges

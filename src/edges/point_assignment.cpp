@@ -1,0 +1,95 @@
+#include "edges/point_assignment.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include <omp.h>
+
+namespace seamline::edges {
+
+void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+                  std::vector<Plane>& planes, double threshold, int refits) {
+  const std::size_t M = grid.size();
+  const int P = static_cast<int>(planes.size());
+  if (P == 0) return;
+  using Cand = std::array<std::int16_t, 4>;
+  std::vector<std::int16_t> label(M, -1);
+  for (int k = 0; k < P; ++k)
+    for (std::uint32_t v : planes[k].voxels) label[v] = static_cast<std::int16_t>(k);
+  // Candidate planes per voxel: its own and its neighbours' (up to four).
+  std::vector<Cand> cand(M, Cand{-1, -1, -1, -1});
+  std::vector<std::uint32_t> nbrs;
+  for (std::uint32_t v = 0; v < M; ++v) {
+    grid.neighbours(v, nbrs);
+    nbrs.push_back(v);  // own voxel first (read backwards)
+    int n = 0;
+    for (auto it = nbrs.rbegin(); it != nbrs.rend() && n < 4; ++it) {
+      const std::int16_t l = label[*it];
+      if (l < 0 || std::find(cand[v].begin(), cand[v].begin() + n, l) != cand[v].begin() + n) continue;
+      cand[v][n++] = l;
+    }
+  }
+
+  const auto& pointVoxel = grid.pointVoxel();
+  const Eigen::Vector3d ref = grid.reference();
+  std::vector<std::int16_t> pointLabel(kept.size(), -1);
+  const int threads = omp_get_max_threads();
+  for (int pass = 0; pass <= refits; ++pass) {
+    // Per-thread sums, added in thread order so a run repeats exactly.
+    std::vector<std::vector<Moments>> local(threads, std::vector<Moments>(P));
+#pragma omp parallel num_threads(threads)
+    {
+      auto& mine = local[omp_get_thread_num()];
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        const Cand& c = cand[pointVoxel[k]];
+        const Eigen::Vector3d p = cloud.points[kept[k]].cast<double>();
+        double best = threshold;
+        std::int16_t bestPlane = -1;
+        for (std::int16_t l : c) {
+          if (l < 0) break;
+          const double d = std::abs(planes[l].model.signedDistance(p));
+          if (d < best) {
+            best = d;
+            bestPlane = l;
+          }
+        }
+        pointLabel[k] = bestPlane;
+        if (bestPlane >= 0) mine[bestPlane].add(p - ref);
+      }
+    }
+    std::vector<Moments> sums(P);
+    for (const auto& t : local)
+      for (int k = 0; k < P; ++k) sums[k].add(t[k]);
+    for (int k = 0; k < P; ++k) {
+      const PlaneFit fit = fitPlane(sums[k], ref);
+      if (!fit.ok) continue;
+      const bool flip = fit.plane.normal.dot(planes[k].model.normal) < 0;
+      if (pass < refits) {
+        planes[k].model = fit.plane;
+        if (flip) planes[k].model.flip();
+      }
+      planes[k].rms = fit.rms;
+      planes[k].centroid = fit.centroid;
+    }
+  }
+
+  for (auto& p : planes) {
+    p.inliers.clear();
+    p.min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    p.max = -p.min;
+  }
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const std::int16_t l = pointLabel[k];
+    if (l < 0) continue;
+    planes[l].inliers.push_back(kept[k]);
+    const Eigen::Vector3d q = cloud.points[kept[k]].cast<double>();
+    planes[l].min = planes[l].min.cwiseMin(q);
+    planes[l].max = planes[l].max.cwiseMax(q);
+  }
+  planes.erase(std::remove_if(planes.begin(), planes.end(), [](const Plane& p) { return p.inliers.size() < 10; }),
+               planes.end());
+}
+
+}  // namespace seamline::edges

@@ -1,0 +1,64 @@
+#pragma once
+// A sparse voxel grid over the selected points of a cloud: per voxel the count,
+// the centroid and the moments, plus each point's voxel. Plane hypotheses are
+// scored on voxels; full resolution is used only where it matters.
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/types.h"
+#include "edges/plane_model.h"
+
+namespace seamline::edges {
+
+class VoxelGrid {
+ public:
+  VoxelGrid() = default;
+  // `indices` selects the points of `cloud` to use (all finite).
+  VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, double voxel_size);
+
+  std::size_t size() const { return centroids_.size(); }
+  double voxelSize() const { return voxel_size_; }
+  const Eigen::Vector3d& centroid(std::uint32_t v) const { return centroids_[v]; }
+  const Moments& moments(std::uint32_t v) const { return moments_[v]; }
+  const Eigen::Vector3d& reference() const { return reference_; }
+  const std::array<int, 3>& cell(std::uint32_t v) const { return cells_[v]; }
+  // Voxel index for each entry of the `indices` given to the constructor.
+  const std::vector<std::uint32_t>& pointVoxel() const { return point_voxel_; }
+
+  // -1 when the cell is empty.
+  std::int64_t find(int ix, int iy, int iz) const;
+  // The occupied voxels among the 26 around v (precomputed once).
+  const std::uint32_t* neighboursBegin(std::uint32_t v) const { return adjacency_.data() + adjacency_start_[v]; }
+  const std::uint32_t* neighboursEnd(std::uint32_t v) const { return adjacency_.data() + adjacency_start_[v + 1]; }
+  void neighbours(std::uint32_t v, std::vector<std::uint32_t>& out) const {
+    out.assign(neighboursBegin(v), neighboursEnd(v));
+  }
+  // Unit surface normal per voxel from the points of its 3x3x3 neighbourhood; zero
+  // where those points are not clearly flat (noise thicker than the neighbourhood,
+  // or an edge), so that callers can skip a normal test there. Sign arbitrary.
+  std::vector<Eigen::Vector3f> neighbourhoodNormals() const;
+
+ private:
+  static std::uint64_t key(int ix, int iy, int iz);
+  std::int64_t lookup(std::uint64_t k) const;
+  std::uint32_t insert(std::uint64_t k, const std::array<int, 3>& cell);
+  void grow();
+  void buildAdjacency();
+
+  double voxel_size_ = 0.005;
+  Eigen::Vector3d reference_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> centroids_;
+  std::vector<Moments> moments_;
+  std::vector<std::array<int, 3>> cells_;
+  std::vector<std::uint32_t> point_voxel_;
+  std::vector<std::uint32_t> adjacency_, adjacency_start_{0};
+  // Open addressing, linear probing; kEmpty marks a free slot.
+  std::vector<std::uint64_t> slot_keys_;
+  std::vector<std::uint32_t> slot_values_;
+  std::size_t mask_ = 0;
+};
+
+}  // namespace seamline::edges

@@ -1,0 +1,9 @@
+add_library(seamline_sim
+  convex_solid.cpp
+  scenes.cpp
+  sensor_model.cpp
+  simulator.cpp
+)
+target_link_libraries(seamline_sim
+  PUBLIC seamline_core
+  PRIVATE seamline_warnings OpenMP::OpenMP_CXX)

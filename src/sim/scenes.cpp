@@ -1,0 +1,140 @@
+#include "sim/scenes.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace seamline::sim {
+
+namespace {
+
+using V = Eigen::Vector3d;
+
+TrueEdge edge(const V& p0, const V& p1, const V& n0, const V& u0, const V& n1, const V& u1, bool seam) {
+  TrueEdge e;
+  e.p0 = p0;
+  e.p1 = p1;
+  e.n0 = n0.normalized();
+  e.u0 = u0.normalized();
+  e.n1 = n1.normalized();
+  e.u1 = u1.normalized();
+  e.concave = true;
+  e.seam = seam;
+  return e;
+}
+
+// Where an axis-aligned block stands on the table (z = 0): the concave edges of
+// its four sides with the table top.
+void addContactEdges(Scene& s, const V& lo, const V& hi) {
+  const V up(0, 0, 1);
+  s.edges.push_back(edge({lo.x(), hi.y(), 0}, {hi.x(), hi.y(), 0}, up, {0, 1, 0}, {0, 1, 0}, up, false));
+  s.edges.push_back(edge({lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, up, {0, -1, 0}, {0, -1, 0}, up, false));
+  s.edges.push_back(edge({hi.x(), lo.y(), 0}, {hi.x(), hi.y(), 0}, up, {1, 0, 0}, {1, 0, 0}, up, false));
+  s.edges.push_back(edge({lo.x(), lo.y(), 0}, {lo.x(), hi.y(), 0}, up, {-1, 0, 0}, {-1, 0, 0}, up, false));
+}
+
+const Rgb kSteel{70, 72, 78};
+const Rgb kTable{150, 140, 120};
+
+Scene tJoint(bool table) {
+  Scene s;
+  s.name = "tjoint";
+  const double t = 0.010;  // plate thickness
+  const V baseLo(-0.15, -0.10, 0), baseHi(0.15, 0.10, t);
+  s.solids.push_back(makeAlignedBox("base plate", baseLo, baseHi));
+  s.solids.push_back(makeAlignedBox("web plate", {-0.12, -t / 2, t}, {0.12, t / 2, t + 0.10}));
+  for (auto& so : s.solids) so.albedo = kSteel;
+  const V up(0, 0, 1);
+  s.edges.push_back(edge({-0.12, t / 2, t}, {0.12, t / 2, t}, up, {0, 1, 0}, {0, 1, 0}, up, true));
+  s.edges.push_back(edge({-0.12, -t / 2, t}, {0.12, -t / 2, t}, up, {0, -1, 0}, {0, -1, 0}, up, true));
+  if (table) addContactEdges(s, baseLo, baseHi);
+  s.target = V(0, 0, 0.03);
+  s.base_azimuth_deg = 90;
+  return s;
+}
+
+Scene insideCorner(bool table) {
+  Scene s;
+  s.name = "corner";
+  const double t = 0.010, h = 0.20;
+  const V floorLo(-0.15, -0.15, 0), floorHi(0.15, 0.15, t);
+  s.solids.push_back(makeAlignedBox("floor plate", floorLo, floorHi));
+  s.solids.push_back(makeAlignedBox("back wall", {-0.15, 0.15 - t, t}, {0.15, 0.15, t + h}));
+  s.solids.push_back(makeAlignedBox("side wall", {-0.15, -0.15, t}, {-0.15 + t, 0.15 - t, t + h}));
+  for (auto& so : s.solids) so.albedo = kSteel;
+  const V up(0, 0, 1);
+  const double xw = -0.15 + t, yw = 0.15 - t;
+  s.edges.push_back(edge({xw, yw, t}, {0.15, yw, t}, up, {0, -1, 0}, {0, -1, 0}, up, true));
+  s.edges.push_back(edge({xw, -0.15, t}, {xw, yw, t}, up, {1, 0, 0}, {1, 0, 0}, up, true));
+  s.edges.push_back(edge({xw, yw, t}, {xw, yw, t + h}, {0, -1, 0}, {1, 0, 0}, {1, 0, 0}, {0, -1, 0}, true));
+  s.corners.push_back({xw, yw, t});
+  if (table) addContactEdges(s, floorLo, floorHi);
+  s.target = V(0, 0, 0.06);
+  s.base_azimuth_deg = -45;
+  return s;
+}
+
+Scene boxPart(bool table) {
+  Scene s;
+  s.name = "box";
+  const V lo(-0.10, -0.075, 0), hi(0.10, 0.075, 0.10);
+  s.solids.push_back(makeAlignedBox("box", lo, hi));
+  s.solids.back().albedo = kSteel;
+  if (table) addContactEdges(s, lo, hi);
+  s.target = V(0, 0, 0.05);
+  s.base_azimuth_deg = 30;
+  return s;
+}
+
+Scene vGroove(bool table) {
+  Scene s;
+  s.name = "vgroove";
+  const double t = 0.012, half = 0.125, w = 0.15;
+  const double tanb = std::tan(30.0 * M_PI / 180.0);  // bevel 30 deg from vertical: a 60 deg V
+  ConvexSolid left = makeAlignedBox("left plate", {-w, -half, 0}, {0.05, half, t});
+  left.faces.push_back({V(1, 0, tanb).normalized(), 0.0});
+  ConvexSolid right = makeAlignedBox("right plate", {-0.05, -half, 0}, {w, half, t});
+  right.faces.push_back({V(-1, 0, tanb).normalized(), 0.0});
+  left.albedo = right.albedo = kSteel;
+  s.solids.push_back(left);
+  s.solids.push_back(right);
+  s.edges.push_back(edge({0, -half, 0}, {0, half, 0}, {1, 0, tanb}, {-tanb, 0, 1}, {-1, 0, tanb},
+                         {tanb, 0, 1}, true));
+  if (table) {
+    const V up(0, 0, 1);
+    s.edges.push_back(edge({-w, -half, 0}, {-w, half, 0}, up, {-1, 0, 0}, {-1, 0, 0}, up, false));
+    s.edges.push_back(edge({w, -half, 0}, {w, half, 0}, up, {1, 0, 0}, {1, 0, 0}, up, false));
+    for (double sy : {-1.0, 1.0}) {
+      s.edges.push_back(edge({-w, sy * half, 0}, {0, sy * half, 0}, up, {0, sy, 0}, {0, sy, 0}, up, false));
+      s.edges.push_back(edge({0, sy * half, 0}, {w, sy * half, 0}, up, {0, sy, 0}, {0, sy, 0}, up, false));
+    }
+  }
+  s.target = V(0, 0, 0.0);
+  s.base_azimuth_deg = 90;
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove"}; }
+
+Scene makeScene(const std::string& name, bool with_table) {
+  Scene s;
+  if (name == "tjoint") s = tJoint(with_table);
+  else if (name == "corner") s = insideCorner(with_table);
+  else if (name == "box") s = boxPart(with_table);
+  else if (name == "vgroove") s = vGroove(with_table);
+  else {
+    std::string list;
+    for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;
+    throw Error("unknown scene '" + name + "'; scenes: " + list);
+  }
+  if (with_table) {
+    ConvexSolid table = makeAlignedBox("table", {-1.5, -1.5, -0.05}, {1.5, 1.5, 0.0});
+    table.albedo = kTable;
+    s.solids.push_back(table);
+  }
+  return s;
+}
+
+}  // namespace seamline::sim

@@ -1,0 +1,36 @@
+#pragma once
+// The mock-ups: T joint, inside corner, box part, V-groove butt joint, each with
+// its true edges. World frame: z up, metres; the table top (when present) is z = 0.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "sim/convex_solid.h"
+
+namespace seamline::sim {
+
+struct TrueEdge {
+  Eigen::Vector3d p0, p1;
+  // The two faces meeting at the edge: outward normals and in-face directions
+  // pointing away from the edge (used to test what the camera sees).
+  Eigen::Vector3d n0, n1, u0, u1;
+  bool concave = true;
+  bool seam = true;  // a weld seam of the part (false: the part resting on the table)
+};
+
+struct Scene {
+  std::string name;
+  std::vector<ConvexSolid> solids;
+  std::vector<TrueEdge> edges;
+  std::vector<Eigen::Vector3d> corners;  // where three faces meet in an inside corner
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // where the camera looks
+  double base_azimuth_deg = 0;  // the azimuth from which the seams are best seen
+};
+
+// Names accepted by makeScene and `seamline-cli generate`.
+std::vector<std::string> sceneNames();
+// Throws Error for an unknown name.
+Scene makeScene(const std::string& name, bool with_table);
+
+}  // namespace seamline::sim

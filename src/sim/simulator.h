@@ -1,0 +1,60 @@
+#pragma once
+// Ray-casts a mock-up through a pinhole camera with a sensor noise model into
+// an organized cloud in the sensor frame, with the true edges in that frame.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/types.h"
+#include "sim/scenes.h"
+
+namespace seamline::sim {
+
+struct Camera {
+  int width = 640, height = 480;
+  double fx = 525, fy = 525, cx = 319.5, cy = 239.5;
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d world_from_camera = Eigen::Matrix3d::Identity();  // columns: camera x, y, z
+
+  Eigen::Vector3d toCamera(const Eigen::Vector3d& world) const {
+    return world_from_camera.transpose() * (world - eye);
+  }
+};
+
+// A true edge in the sensor frame; p0-p1 is the part the camera sees (the
+// longest visible run), full_p0-full_p1 the whole edge.
+struct TruthEdge {
+  Eigen::Vector3d p0, p1, full_p0, full_p1;
+  bool concave = true;
+  bool seam = true;
+  double visible_fraction = 0;
+};
+
+struct TruthCorner {
+  Eigen::Vector3d point;
+  bool visible = false;
+};
+
+struct Truth {
+  std::string scene;
+  std::vector<TruthEdge> edges;
+  std::vector<TruthCorner> corners;
+};
+
+struct SimOutput {
+  PointCloud cloud;  // organized, sensor frame, NaN where nothing returned
+  Truth truth;
+  Camera camera;
+};
+
+Camera makeCamera(const SimParams& params, const Scene& scene);
+SimOutput simulate(const std::string& scene_name, const SimParams& params);
+
+// The truth file: "# seamline truth v1", then rows
+// "edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction" and "corner x y z visible".
+void writeTruthFile(const Truth& truth, const std::string& path);
+Truth readTruthFile(const std::string& path);
+
+}  // namespace seamline::sim

@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(seamline_test_support STATIC support/seam_match.cpp)
+target_include_directories(seamline_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(seamline_test_support PUBLIC seamline_edges seamline_sim seamline_core)
+
+# One gtest executable per module; each test case becomes a ctest test.
+function(seamline_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE seamline_test_support seamline_edges seamline_sim seamline_calib
+                        seamline_core seamline_warnings seamline_pcl GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SEAMLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SEAMLINE_CLI="$<TARGET_FILE:seamline-cli>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp
+                  core/test_atomic_file.cpp)
+seamline_add_test(test_sim sim/test_simulator.cpp)
+seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
+                  edges/test_edge_accuracy.cpp)
+seamline_add_test(test_e2e e2e/test_cli.cpp)
+target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(test_e2e seamline-cli)
+
+add_subdirectory(bench)
+
+if(EXISTS "${SEAMLINE_REAL_SCANS}/table_tee_45deg_long_clamps.pcd")
+  message(STATUS "Real scans found in ${SEAMLINE_REAL_SCANS}: registering the evaluation test")
+  add_subdirectory(eval)
+else()
+  message(STATUS "No real scans at ${SEAMLINE_REAL_SCANS}: the evaluation test is not registered")
+endif()

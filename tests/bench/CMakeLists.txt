@@ -1,0 +1,7 @@
+# Benchmarks print ratios against a reference run in the same process; they are
+# not tests (no timing is asserted). Run: build/bin/bench_edges
+add_executable(bench_edges bench_edges.cpp reference_pipeline.cpp)
+target_include_directories(bench_edges PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_edges PRIVATE seamline_test_support seamline_edges seamline_sim seamline_core
+                      seamline_warnings ${PCL_SEGMENTATION_LIBRARIES} ${PCL_FILTERS_LIBRARIES}
+                      ${PCL_SAMPLE_CONSENSUS_LIBRARIES} seamline_pcl)

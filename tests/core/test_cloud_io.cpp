@@ -1,0 +1,132 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include "core/cloud_io.h"
+#include "core/errors.h"
+
+namespace seamline {
+namespace {
+
+std::string tmp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+PointCloud smallOrganized(bool colour) {
+  PointCloud c;
+  c.width = 3;
+  c.height = 2;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int i = 0; i < 6; ++i) {
+    c.points.emplace_back(0.1f * i, -0.2f * i, 0.5f + 0.01f * i);
+    if (colour) c.colors.push_back(Rgb{static_cast<std::uint8_t>(10 * i), 20, static_cast<std::uint8_t>(250 - i)});
+  }
+  c.points[4] = Eigen::Vector3f(nan, nan, nan);
+  c.sensor_origin = Eigen::Vector3f(0.1f, 0.2f, 0.3f);
+  return c;
+}
+
+TEST(CloudIo, BinaryPcdRoundTripKeepsOrganizationColourAndNaN) {
+  const PointCloud c = smallOrganized(true);
+  saveCloudPcd(c, tmp("rt.pcd"));
+  const PointCloud r = loadCloud(tmp("rt.pcd"));
+  EXPECT_EQ(r.width, 3u);
+  EXPECT_EQ(r.height, 2u);
+  ASSERT_TRUE(r.hasColor());
+  EXPECT_EQ(countFinite(r), 5u);
+  EXPECT_FALSE(isFinite(r.points[4]));
+  EXPECT_EQ(r.points[5], c.points[5]);
+  EXPECT_EQ(r.colors[3].r, 30);
+  EXPECT_EQ(r.colors[3].b, 247);
+  EXPECT_NEAR(r.sensor_origin.y(), 0.2f, 1e-6);
+}
+
+TEST(CloudIo, ReadsAsciiPcdWithoutColour) {
+  writeText(tmp("a.pcd"),
+            "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+            "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  const PointCloud r = loadCloud(tmp("a.pcd"));
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_FALSE(r.hasColor());
+  EXPECT_FLOAT_EQ(r.points[1].z(), 6.f);
+}
+
+TEST(CloudIo, ReadsBinaryCompressedPcdFromPcl) {
+  pcl::PointCloud<pcl::PointXYZRGB> pc(4, 2);
+  for (std::size_t i = 0; i < pc.size(); ++i) {
+    pc[i].x = 0.01f * i;
+    pc[i].y = 0.02f;
+    pc[i].z = 0.7f;
+    pc[i].r = 200;
+    pc[i].g = static_cast<std::uint8_t>(i);
+    pc[i].b = 5;
+  }
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(tmp("bc.pcd"), pc), 0);
+  const PointCloud r = loadCloud(tmp("bc.pcd"));
+  EXPECT_EQ(r.width, 4u);
+  EXPECT_EQ(r.height, 2u);
+  ASSERT_TRUE(r.hasColor());
+  EXPECT_FLOAT_EQ(r.points[3].x(), 0.03f);
+  EXPECT_EQ(r.colors[6].g, 6);
+  EXPECT_EQ(r.colors[6].r, 200);
+}
+
+TEST(CloudIo, ReadsAsciiPlyWithColour) {
+  writeText(tmp("p.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n"
+            "0 0 1 255 0 0\n1 0 1 0 255 0\n0 1 1 0 0 255\n");
+  const PointCloud r = loadCloud(tmp("p.ply"));
+  ASSERT_EQ(r.size(), 3u);
+  ASSERT_TRUE(r.hasColor());
+  EXPECT_EQ(r.colors[0].r, 255);
+  EXPECT_EQ(r.colors[2].b, 255);
+}
+
+TEST(CloudIo, ReadsXyzTextWithAndWithoutColour) {
+  writeText(tmp("c.xyz"), "# comment\nx y z\n0 0 1\n1,0,1\n0 1 1  # trailing\n");
+  EXPECT_EQ(loadCloud(tmp("c.xyz")).size(), 3u);
+  writeText(tmp("c6.xyz"), "0 0 1 10 20 30\n1 0 1 40 50 60\n");
+  const PointCloud r = loadCloud(tmp("c6.xyz"));
+  ASSERT_TRUE(r.hasColor());
+  EXPECT_EQ(r.colors[1].g, 50);
+}
+
+TEST(CloudIo, ConcatenationBecomesUnorganized) {
+  std::vector<PointCloud> v{smallOrganized(true), smallOrganized(false)};
+  const PointCloud c = concatenateClouds(v);
+  EXPECT_EQ(c.size(), 12u);
+  EXPECT_EQ(c.height, 1u);
+  EXPECT_FALSE(c.hasColor());  // colour only when every input has it
+}
+
+TEST(CloudIo, BadFilesGiveClearErrors) {
+  EXPECT_THROW(loadCloud(tmp("does-not-exist.pcd")), Error);
+  writeText(tmp("empty.pcd"), "");
+  try {
+    loadCloud(tmp("empty.pcd"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("empty"), std::string::npos);
+  }
+  writeText(tmp("garbage.pcd"), "this is not a point cloud\n\x01\x02\x03");
+  EXPECT_THROW(loadCloud(tmp("garbage.pcd")), Error);
+  writeText(tmp("bad.xyz"), "0 0 1\n0 zero 1\n");
+  EXPECT_THROW(loadCloud(tmp("bad.xyz")), Error);
+  writeText(tmp("cloud.obj"), "v 0 0 0\n");
+  EXPECT_THROW(loadCloud(tmp("cloud.obj")), Error);
+  // Truncated binary body.
+  saveCloudPcd(smallOrganized(false), tmp("full.pcd"));
+  std::ifstream in(tmp("full.pcd"), std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(tmp("trunc.pcd"), std::ios::binary) << all.substr(0, all.size() - 30);
+  EXPECT_THROW(loadCloud(tmp("trunc.pcd")), Error);
+}
+
+}  // namespace
+}  // namespace seamline

@@ -1,0 +1,49 @@
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/lines_file.h"
+
+namespace seamline {
+namespace {
+
+TEST(LinesFile, RoundTrip) {
+  LinesFile f;
+  f.frame = "robot";
+  LineRecord r;
+  r.p0 = {0.1871, -0.6524, 0.17};
+  r.p1 = {0.2215, -0.5936, 0.1435};
+  r.has_extra = true;
+  r.id = 3;
+  r.normal0 = {0, 0, 1};
+  r.normal1 = {0, 1, 0};
+  r.concave = true;
+  f.lines.push_back(r);
+  const std::string path = ::testing::TempDir() + "/lines.txt";
+  writeLinesFile(f, path);
+  const LinesFile g = readLinesFile(path);
+  EXPECT_EQ(g.frame, "robot");
+  ASSERT_EQ(g.lines.size(), 1u);
+  EXPECT_TRUE(g.lines[0].p0.isApprox(r.p0, 1e-9));
+  EXPECT_TRUE(g.lines[0].p1.isApprox(r.p1, 1e-9));
+  EXPECT_EQ(g.lines[0].id, 3);
+  EXPECT_TRUE(g.lines[0].concave);
+  EXPECT_TRUE(g.lines[0].normal1.isApprox(r.normal1));
+}
+
+TEST(LinesFile, FormatStartsWithVersionAndFrame) {
+  LinesFile f;
+  const std::string text = formatLinesFile(f);
+  EXPECT_EQ(text.rfind("# seamline lines v1\n# frame: sensor\n# columns: x0 y0 z0 x1 y1 z1", 0), 0u);
+}
+
+TEST(LinesFile, ReadsPlainSixColumnRowsAndRejectsBadOnes) {
+  const auto g = parseLinesFile("# seamline lines v1\n# frame: sensor\n0 0 0 1 1 1\n", "t");
+  ASSERT_EQ(g.lines.size(), 1u);
+  EXPECT_FALSE(g.lines[0].has_extra);
+  EXPECT_THROW(parseLinesFile("0 0 0 1 1 1\n", "t"), Error);
+  EXPECT_THROW(parseLinesFile("# seamline lines v1\n0 0 0 1 1\n", "t"), Error);
+  EXPECT_THROW(parseLinesFile("# seamline lines v1\n0 0 0 1 x 1\n", "t"), Error);
+}
+
+}  // namespace
+}  // namespace seamline

@@ -1,0 +1,179 @@
+// seamline-cli run as a process: exit codes, messages, files (issue 2, bad input).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/lines_file.h"
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ctest runs test cases as parallel processes: each gets its own folder.
+std::string dir() {
+  static const std::string d = [] {
+    const std::string path = ::testing::TempDir() + "/seamline-e2e-" + std::to_string(getpid());
+    mkdir(path.c_str(), 0755);
+    return path;
+  }();
+  return d;
+}
+
+CliRun cli(const std::string& args) {
+  const std::string o = dir() + "/cli.out", e = dir() + "/cli.err";
+  const std::string cmd = std::string(SEAMLINE_CLI) + " " + args + " >" + o + " 2>" + e + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  r.out = slurp(o);
+  r.err = slurp(e);
+  return r;
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+class Cli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const CliRun g = cli("generate tjoint -o " + dir() + "/tj.pcd --truth " + dir() + "/tj.truth --seed 3");
+    ASSERT_EQ(g.code, 0) << g.err;
+  }
+  // An existing output that a failing run must leave alone.
+  std::string guardedOutput() {
+    const std::string path = dir() + "/keep-lines.txt";
+    write(path, "precious\n");
+    return path;
+  }
+};
+
+TEST_F(Cli, DetectEdgesWritesLinesAndJsonReport) {
+  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/tj.lines --json " + dir() + "/tj.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = seamline::readLinesFile(dir() + "/tj.lines");
+  EXPECT_EQ(lines.frame, "sensor");
+  EXPECT_FALSE(lines.lines.empty());
+  const auto j = nlohmann::json::parse(slurp(dir() + "/tj.json"));
+  for (const char* key : {"planes", "lines", "corners", "frame", "timings_ms"}) EXPECT_TRUE(j.contains(key)) << key;
+  const auto& p = j["planes"][0];
+  for (const char* key : {"id", "normal", "d", "inliers", "centroid", "min", "max"}) EXPECT_TRUE(p.contains(key)) << key;
+  const auto& l = j["lines"][0];
+  for (const char* key : {"id", "p0", "p1", "planes", "angle_deg", "concave", "length"})
+    EXPECT_TRUE(l.contains(key)) << key;
+  EXPECT_TRUE(j["timings_ms"].contains("total"));
+  EXPECT_TRUE(j["timings_ms"].contains("planes"));
+}
+
+TEST_F(Cli, CalibrationMapsToTheRobotFrame) {
+  // A known transform: 90 deg about z, then a shift.
+  write(dir() + "/calib.yaml",
+        "rotation:\n  - [0, -1, 0]\n  - [1, 0, 0]\n  - [0, 0, 1]\ntranslation: [0.5, -0.2, 0.1]\nscale: 1\n");
+  const CliRun s = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/s.lines");
+  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/r.lines --calibration " + dir() + "/calib.yaml");
+  ASSERT_EQ(s.code, 0) << s.err;
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto a = seamline::readLinesFile(dir() + "/s.lines");
+  const auto b = seamline::readLinesFile(dir() + "/r.lines");
+  EXPECT_EQ(b.frame, "robot");
+  EXPECT_NE(slurp(dir() + "/r.lines").find("# frame: robot"), std::string::npos);
+  ASSERT_EQ(a.lines.size(), b.lines.size());
+  for (std::size_t i = 0; i < a.lines.size(); ++i) {
+    const Eigen::Vector3d& p = a.lines[i].p0;
+    const Eigen::Vector3d expected(-p.y() + 0.5, p.x() - 0.2, p.z() + 0.1);
+    EXPECT_LT((b.lines[i].p0 - expected).norm(), 2e-6);
+  }
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(cli("").code, 2);
+  EXPECT_EQ(cli("frobnicate").code, 2);
+  EXPECT_EQ(cli("detect-edges " + dir() + "/tj.pcd").code, 2);  // no -o
+  EXPECT_EQ(cli("detect-edges -o x.txt").code, 2);                // no cloud
+  EXPECT_EQ(cli("detect-edges " + dir() + "/tj.pcd -o x.txt --bogus").code, 2);
+  EXPECT_EQ(cli("generate tjoint -o x.pcd --seed many").code, 2);
+  EXPECT_EQ(cli("--help").code, 0);
+}
+
+struct BadInput {
+  std::string name;
+  std::string file;      // written to the input path
+  std::string contents;
+  std::string config;    // optional config contents
+  std::string expect;    // a word the message must contain
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
+class CliBadInput : public Cli, public ::testing::WithParamInterface<BadInput> {};
+
+TEST_P(CliBadInput, ClearMessageExitOneOutputUntouched) {
+  const BadInput& b = GetParam();
+  const std::string input = dir() + "/" + b.file;
+  if (b.file != "missing.pcd") write(input, b.contents);
+  std::string args = "detect-edges " + input + " -o " + guardedOutput();
+  if (b.name == "truncated") {
+    const std::string whole = slurp(dir() + "/tj.pcd");
+    write(input, whole.substr(0, whole.size() / 2));
+  }
+  if (!b.config.empty()) {
+    write(dir() + "/bad.yaml", b.config);
+    args = "detect-edges " + dir() + "/tj.pcd -o " + guardedOutput() + " --config " + dir() + "/bad.yaml";
+  }
+  const CliRun r = cli(args);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find(b.expect), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir() + "/keep-lines.txt"), "precious\n");
+}
+
+const std::string kHeader =
+    "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+    "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, CliBadInput,
+    ::testing::Values(BadInput{"missing", "missing.pcd", "", "", "cannot open"},
+                      BadInput{"empty", "empty.pcd", "", "", "empty"},
+                      BadInput{"garbage", "garbage.pcd", "\x7f" "ELF garbage bytes\n\x01\x02", "", "cannot read"},
+                      BadInput{"truncated", "truncated.pcd", "", "", "cannot read"},
+                      BadInput{"all_nan", "nan.pcd", kHeader + "nan nan nan\nnan nan nan\nnan nan nan\n", "",
+                               "no valid points"},
+                      BadInput{"too_small", "small.pcd", kHeader + "0 0 1\n0.01 0 1\n0 0.01 1\n", "", "no plane"},
+                      BadInput{"inverted_passthrough", "", "", "passthrough:\n  x: [0.5, -0.5]\n", "passthrough.x"},
+                      BadInput{"wrong_type", "", "", "planes:\n  distance_threshold: thin\n",
+                               "planes.distance_threshold"}),
+    [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
+
+TEST_F(Cli, BadCalibrationFileIsAnErrorBeforeAnyOutput) {
+  write(dir() + "/badcal.yaml", "rotation:\n  - [1, 1, 0]\n  - [0, 1, 0]\n  - [0, 0, 1]\ntranslation: [0, 0, 0]\n");
+  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + guardedOutput() + " --calibration " + dir() +
+                    "/badcal.yaml");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("not a rotation"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir() + "/keep-lines.txt"), "precious\n");
+}
+
+TEST_F(Cli, UnknownConfigKeyWarnsButRuns) {
+  write(dir() + "/warn.yaml", "planes:\n  voxel_size: 0.005\n  flavour: 3\n");
+  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/w.lines --config " + dir() + "/warn.yaml");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("planes.flavour"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,77 @@
+#include "support/seam_match.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace seamline::testing {
+
+namespace {
+
+double lineDistance(const Eigen::Vector3d& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = (b - a).normalized();
+  const Eigen::Vector3d r = q - a;
+  return (r - r.dot(d) * d).norm();
+}
+
+bool matches(const sim::TruthEdge& t, const edges::EdgeLine& l, SeamMatch& m) {
+  const Eigen::Vector3d dt = (t.p1 - t.p0).normalized();
+  const Eigen::Vector3d dl = (l.p1 - l.p0).normalized();
+  const double angle = std::acos(std::min(1.0, std::abs(dt.dot(dl)))) * 180.0 / M_PI;
+  const double pos = lineDistance(0.5 * (t.p0 + t.p1), l.p0, l.p1);
+  if (angle > 5.0 || pos > 0.01) return false;
+  // The detected segment must overlap the true one for most of its length.
+  double s0 = (l.p0 - t.p0).dot(dt), s1 = (l.p1 - t.p0).dot(dt);
+  if (s0 > s1) std::swap(s0, s1);
+  const double overlap = std::min(s1, (t.p1 - t.p0).norm()) - std::max(s0, 0.0);
+  if (overlap < 0.5 * (t.p1 - t.p0).norm()) return false;
+  m.found = true;
+  m.angle_deg = angle;
+  m.position_mm = pos * 1000;
+  const double e0 = std::min((t.p0 - l.p0).norm(), (t.p0 - l.p1).norm());
+  const double e1 = std::min((t.p1 - l.p0).norm(), (t.p1 - l.p1).norm());
+  m.endpoint_mm = std::max(e0, e1) * 1000;
+  return true;
+}
+
+}  // namespace
+
+SceneScore scoreEdges(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines, double min_visible) {
+  SceneScore score;
+  std::vector<bool> used(lines.size(), false);
+  for (const auto& t : truth.edges) {
+    if (!t.concave) continue;
+    const bool counted = t.visible_fraction >= min_visible && (t.p1 - t.p0).norm() >= 0.05;
+    SeamMatch best;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (!lines[i].concave) continue;
+      SeamMatch m;
+      if (matches(t, lines[i], m)) {
+        used[i] = true;
+        if (!best.found || m.position_mm < best.position_mm) {
+          best = m;
+          best.line = static_cast<int>(i);
+        }
+      }
+    }
+    if (counted && t.seam) score.seams.push_back(best);
+  }
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].concave && !used[i]) ++score.extra_concave;
+  return score;
+}
+
+std::string SceneScore::describe() const {
+  std::ostringstream s;
+  for (const auto& m : seams) {
+    if (!m.found) {
+      s << "[seam NOT FOUND] ";
+      continue;
+    }
+    s << "[seam angle " << m.angle_deg << " deg, position " << m.position_mm << " mm, endpoints " << m.endpoint_mm
+      << " mm] ";
+  }
+  s << "extra concave lines: " << extra_concave;
+  return s.str();
+}
+
+}  // namespace seamline::testing

@@ -1,0 +1,29 @@
+#pragma once
+// Compares detected lines with the simulator's truth (test and benchmark helper).
+#include <string>
+#include <vector>
+
+#include "edges/edge_types.h"
+#include "sim/simulator.h"
+
+namespace seamline::testing {
+
+struct SeamMatch {
+  bool found = false;
+  double angle_deg = 0;        // between the true and the detected direction
+  double position_mm = 0;      // true seam's midpoint to the detected line
+  double endpoint_mm = 0;      // worse of the two true endpoints to the detected ones
+  int line = -1;
+};
+
+struct SceneScore {
+  std::vector<SeamMatch> seams;  // one per visible true weld seam
+  int extra_concave = 0;         // detected concave lines that match no true concave edge
+  std::string describe() const;
+};
+
+// A true edge counts when at least `min_visible` of it is seen and its seen
+// part is at least 5 cm long.
+SceneScore scoreEdges(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines, double min_visible = 0.5);
+
+}  // namespace seamline::testing
