@@ -1,4 +1,6 @@
 // seamline-cli: the headless face of Seamline (see docs/cli.md).
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
@@ -23,6 +25,11 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the heap: on virtual machines first-touch page faults
+  // cost more than the pipeline's arithmetic, and each stage frees what the
+  // next one allocates.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   // PCL's own console messages would repeat ours less clearly.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -10,16 +10,17 @@ namespace {
 
 // Voxels grouped by a coarse cell of the sampling radius, so the three points of
 // a hypothesis come from one neighbourhood (far more often on one surface).
+// The order is sorted once; each round only drops the voxels already used.
 struct CoarseCells {
-  std::vector<std::uint32_t> order;        // voxel indices sorted by coarse cell
+  std::vector<std::uint32_t> order;        // pooled voxel indices, grouped by coarse cell
   std::vector<std::uint32_t> begin, end;   // per position in `order`: its cell's range
 };
 
-CoarseCells groupByCell(const VoxelGrid& grid, const std::vector<std::uint32_t>& pool, double radius) {
+std::vector<std::pair<std::uint64_t, std::uint32_t>> sortByCoarseCell(const VoxelGrid& grid, double radius) {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-  keyed.reserve(pool.size());
+  keyed.reserve(grid.size());
   const double inv = 1.0 / radius;
-  for (std::uint32_t v : pool) {
+  for (std::uint32_t v = 0; v < grid.size(); ++v) {
     const Eigen::Vector3d r = (grid.centroid(v) - grid.reference()) * inv;
     const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.x())) + (1 << 20));
     const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.y())) + (1 << 20));
@@ -27,21 +28,30 @@ CoarseCells groupByCell(const VoxelGrid& grid, const std::vector<std::uint32_t>&
     keyed.emplace_back((ix << 42) | (iy << 21) | iz, v);
   }
   std::sort(keyed.begin(), keyed.end());
+  return keyed;
+}
+
+CoarseCells groupByCell(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& sorted,
+                        const std::vector<std::uint8_t>& used) {
   CoarseCells cells;
-  const std::size_t n = keyed.size();
-  cells.order.resize(n);
+  std::vector<std::uint64_t> keys;
+  for (const auto& [key, v] : sorted) {
+    if (used[v]) continue;
+    cells.order.push_back(v);
+    keys.push_back(key);
+  }
+  const std::size_t n = keys.size();
   cells.begin.resize(n);
   cells.end.resize(n);
   std::size_t start = 0;
-  for (std::size_t i = 0; i <= n; ++i) {
-    if (i == n || keyed[i].first != keyed[start].first) {
+  for (std::size_t i = 1; i <= n; ++i) {
+    if (i == n || keys[i] != keys[start]) {
       for (std::size_t k = start; k < i; ++k) {
         cells.begin[k] = static_cast<std::uint32_t>(start);
         cells.end[k] = static_cast<std::uint32_t>(i);
       }
       start = i;
     }
-    if (i < n) cells.order[i] = keyed[i].second;
   }
   return cells;
 }
@@ -55,8 +65,16 @@ double voxelArea(std::size_t voxels, double voxel_size, const Eigen::Vector3d& n
 }
 
 PlaneFit refitFromVoxels(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels) {
+  // Count-weighted voxel centroids: the scatter inside a voxel barely changes a
+  // plane's normal, and the final fit is redone from the points anyway.
   Moments m;
-  for (std::uint32_t v : voxels) m.add(grid.moments(v));
+  for (std::uint32_t v : voxels) {
+    const double w = grid.count(v);
+    const Eigen::Vector3d c = grid.centroid(v) - grid.reference();
+    m.n += w;
+    m.sum += w * c;
+    m.outer += w * c * c.transpose();
+  }
   return fitPlane(m, grid.reference());
 }
 
@@ -87,7 +105,8 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
     return std::abs(normals[v].dot(n)) >= cosTol;
   };
 
-  std::vector<std::uint32_t> stamp(M, 0), compOf(M, 0);
+  const auto coarse = sortByCoarseCell(grid, p.sample_radius);
+  std::vector<std::uint32_t> stamp(M, 0);
   std::uint32_t round = 0;
   std::vector<std::uint32_t> inliers, queue, sample;
   int failures = 0;
@@ -98,7 +117,7 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
   while (static_cast<int>(planes.size()) < p.max_planes && pool.size() >= std::max(minPool, minVoxels) &&
          failures < maxFailures) {
     checkCancelled(progress);
-    const CoarseCells cells = groupByCell(grid, pool, p.sample_radius);
+    const CoarseCells cells = groupByCell(coarse, used);
     const std::size_t S = std::min<std::size_t>(static_cast<std::size_t>(p.score_samples), pool.size());
     sample.resize(S);
     std::uniform_int_distribution<std::size_t> anyPos(0, pool.size() - 1);

@@ -43,8 +43,8 @@ void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen
       if (&q == &p) continue;
       for (std::uint32_t v : q.voxels) {
         const double d = p.model.signedDistance(grid.centroid(v));
-        if (d > on_plane_distance) front += grid.moments(v).n;
-        else if (d < -on_plane_distance) back += grid.moments(v).n;
+        if (d > on_plane_distance) front += grid.count(v);
+        else if (d < -on_plane_distance) back += grid.count(v);
       }
     }
     if (back > front) p.model.flip();

@@ -1,6 +1,8 @@
 #include "edges/voxel_grid.h"
 
 #include <cmath>
+
+#include <omp.h>
 #include <cstdint>
 
 namespace seamline::edges {
@@ -45,20 +47,19 @@ void VoxelGrid::grow() {
   mask_ = mask;
 }
 
-std::uint32_t VoxelGrid::insert(std::uint64_t k, const std::array<int, 3>& cell) {
-  if ((centroids_.size() + 1) * 2 > slot_keys_.size()) grow();
+std::uint32_t VoxelGrid::insert(std::uint64_t k) {
+  if ((cells_.size() + 1) * 2 > slot_keys_.size()) grow();
   std::size_t s = mix(k) & mask_;
   while (true) {
     if (slot_keys_[s] == k) return slot_values_[s];
     if (slot_keys_[s] == kEmpty) break;
     s = (s + 1) & mask_;
   }
-  const auto v = static_cast<std::uint32_t>(centroids_.size());
+  const auto v = static_cast<std::uint32_t>(cells_.size());
   slot_keys_[s] = k;
   slot_values_[s] = v;
-  centroids_.emplace_back(Eigen::Vector3d::Zero());
-  moments_.emplace_back();
-  cells_.push_back(cell);
+  cells_.push_back({static_cast<int>((k >> 42) & 0x1fffff) - kBias, static_cast<int>((k >> 21) & 0x1fffff) - kBias,
+                    static_cast<int>(k & 0x1fffff) - kBias});
   return v;
 }
 
@@ -67,46 +68,99 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
   if (indices.empty()) return;
   reference_ = cloud.points[indices.front()].cast<double>();
   const double inv = 1.0 / voxel_size;
+  const std::int64_t n = static_cast<std::int64_t>(indices.size());
   point_voxel_.resize(indices.size());
   // Surfaces fill a few points per voxel; reserving avoids most regrowth.
-  const std::size_t expected = indices.size() / 4 + 1024;
-  centroids_.reserve(expected);
-  moments_.reserve(expected);
-  cells_.reserve(expected);
+  cells_.reserve(indices.size() / 4 + 1024);
+  // One thread fills the hash in point order, so the voxel numbering (and all
+  // that follows from it) is the same on any number of cores.
   std::uint64_t lastKey = kEmpty;
   std::uint32_t lastVoxel = 0;
-  for (std::size_t k = 0; k < indices.size(); ++k) {
+  for (std::int64_t k = 0; k < n; ++k) {
     const Eigen::Vector3d rel = cloud.points[indices[k]].cast<double>() - reference_;
-    const std::array<int, 3> c{static_cast<int>(std::floor(rel.x() * inv)), static_cast<int>(std::floor(rel.y() * inv)),
-                               static_cast<int>(std::floor(rel.z() * inv))};
-    const std::uint64_t kk = key(c[0], c[1], c[2]);
+    const std::uint64_t kk = key(static_cast<int>(std::floor(rel.x() * inv)), static_cast<int>(std::floor(rel.y() * inv)),
+                                 static_cast<int>(std::floor(rel.z() * inv)));
     // Neighbouring pixels usually share a voxel: skip the hash for them.
-    const std::uint32_t v = kk == lastKey ? lastVoxel : insert(kk, c);
-    lastKey = kk;
-    lastVoxel = v;
-    point_voxel_[k] = v;
-    moments_[v].add(rel);
+    if (kk != lastKey) {
+      lastKey = kk;
+      lastVoxel = insert(kk);
+    }
+    point_voxel_[k] = lastVoxel;
   }
-  for (std::size_t v = 0; v < centroids_.size(); ++v)
-    centroids_[v] = reference_ + moments_[v].sum / moments_[v].n;
+  moments_.assign(cells_.size(), LocalMoments{});
+  // Each thread sums the voxels of its own residue class: no two write one voxel.
+#pragma omp parallel
+  {
+    const std::uint32_t threads = static_cast<std::uint32_t>(omp_get_num_threads());
+    const std::uint32_t me = static_cast<std::uint32_t>(omp_get_thread_num());
+    for (std::int64_t k = 0; k < n; ++k) {
+      const std::uint32_t v = point_voxel_[k];
+      if (v % threads != me) continue;
+      const auto& c = cells_[v];
+      const Eigen::Vector3d rel = cloud.points[indices[k]].cast<double>() - reference_;
+      const float x = static_cast<float>(rel.x() - c[0] * voxel_size);
+      const float y = static_cast<float>(rel.y() - c[1] * voxel_size);
+      const float z = static_cast<float>(rel.z() - c[2] * voxel_size);
+      LocalMoments& m = moments_[v];
+      m.n += 1;
+      m.sx += x; m.sy += y; m.sz += z;
+      m.xx += x * x; m.xy += x * y; m.xz += x * z;
+      m.yy += y * y; m.yz += y * z; m.zz += z * z;
+    }
+  }
+  centroids_.resize(cells_.size());
+  for (std::size_t v = 0; v < centroids_.size(); ++v) {
+    const auto& m = moments_[v];
+    const auto& c = cells_[v];
+    centroids_[v] = reference_ + voxel_size * Eigen::Vector3d(c[0], c[1], c[2]) +
+                    Eigen::Vector3d(m.sx, m.sy, m.sz) / m.n;
+  }
   buildAdjacency();
 }
 
+Moments VoxelGrid::moments(std::uint32_t v) const {
+  const auto& m = moments_[v];
+  const auto& c = cells_[v];
+  const Eigen::Vector3d o = voxel_size_ * Eigen::Vector3d(c[0], c[1], c[2]);
+  const Eigen::Vector3d s(m.sx, m.sy, m.sz);
+  Eigen::Matrix3d S;
+  S << m.xx, m.xy, m.xz, m.xy, m.yy, m.yz, m.xz, m.yz, m.zz;
+  // Shift from the cell corner to the grid's reference point.
+  Moments out;
+  out.n = m.n;
+  out.sum = s + m.n * o;
+  out.outer = S + o * s.transpose() + s * o.transpose() + m.n * o * o.transpose();
+  return out;
+}
+
 void VoxelGrid::buildAdjacency() {
-  adjacency_.clear();
-  adjacency_.reserve(size() * 12);
-  adjacency_start_.assign(1, 0);
-  adjacency_start_.reserve(size() + 1);
-  for (std::uint32_t v = 0; v < size(); ++v) {
+  // Two passes (count, then fill) so the lookups run on every core.
+  const std::int64_t M = static_cast<std::int64_t>(size());
+  std::vector<std::uint8_t> count(size());
+  auto visit = [&](std::int64_t v, auto&& emit) {
     const auto& c = cells_[v];
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
           if (!dx && !dy && !dz) continue;
-          const std::int64_t n = find(c[0] + dx, c[1] + dy, c[2] + dz);
-          if (n >= 0) adjacency_.push_back(static_cast<std::uint32_t>(n));
+          const std::int64_t nb = find(c[0] + dx, c[1] + dy, c[2] + dz);
+          if (nb >= 0) emit(static_cast<std::uint32_t>(nb));
         }
-    adjacency_start_.push_back(static_cast<std::uint32_t>(adjacency_.size()));
+  };
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < M; ++v) {
+    int k = 0;
+    visit(v, [&](std::uint32_t) { ++k; });
+    count[v] = static_cast<std::uint8_t>(k);
+  }
+  adjacency_start_.resize(size() + 1);
+  adjacency_start_[0] = 0;
+  for (std::int64_t v = 0; v < M; ++v) adjacency_start_[v + 1] = adjacency_start_[v] + count[v];
+  adjacency_.resize(adjacency_start_.back());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < M; ++v) {
+    std::uint32_t at = adjacency_start_[v];
+    visit(v, [&](std::uint32_t nb) { adjacency_[at++] = nb; });
   }
 }
 
@@ -117,8 +171,8 @@ std::vector<Eigen::Vector3f> VoxelGrid::neighbourhoodNormals() const {
   std::vector<Eigen::Vector3f> normals(size(), Eigen::Vector3f::Zero());
 #pragma omp parallel for schedule(static)
   for (std::int64_t v = 0; v < static_cast<std::int64_t>(size()); ++v) {
-    Moments m = moments_[v];
-    for (auto it = neighboursBegin(v); it != neighboursEnd(v); ++it) m.add(moments_[*it]);
+    Moments m = moments(static_cast<std::uint32_t>(v));
+    for (auto it = neighboursBegin(v); it != neighboursEnd(v); ++it) m.add(moments(*it));
     const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
     // 0.06: a patch whose noise is under a fifth of its extent.
     if (fit.ok && fit.variation < 0.06) normals[v] = fit.plane.normal.cast<float>();

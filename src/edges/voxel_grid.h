@@ -22,7 +22,9 @@ class VoxelGrid {
   std::size_t size() const { return centroids_.size(); }
   double voxelSize() const { return voxel_size_; }
   const Eigen::Vector3d& centroid(std::uint32_t v) const { return centroids_[v]; }
-  const Moments& moments(std::uint32_t v) const { return moments_[v]; }
+  // The voxel's moments relative to reference() (its points' count, sum, outer products).
+  Moments moments(std::uint32_t v) const;
+  double count(std::uint32_t v) const { return moments_[v].n; }
   const Eigen::Vector3d& reference() const { return reference_; }
   const std::array<int, 3>& cell(std::uint32_t v) const { return cells_[v]; }
   // Voxel index for each entry of the `indices` given to the constructor.
@@ -44,14 +46,21 @@ class VoxelGrid {
  private:
   static std::uint64_t key(int ix, int iy, int iz);
   std::int64_t lookup(std::uint64_t k) const;
-  std::uint32_t insert(std::uint64_t k, const std::array<int, 3>& cell);
+  std::uint32_t insert(std::uint64_t k);
   void grow();
   void buildAdjacency();
 
   double voxel_size_ = 0.005;
   Eigen::Vector3d reference_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> centroids_;
-  std::vector<Moments> moments_;
+  // Compact moments relative to each voxel's own cell corner: floats are exact
+  // enough there, and the grid stays small (memory traffic dominates its cost).
+  struct LocalMoments {
+    float n = 0;
+    float sx = 0, sy = 0, sz = 0;
+    float xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  };
+  std::vector<LocalMoments> moments_;
   std::vector<std::array<int, 3>> cells_;
   std::vector<std::uint32_t> point_voxel_;
   std::vector<std::uint32_t> adjacency_, adjacency_start_{0};

@@ -1,5 +1,7 @@
 // Edge pipeline speed against the literal PCL reference, same machine, same run.
 // Prints ratios and stage timings; asserts nothing (see docs/benchmarks.md).
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -66,6 +68,8 @@ void run(int width, int height, int repeats, bool withReference) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);  // as seamline-cli does
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
   run(640, 480, quick ? 3 : 7, !quick);
   run(1280, 1024, quick ? 3 : 5, !quick);
