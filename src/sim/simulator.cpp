@@ -31,7 +31,7 @@ bool sees(const Scene& scene, const Camera& cam, const Eigen::Vector3d& q, const
   if (!projects(cam, cam.toCamera(q))) return false;
   const Eigen::Vector3d d = q - cam.eye;
   const double dist = d.norm();
-  if (n.dot(-d) / dist < kMinIncidenceCos + 0.05) return false;
+  if (n.dot(-d) / dist < kMinIncidenceCos) return false;  // the renderer drops these too
   RayHit hit;
   if (!intersectAll(scene.solids, cam.eye, d / dist, hit)) return false;
   return hit.t >= dist - 0.001;

@@ -2,6 +2,7 @@
 // 0.6-0.9 m, Kinect noise, several seeds and poses, with and without the table.
 #include <gtest/gtest.h>
 
+#include "core/cloud_io.h"
 #include "core/config.h"
 #include "edges/edge_pipeline.h"
 #include "sim/simulator.h"
@@ -91,6 +92,59 @@ TEST(EdgeAccuracy, SameSeedSameResult) {
   for (std::size_t i = 0; i < a.lines.size(); ++i) {
     EXPECT_EQ(a.lines[i].p0, b.lines[i].p0);
     EXPECT_EQ(a.lines[i].p1, b.lines[i].p1);
+  }
+}
+
+}  // namespace
+}  // namespace seamline
+
+namespace seamline {
+namespace {
+
+Config profile(const std::string& name) {
+  return loadConfigFile(std::string(SEAMLINE_SOURCE_DIR) + "/config/" + name, Config{}, nullptr);
+}
+
+// A V groove's bevels are narrower than the Kinect defaults resolve; the D435
+// close-range profile finds its root seam.
+TEST(EdgeAccuracy, VGrooveRootWithTheD435CloseRangeProfile) {
+  const Config cfg = profile("d435-close-range.yaml");
+  for (double distance : {0.3, 0.4})
+    for (std::uint64_t seed : {3u, 4u}) {
+      SimParams sp;
+      sp.sensor = "d435";
+      sp.distance = distance;
+      sp.seed = seed;
+      const sim::SimOutput sim = sim::simulate("vgroove", sp);
+      const edges::EdgeResult r = edges::runEdgePipeline(sim.cloud, cfg.edges);
+      const testing::SceneScore score = testing::scoreEdges(sim.truth, r.lines);
+      SCOPED_TRACE("distance " + std::to_string(distance) + " seed " + std::to_string(seed) + ": " + score.describe());
+      ASSERT_EQ(score.seams.size(), 1u);
+      ASSERT_TRUE(score.seams[0].found);
+      EXPECT_LT(score.seams[0].angle_deg, 0.5);
+      EXPECT_LT(score.seams[0].position_mm, 1.0);
+      EXPECT_LT(score.seams[0].endpoint_mm, 5.0);
+      EXPECT_LE(score.extra_concave, 2);
+    }
+}
+
+// The bundled samples stay valid: their seams are found as their truth says.
+TEST(EdgeAccuracy, BundledSamplesMatchTheirTruth) {
+  const std::string dir = std::string(SEAMLINE_SOURCE_DIR) + "/data/samples/";
+  for (const auto& [sample, config] : std::vector<std::pair<std::string, std::string>>{
+           {"tjoint_kinect", ""}, {"corner_kinect", ""}, {"vgroove_d435", "d435-close-range.yaml"}}) {
+    const PointCloud cloud = loadCloud(dir + sample + ".pcd");
+    const sim::Truth truth = sim::readTruthFile(dir + sample + ".truth");
+    const Config cfg = config.empty() ? Config{} : profile(config);
+    const edges::EdgeResult r = edges::runEdgePipeline(cloud, cfg.edges);
+    const testing::SceneScore score = testing::scoreEdges(truth, r.lines);
+    SCOPED_TRACE(sample + ": " + score.describe());
+    ASSERT_FALSE(score.seams.empty());
+    for (const auto& m : score.seams) {
+      ASSERT_TRUE(m.found);
+      EXPECT_LT(m.position_mm, 1.0);
+      EXPECT_LT(m.endpoint_mm, 5.0);
+    }
   }
 }
 
