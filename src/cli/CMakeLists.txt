@@ -6,4 +6,4 @@ add_executable(seamline-cli
   main.cpp
 )
 target_link_libraries(seamline-cli PRIVATE
-  seamline_edges seamline_sim seamline_calib seamline_core seamline_warnings seamline_pcl)
+  seamline_edges seamline_sim seamline_calib seamline_core seamline_warnings)

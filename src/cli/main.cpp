@@ -6,8 +6,6 @@
 #include <string>
 #include <vector>
 
-#include <pcl/console/print.h>
-
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/errors.h"
@@ -30,8 +28,6 @@ int main(int argc, char** argv) {
   // next one allocates.
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  // PCL's own console messages would repeat ours less clearly.
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::cerr << kUsage;

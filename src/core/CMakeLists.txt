@@ -3,9 +3,11 @@ add_library(seamline_core
   cloud_io.cpp
   config.cpp
   lines_file.cpp
+  pcd_reader.cpp
+  ply_reader.cpp
   progress.cpp
 )
 target_include_directories(seamline_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(seamline_core
   PUBLIC Eigen3::Eigen
-  PRIVATE seamline_warnings seamline_pcl yaml-cpp)
+  PRIVATE seamline_warnings yaml-cpp)

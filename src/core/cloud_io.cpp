@@ -9,11 +9,8 @@
 #include <sstream>
 #include <sys/stat.h>
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
-
 #include "core/atomic_file.h"
+#include "core/cloud_readers.h"
 #include "core/errors.h"
 
 namespace seamline {
@@ -28,140 +25,6 @@ std::string lowerExtension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-// Reads one scalar of a PCLPointField as double, whatever its stored type.
-double readScalar(const std::uint8_t* p, std::uint8_t datatype) {
-  switch (datatype) {
-    case pcl::PCLPointField::INT8: { std::int8_t v; std::memcpy(&v, p, 1); return v; }
-    case pcl::PCLPointField::UINT8: { std::uint8_t v; std::memcpy(&v, p, 1); return v; }
-    case pcl::PCLPointField::INT16: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-    case pcl::PCLPointField::UINT16: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-    case pcl::PCLPointField::INT32: { std::int32_t v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::UINT32: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::FLOAT32: { float v; std::memcpy(&v, p, 4); return v; }
-    case pcl::PCLPointField::FLOAT64: { double v; std::memcpy(&v, p, 8); return v; }
-    default: return std::numeric_limits<double>::quiet_NaN();
-  }
-}
-
-const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& blob, const std::string& name) {
-  for (const auto& f : blob.fields)
-    if (f.name == name) return &f;
-  return nullptr;
-}
-
-PointCloud fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path) {
-  const auto* fx = findField(blob, "x");
-  const auto* fy = findField(blob, "y");
-  const auto* fz = findField(blob, "z");
-  if (!fx || !fy || !fz) throw Error("'" + path + "' has no x, y, z fields");
-  const auto* frgb = findField(blob, "rgb");
-  if (!frgb) frgb = findField(blob, "rgba");
-  const auto* fr = findField(blob, "red");
-  const auto* fg = findField(blob, "green");
-  const auto* fb = findField(blob, "blue");
-  const bool separateColour = !frgb && fr && fg && fb;
-
-  const std::size_t n = static_cast<std::size_t>(blob.width) * blob.height;
-  if (blob.data.size() < n * blob.point_step) throw Error("'" + path + "' is truncated");
-
-  PointCloud cloud;
-  cloud.width = blob.width;
-  cloud.height = blob.height == 0 ? 1 : blob.height;
-  cloud.points.resize(n);
-  if (frgb || separateColour) cloud.colors.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* base = blob.data.data() + i * blob.point_step;
-    cloud.points[i] = Eigen::Vector3f(static_cast<float>(readScalar(base + fx->offset, fx->datatype)),
-                                      static_cast<float>(readScalar(base + fy->offset, fy->datatype)),
-                                      static_cast<float>(readScalar(base + fz->offset, fz->datatype)));
-    if (frgb) {
-      // PCL packs colour as the bits of a float or uint32: 0x00RRGGBB.
-      std::uint32_t packed;
-      std::memcpy(&packed, base + frgb->offset, 4);
-      cloud.colors[i] = Rgb{static_cast<std::uint8_t>((packed >> 16) & 0xff),
-                            static_cast<std::uint8_t>((packed >> 8) & 0xff),
-                            static_cast<std::uint8_t>(packed & 0xff)};
-    } else if (separateColour) {
-      auto channel = [&](const pcl::PCLPointField* f) {
-        double v = readScalar(base + f->offset, f->datatype);
-        if (f->datatype == pcl::PCLPointField::FLOAT32 || f->datatype == pcl::PCLPointField::FLOAT64)
-          v = v <= 1.0 ? v * 255.0 : v;
-        return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0));
-      };
-      cloud.colors[i] = Rgb{channel(fr), channel(fg), channel(fb)};
-    }
-  }
-  return cloud;
-}
-
-// PCL's reader crashes on some malformed headers (seen with PCL 1.13 on a file
-// without one), so the header is checked here first, and the body's size too.
-void checkPcdHeader(const std::string& path, std::uintmax_t fileSize) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "': " + std::strerror(errno));
-  auto bad = [&](const std::string& why) { throw Error("cannot read '" + path + "': not a valid PCD file (" + why + ")"); };
-  std::vector<std::string> fields, sizes, types, counts;
-  long long width = -1, height = -1, points = -1;
-  std::string data;
-  std::string line;
-  int lines = 0;
-  while (data.empty() && std::getline(in, line)) {
-    if (++lines > 64) bad("no DATA line in the header");
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    std::string key;
-    ls >> key;
-    std::vector<std::string> rest;
-    for (std::string w; ls >> w;) rest.push_back(w);
-    auto number = [&](const char* what) {
-      if (rest.size() != 1) bad(std::string(what) + " needs one number");
-      char* end = nullptr;
-      const long long v = std::strtoll(rest[0].c_str(), &end, 10);
-      if (*end != '\0' || v < 0) bad(std::string(what) + " is not a count");
-      return v;
-    };
-    if (key == "VERSION" || key == "VIEWPOINT") continue;
-    else if (key == "FIELDS") fields = rest;
-    else if (key == "SIZE") sizes = rest;
-    else if (key == "TYPE") types = rest;
-    else if (key == "COUNT") counts = rest;
-    else if (key == "WIDTH") width = number("WIDTH");
-    else if (key == "HEIGHT") height = number("HEIGHT");
-    else if (key == "POINTS") points = number("POINTS");
-    else if (key == "DATA") data = rest.empty() ? "?" : rest[0];
-    else bad("unexpected header line '" + line.substr(0, 40) + "'");
-  }
-  if (data.empty()) bad("no DATA line in the header");
-  if (fields.empty() || sizes.size() != fields.size() || types.size() != fields.size())
-    bad("FIELDS, SIZE and TYPE do not match");
-  if (!counts.empty() && counts.size() != fields.size()) bad("COUNT does not match FIELDS");
-  if (width < 0 || height < 0) bad("no WIDTH or HEIGHT");
-  if (points >= 0 && points != width * height) bad("POINTS is not WIDTH x HEIGHT");
-  long long pointSize = 0;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    const std::string& sz = sizes[i];
-    if (sz != "1" && sz != "2" && sz != "4" && sz != "8") bad("field size " + sz);
-    if (types[i] != "F" && types[i] != "I" && types[i] != "U") bad("field type " + types[i]);
-    const long long count = counts.empty() ? 1 : std::atoll(counts[i].c_str());
-    if (count < 1) bad("field count " + (counts.empty() ? std::string("?") : counts[i]));
-    pointSize += std::atoll(sz.c_str()) * count;
-  }
-  const auto bodyStart = static_cast<std::uintmax_t>(in.tellg());
-  const std::uintmax_t n = static_cast<std::uintmax_t>(width) * static_cast<std::uintmax_t>(height);
-  if (data == "binary") {
-    if (bodyStart + n * static_cast<std::uintmax_t>(pointSize) > fileSize)
-      bad("truncated: the body is shorter than " + std::to_string(n) + " points");
-  } else if (data == "binary_compressed") {
-    std::uint32_t sizes2[2] = {0, 0};
-    in.read(reinterpret_cast<char*>(sizes2), sizeof sizes2);
-    if (!in || bodyStart + 8 + sizes2[0] > fileSize) bad("truncated compressed body");
-    if (sizes2[1] != n * static_cast<std::uintmax_t>(pointSize)) bad("compressed body has the wrong size");
-  } else if (data != "ascii") {
-    bad("DATA " + data);
-  }
 }
 
 PointCloud loadText(const std::string& path) {
@@ -217,30 +80,10 @@ PointCloud loadCloud(const std::string& path) {
 
   const std::string ext = lowerExtension(path);
   PointCloud cloud;
-  if (ext == "pcd" || ext == "ply") {
-    pcl::PCLPointCloud2 blob;
-    Eigen::Vector4f origin = Eigen::Vector4f::Zero();
-    Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-    int rc = -1;
-    try {
-      if (ext == "pcd") {
-        checkPcdHeader(path, static_cast<std::uintmax_t>(st.st_size));
-        pcl::PCDReader reader;
-        int version = 0;
-        rc = reader.read(path, blob, origin, orientation, version);
-      } else {
-        pcl::PLYReader reader;
-        int version = 0;
-        rc = reader.read(path, blob, origin, orientation, version);
-      }
-    } catch (const Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw Error("cannot read '" + path + "': " + e.what());
-    }
-    if (rc < 0) throw Error("cannot read '" + path + "': not a valid " + ext + " file, or truncated");
-    cloud = fromBlob(blob, path);
-    cloud.sensor_origin = origin.head<3>();
+  if (ext == "pcd") {
+    cloud = detail::readPcd(path);
+  } else if (ext == "ply") {
+    cloud = detail::readPly(path);
   } else if (ext == "xyz" || ext == "txt" || ext == "asc" || ext == "pts" || ext == "csv") {
     cloud = loadText(path);
   } else {

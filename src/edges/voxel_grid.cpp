@@ -162,6 +162,10 @@ void VoxelGrid::buildAdjacency() {
     std::uint32_t at = adjacency_start_[v];
     visit(v, [&](std::uint32_t nb) { adjacency_[at++] = nb; });
   }
+  // Neighbours are all anyone asks for from here on: the hash can go.
+  slot_keys_ = {};
+  slot_values_ = {};
+  mask_ = 0;
 }
 
 std::int64_t VoxelGrid::find(int ix, int iy, int iz) const { return lookup(key(ix, iy, iz)); }

@@ -30,7 +30,8 @@ class VoxelGrid {
   // Voxel index for each entry of the `indices` given to the constructor.
   const std::vector<std::uint32_t>& pointVoxel() const { return point_voxel_; }
 
-  // -1 when the cell is empty.
+  // -1 when the cell is empty; only while the grid is being built (the hash is
+  // freed once the neighbour lists exist).
   std::int64_t find(int ix, int iy, int iz) const;
   // The occupied voxels among the 26 around v (precomputed once).
   const std::uint32_t* neighboursBegin(std::uint32_t v) const { return adjacency_.data() + adjacency_start_[v]; }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
 #include "core/cloud_io.h"
@@ -76,6 +77,53 @@ TEST(CloudIo, ReadsBinaryCompressedPcdFromPcl) {
   EXPECT_EQ(r.colors[6].r, 200);
 }
 
+// PCL as an independent writer: our readers must read what it writes, every way.
+TEST(CloudIo, ReadsEveryPclEncoding) {
+  pcl::PointCloud<pcl::PointXYZRGB> pc(40, 30);
+  for (std::size_t i = 0; i < pc.size(); ++i) {
+    pc[i].x = 0.001f * i;
+    pc[i].y = -0.5f + 0.0001f * (i % 7);
+    pc[i].z = (i % 11 == 0) ? std::numeric_limits<float>::quiet_NaN() : 0.8f;
+    pc[i].r = static_cast<std::uint8_t>(i % 256);
+    pc[i].g = 17;
+    pc[i].b = static_cast<std::uint8_t>(255 - i % 256);
+  }
+  pcl::PCDWriter w;
+  ASSERT_EQ(w.writeASCII(tmp("pa.pcd"), pc), 0);
+  ASSERT_EQ(w.writeBinary(tmp("pb.pcd"), pc), 0);
+  ASSERT_EQ(w.writeBinaryCompressed(tmp("pc.pcd"), pc), 0);
+  ASSERT_EQ(pcl::io::savePLYFileBinary(tmp("pb.ply"), pc), 0);
+  ASSERT_EQ(pcl::io::savePLYFileASCII(tmp("pa.ply"), pc), 0);
+  for (const char* f : {"pa.pcd", "pb.pcd", "pc.pcd", "pb.ply", "pa.ply"}) {
+    SCOPED_TRACE(f);
+    const PointCloud r = loadCloud(tmp(f));
+    ASSERT_EQ(r.size(), pc.size());
+    ASSERT_TRUE(r.hasColor());
+    for (std::size_t i : {1u, 77u, 1199u}) {
+      EXPECT_NEAR(r.points[i].x(), pc[i].x, 1e-6);
+      EXPECT_NEAR(r.points[i].y(), pc[i].y, 1e-6);
+      EXPECT_EQ(r.colors[i].r, pc[i].r);
+      EXPECT_EQ(r.colors[i].b, pc[i].b);
+    }
+    if (std::string(f).find(".pcd") != std::string::npos) {
+      EXPECT_EQ(r.width, 40u);
+      EXPECT_EQ(r.height, 30u);
+      EXPECT_FALSE(isFinite(r.points[11]));
+    }
+  }
+}
+
+TEST(CloudIo, CorruptCompressedBodyIsAnError) {
+  pcl::PointCloud<pcl::PointXYZ> pc(100, 1);
+  for (std::size_t i = 0; i < pc.size(); ++i) pc[i] = pcl::PointXYZ(0.01f * i, 0.f, 1.f);
+  pcl::PCDWriter().writeBinaryCompressed(tmp("cc.pcd"), pc);
+  std::ifstream in(tmp("cc.pcd"), std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t k = all.size() - 40; k < all.size(); ++k) all[k] = static_cast<char>(0xff);
+  std::ofstream(tmp("cc-bad.pcd"), std::ios::binary) << all;
+  EXPECT_THROW(loadCloud(tmp("cc-bad.pcd")), Error);
+}
+
 TEST(CloudIo, ReadsAsciiPlyWithColour) {
   writeText(tmp("p.ply"),
             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
@@ -116,6 +164,10 @@ TEST(CloudIo, BadFilesGiveClearErrors) {
   }
   writeText(tmp("garbage.pcd"), "this is not a point cloud\n\x01\x02\x03");
   EXPECT_THROW(loadCloud(tmp("garbage.pcd")), Error);
+  writeText(tmp("garbage.ply"), "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nend_header\n1\n");
+  EXPECT_THROW(loadCloud(tmp("garbage.ply")), Error);
+  writeText(tmp("noply.ply"), "solid cube\n");
+  EXPECT_THROW(loadCloud(tmp("noply.ply")), Error);
   writeText(tmp("bad.xyz"), "0 0 1\n0 zero 1\n");
   EXPECT_THROW(loadCloud(tmp("bad.xyz")), Error);
   writeText(tmp("cloud.obj"), "v 0 0 0\n");

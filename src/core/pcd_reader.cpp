@@ -1,0 +1,269 @@
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "core/cloud_readers.h"
+#include "core/errors.h"
+
+namespace seamline::detail {
+
+namespace {
+
+struct Field {
+  std::string name;
+  int size = 4;
+  char type = 'F';
+  int count = 1;
+  std::size_t offset = 0;  // within a point record
+};
+
+[[noreturn]] void bad(const std::string& path, const std::string& why) {
+  throw Error("cannot read '" + path + "': not a valid PCD file (" + why + ")");
+}
+
+double scalar(const unsigned char* p, const Field& f) {
+  switch (f.type) {
+    case 'F':
+      if (f.size == 4) { float v; std::memcpy(&v, p, 4); return v; }
+      if (f.size == 8) { double v; std::memcpy(&v, p, 8); return v; }
+      break;
+    case 'I':
+      if (f.size == 1) { std::int8_t v; std::memcpy(&v, p, 1); return v; }
+      if (f.size == 2) { std::int16_t v; std::memcpy(&v, p, 2); return v; }
+      if (f.size == 4) { std::int32_t v; std::memcpy(&v, p, 4); return v; }
+      if (f.size == 8) { std::int64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      break;
+    case 'U':
+      if (f.size == 1) return *p;
+      if (f.size == 2) { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
+      if (f.size == 4) { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+      if (f.size == 8) { std::uint64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+Rgb unpack(std::uint32_t packed) {
+  return Rgb{static_cast<std::uint8_t>((packed >> 16) & 0xff), static_cast<std::uint8_t>((packed >> 8) & 0xff),
+             static_cast<std::uint8_t>(packed & 0xff)};
+}
+
+}  // namespace
+
+bool lzfDecompress(const unsigned char* in, std::size_t in_len, unsigned char* out, std::size_t out_len) {
+  const unsigned char* ip = in;
+  const unsigned char* const in_end = in + in_len;
+  unsigned char* op = out;
+  unsigned char* const out_end = out + out_len;
+  while (ip < in_end) {
+    unsigned int ctrl = *ip++;
+    if (ctrl < 32) {  // a literal run of ctrl + 1 bytes
+      ++ctrl;
+      if (op + ctrl > out_end || ip + ctrl > in_end) return false;
+      std::memcpy(op, ip, ctrl);
+      op += ctrl;
+      ip += ctrl;
+    } else {  // a back reference
+      std::size_t len = ctrl >> 5;
+      if (ip >= in_end) return false;
+      if (len == 7) {
+        len += *ip++;
+        if (ip >= in_end) return false;
+      }
+      const std::size_t back = ((ctrl & 0x1f) << 8) + 1 + *ip++;
+      len += 2;
+      if (back > static_cast<std::size_t>(op - out) || op + len > out_end) return false;
+      const unsigned char* ref = op - back;
+      for (std::size_t k = 0; k < len; ++k) *op++ = *ref++;  // may overlap: byte by byte
+    }
+  }
+  return op == out_end;
+}
+
+PointCloud readPcd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open '" + path + "': " + std::strerror(errno));
+  in.seekg(0, std::ios::end);
+  const auto fileSize = static_cast<std::size_t>(in.tellg());
+  in.seekg(0);
+
+  std::vector<Field> fields;
+  std::vector<std::string> names, sizes, types, counts;
+  long long width = -1, height = -1, points = -1;
+  std::string data;
+  std::vector<double> viewpoint;
+  std::string line;
+  int lines = 0;
+  while (data.empty() && std::getline(in, line)) {
+    if (++lines > 64) bad(path, "no DATA line in the header");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    std::vector<std::string> rest;
+    for (std::string w; ls >> w;) rest.push_back(w);
+    auto number = [&](const char* what) {
+      if (rest.size() != 1) bad(path, std::string(what) + " needs one number");
+      char* end = nullptr;
+      const long long v = std::strtoll(rest[0].c_str(), &end, 10);
+      if (*end != '\0' || v < 0) bad(path, std::string(what) + " is not a count");
+      return v;
+    };
+    if (key == "VERSION") continue;
+    if (key == "FIELDS") names = rest;
+    else if (key == "SIZE") sizes = rest;
+    else if (key == "TYPE") types = rest;
+    else if (key == "COUNT") counts = rest;
+    else if (key == "WIDTH") width = number("WIDTH");
+    else if (key == "HEIGHT") height = number("HEIGHT");
+    else if (key == "POINTS") points = number("POINTS");
+    else if (key == "VIEWPOINT") {
+      for (const auto& w : rest) viewpoint.push_back(std::strtod(w.c_str(), nullptr));
+    } else if (key == "DATA") data = rest.empty() ? "?" : rest[0];
+    else bad(path, "unexpected header line '" + line.substr(0, 40) + "'");
+  }
+  if (data.empty()) bad(path, "no DATA line in the header");
+  if (names.empty() || sizes.size() != names.size() || types.size() != names.size())
+    bad(path, "FIELDS, SIZE and TYPE do not match");
+  if (!counts.empty() && counts.size() != names.size()) bad(path, "COUNT does not match FIELDS");
+  if (width < 0 || height < 0) bad(path, "no WIDTH or HEIGHT");
+  if (height == 0) height = 1;
+  if (points >= 0 && points != width * height) bad(path, "POINTS is not WIDTH x HEIGHT");
+  if (width * height > (1LL << 31)) bad(path, "too many points");
+  std::size_t pointSize = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    Field f;
+    f.name = names[i];
+    f.size = std::atoi(sizes[i].c_str());
+    f.type = types[i].size() == 1 ? types[i][0] : '?';
+    f.count = counts.empty() ? 1 : std::atoi(counts[i].c_str());
+    if (f.size != 1 && f.size != 2 && f.size != 4 && f.size != 8) bad(path, "field size " + sizes[i]);
+    if (f.type != 'F' && f.type != 'I' && f.type != 'U') bad(path, "field type " + types[i]);
+    if ((f.type == 'F' && f.size < 4) || f.count < 1) bad(path, "field " + f.name);
+    f.offset = pointSize;
+    pointSize += static_cast<std::size_t>(f.size) * f.count;
+    fields.push_back(f);
+  }
+  auto find = [&](const char* name) -> const Field* {
+    for (const auto& f : fields)
+      if (f.name == name) return &f;
+    return nullptr;
+  };
+  const Field* fx = find("x");
+  const Field* fy = find("y");
+  const Field* fz = find("z");
+  if (!fx || !fy || !fz) throw Error("'" + path + "' has no x, y, z fields");
+  const Field* frgb = find("rgb");
+  if (!frgb) frgb = find("rgba");
+  if (frgb && frgb->size != 4) frgb = nullptr;
+
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  PointCloud cloud;
+  cloud.width = static_cast<std::uint32_t>(width);
+  cloud.height = static_cast<std::uint32_t>(height);
+  if (viewpoint.size() >= 3)
+    cloud.sensor_origin = Eigen::Vector3f(static_cast<float>(viewpoint[0]), static_cast<float>(viewpoint[1]),
+                                          static_cast<float>(viewpoint[2]));
+  cloud.points.resize(n);
+  if (frgb) cloud.colors.resize(n);
+  const std::size_t bodyStart = static_cast<std::size_t>(in.tellg());
+
+  if (data == "ascii") {
+    std::size_t i = 0;
+    std::size_t values = 0;
+    for (const auto& f : fields) values += static_cast<std::size_t>(f.count);
+    std::vector<double> v(values);
+    std::uint32_t packed = 0;
+    auto at = [&](const Field* f) {
+      std::size_t idx = 0;
+      for (const auto& g : fields) {
+        if (&g == f) break;
+        idx += static_cast<std::size_t>(g.count);
+      }
+      return idx;
+    };
+    const std::size_t ix = at(fx), iy = at(fy), iz = at(fz), ic = frgb ? at(frgb) : 0;
+    while (i < n && std::getline(in, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      const char* s = line.c_str();
+      std::size_t k = 0;
+      for (; k < values; ++k) {
+        char* end = nullptr;
+        v[k] = std::strtod(s, &end);
+        if (end == s) break;
+        s = end;
+      }
+      if (k != values) bad(path, "data line " + std::to_string(i + 1) + " has too few numbers");
+      cloud.points[i] = Eigen::Vector3f(static_cast<float>(v[ix]), static_cast<float>(v[iy]), static_cast<float>(v[iz]));
+      if (frgb) {
+        const double c = v[ic];
+        if (frgb->type == 'F') {
+          const float cf = static_cast<float>(c);
+          std::memcpy(&packed, &cf, 4);
+        } else {
+          packed = static_cast<std::uint32_t>(c);
+        }
+        cloud.colors[i] = unpack(packed);
+      }
+      ++i;
+    }
+    if (i < n) bad(path, "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " points");
+    return cloud;
+  }
+
+  std::vector<unsigned char> body;
+  auto fill = [&](std::size_t first, std::size_t count, const unsigned char* base, std::size_t stride,
+                  bool fieldMajor) {
+    auto where = [&](const Field* f, std::size_t i) {
+      return fieldMajor ? base + n * f->offset + i * static_cast<std::size_t>(f->size) * f->count
+                        : base + (i - first) * stride + f->offset;
+    };
+    for (std::size_t i = first; i < first + count; ++i) {
+      cloud.points[i] = Eigen::Vector3f(static_cast<float>(scalar(where(fx, i), *fx)),
+                                        static_cast<float>(scalar(where(fy, i), *fy)),
+                                        static_cast<float>(scalar(where(fz, i), *fz)));
+      if (frgb) {
+        std::uint32_t packed;
+        std::memcpy(&packed, where(frgb, i), 4);
+        cloud.colors[i] = unpack(packed);
+      }
+    }
+  };
+  if (data == "binary") {
+    if (bodyStart + n * pointSize > fileSize)
+      bad(path, "truncated: the body is shorter than " + std::to_string(n) + " points");
+    // In chunks: the whole body next to the cloud would double the peak memory.
+    const std::size_t chunk = 65536;
+    body.resize(std::min(n, chunk) * pointSize);
+    for (std::size_t first = 0; first < n; first += chunk) {
+      const std::size_t count = std::min(chunk, n - first);
+      in.read(reinterpret_cast<char*>(body.data()), static_cast<std::streamsize>(count * pointSize));
+      if (!in) bad(path, "read error");
+      fill(first, count, body.data(), pointSize, false);
+    }
+  } else if (data == "binary_compressed") {
+    std::uint32_t sz[2] = {0, 0};
+    in.read(reinterpret_cast<char*>(sz), sizeof sz);
+    if (!in || bodyStart + 8 + sz[0] > fileSize) bad(path, "truncated compressed body");
+    if (sz[1] != n * pointSize) bad(path, "compressed body has the wrong size");
+    std::vector<unsigned char> packedBody(sz[0]);
+    in.read(reinterpret_cast<char*>(packedBody.data()), sz[0]);
+    if (!in) bad(path, "read error");
+    body.resize(sz[1]);
+    if (!lzfDecompress(packedBody.data(), packedBody.size(), body.data(), body.size()))
+      bad(path, "corrupt compressed body");
+    // binary_compressed stores each field for all points in turn.
+    fill(0, n, body.data(), pointSize, true);
+  } else {
+    bad(path, "DATA " + data);
+  }
+  return cloud;
+}
+
+}  // namespace seamline::detail

@@ -1,0 +1,155 @@
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/cloud_readers.h"
+#include "core/errors.h"
+
+namespace seamline::detail {
+
+namespace {
+
+struct Property {
+  std::string name;
+  int size = 4;
+  char kind = 'f';  // f float, i signed, u unsigned
+};
+
+[[noreturn]] void bad(const std::string& path, const std::string& why) {
+  throw Error("cannot read '" + path + "': not a valid PLY file (" + why + ")");
+}
+
+bool typeOf(const std::string& t, Property& p) {
+  static const std::pair<const char*, std::pair<int, char>> table[] = {
+      {"char", {1, 'i'}},   {"int8", {1, 'i'}},   {"uchar", {1, 'u'}},   {"uint8", {1, 'u'}},
+      {"short", {2, 'i'}},  {"int16", {2, 'i'}},  {"ushort", {2, 'u'}},  {"uint16", {2, 'u'}},
+      {"int", {4, 'i'}},    {"int32", {4, 'i'}},  {"uint", {4, 'u'}},    {"uint32", {4, 'u'}},
+      {"float", {4, 'f'}},  {"float32", {4, 'f'}}, {"double", {8, 'f'}}, {"float64", {8, 'f'}}};
+  for (const auto& [name, sk] : table)
+    if (t == name) {
+      p.size = sk.first;
+      p.kind = sk.second;
+      return true;
+    }
+  return false;
+}
+
+double binaryValue(const unsigned char* b, const Property& p) {
+  switch (p.size) {
+    case 1: return p.kind == 'i' ? double(static_cast<std::int8_t>(*b)) : double(*b);
+    case 2: {
+      if (p.kind == 'i') { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+      std::uint16_t v; std::memcpy(&v, b, 2); return v;
+    }
+    case 4: {
+      if (p.kind == 'f') { float v; std::memcpy(&v, b, 4); return v; }
+      if (p.kind == 'i') { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+      std::uint32_t v; std::memcpy(&v, b, 4); return v;
+    }
+    default: { double v; std::memcpy(&v, b, 8); return v; }
+  }
+}
+
+}  // namespace
+
+PointCloud readPly(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open '" + path + "': " + std::strerror(errno));
+  std::string line;
+  if (!std::getline(in, line) || line.substr(0, 3) != "ply") bad(path, "no 'ply' magic line");
+  std::string format;
+  long long vertices = -1;
+  bool inVertex = false, sawOtherFirst = false;
+  std::vector<Property> props;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    if (++lines > 200) bad(path, "no end_header");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (key == "end_header") break;
+    if (key == "format") ls >> format;
+    else if (key == "element") {
+      std::string name;
+      long long count = -1;
+      ls >> name >> count;
+      if (name == "vertex") {
+        if (vertices >= 0) bad(path, "two vertex elements");
+        vertices = count;
+        inVertex = true;
+        if (count < 0) bad(path, "bad vertex count");
+      } else {
+        if (vertices < 0) sawOtherFirst = true;
+        inVertex = false;
+      }
+    } else if (key == "property" && inVertex) {
+      std::string type, name;
+      ls >> type;
+      if (type == "list") bad(path, "list properties in the vertex element are not supported");
+      ls >> name;
+      Property p;
+      p.name = name;
+      if (!typeOf(type, p)) bad(path, "property type '" + type + "'");
+      props.push_back(p);
+    }
+  }
+  if (line.rfind("end_header", 0) != 0) bad(path, "no end_header");
+  if (vertices < 0) bad(path, "no vertex element");
+  if (sawOtherFirst) bad(path, "the vertex element must come first");
+  if (format != "ascii" && format != "binary_little_endian")
+    throw Error("cannot read '" + path + "': PLY format '" + format + "' is not supported (use ascii or binary_little_endian)");
+  auto index = [&](const char* name) {
+    for (std::size_t i = 0; i < props.size(); ++i)
+      if (props[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  const int ix = index("x"), iy = index("y"), iz = index("z");
+  if (ix < 0 || iy < 0 || iz < 0) throw Error("'" + path + "' has no x, y, z vertex properties");
+  const int ir = index("red"), ig = index("green"), ib = index("blue");
+  const bool colour = ir >= 0 && ig >= 0 && ib >= 0;
+
+  PointCloud cloud;
+  const auto n = static_cast<std::size_t>(vertices);
+  cloud.points.resize(n);
+  if (colour) cloud.colors.resize(n);
+  cloud.width = static_cast<std::uint32_t>(n);
+  cloud.height = 1;
+  std::vector<double> v(props.size());
+  auto channel = [&](int i) {
+    double c = v[i];
+    if (props[i].kind == 'f' && c <= 1.0) c *= 255.0;
+    return static_cast<std::uint8_t>(std::clamp(c, 0.0, 255.0));
+  };
+  std::size_t record = 0;
+  for (const auto& p : props) record += static_cast<std::size_t>(p.size);
+  std::vector<unsigned char> buf(record);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (format == "ascii") {
+      if (!std::getline(in, line)) bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
+      const char* s = line.c_str();
+      for (auto& x : v) {
+        char* end = nullptr;
+        x = std::strtod(s, &end);
+        if (end == s) bad(path, "vertex " + std::to_string(k) + " has too few numbers");
+        s = end;
+      }
+    } else {
+      in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(record));
+      if (!in) bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
+      std::size_t off = 0;
+      for (std::size_t i = 0; i < props.size(); ++i) {
+        v[i] = binaryValue(buf.data() + off, props[i]);
+        off += static_cast<std::size_t>(props[i].size);
+      }
+    }
+    cloud.points[k] = Eigen::Vector3f(static_cast<float>(v[ix]), static_cast<float>(v[iy]), static_cast<float>(v[iz]));
+    if (colour) cloud.colors[k] = Rgb{channel(ir), channel(ig), channel(ib)};
+  }
+  return cloud;
+}
+
+}  // namespace seamline::detail

@@ -1,0 +1,95 @@
+// Evaluation on real captures (../shared/real-scans): a report per scan and the
+// acceptance checks of issue 2 on the 45 deg T joint. See docs/edge-pipeline.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/cloud_io.h"
+#include "core/config.h"
+#include "edges/edge_pipeline.h"
+
+namespace seamline {
+namespace {
+
+std::string scan(const std::string& name) { return std::string(SEAMLINE_REAL_SCANS) + "/" + name; }
+
+void report(const std::string& name, const EdgeConfig& cfg) {
+  const PointCloud cloud = loadCloud(scan(name));
+  for (const char* method : {"points", "kf", "both", "all"}) {
+    EdgeConfig c = cfg;
+    c.adjacency.method = method;
+    const edges::EdgeResult r = edges::runEdgePipeline(cloud, c);
+    int concave = 0;
+    for (const auto& l : r.lines) concave += l.concave;
+    std::printf("%-36s adjacency %-6s: %2zu planes, %2zu lines (%d concave), %zu corners, %.0f ms\n", name.c_str(),
+                method, r.planes.size(), r.lines.size(), concave, r.corners.size(), r.total_ms);
+    if (std::string(method) != "points") continue;
+    for (const auto& p : r.planes)
+      std::printf("    plane %2d  n (%6.3f %6.3f %6.3f)  d %7.3f  %6zu points  rms %.1f mm  centroid (%.3f %.3f %.3f)\n",
+                  p.id, p.model.normal.x(), p.model.normal.y(), p.model.normal.z(), p.model.d, p.inliers.size(),
+                  p.rms * 1000, p.centroid.x(), p.centroid.y(), p.centroid.z());
+    for (const auto& l : r.lines)
+      std::printf("    line %2d  planes %d-%d  %5.1f deg  %-7s  %.3f m\n", l.id, l.planes[0], l.planes[1], l.angle_deg,
+                  l.concave ? "concave" : "convex", l.length());
+  }
+}
+
+EdgeConfig robotCell() {
+  // The cell is 9 m across; the workpiece region is the table near the origin.
+  EdgeConfig c;
+  c.passthrough.x = Range{-1.0, 1.0};
+  c.passthrough.y = Range{-1.5, 0.5};
+  c.passthrough.z = Range{-0.2, 1.0};
+  return c;
+}
+
+TEST(RealScans, Report) {
+  report("table_tee_45deg_long_clamps.pcd", EdgeConfig{});
+  report("two_plates_rgb.pcd", EdgeConfig{});
+  report("d435i_table_parts.pcd", EdgeConfig{});
+  report("lidar_robot_cell.pcd", EdgeConfig{});
+  report("lidar_robot_cell.pcd", robotCell());
+}
+
+double angleTo(const Eigen::Vector3d& n, const Eigen::Vector3d& ref) {
+  return std::acos(std::min(1.0, std::abs(n.dot(ref.normalized())))) * 180.0 / M_PI;
+}
+
+TEST(RealScans, TeeJointTableIsOnePlaneWebFacesAndFilletFound) {
+  const PointCloud cloud = loadCloud(scan("table_tee_45deg_long_clamps.pcd"));
+  const edges::EdgeResult r = edges::runEdgePipeline(cloud, EdgeConfig{});
+  // The table: the largest horizontal plane near z = 0, and no slices of it, i.e. no
+  // other parallel plane within noise of it (3 x the larger rms, at least 5 mm).
+  int table = -1;
+  for (const auto& p : r.planes)
+    if (table < 0 && angleTo(p.model.normal, {0, 0, 1}) < 5 && std::abs(p.centroid.z()) < 0.01) table = p.id;
+  ASSERT_GE(table, 0);
+  const edges::Plane& t = r.planes[table];
+  EXPECT_GT(t.inliers.size(), cloud.size() / 3) << "the table should hold most of the scan";
+  for (const auto& p : r.planes) {
+    if (p.id == table || angleTo(p.model.normal, t.model.normal) > 5) continue;
+    const double gap = std::abs(t.model.signedDistance(p.centroid));
+    EXPECT_GT(gap, std::max(0.005, 3 * std::max(p.rms, t.rms))) << "plane " << p.id << " is a slice of the table";
+  }
+  // The web faces.
+  int faceA = -1, faceB = -1;
+  for (const auto& p : r.planes) {
+    if (faceA < 0 && angleTo(p.model.normal, {0.71, -0.70, 0}) < 5) faceA = p.id;
+    if (faceB < 0 && angleTo(p.model.normal, {0.72, 0.69, 0}) < 5) faceB = p.id;
+  }
+  EXPECT_GE(faceA, 0);
+  EXPECT_GE(faceB, 0);
+  // The fillet seams are among at most 10 lines: a concave table-web line.
+  EXPECT_LE(r.lines.size(), 10u);
+  int fillets = 0;
+  for (const auto& l : r.lines) {
+    const bool withTable = l.planes[0] == table || l.planes[1] == table;
+    const bool withWeb = l.planes[0] == faceA || l.planes[1] == faceA || l.planes[0] == faceB || l.planes[1] == faceB;
+    if (withTable && withWeb && l.concave && l.length() > 0.05) ++fillets;
+  }
+  EXPECT_GE(fillets, 1);
+}
+
+}  // namespace
+}  // namespace seamline
