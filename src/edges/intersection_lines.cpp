@@ -114,10 +114,13 @@ std::vector<Interval> denseRunsOf(std::vector<double> t, double max_gap, double 
       ++hist[std::min(bins - 1, static_cast<int>((t[k] - r.t0) / bin))];
     std::vector<int> sorted = hist;
     std::nth_element(sorted.begin(), sorted.begin() + bins / 2, sorted.end());
+    // A run ends where two bins in a row reach 30 % of the median density: one
+    // bin can be filled by a few stragglers, two in a row rarely are.
     const double minCount = 0.3 * sorted[bins / 2];
+    auto dense = [&](int b) { return b >= 0 && b < bins && hist[b] >= minCount; };
     int lo = 0, hi = bins - 1;
-    while (lo < hi && hist[lo] < minCount) ++lo;
-    while (hi > lo && hist[hi] < minCount) --hi;
+    while (lo < hi && !(dense(lo) && dense(lo + 1))) ++lo;
+    while (hi > lo && !(dense(hi) && dense(hi - 1))) --hi;
     const double b0 = r.t0 + lo * bin, b1 = r.t0 + (hi + 1) * bin;
     double n0 = r.t1, n1 = r.t0;
     for (std::size_t k = first; k < last; ++k)
@@ -205,7 +208,18 @@ std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, 
         if (clipToBoxes(line, a, b, near, box) && box.length() >= lp.min_length) segments.push_back(box);
       }
 
+      // Pieces of one pair that overlap or nearly touch are one seam.
+      std::sort(segments.begin(), segments.end(), [](const Interval& x, const Interval& y) { return x.t0 < y.t0; });
+      std::vector<Interval> joined;
       for (const Interval& s : segments) {
+        if (!joined.empty() && s.t0 <= joined.back().t1 + lp.max_gap) {
+          joined.back().t1 = std::max(joined.back().t1, s.t1);
+          joined.back().count += s.count;
+        } else {
+          joined.push_back(s);
+        }
+      }
+      for (const Interval& s : joined) {
         EdgeLine e;
         e.p0 = line.point + s.t0 * line.dir;
         e.p1 = line.point + s.t1 * line.dir;

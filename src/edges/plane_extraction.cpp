@@ -125,6 +125,7 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
 
     PlaneModel best;
     std::size_t bestScore = 0;
+    std::uint32_t bestSeed = 0;
     for (int h = 0; h < p.hypotheses; ++h) {
       const std::size_t pos = anyPos(rng);
       const std::uint32_t b = cells.begin[pos], e = cells.end[pos];
@@ -142,20 +143,42 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
       if (score > bestScore) {
         bestScore = score;
         best = m;
+        bestSeed = cells.order[pos];
       }
     }
     if (bestScore < 3) break;
 
-    // Least-squares refinement on all pooled voxels.
+    // Least-squares refinement on the connected patch of inliers around the
+    // hypothesis' seed, within half the threshold. A noisy 3-point hypothesis is
+    // tilted by about a degree; refit on all its inliers it can settle between two
+    // parallel surfaces (a plate on a table) and take both. The last pass counts
+    // every inlier at the full threshold.
     PlaneModel model = best;
     double rms = 0;
     for (int it = 0; it <= p.refine_iterations; ++it) {
       inliers.clear();
+      const bool last = it == p.refine_iterations;
+      const double within = last ? thr : 0.5 * thr;
       const Eigen::Vector3f nf = model.normal.cast<float>();
       for (std::uint32_t v : pool)
-        if (std::abs(model.signedDistance(grid.centroid(v))) < thr && agrees(v, nf)) inliers.push_back(v);
-      if (it == p.refine_iterations || inliers.size() < 3) break;
-      const PlaneFit fit = refitFromVoxels(grid, inliers);
+        if (std::abs(model.signedDistance(grid.centroid(v))) < within && agrees(v, nf)) inliers.push_back(v);
+      if (last || inliers.size() < 3) break;
+      ++round;
+      for (std::uint32_t v : inliers) stamp[v] = round;
+      queue.clear();
+      if (stamp[bestSeed] == round) {
+        stamp[bestSeed] = round - 1;
+        queue.push_back(bestSeed);
+      }
+      for (std::size_t q = 0; q < queue.size(); ++q)
+        for (auto nb = grid.neighboursBegin(queue[q]); nb != grid.neighboursEnd(queue[q]); ++nb)
+          if (stamp[*nb] == round) {
+            stamp[*nb] = round - 1;
+            queue.push_back(*nb);
+          }
+      ++round;
+      if (queue.size() < 3) break;
+      const PlaneFit fit = refitFromVoxels(grid, queue);
       if (!fit.ok) break;
       model = fit.plane;
       rms = fit.rms;

@@ -5,3 +5,8 @@ target_include_directories(bench_edges PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_edges PRIVATE seamline_test_support seamline_edges seamline_sim seamline_core
                       seamline_warnings ${PCL_SEGMENTATION_LIBRARIES} ${PCL_FILTERS_LIBRARIES}
                       ${PCL_SAMPLE_CONSENSUS_LIBRARIES} seamline_pcl)
+
+add_executable(accuracy_report accuracy_report.cpp)
+target_include_directories(accuracy_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(accuracy_report PRIVATE seamline_test_support seamline_edges seamline_sim seamline_core
+                      seamline_warnings)
