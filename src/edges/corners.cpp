@@ -15,6 +15,17 @@ double distanceToSegment(const Eigen::Vector3d& q, const Eigen::Vector3d& a, con
   return (a + t * ab - q).norm();
 }
 
+void snapLinesToCorners(std::vector<EdgeLine>& lines, const std::vector<Corner>& corners, double snap) {
+  for (const Corner& c : corners)
+    for (EdgeLine& l : lines) {
+      const int a = l.planes[0], b = l.planes[1];
+      auto in = [&](int id) { return c.planes[0] == id || c.planes[1] == id || c.planes[2] == id; };
+      if (!in(a) || !in(b)) continue;
+      if ((l.p0 - c.point).norm() <= snap) l.p0 = c.point;
+      if ((l.p1 - c.point).norm() <= snap) l.p1 = c.point;
+    }
+}
+
 std::vector<Corner> findCorners(const std::vector<Plane>& planes, const std::vector<EdgeLine>& lines,
                                 const CornerParams& params) {
   std::vector<Corner> corners;

@@ -12,6 +12,11 @@ namespace seamline::edges {
 std::vector<Corner> findCorners(const std::vector<Plane>& planes, const std::vector<EdgeLine>& lines,
                                 const CornerParams& params);
 
+// A seam that ends at a corner ends exactly there: near the corner its points
+// are shared by three planes, so the trimmed segment stops a few mm short.
+// Moves every endpoint of the corner's three pairs within `snap` of it.
+void snapLinesToCorners(std::vector<EdgeLine>& lines, const std::vector<Corner>& corners, double snap);
+
 // Distance from q to the segment a-b.
 double distanceToSegment(const Eigen::Vector3d& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 

@@ -94,6 +94,7 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
     reuse("lines");
   }
   r.corners = findCorners(r.planes, r.lines, config.corners);
+  snapLinesToCorners(r.lines, r.corners, config.adjacency.near_distance);
   lap("corners");
   r.total_ms = 0;
   for (const auto& t : r.timings_ms) r.total_ms += t.second;

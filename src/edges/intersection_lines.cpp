@@ -112,25 +112,14 @@ std::vector<Interval> denseRunsOf(std::vector<double> t, double max_gap, double 
     std::vector<int> hist(bins, 0);
     for (std::size_t k = first; k < last; ++k)
       ++hist[std::min(bins - 1, static_cast<int>((t[k] - r.t0) / bin))];
-    std::vector<int> sorted = hist;
-    std::nth_element(sorted.begin(), sorted.begin() + bins / 2, sorted.end());
-    // A run ends where two bins in a row reach 30 % of the median density: one
-    // bin can be filled by a few stragglers, two in a row rarely are.
-    const double minCount = 0.3 * sorted[bins / 2];
-    auto dense = [&](int b) { return b >= 0 && b < bins && hist[b] >= minCount; };
-    int lo = 0, hi = bins - 1;
-    while (lo < hi && !(dense(lo) && dense(lo + 1))) ++lo;
-    while (hi > lo && !(dense(hi) && dense(hi - 1))) --hi;
-    const double b0 = r.t0 + lo * bin, b1 = r.t0 + (hi + 1) * bin;
-    double n0 = r.t1, n1 = r.t0;
-    for (std::size_t k = first; k < last; ++k)
-      if (t[k] >= b0 && t[k] <= b1) {
-        n0 = std::min(n0, t[k]);
-        n1 = std::max(n1, t[k]);
-      }
-    if (n0 <= n1) {
-      r.t0 = n0;
-      r.t1 = n1;
+    std::nth_element(hist.begin(), hist.begin() + bins / 2, hist.end());
+    // Drop, at each end, as many values as the run's typical density puts in
+    // 0.6 bin: a few stragglers (flying pixels come in small clusters) go, and a
+    // true end moves by little more than that.
+    const auto drop = static_cast<std::size_t>(std::lround(0.6 * hist[bins / 2]));
+    if (last - first > 2 * drop + 1) {
+      r.t0 = t[first + drop];
+      r.t1 = t[last - 1 - drop];
     }
     first = last;
   }

@@ -26,9 +26,9 @@ struct Interval {
 
 // Sorts `t` and splits it where consecutive values are more than max_gap apart.
 std::vector<Interval> runsOf(std::vector<double> t, double max_gap);
-// runsOf, then each run's ends trimmed to where two bins (of width `bin`) in a
-// row hold at least 30 % of the run's median count: a few flying pixels or noisy
-// extremes should not stretch a seam past the part's end.
+// runsOf, then at each end of a run as many values dropped as its median density
+// puts in 0.6 `bin`: a few flying pixels or noisy extremes should not stretch a
+// seam past the part's end, and a true end moves by about that much.
 std::vector<Interval> denseRunsOf(std::vector<double> t, double max_gap, double bin);
 // Pieces where a run of `a` and a run of `b` overlap by at least min_length.
 std::vector<Interval> overlapRuns(const std::vector<Interval>& a, const std::vector<Interval>& b, double min_length);

@@ -177,8 +177,10 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
             queue.push_back(*nb);
           }
       ++round;
-      if (queue.size() < 3) break;
-      const PlaneFit fit = refitFromVoxels(grid, queue);
+      // Noise thicker than half the threshold breaks the patch apart: then the
+      // surface is not coherent at that scale and all inliers are used.
+      const bool coherent = queue.size() >= 3 && queue.size() * 5 >= inliers.size();
+      const PlaneFit fit = refitFromVoxels(grid, coherent ? queue : inliers);
       if (!fit.ok) break;
       model = fit.plane;
       rms = fit.rms;

@@ -32,17 +32,22 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
   }
 
   // Voxels on edges and corners often have no clear normal, so no plane took
-  // them or their neighbours; one more ring of neighbours gives their points a
-  // candidate, or a seam would stop short of a corner.
-  const std::vector<Cand> firstRing = cand;
-  for (std::uint32_t v = 0; v < M; ++v) {
-    if (cand[v][0] >= 0) continue;
-    int n = 0;
-    for (auto it = grid.neighboursBegin(v); it != grid.neighboursEnd(v) && n < 4; ++it)
-      for (std::int16_t l : firstRing[*it]) {
-        if (l < 0 || n >= 4) break;
-        if (std::find(cand[v].begin(), cand[v].begin() + n, l) == cand[v].begin() + n) cand[v][n++] = l;
-      }
+  // them or their neighbours; up to three more rings of neighbours give their
+  // points candidates, or a seam would stop short of a corner or a part's end.
+  for (int ring = 0; ring < 3; ++ring) {
+    const std::vector<Cand> previous = cand;
+    bool grew = false;
+    for (std::uint32_t v = 0; v < M; ++v) {
+      if (cand[v][0] >= 0) continue;
+      int n = 0;
+      for (auto it = grid.neighboursBegin(v); it != grid.neighboursEnd(v) && n < 4; ++it)
+        for (std::int16_t l : previous[*it]) {
+          if (l < 0 || n >= 4) break;
+          if (std::find(cand[v].begin(), cand[v].begin() + n, l) == cand[v].begin() + n) cand[v][n++] = l;
+        }
+      grew = grew || n > 0;
+    }
+    if (!grew) break;
   }
 
   const auto& pointVoxel = grid.pointVoxel();

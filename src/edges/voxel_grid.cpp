@@ -173,26 +173,19 @@ std::int64_t VoxelGrid::find(int ix, int iy, int iz) const { return lookup(key(i
 
 
 std::vector<Eigen::Vector3f> VoxelGrid::neighbourhoodNormals() const {
+  // 0.10: a patch whose noise is well under a third of its extent. The Kinect
+  // at 0.9 m gives about 0.07 on a flat face; edges, corners and flying pixels
+  // give 0.15 to 0.33, and so does noise thicker than the neighbourhood, which
+  // then leaves most voxels unclear and the caller drops the normal test.
+  constexpr double kFlat = 0.10;
   std::vector<Eigen::Vector3f> normals(size(), Eigen::Vector3f::Zero());
-  std::vector<float> variation(size(), 1.0f);
 #pragma omp parallel for schedule(static)
   for (std::int64_t v = 0; v < static_cast<std::int64_t>(size()); ++v) {
     Moments m = moments(static_cast<std::uint32_t>(v));
     for (auto it = neighboursBegin(v); it != neighboursEnd(v); ++it) m.add(moments(*it));
     const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
-    if (!fit.ok) continue;
-    normals[v] = fit.plane.normal.cast<float>();
-    variation[v] = static_cast<float>(fit.variation);
+    if (fit.ok && fit.variation <= kFlat) normals[v] = fit.plane.normal.cast<float>();
   }
-  // "Clearly flat" is relative to the sensor's noise: the typical voxel lies on a
-  // surface, so the median variation is what noise alone gives. Edges and flying
-  // pixels stand well above it.
-  if (size() == 0) return normals;
-  std::vector<float> sorted = variation;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const float limit = std::max(0.06f, 2.0f * sorted[sorted.size() / 2]);
-  for (std::size_t v = 0; v < size(); ++v)
-    if (variation[v] > limit) normals[v] = Eigen::Vector3f::Zero();
   return normals;
 }
 

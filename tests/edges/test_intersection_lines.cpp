@@ -40,7 +40,8 @@ TEST(IntersectionLines, DenseRunsIgnoreSparseStragglers) {
   const auto runs = edges::denseRunsOf(t, 0.015, 0.002);
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_NEAR(runs[0].t1, 0.2, 0.0021);
-  EXPECT_NEAR(runs[0].t0, 0.0, 1e-9);
+  EXPECT_NEAR(runs[0].t0, 0.0, 0.0021);
+  EXPECT_LT(runs[0].t1, 0.2001) << "the stragglers must not extend the run";
 }
 
 TEST(IntersectionLines, KfRuleReadAsCloseEnoughToTouch) {
