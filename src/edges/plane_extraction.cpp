@@ -123,9 +123,10 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
     std::uniform_int_distribution<std::size_t> anyPos(0, pool.size() - 1);
     for (auto& s : sample) s = pool[anyPos(rng)];
 
-    PlaneModel best;
-    std::size_t bestScore = 0;
-    std::uint32_t bestSeed = 0;
+    // Hypotheses are drawn in one seeded sequence, then scored on all cores.
+    std::vector<PlaneModel> hyps;
+    std::vector<std::uint32_t> seeds;
+    hyps.reserve(static_cast<std::size_t>(p.hypotheses));
     for (int h = 0; h < p.hypotheses; ++h) {
       const std::size_t pos = anyPos(rng);
       const std::uint32_t b = cells.begin[pos], e = cells.end[pos];
@@ -137,15 +138,26 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
       if (!planeThrough(grid.centroid(cells.order[pos]), grid.centroid(cells.order[i1]),
                         grid.centroid(cells.order[i2]), m))
         continue;
-      const Eigen::Vector3f nf = m.normal.cast<float>();
-      std::size_t score = 0;
-      for (std::uint32_t v : sample) score += std::abs(m.signedDistance(grid.centroid(v))) < thr && agrees(v, nf);
-      if (score > bestScore) {
-        bestScore = score;
-        best = m;
-        bestSeed = cells.order[pos];
-      }
+      hyps.push_back(m);
+      seeds.push_back(cells.order[pos]);
     }
+    std::vector<std::size_t> scores(hyps.size(), 0);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t h = 0; h < static_cast<std::int64_t>(hyps.size()); ++h) {
+      const Eigen::Vector3f nf = hyps[h].normal.cast<float>();
+      std::size_t score = 0;
+      for (std::uint32_t v : sample) score += std::abs(hyps[h].signedDistance(grid.centroid(v))) < thr && agrees(v, nf);
+      scores[h] = score;
+    }
+    PlaneModel best;
+    std::size_t bestScore = 0;
+    std::uint32_t bestSeed = 0;
+    for (std::size_t h = 0; h < hyps.size(); ++h)
+      if (scores[h] > bestScore) {
+        bestScore = scores[h];
+        best = hyps[h];
+        bestSeed = seeds[h];
+      }
     if (bestScore < 3) break;
 
     // Least-squares refinement on the connected patch of inliers around the

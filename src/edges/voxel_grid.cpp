@@ -135,34 +135,39 @@ Moments VoxelGrid::moments(std::uint32_t v) const {
 }
 
 void VoxelGrid::buildAdjacency() {
-  // Two passes (count, then fill) so the lookups run on every core.
+  // Adjacency is symmetric: look up the 13 forward offsets and mirror them.
   const std::int64_t M = static_cast<std::int64_t>(size());
-  std::vector<std::uint8_t> count(size());
-  auto visit = [&](std::int64_t v, auto&& emit) {
+  std::vector<std::array<std::uint32_t, 13>> forward(size());
+  std::vector<std::uint8_t> forwardCount(size(), 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < M; ++v) {
     const auto& c = cells_[v];
+    std::uint8_t k = 0;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          if (!dx && !dy && !dz) continue;
+          // Forward: the first non-zero offset is positive.
+          if (!(dx > 0 || (dx == 0 && (dy > 0 || (dy == 0 && dz > 0))))) continue;
           const std::int64_t nb = find(c[0] + dx, c[1] + dy, c[2] + dz);
-          if (nb >= 0) emit(static_cast<std::uint32_t>(nb));
+          if (nb >= 0) forward[v][k++] = static_cast<std::uint32_t>(nb);
         }
-  };
-#pragma omp parallel for schedule(static)
-  for (std::int64_t v = 0; v < M; ++v) {
-    int k = 0;
-    visit(v, [&](std::uint32_t) { ++k; });
-    count[v] = static_cast<std::uint8_t>(k);
+    forwardCount[v] = k;
   }
-  adjacency_start_.resize(size() + 1);
-  adjacency_start_[0] = 0;
+  std::vector<std::uint32_t> count(size() + 1, 0);
+  for (std::int64_t v = 0; v < M; ++v) {
+    count[v] += forwardCount[v];
+    for (std::uint8_t k = 0; k < forwardCount[v]; ++k) ++count[forward[v][k]];
+  }
+  adjacency_start_.assign(size() + 1, 0);
   for (std::int64_t v = 0; v < M; ++v) adjacency_start_[v + 1] = adjacency_start_[v] + count[v];
   adjacency_.resize(adjacency_start_.back());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t v = 0; v < M; ++v) {
-    std::uint32_t at = adjacency_start_[v];
-    visit(v, [&](std::uint32_t nb) { adjacency_[at++] = nb; });
-  }
+  std::vector<std::uint32_t> at(adjacency_start_.begin(), adjacency_start_.end() - 1);
+  for (std::int64_t v = 0; v < M; ++v)
+    for (std::uint8_t k = 0; k < forwardCount[v]; ++k) {
+      const std::uint32_t nb = forward[v][k];
+      adjacency_[at[v]++] = nb;
+      adjacency_[at[nb]++] = static_cast<std::uint32_t>(v);
+    }
   // Neighbours are all anyone asks for from here on: the hash can go.
   slot_keys_ = {};
   slot_values_ = {};
