@@ -1,5 +1,6 @@
 add_library(seamline_calib
   calibration_file.cpp
+  horn.cpp
 )
 target_link_libraries(seamline_calib
   PUBLIC seamline_core

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -33,6 +34,8 @@ Eigen::Vector3d vector3(const YAML::Node& n, const std::string& what, const std:
 }
 
 std::string fmt(double v) {
+  if (std::isnan(v)) return ".nan";  // YAML's spelling, e.g. a percentage of a zero coordinate
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
   std::ostringstream s;
   s << std::setprecision(10) << v;
   return s.str();
@@ -80,7 +83,8 @@ CalibrationFile parseCalibrationText(const std::string& text, const std::string&
       r.robot = vector3(p["robot"], "pairs.robot", name);
       if (p["transformed"]) r.transformed = vector3(p["transformed"], "pairs.transformed", name);
       if (p["error"]) r.error = number(p["error"], "pairs.error", name);
-      if (p["percent_error"]) r.percent_error = vector3(p["percent_error"], "pairs.percent_error", name);
+      if (p["percent_error"] && p["percent_error"].IsSequence() && p["percent_error"].size() == 3)
+        for (int k = 0; k < 3; ++k) r.percent_error[k] = p["percent_error"][k].as<double>(std::nan(""));
       if (p["leave_one_out_error"]) r.leave_one_out_error = number(p["leave_one_out_error"], "pairs.leave_one_out_error", name);
       c.pairs.push_back(r);
     }
@@ -116,7 +120,10 @@ std::string formatCalibrationYaml(const CalibrationFile& c) {
   }
   if (!c.warnings.empty()) {
     s << "warnings:\n";
-    for (const auto& w : c.warnings) s << "  - \"" << w << "\"\n";
+    for (std::string w : c.warnings) {
+      std::replace(w.begin(), w.end(), '"', '\'');
+      s << "  - \"" << w << "\"\n";
+    }
   }
   return s.str();
 }

@@ -1,5 +1,6 @@
 add_executable(seamline-cli
   args.cpp
+  cmd_calibrate.cpp
   cmd_detect_edges.cpp
   cmd_generate.cpp
   config_option.cpp

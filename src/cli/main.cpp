@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     }
     if (command == "detect-edges") return seamline::cli::runDetectEdges(args);
     if (command == "generate") return seamline::cli::runGenerate(args);
-    if (command == "extract-seam" || command == "capture" || command == "calibrate") {
+    if (command == "calibrate") return seamline::cli::runCalibrate(args);
+    if (command == "extract-seam" || command == "capture") {
       std::cerr << "seamline-cli: '" << command << "' is not available in this version yet\n";
       return 1;
     }

@@ -169,6 +169,77 @@ TEST_F(Cli, BadCalibrationFileIsAnErrorBeforeAnyOutput) {
   EXPECT_EQ(slurp(dir() + "/keep-lines.txt"), "precious\n");
 }
 
+// Seven marks under a known transform (90 deg about z, a shift), 0.3 mm noise.
+std::string pairsCsv(bool withBadPair) {
+  std::string s = "# calibration marks\nxs,ys,zs,xr,yr,zr\n";
+  const double pts[7][3] = {{0.1, -0.2, 0.7}, {-0.15, 0.1, 0.8}, {0.2, 0.15, 0.65}, {-0.1, -0.1, 0.9},
+                            {0.05, 0.2, 0.95}, {0.25, -0.05, 0.85}, {-0.2, 0.0, 0.72}};
+  const double noise[7] = {0.0003, -0.0002, 0.0001, -0.0003, 0.0002, 0.0, -0.0001};
+  for (int i = 0; i < 7; ++i) {
+    const double x = pts[i][0], y = pts[i][1], z = pts[i][2];
+    double rx = -y + 0.5 + noise[i], ry = x - 0.2 - noise[(i + 3) % 7], rz = z + 0.1 + noise[(i + 5) % 7];
+    if (withBadPair && i == 3) ry += 0.015;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", x, y, z, rx, ry, rz);
+    s += buf;
+  }
+  return s;
+}
+
+TEST_F(Cli, CalibrateThenDetectEdgesInTheRobotFrame) {
+  write(dir() + "/pairs.csv", pairsCsv(false));
+  const CliRun c = cli("calibrate " + dir() + "/pairs.csv -o " + dir() + "/cal.yaml --json " + dir() + "/cal.json");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("rms"), std::string::npos);
+  EXPECT_NE(c.out.find("leave-one-out"), std::string::npos);
+  const auto j = nlohmann::json::parse(slurp(dir() + "/cal.json"));
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"pairs", "quaternion", "rms", "rotation", "scale", "translation"}));
+  EXPECT_LT(j["rms"].get<double>(), 0.001);
+  EXPECT_EQ(j["pairs"].size(), 7u);
+  // The calibration, used by detect-edges, maps the lines as the known transform does.
+  const CliRun s = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/cs.lines");
+  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/cr.lines --calibration " + dir() + "/cal.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto a = seamline::readLinesFile(dir() + "/cs.lines");
+  const auto b = seamline::readLinesFile(dir() + "/cr.lines");
+  EXPECT_EQ(b.frame, "robot");
+  ASSERT_EQ(a.lines.size(), b.lines.size());
+  for (std::size_t i = 0; i < a.lines.size(); ++i) {
+    const Eigen::Vector3d& p = a.lines[i].p1;
+    EXPECT_LT((b.lines[i].p1 - Eigen::Vector3d(-p.y() + 0.5, p.x() - 0.2, p.z() + 0.1)).norm(), 0.001);
+  }
+}
+
+TEST_F(Cli, CalibrateFlagsAMismeasuredPair) {
+  write(dir() + "/bad-pairs.csv", pairsCsv(true));
+  const CliRun c = cli("calibrate " + dir() + "/bad-pairs.csv -o " + dir() + "/cal2.yaml");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("warning: pair 4"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("<- check"), std::string::npos);
+}
+
+TEST_F(Cli, CalibrateBadInputExitsOneAndKeepsTheOutput) {
+  const std::string out = guardedOutput();
+  write(dir() + "/two.csv", "0,0,1,1,2,3\n0.1,0,1,1.1,2,3\n");
+  CliRun r = cli("calibrate " + dir() + "/two.csv -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("at least 3 control points that are not collinear; got 2"), std::string::npos) << r.err;
+  write(dir() + "/line.csv", "0,0,1,1,2,3\n0.1,0,1,1.1,2,3\n0.2,0,1,1.2,2,3\n0.3,0,1,1.3,2,3\n");
+  r = cli("calibrate " + dir() + "/line.csv -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("collinear"), std::string::npos) << r.err;
+  write(dir() + "/text.csv", "0,0,1,1,2,3\n0,zero,1,1,2,3\n0.2,0,1,1.2,2,3\n");
+  r = cli("calibrate " + dir() + "/text.csv -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("line 2"), std::string::npos) << r.err;
+  r = cli("calibrate " + dir() + "/missing.csv -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(cli("calibrate " + dir() + "/two.csv").code, 2);
+  EXPECT_EQ(slurp(out), "precious\n");
+}
+
 TEST_F(Cli, UnknownConfigKeyWarnsButRuns) {
   write(dir() + "/warn.yaml", "planes:\n  voxel_size: 0.005\n  flavour: 3\n");
   const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/w.lines --config " + dir() + "/warn.yaml");
