@@ -31,6 +31,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
 
 # Warnings for our code only; third-party headers come in as SYSTEM includes.
 add_library(seamline_warnings INTERFACE)

@@ -16,6 +16,9 @@ const char* kUsage =
     "usage:\n"
     "  seamline-cli detect-edges CLOUD [CLOUD...] -o LINES.txt [--config F] [--calibration F] [--json F]\n"
     "  seamline-cli calibrate PAIRS.csv -o CALIB.yaml [--scale] [--json F]\n"
+    "  seamline-cli capture --backend openni2|realsense|sim|playback [--device URI] [--input DIR] [--frames N]\n"
+    "                       [--merge median|concat] [--record DIR] [--clip M] [--config F] -o CLOUD.pcd\n"
+    "  seamline-cli capture --list\n"
     "  seamline-cli generate SCENE -o CLOUD.pcd [--truth F] [--config F] [--seed N] [--sensor kinect|d435|ideal]\n"
     "                        [--distance M] [--azimuth DEG] [--elevation DEG] [--resolution WxH] [--no-table]\n"
     "  seamline-cli --help\n";
@@ -43,7 +46,8 @@ int main(int argc, char** argv) {
     if (command == "detect-edges") return seamline::cli::runDetectEdges(args);
     if (command == "generate") return seamline::cli::runGenerate(args);
     if (command == "calibrate") return seamline::cli::runCalibrate(args);
-    if (command == "extract-seam" || command == "capture") {
+    if (command == "capture") return seamline::cli::runCapture(args);
+    if (command == "extract-seam") {
       std::cerr << "seamline-cli: '" << command << "' is not available in this version yet\n";
       return 1;
     }

@@ -240,6 +240,40 @@ TEST_F(Cli, CalibrateBadInputExitsOneAndKeepsTheOutput) {
   EXPECT_EQ(slurp(out), "precious\n");
 }
 
+TEST_F(Cli, CaptureSimRecordAndPlayBack) {
+  const std::string rec = dir() + "/rec";
+  CliRun r = cli("capture --backend sim --device corner --frames 3 --record " + rec + " -o " + dir() + "/cap.pcd");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = cli("capture --backend playback --input " + rec + " -o " + dir() + "/play.pcd");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir() + "/cap.pcd"), slurp(dir() + "/play.pcd")) << "recording then playing back gives the same cloud";
+  EXPECT_NE(slurp(dir() + "/cap.pcd").find("WIDTH 640\nHEIGHT 480"), std::string::npos) << "organized";
+  r = cli("capture --backend openni2 --device Dummy --frames 2 -o " + dir() + "/dummy.pcd");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(dir() + "/dummy.pcd").find("WIDTH 320\nHEIGHT 240"), std::string::npos);
+  r = cli("capture --list");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("Dummy"), std::string::npos);
+}
+
+TEST_F(Cli, CaptureBadInput) {
+  const std::string out = guardedOutput();
+  CliRun r = cli("capture --backend realsense -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no RealSense support"), std::string::npos) << r.err;
+  r = cli("capture --backend playback --input " + dir() + "/no-such-recording -o " + out);
+  EXPECT_EQ(r.code, 1);
+  r = cli("capture --backend sim --device teapot -o " + out);
+  EXPECT_EQ(r.code, 1);
+  r = cli("capture --backend openni2 --device no-such-device -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(cli("capture --backend kinect9 -o " + out).code, 1);
+  EXPECT_EQ(cli("capture --backend sim --frames 0 -o " + out).code, 2);
+  EXPECT_EQ(cli("capture --backend sim --merge mean -o " + out).code, 2);
+  EXPECT_EQ(cli("capture --backend sim").code, 2);
+  EXPECT_EQ(slurp(out), "precious\n");
+}
+
 TEST_F(Cli, UnknownConfigKeyWarnsButRuns) {
   write(dir() + "/warn.yaml", "planes:\n  voxel_size: 0.005\n  flavour: 3\n");
   const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/w.lines --config " + dir() + "/warn.yaml");

@@ -1,0 +1,25 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+find_path(OPENNI2_INCLUDE_DIR OpenNI.h PATH_SUFFIXES openni2 REQUIRED)
+find_library(OPENNI2_LIBRARY OpenNI2 REQUIRED)
+find_package(realsense2 QUIET)
+
+add_library(seamline_capture
+  capture_source.cpp
+  capture_worker.cpp
+  frame_processing.cpp
+  openni2/openni2_source.cpp
+  playback/recording.cpp
+  sim/sim_source.cpp
+)
+target_include_directories(seamline_capture SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(seamline_capture
+  PUBLIC seamline_sim seamline_core
+  PRIVATE seamline_warnings ${OPENNI2_LIBRARY} ${OpenCV_LIBS} yaml-cpp Threads::Threads)
+if(realsense2_FOUND)
+  message(STATUS "librealsense2 found: building the RealSense backend")
+  target_sources(seamline_capture PRIVATE realsense/realsense_source.cpp)
+  target_compile_definitions(seamline_capture PRIVATE SEAMLINE_HAVE_REALSENSE)
+  target_link_libraries(seamline_capture PRIVATE realsense2::realsense2)
+else()
+  message(STATUS "librealsense2 not found: the RealSense backend is not built (see docs/capture.md)")
+endif()

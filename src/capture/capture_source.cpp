@@ -1,0 +1,37 @@
+#include "capture/capture_source.h"
+
+#include "capture/openni2/openni2_source.h"
+#include "capture/playback/recording.h"
+#include "capture/sim/sim_source.h"
+#include "core/errors.h"
+
+#ifdef SEAMLINE_HAVE_REALSENSE
+#include "capture/realsense/realsense_source.h"
+#endif
+
+namespace seamline::capture {
+
+std::vector<std::string> availableBackends() {
+#ifdef SEAMLINE_HAVE_REALSENSE
+  return {"openni2", "realsense", "sim", "playback"};
+#else
+  return {"openni2", "sim", "playback"};
+#endif
+}
+
+std::unique_ptr<CaptureSource> makeCaptureSource(const std::string& backend, const CaptureOptions& options) {
+  if (backend == "openni2") return std::make_unique<OpenNI2Source>();
+  if (backend == "sim") return std::make_unique<SimSource>(options.sim);
+  if (backend == "playback") return std::make_unique<PlaybackSource>(options.input);
+  if (backend == "realsense") {
+#ifdef SEAMLINE_HAVE_REALSENSE
+    return std::make_unique<RealSenseSource>();
+#else
+    throw Error("this build has no RealSense support: librealsense2 is not packaged in Debian. Install Intel's "
+                "librealsense2-dev (see docs/capture.md), then run cmake again; it is found and built automatically");
+#endif
+  }
+  throw Error("unknown capture backend '" + backend + "'; use openni2, realsense, sim or playback");
+}
+
+}  // namespace seamline::capture

@@ -1,0 +1,163 @@
+#include "capture/openni2/openni2_source.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include <OpenNI.h>
+
+#include "core/errors.h"
+
+namespace seamline::capture {
+
+namespace {
+
+void ensureRuntime() {
+  static std::once_flag once;
+  static openni::Status status = openni::STATUS_OK;
+  std::call_once(once, [] { status = openni::OpenNI::initialize(); });
+  if (status != openni::STATUS_OK)
+    throw Error(std::string("the OpenNI2 runtime did not start: ") + openni::OpenNI::getExtendedError());
+}
+
+Intrinsics intrinsicsOf(openni::VideoStream& s) {
+  const openni::VideoMode m = s.getVideoMode();
+  Intrinsics k;
+  k.width = m.getResolutionX();
+  k.height = m.getResolutionY();
+  const double hfov = s.getHorizontalFieldOfView(), vfov = s.getVerticalFieldOfView();
+  // The pinhole from the field of view; the Kinect's nominal 525 px at 640 when the
+  // driver reports none (the Dummy device reports 0).
+  k.fx = hfov > 0.1 ? k.width / (2 * std::tan(hfov / 2)) : 525.0 * k.width / 640.0;
+  k.fy = vfov > 0.1 ? k.height / (2 * std::tan(vfov / 2)) : k.fx;
+  k.cx = (k.width - 1) / 2.0;
+  k.cy = (k.height - 1) / 2.0;
+  return k;
+}
+
+}  // namespace
+
+struct OpenNI2Source::Impl {
+  openni::Device device;
+  openni::VideoStream depth, color;
+  bool hasColor = false, open = false, started = false;
+  bool registered = false;  // the device aligns depth to colour itself
+};
+
+OpenNI2Source::OpenNI2Source() : impl_(std::make_unique<Impl>()) {}
+
+OpenNI2Source::~OpenNI2Source() {
+  // Streams and device closed in this order, always (see the class comment).
+  stop();
+  if (impl_->open) {
+    impl_->depth.destroy();
+    if (impl_->hasColor) impl_->color.destroy();
+    impl_->device.close();
+  }
+}
+
+std::vector<DeviceInfo> OpenNI2Source::listDevices() {
+  ensureRuntime();
+  openni::Array<openni::DeviceInfo> list;
+  openni::OpenNI::enumerateDevices(&list);
+  std::vector<DeviceInfo> out;
+  for (int i = 0; i < list.getSize(); ++i)
+    out.push_back({list[i].getUri(), std::string(list[i].getVendor()) + " " + list[i].getName()});
+  out.push_back({"Dummy", "OpenNI2's built-in test device (no hardware)"});
+  return out;
+}
+
+void OpenNI2Source::open(const std::string& uri) {
+  ensureRuntime();
+  if (impl_->open) throw Error("the OpenNI2 device is already open");
+  const char* target = uri.empty() ? openni::ANY_DEVICE : uri.c_str();
+  if (impl_->device.open(target) != openni::STATUS_OK)
+    throw Error("cannot open OpenNI2 device '" + (uri.empty() ? std::string("(any)") : uri) +
+                "': " + openni::OpenNI::getExtendedError() + " (seamline-cli capture --list shows the devices)");
+  if (impl_->depth.create(impl_->device, openni::SENSOR_DEPTH) != openni::STATUS_OK) {
+    impl_->device.close();
+    throw Error("the OpenNI2 device has no depth stream: " + std::string(openni::OpenNI::getExtendedError()));
+  }
+  impl_->hasColor = impl_->device.hasSensor(openni::SENSOR_COLOR) &&
+                    impl_->color.create(impl_->device, openni::SENSOR_COLOR) == openni::STATUS_OK;
+  if (impl_->hasColor && impl_->device.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR))
+    impl_->registered =
+        impl_->device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) == openni::STATUS_OK;
+  impl_->open = true;
+}
+
+std::vector<VideoMode> OpenNI2Source::videoModes() const {
+  std::vector<VideoMode> out;
+  if (!impl_->open) return out;
+  const openni::SensorInfo& info = impl_->depth.getSensorInfo();
+  const auto& modes = info.getSupportedVideoModes();
+  for (int i = 0; i < modes.getSize(); ++i) {
+    const VideoMode m{modes[i].getResolutionX(), modes[i].getResolutionY(), modes[i].getFps()};
+    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  }
+  return out;
+}
+
+void OpenNI2Source::start() {
+  if (!impl_->open) throw Error("open an OpenNI2 device before starting it");
+  if (impl_->started) return;
+  if (impl_->depth.start() != openni::STATUS_OK)
+    throw Error("the depth stream did not start: " + std::string(openni::OpenNI::getExtendedError()));
+  if (impl_->hasColor && impl_->color.start() != openni::STATUS_OK) impl_->hasColor = false;
+  impl_->started = true;
+}
+
+void OpenNI2Source::stop() {
+  if (!impl_->started) return;
+  impl_->depth.stop();
+  if (impl_->hasColor) impl_->color.stop();
+  impl_->started = false;
+}
+
+GrabResult OpenNI2Source::grab(RgbdFrame& f) {
+  if (!impl_->started) return {false, "the OpenNI2 device is not started"};
+  openni::VideoStream* streams[] = {&impl_->depth};
+  int ready = -1;
+  if (openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000) != openni::STATUS_OK)
+    return {false, "the OpenNI2 device sent no depth frame for 2 s (unplugged?): " +
+                       std::string(openni::OpenNI::getExtendedError())};
+  openni::VideoFrameRef d;
+  if (impl_->depth.readFrame(&d) != openni::STATUS_OK || !d.isValid())
+    return {false, "reading a depth frame failed: " + std::string(openni::OpenNI::getExtendedError())};
+  f.depth_intrinsics = intrinsicsOf(impl_->depth);
+  f.depth_intrinsics.width = d.getWidth();
+  f.depth_intrinsics.height = d.getHeight();
+  const openni::PixelFormat fmt = d.getVideoMode().getPixelFormat();
+  f.depth_scale = fmt == openni::PIXEL_FORMAT_DEPTH_100_UM ? 0.0001 : 0.001;
+  f.depth.resize(static_cast<std::size_t>(d.getWidth()) * d.getHeight());
+  for (int v = 0; v < d.getHeight(); ++v) {
+    const auto* row = reinterpret_cast<const std::uint16_t*>(static_cast<const char*>(d.getData()) +
+                                                             static_cast<std::size_t>(v) * d.getStrideInBytes());
+    std::copy(row, row + d.getWidth(), f.depth.begin() + static_cast<std::ptrdiff_t>(v) * d.getWidth());
+  }
+  f.timestamp_us = d.getTimestamp();
+  f.color.clear();
+  f.color_intrinsics = f.depth_intrinsics;
+  f.depth_to_color = Eigen::Isometry3d::Identity();  // registered by the device, or unknown
+  if (impl_->hasColor) {
+    openni::VideoFrameRef c;
+    if (impl_->color.readFrame(&c) == openni::STATUS_OK && c.isValid() &&
+        c.getVideoMode().getPixelFormat() == openni::PIXEL_FORMAT_RGB888) {
+      f.color_intrinsics = intrinsicsOf(impl_->color);
+      f.color_intrinsics.width = c.getWidth();
+      f.color_intrinsics.height = c.getHeight();
+      f.color.resize(static_cast<std::size_t>(c.getWidth()) * c.getHeight());
+      for (int v = 0; v < c.getHeight(); ++v) {
+        const auto* row = reinterpret_cast<const std::uint8_t*>(static_cast<const char*>(c.getData()) +
+                                                                static_cast<std::size_t>(v) * c.getStrideInBytes());
+        for (int u = 0; u < c.getWidth(); ++u)
+          f.color[static_cast<std::size_t>(v) * c.getWidth() + u] = Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
+      }
+      // Registered depth is already in the colour camera's pixels.
+      if (impl_->registered) f.depth_intrinsics = f.color_intrinsics;
+    }
+  }
+  return {};
+}
+
+}  // namespace seamline::capture

@@ -1,0 +1,29 @@
+#pragma once
+#include <memory>
+
+#include "capture/capture_source.h"
+
+namespace seamline::capture {
+
+// Kinect / Xtion (and the runtime's "Dummy" device) through the OpenNI2 API.
+// The OpenNI2 runtime is initialised once per process and never shut down:
+// Debian's OpenNI2 2.2 crashes in OpenNI::shutdown() because a driver thread
+// (seen with the Dummy driver) outlives its streams; the OS cleans up at exit.
+class OpenNI2Source : public CaptureSource {
+ public:
+  OpenNI2Source();
+  ~OpenNI2Source() override;
+  std::string backend() const override { return "openni2"; }
+  std::vector<DeviceInfo> listDevices() override;
+  void open(const std::string& uri) override;  // "" = the first device; "Dummy" = no hardware
+  std::vector<VideoMode> videoModes() const override;
+  void start() override;
+  GrabResult grab(RgbdFrame& frame) override;
+  void stop() override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace seamline::capture

@@ -1,0 +1,174 @@
+#include "capture/playback/recording.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <sys/stat.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+
+namespace seamline::capture {
+
+namespace {
+
+void makeFolder(const std::string& path) {
+  if (mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
+    throw Error("cannot create folder '" + path + "': " + std::strerror(errno));
+}
+
+std::string frameName(std::size_t i) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%06zu.png", i);
+  return buf;
+}
+
+void writePng(const std::string& path, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw Error("cannot encode '" + path + "' as PNG");
+  writeFileAtomically(path, [&](std::ostream& o) {
+    o.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  }, true);
+}
+
+std::string intrinsicsYaml(const char* key, const Intrinsics& k) {
+  std::ostringstream s;
+  s.precision(12);
+  s << key << ": {width: " << k.width << ", height: " << k.height << ", fx: " << k.fx << ", fy: " << k.fy
+    << ", cx: " << k.cx << ", cy: " << k.cy << "}\n";
+  return s.str();
+}
+
+Intrinsics readIntrinsics(const YAML::Node& n, const std::string& where) {
+  if (!n || !n.IsMap()) throw Error(where + ": missing intrinsics");
+  try {
+    Intrinsics k{n["width"].as<int>(), n["height"].as<int>(), n["fx"].as<double>(), n["fy"].as<double>(),
+                 n["cx"].as<double>(), n["cy"].as<double>()};
+    if (k.width <= 0 || k.height <= 0 || !(k.fx > 0) || !(k.fy > 0)) throw Error(where + ": impossible intrinsics");
+    return k;
+  } catch (const YAML::Exception& e) {
+    throw Error(where + ": intrinsics need width, height, fx, fy, cx, cy (" + e.msg + ")");
+  }
+}
+
+}  // namespace
+
+Recorder::Recorder(std::string folder) : folder_(std::move(folder)) {
+  makeFolder(folder_);
+  makeFolder(folder_ + "/rgb");
+  makeFolder(folder_ + "/depth");
+}
+
+void Recorder::write(const RgbdFrame& f) {
+  const Intrinsics& d = f.depth_intrinsics;
+  if (count_ == 0) {
+    std::ostringstream s;
+    s.precision(12);
+    s << "# seamline recording v1 (TUM RGB-D style)\n" << intrinsicsYaml("depth", d)
+      << intrinsicsYaml("color", f.color_intrinsics) << "depth_scale: " << f.depth_scale << "  # m per unit\n"
+      << "depth_to_color:  # 4x4, rows\n";
+    const Eigen::Matrix4d m = f.depth_to_color.matrix();
+    for (int r = 0; r < 4; ++r) s << "  - [" << m(r, 0) << ", " << m(r, 1) << ", " << m(r, 2) << ", " << m(r, 3) << "]\n";
+    const std::string text = s.str();
+    writeFileAtomically(folder_ + "/intrinsics.yaml", [&](std::ostream& o) { o << text; });
+  }
+  const std::string name = frameName(count_);
+  cv::Mat depth(d.height, d.width, CV_16UC1, const_cast<std::uint16_t*>(f.depth.data()));
+  writePng(folder_ + "/depth/" + name, depth);
+  if (!f.color.empty()) {
+    const Intrinsics& c = f.color_intrinsics;
+    cv::Mat bgr(c.height, c.width, CV_8UC3);
+    for (int i = 0; i < c.width * c.height; ++i)
+      bgr.at<cv::Vec3b>(i / c.width, i % c.width) = cv::Vec3b(f.color[i].b, f.color[i].g, f.color[i].r);
+    writePng(folder_ + "/rgb/" + name, bgr);
+  }
+  char line[128];
+  std::snprintf(line, sizeof line, "%.6f %s %s\n", f.timestamp_us * 1e-6,
+                f.color.empty() ? "-" : ("rgb/" + name).c_str(), ("depth/" + name).c_str());
+  associations_ += line;
+  ++count_;
+  writeFileAtomically(folder_ + "/associations.txt", [&](std::ostream& o) {
+    o << "# timestamp rgb depth\n" << associations_;
+  });
+}
+
+std::vector<DeviceInfo> PlaybackSource::listDevices() {
+  return {{"DIR", "a recording folder given with --input DIR"}};
+}
+
+void PlaybackSource::open(const std::string& uri) {
+  if (!uri.empty()) folder_ = uri;
+  if (folder_.empty()) throw Error("playback needs a recording folder: --input DIR");
+  const std::string yamlPath = folder_ + "/intrinsics.yaml";
+  YAML::Node y;
+  try {
+    y = YAML::Load(readTextFile(yamlPath));
+  } catch (const YAML::Exception& e) {
+    throw Error("'" + yamlPath + "' is not valid YAML: " + e.msg);
+  }
+  layout_ = RgbdFrame{};
+  layout_.depth_intrinsics = readIntrinsics(y["depth"], yamlPath);
+  layout_.color_intrinsics = y["color"] ? readIntrinsics(y["color"], yamlPath) : layout_.depth_intrinsics;
+  try {
+    layout_.depth_scale = y["depth_scale"].as<double>();
+  } catch (const YAML::Exception&) {
+    throw Error("'" + yamlPath + "' needs depth_scale (metres per depth unit)");
+  }
+  if (!(layout_.depth_scale > 0)) throw Error("'" + yamlPath + "': depth_scale must be greater than 0");
+  if (y["depth_to_color"] && y["depth_to_color"].IsSequence() && y["depth_to_color"].size() == 4) {
+    Eigen::Matrix4d m;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m(r, c) = y["depth_to_color"][r][c].as<double>();
+    layout_.depth_to_color.matrix() = m;
+  }
+  entries_.clear();
+  std::istringstream in(readTextFile(folder_ + "/associations.txt"));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    Entry e;
+    if (!(ls >> e.timestamp >> e.rgb >> e.depth)) throw Error("'" + folder_ + "/associations.txt': bad line '" + line + "'");
+    entries_.push_back(e);
+  }
+  if (entries_.empty()) throw Error("'" + folder_ + "' holds no frames");
+  next_ = 0;
+}
+
+std::vector<VideoMode> PlaybackSource::videoModes() const {
+  return {{layout_.depth_intrinsics.width, layout_.depth_intrinsics.height, 30}};
+}
+
+GrabResult PlaybackSource::grab(RgbdFrame& f) {
+  if (!running_) return {false, "playback is not started"};
+  if (next_ >= entries_.size()) return {false, "end of the recording"};
+  const Entry& e = entries_[next_++];
+  f = layout_;
+  const cv::Mat depth = cv::imread(folder_ + "/" + e.depth, cv::IMREAD_UNCHANGED);
+  const Intrinsics& d = f.depth_intrinsics;
+  if (depth.empty() || depth.type() != CV_16UC1 || depth.cols != d.width || depth.rows != d.height)
+    return {false, "'" + e.depth + "' is missing or not a " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                       " 16-bit PNG"};
+  f.depth.assign(depth.begin<std::uint16_t>(), depth.end<std::uint16_t>());
+  f.color.clear();
+  if (e.rgb != "-") {
+    const cv::Mat bgr = cv::imread(folder_ + "/" + e.rgb, cv::IMREAD_COLOR);
+    const Intrinsics& c = f.color_intrinsics;
+    if (bgr.empty() || bgr.cols != c.width || bgr.rows != c.height)
+      return {false, "'" + e.rgb + "' is missing or not " + std::to_string(c.width) + "x" + std::to_string(c.height)};
+    f.color.resize(static_cast<std::size_t>(c.width) * c.height);
+    for (int i = 0; i < c.width * c.height; ++i) {
+      const cv::Vec3b px = bgr.at<cv::Vec3b>(i / c.width, i % c.width);
+      f.color[i] = Rgb{px[2], px[1], px[0]};
+    }
+  }
+  f.timestamp_us = static_cast<std::uint64_t>(std::llround(e.timestamp * 1e6));
+  return {};
+}
+
+}  // namespace seamline::capture
