@@ -55,6 +55,26 @@ viewpoint:              # the side of each plane that is free space (for concave
   from_file: true       # use the cloud's VIEWPOINT (the sensor origin)
   position: [0.0, 0.0, 0.0]   # m; used when from_file is false (clouds in a world frame)
 
+seam:                   # colour-marked seams (extract-seam): segmentation, ordering, spline
+  color_space: hsv      # hsv | rgb
+  hue: [160, 180]       # OpenCV 8-bit hue 0-179 (180 = 0); min > max wraps around red. The thesis' red
+  sat: [100, 255]       # 0-255 (green: hue [30, 50], sat [80, 255]; blue: hue [110, 120], sat [110, 255])
+  val: [0, 255]         # 0-255; the thesis left value open
+  red: [150, 255]       # per-channel limits, used when color_space is rgb
+  green: [0, 90]
+  blue: [0, 90]
+  clip_distance: 0.0    # m from the sensor; farther points are background (0 = off)
+  min_blob_points: 30   # colour blobs with fewer points are speckle
+  blob_gap_px: 3        # organized clouds: marked pixels this close are one blob (a butt gap splits a stroke)
+  blob: 0               # which blob is the seam: 0 = the largest, 1 = the second, ...
+  voxel_size: 0.002     # m; nodes of the ordering graph
+  link_distance: 0.005  # m; the graph links nodes this close
+  knot_spacing: 0.01    # m of path between spline knots (cubic B-spline)
+  smoothing: 0.0        # penalty on the second differences; 0 = chosen by cross-validation
+  points: 100           # path samples (when step is 0)
+  step: 0.0             # m; sample at a fixed arc-length step instead
+  normal_radius: 0.01   # m; the surface around a path point that gives its normal
+
 sim:                    # the simulator: seamline-cli generate, tests, benchmarks
   sensor: kinect        # kinect | d435 | ideal
   width: 640            # px
@@ -66,4 +86,5 @@ sim:                    # the simulator: seamline-cli generate, tests, benchmark
   table: true           # a table under the part that fills the frame
   flying_pixel_rate: 0.3      # fraction of depth-edge pixels given a mixed depth
   outlier_rate: 0.0005        # fraction of pixels with a random depth
+  marker: red           # marker colour of the marked scenes (butt, usweep): red | green | blue | gold
   seed: 1

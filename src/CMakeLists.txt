@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(edges)
+add_subdirectory(seam)
 add_subdirectory(calib)
 add_subdirectory(capture)
 add_subdirectory(cli)

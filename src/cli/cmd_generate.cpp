@@ -11,9 +11,9 @@ namespace seamline::cli {
 int runGenerate(const std::vector<std::string>& argv) {
   const Args a = parseArgs(argv,
                            {"-o", "--truth", "--config", "--seed", "--sensor", "--distance", "--azimuth",
-                            "--elevation", "--resolution"},
+                            "--elevation", "--resolution", "--marker"},
                            {"--no-table"});
-  if (a.positional.size() != 1) throw UsageError("generate needs exactly one SCENE (tjoint, corner, box, vgroove)");
+  if (a.positional.size() != 1) throw UsageError("generate needs exactly one SCENE (tjoint, corner, box, vgroove, butt, usweep)");
   if (!a.has("-o")) throw UsageError("generate needs -o CLOUD.pcd");
   Config config = loadConfigOption(a.value("--config"));
   SimParams& s = config.sim;
@@ -23,6 +23,7 @@ int runGenerate(const std::vector<std::string>& argv) {
   if (a.has("--azimuth")) s.azimuth_deg = parseNumber("--azimuth", a.value("--azimuth"));
   if (a.has("--elevation")) s.elevation_deg = parseNumber("--elevation", a.value("--elevation"));
   if (a.has("--no-table")) s.table = false;
+  if (a.has("--marker")) s.marker = a.value("--marker");
   if (a.has("--resolution")) {
     const std::string r = a.value("--resolution");
     const auto x = r.find('x');

@@ -15,6 +15,8 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  seamline-cli detect-edges CLOUD [CLOUD...] -o LINES.txt [--config F] [--calibration F] [--json F]\n"
+    "  seamline-cli extract-seam CLOUD -o PATH.txt [--hue LO:HI] [--sat LO:HI] [--val LO:HI] [--points N]\n"
+    "                            [--config F] [--calibration F] [--json F]\n"
     "  seamline-cli calibrate PAIRS.csv -o CALIB.yaml [--scale] [--json F]\n"
     "  seamline-cli capture --backend openni2|realsense|sim|playback [--device URI] [--input DIR] [--frames N]\n"
     "                       [--merge median|concat] [--record DIR] [--clip M] [--config F] -o CLOUD.pcd\n"
@@ -47,10 +49,7 @@ int main(int argc, char** argv) {
     if (command == "generate") return seamline::cli::runGenerate(args);
     if (command == "calibrate") return seamline::cli::runCalibrate(args);
     if (command == "capture") return seamline::cli::runCapture(args);
-    if (command == "extract-seam") {
-      std::cerr << "seamline-cli: '" << command << "' is not available in this version yet\n";
-      return 1;
-    }
+    if (command == "extract-seam") return seamline::cli::runExtractSeam(args);
     throw seamline::cli::UsageError("unknown command '" + command + "'");
   } catch (const seamline::cli::UsageError& e) {
     std::cerr << "seamline-cli: " << e.what() << "\n" << kUsage;

@@ -62,6 +62,11 @@ Range toRange(const std::string& key, const YAML::Node& n) {
   return Range{toDouble(key, n[0]), toDouble(key, n[1])};
 }
 
+IntRange toIntRange(const std::string& key, const YAML::Node& n) {
+  if (!n.IsSequence() || n.size() != 2) typeError(key, "a list of two whole numbers [min, max]", n);
+  return IntRange{static_cast<int>(toInt(key, n[0])), static_cast<int>(toInt(key, n[1]))};
+}
+
 Eigen::Vector3d toVector3(const std::string& key, const YAML::Node& n) {
   if (!n.IsSequence() || n.size() != 3) typeError(key, "a list of three numbers [x, y, z]", n);
   return {toDouble(key, n[0]), toDouble(key, n[1]), toDouble(key, n[2])};
@@ -121,6 +126,25 @@ std::map<std::string, Setter> makeSetters() {
   SL_BIND("sim.table", sim.table, toBool);
   SL_BIND("sim.flying_pixel_rate", sim.flying_pixel_rate, toDouble);
   SL_BIND("sim.outlier_rate", sim.outlier_rate, toDouble);
+  SL_BIND("sim.marker", sim.marker, toString);
+  SL_BIND("seam.color_space", seam.color_space, toString);
+  SL_BIND("seam.hue", seam.hue, toIntRange);
+  SL_BIND("seam.sat", seam.sat, toIntRange);
+  SL_BIND("seam.val", seam.val, toIntRange);
+  SL_BIND("seam.red", seam.red, toIntRange);
+  SL_BIND("seam.green", seam.green, toIntRange);
+  SL_BIND("seam.blue", seam.blue, toIntRange);
+  SL_BIND("seam.clip_distance", seam.clip_distance, toDouble);
+  SL_BIND_CAST("seam.min_blob_points", seam.min_blob_points, toInt, int);
+  SL_BIND_CAST("seam.blob_gap_px", seam.blob_gap_px, toInt, int);
+  SL_BIND_CAST("seam.blob", seam.blob, toInt, int);
+  SL_BIND("seam.voxel_size", seam.voxel_size, toDouble);
+  SL_BIND("seam.link_distance", seam.link_distance, toDouble);
+  SL_BIND("seam.knot_spacing", seam.knot_spacing, toDouble);
+  SL_BIND("seam.smoothing", seam.smoothing, toDouble);
+  SL_BIND_CAST("seam.points", seam.points, toInt, int);
+  SL_BIND("seam.step", seam.step, toDouble);
+  SL_BIND("seam.normal_radius", seam.normal_radius, toDouble);
   SL_BIND_CAST("sim.seed", sim.seed, toInt, std::uint64_t);
 #undef SL_BIND
 #undef SL_BIND_CAST
@@ -165,6 +189,32 @@ Config loadConfigFile(const std::string& path, Config base, std::vector<std::str
   return parseConfigText(readTextFile(path), path, std::move(base), warnings);
 }
 
+void validateSeamParams(const SeamParams& s) {
+  auto limits = [](const char* key, const IntRange& r, int hi, bool wraps) {
+    if (r.min < 0 || r.max < 0 || r.min > hi || r.max > hi)
+      throw Error(std::string("seam limits '") + key + "' must be within 0-" + std::to_string(hi) + ", got " +
+                  std::to_string(r.min) + ":" + std::to_string(r.max));
+    if (!wraps && r.min > r.max)
+      throw Error(std::string("seam limits '") + key + "' are inverted (" + std::to_string(r.min) + ":" +
+                  std::to_string(r.max) + "); only hue may wrap around red");
+  };
+  limits("hue", s.hue, 180, true);
+  limits("sat", s.sat, 255, false);
+  limits("val", s.val, 255, false);
+  limits("red", s.red, 255, false);
+  limits("green", s.green, 255, false);
+  limits("blue", s.blue, 255, false);
+  if (s.color_space != "hsv" && s.color_space != "rgb")
+    throw Error("config key 'seam.color_space' must be hsv or rgb; got '" + s.color_space + "'");
+  if (s.clip_distance < 0) throw Error("config key 'seam.clip_distance' must be 0 (off) or more");
+  if (!(s.voxel_size > 0) || !(s.link_distance > 0) || !(s.knot_spacing > 0) || !(s.normal_radius > 0))
+    throw Error("config keys seam.voxel_size, link_distance, knot_spacing and normal_radius must be greater than 0");
+  if (s.points < 2 || s.points > 100000) throw Error("config key 'seam.points' must be 2 to 100000");
+  if (s.blob_gap_px < 1 || s.blob_gap_px > 50) throw Error("config key 'seam.blob_gap_px' must be 1 to 50");
+  if (s.step < 0 || s.smoothing < 0 || s.blob < 0 || s.min_blob_points < 1)
+    throw Error("config keys seam.step, smoothing and blob must not be negative, min_blob_points at least 1");
+}
+
 void validateConfig(const Config& c) {
   auto range = [](const char* key, const Range& r) {
     if (!(r.min <= r.max))
@@ -198,12 +248,15 @@ void validateConfig(const Config& c) {
   positive("lines.min_length", e.lines.min_length);
   positive("lines.max_gap", e.lines.max_gap);
   positive("corners.max_distance", e.corners.max_distance);
+  validateSeamParams(c.seam);
   const auto& s = c.sim;
   if (s.sensor != "kinect" && s.sensor != "d435" && s.sensor != "ideal")
     throw Error("config key 'sim.sensor' must be kinect, d435 or ideal; got '" + s.sensor + "'");
   if (s.width < 16 || s.height < 16 || s.width > 8192 || s.height > 8192)
     throw Error("config keys 'sim.width' and 'sim.height' must be 16 to 8192 pixels");
   positive("sim.distance", s.distance);
+  if (s.marker != "red" && s.marker != "green" && s.marker != "blue" && s.marker != "gold")
+    throw Error("config key 'sim.marker' must be red, green, blue or gold; got '" + s.marker + "'");
   if (s.focal_px < 0) throw Error("config key 'sim.focal_px' must be 0 (sensor default) or more");
 }
 

@@ -95,6 +95,31 @@ struct EdgeConfig {
   ViewpointParams viewpoint;
 };
 
+// Colour-marked seams (method B): a marker line segmented by colour, ordered and
+// fitted with a smoothing spline.
+struct IntRange {
+  int min = 0, max = 255;
+};
+
+struct SeamParams {
+  std::string color_space = "hsv";  // hsv | rgb
+  IntRange hue{160, 180};           // OpenCV 8-bit H 0-179 (180 = 0); min > max wraps around red
+  IntRange sat{100, 255};           // 0-255
+  IntRange val{0, 255};             // 0-255
+  IntRange red{150, 255}, green{0, 90}, blue{0, 90};  // per-channel limits when color_space is rgb
+  double clip_distance = 0.0;       // m from the sensor origin; 0 = no clip (the thesis: 0.29 m, 0.49 m)
+  int min_blob_points = 30;         // smaller colour blobs are speckle
+  int blob_gap_px = 3;              // organized clouds: marked pixels this close are one blob (a butt gap splits a stroke)
+  int blob = 0;                     // which blob to keep: 0 = the largest, 1 = the second, ...
+  double voxel_size = 0.002;        // m; the ordering graph's nodes
+  double link_distance = 0.005;     // m; graph edges between nodes this close
+  double knot_spacing = 0.01;       // m of path between spline knots
+  double smoothing = 0.0;           // penalty weight; 0 = chosen from the data by generalised cross-validation
+  int points = 100;                 // samples of the path; used when step is 0
+  double step = 0.0;                // m; sample at this arc-length step instead
+  double normal_radius = 0.01;      // m; unmarked surface around a point that gives its normal
+};
+
 // The simulator (seamline-cli generate and the tests).
 struct SimParams {
   std::string sensor = "kinect";  // kinect | d435 | ideal (no noise)
@@ -107,12 +132,14 @@ struct SimParams {
   bool table = true;              // a table under the part that fills the frame
   double flying_pixel_rate = 0.3; // fraction of depth-edge pixels given a mixed depth
   double outlier_rate = 0.0005;   // fraction of pixels with a random depth
+  std::string marker = "red";     // marker colour of the marked scenes: red | green | blue | gold
   std::uint64_t seed = 1;
 };
 
 struct Config {
   EdgeConfig edges;
   SimParams sim;
+  SeamParams seam;
 };
 
 // Loads `path` over `base`. Unknown keys add a warning; a wrong type or an
@@ -122,5 +149,6 @@ Config parseConfigText(const std::string& text, const std::string& name, Config 
                        std::vector<std::string>* warnings);
 // Throws Error when values are inconsistent (inverted limits, non-positive sizes).
 void validateConfig(const Config& config);
+void validateSeamParams(const SeamParams& seam);
 
 }  // namespace seamline

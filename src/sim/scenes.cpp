@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/errors.h"
 
 namespace seamline::sim {
@@ -114,16 +116,75 @@ Scene vGroove(bool table) {
   return s;
 }
 
+const Rgb kDarkSteel{48, 50, 55};
+
+// A 200 mm straight butt joint of two 8 mm plates, tilted 3 deg about the seam's
+// normal direction, the marker drawn along the joint.
+Scene buttJoint(bool table, const Rgb& marker) {
+  Scene s;
+  s.name = "butt";
+  const double tilt = 3.0 * M_PI / 180.0;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(tilt, V::UnitX()).toRotationMatrix();
+  const double t = 0.008;
+  for (double side : {-1.0, 1.0}) {
+    ConvexSolid plate = makeBox(side < 0 ? "left plate" : "right plate", R * V(side * 0.0505, 0, t / 2),
+                                V(0.05, 0.13, t / 2), R);
+    plate.albedo = kDarkSteel;
+    s.solids.push_back(plate);
+  }
+  Marker m;
+  m.albedo = marker;
+  m.up = R * V::UnitZ();
+  for (double y = -0.1; y <= 0.1 + 1e-9; y += 0.0005) m.centreline.push_back(R * V(0, y, t));
+  s.markers.push_back(m);
+  (void)table;
+  s.target = R * V(0, 0, t);
+  s.base_azimuth_deg = 0;
+  return s;
+}
+
+// A U-shaped marker on a flat plate: two 120 mm legs 60 mm apart and a half
+// circle; a path that turns back on itself.
+Scene uSweep(bool table, const Rgb& marker) {
+  Scene s;
+  s.name = "usweep";
+  const double t = 0.008;
+  ConvexSolid plate = makeAlignedBox("plate", {-0.12, -0.12, 0}, {0.12, 0.12, t});
+  plate.albedo = kDarkSteel;
+  s.solids.push_back(plate);
+  Marker m;
+  m.albedo = marker;
+  const double r = 0.03, leg = 0.12, y0 = -0.06;
+  for (double y = y0 + leg; y >= y0; y -= 0.0005) m.centreline.push_back(V(-r, y, t));
+  for (double a = M_PI; a <= 2 * M_PI + 1e-9; a += 0.0005 / r) m.centreline.push_back(V(r * std::cos(a), y0 + r * std::sin(a), t));
+  for (double y = y0; y <= y0 + leg + 1e-9; y += 0.0005) m.centreline.push_back(V(r, y, t));
+  s.markers.push_back(m);
+  (void)table;
+  s.target = V(0, 0, t);
+  s.base_azimuth_deg = -90;
+  return s;
+}
+
 }  // namespace
 
-std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove"}; }
+Rgb markerAlbedo(const std::string& colour) {
+  if (colour == "red") return Rgb{205, 30, 40};
+  if (colour == "green") return Rgb{120, 190, 40};  // the thesis' green: hue 30-50 (OpenCV)
+  if (colour == "blue") return Rgb{35, 55, 205};
+  if (colour == "gold") return Rgb{212, 170, 55};
+  throw Error("unknown marker colour '" + colour + "'; use red, green, blue or gold");
+}
 
-Scene makeScene(const std::string& name, bool with_table) {
+std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove", "butt", "usweep"}; }
+
+Scene makeScene(const std::string& name, bool with_table, const std::string& marker) {
   Scene s;
   if (name == "tjoint") s = tJoint(with_table);
   else if (name == "corner") s = insideCorner(with_table);
   else if (name == "box") s = boxPart(with_table);
   else if (name == "vgroove") s = vGroove(with_table);
+  else if (name == "butt") s = buttJoint(with_table, markerAlbedo(marker));
+  else if (name == "usweep") s = uSweep(with_table, markerAlbedo(marker));
   else {
     std::string list;
     for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;

@@ -19,9 +19,21 @@ struct TrueEdge {
   bool seam = true;  // a weld seam of the part (false: the part resting on the table)
 };
 
+// A seam drawn on the part with a marker: every surface point within width/2 of
+// the centreline (a dense polyline on the surface) takes the marker's colour.
+struct Marker {
+  std::vector<Eigen::Vector3d> centreline;
+  double width = 0.005;  // m
+  // The direction the pen is drawn from: faces turned away from it (the walls of
+  // a butt gap) take no ink.
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  Rgb albedo{200, 30, 35};
+};
+
 struct Scene {
   std::string name;
   std::vector<ConvexSolid> solids;
+  std::vector<Marker> markers;
   std::vector<TrueEdge> edges;
   std::vector<Eigen::Vector3d> corners;  // where three faces meet in an inside corner
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // where the camera looks
@@ -30,7 +42,10 @@ struct Scene {
 
 // Names accepted by makeScene and `seamline-cli generate`.
 std::vector<std::string> sceneNames();
-// Throws Error for an unknown name.
-Scene makeScene(const std::string& name, bool with_table);
+// Throws Error for an unknown name. `marker` colours the marked scenes
+// (butt, usweep): red, green, blue or gold.
+Scene makeScene(const std::string& name, bool with_table, const std::string& marker = "red");
+// The marker colours of the thesis on dark steel, and the steel itself.
+Rgb markerAlbedo(const std::string& colour);
 
 }  // namespace seamline::sim

@@ -1,5 +1,6 @@
 #include "sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -35,6 +36,19 @@ bool sees(const Scene& scene, const Camera& cam, const Eigen::Vector3d& q, const
   RayHit hit;
   if (!intersectAll(scene.solids, cam.eye, d / dist, hit)) return false;
   return hit.t >= dist - 0.001;
+}
+
+// Distance from q to the marker's centreline under half its width.
+bool onMarker(const Marker& m, const Eigen::Vector3d& q) {
+  const double r2 = 0.25 * m.width * m.width;
+  for (std::size_t i = 1; i < m.centreline.size(); ++i) {
+    const Eigen::Vector3d& a = m.centreline[i - 1];
+    if ((q - a).squaredNorm() > (r2 + 1e-4)) continue;  // segments are 0.5 mm: a cheap reject
+    const Eigen::Vector3d ab = m.centreline[i] - a;
+    const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    if ((a + t * ab - q).squaredNorm() <= r2) return true;
+  }
+  return false;
 }
 
 TruthEdge truthOf(const Scene& scene, const Camera& cam, const TrueEdge& e) {
@@ -103,7 +117,7 @@ Camera makeCamera(const SimParams& p, const Scene& scene) {
 }
 
 SimOutput simulate(const std::string& scene_name, const SimParams& params) {
-  const Scene scene = makeScene(scene_name, params.table);
+  const Scene scene = makeScene(scene_name, params.table, params.marker);
   const SensorModel model = makeSensorModel(params.sensor);
   SimOutput out;
   out.camera = makeCamera(params, scene);
@@ -125,7 +139,12 @@ SimOutput simulate(const std::string& scene_name, const SimParams& params) {
       if (cosi < kMinIncidenceCos) continue;
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
       depth[i] = hit.t;  // rc.z == 1, so t is the depth
-      const Rgb a = scene.solids[hit.solid].albedo;
+      Rgb a = scene.solids[hit.solid].albedo;
+      if (!scene.markers.empty()) {
+        const Eigen::Vector3d q = cam.eye + hit.t * rw;
+        for (const Marker& m : scene.markers)
+          if (hit.normal.dot(m.up) > 0.5 && onMarker(m, q)) a = m.albedo;
+      }
       const double shade = 0.3 + 0.7 * cosi;
       colour[i] = Rgb{static_cast<std::uint8_t>(a.r * shade), static_cast<std::uint8_t>(a.g * shade),
                       static_cast<std::uint8_t>(a.b * shade)};
@@ -187,6 +206,11 @@ SimOutput simulate(const std::string& scene_name, const SimParams& params) {
     tc.visible = projects(cam, tc.point);
     out.truth.corners.push_back(tc);
   }
+  for (const Marker& m : scene.markers) {
+    std::vector<Eigen::Vector3d> path;
+    for (const auto& p : m.centreline) path.push_back(cam.toCamera(p));
+    out.truth.paths.push_back(path);
+  }
   return out;
 }
 
@@ -207,6 +231,11 @@ void writeTruthFile(const Truth& truth, const std::string& path) {
                   c.visible ? 1 : 0);
     s << buf;
   }
+  for (std::size_t k = 0; k < truth.paths.size(); ++k)
+    for (const auto& p : truth.paths[k]) {
+      std::snprintf(buf, sizeof buf, "path %zu %.6f %.6f %.6f\n", k, p.x(), p.y(), p.z());
+      s << buf;
+    }
   const std::string text = s.str();
   writeFileAtomically(path, [&](std::ostream& o) { o << text; });
 }
@@ -241,6 +270,13 @@ Truth readTruthFile(const std::string& path) {
       e.full_p0 = e.p0;
       e.full_p1 = e.p1;
       t.edges.push_back(e);
+    } else if (kind == "path") {
+      std::size_t k = 0;
+      Eigen::Vector3d p;
+      ls >> k >> p.x() >> p.y() >> p.z();
+      if (!ls || k > 1000) throw Error("'" + path + "': bad path row: " + line);
+      if (t.paths.size() <= k) t.paths.resize(k + 1);
+      t.paths[k].push_back(p);
     } else if (kind == "corner") {
       TruthCorner c;
       int vis = 0;

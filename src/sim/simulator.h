@@ -41,6 +41,7 @@ struct Truth {
   std::string scene;
   std::vector<TruthEdge> edges;
   std::vector<TruthCorner> corners;
+  std::vector<std::vector<Eigen::Vector3d>> paths;  // marker centrelines, sensor frame
 };
 
 struct SimOutput {
@@ -53,7 +54,8 @@ Camera makeCamera(const SimParams& params, const Scene& scene);
 SimOutput simulate(const std::string& scene_name, const SimParams& params);
 
 // The truth file: "# seamline truth v1", then rows
-// "edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction" and "corner x y z visible".
+// "edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction", "corner x y z visible"
+// and "path K x y z" (point of marker centreline K, every 0.5 mm).
 void writeTruthFile(const Truth& truth, const std::string& path);
 Truth readTruthFile(const std::string& path);
 

@@ -10,3 +10,6 @@ add_executable(accuracy_report accuracy_report.cpp)
 target_include_directories(accuracy_report PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(accuracy_report PRIVATE seamline_test_support seamline_edges seamline_sim seamline_core
                       seamline_warnings)
+
+add_executable(bench_seam bench_seam.cpp)
+target_link_libraries(bench_seam PRIVATE seamline_seam seamline_sim seamline_core seamline_warnings)

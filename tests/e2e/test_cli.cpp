@@ -274,6 +274,46 @@ TEST_F(Cli, CaptureBadInput) {
   EXPECT_EQ(slurp(out), "precious\n");
 }
 
+TEST_F(Cli, ExtractSeamWritesThePathAndReport) {
+  CliRun r = cli("generate butt --sensor d435 --distance 0.3 --elevation 70 --marker blue -o " + dir() + "/butt.pcd");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = cli("extract-seam " + dir() + "/butt.pcd --hue 110:120 --sat 110:255 --points 50 -o " + dir() +
+          "/butt.path --json " + dir() + "/butt.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string path = slurp(dir() + "/butt.path");
+  EXPECT_EQ(path.rfind("# seamline path v1\n# frame: sensor\n", 0), 0u);
+  int rows = 0;
+  for (std::size_t at = path.find('\n'); at != std::string::npos; at = path.find('\n', at + 1)) ++rows;
+  EXPECT_EQ(rows, 3 + 50);
+  const auto j = nlohmann::json::parse(slurp(dir() + "/butt.json"));
+  for (const char* key : {"counts", "spline", "residual_rms", "points", "timings_ms"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["timings_ms"].contains("total"));
+  write(dir() + "/shift.yaml", "rotation:\n  - [1, 0, 0]\n  - [0, 1, 0]\n  - [0, 0, 1]\ntranslation: [1, 2, 3]\n");
+  r = cli("extract-seam " + dir() + "/butt.pcd --hue 110:120 --sat 110:255 -o " + dir() + "/robot.path --calibration " +
+          dir() + "/shift.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(dir() + "/robot.path").find("# frame: robot"), std::string::npos);
+}
+
+TEST_F(Cli, ExtractSeamBadInput) {
+  const std::string out = guardedOutput();
+  CliRun r = cli("extract-seam " + dir() + "/tj.pcd --hue 110:120 -o " + out);  // the T joint is grey steel
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("marker's colour"), std::string::npos) << r.err;
+  write(dir() + "/nocolour.xyz", "0 0 1\n0.1 0 1\n0 0.1 1\n");
+  r = cli("extract-seam " + dir() + "/nocolour.xyz -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no colour field"), std::string::npos) << r.err;
+  r = cli("extract-seam " + dir() + "/tj.pcd --sat 200:100 -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("inverted"), std::string::npos) << r.err;
+  r = cli("extract-seam " + dir() + "/tj.pcd --hue 0:400 -o " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(cli("extract-seam " + dir() + "/tj.pcd --hue red -o " + out).code, 2);
+  EXPECT_EQ(cli("extract-seam " + dir() + "/tj.pcd").code, 2);
+  EXPECT_EQ(slurp(out), "precious\n");
+}
+
 TEST_F(Cli, UnknownConfigKeyWarnsButRuns) {
   write(dir() + "/warn.yaml", "planes:\n  voxel_size: 0.005\n  flavour: 3\n");
   const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/w.lines --config " + dir() + "/warn.yaml");

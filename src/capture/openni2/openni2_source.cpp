@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <mutex>
+#include <thread>
 
 #include <OpenNI.h>
 
@@ -41,14 +43,22 @@ struct OpenNI2Source::Impl {
   openni::Device device;
   openni::VideoStream depth, color;
   bool hasColor = false, open = false, started = false;
+  bool streaming = false;   // the driver's streams run (from the first start to the destructor)
   bool registered = false;  // the device aligns depth to colour itself
 };
 
 OpenNI2Source::OpenNI2Source() : impl_(std::make_unique<Impl>()) {}
 
 OpenNI2Source::~OpenNI2Source() {
-  // Streams and device closed in this order, always (see the class comment).
-  stop();
+  // Streams stopped, destroyed and the device closed in this order, always.
+  if (impl_->streaming) {
+    impl_->depth.stop();
+    if (impl_->hasColor) impl_->color.stop();
+    // stop() does not join the driver's frame threads (seen with the Dummy
+    // driver: its thread sleeps a frame, then touches the stream); destroying the
+    // stream under it crashes. Three frame periods let it notice and end.
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   if (impl_->open) {
     impl_->depth.destroy();
     if (impl_->hasColor) impl_->color.destroy();
@@ -101,16 +111,19 @@ std::vector<VideoMode> OpenNI2Source::videoModes() const {
 void OpenNI2Source::start() {
   if (!impl_->open) throw Error("open an OpenNI2 device before starting it");
   if (impl_->started) return;
-  if (impl_->depth.start() != openni::STATUS_OK)
-    throw Error("the depth stream did not start: " + std::string(openni::OpenNI::getExtendedError()));
-  if (impl_->hasColor && impl_->color.start() != openni::STATUS_OK) impl_->hasColor = false;
+  if (!impl_->streaming) {
+    if (impl_->depth.start() != openni::STATUS_OK)
+      throw Error("the depth stream did not start: " + std::string(openni::OpenNI::getExtendedError()));
+    if (impl_->hasColor && impl_->color.start() != openni::STATUS_OK) impl_->hasColor = false;
+    impl_->streaming = true;
+  }
   impl_->started = true;
 }
 
 void OpenNI2Source::stop() {
-  if (!impl_->started) return;
-  impl_->depth.stop();
-  if (impl_->hasColor) impl_->color.stop();
+  // A pause: the driver's streams keep running until the destructor. Restarting
+  // a stream crashes Debian's OpenNI2 Dummy driver (its old frame thread outlives
+  // the stream), and a live preview resumes faster this way.
   impl_->started = false;
 }
 

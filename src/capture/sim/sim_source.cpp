@@ -16,7 +16,9 @@ std::vector<DeviceInfo> SimSource::listDevices() {
 void SimSource::open(const std::string& uri) {
   const std::string scene = uri.empty() ? "tjoint" : uri;
   sim::makeScene(scene, params_.table);  // throws Error for an unknown scene
-  validateConfig(Config{EdgeConfig{}, params_});
+  Config c;
+  c.sim = params_;
+  validateConfig(c);
   scene_ = scene;
   frame_ = 0;
 }

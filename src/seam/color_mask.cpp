@@ -1,0 +1,127 @@
+#include "seam/color_mask.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "core/errors.h"
+
+namespace seamline::seam {
+
+void rgbToHsv(const Rgb& c, int& h, int& s, int& v) {
+  const int r = c.r, g = c.g, b = c.b;
+  const int mx = std::max({r, g, b}), mn = std::min({r, g, b});
+  v = mx;
+  s = mx == 0 ? 0 : static_cast<int>(std::lround(255.0 * (mx - mn) / mx));
+  if (mx == mn) {
+    h = 0;
+    return;
+  }
+  double hd;
+  if (mx == r) hd = 60.0 * (g - b) / (mx - mn);
+  else if (mx == g) hd = 120.0 + 60.0 * (b - r) / (mx - mn);
+  else hd = 240.0 + 60.0 * (r - g) / (mx - mn);
+  if (hd < 0) hd += 360.0;
+  h = static_cast<int>(std::lround(hd / 2.0)) % 180;
+}
+
+bool colourMatches(const Rgb& c, const SeamParams& p) {
+  if (p.color_space == "rgb")
+    return c.r >= p.red.min && c.r <= p.red.max && c.g >= p.green.min && c.g <= p.green.max && c.b >= p.blue.min &&
+           c.b <= p.blue.max;
+  // Value and saturation first, in integers: most pixels (dark steel) stop here.
+  const int mx = std::max({int(c.r), int(c.g), int(c.b)}), mn = std::min({int(c.r), int(c.g), int(c.b)});
+  if (mx < p.val.min || mx > p.val.max) return false;
+  const int span = (mx - mn) * 255;  // saturation * max, as rgbToHsv rounds it
+  if (2 * span < (2 * p.sat.min - 1) * mx || 2 * span > (2 * p.sat.max + 1) * mx) return false;
+  int h, s, v;
+  rgbToHsv(c, h, s, v);
+  if (s < p.sat.min || s > p.sat.max) return false;
+  // 180 is 0 again: the thesis' red row is 160-180.
+  const int lo = p.hue.min % 180, hi = p.hue.max;
+  if (p.hue.min <= p.hue.max) return (h >= p.hue.min && h <= hi) || (hi >= 180 && h <= hi - 180);
+  return h >= lo || h <= hi;  // wraps around red
+}
+
+std::vector<std::uint8_t> colourMask(const PointCloud& cloud, const SeamParams& p) {
+  if (!cloud.hasColor()) throw Error("the cloud has no colour field: colour-marked seams need an RGB-D capture");
+  std::vector<std::uint8_t> mask(cloud.size(), 0);
+  const double clip2 = p.clip_distance * p.clip_distance;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3f& q = cloud.points[i];
+    if (!isFinite(q)) continue;
+    if (p.clip_distance > 0 && (q - cloud.sensor_origin).squaredNorm() > clip2) continue;
+    mask[i] = colourMatches(cloud.colors[i], p) ? 1 : 0;
+  }
+  return mask;
+}
+
+std::vector<std::uint32_t> keepBlob(const PointCloud& cloud, const std::vector<std::uint8_t>& mask,
+                                    const SeamParams& p, std::size_t* blobs_found) {
+  const std::size_t n = cloud.size();
+  std::vector<std::int32_t> label(n, -1);
+  std::vector<std::vector<std::uint32_t>> blobs;
+  std::vector<std::uint32_t> stack;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+  const double cell = p.link_distance;
+  auto key = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
+    const auto f = [&](float x, int d) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / cell)) + d + (1 << 20)); };
+    return (f(q.x(), dx) << 42) | (f(q.y(), dy) << 21) | f(q.z(), dz);
+  };
+  if (!cloud.isOrganized())
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (mask[i]) cells[key(cloud.points[i], 0, 0, 0)].push_back(i);
+  const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
+  for (std::uint32_t seed = 0; seed < n; ++seed) {
+    if (!mask[seed] || label[seed] >= 0) continue;
+    const auto id = static_cast<std::int32_t>(blobs.size());
+    blobs.emplace_back();
+    stack.assign(1, seed);
+    label[seed] = id;
+    while (!stack.empty()) {
+      const std::uint32_t i = stack.back();
+      stack.pop_back();
+      blobs.back().push_back(i);
+      auto visit = [&](std::uint32_t j) {
+        if (mask[j] && label[j] < 0) {
+          label[j] = id;
+          stack.push_back(j);
+        }
+      };
+      if (cloud.isOrganized()) {
+        const int u = static_cast<int>(i % cloud.width), v = static_cast<int>(i / cloud.width);
+        const int g = p.blob_gap_px;
+        for (int dv = -g; dv <= g; ++dv)
+          for (int du = -g; du <= g; ++du) {
+            const int uu = u + du, vv = v + dv;
+            if ((du || dv) && uu >= 0 && vv >= 0 && uu < W && vv < H) visit(static_cast<std::uint32_t>(vv * W + uu));
+          }
+      } else {
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              const auto it = cells.find(key(cloud.points[i], dx, dy, dz));
+              if (it == cells.end()) continue;
+              for (std::uint32_t j : it->second)
+                if ((cloud.points[j] - cloud.points[i]).norm() <= cell) visit(j);
+            }
+      }
+    }
+  }
+  std::vector<std::vector<std::uint32_t>*> big;
+  for (auto& b : blobs)
+    if (static_cast<int>(b.size()) >= p.min_blob_points) big.push_back(&b);
+  std::stable_sort(big.begin(), big.end(), [](auto* a, auto* b) { return a->size() > b->size(); });
+  if (blobs_found) *blobs_found = big.size();
+  if (big.empty())
+    throw Error("no colour blob of at least " + std::to_string(p.min_blob_points) +
+                " points: check the marker's colour limits (--hue, --sat, --val) and the clipping distance");
+  if (p.blob >= static_cast<int>(big.size()))
+    throw Error("seam.blob is " + std::to_string(p.blob) + " but only " + std::to_string(big.size()) +
+                " colour blob(s) were found");
+  std::vector<std::uint32_t> kept = *big[p.blob];
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+}  // namespace seamline::seam

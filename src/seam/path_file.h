@@ -1,0 +1,18 @@
+#pragma once
+// The path file v1 (docs/file-formats.md) and the --json report of extract-seam.
+#include <string>
+
+#include "core/types.h"
+#include "seam/seam_pipeline.h"
+
+namespace seamline::seam {
+
+// "# seamline path v1", "# frame: ...", rows "x y z tx ty tz nx ny nz".
+std::string formatPathFile(const std::vector<PathPoint>& path, const SimilarityTransform* robot);
+void writePathFile(const std::vector<PathPoint>& path, const SimilarityTransform* robot, const std::string& file);
+std::vector<PathPoint> readPathFile(const std::string& file);
+
+std::string seamReportJson(const SeamResult& result, const SimilarityTransform* robot,
+                           const std::vector<std::pair<std::string, double>>& extra_timings);
+
+}  // namespace seamline::seam

@@ -1,0 +1,142 @@
+#include "seam/path_ordering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+#include "core/errors.h"
+
+namespace seamline::seam {
+
+namespace {
+
+std::uint64_t cellKey(const Eigen::Vector3d& q, double size, int dx = 0, int dy = 0, int dz = 0) {
+  auto f = [&](double x, int d) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / size)) + d + (1 << 20));
+  };
+  return (f(q.x(), dx) << 42) | (f(q.y(), dy) << 21) | f(q.z(), dz);
+}
+
+// Distances from `source` and each node's predecessor on its shortest path.
+void dijkstra(const std::vector<std::vector<std::pair<int, double>>>& graph, int source, std::vector<double>& dist,
+              std::vector<int>& prev) {
+  dist.assign(graph.size(), std::numeric_limits<double>::infinity());
+  prev.assign(graph.size(), -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  dist[source] = 0;
+  queue.push({0, source});
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > dist[u]) continue;
+    for (const auto& [v, w] : graph[u])
+      if (d + w < dist[v]) {
+        dist[v] = d + w;
+        prev[v] = u;
+        queue.push({dist[v], v});
+      }
+  }
+}
+
+int farthest(const std::vector<double>& dist) {
+  int best = 0;
+  for (std::size_t i = 0; i < dist.size(); ++i)
+    if (std::isfinite(dist[i]) && dist[i] > dist[best]) best = static_cast<int>(i);
+  return best;
+}
+
+}  // namespace
+
+OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, const SeamParams& p) {
+  // Nodes: voxel centroids.
+  std::unordered_map<std::uint64_t, int> voxelOf;
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<int> count;
+  for (std::uint32_t i : indices) {
+    const Eigen::Vector3d q = cloud.points[i].cast<double>();
+    const auto [it, fresh] = voxelOf.emplace(cellKey(q, p.voxel_size), static_cast<int>(sum.size()));
+    if (fresh) {
+      sum.emplace_back(Eigen::Vector3d::Zero());
+      count.push_back(0);
+    }
+    sum[it->second] += q;
+    ++count[it->second];
+  }
+  const int N = static_cast<int>(sum.size());
+  if (N < 3) throw Error("too few marked points for a path: " + std::to_string(indices.size()) + " points in " +
+                         std::to_string(N) + " voxel(s)");
+  std::vector<Eigen::Vector3d> nodes(N);
+  for (int k = 0; k < N; ++k) nodes[k] = sum[k] / count[k];
+  // Edges between nodes within link_distance (a grid of that size finds them).
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
+  for (int k = 0; k < N; ++k) grid[cellKey(nodes[k], p.link_distance)].push_back(k);
+  std::vector<std::vector<std::pair<int, double>>> graph(N);
+  for (int k = 0; k < N; ++k)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find(cellKey(nodes[k], p.link_distance, dx, dy, dz));
+          if (it == grid.end()) continue;
+          for (int j : it->second) {
+            const double d = (nodes[j] - nodes[k]).norm();
+            if (j != k && d <= p.link_distance) graph[k].push_back({j, d});
+          }
+        }
+  // Two sweeps: the farthest node from anywhere is one end, the farthest from it the other.
+  std::vector<double> dist;
+  std::vector<int> prev;
+  dijkstra(graph, 0, dist, prev);
+  const int a = farthest(dist);
+  dijkstra(graph, a, dist, prev);
+  const int b = farthest(dist);
+  OrderedPoints out;
+  for (int v = b; v >= 0; v = prev[v]) out.backbone.push_back(nodes[v]);
+  std::reverse(out.backbone.begin(), out.backbone.end());
+  if (out.backbone.size() < 3) throw Error("the marked points do not form a path (its longest stretch has " +
+                                           std::to_string(out.backbone.size()) + " nodes)");
+  std::vector<double> cum(out.backbone.size(), 0);
+  for (std::size_t k = 1; k < out.backbone.size(); ++k)
+    cum[k] = cum[k - 1] + (out.backbone[k] - out.backbone[k - 1]).norm();
+  out.length = cum.back();
+
+  // Each point onto its nearest backbone segment (a grid over the segments' ends).
+  std::unordered_map<std::uint64_t, std::vector<int>> segGrid;
+  const double cell = std::max(p.link_distance, 2 * p.voxel_size);
+  for (std::size_t k = 0; k + 1 < out.backbone.size(); ++k)
+    segGrid[cellKey(out.backbone[k], cell)].push_back(static_cast<int>(k));
+  std::vector<std::pair<double, Eigen::Vector3d>> projected;
+  projected.reserve(indices.size());
+  for (std::uint32_t i : indices) {
+    const Eigen::Vector3d q = cloud.points[i].cast<double>();
+    double best = std::numeric_limits<double>::infinity(), bestArc = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = segGrid.find(cellKey(q, cell, dx, dy, dz));
+          if (it == segGrid.end()) continue;
+          for (int k : it->second) {
+            const Eigen::Vector3d& s0 = out.backbone[k];
+            const Eigen::Vector3d seg = out.backbone[k + 1] - s0;
+            const double t = std::clamp((q - s0).dot(seg) / std::max(1e-18, seg.squaredNorm()), 0.0, 1.0);
+            const double d = (s0 + t * seg - q).squaredNorm();
+            if (d < best) {
+              best = d;
+              bestArc = cum[k] + t * seg.norm();
+            }
+          }
+        }
+    // Points far from the backbone (a branch, another stroke) are left out.
+    if (best <= 4 * cell * cell) projected.emplace_back(bestArc, q);
+  }
+  std::sort(projected.begin(), projected.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [s, q] : projected) {
+    out.arc.push_back(s);
+    out.points.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace seamline::seam

@@ -1,0 +1,158 @@
+#include "seam/seam_pipeline.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <unordered_map>
+
+#include "core/errors.h"
+#include "core/stage_timer.h"
+#include "seam/color_mask.h"
+#include "seam/path_ordering.h"
+
+namespace seamline::seam {
+
+namespace {
+
+// The unmarked surface points near the path, binned by `radius` so that a path
+// point looks at 27 cells and not at every point.
+class SurfaceGrid {
+ public:
+  SurfaceGrid(double radius) : radius_(radius) {}
+  void add(const Eigen::Vector3d& q) { cells_[key(q, 0, 0, 0)].push_back(q); }
+
+  // Unit normal of the surface within the radius of q, towards the viewpoint.
+  Eigen::Vector3d normalAt(const Eigen::Vector3d& q, const Eigen::Vector3d& viewpoint) const {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+    int n = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(key(q, dx, dy, dz));
+          if (it == cells_.end()) continue;
+          for (const auto& p : it->second) {
+            const Eigen::Vector3d d = p - q;
+            if (d.squaredNorm() > radius_ * radius_) continue;
+            mean += d;
+            outer += d * d.transpose();
+            ++n;
+          }
+        }
+    if (n < 6) return (viewpoint - q).normalized();
+    mean /= n;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(outer / n - mean * mean.transpose());
+    Eigen::Vector3d normal = es.eigenvectors().col(0);
+    if (normal.dot(viewpoint - q) < 0) normal = -normal;
+    return normal;
+  }
+
+ private:
+  std::uint64_t key(const Eigen::Vector3d& q, int dx, int dy, int dz) const {
+    auto f = [&](double x, int d) {
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / radius_)) + d + (1 << 20));
+    };
+    return (f(q.x(), dx) << 42) | (f(q.y(), dy) << 21) | f(q.z(), dz);
+  }
+  double radius_;
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3d>> cells_;
+};
+
+}  // namespace
+
+Eigen::Vector4d torchQuaternion(const PathPoint& p) {
+  Eigen::Matrix3d R;
+  R.col(0) = p.tangent;
+  R.col(2) = -p.normal;
+  R.col(1) = R.col(2).cross(R.col(0));
+  const Eigen::Quaterniond q(R);
+  return {q.w(), q.x(), q.y(), q.z()};
+}
+
+SeamResult extractSeam(const PointCloud& cloud, const SeamParams& p, Progress* progress) {
+  validateSeamParams(p);
+  SeamResult r;
+  StageTimer timer;
+  auto lap = [&](const char* name) { r.timings_ms.emplace_back(name, timer.lap(name)); };
+  r.counts.emplace_back("input", cloud.size());
+
+  const std::vector<std::uint8_t> mask = colourMask(cloud, p);
+  std::size_t masked = 0;
+  for (auto m : mask) masked += m;
+  r.counts.emplace_back("colour", masked);
+  if (masked == 0)
+    throw Error("no point has the marker's colour (" + p.color_space + " limits hue " + std::to_string(p.hue.min) + ":" +
+                std::to_string(p.hue.max) + ", sat " + std::to_string(p.sat.min) + ":" + std::to_string(p.sat.max) +
+                ", val " + std::to_string(p.val.min) + ":" + std::to_string(p.val.max) + ")");
+  lap("mask");
+  reportProgress(progress, 0.25, "colour mask");
+
+  std::size_t blobs = 0;
+  const std::vector<std::uint32_t> marked = keepBlob(cloud, mask, p, &blobs);
+  r.counts.emplace_back("blob", marked.size());
+  lap("blobs");
+  reportProgress(progress, 0.5, "blobs");
+
+  const OrderedPoints ordered = orderAlongPath(cloud, marked, p);
+  r.counts.emplace_back("ordered", ordered.points.size());
+  lap("ordering");
+
+  r.spline = fitSmoothingSpline(ordered.arc, ordered.points, p.knot_spacing, p.smoothing);
+  lap("spline");
+  reportProgress(progress, 0.75, "spline");
+
+  // A stroke's marked region runs half its width past the centreline's ends (the
+  // pen's round tip). The width follows from the spread across the stroke: a
+  // uniform band of width w has w / sqrt(12) of it.
+  const double width = std::sqrt(12.0) * r.spline.residual_rms;
+  double t0 = r.spline.t0, t1 = r.spline.t1;
+  if (t1 - t0 > 4 * width) {
+    t0 += 0.5 * width;
+    t1 -= 0.5 * width;
+  }
+  r.marker_width = width;
+  // Samples: N points, or a fixed arc-length step.
+  std::vector<double> ts;
+  if (p.step > 0) {
+    for (double t = t0; t <= t1 + 1e-12; t += p.step) ts.push_back(t);
+  } else {
+    for (int i = 0; i < p.points; ++i) ts.push_back(t0 + (t1 - t0) * i / (p.points - 1));
+  }
+  // The unmarked surface near the path, for the normals.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
+  for (const auto& q : ordered.points) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  lo -= Eigen::Vector3d::Constant(p.normal_radius);
+  hi += Eigen::Vector3d::Constant(p.normal_radius);
+  SurfaceGrid surface(p.normal_radius);
+  const Eigen::Vector3f lof = lo.cast<float>(), hif = hi.cast<float>();
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3f& q = cloud.points[i];
+    if (mask[i] || !(q.x() >= lof.x() && q.x() <= hif.x() && q.y() >= lof.y() && q.y() <= hif.y() &&
+                     q.z() >= lof.z() && q.z() <= hif.z()))
+      continue;  // NaN fails every comparison
+    surface.add(q.cast<double>());
+  }
+  const Eigen::Vector3d viewpoint = cloud.sensor_origin.cast<double>();
+  for (double t : ts) {
+    PathPoint pp;
+    pp.position = r.spline.position(t);
+    pp.tangent = r.spline.derivative(t).normalized();
+    Eigen::Vector3d n = surface.normalAt(pp.position, viewpoint);
+    n -= n.dot(pp.tangent) * pp.tangent;
+    pp.normal = n.norm() > 1e-9 ? n.normalized() : Eigen::Vector3d(pp.tangent.unitOrthogonal());
+    r.path.push_back(pp);
+  }
+  r.counts.emplace_back("path", r.path.size());
+  lap("frames");
+  r.total_ms = 0;
+  for (const auto& t : r.timings_ms) r.total_ms += t.second;
+  reportProgress(progress, 1.0, "done");
+  return r;
+}
+
+}  // namespace seamline::seam

@@ -1,0 +1,226 @@
+// Colour-marked seams against the simulator's true marker centreline (issue 3).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "seam/color_mask.h"
+#include "seam/path_file.h"
+#include "seam/seam_pipeline.h"
+#include "seam/smoothing_spline.h"
+#include "sim/scenes.h"
+#include "sim/simulator.h"
+
+namespace seamline {
+namespace {
+
+SeamParams row(const std::string& colour) {
+  SeamParams p;
+  if (colour == "red") { p.hue = {160, 180}; p.sat = {100, 255}; }
+  if (colour == "green") { p.hue = {30, 50}; p.sat = {80, 255}; }
+  if (colour == "blue") { p.hue = {110, 120}; p.sat = {110, 255}; }
+  return p;
+}
+
+double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line) {
+  double best = 1e9;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Eigen::Vector3d ab = line[i] - line[i - 1];
+    const double t = std::clamp((q - line[i - 1]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (line[i - 1] + t * ab - q).norm());
+  }
+  return best;
+}
+
+struct PathScore {
+  double rmse_mm = 0, start_mm = 0, end_mm = 0;
+  bool folds = false;
+};
+
+PathScore score(const std::vector<seam::PathPoint>& path, const std::vector<Eigen::Vector3d>& truth) {
+  PathScore s;
+  double sum2 = 0;
+  for (const auto& p : path) sum2 += std::pow(distanceToPolyline(p.position, truth), 2);
+  s.rmse_mm = std::sqrt(sum2 / path.size()) * 1000;
+  // Ends in either direction.
+  const double a = (path.front().position - truth.front()).norm() + (path.back().position - truth.back()).norm();
+  const double b = (path.front().position - truth.back()).norm() + (path.back().position - truth.front()).norm();
+  s.start_mm = 1000 * (a < b ? (path.front().position - truth.front()).norm() : (path.front().position - truth.back()).norm());
+  s.end_mm = 1000 * (a < b ? (path.back().position - truth.back()).norm() : (path.back().position - truth.front()).norm());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (path[i].tangent.dot(path[i - 1].tangent) < 0.5) s.folds = true;
+    if ((path[i].position - path[i - 1].position).dot(path[i - 1].tangent) <= 0) s.folds = true;
+  }
+  return s;
+}
+
+sim::SimOutput marked(const std::string& scene, const std::string& colour, std::uint64_t seed, double azimuth = 0,
+                      bool outliers = true) {
+  SimParams sp;
+  if (!outliers) sp.outlier_rate = sp.flying_pixel_rate = 0;
+  sp.sensor = "d435";
+  sp.distance = 0.3;
+  sp.elevation_deg = 70;
+  sp.azimuth_deg = azimuth;
+  sp.marker = colour;
+  sp.seed = seed;
+  return sim::simulate(scene, sp);
+}
+
+TEST(ColourMask, HsvLikeOpenCv) {
+  int h, s, v;
+  seam::rgbToHsv(Rgb{255, 0, 0}, h, s, v);
+  EXPECT_EQ(h, 0);
+  EXPECT_EQ(s, 255);
+  seam::rgbToHsv(Rgb{0, 0, 255}, h, s, v);
+  EXPECT_EQ(h, 120);
+  seam::rgbToHsv(Rgb{0, 255, 0}, h, s, v);
+  EXPECT_EQ(h, 60);
+  seam::rgbToHsv(Rgb{50, 50, 50}, h, s, v);
+  EXPECT_EQ(s, 0);
+  EXPECT_EQ(v, 50);
+}
+
+TEST(ColourMask, TheThesisRowsSegmentTheirMarkerOnlyOnDarkSteel) {
+  const std::vector<std::string> colours{"red", "green", "blue"};
+  for (const auto& marker : colours)
+    for (const auto& limits : colours)
+      for (double shade : {0.35, 0.6, 1.0}) {
+        const Rgb a = sim::markerAlbedo(marker);
+        const Rgb c{static_cast<std::uint8_t>(a.r * shade), static_cast<std::uint8_t>(a.g * shade),
+                    static_cast<std::uint8_t>(a.b * shade)};
+        EXPECT_EQ(seam::colourMatches(c, row(limits)), marker == limits) << marker << " with the " << limits << " row";
+      }
+  for (const auto& limits : colours) {
+    EXPECT_FALSE(seam::colourMatches(Rgb{48, 50, 55}, row(limits))) << "dark steel";
+    EXPECT_FALSE(seam::colourMatches(Rgb{150, 140, 120}, row(limits))) << "the table";
+    EXPECT_FALSE(seam::colourMatches(sim::markerAlbedo("gold"), row(limits))) << "gold";
+  }
+  // In a whole frame: only marker points (random-depth outliers off: they keep
+  // their colour but not their place).
+  const sim::SimOutput s = marked("butt", "blue", 3, 0, false);
+  const auto mask = seam::colourMask(s.cloud, row("blue"));
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) {
+      ++n;
+      EXPECT_LT(distanceToPolyline(s.cloud.points[i].cast<double>(), s.truth.paths[0]), 0.004);
+    }
+  EXPECT_GT(n, 500u);
+  EXPECT_TRUE(seam::colourMask(s.cloud, row("red")) == std::vector<std::uint8_t>(mask.size(), 0));
+}
+
+TEST(ColourMask, HueWrapsAroundRed) {
+  SeamParams p;
+  p.hue = {170, 10};
+  p.sat = {50, 255};
+  EXPECT_TRUE(seam::colourMatches(Rgb{220, 40, 30}, p));   // hue ~ 2
+  EXPECT_TRUE(seam::colourMatches(Rgb{220, 30, 60}, p));   // hue ~ 175
+  EXPECT_FALSE(seam::colourMatches(Rgb{40, 200, 40}, p));
+}
+
+TEST(SeamAccuracy, StraightButtTiltedThreeDegrees) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const sim::SimOutput s = marked("butt", "red", seed);
+    const seam::SeamResult r = seam::extractSeam(s.cloud, row("red"));
+    const PathScore sc = score(r.path, s.truth.paths[0]);
+    SCOPED_TRACE("seed " + std::to_string(seed) + ": rmse " + std::to_string(sc.rmse_mm) + " mm, ends " +
+                 std::to_string(sc.start_mm) + " / " + std::to_string(sc.end_mm) + " mm");
+    EXPECT_EQ(r.path.size(), 100u);
+    EXPECT_LE(sc.rmse_mm, 0.2);
+    EXPECT_LE(sc.start_mm, 3.0);
+    EXPECT_LE(sc.end_mm, 3.0);
+    EXPECT_FALSE(sc.folds);
+    for (const auto& p : r.path) {
+      EXPECT_NEAR(p.tangent.norm(), 1.0, 1e-9);
+      EXPECT_NEAR(p.normal.norm(), 1.0, 1e-9);
+      EXPECT_NEAR(p.normal.dot(p.tangent), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST(SeamAccuracy, UShapedPathThatTurnsBack) {
+  for (const std::string colour : {"green", "blue"}) {
+    const sim::SimOutput s = marked("usweep", colour, 7);
+    const seam::SeamResult r = seam::extractSeam(s.cloud, row(colour));
+    const PathScore sc = score(r.path, s.truth.paths[0]);
+    SCOPED_TRACE(colour + ": rmse " + std::to_string(sc.rmse_mm) + " mm, ends " + std::to_string(sc.start_mm) +
+                 " / " + std::to_string(sc.end_mm) + " mm");
+    EXPECT_LE(sc.rmse_mm, 0.3);
+    EXPECT_LE(sc.start_mm, 3.0);
+    EXPECT_LE(sc.end_mm, 3.0);
+    EXPECT_FALSE(sc.folds);
+  }
+}
+
+// The thesis' ordering (sort by one image coordinate) redone: it fails on a U.
+TEST(SeamAccuracy, SortingByOneCoordinateFailsOnAU) {
+  const sim::SimOutput s = marked("usweep", "red", 7);
+  const SeamParams p = row("red");
+  const auto mask = seam::colourMask(s.cloud, p);
+  std::vector<std::pair<double, Eigen::Vector3d>> pts;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) pts.emplace_back(s.cloud.points[i].y(), s.cloud.points[i].cast<double>());
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> q;
+  for (const auto& [y, v] : pts) {
+    t.push_back(y);
+    q.push_back(v);
+  }
+  const seam::SmoothingSpline sp = seam::fitSmoothingSpline(t, q, 0.01, 0);
+  double sum2 = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d x = sp.position(sp.t0 + (sp.t1 - sp.t0) * i / 99.0);
+    sum2 += std::pow(distanceToPolyline(x, s.truth.paths[0]), 2);
+  }
+  EXPECT_GT(std::sqrt(sum2 / 100) * 1000, 3.0) << "sorting by y runs between the U's legs";
+}
+
+TEST(SeamPipeline, ArcLengthStepAndPathFileRoundTrip) {
+  const sim::SimOutput s = marked("butt", "red", 4);
+  SeamParams p = row("red");
+  p.step = 0.005;
+  const seam::SeamResult r = seam::extractSeam(s.cloud, p);
+  EXPECT_NEAR(static_cast<double>(r.path.size()), 200.0 / 5 + 1, 3);
+  const std::string file = ::testing::TempDir() + "/path.txt";
+  seam::writePathFile(r.path, nullptr, file);
+  const auto back = seam::readPathFile(file);
+  ASSERT_EQ(back.size(), r.path.size());
+  EXPECT_LT((back[3].position - r.path[3].position).norm(), 1e-6);
+  const Eigen::Vector4d q = seam::torchQuaternion(r.path[0]);
+  EXPECT_NEAR(q.norm(), 1.0, 1e-9);
+}
+
+TEST(SeamPipeline, BadInputIsAClearError) {
+  const sim::SimOutput s = marked("butt", "red", 5);
+  PointCloud noColour = s.cloud;
+  noColour.colors.clear();
+  EXPECT_THROW(seam::extractSeam(noColour, row("red")), Error);
+  try {
+    seam::extractSeam(s.cloud, row("green"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no point has the marker's colour"), std::string::npos) << e.what();
+  }
+  SeamParams inverted = row("red");
+  inverted.sat = {200, 100};
+  EXPECT_THROW(seam::extractSeam(s.cloud, inverted), Error);
+  SeamParams outOfRange = row("red");
+  outOfRange.hue = {0, 300};
+  EXPECT_THROW(seam::extractSeam(s.cloud, outOfRange), Error);
+  // A handful of marked points: too few for a path.
+  PointCloud few;
+  for (int i = 0; i < 6; ++i) {
+    few.points.emplace_back(0.001f * i, 0.f, 0.3f);
+    few.colors.push_back(Rgb{220, 20, 30});
+  }
+  few.width = 6;
+  SeamParams small = row("red");
+  small.min_blob_points = 1;
+  EXPECT_THROW(seam::extractSeam(few, small), Error);
+}
+
+}  // namespace
+}  // namespace seamline
