@@ -64,4 +64,54 @@ bool intersectAll(const std::vector<ConvexSolid>& solids, const Eigen::Vector3d&
   return any;
 }
 
+bool intersect(const Cylinder& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
+               RayHit& hit) {
+  bool any = false;
+  // The side: |(o + t d - base) x axis| = radius.
+  const Eigen::Vector3d oc = origin - c.base;
+  const Eigen::Vector3d dp = dir - dir.dot(c.axis) * c.axis, op = oc - oc.dot(c.axis) * c.axis;
+  const double A = dp.squaredNorm(), B = 2 * dp.dot(op), C = op.squaredNorm() - c.radius * c.radius;
+  const double disc = B * B - 4 * A * C;
+  if (A > 1e-18 && disc >= 0) {
+    for (double sgn : {-1.0, 1.0}) {
+      const double t = (-B + sgn * std::sqrt(disc)) / (2 * A);
+      if (t < t_min || (any && t >= hit.t)) continue;
+      const Eigen::Vector3d p = origin + t * dir - c.base;
+      const double h = p.dot(c.axis);
+      if (h < 0 || h > c.length) continue;
+      hit.t = t;
+      hit.normal = (p - h * c.axis).normalized();
+      any = true;
+    }
+  }
+  // The end caps.
+  for (int end = 0; end < 2; ++end) {
+    const Eigen::Vector3d n = end ? c.axis : Eigen::Vector3d(-c.axis);
+    const Eigen::Vector3d centre = c.base + (end ? c.length : 0.0) * c.axis;
+    const double denom = n.dot(dir);
+    if (std::abs(denom) < 1e-15) continue;
+    const double t = n.dot(centre - origin) / denom;
+    if (t < t_min || (any && t >= hit.t)) continue;
+    const Eigen::Vector3d p = origin + t * dir - centre;
+    if (p.squaredNorm() > c.radius * c.radius) continue;
+    hit.t = t;
+    hit.normal = n;
+    any = true;
+  }
+  return any;
+}
+
+bool intersectAll(const std::vector<ConvexSolid>& solids, const std::vector<Cylinder>& cylinders,
+                  const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, RayHit& hit) {
+  bool any = intersectAll(solids, origin, dir, hit);
+  RayHit h;
+  for (std::size_t i = 0; i < cylinders.size(); ++i)
+    if (intersect(cylinders[i], origin, dir, 1e-9, h) && (!any || h.t < hit.t)) {
+      hit = h;
+      hit.solid = static_cast<int>(solids.size() + i);
+      any = true;
+    }
+  return any;
+}
+
 }  // namespace seamline::sim

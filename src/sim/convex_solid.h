@@ -20,6 +20,16 @@ struct ConvexSolid {
   Rgb albedo{90, 90, 95};
 };
 
+// A solid round bar (a steel tube's outside): axis from `base` along unit
+// `axis` for `length`, radius `radius`, with flat end caps.
+struct Cylinder {
+  std::string name;
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double length = 0.2, radius = 0.05;
+  Rgb albedo{90, 90, 95};
+};
+
 struct RayHit {
   double t = 0;                       // along the ray direction (not normalised)
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
@@ -35,7 +45,12 @@ ConvexSolid makeAlignedBox(const std::string& name, const Eigen::Vector3d& lo, c
 // Nearest hit with t > t_min of the ray origin + t dir; false when it misses.
 bool intersect(const ConvexSolid& solid, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                double t_min, RayHit& hit);
+bool intersect(const Cylinder& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
+               RayHit& hit);
 bool intersectAll(const std::vector<ConvexSolid>& solids, const Eigen::Vector3d& origin,
                   const Eigen::Vector3d& dir, RayHit& hit);
+// Solids first (hit.solid = index), then cylinders (hit.solid = solids.size() + index).
+bool intersectAll(const std::vector<ConvexSolid>& solids, const std::vector<Cylinder>& cylinders,
+                  const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, RayHit& hit);
 
 }  // namespace seamline::sim

@@ -165,6 +165,34 @@ Scene uSweep(bool table, const Rgb& marker) {
   return s;
 }
 
+// A 100 mm steel tube lying on the table with a wavy marker line along its top:
+// a curved seam on a cylindrical surface.
+Scene tube(bool table, const Rgb& marker) {
+  Scene s;
+  s.name = "tube";
+  const double R = 0.05;
+  Cylinder c;
+  c.name = "tube";
+  c.base = V(-0.15, 0, R);
+  c.axis = V::UnitX();
+  c.length = 0.3;
+  c.radius = R;
+  c.albedo = kDarkSteel;
+  s.cylinders.push_back(c);
+  Marker m;
+  m.albedo = marker;
+  // theta(x) = 0.35 sin(2 pi x / 0.15) around the top: 20 deg either side.
+  for (double x = -0.09; x <= 0.09 + 1e-9; x += 0.0005) {
+    const double th = 0.35 * std::sin(2 * M_PI * x / 0.15);
+    m.centreline.push_back(V(x, R * std::sin(th), R + R * std::cos(th)));
+  }
+  s.markers.push_back(m);
+  (void)table;
+  s.target = V(0, 0, 2 * R);
+  s.base_azimuth_deg = -90;
+  return s;
+}
+
 }  // namespace
 
 Rgb markerAlbedo(const std::string& colour) {
@@ -175,7 +203,7 @@ Rgb markerAlbedo(const std::string& colour) {
   throw Error("unknown marker colour '" + colour + "'; use red, green, blue or gold");
 }
 
-std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove", "butt", "usweep"}; }
+std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube"}; }
 
 Scene makeScene(const std::string& name, bool with_table, const std::string& marker) {
   Scene s;
@@ -185,6 +213,7 @@ Scene makeScene(const std::string& name, bool with_table, const std::string& mar
   else if (name == "vgroove") s = vGroove(with_table);
   else if (name == "butt") s = buttJoint(with_table, markerAlbedo(marker));
   else if (name == "usweep") s = uSweep(with_table, markerAlbedo(marker));
+  else if (name == "tube") s = tube(with_table, markerAlbedo(marker));
   else {
     std::string list;
     for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;

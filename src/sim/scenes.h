@@ -33,6 +33,7 @@ struct Marker {
 struct Scene {
   std::string name;
   std::vector<ConvexSolid> solids;
+  std::vector<Cylinder> cylinders;
   std::vector<Marker> markers;
   std::vector<TrueEdge> edges;
   std::vector<Eigen::Vector3d> corners;  // where three faces meet in an inside corner
@@ -43,7 +44,7 @@ struct Scene {
 // Names accepted by makeScene and `seamline-cli generate`.
 std::vector<std::string> sceneNames();
 // Throws Error for an unknown name. `marker` colours the marked scenes
-// (butt, usweep): red, green, blue or gold.
+// (butt, usweep, tube): red, green, blue or gold.
 Scene makeScene(const std::string& name, bool with_table, const std::string& marker = "red");
 // The marker colours of the thesis on dark steel, and the steel itself.
 Rgb markerAlbedo(const std::string& colour);

@@ -34,7 +34,7 @@ bool sees(const Scene& scene, const Camera& cam, const Eigen::Vector3d& q, const
   const double dist = d.norm();
   if (n.dot(-d) / dist < kMinIncidenceCos) return false;  // the renderer drops these too
   RayHit hit;
-  if (!intersectAll(scene.solids, cam.eye, d / dist, hit)) return false;
+  if (!intersectAll(scene.solids, scene.cylinders, cam.eye, d / dist, hit)) return false;
   return hit.t >= dist - 0.001;
 }
 
@@ -134,12 +134,14 @@ SimOutput simulate(const std::string& scene_name, const SimParams& params) {
       const Eigen::Vector3d rc((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
       const Eigen::Vector3d rw = cam.world_from_camera * rc;
       RayHit hit;
-      if (!intersectAll(scene.solids, cam.eye, rw, hit)) continue;
+      if (!intersectAll(scene.solids, scene.cylinders, cam.eye, rw, hit)) continue;
       const double cosi = std::abs(hit.normal.dot(rw.normalized()));
       if (cosi < kMinIncidenceCos) continue;
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
       depth[i] = hit.t;  // rc.z == 1, so t is the depth
-      Rgb a = scene.solids[hit.solid].albedo;
+      const std::size_t ns = scene.solids.size();
+      Rgb a = static_cast<std::size_t>(hit.solid) < ns ? scene.solids[hit.solid].albedo
+                                                        : scene.cylinders[hit.solid - ns].albedo;
       if (!scene.markers.empty()) {
         const Eigen::Vector3d q = cam.eye + hit.t * rw;
         for (const Marker& m : scene.markers)

@@ -154,6 +154,28 @@ TEST(SeamAccuracy, UShapedPathThatTurnsBack) {
   }
 }
 
+TEST(SeamAccuracy, CurvedSeamOnATube) {
+  for (std::uint64_t seed : {8u, 9u}) {
+    const sim::SimOutput s = marked("tube", "red", seed);
+    const seam::SeamResult r = seam::extractSeam(s.cloud, row("red"));
+    const PathScore sc = score(r.path, s.truth.paths[0]);
+    SCOPED_TRACE("seed " + std::to_string(seed) + ": rmse " + std::to_string(sc.rmse_mm) + " mm, ends " +
+                 std::to_string(sc.start_mm) + " / " + std::to_string(sc.end_mm) + " mm");
+    EXPECT_LE(sc.rmse_mm, 0.3);
+    EXPECT_LE(sc.start_mm, 3.0);
+    EXPECT_LE(sc.end_mm, 3.0);
+    EXPECT_FALSE(sc.folds);
+    // The normal is the tube's: radial from its axis, within 5 degrees.
+    const Eigen::Vector3d a0 = s.camera.toCamera({-0.15, 0, 0.05}), a1 = s.camera.toCamera({0.15, 0, 0.05});
+    const Eigen::Vector3d axis = (a1 - a0).normalized();
+    for (const auto& p : r.path) {
+      Eigen::Vector3d radial = p.position - a0;
+      radial = (radial - radial.dot(axis) * axis).normalized();
+      EXPECT_LT(std::acos(std::min(1.0, p.normal.dot(radial))) * 180 / M_PI, 5.0);
+    }
+  }
+}
+
 // The thesis' ordering (sort by one image coordinate) redone: it fails on a U.
 TEST(SeamAccuracy, SortingByOneCoordinateFailsOnAU) {
   const sim::SimOutput s = marked("usweep", "red", 7);
