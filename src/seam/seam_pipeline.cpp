@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -59,6 +60,51 @@ class SurfaceGrid {
   double radius_;
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3d>> cells_;
 };
+
+// The spline follows the stroke's centroid. Drawn into a groove, the stroke
+// covers both flanks and its centroid floats above the root; along a ridge it
+// sinks below the apex. In the cross-section at t, the height along the normal
+// is fitted as w = a + b |u - mean u| (u across the stroke): a is the vertex
+// (the root of a V, the apex of a ridge) and a - mean w the shift to it. A flat
+// stroke gives b = 0 and no shift.
+double crossSectionVertexShift(const OrderedPoints& ordered, double t, const PathPoint& at) {
+  constexpr double kHalfSlice = 0.004;  // m along the path
+  const auto first = std::lower_bound(ordered.arc.begin(), ordered.arc.end(), t - kHalfSlice) - ordered.arc.begin();
+  const auto last = std::upper_bound(ordered.arc.begin(), ordered.arc.end(), t + kHalfSlice) - ordered.arc.begin();
+  if (last - first < 12) return 0.0;
+  const Eigen::Vector3d across = at.normal.cross(at.tangent);
+  std::vector<double> u, w;
+  double mu = 0, mw = 0;
+  for (auto i = first; i < last; ++i) {
+    const Eigen::Vector3d d = ordered.points[i] - at.position;
+    u.push_back(d.dot(across));
+    w.push_back(d.dot(at.normal));
+    mu += u.back();
+    mw += w.back();
+  }
+  const double n = static_cast<double>(u.size());
+  mu /= n;
+  mw /= n;
+  double mx = 0;
+  for (double& x : u) {
+    x = std::abs(x - mu);
+    mx += x;
+  }
+  mx /= n;
+  double sxx = 0, sxw = 0;
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    sxx += (u[k] - mx) * (u[k] - mx);
+    sxw += (u[k] - mx) * (w[k] - mw);
+  }
+  if (sxx <= 0) return 0.0;
+  const double b = sxw / sxx;
+  double rss = 0;
+  for (std::size_t k = 0; k < u.size(); ++k) rss += std::pow(w[k] - mw - b * (u[k] - mx), 2);
+  // Only a clear V (or ridge) moves the point: b at least 3 standard errors.
+  const double se = std::sqrt(rss / std::max(1.0, n - 2) / sxx);
+  if (std::abs(b) < 3 * se) return 0.0;
+  return mw - b * mx;  // a: the vertex height above the path point
+}
 
 }  // namespace
 
@@ -138,6 +184,7 @@ SeamResult extractSeam(const PointCloud& cloud, const SeamParams& p, Progress* p
     surface.add(q.cast<double>());
   }
   const Eigen::Vector3d viewpoint = cloud.sensor_origin.cast<double>();
+  std::vector<double> shifts;
   for (double t : ts) {
     PathPoint pp;
     pp.position = r.spline.position(t);
@@ -146,6 +193,21 @@ SeamResult extractSeam(const PointCloud& cloud, const SeamParams& p, Progress* p
     n -= n.dot(pp.tangent) * pp.tangent;
     pp.normal = n.norm() > 1e-9 ? n.normalized() : Eigen::Vector3d(pp.tangent.unitOrthogonal());
     r.path.push_back(pp);
+    shifts.push_back(crossSectionVertexShift(ordered, t, pp));
+  }
+  // The groove's depth under the stroke varies slowly: smooth the shifts over
+  // about 1 cm of path before moving the points.
+  const int half = std::max(1, static_cast<int>(std::lround(0.005 / std::max(1e-6, (t1 - t0) / std::max<std::size_t>(1, ts.size() - 1)))));
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    double sum = 0;
+    int n = 0;
+    for (int k = -half; k <= half; ++k) {
+      const auto j = static_cast<std::ptrdiff_t>(i) + k;
+      if (j < 0 || j >= static_cast<std::ptrdiff_t>(shifts.size())) continue;
+      sum += shifts[j];
+      ++n;
+    }
+    r.path[i].position += (sum / n) * r.path[i].normal;
   }
   r.counts.emplace_back("path", r.path.size());
   lap("frames");

@@ -88,7 +88,7 @@ Scene boxPart(bool table) {
   return s;
 }
 
-Scene vGroove(bool table) {
+Scene vGroove(bool table, const Rgb& marker) {
   Scene s;
   s.name = "vgroove";
   const double t = 0.012, half = 0.125, w = 0.15;
@@ -102,6 +102,12 @@ Scene vGroove(bool table) {
   s.solids.push_back(right);
   s.edges.push_back(edge({0, -half, 0}, {0, half, 0}, {1, 0, tanb}, {-tanb, 0, 1}, {-1, 0, tanb},
                          {tanb, 0, 1}, true));
+  // The seam drawn into the groove: the pen inks both bevels near the root.
+  Marker m;
+  m.albedo = marker;
+  m.min_facing = 0.3;
+  for (double y = -0.1; y <= 0.1 + 1e-9; y += 0.0005) m.centreline.push_back(V(0, y, 0));
+  s.markers.push_back(m);
   if (table) {
     const V up(0, 0, 1);
     s.edges.push_back(edge({-w, -half, 0}, {-w, half, 0}, up, {-1, 0, 0}, {-1, 0, 0}, up, false));
@@ -210,7 +216,7 @@ Scene makeScene(const std::string& name, bool with_table, const std::string& mar
   if (name == "tjoint") s = tJoint(with_table);
   else if (name == "corner") s = insideCorner(with_table);
   else if (name == "box") s = boxPart(with_table);
-  else if (name == "vgroove") s = vGroove(with_table);
+  else if (name == "vgroove") s = vGroove(with_table, markerAlbedo(marker));
   else if (name == "butt") s = buttJoint(with_table, markerAlbedo(marker));
   else if (name == "usweep") s = uSweep(with_table, markerAlbedo(marker));
   else if (name == "tube") s = tube(with_table, markerAlbedo(marker));

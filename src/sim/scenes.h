@@ -27,6 +27,7 @@ struct Marker {
   // The direction the pen is drawn from: faces turned away from it (the walls of
   // a butt gap) take no ink.
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  double min_facing = 0.5;  // cos of the steepest face the pen still inks (0.3: into a 60 deg V)
   Rgb albedo{200, 30, 35};
 };
 
@@ -44,7 +45,7 @@ struct Scene {
 // Names accepted by makeScene and `seamline-cli generate`.
 std::vector<std::string> sceneNames();
 // Throws Error for an unknown name. `marker` colours the marked scenes
-// (butt, usweep, tube): red, green, blue or gold.
+// (butt, usweep, tube, vgroove): red, green, blue or gold.
 Scene makeScene(const std::string& name, bool with_table, const std::string& marker = "red");
 // The marker colours of the thesis on dark steel, and the steel itself.
 Rgb markerAlbedo(const std::string& colour);

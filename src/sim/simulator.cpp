@@ -145,7 +145,7 @@ SimOutput simulate(const std::string& scene_name, const SimParams& params) {
       if (!scene.markers.empty()) {
         const Eigen::Vector3d q = cam.eye + hit.t * rw;
         for (const Marker& m : scene.markers)
-          if (hit.normal.dot(m.up) > 0.5 && onMarker(m, q)) a = m.albedo;
+          if (hit.normal.dot(m.up) > m.min_facing && onMarker(m, q)) a = m.albedo;
       }
       const double shade = 0.3 + 0.7 * cosi;
       colour[i] = Rgb{static_cast<std::uint8_t>(a.r * shade), static_cast<std::uint8_t>(a.g * shade),

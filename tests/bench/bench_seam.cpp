@@ -26,7 +26,7 @@ double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vec
 
 int main() {
   using Clock = std::chrono::steady_clock;
-  for (const char* scene : {"butt", "usweep", "tube"}) {
+  for (const char* scene : {"butt", "usweep", "tube", "vgroove"}) {
     seamline::SimParams sp;
     sp.sensor = "d435";
     sp.distance = 0.3;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/cloud_io.h"
 #include "core/errors.h"
 #include "seam/color_mask.h"
 #include "seam/path_file.h"
@@ -174,6 +175,33 @@ TEST(SeamAccuracy, CurvedSeamOnATube) {
       EXPECT_LT(std::acos(std::min(1.0, p.normal.dot(radial))) * 180 / M_PI, 5.0);
     }
   }
+}
+
+TEST(SeamAccuracy, VGrooveMarkerFindsTheRoot) {
+  for (std::uint64_t seed : {10u, 11u}) {
+    const sim::SimOutput s = marked("vgroove", "red", seed);
+    const seam::SeamResult r = seam::extractSeam(s.cloud, row("red"));
+    const PathScore sc = score(r.path, s.truth.paths[0]);
+    SCOPED_TRACE("seed " + std::to_string(seed) + ": rmse " + std::to_string(sc.rmse_mm) + " mm, ends " +
+                 std::to_string(sc.start_mm) + " / " + std::to_string(sc.end_mm) + " mm");
+    EXPECT_LE(sc.rmse_mm, 0.3);
+    EXPECT_LE(sc.start_mm, 3.0);
+    EXPECT_LE(sc.end_mm, 3.0);
+    EXPECT_FALSE(sc.folds);
+  }
+}
+
+// The bundled colour sample stays valid (320x240, green marker, the thesis' green row).
+TEST(SeamAccuracy, BundledSampleMatchesItsTruth) {
+  const std::string dir = std::string(SEAMLINE_SOURCE_DIR) + "/data/samples/";
+  const PointCloud cloud = loadCloud(dir + "usweep_d435.pcd");
+  const sim::Truth truth = sim::readTruthFile(dir + "usweep_d435.truth");
+  ASSERT_EQ(truth.paths.size(), 1u);
+  const seam::SeamResult r = seam::extractSeam(cloud, row("green"));
+  const PathScore sc = score(r.path, truth.paths[0]);
+  EXPECT_LE(sc.rmse_mm, 0.3);
+  EXPECT_LE(sc.start_mm, 3.0);
+  EXPECT_LE(sc.end_mm, 3.0);
 }
 
 // The thesis' ordering (sort by one image coordinate) redone: it fails on a U.
