@@ -25,10 +25,14 @@ void rgbToHsv(const Rgb& c, int& h, int& s, int& v) {
   h = static_cast<int>(std::lround(hd / 2.0)) % 180;
 }
 
-bool colourMatches(const Rgb& c, const SeamParams& p) {
-  if (p.color_space == "rgb")
-    return c.r >= p.red.min && c.r <= p.red.max && c.g >= p.green.min && c.g <= p.green.max && c.b >= p.blue.min &&
-           c.b <= p.blue.max;
+namespace {
+
+bool matchesRgb(const Rgb& c, const SeamParams& p) {
+  return c.r >= p.red.min && c.r <= p.red.max && c.g >= p.green.min && c.g <= p.green.max && c.b >= p.blue.min &&
+         c.b <= p.blue.max;
+}
+
+bool matchesHsv(const Rgb& c, const SeamParams& p) {
   // Value and saturation first, in integers: most pixels (dark steel) stop here.
   const int mx = std::max({int(c.r), int(c.g), int(c.b)}), mn = std::min({int(c.r), int(c.g), int(c.b)});
   if (mx < p.val.min || mx > p.val.max) return false;
@@ -43,15 +47,22 @@ bool colourMatches(const Rgb& c, const SeamParams& p) {
   return h >= lo || h <= hi;  // wraps around red
 }
 
+}  // namespace
+
+bool colourMatches(const Rgb& c, const SeamParams& p) {
+  return p.color_space == "rgb" ? matchesRgb(c, p) : matchesHsv(c, p);
+}
+
 std::vector<std::uint8_t> colourMask(const PointCloud& cloud, const SeamParams& p) {
   if (!cloud.hasColor()) throw Error("the cloud has no colour field: colour-marked seams need an RGB-D capture");
   std::vector<std::uint8_t> mask(cloud.size(), 0);
+  const bool rgb = p.color_space == "rgb";
   const double clip2 = p.clip_distance * p.clip_distance;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f& q = cloud.points[i];
     if (!isFinite(q)) continue;
     if (p.clip_distance > 0 && (q - cloud.sensor_origin).squaredNorm() > clip2) continue;
-    mask[i] = colourMatches(cloud.colors[i], p) ? 1 : 0;
+    mask[i] = (rgb ? matchesRgb(cloud.colors[i], p) : matchesHsv(cloud.colors[i], p)) ? 1 : 0;
   }
   return mask;
 }

@@ -102,33 +102,56 @@ OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uin
     cum[k] = cum[k - 1] + (out.backbone[k] - out.backbone[k - 1]).norm();
   out.length = cum.back();
 
-  // Each point onto its nearest backbone segment (a grid over the segments' ends).
+  // Each voxel's centroid onto its nearest backbone segment (a grid over the
+  // segments' ends), then each point onto the segments next to its voxel's.
   std::unordered_map<std::uint64_t, std::vector<int>> segGrid;
   const double cell = std::max(p.link_distance, 2 * p.voxel_size);
   for (std::size_t k = 0; k + 1 < out.backbone.size(); ++k)
     segGrid[cellKey(out.backbone[k], cell)].push_back(static_cast<int>(k));
-  std::vector<std::pair<double, Eigen::Vector3d>> projected;
-  projected.reserve(indices.size());
-  for (std::uint32_t i : indices) {
-    const Eigen::Vector3d q = cloud.points[i].cast<double>();
-    double best = std::numeric_limits<double>::infinity(), bestArc = 0;
+  const int segments = static_cast<int>(out.backbone.size()) - 1;
+  auto onSegment = [&](const Eigen::Vector3d& q, int k, double& d2, double& arc) {
+    const Eigen::Vector3d& s0 = out.backbone[k];
+    const Eigen::Vector3d seg = out.backbone[k + 1] - s0;
+    const double t = std::clamp((q - s0).dot(seg) / std::max(1e-18, seg.squaredNorm()), 0.0, 1.0);
+    d2 = (s0 + t * seg - q).squaredNorm();
+    arc = cum[k] + t * seg.norm();
+  };
+  std::vector<int> nearestSegment(N, -1);
+  for (int v = 0; v < N; ++v) {
+    double best = std::numeric_limits<double>::infinity();
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = segGrid.find(cellKey(q, cell, dx, dy, dz));
+          const auto it = segGrid.find(cellKey(nodes[v], cell, dx, dy, dz));
           if (it == segGrid.end()) continue;
           for (int k : it->second) {
-            const Eigen::Vector3d& s0 = out.backbone[k];
-            const Eigen::Vector3d seg = out.backbone[k + 1] - s0;
-            const double t = std::clamp((q - s0).dot(seg) / std::max(1e-18, seg.squaredNorm()), 0.0, 1.0);
-            const double d = (s0 + t * seg - q).squaredNorm();
-            if (d < best) {
-              best = d;
-              bestArc = cum[k] + t * seg.norm();
+            double d2, arc;
+            onSegment(nodes[v], k, d2, arc);
+            if (d2 < best) {
+              best = d2;
+              nearestSegment[v] = k;
             }
           }
         }
-    // Points far from the backbone (a branch, another stroke) are left out.
+  }
+  std::vector<std::pair<double, Eigen::Vector3d>> projected;
+  projected.reserve(indices.size());
+  // The window of segments around a voxel's covers a voxel's extent on the backbone.
+  const int window = 2 + static_cast<int>(std::ceil(p.voxel_size / std::max(1e-6, out.length / segments)));
+  for (std::uint32_t i : indices) {
+    const Eigen::Vector3d q = cloud.points[i].cast<double>();
+    const int k0 = nearestSegment[voxelOf.at(cellKey(q, p.voxel_size))];
+    if (k0 < 0) continue;  // a voxel away from the backbone (a branch, another stroke)
+    double best = std::numeric_limits<double>::infinity(), bestArc = 0;
+    for (int k = std::max(0, k0 - window); k <= std::min(segments - 1, k0 + window); ++k) {
+      double d2, arc;
+      onSegment(q, k, d2, arc);
+      if (d2 < best) {
+        best = d2;
+        bestArc = arc;
+      }
+    }
+    // Points far from the backbone are left out.
     if (best <= 4 * cell * cell) projected.emplace_back(bestArc, q);
   }
   std::sort(projected.begin(), projected.end(), [](const auto& x, const auto& y) { return x.first < y.first; });

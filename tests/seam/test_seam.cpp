@@ -112,6 +112,26 @@ TEST(ColourMask, TheThesisRowsSegmentTheirMarkerOnlyOnDarkSteel) {
   EXPECT_TRUE(seam::colourMask(s.cloud, row("red")) == std::vector<std::uint8_t>(mask.size(), 0));
 }
 
+TEST(ColourMask, RgbChannelLimits) {
+  SeamParams p;
+  p.color_space = "rgb";
+  p.red = {150, 255};
+  p.green = {0, 90};
+  p.blue = {0, 90};
+  EXPECT_TRUE(seam::colourMatches(sim::markerAlbedo("red"), p));
+  EXPECT_FALSE(seam::colourMatches(sim::markerAlbedo("blue"), p));
+  EXPECT_FALSE(seam::colourMatches(Rgb{48, 50, 55}, p));
+  const sim::SimOutput s = marked("butt", "red", 6, 0, false);
+  const auto mask = seam::colourMask(s.cloud, p);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) {
+      ++n;
+      EXPECT_LT(distanceToPolyline(s.cloud.points[i].cast<double>(), s.truth.paths[0]), 0.004);
+    }
+  EXPECT_GT(n, 500u);
+}
+
 TEST(ColourMask, HueWrapsAroundRed) {
   SeamParams p;
   p.hue = {170, 10};
