@@ -1,5 +1,7 @@
 #include "edges/plane_extraction.h"
 
+#include "core/grid_key.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -19,14 +21,7 @@ struct CoarseCells {
 std::vector<std::pair<std::uint64_t, std::uint32_t>> sortByCoarseCell(const VoxelGrid& grid, double radius) {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
   keyed.reserve(grid.size());
-  const double inv = 1.0 / radius;
-  for (std::uint32_t v = 0; v < grid.size(); ++v) {
-    const Eigen::Vector3d r = (grid.centroid(v) - grid.reference()) * inv;
-    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.x())) + (1 << 20));
-    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.y())) + (1 << 20));
-    const auto iz = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(r.z())) + (1 << 20));
-    keyed.emplace_back((ix << 42) | (iy << 21) | iz, v);
-  }
+  for (std::uint32_t v = 0; v < grid.size(); ++v) keyed.emplace_back(cellKey(grid.centroid(v) - grid.reference(), radius), v);
   std::sort(keyed.begin(), keyed.end());
   return keyed;
 }

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/grid_key.h"
 
 namespace seamline::seam {
 
@@ -75,10 +76,7 @@ std::vector<std::uint32_t> keepBlob(const PointCloud& cloud, const std::vector<s
   std::vector<std::uint32_t> stack;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
   const double cell = p.link_distance;
-  auto key = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
-    const auto f = [&](float x, int d) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / cell)) + d + (1 << 20)); };
-    return (f(q.x(), dx) << 42) | (f(q.y(), dy) << 21) | f(q.z(), dz);
-  };
+  auto key = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) { return cellKey(q.cast<double>(), cell, dx, dy, dz); };
   if (!cloud.isOrganized())
     for (std::uint32_t i = 0; i < n; ++i)
       if (mask[i]) cells[key(cloud.points[i], 0, 0, 0)].push_back(i);

@@ -7,17 +7,11 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/grid_key.h"
 
 namespace seamline::seam {
 
 namespace {
-
-std::uint64_t cellKey(const Eigen::Vector3d& q, double size, int dx = 0, int dy = 0, int dz = 0) {
-  auto f = [&](double x, int d) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / size)) + d + (1 << 20));
-  };
-  return (f(q.x(), dx) << 42) | (f(q.y(), dy) << 21) | f(q.z(), dz);
-}
 
 // Distances from `source` and each node's predecessor on its shortest path.
 void dijkstra(const std::vector<std::vector<std::pair<int, double>>>& graph, int source, std::vector<double>& dist,

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/grid_key.h"
 #include "core/stage_timer.h"
 #include "seam/color_mask.h"
 #include "seam/path_ordering.h"
@@ -21,7 +22,7 @@ namespace {
 class SurfaceGrid {
  public:
   SurfaceGrid(double radius) : radius_(radius) {}
-  void add(const Eigen::Vector3d& q) { cells_[key(q, 0, 0, 0)].push_back(q); }
+  void add(const Eigen::Vector3d& q) { cells_[cellKey(q, radius_)].push_back(q); }
 
   // Unit normal of the surface within the radius of q, towards the viewpoint.
   Eigen::Vector3d normalAt(const Eigen::Vector3d& q, const Eigen::Vector3d& viewpoint) const {
@@ -31,7 +32,7 @@ class SurfaceGrid {
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(key(q, dx, dy, dz));
+          const auto it = cells_.find(cellKey(q, radius_, dx, dy, dz));
           if (it == cells_.end()) continue;
           for (const auto& p : it->second) {
             const Eigen::Vector3d d = p - q;
@@ -51,12 +52,6 @@ class SurfaceGrid {
   }
 
  private:
-  std::uint64_t key(const Eigen::Vector3d& q, int dx, int dy, int dz) const {
-    auto f = [&](double x, int d) {
-      return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / radius_)) + d + (1 << 20));
-    };
-    return (f(q.x(), dx) << 42) | (f(q.y(), dy) << 21) | f(q.z(), dz);
-  }
   double radius_;
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3d>> cells_;
 };

@@ -12,4 +12,4 @@ target_link_libraries(accuracy_report PRIVATE seamline_test_support seamline_edg
                       seamline_warnings)
 
 add_executable(bench_seam bench_seam.cpp)
-target_link_libraries(bench_seam PRIVATE seamline_seam seamline_sim seamline_core seamline_warnings)
+target_link_libraries(bench_seam PRIVATE seamline_test_support seamline_seam seamline_sim seamline_core seamline_warnings)

@@ -9,20 +9,9 @@
 #include "seam/seam_pipeline.h"
 #include "seam/smoothing_spline.h"
 #include "sim/simulator.h"
+#include "support/seam_match.h"
 
-namespace {
-
-double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line) {
-  double best = 1e9;
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    const Eigen::Vector3d ab = line[i] - line[i - 1];
-    const double t = std::clamp((q - line[i - 1]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (line[i - 1] + t * ab - q).norm());
-  }
-  return best;
-}
-
-}  // namespace
+using seamline::testing::distanceToPolyline;
 
 int main() {
   using Clock = std::chrono::steady_clock;

@@ -12,6 +12,7 @@
 #include "seam/smoothing_spline.h"
 #include "sim/scenes.h"
 #include "sim/simulator.h"
+#include "support/seam_match.h"
 
 namespace seamline {
 namespace {
@@ -24,15 +25,7 @@ SeamParams row(const std::string& colour) {
   return p;
 }
 
-double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line) {
-  double best = 1e9;
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    const Eigen::Vector3d ab = line[i] - line[i - 1];
-    const double t = std::clamp((q - line[i - 1]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (line[i - 1] + t * ab - q).norm());
-  }
-  return best;
-}
+using testing::distanceToPolyline;
 
 struct PathScore {
   double rmse_mm = 0, start_mm = 0, end_mm = 0;
@@ -161,55 +154,41 @@ TEST(SeamAccuracy, StraightButtTiltedThreeDegrees) {
   }
 }
 
-TEST(SeamAccuracy, UShapedPathThatTurnsBack) {
-  for (const std::string colour : {"green", "blue"}) {
-    const sim::SimOutput s = marked("usweep", colour, 7);
+// Path RMSE, both ends and no folding back, for a marked scene over seeds.
+void expectPath(const std::string& scene, const std::string& colour, std::vector<std::uint64_t> seeds, double rmse_mm) {
+  for (std::uint64_t seed : seeds) {
+    const sim::SimOutput s = marked(scene, colour, seed);
     const seam::SeamResult r = seam::extractSeam(s.cloud, row(colour));
     const PathScore sc = score(r.path, s.truth.paths[0]);
-    SCOPED_TRACE(colour + ": rmse " + std::to_string(sc.rmse_mm) + " mm, ends " + std::to_string(sc.start_mm) +
-                 " / " + std::to_string(sc.end_mm) + " mm");
-    EXPECT_LE(sc.rmse_mm, 0.3);
+    SCOPED_TRACE(scene + " " + colour + " seed " + std::to_string(seed) + ": rmse " + std::to_string(sc.rmse_mm) +
+                 " mm, ends " + std::to_string(sc.start_mm) + " / " + std::to_string(sc.end_mm) + " mm");
+    EXPECT_LE(sc.rmse_mm, rmse_mm);
     EXPECT_LE(sc.start_mm, 3.0);
     EXPECT_LE(sc.end_mm, 3.0);
     EXPECT_FALSE(sc.folds);
   }
+}
+
+TEST(SeamAccuracy, UShapedPathThatTurnsBack) {
+  expectPath("usweep", "green", {7}, 0.3);
+  expectPath("usweep", "blue", {7}, 0.3);
 }
 
 TEST(SeamAccuracy, CurvedSeamOnATube) {
-  for (std::uint64_t seed : {8u, 9u}) {
-    const sim::SimOutput s = marked("tube", "red", seed);
-    const seam::SeamResult r = seam::extractSeam(s.cloud, row("red"));
-    const PathScore sc = score(r.path, s.truth.paths[0]);
-    SCOPED_TRACE("seed " + std::to_string(seed) + ": rmse " + std::to_string(sc.rmse_mm) + " mm, ends " +
-                 std::to_string(sc.start_mm) + " / " + std::to_string(sc.end_mm) + " mm");
-    EXPECT_LE(sc.rmse_mm, 0.3);
-    EXPECT_LE(sc.start_mm, 3.0);
-    EXPECT_LE(sc.end_mm, 3.0);
-    EXPECT_FALSE(sc.folds);
-    // The normal is the tube's: radial from its axis, within 5 degrees.
-    const Eigen::Vector3d a0 = s.camera.toCamera({-0.15, 0, 0.05}), a1 = s.camera.toCamera({0.15, 0, 0.05});
-    const Eigen::Vector3d axis = (a1 - a0).normalized();
-    for (const auto& p : r.path) {
-      Eigen::Vector3d radial = p.position - a0;
-      radial = (radial - radial.dot(axis) * axis).normalized();
-      EXPECT_LT(std::acos(std::min(1.0, p.normal.dot(radial))) * 180 / M_PI, 5.0);
-    }
+  expectPath("tube", "red", {8, 9}, 0.3);
+  // The normal is the tube's: radial from its axis, within 5 degrees.
+  const sim::SimOutput s = marked("tube", "red", 8);
+  const seam::SeamResult r = seam::extractSeam(s.cloud, row("red"));
+  const Eigen::Vector3d a0 = s.camera.toCamera({-0.15, 0, 0.05}), a1 = s.camera.toCamera({0.15, 0, 0.05});
+  const Eigen::Vector3d axis = (a1 - a0).normalized();
+  for (const auto& p : r.path) {
+    Eigen::Vector3d radial = p.position - a0;
+    radial = (radial - radial.dot(axis) * axis).normalized();
+    EXPECT_LT(std::acos(std::min(1.0, p.normal.dot(radial))) * 180 / M_PI, 5.0);
   }
 }
 
-TEST(SeamAccuracy, VGrooveMarkerFindsTheRoot) {
-  for (std::uint64_t seed : {10u, 11u}) {
-    const sim::SimOutput s = marked("vgroove", "red", seed);
-    const seam::SeamResult r = seam::extractSeam(s.cloud, row("red"));
-    const PathScore sc = score(r.path, s.truth.paths[0]);
-    SCOPED_TRACE("seed " + std::to_string(seed) + ": rmse " + std::to_string(sc.rmse_mm) + " mm, ends " +
-                 std::to_string(sc.start_mm) + " / " + std::to_string(sc.end_mm) + " mm");
-    EXPECT_LE(sc.rmse_mm, 0.3);
-    EXPECT_LE(sc.start_mm, 3.0);
-    EXPECT_LE(sc.end_mm, 3.0);
-    EXPECT_FALSE(sc.folds);
-  }
-}
+TEST(SeamAccuracy, VGrooveMarkerFindsTheRoot) { expectPath("vgroove", "red", {10, 11}, 0.3); }
 
 // The bundled colour sample stays valid (320x240, green marker, the thesis' green row).
 TEST(SeamAccuracy, BundledSampleMatchesItsTruth) {

@@ -1,6 +1,8 @@
 #include "support/seam_match.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace seamline::testing {
@@ -34,6 +36,16 @@ bool matches(const sim::TruthEdge& t, const edges::EdgeLine& l, SeamMatch& m) {
 }
 
 }  // namespace
+
+double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const Eigen::Vector3d ab = line[i] - line[i - 1];
+    const double t = std::clamp((q - line[i - 1]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (line[i - 1] + t * ab - q).norm());
+  }
+  return best;
+}
 
 SceneScore scoreEdges(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines, double min_visible) {
   SceneScore score;

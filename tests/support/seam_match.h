@@ -22,6 +22,9 @@ struct SceneScore {
   std::string describe() const;
 };
 
+// Distance from q to a polyline (a true marker centreline).
+double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line);
+
 // A true edge counts when at least `min_visible` of it is seen and its seen
 // part is at least 5 cm long.
 SceneScore scoreEdges(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines, double min_visible = 0.5);
