@@ -13,7 +13,7 @@ int runGenerate(const std::vector<std::string>& argv) {
                            {"-o", "--truth", "--config", "--seed", "--sensor", "--distance", "--azimuth",
                             "--elevation", "--resolution", "--marker"},
                            {"--no-table"});
-  if (a.positional.size() != 1) throw UsageError("generate needs exactly one SCENE (tjoint, corner, box, vgroove, butt, usweep)");
+  if (a.positional.size() != 1) throw UsageError("generate needs exactly one SCENE (tjoint, corner, box, vgroove, butt, usweep, tube, loop)");
   if (!a.has("-o")) throw UsageError("generate needs -o CLOUD.pcd");
   Config config = loadConfigOption(a.value("--config"));
   SimParams& s = config.sim;

@@ -22,7 +22,7 @@ const char* kUsage =
     "                       [--merge median|concat] [--record DIR] [--clip M] [--config F] -o CLOUD.pcd\n"
     "  seamline-cli capture --list\n"
     "  seamline-cli generate SCENE -o CLOUD.pcd [--truth F] [--config F] [--seed N] [--sensor kinect|d435|ideal]\n"
-    "                        [--distance M] [--azimuth DEG] [--elevation DEG] [--resolution WxH] [--no-table]\n"
+    "                        [--distance M] [--azimuth DEG] [--elevation DEG] [--resolution WxH] [--no-table] [--marker C]\n"
     "  seamline-cli --help\n";
 
 }  // namespace

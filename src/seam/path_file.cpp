@@ -71,7 +71,8 @@ std::string seamReportJson(const SeamResult& r, const SimilarityTransform* robot
                  {"smoothing", r.spline.smoothing},
                  {"smoothing_chosen_by", r.spline.chosen_by_gcv ? "generalised cross-validation" : "config"},
                  {"length", r.spline.t1 - r.spline.t0},
-                 {"marker_width", r.marker_width}};
+                 {"marker_width", r.marker_width},
+                 {"closed", r.closed}};
   j["residual_rms"] = r.spline.residual_rms;
   j["points"] = json::array();
   for (const auto& p0 : r.path) {

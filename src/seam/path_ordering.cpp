@@ -87,8 +87,48 @@ OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uin
   dijkstra(graph, a, dist, prev);
   const int b = farthest(dist);
   OrderedPoints out;
-  for (int v = b; v >= 0; v = prev[v]) out.backbone.push_back(nodes[v]);
-  std::reverse(out.backbone.begin(), out.backbone.end());
+  std::vector<int> chain;
+  for (int v = b; v >= 0; v = prev[v]) chain.push_back(v);
+  std::reverse(chain.begin(), chain.end());
+  // A closed loop: its longest shortest path is half of it, and the other half
+  // lies away from that path. Then the way back from b to a through the nodes
+  // off the first half closes the ring.
+  {
+    std::vector<char> near(N, 0);
+    const double cover2 = 4.0 * p.link_distance * p.link_distance;
+    for (int k = 0; k < N; ++k)
+      for (int c : chain)
+        if ((nodes[k] - nodes[c]).squaredNorm() <= cover2) {
+          near[k] = 1;
+          break;
+        }
+    int off = 0;
+    for (int k = 0; k < N; ++k) off += !near[k];
+    if (off * 4 > N) {
+      // The graph without the first half's interior (its ends stay, to join at).
+      std::vector<std::vector<std::pair<int, double>>> rest(N);
+      const auto ends = [&](int k) {
+        return (nodes[k] - nodes[a]).squaredNorm() <= cover2 || (nodes[k] - nodes[b]).squaredNorm() <= cover2;
+      };
+      for (int k = 0; k < N; ++k) {
+        if (near[k] && !ends(k)) continue;
+        for (const auto& [j, w] : graph[k])
+          if (!near[j] || ends(j)) rest[k].push_back({j, w});
+      }
+      std::vector<double> d2;
+      std::vector<int> p2;
+      dijkstra(rest, b, d2, p2);
+      if (std::isfinite(d2[a])) {
+        std::vector<int> back;
+        for (int v = p2[a]; v >= 0 && v != b; v = p2[v]) back.push_back(v);
+        std::reverse(back.begin(), back.end());  // from b's side to a's
+        chain.insert(chain.end(), back.begin(), back.end());
+        chain.push_back(a);
+        out.closed = true;
+      }
+    }
+  }
+  for (int v : chain) out.backbone.push_back(nodes[v]);
   if (out.backbone.size() < 3) throw Error("the marked points do not form a path (its longest stretch has " +
                                            std::to_string(out.backbone.size()) + " nodes)");
   std::vector<double> cum(out.backbone.size(), 0);

@@ -149,11 +149,12 @@ SeamResult extractSeam(const PointCloud& cloud, const SeamParams& p, Progress* p
   // uniform band of width w has w / sqrt(12) of it.
   const double width = std::sqrt(12.0) * r.spline.residual_rms;
   double t0 = r.spline.t0, t1 = r.spline.t1;
-  if (t1 - t0 > 4 * width) {
+  if (!ordered.closed && t1 - t0 > 4 * width) {  // a loop has no ends
     t0 += 0.5 * width;
     t1 -= 0.5 * width;
   }
   r.marker_width = width;
+  r.closed = ordered.closed;
   // Samples: N points, or a fixed arc-length step.
   std::vector<double> ts;
   if (p.step > 0) {

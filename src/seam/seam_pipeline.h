@@ -24,6 +24,7 @@ struct SeamResult {
   std::vector<PathPoint> path;
   SmoothingSpline spline;
   double marker_width = 0;  // m, estimated from the spread across the stroke
+  bool closed = false;      // a closed loop: the path ends where it starts
   std::vector<std::pair<std::string, std::size_t>> counts;  // points after each stage
   std::vector<std::pair<std::string, double>> timings_ms;
   double total_ms = 0;

@@ -171,6 +171,24 @@ Scene uSweep(bool table, const Rgb& marker) {
   return s;
 }
 
+// A closed loop: a 50 mm radius circle drawn on a flat plate.
+Scene loopSeam(bool table, const Rgb& marker) {
+  Scene s;
+  s.name = "loop";
+  const double t = 0.008, r = 0.05;
+  ConvexSolid plate = makeAlignedBox("plate", {-0.1, -0.1, 0}, {0.1, 0.1, t});
+  plate.albedo = kDarkSteel;
+  s.solids.push_back(plate);
+  Marker m;
+  m.albedo = marker;
+  for (double a = 0; a <= 2 * M_PI + 1e-9; a += 0.0005 / r) m.centreline.push_back(V(r * std::cos(a), r * std::sin(a), t));
+  s.markers.push_back(m);
+  (void)table;
+  s.target = V(0, 0, t);
+  s.base_azimuth_deg = -90;
+  return s;
+}
+
 // A 100 mm steel tube lying on the table with a wavy marker line along its top:
 // a curved seam on a cylindrical surface.
 Scene tube(bool table, const Rgb& marker) {
@@ -209,7 +227,7 @@ Rgb markerAlbedo(const std::string& colour) {
   throw Error("unknown marker colour '" + colour + "'; use red, green, blue or gold");
 }
 
-std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube"}; }
+std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube", "loop"}; }
 
 Scene makeScene(const std::string& name, bool with_table, const std::string& marker) {
   Scene s;
@@ -220,6 +238,7 @@ Scene makeScene(const std::string& name, bool with_table, const std::string& mar
   else if (name == "butt") s = buttJoint(with_table, markerAlbedo(marker));
   else if (name == "usweep") s = uSweep(with_table, markerAlbedo(marker));
   else if (name == "tube") s = tube(with_table, markerAlbedo(marker));
+  else if (name == "loop") s = loopSeam(with_table, markerAlbedo(marker));
   else {
     std::string list;
     for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;

@@ -45,7 +45,7 @@ struct Scene {
 // Names accepted by makeScene and `seamline-cli generate`.
 std::vector<std::string> sceneNames();
 // Throws Error for an unknown name. `marker` colours the marked scenes
-// (butt, usweep, tube, vgroove): red, green, blue or gold.
+// (butt, usweep, tube, loop, vgroove): red, green, blue or gold.
 Scene makeScene(const std::string& name, bool with_table, const std::string& marker = "red");
 // The marker colours of the thesis on dark steel, and the steel itself.
 Rgb markerAlbedo(const std::string& colour);

@@ -188,6 +188,23 @@ TEST(SeamAccuracy, CurvedSeamOnATube) {
   }
 }
 
+TEST(SeamAccuracy, ClosedLoop) {
+  for (std::uint64_t seed : {12u, 13u}) {
+    const sim::SimOutput s = marked("loop", "blue", seed);
+    const seam::SeamResult r = seam::extractSeam(s.cloud, row("blue"));
+    const PathScore sc = score(r.path, s.truth.paths[0]);
+    double length = 0;
+    for (std::size_t i = 1; i < r.path.size(); ++i) length += (r.path[i].position - r.path[i - 1].position).norm();
+    SCOPED_TRACE("seed " + std::to_string(seed) + ": rmse " + std::to_string(sc.rmse_mm) + " mm, length " +
+                 std::to_string(length * 1000) + " mm");
+    EXPECT_TRUE(r.closed);
+    EXPECT_LE(sc.rmse_mm, 0.3);
+    EXPECT_NEAR(length, 2 * M_PI * 0.05, 0.02 * 2 * M_PI * 0.05) << "the whole circle, not half of it";
+    EXPECT_LT((r.path.front().position - r.path.back().position).norm(), 0.003) << "it closes";
+    EXPECT_FALSE(sc.folds);
+  }
+}
+
 TEST(SeamAccuracy, VGrooveMarkerFindsTheRoot) { expectPath("vgroove", "red", {10, 11}, 0.3); }
 
 // The bundled colour sample stays valid (320x240, green marker, the thesis' green row).
