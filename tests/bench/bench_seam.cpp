@@ -15,7 +15,7 @@ using seamline::testing::distanceToPolyline;
 
 int main() {
   using Clock = std::chrono::steady_clock;
-  for (const char* scene : {"butt", "usweep", "tube", "vgroove"}) {
+  for (const char* scene : {"butt", "usweep", "tube", "vgroove", "loop"}) {
     seamline::SimParams sp;
     sp.sensor = "d435";
     sp.distance = 0.3;

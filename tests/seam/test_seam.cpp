@@ -276,6 +276,17 @@ TEST(SeamPipeline, BadInputIsAClearError) {
   SeamParams outOfRange = row("red");
   outOfRange.hue = {0, 300};
   EXPECT_THROW(seam::extractSeam(s.cloud, outOfRange), Error);
+  SeamParams clipped = row("red");
+  clipped.clip_distance = 0.1;  // the part is 0.3 m away: everything is background
+  EXPECT_THROW(seam::extractSeam(s.cloud, clipped), Error);
+  SeamParams second = row("red");
+  second.blob = 1;  // there is one stroke only
+  try {
+    seam::extractSeam(s.cloud, second);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("only 1 colour blob"), std::string::npos) << e.what();
+  }
   // A handful of marked points: too few for a path.
   PointCloud few;
   for (int i = 0; i < 6; ++i) {
