@@ -56,8 +56,9 @@ OpenNI2Source::~OpenNI2Source() {
     if (impl_->hasColor) impl_->color.stop();
     // stop() does not join the driver's frame threads (seen with the Dummy
     // driver: its thread sleeps a frame, then touches the stream); destroying the
-    // stream under it crashes. Three frame periods let it notice and end.
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // stream under it crashes. A quarter second (7 frame periods) lets it notice
+    // and end even on a loaded machine.
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
   if (impl_->open) {
     impl_->depth.destroy();
