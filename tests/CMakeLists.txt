@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_library(seamline_test_support STATIC support/seam_match.cpp)
 target_include_directories(seamline_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seamline_test_support PUBLIC seamline_edges seamline_sim seamline_core)
+target_link_libraries(seamline_test_support PUBLIC seamline_edges seamline_seam seamline_sim seamline_core)
 
 # One gtest executable per module; each test case becomes a ctest test.
 function(seamline_add_test name)

@@ -9,11 +9,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-struct NearSet {
-  std::vector<double> t;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-};
-
 // Voxels of a plane within `near` of the line, as line parameters.
 void nearVoxels(const VoxelGrid& grid, const Plane& p, const Line3& line, double near, std::vector<double>& t) {
   t.clear();

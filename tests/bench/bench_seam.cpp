@@ -43,18 +43,7 @@ int main() {
     double refRmse = 0;
     for (int i = 0; i < 21; ++i) {
       const auto t0 = Clock::now();
-      const auto mask = seamline::seam::colourMask(sim.cloud, p);
-      std::vector<std::pair<double, Eigen::Vector3d>> pts;
-      for (std::size_t k = 0; k < mask.size(); ++k)
-        if (mask[k]) pts.emplace_back(sim.cloud.points[k].y(), sim.cloud.points[k].cast<double>());
-      std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      std::vector<double> t;
-      std::vector<Eigen::Vector3d> q;
-      for (const auto& [y, v] : pts) {
-        t.push_back(y);
-        q.push_back(v);
-      }
-      const auto s = seamline::seam::fitSmoothingSpline(t, q, 0.01, 0);
+      const auto s = seamline::testing::thesisSortedSpline(sim.cloud, p);
       times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       double s2 = 0;
       for (int k = 0; k < 100; ++k) s2 += std::pow(distanceToPolyline(s.position(s.t0 + (s.t1 - s.t0) * k / 99.0), sim.truth.paths[0]), 2);

@@ -62,6 +62,18 @@ sim::SimOutput marked(const std::string& scene, const std::string& colour, std::
   return sim::simulate(scene, sp);
 }
 
+// Every masked point lies on the marker (within its half width and the noise), and
+// there are enough of them.
+void expectMaskOnMarker(const sim::SimOutput& s, const std::vector<std::uint8_t>& mask) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) {
+      ++n;
+      EXPECT_LT(distanceToPolyline(s.cloud.points[i].cast<double>(), s.truth.paths[0]), 0.004);
+    }
+  EXPECT_GT(n, 500u);
+}
+
 TEST(ColourMask, HsvLikeOpenCv) {
   int h, s, v;
   seam::rgbToHsv(Rgb{255, 0, 0}, h, s, v);
@@ -95,13 +107,7 @@ TEST(ColourMask, TheThesisRowsSegmentTheirMarkerOnlyOnDarkSteel) {
   // their colour but not their place).
   const sim::SimOutput s = marked("butt", "blue", 3, 0, false);
   const auto mask = seam::colourMask(s.cloud, row("blue"));
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < mask.size(); ++i)
-    if (mask[i]) {
-      ++n;
-      EXPECT_LT(distanceToPolyline(s.cloud.points[i].cast<double>(), s.truth.paths[0]), 0.004);
-    }
-  EXPECT_GT(n, 500u);
+  expectMaskOnMarker(s, mask);
   EXPECT_TRUE(seam::colourMask(s.cloud, row("red")) == std::vector<std::uint8_t>(mask.size(), 0));
 }
 
@@ -116,13 +122,7 @@ TEST(ColourMask, RgbChannelLimits) {
   EXPECT_FALSE(seam::colourMatches(Rgb{48, 50, 55}, p));
   const sim::SimOutput s = marked("butt", "red", 6, 0, false);
   const auto mask = seam::colourMask(s.cloud, p);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < mask.size(); ++i)
-    if (mask[i]) {
-      ++n;
-      EXPECT_LT(distanceToPolyline(s.cloud.points[i].cast<double>(), s.truth.paths[0]), 0.004);
-    }
-  EXPECT_GT(n, 500u);
+  expectMaskOnMarker(s, mask);
 }
 
 TEST(ColourMask, HueWrapsAroundRed) {
@@ -224,18 +224,7 @@ TEST(SeamAccuracy, BundledSampleMatchesItsTruth) {
 TEST(SeamAccuracy, SortingByOneCoordinateFailsOnAU) {
   const sim::SimOutput s = marked("usweep", "red", 7);
   const SeamParams p = row("red");
-  const auto mask = seam::colourMask(s.cloud, p);
-  std::vector<std::pair<double, Eigen::Vector3d>> pts;
-  for (std::size_t i = 0; i < mask.size(); ++i)
-    if (mask[i]) pts.emplace_back(s.cloud.points[i].y(), s.cloud.points[i].cast<double>());
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<double> t;
-  std::vector<Eigen::Vector3d> q;
-  for (const auto& [y, v] : pts) {
-    t.push_back(y);
-    q.push_back(v);
-  }
-  const seam::SmoothingSpline sp = seam::fitSmoothingSpline(t, q, 0.01, 0);
+  const seam::SmoothingSpline sp = testing::thesisSortedSpline(s.cloud, p);
   double sum2 = 0;
   for (int i = 0; i < 100; ++i) {
     const Eigen::Vector3d x = sp.position(sp.t0 + (sp.t1 - sp.t0) * i / 99.0);

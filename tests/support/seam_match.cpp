@@ -1,5 +1,7 @@
 #include "support/seam_match.h"
 
+#include "seam/color_mask.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -45,6 +47,21 @@ double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vec
     best = std::min(best, (line[i - 1] + t * ab - q).norm());
   }
   return best;
+}
+
+seam::SmoothingSpline thesisSortedSpline(const PointCloud& cloud, const SeamParams& params) {
+  const auto mask = seam::colourMask(cloud, params);
+  std::vector<std::pair<double, Eigen::Vector3d>> pts;
+  for (std::size_t k = 0; k < mask.size(); ++k)
+    if (mask[k]) pts.emplace_back(cloud.points[k].y(), cloud.points[k].cast<double>());
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> q;
+  for (const auto& [y, v] : pts) {
+    t.push_back(y);
+    q.push_back(v);
+  }
+  return seam::fitSmoothingSpline(t, q, 0.01, 0);
 }
 
 SceneScore scoreEdges(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines, double min_visible) {

@@ -3,7 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "core/config.h"
 #include "edges/edge_types.h"
+#include "seam/smoothing_spline.h"
 #include "sim/simulator.h"
 
 namespace seamline::testing {
@@ -24,6 +26,10 @@ struct SceneScore {
 
 // Distance from q to a polyline (a true marker centreline).
 double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line);
+
+// The thesis' ordering redone as the reference: the colour-masked points sorted
+// by their y coordinate, then the same smoothing spline (1 cm knots, GCV).
+seam::SmoothingSpline thesisSortedSpline(const PointCloud& cloud, const SeamParams& params);
 
 // A true edge counts when at least `min_visible` of it is seen and its seen
 // part is at least 5 cm long.
