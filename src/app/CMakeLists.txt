@@ -19,6 +19,7 @@ add_library(seamline_app STATIC
   startup.cpp
   workbench.cpp
   commands/line_edit_command.cpp
+  commands/path_edit_command.cpp
   commands/replace_detection_command.cpp
   commands/set_kept_command.cpp
   dialogs/export_dialog.cpp

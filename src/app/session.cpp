@@ -25,6 +25,7 @@ void Session::setClouds(std::vector<CloudSource> sources, std::shared_ptr<const 
   emit cloudChanged();
   emit detectionChanged();
   emit linesChanged();
+  emit pathsChanged();
   emit selectionChanged();
   setDirty(true);
 }
@@ -37,7 +38,13 @@ void Session::setDetection(Detection detection) {
   selection_.erase(std::remove_if(selection_.begin(), selection_.end(), gone), selection_.end());
   emit detectionChanged();
   emit linesChanged();
+  emit pathsChanged();
   if (selection_.size() != before) emit selectionChanged();
+}
+
+void Session::setPaths(std::vector<edit::SeamPath> paths) {
+  detection_.paths = std::move(paths);
+  emit pathsChanged();
 }
 
 void Session::setLineKept(int uid, bool kept) {

@@ -18,9 +18,13 @@
 #include "core/types.h"
 #include "edit/line_edit.h"
 #include "edit/line_set.h"
+#include "edit/path_ops.h"
 
 namespace seamline::edges {
 struct EdgeResult;
+}
+namespace seamline::seam {
+struct SeamResult;
 }
 
 namespace seamline::app {
@@ -37,11 +41,14 @@ struct CameraState {
   double view_angle = 30;  // deg
 };
 
-// What one detection run replaces, as one undo step.
+// What one run replaces, as one undo step: the edge seams and the colour seam
+// with the config that made them, and what the operator did to them.
 struct Detection {
   Config config;
   std::shared_ptr<const edges::EdgeResult> result;  // null: nothing detected yet
   edit::LineSet lines;
+  std::shared_ptr<const seam::SeamResult> seam;     // null: no colour seam extracted
+  std::vector<edit::SeamPath> paths;                // the colour-seam paths, editable
 };
 
 class Session : public QObject {
@@ -62,6 +69,10 @@ class Session : public QObject {
   const Config& config() const { return detection_.config; }
   std::shared_ptr<const edges::EdgeResult> result() const { return detection_.result; }
   const edit::LineSet& lines() const { return detection_.lines; }
+  std::shared_ptr<const seam::SeamResult> seamResult() const { return detection_.seam; }
+  const std::vector<edit::SeamPath>& paths() const { return detection_.paths; }
+  // For undo commands: the paths after an edit (or its undo).
+  void setPaths(std::vector<edit::SeamPath> paths);
   const Detection& detection() const { return detection_; }
 
   // For undo commands (and loading): replaces config, result and lines at once.
@@ -104,6 +115,7 @@ class Session : public QObject {
   void detectionChanged();
   void linesChanged();
   void previewChanged();
+  void pathsChanged();
   void selectionChanged();
   void calibrationChanged();
   void modifiedChanged(bool modified);

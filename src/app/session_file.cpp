@@ -159,7 +159,15 @@ std::string formatSessionJson(const SessionData& d, const QString& session_path)
   j["deleted"] = deleted;
   j["next_hand_uid"] = d.next_hand_uid;
   j["lines"] = lines;
-  j["paths"] = json::array();
+  json paths = json::array();
+  for (const auto& p : d.paths) {
+    json points = json::array();
+    for (const auto& q : p.points)
+      points.push_back({q.position.x(), q.position.y(), q.position.z(), q.tangent.x(), q.tangent.y(), q.tangent.z(),
+                        q.normal.x(), q.normal.y(), q.normal.z()});
+    paths.push_back({{"id", p.id}, {"name", p.name}, {"points", points}});
+  }
+  j["paths"] = paths;
   j["calibration"] = d.calibration ? calibrationToJson(*d.calibration) : json(nullptr);
   if (d.calibration && !d.calibration_path.isEmpty())
     j["calibration_path"] = base.relativeFilePath(d.calibration_path).toStdString();
@@ -215,6 +223,23 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
     if (j.contains("deleted"))
       for (const auto& l : j["deleted"]) d.deleted.push_back(lineFromJson(l));
     d.next_hand_uid = j.value("next_hand_uid", edit::kHandUidBase);
+    if (j.contains("paths"))
+      for (const auto& p : j["paths"]) {
+        edit::SeamPath path;
+        path.id = p.at("id").get<int>();
+        path.name = p.value("name", std::string());
+        for (const auto& q : p.at("points")) {
+          if (!q.is_array() || q.size() != 9) throw Error("a path sample must be 9 numbers (x y z tx ty tz nx ny nz)");
+          seam::PathPoint s;
+          s.position = {toNumber(q[0], "path"), toNumber(q[1], "path"), toNumber(q[2], "path")};
+          s.tangent = {toNumber(q[3], "path"), toNumber(q[4], "path"), toNumber(q[5], "path")};
+          s.normal = {toNumber(q[6], "path"), toNumber(q[7], "path"), toNumber(q[8], "path")};
+          if (!s.position.allFinite() || !s.tangent.allFinite() || !s.normal.allFinite())
+            throw Error("a path sample has values that are not numbers");
+          path.points.push_back(s);
+        }
+        d.paths.push_back(std::move(path));
+      }
     if (j.contains("calibration") && !j["calibration"].is_null()) {
       d.calibration = calibrationFromJson(j["calibration"]);
       if (j.contains("calibration_path"))

@@ -16,6 +16,10 @@
 #include "core/lines_file.h"
 #include "edges/edge_pipeline.h"
 #include "edges/passthrough.h"
+#include "app/commands/path_edit_command.h"
+#include "seam/color_mask.h"
+#include "seam/path_file.h"
+#include "seam/seam_pipeline.h"
 
 namespace seamline::app {
 
@@ -233,8 +237,10 @@ void Workbench::startDetection(const Config& config, const QString& title, EdgeS
           return;
         }
         last_engine_ms_ = *engineMs;
-        Detection d;
+        // The colour seam stays as it was: this run is about the edges.
+        Detection d = session_.detection();
         d.config = config;
+        d.config.seam = session_.config().seam;
         d.result = next;
         int concave = 0;
         for (const auto& l : next->lines) concave += l.concave;
@@ -325,6 +331,7 @@ SessionData Workbench::sessionData() const {
   d.lines = session_.lines().lines();
   d.deleted = session_.lines().deleted();
   d.next_hand_uid = session_.lines().nextHandUid();
+  d.paths = session_.paths();
   d.calibration = session_.calibration();
   d.calibration_path = session_.calibrationPath();
   d.camera = session_.camera();
@@ -406,6 +413,7 @@ void Workbench::openSession(const QString& path, bool recovery) {
         session_.setClouds(sources, d.clouds.empty() ? nullptr : cloud);
         Detection det;
         det.config = d.config;
+        det.paths = d.paths;
         session_.setDetection(det);
         session_.setCalibration(d.calibration, d.calibration_path);
         session_.setFilePath(recovery ? d.original_path : absolute);
@@ -464,6 +472,112 @@ bool Workbench::applyEdit(const std::function<edit::LineEdit(const edit::LineSet
   }
   if (e.empty()) return false;
   session_.undoStack()->push(new LineEditCommand(&session_, std::move(e)));
+  return true;
+}
+
+std::vector<std::uint8_t> Workbench::previewColourMask(const SeamParams& params, std::size_t* marked) const {
+  if (marked) *marked = 0;
+  const auto cloud = session_.cloud();
+  if (!cloud || !cloud->hasColor()) return {};
+  std::vector<std::uint8_t> mask;
+  try {
+    mask = seam::colourMask(*cloud, params);
+  } catch (const Error&) {
+    return {};
+  }
+  if (marked)
+    for (auto m : mask) *marked += m;
+  return mask;
+}
+
+void Workbench::extractSeam(const SeamParams& params) {
+  if (!session_.hasCloud()) {
+    emit error(tr("Nothing to extract"), tr("Open a cloud with colour first (File > Open cloud)."));
+    emit seamFinished(false);
+    return;
+  }
+  if (jobs_.busy()) {
+    emit error(tr("Busy"), tr("Wait for \"%1\" to finish, or cancel it.").arg(jobs_.title()));
+    emit seamFinished(false);
+    return;
+  }
+  auto cloud = session_.cloud();
+  auto previous = session_.seamResult();
+  const SeamStage from = previous ? firstAffectedSeamStage(session_.config().seam, params) : SeamStage::Mask;
+  auto next = std::make_shared<seam::SeamResult>();
+  jobs_.start(
+      tr("Extract the colour seam"),
+      [cloud, previous, next, params, from](Progress& progress) {
+        if (previous) *next = *previous;
+        seam::rerunSeamPipeline(*cloud, params, from == SeamStage::None ? SeamStage::Frames : from, *next, &progress);
+      },
+      [this, next, params](const JobOutcome& outcome) {
+        if (!outcome.ok()) {
+          if (outcome.status == JobOutcome::Status::Failed) {
+            log(LogLevel::Error, tr("Colour seam: %1").arg(outcome.error));
+            emit error(tr("No colour seam"), outcome.error);
+          } else {
+            log(LogLevel::Info, tr("Colour seam: cancelled; the previous path is unchanged"));
+          }
+          emit seamFinished(false);
+          return;
+        }
+        QStringList counts, stages;
+        for (const auto& [name, n] : next->counts) counts << QString("%1 %2").arg(qs(name)).arg(n);
+        for (const auto& [name, ms] : next->timings_ms) stages << QString("%1 %2").arg(qs(name)).arg(ms, 0, 'f', 1);
+        log(LogLevel::Info, tr("Colour seam: a path of %1 mm in %2 samples%3, spline residual %4 mm rms; points after "
+                               "each stage: %5; ms per stage: %6")
+                                .arg(edit::pathLength(next->path) * 1000, 0, 'f', 1)
+                                .arg(next->path.size())
+                                .arg(next->closed ? tr(" (a closed loop)") : QString())
+                                .arg(next->spline.residual_rms * 1000, 0, 'f', 3)
+                                .arg(counts.join(", "), stages.join(", ")));
+        Detection d = session_.detection();
+        d.config.seam = params;
+        d.seam = next;
+        d.paths = {edit::SeamPath{0, next->path, std::string()}};
+        session_.undoStack()->push(new ReplaceDetectionCommand(&session_, d, tr("Extract the colour seam")));
+        emit seamFinished(true);
+      });
+}
+
+bool Workbench::applyPathEdit(const std::function<std::vector<edit::SeamPath>(const std::vector<edit::SeamPath>&)>& tool,
+                              const QString& text) {
+  std::vector<edit::SeamPath> after;
+  try {
+    after = tool(session_.paths());
+  } catch (const Error& err) {
+    log(LogLevel::Warning, qs(err.what()));
+    emit status(qs(err.what()));
+    return false;
+  }
+  session_.undoStack()->push(new PathEditCommand(&session_, std::move(after), text));
+  return true;
+}
+
+bool Workbench::exportPath(const QString& path, bool robot_frame) {
+  if (session_.paths().empty()) {
+    emit error(tr("Nothing to export"), tr("There is no colour-seam path: extract one first."));
+    return false;
+  }
+  if (robot_frame && !session_.calibration()) {
+    emit error(tr("No calibration"), tr("The robot frame needs a calibration: load one first (File > Load calibration)."));
+    return false;
+  }
+  const SimilarityTransform* robot = robot_frame ? &session_.calibration()->transform : nullptr;
+  try {
+    if (session_.paths().size() == 1) {
+      seam::writePathFile(session_.paths().front().points, robot, path.toStdString());
+    } else {
+      throw Error("several paths: not written (one path per file in this version)");
+    }
+  } catch (const Error& e) {
+    emit error(tr("Export failed"), qs(e.what()));
+    return false;
+  }
+  log(LogLevel::Info, tr("Exported the colour-seam path (%1 samples) to %2 (frame: %3)")
+                          .arg(session_.paths().front().points.size())
+                          .arg(path, robot ? "robot" : "sensor"));
   return true;
 }
 

@@ -52,6 +52,13 @@ class Workbench : public QObject {
   // autosaved from (empty for an unsaved one).
   QString openedOriginalPath() const { return opened_original_path_; }
 
+  // The colour mask of `params` over the cloud (1 per point) and its count: for
+  // the colour tool's live view (a pass over the cloud, on the UI thread).
+  std::vector<std::uint8_t> previewColourMask(const SeamParams& params, std::size_t* marked) const;
+  // Undoable: an edit of the colour-seam paths (delete, trim, reverse).
+  bool applyPathEdit(const std::function<std::vector<edit::SeamPath>(const std::vector<edit::SeamPath>&)>& tool,
+                     const QString& text);
+
   // A parameter change waits for its re-run.
   bool hasPendingConfig() const { return pending_config_.has_value(); }
 
@@ -78,6 +85,11 @@ class Workbench : public QObject {
   void cancel();
   bool exportLines(const ExportRequest& request);
   bool loadCalibration(const QString& path);
+  // The colour seam of the cloud with `params` (off the UI thread; re-run from the
+  // stage the change affects); its path replaces the previous one, as one undo step.
+  void extractSeam(const SeamParams& params);
+  // The path file v1 of the colour-seam path, in the sensor or the robot frame.
+  bool exportPath(const QString& path, bool robot_frame);
   void clearCalibration();
   // Undoable: the kept flag of lines.
   void setKept(const std::vector<int>& uids, bool kept);
@@ -97,6 +109,7 @@ class Workbench : public QObject {
   void displayedConfigChanged();
   // A run finished with results in the session (for --screenshot and the tests).
   void detectionFinished(bool ok);
+  void seamFinished(bool ok);
   void cloudsOpened(bool ok);
   void recentFileUsed(const QString& path);
 

@@ -1,0 +1,8 @@
+#include "app/commands/path_edit_command.h"
+
+namespace seamline::app {
+
+PathEditCommand::PathEditCommand(Session* session, std::vector<edit::SeamPath> after, const QString& text)
+    : QUndoCommand(text), session_(session), before_(session->paths()), after_(std::move(after)) {}
+
+}  // namespace seamline::app

@@ -1,0 +1,23 @@
+#pragma once
+// An edit of the colour-seam paths (delete, trim an end, reverse) as one undo
+// step: the paths before and after (a few hundred samples: kept whole).
+#include <QUndoCommand>
+
+#include <vector>
+
+#include "app/session.h"
+
+namespace seamline::app {
+
+class PathEditCommand : public QUndoCommand {
+ public:
+  PathEditCommand(Session* session, std::vector<edit::SeamPath> after, const QString& text);
+  void undo() override { session_->setPaths(before_); }
+  void redo() override { session_->setPaths(after_); }
+
+ private:
+  Session* session_;
+  std::vector<edit::SeamPath> before_, after_;
+};
+
+}  // namespace seamline::app
