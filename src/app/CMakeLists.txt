@@ -12,6 +12,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 add_library(seamline_app STATIC
   app_options.cpp
   autosave.cpp
+  colour_tool.cpp
   jobs.cpp
   main_window.cpp
   session.cpp
@@ -23,12 +24,15 @@ add_library(seamline_app STATIC
   commands/replace_detection_command.cpp
   commands/set_kept_command.cpp
   dialogs/export_dialog.cpp
+  dialogs/path_export_dialog.cpp
   panels/inspector_panel.cpp
   panels/lines_model.cpp
   panels/lines_panel.cpp
   panels/log_panel.cpp
   panels/param_editor.cpp
+  panels/colour_panel.cpp
   panels/passthrough_panel.cpp
+  panels/range_slider.cpp
   panels/parameters_panel.cpp
   panels/quantity_edit.cpp
   view/cloud_actor.cpp
@@ -38,6 +42,7 @@ add_library(seamline_app STATIC
   view/line_drag.cpp
   view/lines_actor.cpp
   view/passthrough_box.cpp
+  view/path_actor.cpp
   view/picking.cpp
   view/planes_actor.cpp
   view/scale_bar.cpp

@@ -60,9 +60,8 @@ ParsedOptions parseAppOptions(const QStringList& arguments) {
   for (const auto& f : o.files) sessions += f.endsWith(".seamline");
   if (sessions > 1 || (sessions == 1 && o.files.size() > 1))
     return usage("a session (.seamline) is opened on its own, not with other files");
-  if (o.seam)
-    return usage("--seam is not available in this version yet (the colour seam tool comes in the next release); "
-                 "use seamline-cli extract-seam");
+  if (o.seam && o.files.isEmpty())
+    return usage("--seam needs a CLOUD (with colour) to extract the seam from");
   if (o.detect && o.files.isEmpty())
     return usage("--detect needs a CLOUD to detect in");
   if (!o.screenshot.isEmpty() && !o.screenshot.endsWith(".png", Qt::CaseInsensitive))

@@ -11,7 +11,7 @@ struct AppOptions {
   QStringList files;     // clouds, or one session
   QString config;        // --config F
   bool detect = false;   // --detect: find the seams once the clouds are loaded
-  bool seam = false;     // --seam: extract the colour-marked seam (not in this version)
+  bool seam = false;     // --seam: extract the colour-marked seam (after --detect, if both)
   QString screenshot;    // --screenshot OUT.png: load, run, render, save a grab of the window, exit
 };
 

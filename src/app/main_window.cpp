@@ -19,7 +19,9 @@
 #include <QUndoView>
 
 #include "app/autosave.h"
+#include "app/colour_tool.h"
 #include "app/dialogs/export_dialog.h"
+#include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/lines_panel.h"
 #include "app/panels/log_panel.h"
@@ -77,6 +79,11 @@ MainWindow::MainWindow(QWidget* parent)
   connectActions();
   connectWorkbench();
   connectPassThrough();
+  colour_tool_ = new ColourTool(workbench_.get(), view_, colour_panel_, findChild<QDockWidget*>("colourDock"),
+                                ui_->actionColourSeam, this);
+  connect(ui_->actionExtractSeam, &QAction::triggered, this,
+          [this] { workbench_->extractSeam(colour_panel_->params()); });
+  connect(ui_->actionExportPath, &QAction::triggered, colour_tool_, &ColourTool::exportPath);
   autosave_ = std::make_unique<Autosave>(workbench_.get());
   autosave_->beforeSave = [this] { workbench_->session()->setCamera(view_->cameraState()); };
   rebuildRecentMenu();
@@ -117,6 +124,16 @@ void MainWindow::createDocks() {
   QDockWidget* boxDock = dock(tr("Pass-through"), "passThroughDock", pass_through_, Qt::LeftDockWidgetArea);
   tabifyDockWidget(findChild<QDockWidget*>("parametersDock"), boxDock);
   boxDock->hide();
+  colour_panel_ = new ColourPanel(this);
+  auto* colourScroll = new QScrollArea(this);
+  colourScroll->setWidget(colour_panel_);
+  colourScroll->setWidgetResizable(true);
+  colourScroll->setFrameShape(QFrame::NoFrame);
+  colourScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  QDockWidget* colourDock = dock(tr("Colour seam"), "colourDock", colourScroll, Qt::LeftDockWidgetArea);
+  colourDock->setMinimumWidth(360);
+  tabifyDockWidget(findChild<QDockWidget*>("parametersDock"), colourDock);
+  colourDock->hide();
   findChild<QDockWidget*>("parametersDock")->raise();
   auto* history = new QUndoView(workbench_->session()->undoStack(), this);
   history->setEmptyLabel(tr("<opened>"));
@@ -330,6 +347,7 @@ void MainWindow::connectWorkbench() {
   connect(s, &Session::linesChanged, this, &MainWindow::updateActions);
   connect(s, &Session::selectionChanged, this, &MainWindow::updateActions);
   connect(s, &Session::calibrationChanged, this, &MainWindow::updateActions);
+  connect(s, &Session::pathsChanged, this, &MainWindow::updateActions);
 }
 
 void MainWindow::connectPassThrough() {
@@ -448,6 +466,8 @@ void MainWindow::updateActions() {
   ui_->actionSaveSessionAs->setEnabled(s->hasCloud());
   ui_->actionLookAlong->setEnabled(!s->selection().empty());
   ui_->actionClearCalibration->setEnabled(s->calibration().has_value());
+  ui_->actionExtractSeam->setEnabled(s->hasCloud() && s->cloud()->hasColor());
+  ui_->actionExportPath->setEnabled(!s->paths().empty());
 }
 
 bool MainWindow::saveSessionAs() {

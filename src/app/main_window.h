@@ -23,6 +23,8 @@ class LinesPanel;
 class LogPanel;
 class InspectorPanel;
 class PassThroughPanel;
+class ColourPanel;
+class ColourTool;
 class Autosave;
 
 class MainWindow : public QMainWindow {
@@ -38,6 +40,8 @@ class MainWindow : public QMainWindow {
   LogPanel* logPanel() { return log_; }
   InspectorPanel* inspector() { return inspector_; }
   PassThroughPanel* passThroughPanel() { return pass_through_; }
+  ColourPanel* colourPanel() { return colour_panel_; }
+  ColourTool* colourTool() { return colour_tool_; }
   Autosave* autosave() { return autosave_.get(); }
   // After a crash: offers the newest recovery file of a process that is gone (a
   // question box); true when one was opened. The others are removed when refused.
@@ -81,6 +85,8 @@ class MainWindow : public QMainWindow {
   LogPanel* log_ = nullptr;
   InspectorPanel* inspector_ = nullptr;
   PassThroughPanel* pass_through_ = nullptr;
+  ColourPanel* colour_panel_ = nullptr;
+  ColourTool* colour_tool_ = nullptr;
   QLabel* status_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;

@@ -8,7 +8,9 @@
 
 #include "app/main_window.h"
 #include "app/view/scene_view.h"
+#include "app/panels/colour_panel.h"
 #include "app/workbench.h"
+#include "ui_main_window.h"
 
 namespace seamline::app {
 
@@ -47,14 +49,34 @@ void Startup::afterOpen(bool ok) {
   // A session re-detects on its own; wait for that run as for --detect.
   const bool detecting = options_.detect || w->jobs()->busy();
   if (!detecting) {
+    afterDetect(true);
+    return;
+  }
+  detected_ = connect(w, &Workbench::detectionFinished, this, [this](bool done) {
+    disconnect(detected_);
+    afterDetect(done);
+  });
+  if (options_.detect && !w->jobs()->busy()) w->detect();
+}
+
+void Startup::afterDetect(bool ok) {
+  const bool shot = !options_.screenshot.isEmpty();
+  if (!ok) {
+    if (shot) finish(false, window_->lastError());
+    return;
+  }
+  if (!options_.seam) {
     if (shot) QTimer::singleShot(0, this, [this] { finish(true); });
     return;
   }
-  detected_ = connect(w, &Workbench::detectionFinished, this, [this, shot](bool done) {
-    disconnect(detected_);
+  // The colour tool opens with the config's ranges, so the screenshot shows its mask too.
+  window_->ui()->actionColourSeam->setChecked(true);
+  Workbench* w = window_->workbench();
+  seam_ = connect(w, &Workbench::seamFinished, this, [this, shot](bool done) {
+    disconnect(seam_);
     if (shot) finish(done, done ? QString() : window_->lastError());
   });
-  if (options_.detect && !w->jobs()->busy()) w->detect();
+  w->extractSeam(window_->colourPanel()->params());
 }
 
 void Startup::finish(bool ok, const QString& error) {

@@ -1,5 +1,6 @@
 #pragma once
-// What the command line asked for, in order: config, open, detect, and for
+// What the command line asked for, in order: config, open, detect, extract the
+// colour seam, and for
 // --screenshot a grab of the window once everything finished, then exit.
 #include <QObject>
 
@@ -18,12 +19,13 @@ class Startup : public QObject {
 
  private:
   void afterOpen(bool ok);
+  void afterDetect(bool ok);
   void finish(bool ok, const QString& error = QString());
 
   MainWindow* window_;
   AppOptions options_;
   bool finished_ = false;
-  QMetaObject::Connection opened_, detected_;
+  QMetaObject::Connection opened_, detected_, seam_;
 };
 
 }  // namespace seamline::app

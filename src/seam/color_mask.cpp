@@ -83,6 +83,48 @@ std::vector<std::uint8_t> colourMask(const PointCloud& cloud, const SeamParams& 
   return mask;
 }
 
+SeamParams rangesAround(const Rgb& picked, const SeamParams& base) {
+  SeamParams p = base;
+  if (p.color_space == ColorSpace::Rgb) {
+    auto around = [](int c) { return IntRange{std::max(0, c - 40), std::min(255, c + 40)}; };
+    p.red = around(picked.r);
+    p.green = around(picked.g);
+    p.blue = around(picked.b);
+    return p;
+  }
+  int h, s, v;
+  rgbToHsv(picked, h, s, v);
+  (void)v;
+  p.hue = IntRange{(h + 170) % 180, (h + 10) % 180};
+  // Not wrapping around red: an ordinary range (min <= max), so that it reads as such.
+  if (h >= 10 && h <= 169) p.hue = IntRange{h - 10, h + 10};
+  p.sat = IntRange{std::max(30, s - 80), 255};
+  p.val = IntRange{0, 255};
+  return p;
+}
+
+Rgb colourAround(const PointCloud& cloud, std::size_t index, int radius_px) {
+  if (!cloud.hasColor() || index >= cloud.size()) throw Error("no colour at that point");
+  if (!cloud.isOrganized() || radius_px <= 0) return cloud.colors[index];
+  const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
+  const int x0 = static_cast<int>(index % cloud.width), y0 = static_cast<int>(index / cloud.width);
+  std::vector<int> r, g, b;
+  for (int y = std::max(0, y0 - radius_px); y <= std::min(H - 1, y0 + radius_px); ++y)
+    for (int x = std::max(0, x0 - radius_px); x <= std::min(W - 1, x0 + radius_px); ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * cloud.width + static_cast<std::size_t>(x);
+      if (!isFinite(cloud.points[i])) continue;
+      r.push_back(cloud.colors[i].r);
+      g.push_back(cloud.colors[i].g);
+      b.push_back(cloud.colors[i].b);
+    }
+  if (r.empty()) return cloud.colors[index];
+  auto median = [](std::vector<int>& v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return static_cast<std::uint8_t>(v[v.size() / 2]);
+  };
+  return Rgb{median(r), median(g), median(b)};
+}
+
 std::vector<std::uint32_t> keepBlob(const PointCloud& cloud, const std::vector<std::uint8_t>& mask,
                                     const SeamParams& p, std::size_t* blobs_found) {
   const std::size_t n = cloud.size();

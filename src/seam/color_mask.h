@@ -14,6 +14,17 @@ void rgbToHsv(const Rgb& c, int& h, int& s, int& v);
 // around red when hue.min > hue.max; or per-channel RGB).
 bool colourMatches(const Rgb& c, const SeamParams& params);
 
+// The colour tool's "pick colour": limits centred on `picked` over `base`. HSV: hue
+// +-10 (OpenCV units; wrapping around red), saturation from 80 below the picked
+// one (at least 30) to 255, value open (the thesis left it open: shading
+// changes it along a stroke). RGB: each channel +-40.
+SeamParams rangesAround(const Rgb& picked, const SeamParams& base);
+
+// The median colour (per channel) of point `index` and its neighbours within
+// `radius_px` pixels of an organized cloud (one pixel's colour is noisy); the
+// point's own colour in an unorganized cloud. Points without coordinates do not count.
+Rgb colourAround(const PointCloud& cloud, std::size_t index, int radius_px = 2);
+
 // 1 for every point with coordinates, within the clipping distance of the sensor
 // origin (when set), whose colour matches. Throws Error for a cloud without colour.
 std::vector<std::uint8_t> colourMask(const PointCloud& cloud, const SeamParams& params);

@@ -16,7 +16,7 @@ set(SEAMLINE_XVFB ${XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 function(seamline_gui_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;FUNCTIONS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE seamline_gui_test_support seamline_sim seamline_warnings)
+  target_link_libraries(${name} PRIVATE seamline_gui_test_support seamline_test_support seamline_sim seamline_warnings)
   foreach(fn ${ARG_FUNCTIONS})
     add_test(NAME gui.${name}.${fn} COMMAND ${SEAMLINE_XVFB} $<TARGET_FILE:${name}> ${fn})
     set_tests_properties(gui.${name}.${fn} PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300)
@@ -62,10 +62,18 @@ seamline_gui_test(test_rendering SOURCES test_rendering.cpp FUNCTIONS
   cornerPlanePatchesFromTheSide
   tjointHeightWithoutLines)
 
+seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
+  greenRangesThroughTheSlidersExtractThePath
+  pickColourCentresTheRanges
+  pathToolsAreUndoableAndExportReadsBack
+  hueRangeWrapsAroundRed)
+
 # The command line's --screenshot, as a user runs it: exit 0 and a PNG.
 add_test(NAME gui.seamline.screenshot
   COMMAND ${CMAKE_COMMAND} -DSEAMLINE=$<TARGET_FILE:seamline> -DXVFB_RUN=${XVFB_RUN}
           -DSAMPLE=${PROJECT_SOURCE_DIR}/data/samples/tjoint_kinect.pcd -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot.png
+          -DSEAM_SAMPLE=${PROJECT_SOURCE_DIR}/data/samples/usweep_d435.pcd
+          -DGREEN_CONFIG=${PROJECT_SOURCE_DIR}/config/green-marker.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_smoke.cmake)
 set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300)
 

@@ -5,6 +5,7 @@
 #include <future>
 #include <thread>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -172,6 +173,49 @@ TEST(ColourMask, HueWrapsAroundRed) {
   EXPECT_TRUE(seam::colourMatches(Rgb{220, 40, 30}, p));   // hue ~ 2
   EXPECT_TRUE(seam::colourMatches(Rgb{220, 30, 60}, p));   // hue ~ 175
   EXPECT_FALSE(seam::colourMatches(Rgb{40, 200, 40}, p));
+}
+
+// "Pick colour": the ranges centred on a picked colour take that colour and its
+// shades, not the colours beside it; a hue near red wraps.
+TEST(ColourMask, RangesAroundAPickedColour) {
+  const Rgb green{40, 200, 60}, darker{25, 130, 40}, yellow{220, 220, 40};
+  const SeamParams p = seam::rangesAround(green, SeamParams{});
+  EXPECT_LE(p.hue.min, p.hue.max);
+  EXPECT_TRUE(seam::colourMatches(green, p));
+  EXPECT_TRUE(seam::colourMatches(darker, p));
+  EXPECT_FALSE(seam::colourMatches(yellow, p));
+  const Rgb red{210, 30, 35};
+  const SeamParams q = seam::rangesAround(red, SeamParams{});
+  EXPECT_GT(q.hue.min, q.hue.max) << "a hue at red wraps: " << q.hue.min << ":" << q.hue.max;
+  EXPECT_TRUE(seam::colourMatches(red, q));
+  EXPECT_TRUE(seam::colourMatches(Rgb{200, 35, 20}, q));  // the other side of hue 0
+  EXPECT_FALSE(seam::colourMatches(green, q));
+  SeamParams rgb;
+  rgb.color_space = ColorSpace::Rgb;
+  const SeamParams r = seam::rangesAround(Rgb{100, 20, 250}, rgb);
+  EXPECT_EQ(r.red.min, 60);
+  EXPECT_EQ(r.red.max, 140);
+  EXPECT_EQ(r.blue.max, 255);
+  EXPECT_EQ(r.green.min, 0);
+}
+
+TEST(ColourMask, ColourAroundIsTheMedianOfTheNeighbourhood) {
+  PointCloud c;
+  c.width = 5;
+  c.height = 5;
+  c.points.assign(25, Eigen::Vector3f(0, 0, 1));
+  c.colors.assign(25, Rgb{10, 200, 30});
+  c.colors[12] = Rgb{255, 255, 255};  // a specular pixel where the operator clicked
+  c.points[13] = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  c.colors[13] = Rgb{0, 0, 0};
+  const Rgb m = seam::colourAround(c, 12, 1);
+  EXPECT_EQ(m.r, 10);
+  EXPECT_EQ(m.g, 200);
+  EXPECT_EQ(m.b, 30);
+  PointCloud flat = c;
+  flat.width = 25;
+  flat.height = 1;
+  EXPECT_EQ(seam::colourAround(flat, 12, 0).r, 255);
 }
 
 TEST(SeamAccuracy, StraightButtTiltedThreeDegrees) {

@@ -85,6 +85,7 @@ void CloudActor::clear() {
   height_.clear();
   cloud_size_ = 0;
   inside_.clear();
+  marked_.clear();
 }
 
 void CloudActor::setCloud(const PointCloud& cloud) {
@@ -199,6 +200,18 @@ void CloudActor::updateColors() {
       if (!inside_[order_[k]])
         for (int c = 0; c < 3; ++c) out[3 * k + c] = static_cast<std::uint8_t>(0.25 * out[3 * k + c] + 0.75 * 70);
   }
+  if (marked_.size() == cloud_size_ && cloud_size_ > 0) {
+    const std::uint8_t mark[3] = {mark_colour_.r, mark_colour_.g, mark_colour_.b};
+    for (std::size_t k = 0; k < n; ++k) {
+      std::uint8_t* c = out + 3 * k;
+      if (marked_[order_[k]]) {
+        c[0] = mark[0], c[1] = mark[1], c[2] = mark[2];
+      } else {
+        // Dimmed, so that a thin stroke of marked points stands out of a bright part.
+        for (int j = 0; j < 3; ++j) c[j] = static_cast<std::uint8_t>(c[j] * 0.55);
+      }
+    }
+  }
   colors_->Modified();
   full_->Modified();
   subset_->Modified();
@@ -209,6 +222,15 @@ void CloudActor::setInsideMask(const std::vector<std::uint8_t>* inside) {
     inside_ = *inside;
   else
     inside_.clear();
+  if (full_) updateColors();
+}
+
+void CloudActor::setMarkMask(const std::vector<std::uint8_t>* marked, Rgb colour) {
+  if (marked)
+    marked_ = *marked;
+  else
+    marked_.clear();
+  mark_colour_ = colour;
   if (full_) updateColors();
 }
 

@@ -40,6 +40,9 @@ class CloudActor {
   // Points outside a pass-through being set up are greyed: 1 per cloud point
   // inside; null: none greyed.
   void setInsideMask(const std::vector<std::uint8_t>* inside);
+  // The colour tool's mask: the marked points (1 per cloud point) drawn in
+  // `colour`, the others dimmed; null: none marked.
+  void setMarkMask(const std::vector<std::uint8_t>* marked, Rgb colour);
   ColorMode colorMode() const { return mode_; }
   void setPointSize(double pixels);
   void setVisible(bool visible);
@@ -70,6 +73,8 @@ class CloudActor {
   std::vector<Rgb> rgb_;                    // cloud colours in vtk order (empty: none)
   std::vector<float> height_;               // height along up_ per vtk point
   std::vector<std::uint8_t> inside_;        // per cloud point; empty: no greying
+  std::vector<std::uint8_t> marked_;        // per cloud point; empty: no colour mask
+  Rgb mark_colour_{255, 0, 255};
   Eigen::Vector3d up_ = -Eigen::Vector3d::UnitY();
   ColorMode mode_ = ColorMode::Rgb;
   bool has_color_ = false;

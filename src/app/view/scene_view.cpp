@@ -26,6 +26,7 @@
 #include "app/view/interaction_style.h"
 #include "app/view/lines_actor.h"
 #include "app/view/passthrough_box.h"
+#include "app/view/path_actor.h"
 #include "app/view/planes_actor.h"
 #include "app/view/scale_bar.h"
 #include "core/errors.h"
@@ -131,6 +132,7 @@ SceneView::SceneView(Session* session, QWidget* parent)
   lines_ = std::make_unique<LinesActor>(vtk_->renderer);
   planes_ = std::make_unique<PlanesActor>(vtk_->renderer);
   handles_ = std::make_unique<EditHandles>(vtk_->overlay);
+  paths_ = std::make_unique<PathActor>(vtk_->renderer);
   box_ = std::make_unique<PassThroughBox>(interactor);
   box_->onChanged = [this](const Eigen::AlignedBox3d& b) { emit passThroughBoxChanged(b); };
 
@@ -149,12 +151,14 @@ SceneView::SceneView(Session* session, QWidget* parent)
   connect(session_, &Session::selectionChanged, this, &SceneView::rebuildLines);
   connect(session_, &Session::previewChanged, this, &SceneView::rebuildLines);
   connect(session_, &Session::calibrationChanged, this, &SceneView::rebuildFrames);
+  connect(session_, &Session::pathsChanged, this, &SceneView::rebuildPaths);
   setMinimumSize(320, 240);
 }
 
 SceneView::~SceneView() {
   // The actors go before the renderer they are in.
   box_.reset();
+  paths_.reset();
   handles_.reset();
   lines_.reset();
   planes_.reset();
@@ -182,6 +186,7 @@ void SceneView::setLayerVisible(Layer layer, bool visible) {
   planes_->setVisible(layers_[static_cast<int>(Layer::Planes)]);
   lines_->setVisible(layers_[static_cast<int>(Layer::Lines)], layers_[static_cast<int>(Layer::Corners)]);
   handles_->setVisible(layers_[static_cast<int>(Layer::Lines)]);
+  paths_->setVisible(layers_[static_cast<int>(Layer::Lines)]);
   vtk_->scale->setVisible(layers_[static_cast<int>(Layer::Scale)]);
   rebuildFrames();
   requestRender();
@@ -256,6 +261,7 @@ void SceneView::rebuildDetection() {
     for (const auto& c : result->corners) corners.push_back(c.point);
   lines_->setCorners(corners, tubeRadius());
   rebuildLines();
+  rebuildPaths();
   // The first seams of a cloud: frame them, unless the operator has placed the camera.
   const bool hasLines = !session_->lines().empty();
   if (hasLines && !had_lines_ && !camera_moved_ && session_->hasCloud()) applyPreset(ViewPreset::Sensor);
@@ -275,6 +281,13 @@ void SceneView::rebuildLines() {
   }
   requestRender();
 }
+
+void SceneView::rebuildPaths() {
+  paths_->setPaths(session_->paths(), tubeRadius());
+  requestRender();
+}
+
+int SceneView::pathGlyphCount() const { return paths_->glyphCount(); }
 
 void SceneView::rebuildFrames() {
   // Small: the frames mark where the sensor and the robot are, they are not the subject.
@@ -414,6 +427,11 @@ void SceneView::setPassThroughBox(const Eigen::AlignedBox3d& box) {
 
 Eigen::AlignedBox3d SceneView::passThroughBox() const { return box_->box(); }
 
+void SceneView::setMarkMask(const std::vector<std::uint8_t>* marked, Rgb colour) {
+  cloud_->setMarkMask(marked, colour);
+  requestRender();
+}
+
 void SceneView::setInsideMask(const std::vector<std::uint8_t>* inside) {
   cloud_->setInsideMask(inside);
   requestRender();
@@ -435,7 +453,19 @@ void SceneView::startAddLine() {
   emit statusMessage(tr("Add line: click the first point on the cloud (Esc cancels)"));
 }
 
+void SceneView::startPick(PickPurpose purpose, const QString& prompt) {
+  if (adding_line_) cancelMode();
+  pick_ = purpose;
+  widget_->setCursor(Qt::CrossCursor);
+  emit statusMessage(prompt + tr(" (Esc cancels)"));
+}
+
 void SceneView::cancelMode() {
+  if (pick_ != PickPurpose::None) {
+    pick_ = PickPurpose::None;
+    widget_->unsetCursor();
+    emit statusMessage(tr("Pick: cancelled"));
+  }
   if (!adding_line_) return;
   adding_line_ = false;
   first_point_.reset();
@@ -447,7 +477,7 @@ void SceneView::cancelMode() {
 
 bool SceneView::eventFilter(QObject* watched, QEvent* event) {
   if (watched == widget_ && event->type() == QEvent::KeyPress &&
-      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape && adding_line_) {
+      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape && (adding_line_ || pick_ != PickPurpose::None)) {
     cancelMode();
     return true;
   }
@@ -459,6 +489,18 @@ void SceneView::clickAt(const QPoint& pixel, bool ctrl) {
   const double ratio = widget_->devicePixelRatioF();
   const Eigen::Vector2d px(pixel.x() * ratio, pixel.y() * ratio);
   const auto cloud = session_->cloud();
+  if (pick_ != PickPurpose::None) {
+    const std::int64_t i = cloud ? pickPoint(proj, *cloud, px, 4.0 * ratio) : -1;
+    if (i < 0) {
+      emit statusMessage(tr("No point there: click on the cloud (Esc cancels)"));
+      return;
+    }
+    const PickPurpose purpose = pick_;
+    pick_ = PickPurpose::None;
+    widget_->unsetCursor();
+    emit toolPointPicked(purpose, i, cloud->points[static_cast<std::size_t>(i)].cast<double>());
+    return;
+  }
   if (adding_line_) {
     const std::int64_t i = cloud ? pickPoint(proj, *cloud, px, 4.0 * ratio) : -1;
     if (i < 0) {
@@ -522,7 +564,7 @@ DragConstraint constraintOf(const MouseState& m) {
 }  // namespace
 
 bool SceneView::press(const MouseState& m) {
-  if (adding_line_) return false;  // the click takes the point
+  if (adding_line_ || pick_ != PickPurpose::None) return false;  // the click takes the point
   if (m.alt) {
     boxing_ = true;
     box_origin_ = QPoint(m.x, m.y) / widget_->devicePixelRatioF();

@@ -26,6 +26,9 @@ namespace seamline::app {
 
 enum class Layer { Cloud, Planes, Lines, Corners, Axes, Scale };
 
+// What the next click on the cloud is for, when a tool asks for a point.
+enum class PickPurpose { None, Colour, SensorPoint };
+
 class SceneView : public QWidget {
   Q_OBJECT
  public:
@@ -58,6 +61,10 @@ class SceneView : public QWidget {
 
   // The next two clicks on the cloud draw a line (lineDrawn); Esc or cancelMode() stops.
   void startAddLine();
+  // The next click on the cloud gives a point to a tool (toolPointPicked); Esc or
+  // cancelMode() stops.
+  void startPick(PickPurpose purpose, const QString& prompt);
+  PickPurpose pickPurpose() const { return pick_; }
   void cancelMode();
   bool addingLine() const { return adding_line_; }
   // The line under `pixel` (within a few pixels), or -1: what a click would select.
@@ -68,6 +75,10 @@ class SceneView : public QWidget {
   void setPassThroughBox(const Eigen::AlignedBox3d& box);
   Eigen::AlignedBox3d passThroughBox() const;
   void setInsideMask(const std::vector<std::uint8_t>* inside);
+  // The colour tool's live mask (null: none).
+  void setMarkMask(const std::vector<std::uint8_t>* marked, Rgb colour);
+  // The paths' glyph pairs drawn (for the tests).
+  int pathGlyphCount() const;
   // The cloud's extent without its outliers (what the box starts from).
   Eigen::AlignedBox3d cloudBounds() const { return bounds_; }
 
@@ -85,12 +96,15 @@ class SceneView : public QWidget {
   void editFinished(const seamline::edit::LineEdit& edit);
   void lineDrawn(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1);
   void passThroughBoxChanged(const Eigen::AlignedBox3d& box);
+  // A point for the tool that asked (startPick): its index in the cloud.
+  void toolPointPicked(seamline::app::PickPurpose purpose, qint64 index, const Eigen::Vector3d& point);
 
  private:
   void rebuildCloud();
   void rebuildDetection();
   void rebuildLines();
   void rebuildFrames();
+  void rebuildPaths();
   const edit::LineSet& shownLines() const;
   bool press(const struct MouseState& m);
   void drag(const struct MouseState& m);
@@ -111,6 +125,8 @@ class SceneView : public QWidget {
   std::unique_ptr<class PlanesActor> planes_;
   std::unique_ptr<class EditHandles> handles_;
   std::unique_ptr<class PassThroughBox> box_;
+  std::unique_ptr<class PathActor> paths_;
+  PickPurpose pick_ = PickPurpose::None;
   std::optional<LineDrag> drag_;
   DragConstraint drag_constraint_ = DragConstraint::ViewPlane;
   QPoint drag_press_;  // device pixels  // of the last move: a key let go at the release does not jump the line

@@ -1,0 +1,64 @@
+#include "app/dialogs/path_export_dialog.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QPushButton>
+#include <QSettings>
+
+#include "app/session.h"
+#include "ui_path_export_dialog.h"
+
+namespace seamline::app {
+
+namespace {
+const char* kLastFolder = "export/lastFolder";
+}
+
+PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
+    : QDialog(parent), ui_(std::make_unique<Ui::PathExportDialog>()) {
+  ui_->setupUi(this);
+  if (!session.paths().empty()) {
+    const auto& p = session.paths().front();
+    ui_->summary->setText(tr("The path: %1 mm in %2 samples.")
+                              .arg(edit::pathLength(p.points) * 1000, 0, 'f', 1)
+                              .arg(p.points.size()));
+  }
+  const bool calibrated = session.calibration().has_value();
+  ui_->robotFrame->setEnabled(calibrated);
+  ui_->calibrationNote->setText(calibrated ? tr("Calibration: %1").arg(session.calibrationPath())
+                                           : tr("No calibration is loaded (Tools > Calibration, or File > Load "
+                                                "calibration): the robot frame is not available."));
+  if (calibrated) ui_->robotFrame->setChecked(true);
+  const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
+  const QString base = session.filePath().isEmpty()
+                           ? (session.sources().empty() ? QString("seam") : QFileInfo(session.sources().front().path).completeBaseName())
+                           : QFileInfo(session.filePath()).completeBaseName();
+  ui_->path->setText(QDir(folder).filePath(base + "-path.txt"));
+  connect(ui_->browse, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export the path"), ui_->path->text(),
+                                                      tr("Path files (*.txt);;All files (*)"));
+    if (!file.isEmpty()) ui_->path->setText(file);
+  });
+  connect(ui_->buttons, &QDialogButtonBox::accepted, this, &PathExportDialog::accept);
+  connect(ui_->buttons, &QDialogButtonBox::rejected, this, &PathExportDialog::reject);
+}
+
+PathExportDialog::~PathExportDialog() = default;
+
+QString PathExportDialog::path() const { return ui_->path->text().trimmed(); }
+bool PathExportDialog::robotFrame() const { return ui_->robotFrame->isChecked() && ui_->robotFrame->isEnabled(); }
+void PathExportDialog::setPath(const QString& path) { ui_->path->setText(path); }
+void PathExportDialog::setRobotFrame(bool robot) { (robot ? ui_->robotFrame : ui_->sensorFrame)->setChecked(true); }
+
+void PathExportDialog::accept() {
+  if (path().isEmpty()) {
+    ui_->path->setFocus();
+    ui_->path->setPlaceholderText(tr("a file name is needed"));
+    return;
+  }
+  QSettings().setValue(kLastFolder, QFileInfo(path()).absolutePath());
+  QDialog::accept();
+}
+
+}  // namespace seamline::app

@@ -1,0 +1,149 @@
+#include "app/view/path_actor.h"
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTubeFilter.h>
+
+#include <algorithm>
+
+namespace seamline::app {
+
+namespace {
+// The path's own colour: none of the edge seams' orange and blue, nor a marker's red, green or blue.
+constexpr double kPathRgb[3] = {1.0, 0.85, 0.1};
+constexpr double kTangentRgb[3] = {0.2, 0.9, 0.3};
+constexpr double kNormalRgb[3] = {0.2, 0.85, 1.0};
+
+vtkSmartPointer<vtkActor> withMapper(vtkAlgorithmOutput* port, const double* rgb) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(port);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->GetProperty()->SetAmbient(0.35);
+  actor->GetProperty()->SetDiffuse(0.8);
+  actor->PickableOff();
+  return actor;
+}
+
+// Arrows of length `length` at `points` along `directions`.
+vtkSmartPointer<vtkActor> arrows(const std::vector<Eigen::Vector3d>& at, const std::vector<Eigen::Vector3d>& dirs,
+                                 double length, const double* rgb) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto vectors = vtkSmartPointer<vtkDoubleArray>::New();
+  vectors->SetNumberOfComponents(3);
+  vectors->SetName("direction");
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    points->InsertNextPoint(at[i].data());
+    vectors->InsertNextTuple(dirs[i].data());
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->GetPointData()->SetVectors(vectors);
+  auto arrow = vtkSmartPointer<vtkArrowSource>::New();
+  arrow->SetTipResolution(10);
+  arrow->SetShaftResolution(8);
+  arrow->SetShaftRadius(0.05);
+  arrow->SetTipRadius(0.14);
+  arrow->SetTipLength(0.3);
+  auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
+  glyphs->SetInputData(pd);
+  glyphs->SetSourceConnection(arrow->GetOutputPort());
+  glyphs->SetVectorModeToUseVector();
+  glyphs->OrientOn();
+  glyphs->SetScaleModeToDataScalingOff();
+  glyphs->SetScaleFactor(length);
+  return withMapper(glyphs->GetOutputPort(), rgb);
+}
+}  // namespace
+
+PathActor::PathActor(vtkRenderer* renderer) : renderer_(renderer) {}
+
+PathActor::~PathActor() { removeAll(); }
+
+void PathActor::removeAll() {
+  for (auto& a : actors_) renderer_->RemoveActor(a);
+  actors_.clear();
+  glyphs_ = 0;
+}
+
+void PathActor::setPaths(const std::vector<edit::SeamPath>& paths, double radius, int every) {
+  removeAll();
+  every = std::max(1, every);
+  std::vector<Eigen::Vector3d> at, tangents, normals, starts;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  double length = 0;
+  for (const auto& path : paths) {
+    if (path.points.size() < 2) continue;
+    length = std::max(length, edit::pathLength(path.points));
+    std::vector<vtkIdType> ids;
+    for (const auto& p : path.points) ids.push_back(points->InsertNextPoint(p.position.data()));
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    starts.push_back(path.points.front().position);
+    const std::size_t n = path.points.size();
+    for (std::size_t i = 0; i < n; i += static_cast<std::size_t>(every)) {
+      at.push_back(path.points[i].position);
+      tangents.push_back(path.points[i].tangent);
+      normals.push_back(path.points[i].normal);
+    }
+    if ((n - 1) % static_cast<std::size_t>(every) != 0) {
+      at.push_back(path.points.back().position);
+      tangents.push_back(path.points.back().tangent);
+      normals.push_back(path.points.back().normal);
+    }
+  }
+  if (cells->GetNumberOfCells() == 0) return;
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetLines(cells);
+  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+  tube->SetInputData(pd);
+  tube->SetRadius(radius * 0.7);
+  tube->SetNumberOfSides(12);
+  tube->CappingOn();
+  actors_.push_back(withMapper(tube->GetOutputPort(), kPathRgb));
+
+  // The start of travel: a sphere, so that a reversed path reads as such.
+  auto startPoints = vtkSmartPointer<vtkPoints>::New();
+  for (const auto& s : starts) startPoints->InsertNextPoint(s.data());
+  auto startData = vtkSmartPointer<vtkPolyData>::New();
+  startData->SetPoints(startPoints);
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetRadius(radius * 1.6);
+  sphere->SetThetaResolution(14);
+  sphere->SetPhiResolution(10);
+  auto startGlyphs = vtkSmartPointer<vtkGlyph3D>::New();
+  startGlyphs->SetInputData(startData);
+  startGlyphs->SetSourceConnection(sphere->GetOutputPort());
+  startGlyphs->ScalingOff();
+  actors_.push_back(withMapper(startGlyphs->GetOutputPort(), kPathRgb));
+
+  // Long enough to read, short against the path.
+  const double arrow = std::clamp(0.1 * length, 6 * radius, 0.05);
+  actors_.push_back(arrows(at, tangents, arrow, kTangentRgb));
+  actors_.push_back(arrows(at, normals, arrow, kNormalRgb));
+  glyphs_ = static_cast<int>(at.size());
+  for (auto& a : actors_) {
+    a->SetVisibility(visible_);
+    renderer_->AddActor(a);
+  }
+}
+
+void PathActor::setVisible(bool visible) {
+  visible_ = visible;
+  for (auto& a : actors_) a->SetVisibility(visible);
+}
+
+}  // namespace seamline::app
