@@ -23,6 +23,7 @@ add_library(seamline_app STATIC
   commands/path_edit_command.cpp
   commands/replace_detection_command.cpp
   commands/set_kept_command.cpp
+  dialogs/calibration_dialog.cpp
   dialogs/export_dialog.cpp
   dialogs/path_export_dialog.cpp
   panels/inspector_panel.cpp

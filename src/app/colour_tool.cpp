@@ -43,7 +43,7 @@ ColourTool::ColourTool(Workbench* workbench, SceneView* view, ColourPanel* panel
     }
     view_->startPick(PickPurpose::Colour, tr("Pick colour: click the marker in the view or in the image"));
   });
-  connect(view_, &SceneView::toolPointPicked, this, [this](PickPurpose purpose, qint64 index, const Eigen::Vector3d&) {
+  connect(view_, &SceneView::toolPointPicked, this, [this](PickPurpose purpose, qint64 index, const Eigen::Vector3d&, const QPoint&) {
     if (purpose == PickPurpose::Colour) pickAt(index);
   });
   connect(view_, &SceneView::statusMessage, this, [this](const QString&) {

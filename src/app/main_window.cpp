@@ -20,6 +20,7 @@
 
 #include "app/autosave.h"
 #include "app/colour_tool.h"
+#include "app/dialogs/calibration_dialog.h"
 #include "app/dialogs/export_dialog.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
@@ -84,6 +85,12 @@ MainWindow::MainWindow(QWidget* parent)
   connect(ui_->actionExtractSeam, &QAction::triggered, this,
           [this] { workbench_->extractSeam(colour_panel_->params()); });
   connect(ui_->actionExportPath, &QAction::triggered, colour_tool_, &ColourTool::exportPath);
+  connect(ui_->actionCalibration, &QAction::triggered, this, [this] {
+    CalibrationDialog* d = calibrationDialog();
+    d->show();
+    d->raise();
+    d->activateWindow();
+  });
   autosave_ = std::make_unique<Autosave>(workbench_.get());
   autosave_->beforeSave = [this] { workbench_->session()->setCamera(view_->cameraState()); };
   rebuildRecentMenu();
@@ -92,6 +99,11 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() = default;
+
+CalibrationDialog* MainWindow::calibrationDialog() {
+  if (!calibration_dialog_) calibration_dialog_ = new CalibrationDialog(workbench_.get(), view_, this);
+  return calibration_dialog_;
+}
 
 QString MainWindow::statusText() const { return status_->text(); }
 

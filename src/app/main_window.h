@@ -25,6 +25,7 @@ class InspectorPanel;
 class PassThroughPanel;
 class ColourPanel;
 class ColourTool;
+class CalibrationDialog;
 class Autosave;
 
 class MainWindow : public QMainWindow {
@@ -42,6 +43,8 @@ class MainWindow : public QMainWindow {
   PassThroughPanel* passThroughPanel() { return pass_through_; }
   ColourPanel* colourPanel() { return colour_panel_; }
   ColourTool* colourTool() { return colour_tool_; }
+  // The calibration dialog, created on first use (Tools > Calibration).
+  CalibrationDialog* calibrationDialog();
   Autosave* autosave() { return autosave_.get(); }
   // After a crash: offers the newest recovery file of a process that is gone (a
   // question box); true when one was opened. The others are removed when refused.
@@ -87,6 +90,7 @@ class MainWindow : public QMainWindow {
   PassThroughPanel* pass_through_ = nullptr;
   ColourPanel* colour_panel_ = nullptr;
   ColourTool* colour_tool_ = nullptr;
+  CalibrationDialog* calibration_dialog_ = nullptr;
   QLabel* status_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;

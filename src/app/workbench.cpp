@@ -450,6 +450,39 @@ bool Workbench::loadCalibration(const QString& path) {
   return true;
 }
 
+void Workbench::computeCalibration(const std::vector<calib::PointPair>& pairs, const calib::CalibrationOptions& options) {
+  if (jobs_.busy()) {
+    emit calibrationComputed(false, tr("Wait for \"%1\" to finish, or cancel it.").arg(jobs_.title()));
+    return;
+  }
+  auto result = std::make_shared<calib::CalibrationFile>();
+  jobs_.start(
+      tr("Compute the calibration"),
+      [pairs, options, result](Progress&) { *result = calib::calibrate(pairs, options); },
+      [this, result, n = pairs.size(), scale = options.estimate_scale](const JobOutcome& outcome) {
+        if (!outcome.ok()) {
+          const QString why = outcome.status == JobOutcome::Status::Failed ? outcome.error : tr("cancelled");
+          log(LogLevel::Error, tr("Calibration: %1").arg(why));
+          emit calibrationComputed(false, why);
+          return;
+        }
+        computed_calibration_ = *result;
+        log(LogLevel::Info, tr("Calibration from %1 pairs (%2): rms %3 mm, scale %4")
+                                .arg(n)
+                                .arg(scale ? tr("with scale") : tr("rigid"))
+                                .arg(result->rms * 1000, 0, 'f', 3)
+                                .arg(result->transform.scale, 0, 'g', 8));
+        for (const auto& w : result->warnings) log(LogLevel::Warning, tr("Calibration: %1").arg(qs(w)));
+        emit calibrationComputed(true, QString());
+      });
+}
+
+void Workbench::applyCalibration(const calib::CalibrationFile& calibration, const QString& source) {
+  session_.setCalibration(calibration, source.isEmpty() ? QString() : QFileInfo(source).absoluteFilePath());
+  log(LogLevel::Info, tr("Calibration applied to the session (rms %1 mm): exports can use the robot frame")
+                          .arg(calibration.rms * 1000, 0, 'f', 3));
+}
+
 void Workbench::clearCalibration() { session_.setCalibration(std::nullopt, QString()); }
 
 void Workbench::setKept(const std::vector<int>& uids, bool kept) {

@@ -13,6 +13,7 @@
 
 #include "app/jobs.h"
 #include "app/session.h"
+#include "calib/horn.h"
 #include "edit/line_set.h"
 
 namespace seamline::app {
@@ -58,6 +59,14 @@ class Workbench : public QObject {
   // Undoable: an edit of the colour-seam paths (delete, trim, reverse).
   bool applyPathEdit(const std::function<std::vector<edit::SeamPath>(const std::vector<edit::SeamPath>&)>& tool,
                      const QString& text);
+
+  // The calibration of `pairs` (Horn's method), off the UI thread; the result
+  // (or the reason) comes with calibrationComputed.
+  void computeCalibration(const std::vector<calib::PointPair>& pairs, const calib::CalibrationOptions& options);
+  const std::optional<calib::CalibrationFile>& computedCalibration() const { return computed_calibration_; }
+  // The calibration becomes the session's: exports and the robot axes use it.
+  // `source`: the file it was saved to or loaded from (may be empty).
+  void applyCalibration(const calib::CalibrationFile& calibration, const QString& source);
 
   // A parameter change waits for its re-run.
   bool hasPendingConfig() const { return pending_config_.has_value(); }
@@ -111,6 +120,8 @@ class Workbench : public QObject {
   void detectionFinished(bool ok);
   void seamFinished(bool ok);
   void cloudsOpened(bool ok);
+  // computeCalibration finished: ok with computedCalibration(), else `why`.
+  void calibrationComputed(bool ok, const QString& why);
   void recentFileUsed(const QString& path);
 
  private:
@@ -124,6 +135,7 @@ class Workbench : public QObject {
   JobRunner jobs_;
   QTimer rerun_timer_;
   std::optional<Config> pending_config_;
+  std::optional<calib::CalibrationFile> computed_calibration_;
   double last_engine_ms_ = 0;
   QString opened_original_path_;
   bool recovering_ = false;  // the session being opened (and re-detected) is a recovery file

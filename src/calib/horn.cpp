@@ -240,6 +240,26 @@ std::vector<PointPair> parsePairsCsv(const std::string& text, const std::string&
 
 std::vector<PointPair> readPairsCsv(const std::string& path) { return parsePairsCsv(readTextFile(path), path); }
 
+std::string formatPairsCsv(const std::vector<PointPair>& pairs) {
+  const bool weights = std::any_of(pairs.begin(), pairs.end(), [](const PointPair& p) { return p.weight != 1.0; });
+  std::ostringstream out;
+  out << "xs,ys,zs,xr,yr,zr" << (weights ? ",weight" : "") << "\n";
+  out.setf(std::ios::fixed);
+  out.precision(9);
+  for (const auto& p : pairs) {
+    out << p.sensor.x() << "," << p.sensor.y() << "," << p.sensor.z() << "," << p.robot.x() << "," << p.robot.y()
+        << "," << p.robot.z();
+    if (weights) out << "," << p.weight;
+    out << "\n";
+  }
+  return out.str();
+}
+
+void writePairsCsv(const std::vector<PointPair>& pairs, const std::string& path) {
+  const std::string text = formatPairsCsv(pairs);
+  writeFileAtomically(path, [&](std::ostream& o) { o << text; });
+}
+
 std::string calibrationJson(const CalibrationFile& c) {
   using json = nlohmann::json;
   auto vec = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };

@@ -38,6 +38,10 @@ CalibrationFile calibrate(const std::vector<PointPair>& pairs, const Calibration
 // row; '#' comment lines. Throws Error with the line for anything else.
 std::vector<PointPair> parsePairsCsv(const std::string& text, const std::string& name);
 std::vector<PointPair> readPairsCsv(const std::string& path);
+// The same CSV with a header row, metres with 9 decimals (a nanometre: reading
+// it back gives the pairs within 1e-9 m), the weight column only when a weight is not 1.
+std::string formatPairsCsv(const std::vector<PointPair>& pairs);
+void writePairsCsv(const std::vector<PointPair>& pairs, const std::string& path);  // atomically
 
 // The JSON report with exactly the keys of the design document.
 std::string calibrationJson(const CalibrationFile& calibration);

@@ -2,6 +2,7 @@ add_library(seamline_edit
   line_edit.cpp
   line_ops.cpp
   line_set.cpp
+  feature_snap.cpp
   path_ops.cpp
 )
 target_link_libraries(seamline_edit

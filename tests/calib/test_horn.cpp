@@ -224,5 +224,27 @@ TEST(PairsCsv, HeaderCommentsWeightsAndErrors) {
   EXPECT_THROW(calib::parsePairsCsv("0,0,1,1,2,nan\n", "t"), Error);
 }
 
+TEST(PairsCsv, WrittenAndReadBack) {
+  std::vector<calib::PointPair> pairs(3);
+  pairs[0].sensor = {0.123456789, -0.5, 1.25};
+  pairs[0].robot = {1.0, 2.0, -3.000000001};
+  pairs[1].sensor = {0.2, 0.1, 0.9};
+  pairs[2].robot = {0.3, 0.3, 0.3};
+  const std::string text = calib::formatPairsCsv(pairs);
+  EXPECT_EQ(text.rfind("xs,ys,zs,xr,yr,zr\n", 0), 0u);
+  EXPECT_EQ(text.find("weight"), std::string::npos);
+  auto back = calib::parsePairsCsv(text, "t");
+  ASSERT_EQ(back.size(), pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    EXPECT_LT((back[i].sensor - pairs[i].sensor).norm(), 1e-9);
+    EXPECT_LT((back[i].robot - pairs[i].robot).norm(), 1e-9);
+    EXPECT_EQ(back[i].weight, 1.0);
+  }
+  pairs[1].weight = 0.25;
+  back = calib::parsePairsCsv(calib::formatPairsCsv(pairs), "t");
+  EXPECT_EQ(back[1].weight, 0.25);
+  EXPECT_EQ(back[0].weight, 1.0);
+}
+
 }  // namespace
 }  // namespace seamline

@@ -68,6 +68,11 @@ seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
   pathToolsAreUndoableAndExportReadsBack
   hueRangeWrapsAroundRed)
 
+seamline_gui_test(test_calibration_dialog SOURCES test_calibration_dialog.cpp FUNCTIONS
+  importedPairsComputeAsTheEngineAndTheTruth
+  sensorPointPickedInTheViewSnapsToTheCorner
+  savedLoadedAppliedAndKeptBySession)
+
 # The command line's --screenshot, as a user runs it: exit 0 and a PNG.
 add_test(NAME gui.seamline.screenshot
   COMMAND ${CMAKE_COMMAND} -DSEAMLINE=$<TARGET_FILE:seamline> -DXVFB_RUN=${XVFB_RUN}

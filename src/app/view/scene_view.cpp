@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "app/view/edit_handles.h"
 #include "app/view/frame_axes.h"
@@ -491,14 +492,16 @@ void SceneView::clickAt(const QPoint& pixel, bool ctrl) {
   const auto cloud = session_->cloud();
   if (pick_ != PickPurpose::None) {
     const std::int64_t i = cloud ? pickPoint(proj, *cloud, px, 4.0 * ratio) : -1;
-    if (i < 0) {
+    if (i < 0 && pick_ != PickPurpose::SensorPoint) {
       emit statusMessage(tr("No point there: click on the cloud (Esc cancels)"));
       return;
     }
     const PickPurpose purpose = pick_;
     pick_ = PickPurpose::None;
     widget_->unsetCursor();
-    emit toolPointPicked(purpose, i, cloud->points[static_cast<std::size_t>(i)].cast<double>());
+    const Eigen::Vector3d p = i >= 0 ? Eigen::Vector3d(cloud->points[static_cast<std::size_t>(i)].cast<double>())
+                                     : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    emit toolPointPicked(purpose, i, p, pixel);
     return;
   }
   if (adding_line_) {

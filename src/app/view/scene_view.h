@@ -96,8 +96,11 @@ class SceneView : public QWidget {
   void editFinished(const seamline::edit::LineEdit& edit);
   void lineDrawn(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1);
   void passThroughBoxChanged(const Eigen::AlignedBox3d& box);
-  // A point for the tool that asked (startPick): its index in the cloud.
-  void toolPointPicked(seamline::app::PickPurpose purpose, qint64 index, const Eigen::Vector3d& point);
+  // A click for the tool that asked (startPick) at `pixel` of this widget: the
+  // cloud point there and its index; -1 (and a NaN point) when there is none
+  // (only for SensorPoint: a corner may lie where the sensor saw no point).
+  void toolPointPicked(seamline::app::PickPurpose purpose, qint64 index, const Eigen::Vector3d& point,
+                       const QPoint& pixel);
 
  private:
   void rebuildCloud();
