@@ -8,7 +8,9 @@
 //  - the engine time of a re-run from the lines stage after a parameter change
 //    on 307 k points, with page faults and allocations.
 // Run: xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_view
+#include <QAction>
 #include <QApplication>
+#include <QMouseEvent>
 #include <QElapsedTimer>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -32,9 +34,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <string>
 #include <vector>
 
+#include "app/colour_tool.h"
 #include "app/main_window.h"
+#include "app/panels/colour_panel.h"
+#include "app/panels/range_slider.h"
 #include "app/session.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
@@ -253,17 +259,86 @@ void rerunFromLines() {
               window.workbench()->lastEngineMs());
 }
 
+// The colour tool's live mask: the hue handle dragged across its groove on a
+// 640x480 marked capture, each move a new mask in the view (its subset while
+// the handle is held) and in the 2D image. The reference: one update the plain
+// way, a mask and a render of every point.
+void maskUpdates() {
+  MainWindow window;
+  window.resize(1500, 920);
+  window.show();
+  QApplication::processEvents();
+  SimParams sp;
+  sp.sensor = SensorKind::D435;
+  sp.width = 640;
+  sp.height = 480;
+  sp.distance = 0.4;
+  sp.marker = MarkerColour::Green;
+  sp.seed = 7;
+  auto cloud = std::make_shared<PointCloud>(sim::simulate("usweep", sp).cloud);
+  window.workbench()->session()->setClouds({}, cloud);
+  window.findChild<QAction*>("actionColourSeam")->setChecked(true);
+  QApplication::processEvents();
+  window.view()->renderFull();
+  RangeSlider* hue = window.colourPanel()->slider(Channel::Hue);
+  ColourTool* tool = window.colourTool();
+  // The reference: recompute and draw every point once.
+  QElapsedTimer clock;
+  clock.start();
+  tool->preview();
+  window.view()->renderFull();
+  const double plainMs = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+
+  const int y = hue->height() / 2 + 6;
+  const Counters counters;
+  QMouseEvent press(QEvent::MouseButtonPress, QPoint(hue->positionOf(hue->low()), y), Qt::LeftButton, Qt::LeftButton,
+                    Qt::NoModifier);
+  QApplication::sendEvent(hue, &press);
+  int updates = 0;
+  double previewMs = 0;
+  clock.restart();
+  for (int v = 0; clock.elapsed() < 4000 || updates < 10; v = (v + 3) % 170) {
+    QMouseEvent move(QEvent::MouseMove, QPoint(hue->positionOf(v), y), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(hue, &move);
+    QApplication::processEvents();  // the view's render timer fires here
+    previewMs += tool->lastPreviewMs();
+    ++updates;
+  }
+  const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
+  QMouseEvent release(QEvent::MouseButtonRelease, QPoint(hue->positionOf(30), y), Qt::LeftButton, Qt::NoButton,
+                      Qt::NoModifier);
+  QApplication::sendEvent(hue, &release);
+  std::printf("  colour mask on %zu points (640x480) while the hue handle moves: %.1f updates/s (mask, colours and "
+              "image %.1f ms, the rest the subset's render); one update the plain way (every point drawn) %.0f ms = "
+              "%.1f updates/s: %.1fx that ",
+              cloud->size(), updates / seconds, previewMs / updates, plainMs, 1000.0 / plainMs,
+              (updates / seconds) / (1000.0 / plainMs));
+  counters.print();
+  std::printf(" for %d updates\n", updates);
+  window.workbench()->session()->markSaved();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   std::printf("bench_view: Mesa software rendering under Xvfb; times on this machine only.\n");
-  std::printf("Rendering while the camera orbits:\n");
-  renderingSpeed(640, 480);
-  renderingSpeed(1280, 1024);
-  std::printf("The UI thread while the engine works:\n");
-  uiDuringDetection();
-  rerunFromLines();
+  // An argument picks one part: "render", "colour" or "ui".
+  const std::string only = argc > 1 ? argv[1] : "";
+  if (only.empty() || only == "render") {
+    std::printf("Rendering while the camera orbits:\n");
+    renderingSpeed(640, 480);
+    renderingSpeed(1280, 1024);
+  }
+  if (only.empty() || only == "colour") {
+    std::printf("The colour tool:\n");
+    maskUpdates();
+  }
+  if (only.empty() || only == "ui") {
+    std::printf("The UI thread while the engine works:\n");
+    uiDuringDetection();
+    rerunFromLines();
+  }
   return 0;
 }

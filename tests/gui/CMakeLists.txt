@@ -83,4 +83,5 @@ add_test(NAME gui.seamline.screenshot
 set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300)
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
-seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots)
+seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots colourToolScreenshots
+  calibrationScreenshot)

@@ -4,10 +4,18 @@
 // written to docs/images only with SEAMLINE_DOCS_IMAGES=1.
 #include <QAction>
 #include <QDir>
+#include <QPushButton>
+#include <QLabel>
+#include <QSignalSpy>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include "app/dialogs/calibration_dialog.h"
+#include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
+#include "calib/horn.h"
+#include "ui_calibration_dialog.h"
+#include "ui_colour_panel.h"
 #include "app/panels/passthrough_panel.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
@@ -72,6 +80,60 @@ class DocsImagesTest : public QObject {
     QVERIFY(box.kept->text().startsWith("Kept: "));
     shoot(w, "edit-passthrough");
     s->markSaved();
+  }
+
+  // The colour tool on the marked D435 sample: the green preset's mask, then the path.
+  void colourToolScreenshots() {
+    MainWindow w;
+    w.resize(1500, 920);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.workbench()->openClouds({testing::sourcePath("data/samples/usweep_d435.pcd")});
+    testing::waitIdle(w);
+    w.findChild<QAction*>("actionColourSeam")->setChecked(true);
+    w.colourPanel()->ui()->presetGreen->click();
+    QApplication::processEvents();
+    QVERIFY(w.colourPanel()->ui()->markedCount->text().contains("of 76800"));
+    shoot(w, "colour-mask");
+    w.colourPanel()->ui()->extract->click();
+    testing::waitIdle(w);
+    QVERIFY(!w.workbench()->session()->paths().empty());
+    shoot(w, "colour-path");
+    w.workbench()->session()->markSaved();
+  }
+
+  // The calibration dialog with a computed result (pairs of a known transform, 0.3 mm noise).
+  void calibrationScreenshot() {
+    MainWindow w;
+    w.resize(1500, 920);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    std::vector<calib::PointPair> pairs;
+    const double noise[][3] = {{0.2, -0.1, 0.3}, {-0.3, 0.2, 0.1}, {0.1, 0.3, -0.2}, {-0.2, -0.3, 0.2},
+                               {0.3, 0.1, -0.1}, {-0.1, 0.2, 0.3}};
+    const double at[][3] = {{-0.2, -0.15, 0.7}, {0.2, -0.15, 0.72}, {0.2, 0.15, 0.8}, {-0.2, 0.15, 0.78},
+                            {0.0, 0.0, 0.9}, {0.1, -0.05, 0.65}};
+    for (int i = 0; i < 6; ++i) {
+      calib::PointPair p;
+      p.sensor = {at[i][0], at[i][1], at[i][2]};
+      p.robot = Eigen::Vector3d(0.9 - p.sensor.z(), p.sensor.x(), 0.5 - p.sensor.y()) +
+                1e-3 * Eigen::Vector3d(noise[i][0], noise[i][1], noise[i][2]);
+      pairs.push_back(p);
+    }
+    pairs[4].robot.y() += 0.02;  // a mismeasured pair, flagged
+    w.findChild<QAction*>("actionCalibration")->trigger();
+    CalibrationDialog* d = w.calibrationDialog();
+    d->setPairs(pairs);
+    QSignalSpy done(d, &CalibrationDialog::computed);
+    d->ui()->compute->click();
+    QVERIFY(done.wait(30000));
+    QVERIFY(done.front().front().toBool());
+    d->resize(980, 720);
+    QApplication::processEvents();
+    const QImage image = d->grab().toImage();
+    QVERIFY(!image.isNull());
+    if (qEnvironmentVariableIsSet("SEAMLINE_DOCS_IMAGES"))
+      QVERIFY(image.save(QDir(SEAMLINE_SOURCE_DIR).filePath("docs/images/calibration-dialog.png")));
   }
 };
 
