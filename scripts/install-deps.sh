@@ -2,13 +2,14 @@
 # Installs the Debian packages Seamline builds and tests with (clang and its
 # runtime libraries: the fuzz targets, which CI runs; docs/testing.md).
 # Quiet and quick when everything is already present; uses sudo when not root.
+# libfreenect-dev brings libfreenect0.5, whose fakenect player the Kinect v1 test uses.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config
   libpcl-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libqt5svg5
   libopencv-dev libeigen3-dev libopenni2-dev libyaml-cpp-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev libcli11-dev
+  libgtest-dev libbenchmark-dev libcli11-dev libfreenect-dev
   xvfb xauth libgl1-mesa-dri time
   clang libclang-rt-14-dev libomp-14-dev
 )

@@ -8,21 +8,36 @@
 #ifdef SEAMLINE_HAVE_REALSENSE
 #include "capture/realsense/realsense_source.h"
 #endif
+#ifdef SEAMLINE_HAVE_FREENECT
+#include "capture/freenect/freenect_source.h"
+#endif
 
 namespace seamline::capture {
 
 std::vector<std::string> availableBackends() {
-#ifdef SEAMLINE_HAVE_REALSENSE
-  return {"openni2", "realsense", "sim", "playback"};
-#else
-  return {"openni2", "sim", "playback"};
+  std::vector<std::string> out{"openni2"};
+#ifdef SEAMLINE_HAVE_FREENECT
+  out.push_back("freenect");
 #endif
+#ifdef SEAMLINE_HAVE_REALSENSE
+  out.push_back("realsense");
+#endif
+  out.push_back("sim");
+  out.push_back("playback");
+  return out;
 }
 
 std::unique_ptr<CaptureSource> makeCaptureSource(const std::string& backend, const CaptureOptions& options) {
   if (backend == "openni2") return std::make_unique<OpenNI2Source>();
   if (backend == "sim") return std::make_unique<SimSource>(options.sim);
   if (backend == "playback") return std::make_unique<PlaybackSource>(options.input);
+  if (backend == "freenect") {
+#ifdef SEAMLINE_HAVE_FREENECT
+    return std::make_unique<FreenectSource>();
+#else
+    throw Error("this build has no Kinect v1 support: install libfreenect-dev and run cmake again");
+#endif
+  }
   if (backend == "realsense") {
 #ifdef SEAMLINE_HAVE_REALSENSE
     return std::make_unique<RealSenseSource>();
@@ -31,7 +46,7 @@ std::unique_ptr<CaptureSource> makeCaptureSource(const std::string& backend, con
                 "librealsense2-dev (see docs/capture.md), then run cmake again; it is found and built automatically");
 #endif
   }
-  throw Error("unknown capture backend '" + backend + "'; use openni2, realsense, sim or playback");
+  throw Error("unknown capture backend '" + backend + "'; use openni2, freenect, realsense, sim or playback");
 }
 
 }  // namespace seamline::capture

@@ -46,7 +46,7 @@ struct CaptureOptions {
   SimParams sim;      // the simulated sensor's scene parameters
 };
 
-// "openni2", "realsense", "sim", "playback". Throws Error for an unknown backend,
+// "openni2", "freenect", "realsense", "sim", "playback". Throws Error for an unknown backend,
 // or "realsense" in a build without librealsense2 (with how to get it).
 std::unique_ptr<CaptureSource> makeCaptureSource(const std::string& backend, const CaptureOptions& options);
 // The backends this build has, in the order --list prints them.

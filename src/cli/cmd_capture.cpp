@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "core/cloud_io.h"
 #include "core/errors.h"
 #include "core/output_set.h"
+#include "sim/scenes.h"
 
 namespace seamline::cli {
 
@@ -23,16 +25,37 @@ struct Options {
   CLI::Option *deviceOption = nullptr, *clipOption = nullptr;
 };
 
+// What is there: connected devices per backend, and how to open the rest.
+// Nothing is listed that is not there (no test device, no simulated scene as a
+// device).
 int list(const capture::CaptureOptions& options) {
-  for (const auto& backend : {"openni2", "realsense", "sim", "playback"}) {
+  const auto built = capture::availableBackends();
+  auto has = [&](const char* b) { return std::find(built.begin(), built.end(), b) != built.end(); };
+  for (const char* backend : {"openni2", "freenect", "realsense"}) {
     std::cout << backend << ":\n";
+    if (!has(backend)) {
+      try {
+        capture::makeCaptureSource(backend, options);
+      } catch (const Error& e) {
+        std::cout << "  not built: " << e.what() << "\n";
+      }
+      continue;
+    }
     try {
       auto source = capture::makeCaptureSource(backend, options);
-      for (const auto& d : source->listDevices()) std::cout << "  " << d.uri << "  (" << d.name << ")\n";
+      const auto devices = source->listDevices();
+      if (devices.empty()) std::cout << "  no device connected\n";
+      for (const auto& d : devices) std::cout << "  " << d.uri << "  (" << d.name << ")\n";
     } catch (const Error& e) {
       std::cout << "  not available: " << e.what() << "\n";
     }
+    if (std::string(backend) == "openni2")
+      std::cout << "  also: --device Dummy (OpenNI2's test device), --device FILE.oni (an OpenNI2 recording)\n";
   }
+  std::string scenes;
+  for (const auto& s : sim::sceneNames()) scenes += (scenes.empty() ? "" : ", ") + s;
+  std::cout << "sim: the simulated sensor, no hardware; --device is a scene: " << scenes << "\n"
+            << "playback: a recording folder, --input DIR\n";
   return 0;
 }
 
@@ -42,7 +65,7 @@ int run(const Options& o) {
     options.sim = loadConfigOption(o.config).sim;
     return list(options);
   }
-  if (o.backend.empty()) throw UsageError("capture needs --backend openni2|realsense|sim|playback (or --list)");
+  if (o.backend.empty()) throw UsageError("capture needs --backend openni2|freenect|realsense|sim|playback (or --list)");
   if (o.out.empty()) throw UsageError("capture needs -o CLOUD.pcd");
   if (o.backend == "playback" && o.input.empty() && !o.deviceOption->count())
     throw UsageError("--backend playback needs --input DIR");
@@ -107,11 +130,12 @@ int run(const Options& o) {
 Command addCapture(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand("capture", "Grab RGB-D frames from a sensor or a recording, merge them, write a cloud.");
-  c->add_option("--backend", o->backend, "openni2 (Kinect, Xtion), realsense (D400, when built with the SDK), sim, playback")
-      ->check(CLI::IsMember({"openni2", "realsense", "sim", "playback"}));
+  c->add_option("--backend", o->backend, "openni2 (Kinect through OpenNI2, Xtion, .oni files), freenect (Kinect v1 through libfreenect), realsense (D400, when built with the SDK), sim, playback")
+      ->check(CLI::IsMember({"openni2", "freenect", "realsense", "sim", "playback"}));
   o->deviceOption = c->add_option("--device", o->device,
-                                  "openni2: a URI from --list, Dummy for the test device (default: the first); "
-                                  "realsense: a serial number; sim: a scene; playback: the folder")
+                                  "openni2: a URI from --list, Dummy for the test device, FILE.oni for a recording (default: the first); "
+                                  "freenect: the Kinect's number from --list (default 0); realsense: a serial number; sim: a scene; "
+                                  "playback: the folder")
                         ->type_name("URI");
   c->add_option("--input", o->input, "playback: the recording folder")->type_name("DIR");
   c->add_option("--frames", o->frames, "frames to grab and merge")

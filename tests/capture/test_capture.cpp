@@ -1,5 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <OpenNI.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -242,17 +250,78 @@ TEST(Playback, AMissingFrameIsAnErrorNamingItNotTheEnd) {
   EXPECT_TRUE(r.end);
 }
 
-TEST(OpenNI2, EveryListedDeviceOpens) {
-  // The list is what --list prints and what a user picks from: each entry must open.
+TEST(OpenNI2, EveryListedDeviceOpensAndOnlyConnectedOnesAreListed) {
+  // The list is what --list prints and what a user picks from: each entry must
+  // open, and the Dummy test device (which always opens) is no entry of it.
   OpenNI2Source lister;
   const auto devices = lister.listDevices();
-  bool dummy = false;
   for (const auto& d : devices) {
-    dummy = dummy || d.uri == "Dummy";
+    EXPECT_NE(d.uri, "Dummy") << "the test device is not a connected sensor";
     OpenNI2Source s;
     EXPECT_NO_THROW(s.open(d.uri)) << d.uri;
   }
-  EXPECT_TRUE(dummy) << "Debian's libopenni2 ships the Dummy driver";
+  OpenNI2Source dummy;
+  EXPECT_NO_THROW(dummy.open("Dummy")) << "Debian's libopenni2 ships the Dummy driver; it opens by name";
+}
+
+// An .oni file recorded by openni::Recorder from the Dummy device plays back as
+// a device (OpenNI2's OniFile driver): the same depth values, then its end.
+TEST(OpenNI2, OniRecordingOpensAsADevice) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("seamline-" + std::to_string(getpid()) + ".oni")).string();
+  std::remove(path.c_str());
+  ASSERT_EQ(openni::OpenNI::initialize(), openni::STATUS_OK);
+  int recorded = 0;
+  {
+    openni::Device dev;
+    ASSERT_EQ(dev.open("Dummy"), openni::STATUS_OK);
+    openni::VideoStream depth;
+    ASSERT_EQ(depth.create(dev, openni::SENSOR_DEPTH), openni::STATUS_OK);
+    openni::Recorder rec;
+    ASSERT_EQ(rec.create(path.c_str()), openni::STATUS_OK);
+    ASSERT_EQ(rec.attach(depth), openni::STATUS_OK);
+    ASSERT_EQ(depth.start(), openni::STATUS_OK);
+    ASSERT_EQ(rec.start(), openni::STATUS_OK);
+    openni::VideoStream* streams[] = {&depth};
+    while (recorded < 5) {
+      int ready = -1;
+      ASSERT_EQ(openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000), openni::STATUS_OK);
+      openni::VideoFrameRef f;
+      ASSERT_EQ(depth.readFrame(&f), openni::STATUS_OK);
+      ++recorded;
+    }
+    rec.stop();
+    depth.stop();
+    // The Dummy driver's frame thread outlives stop() (docs/capture.md).
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    rec.destroy();
+    depth.destroy();
+    dev.close();
+  }
+  OpenNI2Source s;
+  s.open(path);
+  s.start();
+  int played = 0;
+  RgbdFrame f;
+  GrabResult r;
+  while ((r = s.grab(f)).ok) {
+    ++played;
+    EXPECT_EQ(f.depth.size(), 320u * 240u);
+    int far = 0, other = 0;
+    for (std::uint16_t z : f.depth) {
+      far += z == 2000;
+      other += z != 0 && z != 2000 && (z < 900 || z > 1100);
+    }
+    EXPECT_EQ(far, 320) << "the Dummy device's row at 2 m, recorded and played";
+    EXPECT_EQ(other, 0);
+    ASSERT_LT(played, 1000) << "the recording does not end";
+  }
+  EXPECT_TRUE(r.end) << r.error;
+  EXPECT_GE(played, 3) << "the recording's frames (some may be dropped while recording starts)";
+  EXPECT_LE(played, recorded + 2);
+  s.stop();
+  std::remove(path.c_str());
+  OpenNI2Source missing;
+  EXPECT_THROW(missing.open("/no/such/recording.oni"), Error);
 }
 
 TEST(OpenNI2, DummyDeviceEndToEnd) {

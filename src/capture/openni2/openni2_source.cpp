@@ -6,6 +6,8 @@
 #include <mutex>
 #include <thread>
 
+#include <sys/stat.h>
+
 #include <OpenNI.h>
 
 #include "capture/frame_processing.h"
@@ -38,6 +40,10 @@ Intrinsics intrinsicsOf(openni::VideoStream& s) {
   return k;
 }
 
+bool isOniFile(const std::string& uri) {
+  return uri.size() > 4 && (uri.compare(uri.size() - 4, 4, ".oni") == 0 || uri.compare(uri.size() - 4, 4, ".ONI") == 0);
+}
+
 }  // namespace
 
 struct OpenNI2Source::Impl {
@@ -46,6 +52,8 @@ struct OpenNI2Source::Impl {
   bool hasColor = false, open = false, started = false;
   bool streaming = false;   // the driver's streams run (from the first start to the destructor)
   bool registered = false;  // the device aligns depth to colour itself
+  bool file = false;        // an .oni recording played by the OniFile driver
+  int fileFrames = 0, framesRead = 0;
 };
 
 OpenNI2Source::OpenNI2Source() : impl_(std::make_unique<Impl>()) {}
@@ -72,16 +80,12 @@ std::vector<DeviceInfo> OpenNI2Source::listDevices() {
   ensureRuntime();
   openni::Array<openni::DeviceInfo> list;
   openni::OpenNI::enumerateDevices(&list);
+  // Only what the drivers enumerate: connected devices. The Dummy test device
+  // and .oni recordings open by name (--device Dummy, --device FILE.oni) but
+  // are not sensors that are there.
   std::vector<DeviceInfo> out;
   for (int i = 0; i < list.getSize(); ++i)
     out.push_back({list[i].getUri(), std::string(list[i].getVendor()) + " " + list[i].getName()});
-  // The Dummy driver is not enumerated; it is listed when it opens (its driver
-  // library is installed), so the list never names a device that is not there.
-  openni::Device probe;
-  if (probe.open("Dummy") == openni::STATUS_OK) {
-    probe.close();
-    out.push_back({"Dummy", "OpenNI2's built-in test device (no hardware)"});
-  }
   return out;
 }
 
@@ -89,6 +93,12 @@ void OpenNI2Source::open(const std::string& uri) {
   ensureRuntime();
   if (impl_->open) throw Error("the OpenNI2 device is already open");
   const char* target = uri.empty() ? openni::ANY_DEVICE : uri.c_str();
+  impl_->file = isOniFile(uri);
+  if (impl_->file) {
+    struct stat st {};
+    if (stat(uri.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+      throw Error("the OpenNI2 recording '" + uri + "' does not exist or is not a file");
+  }
   if (impl_->device.open(target) != openni::STATUS_OK)
     throw Error("cannot open OpenNI2 device '" + (uri.empty() ? std::string("(any)") : uri) +
                 "': " + openni::OpenNI::getExtendedError() + " (the list of devices shows what is connected)");
@@ -101,6 +111,13 @@ void OpenNI2Source::open(const std::string& uri) {
   if (impl_->hasColor && impl_->device.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR))
     impl_->registered =
         impl_->device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) == openni::STATUS_OK;
+  if (impl_->file) {
+    // A recording plays once, from its start, frame after frame.
+    if (openni::PlaybackControl* pc = impl_->device.getPlaybackControl()) {
+      pc->setRepeatEnabled(false);
+      impl_->fileFrames = pc->getNumberOfFrames(impl_->depth);
+    }
+  }
   impl_->open = true;
 }
 
@@ -137,14 +154,20 @@ void OpenNI2Source::stop() {
 
 GrabResult OpenNI2Source::grab(RgbdFrame& f) {
   if (!impl_->started) return {false, "the OpenNI2 device is not started"};
+  if (impl_->file && impl_->fileFrames > 0 && impl_->framesRead >= impl_->fileFrames)
+    return GrabResult{false, "the end of the OpenNI2 recording", true};
   openni::VideoStream* streams[] = {&impl_->depth};
   int ready = -1;
-  if (openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000) != openni::STATUS_OK)
+  if (openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000) != openni::STATUS_OK) {
+    // A recording whose frame count the driver did not tell ends this way.
+    if (impl_->file && impl_->framesRead > 0) return GrabResult{false, "the end of the OpenNI2 recording", true};
     return {false, "the OpenNI2 device sent no depth frame for 2 s (unplugged?): " +
                        std::string(openni::OpenNI::getExtendedError())};
+  }
   openni::VideoFrameRef d;
   if (impl_->depth.readFrame(&d) != openni::STATUS_OK || !d.isValid())
     return {false, "reading a depth frame failed: " + std::string(openni::OpenNI::getExtendedError())};
+  ++impl_->framesRead;
   f.depth_intrinsics = intrinsicsOf(impl_->depth);
   f.depth_intrinsics.width = d.getWidth();
   f.depth_intrinsics.height = d.getHeight();

@@ -5,7 +5,7 @@
 
 namespace seamline::capture {
 
-// Kinect / Xtion (and the runtime's "Dummy" device) through the OpenNI2 API.
+// Kinect / Xtion (and the runtime's "Dummy" device, and .oni recordings) through the OpenNI2 API.
 // The OpenNI2 runtime is initialised once per process and never shut down:
 // Debian's OpenNI2 2.2 crashes in OpenNI::shutdown() because a driver thread
 // (seen with the Dummy driver) outlives its streams; the OS cleans up at exit.
@@ -15,7 +15,9 @@ class OpenNI2Source : public CaptureSource {
   ~OpenNI2Source() override;
   std::string backend() const override { return "openni2"; }
   std::vector<DeviceInfo> listDevices() override;
-  void open(const std::string& uri) override;  // "" = the first device; "Dummy" = no hardware
+  // "" = the first device; "Dummy" = OpenNI2's test device; a path ending in .oni
+  // = a recording (OpenNI2's OniFile driver), played once from its start.
+  void open(const std::string& uri) override;
   std::vector<VideoMode> videoModes() const override;
   void start() override;
   GrabResult grab(RgbdFrame& frame) override;

@@ -35,7 +35,7 @@ GrabResult SimSource::grab(RgbdFrame& f) {
   f.depth_intrinsics = f.color_intrinsics = k;
   f.depth_to_color = Eigen::Isometry3d::Identity();
   // The sensor's own depth units: 1 mm as OpenNI2 gives, 0.5 mm as the thesis set its D435.
-  f.depth_scale = p.sensor == SensorKind::D435 ? 0.0005 : (p.sensor == SensorKind::Kinect ? 0.001 : 0.0001);
+  f.depth_scale = p.sensor == SensorKind::D435 ? 0.0005 : (p.sensor == SensorKind::Ideal ? 0.0001 : 0.001);
   f.depth.assign(out.cloud.size(), 0);
   f.color = out.cloud.colors;
   for (std::size_t i = 0; i < out.cloud.size(); ++i) {
