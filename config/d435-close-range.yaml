@@ -9,3 +9,6 @@ planes:
   sample_radius: 0.04        # m
 adjacency:
   near_distance: 0.01        # m
+  min_points: 8              # voxels; set here: derived from 3 mm voxels it would be 22
+lines:
+  max_gap: 0.015             # m; set here: derived from 3 mm voxels it would be 9 mm

@@ -11,7 +11,7 @@ passthrough:                  # step 2: keep only the workpiece
   max_range: .inf             # m; distance from the sensor origin (the depth clip)
 
 planes:                       # step 3: RANSAC planes on a voxel subsample, one full-resolution pass
-  voxel_size: 0.005           # m; hypotheses are scored on voxel centroids
+  voxel_size: 0.0             # m; hypotheses are scored on voxel centroids; 0 = from the data: 5 mm, or two scan lines where they are farther apart
   distance_threshold: 0.005   # m; inlier distance to the plane (about 3 sigma of the sensor noise)
   normal_tolerance_deg: 30.0  # deg; a voxel's local normal must agree with the plane (90 = off)
   hypotheses: 300             # plane hypotheses per extracted plane
@@ -37,13 +37,13 @@ merge:                        # step 4: one surface sliced by noise into paralle
 adjacency:                    # step 7: which planes touch
   method: points              # points | kf | both (either rule) | all (both rules must hold)
   kf: 0.6                     # the paper's factor (0.55 - 0.7), for kf, both and all
-  near_distance: 0.015        # m; points this close to a line count as touching it
-  min_points: 8               # voxels of each plane near the line
+  near_distance: 0.0          # m; points this close to a line count as touching it; 0 = three voxels
+  min_points: 0               # voxels of each plane near the line; 0 = as many as cover 200 mm^2 (8 of 5 mm), at least 3
 
 lines:                        # steps 6 and 9, and duplicate suppression
   min_plane_angle_deg: 20.0   # deg; planes closer to parallel than this give no line
   min_length: 0.02            # m
-  max_gap: 0.015              # m; a gap this long along a line splits it into two segments
+  max_gap: 0.0                # m; a gap this long along a line splits it into two segments; 0 = three voxels or three scan lines
   duplicate_angle_deg: 3.0    # deg
   duplicate_distance: 0.01    # m
 
@@ -52,9 +52,19 @@ corners:                      # method D: where three adjacent planes meet
   max_distance: 0.03          # m; distance from the corner to each of its three lines
   min_angle_deg: 30.0         # deg; each pair of the three planes at least this far from parallel
 
+cylinders:                    # pipes and round bars beside the planes, and their curved seams with the planes
+  enabled: true
+  min_radius: 0.005           # m
+  max_radius: 0.15            # m; larger ones are told from planes badly at the sensor's noise
+  min_area: 0.002             # m^2; surface with points that a cylinder needs
+  hypotheses: 400             # axis hypotheses per cylinder found
+  normal_tolerance_deg: 25.0  # deg; a voxel's local normal against the cylinder's there
+  max_cylinders: 8
+  curve_step: 0.005           # m; samples of a curved seam (pipe to plate) this far apart
+
 viewpoint:                    # the side of each plane that is free space (for concave/convex)
-  from_file: true             # use the cloud's VIEWPOINT (the sensor origin)
-  position: [0.0, 0.0, 0.0]   # m; used when from_file is false (clouds in a world frame)
+  from_file: true             # use each cloud's VIEWPOINT (its sensor origin); an origin inside the cloud is a world frame: sides from the data
+  position: [0.0, 0.0, 0.0]   # m; the sensor, used when from_file is false; [0, 0, 0] = unknown: sides from the data
 
 seam:                         # colour-marked seams (extract-seam): segmentation, ordering, spline
   color_space: hsv            # hsv | rgb
@@ -77,13 +87,14 @@ seam:                         # colour-marked seams (extract-seam): segmentation
   normal_radius: 0.01         # m; the surface around a path point that gives its normal
 
 sim:                          # the simulator: seamline-cli generate, tests, benchmarks
-  sensor: kinect              # kinect | d435 | ideal
+  sensor: kinect              # kinect | d435 | ideal | line_scanner (scan lines 3 pixels apart, 1.5 mm noise)
   width: 640                  # px
   height: 480                 # px
   focal_px: 0.0               # px; 0 = the sensor's own (525 Kinect, 462 D435 at 640 px)
   distance: 0.75              # m; camera to part distance
   azimuth_deg: 20.0           # deg; camera around the part, from the side its seams face
   elevation_deg: 55.0         # deg; camera above the table plane
+  tilt_deg: 0.0               # deg; the pipe scene: the pipe's tilt from the plate's normal
   table: true                 # a table under the part that fills the frame
   flying_pixel_rate: 0.3      # fraction of depth-edge pixels given a mixed depth
   outlier_rate: 0.0005        # fraction of pixels with a random depth

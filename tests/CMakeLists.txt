@@ -20,7 +20,8 @@ seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core
                   core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp)
 seamline_add_test(test_sim sim/test_simulator.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
-                  edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp)
+                  edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp
+                  edges/test_world_frame.cpp edges/test_cylinders.cpp)
 seamline_add_test(test_calib calib/test_horn.cpp)
 seamline_add_test(test_edit edit/test_line_ops.cpp)
 target_link_libraries(test_edit PRIVATE seamline_edit)
@@ -36,6 +37,22 @@ target_link_libraries(test_capture PRIVATE seamline_capture)
 # CMake found, to check against what the library reports at run time.
 find_package(realsense2 QUIET)
 target_compile_definitions(test_capture PRIVATE SEAMLINE_TEST_HAVE_REALSENSE=$<BOOL:${realsense2_FOUND}>)
+# The OniFile test records with openni::Recorder itself.
+target_include_directories(test_capture SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIR})
+target_link_libraries(test_capture PRIVATE ${OPENNI2_LIBRARY})
+# The Kinect v1 backend against libfreenect's fakenect player (libfreenect0.5
+# ships it in its own folder): LD_LIBRARY_PATH puts it in the library's place.
+find_path(FAKENECT_DIR libfreenect.so.0.5 PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/fakenect /usr/lib/fakenect
+          NO_DEFAULT_PATH)
+if(TARGET PkgConfig::FREENECT AND FAKENECT_DIR)
+  add_executable(test_freenect capture/test_freenect.cpp)
+  target_link_libraries(test_freenect PRIVATE seamline_test_support seamline_capture seamline_edges seamline_sim
+                        seamline_core seamline_warnings GTest::gtest_main)
+  gtest_discover_tests(test_freenect DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "LD_LIBRARY_PATH=${FAKENECT_DIR}")
+else()
+  message(STATUS "libfreenect or its fakenect player not found: test_freenect is not built")
+endif()
 seamline_add_test(test_poses poses/test_torch_poses.cpp poses/test_rotations.cpp poses/test_programs.cpp)
 target_link_libraries(test_poses PRIVATE seamline_poses seamline_seam)
 seamline_add_test(test_e2e e2e/test_cli.cpp e2e/test_cli_poses.cpp e2e/test_catalogue.cpp e2e/test_interrupt.cpp)

@@ -14,6 +14,7 @@
 #include "edges/edge_pipeline.h"
 #include "edges/edge_report.h"
 #include "edges/passthrough.h"
+#include "seam/paths_file.h"
 
 namespace seamline::cli {
 
@@ -21,7 +22,7 @@ namespace {
 
 struct Options {
   std::vector<std::string> clouds;
-  std::string out, config, calibration, json;
+  std::string out, config, calibration, json, curves;
   double scale = 1.0;
   CLI::Option* scaleOption = nullptr;
 };
@@ -34,6 +35,7 @@ int run(const Options& o) {
   if (!o.calibration.empty()) outputs.addInput(o.calibration);
   const std::size_t linesOut = outputs.addFile(o.out, "-o");
   const std::size_t jsonOut = o.json.empty() ? 0 : outputs.addFile(o.json, "--json");
+  const std::size_t curvesOut = o.curves.empty() ? 0 : outputs.addFile(o.curves, "--curves");
 
   const Config config = loadConfigOption(o.config);
   std::optional<calib::CalibrationFile> calibration;
@@ -48,6 +50,8 @@ int run(const Options& o) {
     if (o.scaleOption->count()) scaleCloud(clouds.back(), o.scale);
     else requireMetres(clouds.back(), path);
   }
+  // Views of one part must be registered into one frame before they are joined.
+  for (const auto& w : overlapWarnings(clouds, o.clouds)) std::cerr << "seamline-cli: warning: " << w << "\n";
   const PointCloud cloud = concatenateClouds(std::move(clouds));
   clouds.clear();
   const double loadMs = timer.lap("load");
@@ -56,16 +60,33 @@ int run(const Options& o) {
   const LinesFile lines = edges::toLinesFile(result, robot);
   outputs.write(linesOut, formatLinesFile(lines));
   if (!o.json.empty()) outputs.write(jsonOut, edges::edgeReportJson(result, cloud, robot, {{"load", loadMs}}));
+  if (!o.curves.empty()) {
+    seam::PathsFile paths;
+    paths.frame = lines.frame;
+    for (const auto& c : edges::curvePaths(result, robot)) {
+      seam::SeamPath sp;
+      sp.id = c.id;
+      for (const auto& q : c.points) sp.points.push_back({q.position, q.tangent, q.normal});
+      paths.seams.push_back(std::move(sp));
+    }
+    outputs.write(curvesOut, seam::formatPathsFile(paths));
+  }
   run.checkCancelled();
   outputs.commit();
   run.finish();
 
+  std::cout << "seamline-cli: " << edges::describeScale(result) << "\n";
+  for (const auto& p : result.planes)
+    if (!p.oriented_by_viewpoint)
+      std::cerr << "seamline-cli: warning: plane " << p.id
+                << ": its free-space side is a guess (concave/convex of its lines may be wrong); set "
+                   "viewpoint.from_file: false and viewpoint.position to the sensor's position\n";
   int concave = 0;
   for (const auto& l : result.lines) concave += l.concave;
   std::cout << "seamline-cli: " << cloud.size() << " points, " << result.planes.size() << " planes, "
-            << result.lines.size() << " lines (" << concave << " concave), " << result.corners.size()
-            << " corners in " << static_cast<int>(result.total_ms + 0.5) << " ms; wrote " << o.out
-            << " (frame: " << lines.frame << ")\n";
+            << result.lines.size() << " lines (" << concave << " concave), " << result.corners.size() << " corners, "
+            << result.cylinders.size() << " cylinders, " << result.curves.size() << " curves in "
+            << static_cast<int>(result.total_ms + 0.5) << " ms; wrote " << o.out << " (frame: " << lines.frame << ")\n";
   return 0;
 }
 
@@ -84,7 +105,11 @@ Command addDetectEdges(CLI::App& app) {
   c->add_option("--config", o->config, "YAML over config/default.yaml; needs only the keys it changes")
       ->type_name("F");
   c->add_option("--calibration", o->calibration, "calibration YAML: lines in the robot frame")->type_name("F");
-  c->add_option("--json", o->json, "the edge report (planes, lines, corners, timings_ms)")->type_name("F");
+  c->add_option("--json", o->json, "the edge report (planes, lines, corners, cylinders, curves, scale, timings_ms)")
+      ->type_name("F");
+  c->add_option("--curves", o->curves,
+                "the curved seams (pipe to plate: circles, ellipses) as a paths file, every cylinders.curve_step")
+      ->type_name("PATHS.txt");
   o->scaleOption = c->add_option("--scale", o->scale,
                                  "multiply the coordinates by S first, e.g. 0.001 for a cloud in millimetres "
                                  "(default: none; the cloud is checked to be in metres)")

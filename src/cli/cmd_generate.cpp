@@ -20,7 +20,7 @@ struct Options {
   std::string sensor, marker, resolution;
   bool noTable = false;
   CLI::Option *seed = nullptr, *sensorOption = nullptr, *distance = nullptr, *azimuth = nullptr, *elevation = nullptr,
-              *resolutionOption = nullptr, *markerOption = nullptr;
+              *resolutionOption = nullptr, *markerOption = nullptr, *tilt = nullptr;
 };
 
 int run(const Options& o) {
@@ -35,6 +35,7 @@ int run(const Options& o) {
   if (o.distance->count()) s.distance = o.sim.distance;
   if (o.azimuth->count()) s.azimuth_deg = o.sim.azimuth_deg;
   if (o.elevation->count()) s.elevation_deg = o.sim.elevation_deg;
+  if (o.tilt->count()) s.tilt_deg = o.sim.tilt_deg;
   if (o.noTable) s.table = false;
   if (o.markerOption->count()) setMarker(s, o.marker);
   if (o.resolutionOption->count()) std::tie(s.width, s.height) = parseResolution(o.resolution);
@@ -82,7 +83,7 @@ Command addGenerate(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember(sim::sceneNames()));
   c->add_option("-o", o->out, "the cloud to write")->required()->type_name("CLOUD.pcd");
-  c->add_option("--truth", o->truth, "also write the true edges, corners and marker paths")->type_name("F");
+  c->add_option("--truth", o->truth, "also write the true edges, corners, marker paths and curved seams")->type_name("F");
   c->add_option("--config", o->config, "YAML over config/default.yaml (the sim: section)")->type_name("F");
   o->seed = c->add_option("--seed", o->sim.seed, "noise seed; the same seed gives the same cloud")
                 ->check(wholeNumber(0, std::numeric_limits<long long>::max()))
@@ -107,6 +108,10 @@ Command addGenerate(CLI::App& app) {
                             ->check(resolution())
                             ->type_name("WxH")
                             ->capture_default_str();
+  o->tilt = c->add_option("--tilt", o->sim.tilt_deg, "pipe: the pipe's tilt from the plate's normal, degrees")
+                ->check(number(0, 60, "deg"))
+                ->type_name("DEG")
+                ->capture_default_str();
   c->add_flag("--no-table", o->noTable, "no table under the part");
   o->markerOption = c->add_option("--marker", o->marker, "marker colour of the marked scenes: " + joined(markerWords(), ", "))
                         ->check(CLI::IsMember(markerWords()))

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/errors.h"
+#include "core/grid_key.h"
 
 namespace seamline {
 
@@ -56,10 +57,59 @@ void checkCloudIsInMetres(const PointCloud& cloud, const std::string& name) {
                 " between neighbouring points. Seamline works in metres: scale it by 0.001 (or another factor to metres)");
 }
 
+std::vector<std::string> overlapWarnings(const std::vector<PointCloud>& clouds, const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  if (clouds.size() < 2) return out;
+  double cell = 0.02;
+  for (const auto& c : clouds) cell = std::max(cell, 4 * measureExtent(c).spacing);
+  // Occupied cells per cloud, keyed like the grids (relative to one origin).
+  const Eigen::Vector3d origin = [&] {
+    for (const auto& c : clouds)
+      for (const auto& p : c.points)
+        if (isFinite(p)) return Eigen::Vector3d(p.cast<double>());
+    return Eigen::Vector3d(Eigen::Vector3d::Zero());
+  }();
+  std::vector<std::vector<std::uint64_t>> cells(clouds.size());
+  for (std::size_t k = 0; k < clouds.size(); ++k) {
+    for (const auto& p : clouds[k].points)
+      if (isFinite(p)) cells[k].push_back(cellKey(p.cast<double>() - origin, cell));
+    std::sort(cells[k].begin(), cells[k].end());
+    cells[k].erase(std::unique(cells[k].begin(), cells[k].end()), cells[k].end());
+  }
+  for (std::size_t k = 0; k < clouds.size(); ++k) {
+    if (cells[k].empty()) continue;
+    // Cells of the other clouds, with their 26 neighbours (registration error).
+    std::vector<std::uint64_t> others;
+    for (std::size_t j = 0; j < clouds.size(); ++j) {
+      if (j == k) continue;
+      for (std::uint64_t key : cells[j]) {
+        const auto ix = static_cast<std::int64_t>(key >> 42), iy = static_cast<std::int64_t>((key >> 21) & 0x1fffff),
+                   iz = static_cast<std::int64_t>(key & 0x1fffff);
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz)
+              others.push_back((std::uint64_t((ix + dx) & 0x1fffff) << 42) | (std::uint64_t((iy + dy) & 0x1fffff) << 21) |
+                               std::uint64_t((iz + dz) & 0x1fffff));
+      }
+    }
+    std::sort(others.begin(), others.end());
+    others.erase(std::unique(others.begin(), others.end()), others.end());
+    std::size_t shared = 0;
+    for (std::uint64_t key : cells[k]) shared += std::binary_search(others.begin(), others.end(), key);
+    const double share = double(shared) / double(cells[k].size());
+    if (share < 0.10)
+      out.push_back("'" + (k < names.size() ? names[k] : "cloud " + std::to_string(k + 1)) +
+                    "' overlaps the other clouds in only " + fmt(100 * share, "%.0f") + " % of its " + fmt(cell * 1000, "%.0f") +
+                    " mm cells: are the clouds registered into one frame? Unrelated surfaces give false seams");
+  }
+  return out;
+}
+
 void scaleCloud(PointCloud& cloud, double factor) {
   const float f = static_cast<float>(factor);
   for (auto& p : cloud.points) p *= f;
   cloud.sensor_origin *= f;
+  for (auto& v : cloud.views) v.origin *= f;
 }
 
 void checkCellRange(const PointCloud& cloud, const std::vector<std::uint32_t>* indices, const Eigen::Vector3d& origin,

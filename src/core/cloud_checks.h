@@ -27,6 +27,13 @@ CloudExtent measureExtent(const PointCloud& cloud);
 // another unit far below a metre): the message names the fix, --scale 0.001.
 void checkCloudIsInMetres(const PointCloud& cloud, const std::string& name);
 
+// Clouds meant to be concatenated (several views of one part, registered into
+// one frame): a warning for each cloud that shares less than 10 % of its
+// occupied 2 cm cells (or cells of four times its point spacing, if larger) with
+// the others, naming both and the share; such clouds were most likely not
+// registered, and their union gives seams between unrelated surfaces.
+std::vector<std::string> overlapWarnings(const std::vector<PointCloud>& clouds, const std::vector<std::string>& names);
+
 // Multiplies every coordinate and the sensor origin by `factor`.
 void scaleCloud(PointCloud& cloud, double factor);
 

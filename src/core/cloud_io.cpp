@@ -106,6 +106,14 @@ PointCloud concatenateClouds(std::vector<PointCloud> clouds) {
   out.points.reserve(total);
   if (allColour) out.colors.reserve(total);
   for (const auto& c : clouds) {
+    // Each input keeps its own viewpoint(s), so that the free-space side of a
+    // surface is judged from the sensor that saw it.
+    const auto offset = static_cast<std::uint32_t>(out.points.size());
+    if (c.views.empty()) {
+      out.views.push_back({offset, c.sensor_origin});
+    } else {
+      for (const auto& v : c.views) out.views.push_back({offset + v.begin, v.origin});
+    }
     out.points.insert(out.points.end(), c.points.begin(), c.points.end());
     if (allColour) out.colors.insert(out.colors.end(), c.colors.begin(), c.colors.end());
   }

@@ -13,7 +13,8 @@ namespace seamline {
 PointCloud loadCloud(const std::string& path);
 
 // Step 1 of the edge method: one cloud made of several. A single input is
-// returned as it is (organized); several become one unorganized cloud.
+// returned as it is (organized); several become one unorganized cloud whose
+// `views` keep every input's sensor origin (its sensor_origin is the first's).
 PointCloud concatenateClouds(std::vector<PointCloud> clouds);
 
 // Binary PCD (x y z [rgb]), organized when the cloud is; written atomically.

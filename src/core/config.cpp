@@ -165,7 +165,7 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("passthrough.z", edges.passthrough.z, Range, "").unit("m").limits(-kInf, kInf).edges(E::PassThrough);
   SL_ROW("passthrough.max_range", edges.passthrough.max_range, Real, "distance from the sensor origin (the depth clip)").unit("m").above(0, kInf).edges(E::PassThrough);
 
-  SL_ROW("planes.voxel_size", edges.planes.voxel_size, Real, "hypotheses are scored on voxel centroids").unit("m").above(0, 1).edges(E::Planes);
+  SL_ROW("planes.voxel_size", edges.planes.voxel_size, Real, "hypotheses are scored on voxel centroids; 0 = from the data: 5 mm, or two scan lines where they are farther apart").unit("m").above(0, 1).zeroOff().edges(E::Planes);
   SL_ROW("planes.distance_threshold", edges.planes.distance_threshold, Real, "inlier distance to the plane (about 3 sigma of the sensor noise)").unit("m").above(0, 1).edges(E::Planes);
   SL_ROW("planes.normal_tolerance_deg", edges.planes.normal_tolerance_deg, Real, "a voxel's local normal must agree with the plane (90 = off)").unit("deg").limits(0, 90).edges(E::Planes);
   SL_ROW("planes.hypotheses", edges.planes.hypotheses, Int, "plane hypotheses per extracted plane").limits(1, 100000).edges(E::Planes);
@@ -190,12 +190,12 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("adjacency.kf", edges.adjacency.kf, Real, "the paper's factor (0.55 - 0.7), for kf, both and all").above(0, 10).edges(E::Lines);
   // Also the distance within which a plane counts as passing through the viewpoint
   // when planes are oriented (planes stage), hence that stage.
-  SL_ROW("adjacency.near_distance", edges.adjacency.near_distance, Real, "points this close to a line count as touching it").unit("m").above(0, 10).edges(E::Planes);
-  SL_ROW("adjacency.min_points", edges.adjacency.min_points, Int, "voxels of each plane near the line").limits(1, 1000000).edges(E::Lines);
+  SL_ROW("adjacency.near_distance", edges.adjacency.near_distance, Real, "points this close to a line count as touching it; 0 = three voxels").unit("m").above(0, 10).zeroOff().edges(E::Planes);
+  SL_ROW("adjacency.min_points", edges.adjacency.min_points, Int, "voxels of each plane near the line; 0 = as many as cover 200 mm^2 (8 of 5 mm), at least 3").limits(1, 1000000).zeroOff().edges(E::Lines);
 
   SL_ROW("lines.min_plane_angle_deg", edges.lines.min_plane_angle_deg, Real, "planes closer to parallel than this give no line").unit("deg").limits(0, 90).edges(E::Lines);
   SL_ROW("lines.min_length", edges.lines.min_length, Real, "").unit("m").above(0, 100).edges(E::Lines);
-  SL_ROW("lines.max_gap", edges.lines.max_gap, Real, "a gap this long along a line splits it into two segments").unit("m").above(0, 100).edges(E::Lines);
+  SL_ROW("lines.max_gap", edges.lines.max_gap, Real, "a gap this long along a line splits it into two segments; 0 = three voxels or three scan lines").unit("m").above(0, 100).zeroOff().edges(E::Lines);
   SL_ROW("lines.duplicate_angle_deg", edges.lines.duplicate_angle_deg, Real, "").unit("deg").limits(0, 90).edges(E::Lines);
   SL_ROW("lines.duplicate_distance", edges.lines.duplicate_distance, Real, "").unit("m").limits(0, 10).edges(E::Lines);
 
@@ -203,8 +203,17 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("corners.max_distance", edges.corners.max_distance, Real, "distance from the corner to each of its three lines").unit("m").above(0, 10).edges(E::Corners);
   SL_ROW("corners.min_angle_deg", edges.corners.min_angle_deg, Real, "each pair of the three planes at least this far from parallel").unit("deg").limits(0, 90).edges(E::Corners);
 
-  SL_ROW("viewpoint.from_file", edges.viewpoint.from_file, Bool, "use the cloud's VIEWPOINT (the sensor origin)").edges(E::PassThrough);
-  SL_ROW("viewpoint.position", edges.viewpoint.position, Vector3, "used when from_file is false (clouds in a world frame)").unit("m").limits(-1e6, 1e6).edges(E::PassThrough);
+  SL_ROW("cylinders.enabled", edges.cylinders.enabled, Bool, "").edges(E::Points);
+  SL_ROW("cylinders.min_radius", edges.cylinders.min_radius, Real, "").unit("m").above(0, 10).edges(E::Points);
+  SL_ROW("cylinders.max_radius", edges.cylinders.max_radius, Real, "larger ones are told from planes badly at the sensor's noise").unit("m").above(0, 10).edges(E::Points);
+  SL_ROW("cylinders.min_area", edges.cylinders.min_area, Real, "surface with points that a cylinder needs").unit("m^2").above(0, 1e4).edges(E::Points);
+  SL_ROW("cylinders.hypotheses", edges.cylinders.hypotheses, Int, "axis hypotheses per cylinder found").limits(1, 100000).edges(E::Points);
+  SL_ROW("cylinders.normal_tolerance_deg", edges.cylinders.normal_tolerance_deg, Real, "a voxel's local normal against the cylinder's there").unit("deg").limits(1, 90).edges(E::Points);
+  SL_ROW("cylinders.max_cylinders", edges.cylinders.max_cylinders, Int, "").limits(1, 100).edges(E::Points);
+  SL_ROW("cylinders.curve_step", edges.cylinders.curve_step, Real, "samples of a curved seam (pipe to plate) this far apart").unit("m").limits(0.0005, 1).edges(E::Points);
+
+  SL_ROW("viewpoint.from_file", edges.viewpoint.from_file, Bool, "use each cloud's VIEWPOINT (its sensor origin); an origin inside the cloud is a world frame: sides from the data").edges(E::PassThrough);
+  SL_ROW("viewpoint.position", edges.viewpoint.position, Vector3, "the sensor, used when from_file is false; [0, 0, 0] = unknown: sides from the data").unit("m").limits(-1e6, 1e6).edges(E::PassThrough);
 
   SL_ROW("seam.color_space", seam.color_space, Choice, "hsv | rgb").choices(choicesOf<ColorSpace>()).seam(S::Mask);
   SL_ROW("seam.hue", seam.hue, IntRange, "OpenCV 8-bit hue 0-179 (180 = 0); min > max wraps around red. The thesis' red").limits(0, 180).wraps().seam(S::Mask);
@@ -226,13 +235,14 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("seam.step", seam.step, Real, "sample at a fixed arc-length step instead").unit("m").limits(0.0001, 10).zeroOff().seam(S::Frames);
   SL_ROW("seam.normal_radius", seam.normal_radius, Real, "the surface around a path point that gives its normal").unit("m").limits(0.0005, 1).seam(S::Frames);
 
-  SL_ROW("sim.sensor", sim.sensor, Choice, "kinect | d435 | ideal").choices(choicesOf<SensorKind>()).sim();
+  SL_ROW("sim.sensor", sim.sensor, Choice, "kinect | d435 | ideal | line_scanner (scan lines 3 pixels apart, 1.5 mm noise)").choices(choicesOf<SensorKind>()).sim();
   SL_ROW("sim.width", sim.width, Int, "").unit("px").limits(16, 8192).sim();
   SL_ROW("sim.height", sim.height, Int, "").unit("px").limits(16, 8192).sim();
   SL_ROW("sim.focal_px", sim.focal_px, Real, "0 = the sensor's own (525 Kinect, 462 D435 at 640 px)").unit("px").limits(10, 100000).zeroOff().sim();
   SL_ROW("sim.distance", sim.distance, Real, "camera to part distance").unit("m").above(0, 100).sim();
   SL_ROW("sim.azimuth_deg", sim.azimuth_deg, Real, "camera around the part, from the side its seams face").unit("deg").limits(-360, 360).sim();
   SL_ROW("sim.elevation_deg", sim.elevation_deg, Real, "camera above the table plane").unit("deg").limits(-90, 90).sim();
+  SL_ROW("sim.tilt_deg", sim.tilt_deg, Real, "the pipe scene: the pipe's tilt from the plate's normal").unit("deg").limits(0, 60).sim();
   SL_ROW("sim.table", sim.table, Bool, "a table under the part that fills the frame").sim();
   SL_ROW("sim.flying_pixel_rate", sim.flying_pixel_rate, Real, "fraction of depth-edge pixels given a mixed depth").limits(0, 1).sim();
   SL_ROW("sim.outlier_rate", sim.outlier_rate, Real, "fraction of pixels with a random depth").limits(0, 1).sim();
@@ -387,6 +397,7 @@ const std::vector<SectionInfo>& configSections() {
       {"adjacency", "step 7: which planes touch"},
       {"lines", "steps 6 and 9, and duplicate suppression"},
       {"corners", "method D: where three adjacent planes meet"},
+      {"cylinders", "pipes and round bars beside the planes, and their curved seams with the planes"},
       {"viewpoint", "the side of each plane that is free space (for concave/convex)"},
       {"seam", "colour-marked seams (extract-seam): segmentation, ordering, spline"},
       {"sim", "the simulator: seamline-cli generate, tests, benchmarks"},

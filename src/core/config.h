@@ -23,7 +23,7 @@ struct Range {
 // The choices of the config, with their names in the YAML (and on the command line).
 enum class AdjacencyMethod { Points, Kf, Both, All };
 enum class ColorSpace { Hsv, Rgb };
-enum class SensorKind { Kinect, D435, Ideal };
+enum class SensorKind { Kinect, D435, Ideal, LineScanner };
 enum class MarkerColour { Red, Green, Blue, Gold };
 
 // Name tables, in the order of the enumerators.
@@ -35,7 +35,7 @@ template <> struct EnumNames<ColorSpace> {
   static constexpr std::array<const char*, 2> names{"hsv", "rgb"};
 };
 template <> struct EnumNames<SensorKind> {
-  static constexpr std::array<const char*, 3> names{"kinect", "d435", "ideal"};
+  static constexpr std::array<const char*, 4> names{"kinect", "d435", "ideal", "line_scanner"};
 };
 template <> struct EnumNames<MarkerColour> {
   static constexpr std::array<const char*, 4> names{"red", "green", "blue", "gold"};
@@ -64,7 +64,7 @@ struct PassThroughParams {
 
 // Step 3: planes by RANSAC on a voxel subsample, with one full-resolution pass.
 struct PlaneParams {
-  double voxel_size = 0.005;          // m; hypotheses are scored on voxel centroids
+  double voxel_size = 0.0;            // m; hypotheses are scored on voxel centroids; 0 = from the data (5 mm or two scan lines)
   double distance_threshold = 0.005;  // m; a point is an inlier within this of the plane
   double normal_tolerance_deg = 30.0;  // deg; a voxel's local normal must agree (90 = off)
   int hypotheses = 300;               // plane hypotheses per extracted plane
@@ -97,15 +97,15 @@ struct MergeParams {
 struct AdjacencyParams {
   AdjacencyMethod method = AdjacencyMethod::Points;  // either rule (both) or both rules (all) must hold
   double kf = 0.6;                // the paper's factor, 0.55-0.7
-  double near_distance = 0.015;   // m; points this close to the line count as touching it
-  int min_points = 8;             // voxels of each plane near the line
+  double near_distance = 0.0;     // m; points this close to the line count as touching it; 0 = 3 voxels
+  int min_points = 0;             // voxels of each plane near the line; 0 = those of 200 mm^2 (8 of 5 mm), at least 3
 };
 
 // Steps 6, 9 and the duplicate suppression.
 struct LineParams {
   double min_plane_angle_deg = 20.0;  // planes closer to parallel than this give no line
-  double min_length = 0.02;           // m
-  double max_gap = 0.015;             // m; a gap this long along the line splits a segment
+  double min_length = 0.02;           // m; a property of the seams, not of the sensor: not derived
+  double max_gap = 0.0;               // m; a gap this long along the line splits a segment; 0 = 3 voxels or 3 scan lines
   double duplicate_angle_deg = 3.0;
   double duplicate_distance = 0.01;   // m
 };
@@ -115,6 +115,18 @@ struct CornerParams {
   bool enabled = true;
   double max_distance = 0.03;      // m from the corner to each of its three lines
   double min_angle_deg = 30.0;     // each pair of the three planes at least this far from parallel
+};
+
+// Pipes and round bars beside the planes; their seams with the planes are curves.
+struct CylinderParams {
+  bool enabled = true;
+  double min_radius = 0.005;  // m
+  double max_radius = 0.15;   // m
+  double min_area = 0.002;    // m^2 of the cylinder's surface with points
+  int hypotheses = 400;       // per cylinder found
+  double normal_tolerance_deg = 25.0;  // a voxel's local normal against the cylinder's at it
+  int max_cylinders = 8;
+  double curve_step = 0.005;  // m between the samples of a curved seam
 };
 
 // Which side of a plane is free space: the side of the sensor.
@@ -131,6 +143,7 @@ struct EdgeConfig {
   AdjacencyParams adjacency;
   LineParams lines;
   CornerParams corners;
+  CylinderParams cylinders;
   ViewpointParams viewpoint;
 };
 
@@ -163,13 +176,14 @@ struct SeamParams {
 
 // The simulator (seamline-cli generate and the tests).
 struct SimParams {
-  SensorKind sensor = SensorKind::Kinect;  // ideal: no noise
+  SensorKind sensor = SensorKind::Kinect;  // ideal: no noise; line_scanner: rows 3x sparser, 1.5 mm noise
   int width = 640;                // px
   int height = 480;               // px
   double focal_px = 0.0;          // px; 0 = the sensor's (525 Kinect, 462 D435) scaled to width
   double distance = 0.75;         // m from the camera to the part
   double azimuth_deg = 20.0;      // camera around the part's vertical axis
   double elevation_deg = 55.0;    // camera above the part's top plane
+  double tilt_deg = 0.0;          // the pipe scene: the pipe's tilt from the plate's normal
   bool table = true;              // a table under the part that fills the frame
   double flying_pixel_rate = 0.3; // fraction of depth-edge pixels given a mixed depth
   double outlier_rate = 0.0005;   // fraction of pixels with a random depth

@@ -22,6 +22,14 @@ struct PointCloud {
   std::uint32_t width = 0;
   std::uint32_t height = 1;
   Eigen::Vector3f sensor_origin = Eigen::Vector3f::Zero();
+  // Several clouds concatenated (step 1 of the edge method) keep each one's
+  // sensor: view k saw the points from views[k].begin up to the next view's
+  // begin. Empty: every point was seen from sensor_origin.
+  struct View {
+    std::uint32_t begin = 0;
+    Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  };
+  std::vector<View> views;
 
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }

@@ -1,5 +1,7 @@
 add_library(seamline_edges
   corners.cpp
+  cylinders.cpp
+  cloud_scale.cpp
   edge_pipeline.cpp
   edge_report.cpp
   intersection_lines.cpp

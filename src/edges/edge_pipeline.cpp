@@ -6,7 +6,9 @@
 #include "core/cloud_checks.h"
 #include "core/errors.h"
 #include "core/stage_timer.h"
+#include "edges/cloud_scale.h"
 #include "edges/corners.h"
+#include "edges/cylinders.h"
 #include "edges/intersection_lines.h"
 #include "edges/line_identity.h"
 #include "edges/passthrough.h"
@@ -18,6 +20,47 @@ namespace seamline::edges {
 
 Eigen::Vector3d viewpointFor(const PointCloud& cloud, const ViewpointParams& params) {
   return params.from_file ? Eigen::Vector3d(cloud.sensor_origin.cast<double>()) : params.position;
+}
+
+std::vector<PointCloud::View> viewpointsFor(const PointCloud& cloud, const ViewpointParams& params) {
+  if (!params.from_file) return {PointCloud::View{0, params.position.cast<float>()}};
+  if (cloud.views.empty()) return {PointCloud::View{0, cloud.sensor_origin}};
+  return cloud.views;
+}
+
+bool sidesFromData(const std::vector<PointCloud::View>& views, const ViewpointParams& params, const CloudScale& scale,
+                   const VoxelGrid& grid, const std::vector<Plane>& planes, double on_plane_distance) {
+  if (!params.from_file) return params.position.isZero();
+  for (const auto& v : views)
+    if (!v.origin.isZero()) return false;
+  // The file says the origin. A sensor sees its points from outside them: an
+  // origin inside the box of the central 98 % of the points, on a big plane, or
+  // under the table the parts stand on is a world frame's origin, not the sensor.
+  const Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  if ((o.array() >= scale.lo.array()).all() && (o.array() <= scale.hi.array()).all()) return true;
+  // A big plane through it (a table with the origin on it); a small one is the
+  // scan's own geometry (a line scanner's profile lies in a plane through it).
+  std::size_t total = 0;
+  for (const auto& p : planes) total += p.voxels.size();
+  for (const auto& p : planes)
+    if (std::abs(p.model.signedDistance(o)) <= on_plane_distance && p.voxels.size() * 10 >= total) return true;
+  // The parts stand on the biggest plane, on the side the sensor saw them from:
+  // an origin on its other side would see them through it.
+  if (planes.empty()) return false;
+  const Plane* support = &planes.front();
+  for (const auto& p : planes)
+    if (p.voxels.size() > support->voxels.size()) support = &p;
+  double front = 0, back = 0;
+  for (const auto& p : planes) {
+    if (&p == support) continue;
+    for (std::uint32_t v : p.voxels) {
+      const double d = support->model.signedDistance(grid.centroid(v));
+      if (d > on_plane_distance) front += grid.count(v);
+      else if (d < -on_plane_distance) back += grid.count(v);
+    }
+  }
+  const double side = support->model.signedDistance(o);
+  return (side > 0 && back > 2 * front) || (side < 0 && front > 2 * back);
 }
 
 namespace {
@@ -61,31 +104,59 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   // stage is not re-run, from `r`; `r` changes only in the commit at the end.
   Eigen::Vector3d viewpoint = r.viewpoint;
   std::shared_ptr<const std::vector<std::uint32_t>> kept = r.kept;
+  CloudScale scale = r.scale;
   if (from <= EdgeStage::PassThrough) {
     Progress::Span span(progress, 0.0, kPassThroughEnd, "pass-through");
     viewpoint = viewpointFor(cloud, config.viewpoint);
     kept = std::make_shared<const std::vector<std::uint32_t>>(
         passThrough(cloud, config.passthrough, viewpoint, progress));
     lap("passthrough");
+    // A fixed seed: the scale is a measurement of the cloud, not a choice of
+    // planes.seed (which a re-run from the planes stage may change).
+    scale = estimateScale(cloud, *kept, 1);
+    lap("scale");
   } else {
     reuse("passthrough");
+    reuse("scale");
   }
+  // Every stage reads the parameters with the derived values filled in; they
+  // depend on the config and on `scale` (a pass-through output) only.
+  const EdgeConfig rc = resolvedConfig(config, scale);
+  const DerivedParams derived = deriveParams(config, scale);
 
   std::shared_ptr<const VoxelGrid> grid = r.grid;
   std::vector<Plane> raw;
   const std::vector<Plane>* rawIn = &r.raw_planes;
+  bool sidesData = r.sides_from_data;
   if (from <= EdgeStage::Planes) {
     {
       Progress::Span span(progress, kPassThroughEnd, kGridEnd, "voxel grid");
       // The grid keys its cells relative to the first kept point, 21 bits per axis.
-      checkCellRange(cloud, kept.get(), cloud.points[kept->front()].cast<double>(), config.planes.voxel_size,
+      checkCellRange(cloud, kept.get(), cloud.points[kept->front()].cast<double>(), rc.planes.voxel_size,
                      "planes.voxel_size");
-      grid = std::make_shared<const VoxelGrid>(cloud, *kept, config.planes.voxel_size, progress);
+      grid = std::make_shared<const VoxelGrid>(cloud, *kept, rc.planes.voxel_size, progress);
       lap("voxel_grid");
     }
     Progress::Span span(progress, kGridEnd, kPlanesEnd, "planes");
-    raw = extractPlanes(*grid, config.planes, config.outliers, progress);
-    orientPlanes(*grid, raw, viewpoint, 2 * config.adjacency.near_distance);
+    raw = extractPlanes(*grid, rc.planes, rc.outliers, progress);
+    const double onPlane = 2 * rc.adjacency.near_distance;
+    const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+    sidesData = sidesFromData(views, config.viewpoint, scale, *grid, raw, onPlane);
+    if (sidesData) {
+      orientPlanesFromData(*grid, raw, rc.adjacency.near_distance, rc.planes.distance_threshold);
+    } else {
+      // A sensor cannot see a surface edge-on: a plane through its one viewpoint
+      // is made by the scan itself (one scan line of a line scanner, a fan of
+      // flying pixels along a row), not by the part.
+      if (views.size() == 1)
+        raw.erase(std::remove_if(raw.begin(), raw.end(),
+                                 [&](const Plane& p) {
+                                   return std::abs(p.model.signedDistance(views.front().origin.cast<double>())) <
+                                          rc.planes.distance_threshold;
+                                 }),
+                  raw.end());
+      orientPlanesByViews(*grid, *kept, raw, views, onPlane);
+    }
     rawIn = &raw;
     lap("planes");
     if (raw.empty())
@@ -101,7 +172,7 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   const std::vector<Plane>* mergedIn = &r.merged_planes;
   if (from <= EdgeStage::Merge) {
     Progress::Span span(progress, kPlanesEnd, kMergeEnd, "merge");
-    merged = mergePlanes(*grid, *rawIn, config.merge);
+    merged = mergePlanes(*grid, *rawIn, rc.merge);
     mergedIn = &merged;
     lap("merge");
   } else {
@@ -110,15 +181,34 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
 
   std::vector<Plane> planes;
   const std::vector<Plane>* planesIn = &r.planes;
+  std::vector<FoundCylinder> cylinders;
+  std::vector<EdgeCurve> curves;
   if (from <= EdgeStage::Points) {
     Progress::Span span(progress, kMergeEnd, kPointsEnd, "inliers");
     planes = *mergedIn;
-    assignPoints(cloud, *kept, *grid, planes, config.planes.distance_threshold, 1, progress);
+    const double thr = rc.planes.distance_threshold;
+    // Before the points are assigned: a plane that is a strip of a pipe goes to it.
+    // One sensor position to tell a pipe's outside from a rounded inside edge;
+    // clouds without one (world frames, several views) skip that test.
+    const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+    const Eigen::Vector3d sensor = views.front().origin.cast<double>();
+    const bool oneSensor = views.size() == 1 && !sidesData;
+    cylinders = findCylinders(cloud, *kept, *grid, planes, rc.cylinders, thr, oneSensor ? &sensor : nullptr, progress);
+    lap("cylinders");
+    assignPoints(cloud, *kept, *grid, planes, thr, 1, progress);
     numberPlanes(planes);
     planesIn = &planes;
     lap("inliers");
+    // Gaps of three voxels (or scan lines) are bridged and a curve is at least
+    // four samples long: not the lines.* keys, which re-run from the lines stage.
+    const double curveGap = std::max(3 * rc.planes.voxel_size, 3 * scale.line_spacing);
+    curves = findCurves(*grid, planes, cylinders, rc.cylinders.curve_step, rc.adjacency.near_distance, curveGap,
+                        4 * rc.cylinders.curve_step, thr);
+    lap("curves");
   } else {
+    reuse("cylinders");
     reuse("inliers");
+    reuse("curves");
   }
 
   std::vector<EdgeLine> candidates;
@@ -126,8 +216,8 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   int nextUid = r.next_line_uid;
   if (from <= EdgeStage::Lines) {
     Progress::Span span(progress, kPointsEnd, kLinesEnd, "lines");
-    candidates = findLines(cloud, *grid, *planesIn, config.adjacency, config.lines, progress);
-    candidates = suppressDuplicateLines(std::move(candidates), config.lines);
+    candidates = findLines(cloud, *grid, *planesIn, rc.adjacency, rc.lines, progress);
+    candidates = suppressDuplicateLines(std::move(candidates), rc.lines, planesIn);
     numberLines(candidates);
     if (r.complete) {
       carryLineUids(r.candidate_lines, r.planes, candidates, *planesIn, LineMatchParams{}, nextUid);
@@ -142,9 +232,15 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   }
 
   Progress::Span span(progress, kLinesEnd, 1.0, "corners");
-  std::vector<Corner> corners = findCorners(*planesIn, *candidatesIn, config.corners);
+  std::vector<Corner> corners = findCorners(*planesIn, *candidatesIn, rc.corners);
   std::vector<EdgeLine> lines = *candidatesIn;
-  snapLinesToCorners(lines, corners, config.adjacency.near_distance);
+  snapLinesToCorners(lines, corners, rc.adjacency.near_distance);
+  // Both ends of a short line can snap to one corner (sparse scans, big voxels):
+  // what is left is no seam.
+  lines.erase(std::remove_if(lines.begin(), lines.end(),
+                             [&](const EdgeLine& l) { return l.length() < rc.lines.min_length; }),
+              lines.end());
+  for (std::size_t i = 0; i < lines.size(); ++i) lines[i].id = static_cast<int>(i);
   lap("corners");
   reportProgress(progress, 1.0, "done");
 
@@ -152,13 +248,20 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   if (from <= EdgeStage::PassThrough) {
     r.viewpoint = viewpoint;
     r.kept = std::move(kept);
+    r.scale = scale;
   }
   if (from <= EdgeStage::Planes) {
     r.grid = std::move(grid);
     r.raw_planes = std::move(raw);
+    r.sides_from_data = sidesData;
   }
+  r.derived = derived;
   if (from <= EdgeStage::Merge) r.merged_planes = std::move(merged);
-  if (from <= EdgeStage::Points) r.planes = std::move(planes);
+  if (from <= EdgeStage::Points) {
+    r.planes = std::move(planes);
+    r.cylinders = std::move(cylinders);
+    r.curves = std::move(curves);
+  }
   if (from <= EdgeStage::Lines) r.candidate_lines = std::move(candidates);
   r.next_line_uid = nextUid;
   r.lines = std::move(lines);

@@ -13,6 +13,17 @@ using EdgeStage = seamline::EdgeStage;
 // The free-space side of every plane is the side of this point.
 Eigen::Vector3d viewpointFor(const PointCloud& cloud, const ViewpointParams& params);
 
+// The sensor of every point: each cloud's own VIEWPOINT (PointCloud::views),
+// or the one position of the config.
+std::vector<PointCloud::View> viewpointsFor(const PointCloud& cloud, const ViewpointParams& params);
+
+// True when no viewpoint is usable and the free-space sides must come from the
+// data: from_file false with position [0, 0, 0], or every VIEWPOINT is the
+// origin and the origin lies inside the cloud's central box, on a big plane or
+// on the far side of the biggest plane from the other planes (a world frame).
+bool sidesFromData(const std::vector<PointCloud::View>& views, const ViewpointParams& params, const CloudScale& scale,
+                   const VoxelGrid& grid, const std::vector<Plane>& planes, double on_plane_distance);
+
 // Runs every stage. Throws Error (no valid points, nothing left after the
 // pass-through, no plane found) or CancelledError. Line uids are 0, 1, ...
 EdgeResult runEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, Progress* progress = nullptr);

@@ -1,5 +1,7 @@
 #include "edges/edge_report.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -19,6 +21,47 @@ Eigen::Vector3d mapDir(const SimilarityTransform* t, const Eigen::Vector3d& v) {
 }
 
 }  // namespace
+
+std::vector<CurvePath> curvePaths(const EdgeResult& result, const SimilarityTransform* robot) {
+  std::vector<CurvePath> out;
+  for (const auto& c : result.curves) {
+    CurvePath p;
+    p.id = c.id;
+    for (const auto& q : c.points)
+      p.points.push_back({mapPoint(robot, q.position), mapDir(robot, q.tangent), mapDir(robot, q.normal)});
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+double medianPlaneRms(const EdgeResult& result) {
+  // Weighted by inliers: the big surfaces say what the sensor's noise is.
+  std::vector<std::pair<double, std::size_t>> rms;
+  std::size_t total = 0;
+  for (const auto& p : result.planes) {
+    rms.emplace_back(p.rms, p.inliers.size());
+    total += p.inliers.size();
+  }
+  std::sort(rms.begin(), rms.end());
+  std::size_t seen = 0;
+  for (const auto& [r, n] : rms) {
+    seen += n;
+    if (2 * seen >= total) return r;
+  }
+  return 0;
+}
+
+std::string describeScale(const EdgeResult& r) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "sampling %.1f mm (%s %.1f mm), noise %.1f mm, plane rms %.1f mm; voxel %.1f mm, near %.1f mm, "
+                "min points %d, max gap %.1f mm%s",
+                1e3 * r.scale.spacing, r.scale.line_scanner ? "scan lines" : "across", 1e3 * r.scale.line_spacing,
+                1e3 * r.scale.noise, 1e3 * medianPlaneRms(r), 1e3 * r.derived.voxel_size, 1e3 * r.derived.near_distance,
+                r.derived.min_points, 1e3 * r.derived.max_gap,
+                r.sides_from_data ? "; no viewpoint (world frame): sides from the data" : "");
+  return buf;
+}
 
 LinesFile toLinesFile(const EdgeResult& result, const SimilarityTransform* robot) {
   LinesFile f;
@@ -58,6 +101,7 @@ std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, co
       }
     }
     planes.push_back({{"id", p.id},
+                      {"kind", "plane"},
                       {"normal", vec(n)},
                       {"d", -n.dot(c)},
                       {"inliers", p.inliers.size()},
@@ -85,11 +129,50 @@ std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, co
     corners.push_back({{"point", vec(mapPoint(robot, c.point))},
                        {"planes", json::array({c.planes[0], c.planes[1], c.planes[2]})}});
   j["corners"] = corners;
+  json cylinders = json::array();
+  for (const auto& c : result.cylinders)
+    cylinders.push_back({{"id", c.id},
+                         {"axis_point", vec(mapPoint(robot, c.model.point))},
+                         {"axis", vec(mapDir(robot, c.model.axis))},
+                         {"radius", c.model.radius * (robot ? robot->scale : 1.0)},
+                         {"inliers", c.inliers.size()},
+                         {"rms", c.rms}});
+  j["cylinders"] = cylinders;
+  json curves = json::array();
+  for (const auto& c : result.curves) {
+    json pts = json::array();
+    for (const auto& q : c.points) pts.push_back(vec(mapPoint(robot, q.position)));
+    curves.push_back({{"id", c.id},
+                      {"kind", c.kind},
+                      {"center", vec(mapPoint(robot, c.center))},
+                      {"axis", vec(mapDir(robot, c.axis))},
+                      {"radius", c.radius * (robot ? robot->scale : 1.0)},
+                      {"planes", json::array({c.plane})},
+                      {"cylinder", c.cylinder},
+                      {"concave", c.concave},
+                      {"length", c.length() * (robot ? robot->scale : 1.0)},
+                      {"points", pts}});
+  }
+  j["curves"] = curves;
   json timings = json::object();
   for (const auto& [name, ms] : extra_timings) timings[name] = ms;
   for (const auto& [name, ms] : result.timings_ms) timings[name] = ms;
   timings["total"] = result.total_ms;
   j["timings_ms"] = timings;
+  const CloudScale& sc = result.scale;
+  j["scale"] = {{"spacing", sc.spacing},
+                {"line_spacing", sc.line_spacing},
+                {"noise", sc.noise},
+                {"line_scanner", sc.line_scanner},
+                {"samples", sc.samples},
+                {"plane_rms", medianPlaneRms(result)},
+                {"sides_from_data", result.sides_from_data},
+                {"derived",
+                 {{"voxel_size", result.derived.voxel_size},
+                  {"near_distance", result.derived.near_distance},
+                  {"min_points", result.derived.min_points},
+                  {"max_gap", result.derived.max_gap},
+                  {"min_length", result.derived.min_length}}}};
   j["points"] = {{"input", cloud.size()}, {"kept", result.kept ? result.kept->size() : 0}, {"voxels", result.grid ? result.grid->size() : 0}};
   return j.dump(2) + "\n";
 }

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "edges/cloud_scale.h"
 #include "edges/plane_model.h"
 #include "edges/voxel_grid.h"
 
@@ -17,7 +18,9 @@ namespace seamline::edges {
 struct Plane {
   int id = 0;
   PlaneModel model;                       // normal points to free space (the sensor's side)
-  bool oriented_by_viewpoint = true;      // false: the viewpoint lay on the plane, side guessed
+  // False when the free-space side is a guess: the viewpoint lay on the plane,
+  // or (clouds without a viewpoint) the data gave no support to judge it by.
+  bool oriented_by_viewpoint = true;
   std::vector<std::uint32_t> voxels;      // indices into the voxel grid
   std::vector<std::uint32_t> inliers;     // indices into the input cloud, full resolution
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -42,6 +45,45 @@ struct Corner {
   std::array<int, 3> planes{0, 0, 0};
 };
 
+struct CylinderModel {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // on the axis
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit
+  double radius = 0;
+  double axisDistance(const Eigen::Vector3d& p) const { return (p - point).cross(axis).norm(); }
+  double surfaceDistance(const Eigen::Vector3d& p) const { return axisDistance(p) - radius; }
+  // Unit direction from the axis to p (the outward surface normal there).
+  Eigen::Vector3d radial(const Eigen::Vector3d& p) const;
+};
+
+struct FoundCylinder {
+  int id = 0;
+  CylinderModel model;                    // `point` is the axis point nearest the inliers' centroid
+  std::vector<std::uint32_t> voxels;      // indices into the voxel grid
+  std::vector<std::uint32_t> inliers;     // indices into the cloud, full resolution
+  double rms = 0;                         // m, of the inliers' surface distances
+  double area = 0;                        // m^2, of the inlier voxels
+};
+
+struct CurvePoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tangent = Eigen::Vector3d::UnitX();  // unit, in travel order
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit: the bisector of the plane's and the pipe's normals
+};
+
+// The seam of a cylinder and a plane, trimmed to where both have points.
+struct EdgeCurve {
+  int id = 0;
+  std::string kind = "circle";            // "circle" or "ellipse"
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // where the axis meets the plane
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // the cylinder's
+  double radius = 0;                      // the cylinder's
+  int plane = 0;                          // plane id
+  int cylinder = 0;                       // cylinder id
+  bool concave = true;                    // the pipe stands on the plane's free side (a fillet)
+  std::vector<CurvePoint> points;         // every cylinders.curve_step along the curve
+  double length() const;
+};
+
 // Every stage's output is kept, so that a re-run from any stage starts from
 // exactly what a full run would have had there. The two big ones are shared:
 // copies of a result (the workbench's undo history, a re-run on a copy) share
@@ -50,9 +92,15 @@ struct EdgeResult {
   bool complete = false;                  // every stage has run (rerunEdgePipeline needs it)
   std::shared_ptr<const std::vector<std::uint32_t>> kept;  // indices left by the pass-through, finite
   std::shared_ptr<const VoxelGrid> grid;
+  CloudScale scale;                       // measured on the kept points (pass-through stage)
+  DerivedParams derived;                  // the values used: the config's, or derived from `scale`
+  // No usable viewpoint (a world-frame cloud): free-space sides from the data.
+  bool sides_from_data = false;
   std::vector<Plane> raw_planes;          // before merging (for re-running the merge)
   std::vector<Plane> merged_planes;       // after merging, before the full-resolution pass
   std::vector<Plane> planes;              // final, sorted by inlier count, id = position
+  std::vector<FoundCylinder> cylinders;   // pipes and round bars (points stage)
+  std::vector<EdgeCurve> curves;          // their seams with the planes (points stage)
   std::vector<EdgeLine> candidate_lines;  // after duplicate suppression, before the corner snap
   std::vector<EdgeLine> lines;
   std::vector<Corner> corners;

@@ -223,7 +223,28 @@ std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, 
   return lines;
 }
 
-std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const LineParams& p) {
+std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const LineParams& p,
+                                             const std::vector<Plane>* planes) {
+  auto normalOf = [&](int id) -> const Eigen::Vector3d* {
+    if (!planes) return nullptr;
+    for (const auto& pl : *planes)
+      if (pl.id == id) return &pl.model.normal;
+    return nullptr;
+  };
+  // Each plane of one line faces the way of a plane of the other.
+  auto sameSurfaces = [&](const EdgeLine& a, const EdgeLine& b) {
+    if (!planes) return true;
+    for (int i : a.planes) {
+      const Eigen::Vector3d* ni = normalOf(i);
+      bool matched = false;
+      for (int j : b.planes) {
+        const Eigen::Vector3d* nj = normalOf(j);
+        matched = matched || i == j || (ni && nj && ni->dot(*nj) > std::cos(20 * kDeg));
+      }
+      if (!matched) return false;
+    }
+    return true;
+  };
   std::stable_sort(lines.begin(), lines.end(), [](const EdgeLine& a, const EdgeLine& b) {
     return a.support != b.support ? a.support > b.support : a.length() > b.length();
   });
@@ -235,6 +256,7 @@ std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const 
     for (const auto& k : kept) {
       const Eigen::Vector3d dk = (k.p1 - k.p0).normalized();
       if (std::abs(dl.dot(dk)) < cosMax) continue;
+      if (!sameSurfaces(l, k)) continue;
       auto distToLine = [&](const Eigen::Vector3d& q) {
         const Eigen::Vector3d r = q - k.p0;
         return (r - r.dot(dk) * dk).norm();

@@ -42,7 +42,11 @@ std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, 
                                 const AdjacencyParams& adjacency, const LineParams& lines,
                                 Progress* progress = nullptr);
 
-// The paper's future work: of nearly collinear, overlapping lines keep the best supported.
-std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const LineParams& params);
+// The paper's future work: of nearly collinear, overlapping lines keep the best
+// supported. With `planes` (ids as in the lines), two lines are duplicates only
+// when their planes face the same ways (slices of the same surfaces): the two
+// fillets of a thin web are 10 mm apart but on its two opposite faces.
+std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const LineParams& params,
+                                             const std::vector<Plane>* planes = nullptr);
 
 }  // namespace seamline::edges

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 #include "edges/plane_extraction.h"
@@ -29,6 +30,25 @@ std::uint64_t cellKey(double a, double b, double inv) {
 
 }  // namespace
 
+namespace {
+
+// The side of `p` holding more of the other planes' voxels beyond the band:
+// where the other surfaces are is where the sensor could see them from.
+void guessSide(const VoxelGrid& grid, std::vector<Plane>& planes, Plane& p, double on_plane_distance) {
+  double front = 0, back = 0;
+  for (const auto& q : planes) {
+    if (&q == &p) continue;
+    for (std::uint32_t v : q.voxels) {
+      const double d = p.model.signedDistance(grid.centroid(v));
+      if (d > on_plane_distance) front += grid.count(v);
+      else if (d < -on_plane_distance) back += grid.count(v);
+    }
+  }
+  if (back > front) p.model.flip();
+}
+
+}  // namespace
+
 void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen::Vector3d& viewpoint,
                   double on_plane_distance) {
   for (auto& p : planes) {
@@ -38,17 +58,142 @@ void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen
       p.oriented_by_viewpoint = true;
       continue;
     }
-    double front = 0, back = 0;
-    for (const auto& q : planes) {
-      if (&q == &p) continue;
-      for (std::uint32_t v : q.voxels) {
-        const double d = p.model.signedDistance(grid.centroid(v));
-        if (d > on_plane_distance) front += grid.count(v);
-        else if (d < -on_plane_distance) back += grid.count(v);
+    guessSide(grid, planes, p, on_plane_distance);
+    p.oriented_by_viewpoint = false;
+  }
+}
+
+void orientPlanesByViews(const VoxelGrid& grid, const std::vector<std::uint32_t>& kept, std::vector<Plane>& planes,
+                         const std::vector<PointCloud::View>& views, double on_plane_distance) {
+  if (views.size() <= 1) {
+    orientPlanes(grid, planes, views.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(views.front().origin.cast<double>()),
+                 on_plane_distance);
+    return;
+  }
+  const std::size_t P = planes.size();
+  std::vector<std::int32_t> label(grid.size(), -1);
+  for (std::size_t k = 0; k < P; ++k)
+    for (std::uint32_t v : planes[k].voxels) label[v] = static_cast<std::int32_t>(k);
+  // Per plane and view: is the view's sensor in front, behind, or on the plane.
+  std::vector<std::int8_t> side(P * views.size(), 0);
+  for (std::size_t k = 0; k < P; ++k)
+    for (std::size_t w = 0; w < views.size(); ++w) {
+      const double s = planes[k].model.signedDistance(views[w].origin.cast<double>());
+      side[k * views.size() + w] = s > on_plane_distance ? 1 : (s < -on_plane_distance ? -1 : 0);
+    }
+  // One vote per point, for the side of the sensor that saw it (kept is sorted).
+  std::vector<std::int64_t> votes(P, 0), voters(P, 0);
+  const auto& pointVoxel = grid.pointVoxel();
+  std::size_t w = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    while (w + 1 < views.size() && kept[k] >= views[w + 1].begin) ++w;
+    const std::int32_t l = label[pointVoxel[k]];
+    if (l < 0) continue;
+    const std::int8_t s = side[static_cast<std::size_t>(l) * views.size() + w];
+    votes[l] += s;
+    voters[l] += s != 0;
+  }
+  for (std::size_t k = 0; k < P; ++k) {
+    if (voters[k] == 0) {
+      guessSide(grid, planes, planes[k], on_plane_distance);
+      planes[k].oriented_by_viewpoint = false;
+      continue;
+    }
+    if (votes[k] < 0) planes[k].model.flip();
+    planes[k].oriented_by_viewpoint = true;
+  }
+}
+
+void orientPlanesFromData(const VoxelGrid& grid, std::vector<Plane>& planes, double near, double threshold) {
+  const std::size_t P = planes.size();
+  if (P == 0) return;
+  std::size_t support = 0;
+  for (std::size_t k = 1; k < P; ++k)
+    if (planes[k].voxels.size() > planes[support].voxels.size()) support = k;
+  std::vector<std::uint8_t> done(P, 0);
+  // The support faces where the parts stand: the side with more of the others.
+  guessSide(grid, planes, planes[support], 2 * near);
+  planes[support].oriented_by_viewpoint = true;
+  done[support] = 1;
+  // Surfaces parallel to the support (plates, part tops) are seen from the same side.
+  const Eigen::Vector3d ns = planes[support].model.normal;
+  const double cosParallel = std::cos(30.0 * M_PI / 180.0);
+  for (std::size_t k = 0; k < P; ++k) {
+    if (done[k] || std::abs(planes[k].model.normal.dot(ns)) < cosParallel) continue;
+    if (planes[k].model.normal.dot(ns) < 0) planes[k].model.flip();
+    planes[k].oriented_by_viewpoint = true;
+    done[k] = 1;
+  }
+  // A face standing on an oriented plane q: q's points next to their line lie
+  // in front of the face (q is seen there) and not behind it (the part hides q).
+  // Voxels count more the closer they are to the line.
+  const double minSine = std::sin(20.0 * M_PI / 180.0);
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (std::size_t k = 0; k < P; ++k) {
+      if (done[k]) continue;
+      Plane& p = planes[k];
+      double bestMargin = 0;
+      bool bestFlip = false;
+      for (std::size_t j = 0; j < P; ++j) {
+        if (!done[j]) continue;
+        const Plane& q = planes[j];
+        const Eigen::Vector3d u = p.model.normal.cross(q.model.normal);
+        const double u2 = u.squaredNorm();
+        if (u2 < minSine * minSine) continue;
+        const Eigen::Vector3d dir = u / std::sqrt(u2);
+        const Eigen::Vector3d point = ((-p.model.d) * q.model.normal.cross(u) + (-q.model.d) * u.cross(p.model.normal)) / u2;
+        auto distToLine = [&](const Eigen::Vector3d& c) {
+          const Eigen::Vector3d r = c - point;
+          return (r - r.dot(dir) * dir).norm();
+        };
+        // p must stand on q: p's voxels next to the line lie in front of q.
+        int above = 0, below = 0;
+        double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+        for (std::uint32_t v : p.voxels) {
+          const Eigen::Vector3d c = grid.centroid(v);
+          if (distToLine(c) >= near) continue;
+          const double sd = q.model.signedDistance(c);
+          above += sd > threshold;
+          below += sd < -threshold;
+          const double t = (c - point).dot(dir);
+          t0 = std::min(t0, t);
+          t1 = std::max(t1, t);
+        }
+        if (above < 3 || above <= 2 * below) continue;
+        // Only along p's own stretch of the line: beyond its ends q lies on both sides.
+        t0 -= near;
+        t1 += near;
+        double front = 0, back = 0;
+        for (std::uint32_t v : q.voxels) {
+          const Eigen::Vector3d c = grid.centroid(v);
+          const double dl = distToLine(c);
+          const double t = (c - point).dot(dir);
+          if (dl >= near || t < t0 || t > t1) continue;
+          const double sd = p.model.signedDistance(c);
+          const double weight = near - dl;
+          if (sd > threshold) front += weight;
+          else if (sd < -threshold) back += weight;
+        }
+        const double margin = std::abs(front - back) / std::max(front + back, 1e-12);
+        if (front + back > 0 && margin > bestMargin) {
+          bestMargin = margin;
+          bestFlip = back > front;
+        }
+      }
+      if (bestMargin > 0.2) {
+        if (bestFlip) p.model.flip();
+        p.oriented_by_viewpoint = true;
+        done[k] = 1;
+        changed = true;
       }
     }
-    if (back > front) p.model.flip();
-    p.oriented_by_viewpoint = false;
+  }
+  for (std::size_t k = 0; k < P; ++k) {
+    if (done[k]) continue;
+    guessSide(grid, planes, planes[k], 2 * near);
+    planes[k].oriented_by_viewpoint = false;
   }
 }
 

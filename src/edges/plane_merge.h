@@ -12,6 +12,22 @@ namespace seamline::edges {
 void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen::Vector3d& viewpoint,
                   double on_plane_distance);
 
+// Several clouds, each with its sensor: every plane is oriented by a vote of
+// its points, each towards the sensor that saw it (views sorted by begin, as
+// in PointCloud::views). Planes through every viewpoint are guessed as above.
+void orientPlanesByViews(const VoxelGrid& grid, const std::vector<std::uint32_t>& kept, std::vector<Plane>& planes,
+                         const std::vector<PointCloud::View>& views, double on_plane_distance);
+
+// Clouds without a usable viewpoint (a world frame with the origin on the
+// table): the sides come from the data. The support (the plane with the most
+// voxels) faces the side where the other planes stand, planes parallel to it
+// face the same way, and a face standing on an oriented plane faces the side
+// where that plane's points continue next to their line (behind a part's face
+// is the part, which hides the support). Faces with no such support keep the
+// guess of orientPlanes and oriented_by_viewpoint false. `near` is the band
+// around a line, `threshold` the inlier distance.
+void orientPlanesFromData(const VoxelGrid& grid, std::vector<Plane>& planes, double near, double threshold);
+
 // Step 4: merges planes that are parallel, coincident and cover the same
 // footprint (the slices noise makes of one surface). Two faces of a thin plate
 // are parallel and close too, but face opposite ways or do not overlap.

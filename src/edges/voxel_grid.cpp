@@ -181,20 +181,23 @@ void VoxelGrid::buildAdjacency() {
 std::int64_t VoxelGrid::find(int ix, int iy, int iz) const { return lookup(key(ix, iy, iz)); }
 
 
-std::vector<Eigen::Vector3f> VoxelGrid::neighbourhoodNormals() const {
+Eigen::Vector3f VoxelGrid::neighbourhoodNormal(std::uint32_t v) const {
   // 0.10: a patch whose noise is well under a third of its extent. The Kinect
   // at 0.9 m gives about 0.07 on a flat face; edges, corners and flying pixels
   // give 0.15 to 0.33, and so does noise thicker than the neighbourhood, which
   // then leaves most voxels unclear and the caller drops the normal test.
   constexpr double kFlat = 0.10;
-  std::vector<Eigen::Vector3f> normals(size(), Eigen::Vector3f::Zero());
+  Moments m = moments(v);
+  for (auto it = neighboursBegin(v); it != neighboursEnd(v); ++it) m.add(moments(*it));
+  const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
+  return fit.ok && fit.variation <= kFlat ? Eigen::Vector3f(fit.plane.normal.cast<float>()) : Eigen::Vector3f::Zero();
+}
+
+std::vector<Eigen::Vector3f> VoxelGrid::neighbourhoodNormals() const {
+  std::vector<Eigen::Vector3f> normals(size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t v = 0; v < static_cast<std::int64_t>(size()); ++v) {
-    Moments m = moments(static_cast<std::uint32_t>(v));
-    for (auto it = neighboursBegin(v); it != neighboursEnd(v); ++it) m.add(moments(*it));
-    const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
-    if (fit.ok && fit.variation <= kFlat) normals[v] = fit.plane.normal.cast<float>();
-  }
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(size()); ++v)
+    normals[v] = neighbourhoodNormal(static_cast<std::uint32_t>(v));
   return normals;
 }
 

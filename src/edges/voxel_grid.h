@@ -46,6 +46,8 @@ class VoxelGrid {
   // where those points are not clearly flat (noise thicker than the neighbourhood,
   // or an edge), so that callers can skip a normal test there. Sign arbitrary.
   std::vector<Eigen::Vector3f> neighbourhoodNormals() const;
+  // The same for one voxel.
+  Eigen::Vector3f neighbourhoodNormal(std::uint32_t v) const;
 
  private:
   static std::uint64_t key(int ix, int iy, int iz);

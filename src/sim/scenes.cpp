@@ -217,6 +217,89 @@ Scene tube(bool table, const Rgb& marker) {
   return s;
 }
 
+// A 60.3 mm pipe (DN 50) standing on a 300 x 300 x 10 mm plate, tilted by
+// `tilt_deg` about the x axis: the pipe-to-plate fillet is a circle (an ellipse
+// when tilted). The pipe goes 50 mm into the plate so that its end is hidden.
+Scene pipeOnPlate(bool table, double tilt_deg) {
+  Scene s;
+  s.name = "pipe";
+  const double t = 0.010, R = 0.0603 / 2, L = 0.15;
+  const V plateLo(-0.15, -0.15, 0), plateHi(0.15, 0.15, t);
+  s.solids.push_back(makeAlignedBox("plate", plateLo, plateHi));
+  s.solids.back().albedo = kSteel;
+  const double tilt = tilt_deg * M_PI / 180.0;
+  const V axis = Eigen::AngleAxisd(tilt, V::UnitX()) * V::UnitZ();
+  const V center(0, 0, t);
+  Cylinder c;
+  c.name = "pipe";
+  c.base = center - 0.05 * axis;
+  c.axis = axis;
+  c.length = L + 0.05;
+  c.radius = R;
+  c.albedo = kSteel;
+  s.cylinders.push_back(c);
+  TrueCurve curve;
+  curve.center = center;
+  curve.axis = axis;
+  curve.radius = R;
+  const V e1 = V::UnitX(), e2 = axis.cross(e1);
+  const V up(0, 0, 1);
+  // Angle steps of about 1 mm on the plate (the ellipse is longer than the circle).
+  const int n = static_cast<int>(std::ceil(2 * M_PI * R / std::cos(tilt) / 0.001));
+  for (int k = 0; k < n; ++k) {
+    const double phi = 2 * M_PI * k / n;
+    const V radial = std::cos(phi) * e1 + std::sin(phi) * e2;
+    const V q = center + R * radial;
+    const V p = q + ((t - q.z()) / axis.z()) * axis;  // along the pipe's surface line onto the plate
+    curve.points.push_back(p);
+    // On the plate, away from the pipe: the projection of the pipe's outward normal.
+    curve.n0.push_back(up);
+    curve.u0.push_back((radial - radial.dot(up) * up).normalized());
+    curve.n1.push_back(radial);
+    curve.u1.push_back(axis);
+  }
+  s.curves.push_back(curve);
+  if (table) addContactEdges(s, plateLo, plateHi);
+  s.target = V(0, 0, 0.05);
+  s.base_azimuth_deg = -90;
+  return s;
+}
+
+// A 100 x 100 mm square tube with rounded corners (8 mm outer radius), 150 mm
+// high, standing on a 300 x 300 x 10 mm plate: four straight fillet seams
+// where its faces meet the plate (the corners' arcs are not seams of the truth).
+Scene squareTube(bool table) {
+  Scene s;
+  s.name = "squaretube";
+  const double t = 0.010, half = 0.05, r = 0.008, h = 0.15;
+  const V plateLo(-0.15, -0.15, 0), plateHi(0.15, 0.15, t);
+  s.solids.push_back(makeAlignedBox("plate", plateLo, plateHi));
+  s.solids.push_back(makeAlignedBox("tube x", {-half, -(half - r), t}, {half, half - r, t + h}));
+  s.solids.push_back(makeAlignedBox("tube y", {-(half - r), -half, t}, {half - r, half, t + h}));
+  for (auto& so : s.solids) so.albedo = kSteel;
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0}) {
+      Cylinder c;
+      c.name = "tube corner";
+      c.base = V(sx * (half - r), sy * (half - r), t);
+      c.axis = V::UnitZ();
+      c.length = h;
+      c.radius = r;
+      c.albedo = kSteel;
+      s.cylinders.push_back(c);
+    }
+  const V up(0, 0, 1);
+  const double a = half - r;
+  s.edges.push_back(edge({half, -a, t}, {half, a, t}, up, {1, 0, 0}, {1, 0, 0}, up, true));
+  s.edges.push_back(edge({-half, -a, t}, {-half, a, t}, up, {-1, 0, 0}, {-1, 0, 0}, up, true));
+  s.edges.push_back(edge({-a, half, t}, {a, half, t}, up, {0, 1, 0}, {0, 1, 0}, up, true));
+  s.edges.push_back(edge({-a, -half, t}, {a, -half, t}, up, {0, -1, 0}, {0, -1, 0}, up, true));
+  if (table) addContactEdges(s, plateLo, plateHi);
+  s.target = V(0, 0, 0.05);
+  s.base_azimuth_deg = -45;
+  return s;
+}
+
 }  // namespace
 
 Rgb markerAlbedo(MarkerColour colour) {
@@ -229,9 +312,11 @@ Rgb markerAlbedo(MarkerColour colour) {
   return Rgb{205, 30, 40};
 }
 
-std::vector<std::string> sceneNames() { return {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube", "loop"}; }
+std::vector<std::string> sceneNames() {
+  return {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube", "loop", "pipe", "squaretube"};
+}
 
-Scene makeScene(const std::string& name, bool with_table, MarkerColour marker) {
+Scene makeScene(const std::string& name, bool with_table, MarkerColour marker, double tilt_deg) {
   Scene s;
   if (name == "tjoint") s = tJoint(with_table);
   else if (name == "corner") s = insideCorner(with_table);
@@ -241,6 +326,8 @@ Scene makeScene(const std::string& name, bool with_table, MarkerColour marker) {
   else if (name == "usweep") s = uSweep(with_table, markerAlbedo(marker));
   else if (name == "tube") s = tube(with_table, markerAlbedo(marker));
   else if (name == "loop") s = loopSeam(with_table, markerAlbedo(marker));
+  else if (name == "pipe") s = pipeOnPlate(with_table, tilt_deg);
+  else if (name == "squaretube") s = squareTube(with_table);
   else {
     std::string list;
     for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;

@@ -20,6 +20,16 @@ struct TrueEdge {
   bool seam = true;  // a weld seam of the part (false: the part resting on the table)
 };
 
+// A curved seam: where a pipe meets a plate (a circle, an ellipse when the pipe
+// is tilted), sampled every millimetre, with the two surfaces at each sample
+// (outward normals and in-face directions away from the seam, as for edges).
+struct TrueCurve {
+  std::vector<Eigen::Vector3d> points, n0, u0, n1, u1;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // where the axis meets the plate
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // the pipe's
+  double radius = 0;
+};
+
 // A seam drawn on the part with a marker: every surface point within width/2 of
 // the centreline (a dense polyline on the surface) takes the marker's colour.
 struct Marker {
@@ -38,6 +48,7 @@ struct Scene {
   std::vector<Cylinder> cylinders;
   std::vector<Marker> markers;
   std::vector<TrueEdge> edges;
+  std::vector<TrueCurve> curves;
   std::vector<Eigen::Vector3d> corners;  // where three faces meet in an inside corner
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // where the camera looks
   double base_azimuth_deg = 0;  // the azimuth from which the seams are best seen
@@ -46,8 +57,9 @@ struct Scene {
 // Names accepted by makeScene and `seamline-cli generate`.
 std::vector<std::string> sceneNames();
 // Throws Error for an unknown name. `marker` colours the marked scenes
-// (butt, usweep, tube, loop, vgroove).
-Scene makeScene(const std::string& name, bool with_table, MarkerColour marker = MarkerColour::Red);
+// (butt, usweep, tube, loop, vgroove); `tilt_deg` tilts the pipe of `pipe`.
+Scene makeScene(const std::string& name, bool with_table, MarkerColour marker = MarkerColour::Red,
+                double tilt_deg = 0.0);
 // The marker colours of the thesis on dark steel.
 Rgb markerAlbedo(MarkerColour colour);
 

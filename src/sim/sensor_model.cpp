@@ -8,6 +8,7 @@ double SensorModel::depthSigma(double z) const {
     case SensorKind::Kinect: return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
     case SensorKind::D435: return z * z * 0.08 / (430.0 * 0.050);
     case SensorKind::Ideal: return 0.0;
+    case SensorKind::LineScanner: return 0.0015;
   }
   return 0.0;
 }
@@ -24,6 +25,10 @@ SensorModel makeSensorModel(SensorKind kind) {
     case SensorKind::Ideal:
       m.nominal_focal_px = 525.0;
       m.noisy = false;
+      break;
+    case SensorKind::LineScanner:
+      m.nominal_focal_px = 525.0;
+      m.row_stride = 3;
       break;
   }
   return m;

@@ -99,8 +99,11 @@ Camera makeCamera(const SimParams& p, const Scene& scene) {
   cam.width = p.width;
   cam.height = p.height;
   cam.fx = cam.fy = p.focal_px > 0 ? p.focal_px : model.nominal_focal_px * p.width / 640.0;
+  // A line scanner covers the same field of view with fewer, farther rows.
+  cam.height = std::max(2, p.height / model.row_stride);
+  cam.fy = cam.fx / model.row_stride;
   cam.cx = (p.width - 1) / 2.0;
-  cam.cy = (p.height - 1) / 2.0;
+  cam.cy = (cam.height - 1) / 2.0;
   const double az = (scene.base_azimuth_deg + p.azimuth_deg) * kDeg;
   const double el = p.elevation_deg * kDeg;
   const Eigen::Vector3d dir(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
@@ -117,7 +120,7 @@ Camera makeCamera(const SimParams& p, const Scene& scene) {
 }
 
 SimOutput simulate(const std::string& scene_name, const SimParams& params) {
-  const Scene scene = makeScene(scene_name, params.table, params.marker);
+  const Scene scene = makeScene(scene_name, params.table, params.marker, params.tilt_deg);
   const SensorModel model = makeSensorModel(params.sensor);
   SimOutput out;
   out.camera = makeCamera(params, scene);
@@ -202,6 +205,18 @@ SimOutput simulate(const std::string& scene_name, const SimParams& params) {
 
   out.truth.scene = scene.name;
   for (const auto& e : scene.edges) out.truth.edges.push_back(truthOf(scene, cam, e));
+  for (const auto& c : scene.curves) {
+    TruthCurve tc;
+    tc.center = cam.toCamera(c.center);
+    tc.axis = cam.world_from_camera.transpose() * c.axis;
+    tc.radius = c.radius;
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      tc.points.push_back(cam.toCamera(c.points[k]));
+      tc.visible.push_back(sees(scene, cam, c.points[k] + 0.004 * c.u0[k] + 0.0005 * c.n0[k], c.n0[k]) &&
+                           sees(scene, cam, c.points[k] + 0.004 * c.u1[k] + 0.0005 * c.n1[k], c.n1[k]));
+    }
+    out.truth.curves.push_back(tc);
+  }
   for (const auto& c : scene.corners) {
     TruthCorner tc;
     tc.point = cam.toCamera(c);
@@ -238,6 +253,17 @@ std::string formatTruthFile(const Truth& truth) {
       std::snprintf(buf, sizeof buf, "path %zu %.6f %.6f %.6f\n", k, p.x(), p.y(), p.z());
       s << buf;
     }
+  for (std::size_t k = 0; k < truth.curves.size(); ++k) {
+    const TruthCurve& c = truth.curves[k];
+    std::snprintf(buf, sizeof buf, "cylinder %zu %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", k, c.center.x(), c.center.y(),
+                  c.center.z(), c.axis.x(), c.axis.y(), c.axis.z(), c.radius);
+    s << buf;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "curve %zu %.6f %.6f %.6f %d\n", k, c.points[i].x(), c.points[i].y(),
+                    c.points[i].z(), c.visible[i] ? 1 : 0);
+      s << buf;
+    }
+  }
   return s.str();
 }
 
@@ -283,6 +309,22 @@ Truth readTruthFile(const std::string& path) {
       if (!ls || k > 1000) throw Error("'" + path + "': bad path row: " + line);
       if (t.paths.size() <= k) t.paths.resize(k + 1);
       t.paths[k].push_back(p);
+    } else if (kind == "cylinder" || kind == "curve") {
+      std::size_t k = 0;
+      ls >> k;
+      if (!ls || k > 1000) throw Error("'" + path + "': bad " + kind + " row: " + line);
+      if (t.curves.size() <= k) t.curves.resize(k + 1);
+      TruthCurve& c = t.curves[k];
+      if (kind == "cylinder") {
+        ls >> c.center.x() >> c.center.y() >> c.center.z() >> c.axis.x() >> c.axis.y() >> c.axis.z() >> c.radius;
+      } else {
+        Eigen::Vector3d p;
+        int vis = 0;
+        ls >> p.x() >> p.y() >> p.z() >> vis;
+        c.points.push_back(p);
+        c.visible.push_back(vis != 0);
+      }
+      if (!ls) throw Error("'" + path + "': bad " + kind + " row: " + line);
     } else if (kind == "corner") {
       TruthCorner c;
       int vis = 0;

@@ -32,6 +32,20 @@ struct TruthEdge {
   double visible_fraction = 0;
 };
 
+// A curved seam in the sensor frame: every millimetre, and whether the camera
+// sees both surfaces there.
+struct TruthCurve {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<bool> visible;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
+  double radius = 0;
+  double visibleFraction() const {
+    std::size_t n = 0;
+    for (bool v : visible) n += v;
+    return visible.empty() ? 0.0 : double(n) / double(visible.size());
+  }
+};
+
 struct TruthCorner {
   Eigen::Vector3d point;
   bool visible = false;
@@ -40,6 +54,7 @@ struct TruthCorner {
 struct Truth {
   std::string scene;
   std::vector<TruthEdge> edges;
+  std::vector<TruthCurve> curves;
   std::vector<TruthCorner> corners;
   std::vector<std::vector<Eigen::Vector3d>> paths;  // marker centrelines, sensor frame
 };
@@ -55,7 +70,9 @@ SimOutput simulate(const std::string& scene_name, const SimParams& params);
 
 // The truth file: "# seamline truth v1", then rows
 // "edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction", "corner x y z visible"
-// and "path K x y z" (point of marker centreline K, every 0.5 mm).
+// "path K x y z" (point of marker centreline K, every 0.5 mm), and for curved
+// seams "cylinder K cx cy cz ax ay az radius" then "curve K x y z visible"
+// (every millimetre).
 void writeTruthFile(const Truth& truth, const std::string& path);
 std::string formatTruthFile(const Truth& truth);
 Truth readTruthFile(const std::string& path);

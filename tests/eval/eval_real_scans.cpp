@@ -10,6 +10,7 @@
 #include "core/cloud_io.h"
 #include "core/config.h"
 #include "edges/edge_pipeline.h"
+#include "edges/edge_report.h"
 
 namespace seamline {
 namespace {
@@ -94,6 +95,7 @@ EdgeConfig robotCell() {
 
 TEST(RealScans, Report) {
   report("table_tee_45deg_long_clamps.pcd", EdgeConfig{});
+  report("plate_square_tube.pcd", EdgeConfig{});
   report("two_plates_rgb.pcd", EdgeConfig{});
   report("d435i_table_parts.pcd", EdgeConfig{});
   report("lidar_robot_cell.pcd", EdgeConfig{});
@@ -137,6 +139,40 @@ TEST(RealScans, TeeJointTableIsOnePlaneWebFacesAndFilletFound) {
     if (withTable && withWeb && l.concave && l.length() > 0.05) ++fillets;
   }
   EXPECT_GE(fillets, 1);
+  // The scan's VIEWPOINT is the origin, on the table: the sides come from the data.
+  EXPECT_TRUE(r.sides_from_data);
+  EXPECT_TRUE(r.scale.line_scanner) << edges::describeScale(r);
+}
+
+// The square tube standing on a tilted plate (issue 11): the fillets of the
+// faces the sensor saw are reported and concave, among a few lines.
+TEST(RealScans, SquareTubeFilletsAreConcave) {
+  const PointCloud cloud = loadCloud(scan("plate_square_tube.pcd"));
+  const edges::EdgeResult r = edges::runEdgePipeline(cloud, EdgeConfig{});
+  std::printf("%s\n", edges::describeScale(r).c_str());
+  EXPECT_TRUE(r.sides_from_data);
+  EXPECT_LE(r.lines.size(), 10u);
+  // The plates: nearly horizontal (the plate is tilted a few degrees); the tube's
+  // faces: nearly vertical, above the plate.
+  auto horizontal = [&](int id) { return angleTo(r.planes[id].model.normal, {0, 0, 1}) < 10; };
+  auto vertical = [&](int id) { return angleTo(r.planes[id].model.normal, {0, 0, 1}) > 80; };
+  int fillets = 0;
+  for (const auto& l : r.lines) {
+    const bool plateFace = (horizontal(l.planes[0]) && vertical(l.planes[1])) ||
+                           (vertical(l.planes[0]) && horizontal(l.planes[1]));
+    if (!plateFace) continue;
+    // Where a face meets a plate below it: the bottom of the tube.
+    const int face = vertical(l.planes[0]) ? l.planes[0] : l.planes[1];
+    const double bottom = std::min(l.p0.z(), l.p1.z());
+    if (bottom > r.planes[face].min.z() + 0.03) continue;
+    EXPECT_TRUE(l.concave) << "line " << l.id << " (a tube face on the plate) is labelled convex";
+    EXPECT_TRUE(r.planes[face].oriented_by_viewpoint) << "plane " << face << ": the side of a tube face is a guess";
+    EXPECT_GT(l.length(), 0.04);
+    fillets += l.concave;
+    std::printf("    fillet: line %d, planes %d-%d, %.3f m, %s\n", l.id, l.planes[0], l.planes[1], l.length(),
+                l.concave ? "concave" : "convex");
+  }
+  EXPECT_GE(fillets, 1) << "no fillet of the tube on the plate";
 }
 
 }  // namespace

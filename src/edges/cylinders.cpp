@@ -1,0 +1,464 @@
+#include "edges/cylinders.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "edges/plane_extraction.h"
+
+namespace seamline::edges {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+void basis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
+  e1 = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
+  e2 = n.cross(e1);
+}
+
+// A cylinder through two oriented points: the axis is across both normals, the
+// centre where the normal lines meet in the plane across the axis.
+bool cylinderThrough(const Eigen::Vector3d& p1, const Eigen::Vector3d& n1, const Eigen::Vector3d& p2,
+                     const Eigen::Vector3d& n2, CylinderModel& out) {
+  Eigen::Vector3d a = n1.cross(n2);
+  const double s = a.norm();
+  if (s < std::sin(5 * kDeg)) return false;
+  a /= s;
+  auto flat = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(a) * a); };
+  const Eigen::Vector3d q1 = flat(p1), q2 = flat(p2), m1 = flat(n1), m2 = flat(n2);
+  Eigen::Matrix<double, 3, 2> A;
+  A.col(0) = m1;
+  A.col(1) = -m2;
+  const Eigen::Vector2d st = (A.transpose() * A).ldlt().solve(A.transpose() * (q2 - q1));
+  const Eigen::Vector3d c1 = q1 + st[0] * m1, c2 = q2 + st[1] * m2;
+  const double r1 = (q1 - c1).norm(), r2 = (q2 - c2).norm();
+  if (std::abs(r1 - r2) > 0.25 * std::max(r1, r2)) return false;
+  out.point = 0.5 * (c1 + c2) + p1.dot(a) * a;
+  out.axis = a;
+  out.radius = 0.5 * (r1 + r2);
+  return true;
+}
+
+// Gauss-Newton on the weighted surface distances: the axis point moves across
+// the axis, the axis turns, the radius changes (5 unknowns).
+bool refineCylinder(const std::vector<Eigen::Vector3d>& pts, const std::vector<double>& w, CylinderModel& m,
+                    double* rms = nullptr) {
+  if (pts.size() < 8) return false;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double wsum = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    centroid += w[i] * pts[i];
+    wsum += w[i];
+  }
+  centroid /= wsum;
+  CylinderModel cur = m;
+  cur.point += (centroid - cur.point).dot(cur.axis) * cur.axis;
+  for (int it = 0; it < 10; ++it) {
+    Eigen::Vector3d e1, e2;
+    basis(cur.axis, e1, e2);
+    Eigen::Matrix<double, 5, 5> H = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 1> g = Eigen::Matrix<double, 5, 1>::Zero();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector3d d = pts[i] - cur.point;
+      const double along = d.dot(cur.axis);
+      const Eigen::Vector3d v = d - along * cur.axis;
+      const double rho = v.norm();
+      if (rho < 1e-9) continue;
+      const Eigen::Vector3d u = v / rho;
+      Eigen::Matrix<double, 5, 1> J;
+      J << -u.dot(e1), -u.dot(e2), -along * u.dot(e1), -along * u.dot(e2), -1.0;
+      const double r = rho - cur.radius;
+      H += w[i] * J * J.transpose();
+      g += w[i] * J * r;
+    }
+    H.diagonal() *= 1.0 + 1e-6;
+    const Eigen::Matrix<double, 5, 1> delta = H.ldlt().solve(-g);
+    if (!delta.allFinite()) return false;
+    cur.point += delta[0] * e1 + delta[1] * e2;
+    cur.axis = (cur.axis + delta[2] * e1 + delta[3] * e2).normalized();
+    cur.radius += delta[4];
+    cur.point += (centroid - cur.point).dot(cur.axis) * cur.axis;
+    if (delta.norm() < 1e-9) break;
+  }
+  if (!(cur.radius > 0) || !cur.point.allFinite()) return false;
+  if (rms) {
+    double s = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) s += w[i] * std::pow(cur.surfaceDistance(pts[i]), 2);
+    *rms = std::sqrt(s / wsum);
+  }
+  m = cur;
+  return true;
+}
+
+// Voxels within the threshold of the surface whose local normal agrees.
+bool onCylinder(const CylinderModel& m, const Eigen::Vector3d& c, const Eigen::Vector3f& n, double thr,
+                double cosTol) {
+  if (std::abs(m.surfaceDistance(c)) >= thr) return false;
+  if (n.isZero()) return true;
+  return std::abs(n.cast<double>().dot(m.radial(c))) >= cosTol;
+}
+
+double areaOf(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels, const std::vector<Eigen::Vector3f>& normal,
+              const std::vector<std::int32_t>& slot) {
+  double a = 0;
+  for (std::uint32_t v : voxels) {
+    const Eigen::Vector3f& n = normal[slot[v]];
+    a += voxelArea(1, grid.voxelSize(), n.isZero() ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(n.cast<double>()));
+  }
+  return a;
+}
+
+// Full-resolution inliers of the cylinders, then a refit on them.
+void assignCylinderPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+                          std::vector<FoundCylinder>& cylinders, double thr) {
+  if (cylinders.empty()) return;
+  std::vector<std::int16_t> label(grid.size(), -1);
+  for (std::size_t k = 0; k < cylinders.size(); ++k)
+    for (std::uint32_t v : cylinders[k].voxels) {
+      label[v] = static_cast<std::int16_t>(k);
+    }
+  // One ring of neighbours: points at the patch's border.
+  std::vector<std::int16_t> near = label;
+  for (std::uint32_t v = 0; v < grid.size(); ++v)
+    if (label[v] >= 0)
+      for (auto it = grid.neighboursBegin(v); it != grid.neighboursEnd(v); ++it)
+        if (near[*it] < 0) near[*it] = label[v];
+  for (auto& c : cylinders) c.inliers.clear();
+  const auto& pointVoxel = grid.pointVoxel();
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const std::int16_t l = near[pointVoxel[k]];
+    if (l < 0) continue;
+    if (std::abs(cylinders[l].model.surfaceDistance(cloud.points[kept[k]].cast<double>())) < thr)
+      cylinders[l].inliers.push_back(kept[k]);
+  }
+  for (auto& c : cylinders) {
+    // The points refine the radius to a fraction of the noise: at most 20 000 of them, evenly.
+    std::vector<Eigen::Vector3d> pts;
+    const std::size_t stride = std::max<std::size_t>(1, c.inliers.size() / 20000);
+    for (std::size_t i = 0; i < c.inliers.size(); i += stride) pts.push_back(cloud.points[c.inliers[i]].cast<double>());
+    const std::vector<double> w(pts.size(), 1.0);
+    refineCylinder(pts, w, c.model, &c.rms);
+  }
+}
+
+}  // namespace
+
+Eigen::Vector3d CylinderModel::radial(const Eigen::Vector3d& p) const {
+  Eigen::Vector3d r = p - point;
+  r -= r.dot(axis) * axis;
+  const double n = r.norm();
+  return n > 1e-12 ? Eigen::Vector3d(r / n) : Eigen::Vector3d::UnitX();
+}
+
+double EdgeCurve::length() const {
+  double s = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) s += (points[i].position - points[i - 1].position).norm();
+  return s;
+}
+
+std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+                                         const VoxelGrid& grid, std::vector<Plane>& planes, const CylinderParams& p,
+                                         double thr, const Eigen::Vector3d* viewpoint, Progress* progress) {
+  std::vector<FoundCylinder> found;
+  if (!p.enabled) return found;
+  const std::size_t M = grid.size();
+  std::vector<std::uint8_t> taken(M, 0);
+  for (const auto& pl : planes)
+    for (std::uint32_t v : pl.voxels) taken[v] = 1;
+  // Candidates: voxels of no plane, with a clear local normal (a 30 mm pipe is
+  // flat enough over a 3 x 3 x 3 neighbourhood of 5 mm voxels to have one), and
+  // the voxels of planes whose local normals fan out: a plane hypothesis tangent
+  // to a pipe takes a strip of it (+-30 deg of its surface at the normal test).
+  std::vector<std::int32_t> slot(M, -1);
+  std::vector<Eigen::Vector3f> normal;
+  std::vector<std::uint32_t> pool;
+  auto addCandidate = [&](std::uint32_t v, const Eigen::Vector3f& n) {
+    slot[v] = static_cast<std::int32_t>(normal.size());
+    normal.push_back(n);
+    pool.push_back(v);
+  };
+  for (std::uint32_t v = 0; v < M; ++v)
+    if (!taken[v]) addCandidate(v, grid.neighbourhoodNormal(v));
+  const double fanned = std::cos(10.0 * kDeg);  // rms spread of a flat face's normals: 2-4 deg
+  std::vector<std::uint8_t> isFanned(planes.size(), 0);
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    const Plane& pl = planes[k];
+    if (pl.voxels.size() > 20000) continue;  // a table, not a strip of a pipe
+    std::vector<Eigen::Vector3f> ns;
+    double sum = 0;
+    std::size_t clear = 0;
+    for (std::uint32_t v : pl.voxels) {
+      ns.push_back(grid.neighbourhoodNormal(v));
+      if (ns.back().isZero()) continue;
+      sum += std::pow(ns.back().cast<double>().dot(pl.model.normal), 2);
+      ++clear;
+    }
+    // Noise thicker than the neighbourhood leaves most normals unclear: no judgement then.
+    if (clear * 2 < pl.voxels.size() || sum >= fanned * fanned * double(clear)) continue;
+    isFanned[k] = 1;
+    for (std::size_t i = 0; i < pl.voxels.size(); ++i) addCandidate(pl.voxels[i], ns[i]);
+  }
+  pool.erase(std::remove_if(pool.begin(), pool.end(), [&](std::uint32_t v) { return normal[slot[v]].isZero(); }),
+             pool.end());
+  const double cosTol = std::cos(p.normal_tolerance_deg * kDeg);
+  const double vs = grid.voxelSize();
+  // Below two voxels a radius is not told from the rounded rim of a plate's
+  // edge (a 10 mm wall's top fits a 5 mm bar at 5 mm voxels).
+  const double minRadius = std::max(p.min_radius, 2 * vs);
+  std::mt19937_64 rng(0x5eedULL);
+  std::vector<std::uint32_t> sample, inliers, queue;
+  std::vector<std::uint32_t> stamp(M, 0);
+  std::uint32_t round = 0;
+  int failures = 0;
+  while (static_cast<int>(found.size()) < p.max_cylinders && failures < 3 &&
+         static_cast<double>(pool.size()) * vs * vs >= p.min_area) {
+    checkCancelled(progress);
+    std::uniform_int_distribution<std::size_t> any(0, pool.size() - 1);
+    sample.resize(std::min<std::size_t>(3000, pool.size()));
+    for (auto& s : sample) s = pool[any(rng)];
+    CylinderModel best;
+    std::size_t bestScore = 0;
+    for (int h = 0; h < p.hypotheses; ++h) {
+      const std::uint32_t a = pool[any(rng)];
+      std::uint32_t b = a;
+      for (int tries = 0; tries < 20; ++tries) {
+        const std::uint32_t c = pool[any(rng)];
+        const double d = (grid.centroid(c) - grid.centroid(a)).norm();
+        if (d > 2 * vs && d < 2 * p.max_radius) {
+          b = c;
+          break;
+        }
+      }
+      if (b == a) continue;
+      CylinderModel m;
+      if (!cylinderThrough(grid.centroid(a), normal[slot[a]].cast<double>(), grid.centroid(b),
+                           normal[slot[b]].cast<double>(), m))
+        continue;
+      if (m.radius < minRadius || m.radius > p.max_radius) continue;
+      std::size_t score = 0;
+      for (std::uint32_t v : sample) score += onCylinder(m, grid.centroid(v), normal[slot[v]], thr, cosTol);
+      if (score > bestScore) {
+        bestScore = score;
+        best = m;
+      }
+    }
+    if (bestScore < 10) break;
+    // Refit on the inliers a few times, then keep the largest connected patch.
+    CylinderModel model = best;
+    std::vector<Eigen::Vector3d> pts;
+    std::vector<double> w;
+    for (int it = 0; it < 4; ++it) {
+      inliers.clear();
+      for (std::uint32_t v : pool)
+        if (onCylinder(model, grid.centroid(v), normal[slot[v]], thr, cosTol)) inliers.push_back(v);
+      if (it == 3) break;
+      pts.clear();
+      w.clear();
+      for (std::uint32_t v : inliers) {
+        pts.push_back(grid.centroid(v));
+        w.push_back(grid.count(v));
+      }
+      CylinderModel refined = model;
+      if (!refineCylinder(pts, w, refined) || refined.radius < minRadius || refined.radius > p.max_radius) break;
+      model = refined;
+    }
+    ++round;
+    for (std::uint32_t v : inliers) stamp[v] = round;
+    std::vector<std::uint32_t> biggest;
+    for (std::uint32_t seed : inliers) {
+      if (stamp[seed] != round) continue;
+      stamp[seed] = round - 1;
+      queue.assign(1, seed);
+      for (std::size_t q = 0; q < queue.size(); ++q)
+        for (auto it = grid.neighboursBegin(queue[q]); it != grid.neighboursEnd(queue[q]); ++it)
+          if (stamp[*it] == round) {
+            stamp[*it] = round - 1;
+            queue.push_back(*it);
+          }
+      if (queue.size() > biggest.size()) biggest = queue;
+    }
+    ++round;
+    const double area = areaOf(grid, biggest, normal, slot);
+    // A cylinder is told from a plane by its curvature: the patch must turn by
+    // at least 90 deg around the axis (a noisy plane strip, or a fillet and its
+    // two faces, fit big radii over less; one view of a pipe shows 120-180 deg).
+    double turn = 0;
+    if (!biggest.empty()) {
+      Eigen::Vector3d e1, e2;
+      basis(model.axis, e1, e2);
+      std::vector<double> ang;
+      for (std::uint32_t v : biggest) {
+        const Eigen::Vector3d r = model.radial(grid.centroid(v));
+        ang.push_back(std::atan2(r.dot(e2), r.dot(e1)));
+      }
+      std::sort(ang.begin(), ang.end());
+      double gap = ang.front() + 2 * M_PI - ang.back();
+      for (std::size_t i = 1; i < ang.size(); ++i) gap = std::max(gap, ang[i] - ang[i - 1]);
+      turn = 2 * M_PI - gap;
+    }
+    // Seen from outside: the surface's outward normal faces the sensor.
+    std::size_t facing = 0;
+    if (viewpoint)
+      for (std::uint32_t v : biggest) facing += model.radial(grid.centroid(v)).dot(*viewpoint - grid.centroid(v)) > 0;
+    const bool outside = !viewpoint || facing * 10 >= biggest.size() * 7;
+    std::vector<std::uint8_t> drop(M, 0);
+    if (area < p.min_area || turn < 90 * kDeg || !outside) {
+      ++failures;
+      for (std::uint32_t v : (biggest.size() >= 3 ? biggest : inliers)) drop[v] = 1;
+    } else {
+      failures = 0;
+      FoundCylinder c;
+      c.model = model;
+      c.voxels = biggest;
+      c.area = area;
+      for (std::uint32_t v : biggest) drop[v] = 1;
+      found.push_back(std::move(c));
+    }
+    pool.erase(std::remove_if(pool.begin(), pool.end(), [&](std::uint32_t v) { return drop[v] != 0; }), pool.end());
+  }
+
+  // The points refine the radius to a fraction of the noise; a cylinder that
+  // then leaves the limits was an edge's rim or a curved plate, not a pipe.
+  assignCylinderPoints(cloud, kept, grid, found, thr);
+  found.erase(std::remove_if(found.begin(), found.end(),
+                             [&](const FoundCylinder& c) {
+                               return c.model.radius < minRadius || c.model.radius > p.max_radius || c.inliers.size() < 20;
+                             }),
+              found.end());
+  // Planes that are strips of a pipe (a hypothesis tangent to it, its normals
+  // fanned out) belong to it.
+  for (auto& c : found) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      std::size_t on = 0;
+      for (std::uint32_t v : planes[i].voxels) on += std::abs(c.model.surfaceDistance(grid.centroid(v))) < thr;
+      if (isFanned[i] && !planes[i].voxels.empty() && on * 10 >= planes[i].voxels.size() * 7) {
+        c.voxels.insert(c.voxels.end(), planes[i].voxels.begin(), planes[i].voxels.end());
+        continue;
+      }
+      if (k != i) {
+        planes[k] = std::move(planes[i]);
+        isFanned[k] = isFanned[i];
+      }
+      ++k;
+    }
+    planes.resize(k);
+    isFanned.resize(k);
+    std::sort(c.voxels.begin(), c.voxels.end());
+  }
+  for (std::size_t i = 0; i < found.size(); ++i) found[i].id = static_cast<int>(i);
+  return found;
+}
+
+std::vector<EdgeCurve> findCurves(const VoxelGrid& grid, const std::vector<Plane>& planes,
+                                  const std::vector<FoundCylinder>& cylinders, double step, double near,
+                                  double max_gap, double min_length, double thr) {
+  std::vector<EdgeCurve> curves;
+  for (const auto& cyl : cylinders) {
+    const CylinderModel& m = cyl.model;
+    Eigen::Vector3d e1, e2;
+    basis(m.axis, e1, e2);
+    Eigen::Vector3d cylMean = Eigen::Vector3d::Zero();
+    for (std::uint32_t v : cyl.voxels) cylMean += grid.centroid(v);
+    if (!cyl.voxels.empty()) cylMean /= double(cyl.voxels.size());
+    for (const auto& pl : planes) {
+      const Eigen::Vector3d& n = pl.model.normal;
+      const double na = n.dot(m.axis);
+      if (std::abs(na) < std::cos(60 * kDeg)) continue;  // the pipe lies along the plane: no closed seam
+      // The axis meets the plane at `center`; a point of the cylinder's circle
+      // at angle phi goes along the axis onto the plane.
+      const Eigen::Vector3d center = m.point - (pl.model.signedDistance(m.point) / na) * m.axis;
+      const double perimeter = 2 * M_PI * m.radius / std::abs(na);
+      const int N = std::max(12, static_cast<int>(std::ceil(perimeter / step)));
+      auto at = [&](double phi, Eigen::Vector3d* tangent) {
+        const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
+        const Eigen::Vector3d q = center + m.radius * radial;
+        if (tangent) {
+          const Eigen::Vector3d dq = m.radius * (-std::sin(phi) * e1 + std::cos(phi) * e2);
+          *tangent = (dq - (n.dot(dq) / na) * m.axis).normalized();
+        }
+        return Eigen::Vector3d(q - (pl.model.signedDistance(q) / na) * m.axis);
+      };
+      auto binOf = [&](const Eigen::Vector3d& c) {
+        const Eigen::Vector3d r = c - m.point;
+        double phi = std::atan2(r.dot(e2), r.dot(e1));
+        if (phi < 0) phi += 2 * M_PI;
+        return std::min(N - 1, static_cast<int>(phi / (2 * M_PI) * N));
+      };
+      std::vector<int> planeHits(N, 0), cylHits(N, 0);
+      for (std::uint32_t v : pl.voxels) {
+        const Eigen::Vector3d c = grid.centroid(v);
+        if (m.surfaceDistance(c) < -thr || m.surfaceDistance(c) > near) continue;
+        const int b = binOf(c);
+        if ((at((b + 0.5) * 2 * M_PI / N, nullptr) - c).norm() < near) ++planeHits[b];
+      }
+      for (std::uint32_t v : cyl.voxels) {
+        const Eigen::Vector3d c = grid.centroid(v);
+        if (std::abs(pl.model.signedDistance(c)) > near) continue;
+        const int b = binOf(c);
+        if ((at((b + 0.5) * 2 * M_PI / N, nullptr) - c).norm() < near) ++cylHits[b];
+      }
+      std::vector<std::uint8_t> ok(N);
+      int supported = 0;
+      for (int b = 0; b < N; ++b) supported += ok[b] = planeHits[b] > 0 && cylHits[b] > 0;
+      if (supported == 0) continue;
+      // Runs of supported bins around the circle, bridging gaps up to max_gap.
+      const int bridge = static_cast<int>(std::floor(max_gap / (perimeter / N)));
+      std::vector<std::pair<int, int>> runs;  // [first, last] bins, last may pass N (wraps)
+      if (supported == N) {
+        runs.push_back({0, N - 1});
+      } else {
+        int start = 0;
+        while (ok[start]) start = (start + 1) % N;  // begin just after a gap
+        int b = start, first = -1, last = -1, gap = 0;
+        for (int k = 0; k < N; ++k, b = (b + 1) % N) {
+          const int u = start + k;
+          if (ok[b]) {
+            if (first < 0) first = u;
+            else if (gap > bridge) {
+              runs.push_back({first, last});
+              first = u;
+            }
+            last = u;
+            gap = 0;
+          } else if (first >= 0) {
+            ++gap;
+          }
+        }
+        if (first >= 0) runs.push_back({first, last});
+      }
+      const bool closed = supported == N;
+      for (const auto& [first, last] : runs) {
+        EdgeCurve curve;
+        curve.kind = std::abs(na) > std::cos(2 * kDeg) ? "circle" : "ellipse";
+        curve.center = center;
+        curve.axis = m.axis;
+        curve.radius = m.radius;
+        curve.plane = pl.id;
+        curve.cylinder = cyl.id;
+        curve.concave = pl.model.signedDistance(cylMean) > 0;
+        const int count = closed ? N + 1 : last - first + 2;  // bin edges from first to last + 1
+        for (int k = 0; k < count; ++k) {
+          const double phi = (first + k) * 2 * M_PI / N;
+          CurvePoint cp;
+          cp.position = at(phi, &cp.tangent);
+          const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
+          cp.normal = (n + radial).normalized();
+          // Exactly orthogonal to the tangent (both lie across it up to rounding).
+          cp.normal = (cp.normal - cp.normal.dot(cp.tangent) * cp.tangent).normalized();
+          curve.points.push_back(cp);
+        }
+        if (curve.length() < min_length) continue;
+        curve.id = static_cast<int>(curves.size());
+        curves.push_back(std::move(curve));
+      }
+    }
+  }
+  return curves;
+}
+
+}  // namespace seamline::edges
