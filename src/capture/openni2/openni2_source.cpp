@@ -112,9 +112,11 @@ void OpenNI2Source::open(const std::string& uri) {
     impl_->registered =
         impl_->device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) == openni::STATUS_OK;
   if (impl_->file) {
-    // A recording plays once, from its start, frame after frame.
+    // A recording plays once, from its start, frame after frame: in manual mode
+    // (speed -1) a frame comes when it is read, so none passes before start().
     if (openni::PlaybackControl* pc = impl_->device.getPlaybackControl()) {
       pc->setRepeatEnabled(false);
+      pc->setSpeed(-1.0f);
       impl_->fileFrames = pc->getNumberOfFrames(impl_->depth);
     }
   }
@@ -158,9 +160,14 @@ GrabResult OpenNI2Source::grab(RgbdFrame& f) {
     return GrabResult{false, "the end of the OpenNI2 recording", true};
   openni::VideoStream* streams[] = {&impl_->depth};
   int ready = -1;
+  // Waited for also in a recording: Debian's OniFile player may deliver no
+  // frame at all (seen with recordings of the Dummy device), and readFrame
+  // would then block for ever.
   if (openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000) != openni::STATUS_OK) {
     // A recording whose frame count the driver did not tell ends this way.
     if (impl_->file && impl_->framesRead > 0) return GrabResult{false, "the end of the OpenNI2 recording", true};
+    if (impl_->file)
+      return {false, "the OpenNI2 recording delivered no frame in 2 s (its player could not read it)"};
     return {false, "the OpenNI2 device sent no depth frame for 2 s (unplugged?): " +
                        std::string(openni::OpenNI::getExtendedError())};
   }
