@@ -188,19 +188,21 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const Plane& pl = planes[k];
     if (pl.voxels.size() > 20000) continue;  // a table, not a strip of a pipe
-    std::vector<Eigen::Vector3f> ns;
+    // Judged on at most 400 of its voxels (evenly), normals of all only when fanned.
+    const std::size_t stride = std::max<std::size_t>(1, pl.voxels.size() / 400);
     double sum = 0;
-    std::size_t clear = 0;
-    for (std::uint32_t v : pl.voxels) {
-      ns.push_back(grid.neighbourhoodNormal(v));
-      if (ns.back().isZero()) continue;
-      sum += std::pow(ns.back().cast<double>().dot(pl.model.normal), 2);
+    std::size_t clear = 0, judged = 0;
+    for (std::size_t i = 0; i < pl.voxels.size(); i += stride) {
+      const Eigen::Vector3f n = grid.neighbourhoodNormal(pl.voxels[i]);
+      ++judged;
+      if (n.isZero()) continue;
+      sum += std::pow(n.cast<double>().dot(pl.model.normal), 2);
       ++clear;
     }
     // Noise thicker than the neighbourhood leaves most normals unclear: no judgement then.
-    if (clear * 2 < pl.voxels.size() || sum >= fanned * fanned * double(clear)) continue;
+    if (clear * 2 < judged || sum >= fanned * fanned * double(clear)) continue;
     isFanned[k] = 1;
-    for (std::size_t i = 0; i < pl.voxels.size(); ++i) addCandidate(pl.voxels[i], ns[i]);
+    for (std::uint32_t v : pl.voxels) addCandidate(v, grid.neighbourhoodNormal(v));
   }
   pool.erase(std::remove_if(pool.begin(), pool.end(), [&](std::uint32_t v) { return normal[slot[v]].isZero(); }),
              pool.end());
@@ -214,6 +216,7 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
   std::vector<std::uint32_t> stamp(M, 0);
   std::uint32_t round = 0;
   int failures = 0;
+  std::vector<std::uint8_t> drop(M, 0);  // voxels leaving the pool this round (reset after use)
   while (static_cast<int>(found.size()) < p.max_cylinders && failures < 3 &&
          static_cast<double>(pool.size()) * vs * vs >= p.min_area) {
     checkCancelled(progress);
@@ -305,7 +308,6 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
     if (viewpoint)
       for (std::uint32_t v : biggest) facing += model.radial(grid.centroid(v)).dot(*viewpoint - grid.centroid(v)) > 0;
     const bool outside = !viewpoint || facing * 10 >= biggest.size() * 7;
-    std::vector<std::uint8_t> drop(M, 0);
     if (area < p.min_area || turn < 90 * kDeg || !outside) {
       ++failures;
       for (std::uint32_t v : (biggest.size() >= 3 ? biggest : inliers)) drop[v] = 1;
@@ -319,6 +321,8 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
       found.push_back(std::move(c));
     }
     pool.erase(std::remove_if(pool.begin(), pool.end(), [&](std::uint32_t v) { return drop[v] != 0; }), pool.end());
+    for (std::uint32_t v : biggest) drop[v] = 0;
+    for (std::uint32_t v : inliers) drop[v] = 0;
   }
 
   // The points refine the radius to a fraction of the noise; a cylinder that

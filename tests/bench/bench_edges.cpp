@@ -1,10 +1,17 @@
-// Edge pipeline speed against the literal PCL reference, same machine, same run.
-// Prints ratios and stage timings; asserts nothing (see docs/benchmarks.md).
+// Edge pipeline speed against the literal PCL reference and against what a PCL
+// user writes (the same loop after a pcl::VoxelGrid), same machine, same run.
+// Prints ratios, the stage split, minor page faults and allocations per run,
+// and the re-run time from the lines stage; asserts nothing (docs/benchmarks.md).
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -16,6 +23,52 @@
 #include "sim/simulator.h"
 #include "support/seam_match.h"
 
+// Every allocation of the process goes through these: the counts per run.
+namespace {
+std::atomic<long long> gAllocations{0};
+std::atomic<long long> gAllocatedBytes{0};
+void* counted(std::size_t n) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  gAllocatedBytes.fetch_add(static_cast<long long>(n), std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* countedAligned(std::size_t n, std::size_t align) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  gAllocatedBytes.fetch_add(static_cast<long long>(n), std::memory_order_relaxed);
+  void* p = nullptr;
+  if (posix_memalign(&p, std::max(align, sizeof(void*)), n ? n : 1) != 0) throw std::bad_alloc();
+  return p;
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted(n); }
+void* operator new[](std::size_t n) { return counted(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new(std::size_t n, std::align_val_t a) { return countedAligned(n, static_cast<std::size_t>(a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return countedAligned(n, static_cast<std::size_t>(a)); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -23,8 +76,52 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+long minorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
+struct Cost {
+  double ms = 0;
+  long faults = 0;
+  long long allocations = 0, bytes = 0;
+};
+
+template <class F> Cost measure(F&& f) {
+  const long f0 = minorFaults();
+  const long long a0 = gAllocations.load(), b0 = gAllocatedBytes.load();
+  const auto t0 = Clock::now();
+  f();
+  Cost c;
+  c.ms = msSince(t0);
+  c.faults = minorFaults() - f0;
+  c.allocations = gAllocations.load() - a0;
+  c.bytes = gAllocatedBytes.load() - b0;
+  return c;
+}
+
+double medianOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 void printScore(const char* who, const seamline::testing::SceneScore& s) {
   std::printf("    %-9s %s\n", who, s.describe().c_str());
+}
+
+std::vector<seamline::edges::EdgeLine> linesOf(const seamline::PointCloud& cloud, const seamline::edges::EdgeResult& ours,
+                                               std::vector<seamline::edges::Plane> planes,
+                                               const seamline::EdgeConfig& cfg) {
+  // The same line stage as ours, with the derived values ours used.
+  seamline::edges::orientPlanes(*ours.grid, planes, ours.viewpoint, 2 * ours.derived.near_distance);
+  seamline::AdjacencyParams adj = cfg.adjacency;
+  adj.near_distance = ours.derived.near_distance;
+  adj.min_points = ours.derived.min_points;
+  seamline::LineParams lp = cfg.lines;
+  lp.max_gap = ours.derived.max_gap;
+  auto lines = seamline::edges::findLines(cloud, *ours.grid, planes, adj, lp);
+  return seamline::edges::suppressDuplicateLines(lines, lp);
 }
 
 void run(int width, int height, int repeats, bool withReference) {
@@ -36,33 +133,62 @@ void run(int width, int height, int repeats, bool withReference) {
   const seamline::EdgeConfig cfg;
   std::printf("T joint %dx%d (%zu points, Kinect model, %.2f m):\n", width, height, sim.cloud.size(), sp.distance);
 
-  std::vector<double> times;
+  std::vector<double> times, faults, allocations, bytes;
+  std::map<std::string, std::vector<double>> stages;
   seamline::edges::EdgeResult ours;
   for (int i = 0; i < repeats; ++i) {
-    const auto t0 = Clock::now();
-    ours = seamline::edges::runEdgePipeline(sim.cloud, cfg);
-    times.push_back(msSince(t0));
+    ours = {};  // the previous result's memory goes back to the allocator first, as in a CLI run
+    const Cost c = measure([&] { ours = seamline::edges::runEdgePipeline(sim.cloud, cfg); });
+    times.push_back(c.ms);
+    faults.push_back(double(c.faults));
+    allocations.push_back(double(c.allocations));
+    bytes.push_back(double(c.bytes));
+    for (const auto& [name, ms] : ours.timings_ms) stages[name].push_back(ms);
   }
-  std::sort(times.begin(), times.end());
-  const double median = times[times.size() / 2];
-  std::printf("  ours:      median %.1f ms of %d runs (min %.1f)  stages:", median, repeats, times.front());
-  for (const auto& [name, ms] : ours.timings_ms) std::printf(" %s %.1f", name.c_str(), ms);
-  std::printf("\n");
-  printScore("ours", seamline::testing::scoreEdges(sim.truth, ours.lines));
+  const double median = medianOf(times);
+  std::printf("  ours:      median %.1f ms of %d runs (min %.1f)\n", median, repeats,
+              *std::min_element(times.begin(), times.end()));
+  std::printf("  stages (median ms):");
+  for (const auto& [name, ms] : ours.timings_ms) std::printf(" %s %.1f", name.c_str(), medianOf(stages[name]));
+  std::printf("\n  per run: %.0f minor page faults (first run %.0f), %.0f allocations (%.1f MiB)\n", medianOf(faults),
+              faults.front(), medianOf(allocations), medianOf(bytes) / (1 << 20));
+  std::printf("  %s\n", seamline::testing::scoreEdges(sim.truth, ours.lines).describe().c_str());
+
+  // A re-run from the lines stage, on a copy of the result as the workbench makes it.
+  {
+    seamline::EdgeConfig changed = cfg;
+    changed.lines.min_length = 0.025;
+    std::vector<double> rerun, rerunFaults, rerunAllocs;
+    for (int i = 0; i < 30; ++i) {
+      const Cost c = measure([&] {
+        seamline::edges::EdgeResult copy = ours;
+        seamline::edges::rerunEdgePipeline(sim.cloud, changed, seamline::EdgeStage::Lines, copy);
+      });
+      rerun.push_back(c.ms);
+      rerunFaults.push_back(double(c.faults));
+      rerunAllocs.push_back(double(c.allocations));
+    }
+    std::printf("  re-run from the lines stage: median %.2f ms of 30 (%.0f page faults, %.0f allocations)\n",
+                medianOf(rerun), medianOf(rerunFaults), medianOf(rerunAllocs));
+  }
   if (!withReference) return;
 
-  const auto t0 = Clock::now();
   seamline::bench::ReferenceParams rp;
-  auto refPlanes = seamline::bench::referencePlanes(sim.cloud, rp, *ours.grid, *ours.kept);
-  const double refMs = msSince(t0);
-  seamline::edges::orientPlanes(*ours.grid, refPlanes, ours.viewpoint, 0.03);
-  auto refLines = seamline::edges::findLines(sim.cloud, *ours.grid, refPlanes, cfg.adjacency, cfg.lines);
-  refLines = seamline::edges::suppressDuplicateLines(refLines, cfg.lines);
-  std::printf("  reference: %.1f ms for %zu planes (SACSegmentation 1000 it + SOR k=50 per plane)\n", refMs,
-              refPlanes.size());
-  printScore("reference", seamline::testing::scoreEdges(sim.truth, refLines));
-  std::printf("  ratio reference / ours: %.1fx (planes only for the reference; ours is the whole pipeline)\n",
-              refMs / median);
+  std::vector<seamline::edges::Plane> refPlanes;
+  const Cost ref = measure([&] { refPlanes = seamline::bench::referencePlanes(sim.cloud, rp, *ours.grid, *ours.kept); });
+  std::printf("  literal PCL loop: %.1f ms for %zu planes (SACSegmentation 1000 it + SOR k=50 per plane), %ld page faults\n",
+              ref.ms, refPlanes.size(), ref.faults);
+  printScore("literal", seamline::testing::scoreEdges(sim.truth, linesOf(sim.cloud, ours, refPlanes, cfg)));
+
+  double userMs = 0;
+  const double leaf = ours.derived.voxel_size;
+  const auto userPlanes = seamline::bench::pclUserPlanes(sim.cloud, rp, leaf, *ours.grid, *ours.kept, &userMs);
+  std::printf("  PCL user:  %.1f ms for %zu planes (pcl::VoxelGrid %.0f mm, then the same loop)\n", userMs,
+              userPlanes.size(), leaf * 1000);
+  printScore("PCL user", seamline::testing::scoreEdges(sim.truth, linesOf(sim.cloud, ours, userPlanes, cfg)));
+  std::printf("  ratio literal / ours: %.1fx   PCL user / ours: %.1fx   (planes only for the references; ours is the whole "
+              "pipeline)\n",
+              ref.ms / median, userMs / median);
 }
 
 }  // namespace

@@ -22,4 +22,11 @@ struct ReferenceParams {
 std::vector<edges::Plane> referencePlanes(const PointCloud& cloud, const ReferenceParams& params,
                                           const edges::VoxelGrid& grid, const std::vector<std::uint32_t>& kept);
 
+// What a PCL user who knows PCL writes: the same loop after a pcl::VoxelGrid of
+// `leaf` (the input of the timing, `*ms`, is the kept points; the mapping back
+// to full resolution for the scoring is not timed).
+std::vector<edges::Plane> pclUserPlanes(const PointCloud& cloud, const ReferenceParams& params, double leaf,
+                                        const edges::VoxelGrid& grid, const std::vector<std::uint32_t>& kept,
+                                        double* ms);
+
 }  // namespace seamline::bench
