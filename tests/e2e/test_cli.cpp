@@ -14,6 +14,9 @@
 #include "core/cloud_checks.h"
 #include "core/cloud_io.h"
 #include "core/lines_file.h"
+#include "seam/paths_file.h"
+#include "sim/simulator.h"
+#include "support/seam_match.h"
 
 namespace {
 
@@ -81,6 +84,41 @@ TEST_F(Cli, DetectEdgesWritesLinesAndJsonReport) {
     EXPECT_TRUE(l.contains(key)) << key;
   EXPECT_TRUE(j["timings_ms"].contains("total"));
   EXPECT_TRUE(j["timings_ms"].contains("planes"));
+}
+
+// A pipe on a plate: --curves writes the seam as a paths file, the report lists
+// the cylinder and the curve, and the seam lies on the simulator's true circle.
+TEST_F(Cli, DetectEdgesWritesCurvesOfAPipe) {
+  CliRun r = cli("generate pipe --distance 0.6 --seed 4 -o " + dir() + "/pipe.pcd --truth " + dir() + "/pipe.truth");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = cli("detect-edges " + dir() + "/pipe.pcd -o " + dir() + "/pipe.lines --json " + dir() + "/pipe.json --curves " +
+          dir() + "/pipe.paths");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 cylinders"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(dir() + "/pipe.json"));
+  ASSERT_EQ(j["cylinders"].size(), 1u);
+  for (const char* key : {"id", "axis_point", "axis", "radius", "inliers"}) EXPECT_TRUE(j["cylinders"][0].contains(key)) << key;
+  EXPECT_NEAR(j["cylinders"][0]["radius"].get<double>(), 0.0603 / 2, 0.001);
+  ASSERT_FALSE(j["curves"].empty());
+  for (const char* key : {"id", "kind", "center", "axis", "radius", "planes", "points"})
+    EXPECT_TRUE(j["curves"][0].contains(key)) << key;
+  EXPECT_EQ(j["planes"][0]["kind"], "plane");
+  const seamline::seam::PathsFile paths = seamline::seam::readPathsFile(dir() + "/pipe.paths");
+  EXPECT_EQ(paths.frame, "sensor");
+  ASSERT_EQ(paths.seams.size(), j["curves"].size());
+  const seamline::sim::Truth truth = seamline::sim::readTruthFile(dir() + "/pipe.truth");
+  ASSERT_EQ(truth.curves.size(), 1u);
+  // The concave curve (the seam) is on the true circle; the pipe's top end gives a convex one.
+  int onTruth = 0;
+  for (std::size_t k = 0; k < paths.seams.size(); ++k) {
+    if (!j["curves"][k]["concave"].get<bool>()) continue;
+    double worst = 0;
+    for (const auto& q : paths.seams[k].points)
+      worst = std::max(worst, seamline::testing::distanceToPolyline(q.position, truth.curves[0].points));
+    EXPECT_LT(worst, 0.004) << "curve " << k;
+    onTruth += worst < 0.004;
+  }
+  EXPECT_EQ(onTruth, 1);
 }
 
 TEST_F(Cli, CalibrationMapsToTheRobotFrame) {
@@ -314,7 +352,11 @@ TEST_F(Cli, CaptureSimRecordAndPlayBack) {
   EXPECT_NE(slurp(dir() + "/dummy.pcd").find("WIDTH 320\nHEIGHT 240"), std::string::npos);
   r = cli("capture --list");
   EXPECT_EQ(r.code, 0);
-  EXPECT_NE(r.out.find("Dummy"), std::string::npos);
+  // What is there, no test device as an entry; how to open it is said once.
+  EXPECT_EQ(r.out.find("  Dummy  ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--device Dummy"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("freenect:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sim: the simulated sensor"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, PlaybackOfABrokenRecordingFailsNamingTheFrame) {
@@ -339,7 +381,7 @@ TEST_F(Cli, PlaybackOfABrokenRecordingFailsNamingTheFrame) {
 TEST_F(Cli, CaptureBadInput) {
   const std::string out = guardedOutput();
   CliRun r = cli("capture --list");
-  const bool realsense = r.out.find("realsense:\n  not available") == std::string::npos;
+  const bool realsense = r.out.find("realsense:\n  not built") == std::string::npos;
   r = cli("capture --backend realsense -o " + out);
   EXPECT_EQ(r.code, 1);
   if (!realsense) {
