@@ -15,6 +15,7 @@
 #include "core/errors.h"
 #include "core/lines_file.h"
 #include "edges/edge_pipeline.h"
+#include "edges/edge_report.h"
 #include "edges/passthrough.h"
 #include "app/commands/path_edit_command.h"
 #include "seam/color_mask.h"
@@ -257,6 +258,9 @@ void Workbench::startDetection(const Config& config, const QString& title, EdgeS
                                 .arg(ran)
                                 .arg(*engineMs, 0, 'f', 1)
                                 .arg(stages.join(", ")));
+        // The measured sampling and the parameters derived from it, as the CLI prints
+        // them: a user tuning a key set to 0 sees what it stood for.
+        log(LogLevel::Info, tr("%1: %2").arg(title, qs(edges::describeScale(*next))));
         for (const auto& p : next->planes)
           if (!p.oriented_by_viewpoint)
             log(LogLevel::Warning, tr("Plane %1 passes through the viewpoint: its free-space side is a guess "

@@ -75,7 +75,9 @@ int run(const Options& o) {
   outputs.commit();
   run.finish();
 
-  std::cout << "seamline-cli: " << edges::describeScale(result) << "\n";
+  // The measured scale is log, not result: stdout keeps the one summary line that
+  // scripts read (progress and warnings go to stderr too).
+  std::cerr << "seamline-cli: " << edges::describeScale(result) << "\n";
   for (const auto& p : result.planes)
     if (!p.oriented_by_viewpoint)
       std::cerr << "seamline-cli: warning: plane " << p.id
