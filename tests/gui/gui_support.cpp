@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QMessageBox>
+#include <QPointer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -47,10 +48,23 @@ void waitIdle(app::MainWindow& window, int timeout_ms) {
 void answerNextFileDialog(const QString& path) {
   auto timer = std::make_shared<QTimer>();
   timer->setInterval(20);
-  QObject::connect(timer.get(), &QTimer::timeout, [timer, path] {
+  // The dialog it answered: accepted again until it closes (a dialog still
+  // listing its folder may not take the first accept), and no later dialog is
+  // answered with this path.
+  struct State {
+    bool seen = false;
+    QPointer<QFileDialog> dialog;
+  };
+  auto state = std::make_shared<State>();
+  QObject::connect(timer.get(), &QTimer::timeout, [timer, path, state] {
     auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (state->seen && (state->dialog.isNull() || dialog != state->dialog)) {
+      timer->stop();
+      return;
+    }
     if (!dialog) return;
-    timer->stop();
+    state->seen = true;
+    state->dialog = dialog;
     dialog->selectFile(path);
     QMetaObject::invokeMethod(dialog, "accept");  // protected in QFileDialog, a slot all the same
   });
@@ -89,6 +103,30 @@ int runGuiTest(int argc, char** argv, const std::function<int(int, char**)>& run
   QApplication app(argc, argv);
   QApplication::setOrganizationName("SeamlineTests");
   QApplication::setApplicationName("SeamlineTests");
+  // A modal dialog nobody answers would hang the test until ctest's timeout:
+  // after 30 s it is closed with a warning, and the test fails where it waited.
+  QTimer watchdog;
+  QPointer<QWidget> modal;
+  QElapsedTimer since;
+  since.start();
+  QObject::connect(&watchdog, &QTimer::timeout, [&] {
+    QWidget* now = QApplication::activeModalWidget();
+    if (now != modal.data()) {
+      modal = now;
+      since.restart();
+      return;
+    }
+    if (now && since.elapsed() > 30000) {
+      qWarning("gui test: closing the modal '%s' (%s) left open for 30 s", qPrintable(now->objectName()),
+               now->metaObject()->className());
+      if (auto* dialog = qobject_cast<QDialog*>(now))
+        dialog->reject();
+      else
+        now->close();
+      since.restart();
+    }
+  });
+  watchdog.start(1000);
   return run(argc, argv);
 }
 

@@ -90,9 +90,10 @@ class CalibrationDialogTest : public QObject {
   }
 
   void importedPairsComputeAsTheEngineAndTheTruth() {
-    const auto pairs = pairsWithNoise(7);
-    const QString csv = tempPath("pairs.csv");
-    calib::writePairsCsv(pairs, csv.toStdString());
+    // The seed data (tests/gui/data; its header says how it was made: the truth() below plus noise).
+    const QString csv = sourcePath("tests/gui/data/calibration-pairs.csv");
+    const auto pairs = calib::readPairsCsv(csv.toStdString());
+    QCOMPARE(pairs.size(), std::size_t(8));
     w().findChild<QAction*>("actionCalibration")->trigger();
     QVERIFY(dialog().isVisible());
     QVERIFY(!dialog().isModal());
