@@ -40,9 +40,8 @@ if(SEAMLINE_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Debian's VTK exports VTK::mpi; MPI must be known before PCL loads VTK.
+# Debian's VTK exports VTK::mpi; MPI must be known before VTK is loaded.
 find_package(MPI COMPONENTS C)
-find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -52,12 +51,6 @@ find_package(Threads REQUIRED)
 # Warnings for our code only; third-party headers come in as SYSTEM includes.
 add_library(seamline_warnings INTERFACE)
 target_compile_options(seamline_warnings INTERFACE -Wall -Wextra)
-
-# PCL's include dirs are added as SYSTEM so its warnings do not hide ours.
-add_library(seamline_pcl INTERFACE)
-target_include_directories(seamline_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(seamline_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
-target_compile_definitions(seamline_pcl INTERFACE ${PCL_DEFINITIONS})
 
 add_subdirectory(src)
 

@@ -5,12 +5,19 @@
 # libfreenect-dev brings libfreenect0.5, whose fakenect player the Kinect v1 test uses.
 set -euo pipefail
 
+# Exactly what the build, the tests and CI use (issue 14), with who uses it:
 packages=(
+  # the toolchain; build-essential brings dpkg-dev, whose dpkg-shlibdeps gives the
+  # .deb its Depends (cpack, the package.deb test); ccache is optional but CI uses it
   build-essential cmake ninja-build ccache pkg-config
-  libpcl-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libqt5svg5
-  libopencv-dev libeigen3-dev libopenni2-dev libyaml-cpp-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev libcli11-dev libfreenect-dev
-  xvfb xauth libgl1-mesa-dri time
+  # the programs: Qt + VTK (workbench; libqt5svg5 draws its SVG icons), OpenCV
+  # (capture images), Eigen, OpenNI2 and libfreenect (capture), yaml-cpp, JSON, CLI11
+  libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libqt5svg5
+  libopencv-dev libeigen3-dev libopenni2-dev libfreenect-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  # the tests: GoogleTest, PCL (the reference loop and PCD cross-checks), Xvfb and
+  # Mesa for the GUI tests, GNU time for scripts/bench-10m.sh's peak memory
+  libgtest-dev libpcl-dev xvfb xauth libgl1-mesa-dri time
+  # CI's fuzz and sanitizer phases (clang, libFuzzer, OpenMP for clang)
   clang libclang-rt-14-dev libomp-14-dev
 )
 

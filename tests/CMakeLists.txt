@@ -1,4 +1,12 @@
 find_package(GTest REQUIRED)
+# PCL only for the tests and benchmarks (the reference loop, PCD cross-checks): the
+# programs read and write clouds with their own readers.
+find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters)
+# PCL's include dirs are added as SYSTEM so its warnings do not hide ours.
+add_library(seamline_pcl INTERFACE)
+target_include_directories(seamline_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(seamline_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
+target_compile_definitions(seamline_pcl INTERFACE ${PCL_DEFINITIONS})
 include(GoogleTest)
 
 add_library(seamline_test_support STATIC support/seam_match.cpp support/param_perturb.cpp support/program_readers.cpp)
