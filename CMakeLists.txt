@@ -52,6 +52,11 @@ find_package(Threads REQUIRED)
 add_library(seamline_warnings INTERFACE)
 target_compile_options(seamline_warnings INTERFACE -Wall -Wextra)
 
+# Install layout (bin, share, share/man, share/doc) as Debian expects it; the doc
+# folder is named after the package (GNUInstallDirs would use the project's "Seamline").
+set(CMAKE_INSTALL_DOCDIR "share/doc/seamline" CACHE PATH "Documentation folder (DATAROOTDIR/doc/seamline)")
+include(GNUInstallDirs)
+
 add_subdirectory(src)
 
 if(SEAMLINE_BUILD_TESTS)

@@ -2,7 +2,6 @@
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(VTK REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingAnnotation RenderingFreeType
              InteractionStyle InteractionWidgets FiltersCore FiltersSources)
-find_package(realsense2 QUIET)
 
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTOUIC ON)
@@ -50,15 +49,6 @@ add_library(seamline_app STATIC
   view/view_presets.cpp
   ${PROJECT_SOURCE_DIR}/resources/seamline.qrc
 )
-if(realsense2_FOUND)
-  set(have_realsense 1)
-else()
-  set(have_realsense 0)
-endif()
-target_compile_definitions(seamline_app PUBLIC
-  SEAMLINE_VERSION="${PROJECT_VERSION}"
-  SEAMLINE_HAVE_REALSENSE=${have_realsense}
-  SEAMLINE_HAVE_FREENECT=0)
 target_include_directories(seamline_app SYSTEM PUBLIC ${VTK_INCLUDE_DIRS})
 # The forms' generated headers, for the tests that drive the window's actions.
 target_include_directories(seamline_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/seamline_app_autogen/include)

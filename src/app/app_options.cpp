@@ -3,12 +3,11 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 
+#include "core/build_info.h"
+
 namespace seamline::app {
 
-QString versionText() {
-  return QString("seamline %1 (RealSense: %2, Kinect via libfreenect: %3)")
-      .arg(SEAMLINE_VERSION, SEAMLINE_HAVE_REALSENSE ? "yes" : "no", SEAMLINE_HAVE_FREENECT ? "yes" : "no");
-}
+QString versionText() { return QString::fromStdString(seamline::versionText("seamline")); }
 
 ParsedOptions parseAppOptions(const QStringList& arguments) {
   QCommandLineParser parser;

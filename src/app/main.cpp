@@ -8,6 +8,7 @@
 #include "app/app_options.h"
 #include "app/main_window.h"
 #include "app/startup.h"
+#include "core/build_info.h"
 
 int main(int argc, char** argv) {
   // Parsed under a QCoreApplication first: --help, --version and usage errors
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("Seamline");
   QApplication::setOrganizationName("Seamline");
-  QApplication::setApplicationVersion(SEAMLINE_VERSION);
+  QApplication::setApplicationVersion(QString::fromStdString(seamline::buildInfo().version));
   seamline::app::MainWindow window;
   window.show();
   seamline::app::Startup startup(&window, parsed.options);

@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/run_progress.h"
+#include "core/build_info.h"
 #include "core/errors.h"
 
 namespace {
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
   app.footer(kSynopsis);
   app.require_subcommand(1);
   app.fallthrough(false);
+  app.set_version_flag("--version", [] { return seamline::versionText("seamline-cli"); },
+                       "Print the version and the optional features built in, and exit");
   const std::vector<std::pair<std::string, seamline::cli::Command>> commands = {
       {"detect-edges", seamline::cli::addDetectEdges(app)}, {"extract-seam", seamline::cli::addExtractSeam(app)},
       {"calibrate", seamline::cli::addCalibrate(app)},       {"capture", seamline::cli::addCapture(app)},
@@ -53,6 +56,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);  // help on stdout, exit 0
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);  // the version on stdout, exit 0
   } catch (const CLI::ParseError& e) {
     const auto chosen = app.get_subcommands();
     // CLI11 says only "A subcommand is required" for a misspelt command: name it.

@@ -1,5 +1,6 @@
 add_library(seamline_core
   atomic_file.cpp
+  build_info.cpp
   cloud_checks.cpp
   cloud_io.cpp
   config.cpp
@@ -10,6 +11,8 @@ add_library(seamline_core
   progress.cpp
 )
 target_include_directories(seamline_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# seamline_build_config.h, written by src/CMakeLists.txt once the optional backends are known.
+target_include_directories(seamline_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(seamline_core
   PUBLIC Eigen3::Eigen
   PRIVATE seamline_warnings yaml-cpp)

@@ -1,6 +1,7 @@
 // seamline-cli run as a process: exit codes, messages, files (issue 2, bad input).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "capture/capture_source.h"
+#include "core/build_info.h"
 #include "core/cloud_checks.h"
 #include "core/cloud_io.h"
 #include "core/lines_file.h"
@@ -68,6 +71,23 @@ class Cli : public ::testing::Test {
     return path;
   }
 };
+
+// --version (issue 14): the version of the top CMakeLists and the optional backends as
+// the capture library really has them, so the line cannot claim a backend that is
+// not there. From a build folder there is no installed data folder to name.
+TEST(CliVersion, NamesTheVersionAndTheBackendsBuilt) {
+  const CliRun r = cli("--version");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto backends = seamline::capture::availableBackends();
+  auto has = [&](const char* b) { return std::find(backends.begin(), backends.end(), b) != backends.end(); };
+  const std::string first = "seamline-cli " + seamline::buildInfo().version + " (RealSense: " +
+                            (has("realsense") ? "yes" : "no") + ", Kinect via libfreenect: " +
+                            (has("freenect") ? "yes" : "no") + ")\n";
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1), first) << r.out;
+  EXPECT_NE(r.out.find("configuration and samples: not installed"), std::string::npos) << r.out;
+  EXPECT_EQ(seamline::installedDataDir(), "");
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
 
 TEST_F(Cli, DetectEdgesWritesLinesAndJsonReport) {
   const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/tj.lines --json " + dir() + "/tj.json");
