@@ -66,3 +66,44 @@ elseif(SEAMLINE_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
+
+# Install: what the .deb holds (docs/install.md lists it).
+install(TARGETS seamline seamline-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# default.yaml (the built-in defaults, commented) and the shipped profiles.
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/seamline/config FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY data/samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/seamline/samples)
+install(FILES resources/seamline.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/seamline.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES resources/seamline-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME seamline.xml)
+install(FILES README.md docs/CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md" PATTERN "*.png"
+        PATTERN "man" EXCLUDE)
+# Man pages carry the version and are gzipped, as Debian ships them.
+find_program(GZIP_PROGRAM gzip REQUIRED)
+foreach(page seamline seamline-cli)
+  configure_file(docs/man/${page}.1 ${PROJECT_BINARY_DIR}/man/${page}.1 @ONLY)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/man/${page}.1.gz
+                     COMMAND ${GZIP_PROGRAM} -9nc ${PROJECT_BINARY_DIR}/man/${page}.1 > ${PROJECT_BINARY_DIR}/man/${page}.1.gz
+                     DEPENDS ${PROJECT_BINARY_DIR}/man/${page}.1 VERBATIM)
+  list(APPEND man_pages ${PROJECT_BINARY_DIR}/man/${page}.1.gz)
+endforeach()
+add_custom_target(seamline_man ALL DEPENDS ${man_pages})
+install(FILES ${man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+# The .deb (cpack -G DEB in the build folder). Its Depends come from the shared
+# libraries the programs link (dpkg-shlibdeps, from dpkg-dev, which build-essential
+# brings), not from a hand-kept list; our own libraries are static.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME seamline)
+set(CPACK_PACKAGE_VENDOR "Seamline")
+set(CPACK_PACKAGE_CONTACT "Seamline maintainers <maintainers@seamline.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "weld seam workbench: finds weld seams in 3D captures and exports them for the robot")
+set(CPACK_PACKAGE_DESCRIPTION "Seamline finds the weld seams of a workpiece in a point cloud from a depth camera (plane intersections, pipe-to-plate curves, colour-marked seams), lets the operator edit them in a 3D view and exports them in robot coordinates, with torch poses and robot programs. seamline is the Qt workbench, seamline-cli the same engine on the command line.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Qt loads its SVG image plugin at run time (the icons), so dpkg-shlibdeps cannot see it.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt5svg5")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

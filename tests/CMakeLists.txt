@@ -68,6 +68,17 @@ target_link_libraries(test_e2e PRIVATE seamline_poses nlohmann_json::nlohmann_js
 add_dependencies(test_e2e seamline-cli)
 target_link_libraries(test_e2e PRIVATE seamline_capture)  # --version against the backends built
 
+# The .deb: cpack, its contents and Depends, dpkg -x into a scratch root and the
+# installed programs run from there (tests/package/test_deb.sh). Off in the
+# sanitizer build: a package of instrumented programs is not what users install.
+option(SEAMLINE_PACKAGE_TEST "Build the .deb and run the unpacked programs (test package.deb)" ON)
+if(SEAMLINE_PACKAGE_TEST)
+  add_test(NAME package.deb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
+  set_tests_properties(package.deb PROPERTIES TIMEOUT 600 LABELS package)
+endif()
+
 # Benchmarks are no tests: the sanitizer build leaves them out.
 option(SEAMLINE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench)" ON)
 if(SEAMLINE_BUILD_BENCHMARKS)
