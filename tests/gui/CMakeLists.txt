@@ -68,6 +68,11 @@ seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
   pathToolsAreUndoableAndExportReadsBack
   hueRangeWrapsAroundRed)
 
+seamline_gui_test(test_calibration_dialog SOURCES test_calibration_dialog.cpp FUNCTIONS
+  importedPairsComputeAsTheEngineAndTheTruth
+  sensorPointPickedInTheViewSnapsToTheCorner
+  savedLoadedAppliedAndKeptBySession)
+
 # The command line's --screenshot, as a user runs it: exit 0 and a PNG.
 add_test(NAME gui.seamline.screenshot
   COMMAND ${CMAKE_COMMAND} -DSEAMLINE=$<TARGET_FILE:seamline> -DXVFB_RUN=${XVFB_RUN}
@@ -78,4 +83,5 @@ add_test(NAME gui.seamline.screenshot
 set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300)
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
-seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots)
+seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots colourToolScreenshots
+  calibrationScreenshot)
