@@ -1,4 +1,12 @@
 find_package(GTest REQUIRED)
+# PCL only for the tests and benchmarks (the reference loop, PCD cross-checks): the
+# programs read and write clouds with their own readers.
+find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters)
+# PCL's include dirs are added as SYSTEM so its warnings do not hide ours.
+add_library(seamline_pcl INTERFACE)
+target_include_directories(seamline_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(seamline_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
+target_compile_definitions(seamline_pcl INTERFACE ${PCL_DEFINITIONS})
 include(GoogleTest)
 
 add_library(seamline_test_support STATIC support/seam_match.cpp support/param_perturb.cpp support/program_readers.cpp)
@@ -58,6 +66,18 @@ target_link_libraries(test_poses PRIVATE seamline_poses seamline_seam)
 seamline_add_test(test_e2e e2e/test_cli.cpp e2e/test_cli_poses.cpp e2e/test_catalogue.cpp e2e/test_interrupt.cpp)
 target_link_libraries(test_e2e PRIVATE seamline_poses nlohmann_json::nlohmann_json util)  # util: forkpty
 add_dependencies(test_e2e seamline-cli)
+target_link_libraries(test_e2e PRIVATE seamline_capture)  # --version against the backends built
+
+# The .deb: cpack, its contents and Depends, dpkg -x into a scratch root and the
+# installed programs run from there (tests/package/test_deb.sh). Off in the
+# sanitizer build: a package of instrumented programs is not what users install.
+option(SEAMLINE_PACKAGE_TEST "Build the .deb and run the unpacked programs (test package.deb)" ON)
+if(SEAMLINE_PACKAGE_TEST)
+  add_test(NAME package.deb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
+  set_tests_properties(package.deb PROPERTIES TIMEOUT 600 LABELS package)
+endif()
 
 # Benchmarks are no tests: the sanitizer build leaves them out.
 option(SEAMLINE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench)" ON)
