@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/cloud_readers.h"
 #include "core/errors.h"
+#include "core/number_cast.h"
 
 namespace seamline {
 
@@ -59,11 +60,16 @@ PointCloud loadText(const std::string& path) {
     if (columns < 0) columns = static_cast<int>(v.size());
     if (static_cast<int>(v.size()) != columns)
       throw Error("'" + path + "' line " + std::to_string(lineNo) + ": mixes 3- and 6-column rows");
-    cloud.points.emplace_back(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
-    if (columns == 6) {
-      auto c = [](double x) { return static_cast<std::uint8_t>(std::clamp(x, 0.0, 255.0)); };
-      cloud.colors.push_back(Rgb{c(v[3]), c(v[4]), c(v[5])});
+    Eigen::Vector3f p;
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<float> c = floatOf(v[k]);
+      if (!c)
+        throw Error("'" + path + "' line " + std::to_string(lineNo) + ": " + "xyz"[k] +
+                    " is beyond the range of a float");
+      p[k] = *c;
     }
+    cloud.points.push_back(p);
+    if (columns == 6) cloud.colors.push_back(Rgb{channelOf(v[3]), channelOf(v[4]), channelOf(v[5])});
   }
   cloud.width = static_cast<std::uint32_t>(cloud.points.size());
   cloud.height = 1;

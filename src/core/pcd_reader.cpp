@@ -1,14 +1,17 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "core/cloud_readers.h"
 #include "core/errors.h"
+#include "core/number_cast.h"
 
 namespace seamline::detail {
 
@@ -48,6 +51,25 @@ double scalar(const unsigned char* p, const Field& f) {
       break;
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+// A whole number of a header line (SIZE, COUNT): strtol, not atoi, whose result
+// is undefined for a number beyond int.
+std::optional<int> headerInt(const std::string& word) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(word.c_str(), &end, 10);
+  if (word.empty() || *end != '\0' || errno != 0 || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max())
+    return std::nullopt;
+  return static_cast<int>(v);
+}
+
+// A value for a message: %g, not std::to_string's 300 digits of 1e300.
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 Rgb unpack(std::uint32_t packed) {
@@ -126,7 +148,11 @@ PointCloud readPcd(const std::string& path) {
     else if (key == "HEIGHT") height = number("HEIGHT");
     else if (key == "POINTS") points = number("POINTS");
     else if (key == "VIEWPOINT") {
-      for (const auto& w : rest) viewpoint.push_back(std::strtod(w.c_str(), nullptr));
+      for (const auto& w : rest) {
+        char* end = nullptr;
+        viewpoint.push_back(std::strtod(w.c_str(), &end));
+        if (end == w.c_str() || *end != '\0') bad(path, "VIEWPOINT '" + w.substr(0, 40) + "' is not a number");
+      }
     } else if (key == "DATA") data = rest.empty() ? "?" : rest[0];
     else bad(path, "unexpected header line '" + line.substr(0, 40) + "'");
   }
@@ -144,10 +170,13 @@ PointCloud readPcd(const std::string& path) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     Field f;
     f.name = names[i];
-    f.size = std::atoi(sizes[i].c_str());
+    const std::optional<int> size = headerInt(sizes[i]);
+    const std::optional<int> count = counts.empty() ? 1 : headerInt(counts[i]);
+    if (!size) bad(path, "field size " + sizes[i].substr(0, 40));
+    if (!count || *count > 4096) bad(path, "COUNT " + counts[i].substr(0, 40) + " of field " + f.name);
+    f.size = *size;
     f.type = types[i].size() == 1 ? types[i][0] : '?';
-    f.count = counts.empty() ? 1 : std::atoi(counts[i].c_str());
-    if (f.count > 4096) bad(path, "COUNT " + counts[i] + " of field " + f.name);
+    f.count = *count;
     if (f.size != 1 && f.size != 2 && f.size != 4 && f.size != 8) bad(path, "field size " + sizes[i]);
     if (f.type != 'F' && f.type != 'I' && f.type != 'U') bad(path, "field type " + types[i]);
     if ((f.type == 'F' && f.size < 4) || f.count < 1) bad(path, "field " + f.name);
@@ -168,6 +197,13 @@ PointCloud readPcd(const std::string& path) {
   if (!frgb) frgb = find("rgba");
   if (frgb && frgb->size != 4) frgb = nullptr;
 
+  // A coordinate as the float the cloud stores (NaN stays NaN: a missing point).
+  auto coordinate = [&](double v, const Field* f, std::size_t i) {
+    const std::optional<float> c = floatOf(v);
+    if (!c) bad(path, "point " + std::to_string(i + 1) + ": " + f->name + " = " + shortNumber(v) + " is beyond the range of a float");
+    return *c;
+  };
+
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const std::size_t bodyStart = static_cast<std::size_t>(in.tellg());
   const std::size_t bodyBytes = fileSize > bodyStart ? fileSize - bodyStart : 0;
@@ -178,19 +214,26 @@ PointCloud readPcd(const std::string& path) {
                   std::to_string(bodyBytes) + " bytes");
   };
   std::uint32_t sz[2] = {0, 0};  // binary_compressed: compressed and raw size
+  // n x bytes per point, where a FIELDS line of millions of fields with COUNT
+  // 4096 could overflow the product: the claim is compared by division, and
+  // the product is formed only once it is known to fit in the file.
+  auto needs = [&](std::size_t perPoint, std::size_t less = 0) {
+    return n > std::numeric_limits<std::size_t>::max() / perPoint ? std::string("more than 2^64")
+                                                                   : std::to_string(n * perPoint - less);
+  };
   if (data == "ascii") {
     std::size_t values = 0;
     for (const auto& f : fields) values += static_cast<std::size_t>(f.count);
     // The shortest a point can be written: one digit and one separator per value.
-    if (n > 0 && n * values * 2 - 1 > bodyBytes) claims("at least " + std::to_string(n * values * 2 - 1) + " bytes");
+    if (n > 0 && n > (bodyBytes + 1) / (values * 2)) claims("at least " + needs(values * 2, 1) + " bytes");
   } else if (data == "binary") {
-    if (n * pointSize > bodyBytes) claims(std::to_string(n * pointSize) + " bytes");
+    if (n > bodyBytes / pointSize) claims(needs(pointSize) + " bytes");
   } else if (data == "binary_compressed") {
     in.read(reinterpret_cast<char*>(sz), sizeof sz);
     if (!in || 8 + std::size_t(sz[0]) > bodyBytes) bad(path, "truncated compressed body");
-    if (sz[1] != n * pointSize)
+    if (n > std::numeric_limits<std::uint32_t>::max() / pointSize || sz[1] != n * pointSize)
       bad(path, "the compressed body unpacks to " + std::to_string(sz[1]) + " bytes, but " + std::to_string(n) +
-                    " points of " + std::to_string(pointSize) + " bytes need " + std::to_string(n * pointSize));
+                    " points of " + std::to_string(pointSize) + " bytes need " + needs(pointSize));
     // LZF turns 3 input bytes into at most 264 output bytes (a back reference of
     // the longest length): a larger declared size cannot be true.
     if (sz[1] > (std::size_t(sz[0]) + 2) / 3 * 264)
@@ -203,9 +246,14 @@ PointCloud readPcd(const std::string& path) {
   PointCloud cloud;
   cloud.width = static_cast<std::uint32_t>(width);
   cloud.height = static_cast<std::uint32_t>(height);
-  if (viewpoint.size() >= 3)
-    cloud.sensor_origin = Eigen::Vector3f(static_cast<float>(viewpoint[0]), static_cast<float>(viewpoint[1]),
-                                          static_cast<float>(viewpoint[2]));
+  if (viewpoint.size() >= 3) {
+    // The sensor origin decides concave and convex: a position, finite.
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<float> v = floatOf(viewpoint[k]);
+      if (!v || !std::isfinite(*v)) bad(path, "VIEWPOINT " + shortNumber(viewpoint[k]) + " is not a finite position within the float range");
+      cloud.sensor_origin[k] = *v;
+    }
+  }
   cloud.points.resize(n);
   if (frgb) cloud.colors.resize(n);
 
@@ -235,14 +283,23 @@ PointCloud readPcd(const std::string& path) {
         s = end;
       }
       if (k != values) bad(path, "data line " + std::to_string(i + 1) + " has too few numbers");
-      cloud.points[i] = Eigen::Vector3f(static_cast<float>(v[ix]), static_cast<float>(v[iy]), static_cast<float>(v[iz]));
+      cloud.points[i] = Eigen::Vector3f(coordinate(v[ix], fx, i), coordinate(v[iy], fy, i), coordinate(v[iz], fz, i));
       if (frgb) {
         const double c = v[ic];
         if (frgb->type == 'F') {
-          const float cf = static_cast<float>(c);
-          std::memcpy(&packed, &cf, 4);
+          // The colour's bits packed into a float, as PCL writes rgb.
+          const std::optional<float> cf = floatOf(c);
+          if (!cf) bad(path, "point " + std::to_string(i + 1) + ": rgb " + shortNumber(c) + " is beyond the range of a float");
+          std::memcpy(&packed, &*cf, 4);
+        } else if (std::isnan(c)) {
+          packed = 0;  // as a NaN colour channel elsewhere: black
         } else {
-          packed = static_cast<std::uint32_t>(c);
+          // The colour written as the number (0xRRGGBB), signed or not by the field's type.
+          const std::optional<std::uint32_t> u = frgb->type == 'U' ? wholeOf<std::uint32_t>(c) : std::nullopt;
+          const std::optional<std::int32_t> s = frgb->type == 'I' ? wholeOf<std::int32_t>(c) : std::nullopt;
+          if (!u && !s)
+            bad(path, "point " + std::to_string(i + 1) + ": rgb " + shortNumber(c) + " is not a packed colour (a whole number of 32 bits)");
+          packed = u ? *u : static_cast<std::uint32_t>(*s);
         }
         cloud.colors[i] = unpack(packed);
       }
@@ -260,9 +317,9 @@ PointCloud readPcd(const std::string& path) {
                         : base + (i - first) * stride + f->offset;
     };
     for (std::size_t i = first; i < first + count; ++i) {
-      cloud.points[i] = Eigen::Vector3f(static_cast<float>(scalar(where(fx, i), *fx)),
-                                        static_cast<float>(scalar(where(fy, i), *fy)),
-                                        static_cast<float>(scalar(where(fz, i), *fz)));
+      cloud.points[i] = Eigen::Vector3f(coordinate(scalar(where(fx, i), *fx), fx, i),
+                                        coordinate(scalar(where(fy, i), *fy), fy, i),
+                                        coordinate(scalar(where(fz, i), *fz), fz, i));
       if (frgb) {
         std::uint32_t packed;
         std::memcpy(&packed, where(frgb, i), 4);

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,7 @@
 
 #include "core/cloud_readers.h"
 #include "core/errors.h"
+#include "core/number_cast.h"
 
 namespace seamline::detail {
 
@@ -139,7 +141,17 @@ PointCloud readPly(const std::string& path) {
   auto channel = [&](int i) {
     double c = v[i];
     if (props[i].kind == 'f' && c <= 1.0) c *= 255.0;
-    return static_cast<std::uint8_t>(std::clamp(c, 0.0, 255.0));
+    return channelOf(c);  // NaN too: an invalid vertex's colour
+  };
+  // A coordinate as the float the cloud stores (NaN stays NaN: a missing point).
+  auto coordinate = [&](int i, std::size_t k) {
+    const std::optional<float> c = floatOf(v[i]);
+    if (!c) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", v[i]);
+      bad(path, "vertex " + std::to_string(k) + ": " + props[i].name + " = " + value + " is beyond the range of a float");
+    }
+    return *c;
   };
   std::vector<unsigned char> buf(record);
   for (std::size_t k = 0; k < n; ++k) {
@@ -161,7 +173,7 @@ PointCloud readPly(const std::string& path) {
         off += static_cast<std::size_t>(props[i].size);
       }
     }
-    cloud.points[k] = Eigen::Vector3f(static_cast<float>(v[ix]), static_cast<float>(v[iy]), static_cast<float>(v[iz]));
+    cloud.points[k] = Eigen::Vector3f(coordinate(ix, k), coordinate(iy, k), coordinate(iz, k));
     if (colour) cloud.colors[k] = Rgb{channel(ir), channel(ig), channel(ib)};
   }
   return cloud;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -150,6 +151,131 @@ TEST(CloudIo, ReadsXyzTextWithAndWithoutColour) {
   EXPECT_EQ(r.colors[1].g, 50);
 }
 
+// Values no float or byte can hold. Converting them with a plain cast is
+// undefined behaviour (the asan preset's float-cast-overflow check stops at
+// it); the readers say which point and value instead, or, for a colour that is
+// not a number (an invalid point's, as some writers put it), read black.
+std::string pcdWith(const std::string& fields, const std::string& types, const std::string& rows,
+                    const std::string& viewpoint = "0 0 0 1 0 0 0") {
+  std::string sizes, counts;
+  const std::size_t n = std::count(types.begin(), types.end(), ' ') + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    sizes += i ? " 4" : "4";
+    counts += i ? " 1" : "1";
+  }
+  const std::size_t points = std::count(rows.begin(), rows.end(), '\n');
+  return "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types + "\nCOUNT " + counts +
+         "\nWIDTH " + std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT " + viewpoint + "\nDATA ascii\n" + rows;
+}
+
+std::string loadError(const std::string& name, const std::string& bytes) {
+  std::ofstream(tmp(name), std::ios::binary) << bytes;
+  try {
+    loadCloud(tmp(name));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+TEST(CloudIo, ValuesBeyondTheFloatRangeAreErrors) {
+  const std::string beyond = "is beyond the range of a float";
+  EXPECT_NE(loadError("big-ascii.pcd", pcdWith("x y z", "F F F", "0 0 1\n1e39 0 1\n")).find("point 2: x = 1e+39 " + beyond),
+            std::string::npos);
+  EXPECT_NE(loadError("big-neg.pcd", pcdWith("x y z", "F F F", "0 -1e300 1\n")).find("y = -1e+300 " + beyond),
+            std::string::npos);
+  // A double field in a binary body.
+  std::string binary = "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nDATA binary\n";
+  const double xyz[3] = {0, 0, 1e300};
+  binary.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  EXPECT_NE(loadError("big-binary.pcd", binary).find("z = 1e+300 " + beyond), std::string::npos);
+  // Infinity and NaN are no range error: they mark a point the sensor missed.
+  std::ofstream(tmp("inf.pcd")) << pcdWith("x y z", "F F F", "inf 0 1\nnan nan nan\n0 0 1\n");
+  EXPECT_EQ(countFinite(loadCloud(tmp("inf.pcd"))), 1u);
+
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+                          "property double z\nend_header\n";
+  EXPECT_NE(loadError("big.ply", ply + "0 4e38 1\n").find("vertex 0: y = 4e+38 " + beyond), std::string::npos);
+  std::string plyBinary = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\n"
+                          "property double y\nproperty double z\nend_header\n";
+  const double big[3] = {-1e200, 0, 1};
+  plyBinary.append(reinterpret_cast<const char*>(big), sizeof big);
+  EXPECT_NE(loadError("big-binary.ply", plyBinary).find("x = -1e+200 " + beyond), std::string::npos);
+  EXPECT_NE(loadError("big.xyz", "0 0 1\n0 0 1e39\n").find("line 2: z " + beyond), std::string::npos);
+}
+
+TEST(CloudIo, AViewpointMustBeNumbersWithinRange) {
+  const std::string rows = "0 0 1\n";
+  EXPECT_NE(loadError("vp-word.pcd", pcdWith("x y z", "F F F", rows, "0 zero 0 1 0 0 0")).find("VIEWPOINT 'zero'"),
+            std::string::npos);
+  EXPECT_NE(loadError("vp-big.pcd", pcdWith("x y z", "F F F", rows, "0 0 1e39 1 0 0 0")).find("VIEWPOINT 1e+39"),
+            std::string::npos);
+  EXPECT_NE(loadError("vp-nan.pcd", pcdWith("x y z", "F F F", rows, "nan 0 0 1 0 0 0")).find("VIEWPOINT nan"),
+            std::string::npos);
+  std::ofstream(tmp("vp.pcd")) << pcdWith("x y z", "F F F", rows, "0.5 -2 3e3 1 0 0 0");
+  EXPECT_EQ(loadCloud(tmp("vp.pcd")).sensor_origin, Eigen::Vector3f(0.5f, -2.f, 3000.f));
+}
+
+TEST(CloudIo, APackedRgbWrittenAsANumberMustBeOne) {
+  // 0xff8000 as an unsigned number, and -1 (every bit set) as a signed one.
+  std::ofstream(tmp("rgb-u.pcd")) << pcdWith("x y z rgb", "F F F U", "0 0 1 16744448\n0 0 1 nan\n");
+  const PointCloud u = loadCloud(tmp("rgb-u.pcd"));
+  ASSERT_TRUE(u.hasColor());
+  EXPECT_EQ(u.colors[0].r, 255);
+  EXPECT_EQ(u.colors[0].g, 128);
+  EXPECT_EQ(u.colors[0].b, 0);
+  EXPECT_EQ(u.colors[1].r + u.colors[1].g + u.colors[1].b, 0);  // NaN: black
+  std::ofstream(tmp("rgb-i.pcd")) << pcdWith("x y z rgb", "F F F I", "0 0 1 -1\n");
+  EXPECT_EQ(loadCloud(tmp("rgb-i.pcd")).colors[0].b, 255);
+  for (const char* bad : {"-1", "4294967296", "1.5", "1e300", "inf"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_NE(loadError("rgb-bad.pcd", pcdWith("x y z rgb", "F F F U", std::string("0 0 1 ") + bad + "\n"))
+                  .find("is not a packed colour"),
+              std::string::npos);
+  }
+  EXPECT_NE(loadError("rgb-i-bad.pcd", pcdWith("x y z rgb", "F F F I", "0 0 1 2147483648\n")).find("not a packed colour"),
+            std::string::npos);
+  // A float-packed rgb (PCL's) that no float can hold.
+  EXPECT_NE(loadError("rgb-f-bad.pcd", pcdWith("x y z rgb", "F F F F", "0 0 1 1e39\n")).find("rgb 1e+39 is beyond"),
+            std::string::npos);
+}
+
+TEST(CloudIo, AColourChannelThatIsNotANumberReadsBlack) {
+  // An invalid point written with NaN everywhere, its colour too.
+  std::ofstream(tmp("nan.ply")) << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                                   "property float z\nproperty float red\nproperty float green\nproperty float blue\n"
+                                   "end_header\nnan nan nan nan nan nan\n0 0 1 1 0.5 nan\n";
+  const PointCloud p = loadCloud(tmp("nan.ply"));
+  ASSERT_TRUE(p.hasColor());
+  EXPECT_EQ(p.colors[0].r + p.colors[0].g + p.colors[0].b, 0);
+  EXPECT_EQ(p.colors[1].r, 255);
+  EXPECT_EQ(p.colors[1].g, 127);
+  EXPECT_EQ(p.colors[1].b, 0);
+  std::ofstream(tmp("nan.xyz")) << "0 0 1 nan 300 -5\n";
+  const PointCloud x = loadCloud(tmp("nan.xyz"));
+  ASSERT_TRUE(x.hasColor());
+  EXPECT_EQ(x.colors[0].r, 0);
+  EXPECT_EQ(x.colors[0].g, 255);  // clamped, as before
+  EXPECT_EQ(x.colors[0].b, 0);
+}
+
+TEST(CloudIo, HeaderNumbersBeyondIntAreErrors) {
+  // atoi, which read these before, is undefined for a number beyond int.
+  const std::string tail = "WIDTH 1\nHEIGHT 1\nDATA ascii\n0 0 1\n";
+  EXPECT_NE(loadError("size-big.pcd", "FIELDS x y z\nSIZE 4 4 99999999999\nTYPE F F F\nCOUNT 1 1 1\n" + tail)
+                .find("field size 99999999999"),
+            std::string::npos);
+  EXPECT_NE(loadError("count-big.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 99999999999\n" + tail)
+                .find("COUNT 99999999999 of field z"),
+            std::string::npos);
+  // glibc's atoi wrapped this one to 1, and the file loaded.
+  EXPECT_NE(loadError("count-wrap.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 4294967297\n" + tail)
+                .find("COUNT 4294967297 of field z"),
+            std::string::npos);
+  EXPECT_NE(loadError("size-word.pcd", "FIELDS x y z\nSIZE 4 4 4x\nTYPE F F F\nCOUNT 1 1 1\n" + tail).find("field size 4x"),
+            std::string::npos);
+}
+
 TEST(CloudIo, ConcatenationBecomesUnorganized) {
   std::vector<PointCloud> v{smallOrganized(true), smallOrganized(false)};
   const PointCloud c = concatenateClouds(v);
@@ -235,6 +361,19 @@ std::string pcdHeader(const std::string& width, const std::string& height, const
          "\nDATA " + data + "\n";
 }
 
+// 2^18 fields x y z f3 f4 ..., each SIZE 8 and COUNT 4096: 2^33 bytes a point.
+std::string wideHeader(const std::string& data) {
+  std::string fields = "FIELDS x y z", sizes = "SIZE", types = "TYPE", counts = "COUNT";
+  for (int i = 0; i < (1 << 18); ++i) {
+    if (i >= 3) fields += " f" + std::to_string(i);
+    sizes += " 8";
+    types += " F";
+    counts += " 4096";
+  }
+  return "VERSION 0.7\n" + fields + "\n" + sizes + "\n" + types + "\n" + counts + "\nWIDTH 2147483648\nHEIGHT 1\nDATA " +
+         data + "\n";
+}
+
 TEST(CloudIo, HeadersClaimingHugeCloudsFailFastWithLittleMemory) {
   std::string compressed = pcdHeader("100000000", "1", "binary_compressed");
   const std::uint32_t sizes[2] = {4, 1200000000u};  // 4 bytes said to unpack to 1.2 GB
@@ -247,6 +386,10 @@ TEST(CloudIo, HeadersClaimingHugeCloudsFailFastWithLittleMemory) {
       {"claim-ascii.pcd", pcdHeader("2000000000", "1", "ascii") + "0 0 0\n"},
       {"claim-binary.pcd", pcdHeader("1000000000", "1", "binary") + std::string(24, '\0')},
       {"claim-overflow.pcd", pcdHeader("4294967296", "4294967296", "binary")},
+      // 2^31 points of 2^33 bytes (2^18 fields of 4096 doubles): the product is
+      // 2^64, which wrapped to 0 and passed the size check.
+      {"claim-wrap-binary.pcd", wideHeader("binary") + std::string(24, '\0')},
+      {"claim-wrap-compressed.pcd", wideHeader("binary_compressed") + std::string(8, '\0')},
       {"claim-binary.ply", plyHeader},
       {"claim-ascii.ply", "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
                           "property float z\nend_header\n0 0 0\n"},
