@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/number_cast.h"
 
 namespace seamline {
 
@@ -59,8 +60,10 @@ LinesFile parseLinesFile(const std::string& text, const std::string& name) {
     }
     std::istringstream ls(line.substr(0, line.find('#')));
     std::vector<double> v;
+    std::vector<std::string> tokens;  // as written, for the messages
     std::string tok;
     while (ls >> tok) {
+      tokens.push_back(tok);
       char* end = nullptr;
       const double d = std::strtod(tok.c_str(), &end);
       if (end == tok.c_str() || *end != '\0')
@@ -75,7 +78,11 @@ LinesFile parseLinesFile(const std::string& text, const std::string& name) {
     r.p1 = {v[3], v[4], v[5]};
     if (v.size() >= 14) {
       r.has_extra = true;
-      r.id = static_cast<int>(v[6]);
+      const std::optional<int> id = wholeOf<int>(v[6]);
+      if (!id)
+        throw Error("'" + name + "' line " + std::to_string(lineNo) + ": the id '" + tokens[6] +
+                    "' is not a whole number within the range of an int");
+      r.id = *id;
       r.normal0 = {v[7], v[8], v[9]};
       r.normal1 = {v[10], v[11], v[12]};
       r.concave = v[13] != 0.0;

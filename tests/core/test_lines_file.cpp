@@ -45,5 +45,24 @@ TEST(LinesFile, ReadsPlainSixColumnRowsAndRejectsBadOnes) {
   EXPECT_THROW(parseLinesFile("# seamline lines v1\n0 0 0 1 x 1\n", "t"), Error);
 }
 
+TEST(LinesFile, TheIdMustBeAWholeNumberWithinInt) {
+  const std::string head = "# seamline lines v1\n0 0 0 1 0 0 ";
+  const std::string tail = " 0 0 1 1 0 0 1 1\n";
+  EXPECT_EQ(parseLinesFile(head + "7" + tail, "t").lines.at(0).id, 7);
+  EXPECT_EQ(parseLinesFile(head + "-1" + tail, "t").lines.at(0).id, -1);
+  // A cast of these to int was undefined (in practice INT_MIN); now each is an error naming it.
+  for (const char* id : {"1e300", "nan", "inf", "2.5", "3000000000", "-2147483649"}) {
+    SCOPED_TRACE(id);
+    try {
+      parseLinesFile(head + id + tail, "t");
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("line 2: the id '" + std::string(id) + "' is not a whole number"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seamline
