@@ -41,6 +41,10 @@ target_link_libraries(test_poses PRIVATE seamline_poses seamline_seam)
 seamline_add_test(test_e2e e2e/test_cli.cpp e2e/test_cli_poses.cpp e2e/test_catalogue.cpp e2e/test_interrupt.cpp)
 target_link_libraries(test_e2e PRIVATE seamline_poses nlohmann_json::nlohmann_json util)  # util: forkpty
 add_dependencies(test_e2e seamline-cli)
+# The workbench's session reader alone, as its fuzz target builds it (Qt Core, no display).
+find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
+seamline_add_test(test_session_file app/test_session_file.cpp ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp)
+target_link_libraries(test_session_file PRIVATE seamline_edit Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
 
 # Benchmarks are no tests: the sanitizer build leaves them out.
 option(SEAMLINE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench)" ON)

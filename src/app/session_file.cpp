@@ -6,6 +6,9 @@
 #include <QFileInfo>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +17,7 @@
 #include "core/atomic_file.h"
 #include "core/config_params.h"
 #include "core/errors.h"
+#include "core/number_cast.h"
 
 namespace seamline::app {
 
@@ -35,6 +39,30 @@ double toNumber(const json& j, const std::string& what) {
   if (j.is_string() && j.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
   if (j.is_string() && j.get<std::string>() == "-inf") return -std::numeric_limits<double>::infinity();
   throw Error(what + " must be a number");
+}
+
+// A whole number of type T. Not json::get<T>: on a floating value (1e300) it is
+// a plain cast, undefined beyond T's range, and on a large integer it wraps.
+// A whole floating value (3.0) is accepted, as get<T> did.
+template <class T> T toWhole(const json& j, const std::string& what) {
+  std::optional<T> v;
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<std::uint64_t>();
+    if (u <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())) v = static_cast<T>(u);
+  } else if (j.is_number_integer()) {
+    const auto i = j.get<std::int64_t>();
+    if (i >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+        i <= static_cast<std::int64_t>(std::numeric_limits<T>::max()))
+      v = static_cast<T>(i);
+  } else if (j.is_number_float()) {
+    v = wholeOf<T>(j.get<double>());
+  } else {
+    throw Error(what + " must be a whole number");
+  }
+  if (!v)
+    throw Error(what + " must be a whole number from " + std::to_string(std::numeric_limits<T>::min()) + " to " +
+                std::to_string(std::numeric_limits<T>::max()) + ", got " + j.dump());
+  return *v;
 }
 
 Eigen::Vector3d toVec(const json& j, const std::string& what) {
@@ -63,7 +91,7 @@ ParamValue paramFromJson(const ParamInfo& p, const json& j) {
       return j.get<bool>();
     case ParamKind::Int:
       if (!j.is_number_integer()) throw Error(what + " must be a whole number");
-      return j.get<long long>();
+      return toWhole<long long>(j, what);
     case ParamKind::Real: return toNumber(j, what);
     case ParamKind::Range:
       if (!j.is_array() || j.size() != 2) throw Error(what + " must be [min, max]");
@@ -71,7 +99,7 @@ ParamValue paramFromJson(const ParamInfo& p, const json& j) {
     case ParamKind::IntRange:
       if (!j.is_array() || j.size() != 2 || !j[0].is_number_integer() || !j[1].is_number_integer())
         throw Error(what + " must be [min, max] of whole numbers");
-      return IntRange{j[0].get<int>(), j[1].get<int>()};
+      return IntRange{toWhole<int>(j[0], what), toWhole<int>(j[1], what)};
     case ParamKind::Vector3: return toVec(j, what);
     case ParamKind::Choice:
       if (!j.is_string()) throw Error(what + " must be a word");
@@ -101,10 +129,11 @@ json lineToJson(const edit::EditableLine& l) {
 
 edit::EditableLine lineFromJson(const json& l) {
   edit::EditableLine e;
-  e.uid = l.at("id").get<int>();
+  e.uid = toWhole<int>(l.at("id"), "line id");
   e.p0 = toVec(l.at("p0"), "line p0");
   e.p1 = toVec(l.at("p1"), "line p1");
-  if (l.contains("planes")) e.planes = {l["planes"].at(0).get<int>(), l["planes"].at(1).get<int>()};
+  if (l.contains("planes"))
+    e.planes = {toWhole<int>(l["planes"].at(0), "line planes"), toWhole<int>(l["planes"].at(1), "line planes")};
   if (l.contains("normals")) {
     e.normals[0] = toVec(l["normals"].at(0), "line normals");
     e.normals[1] = toVec(l["normals"].at(1), "line normals");
@@ -117,7 +146,7 @@ edit::EditableLine lineFromJson(const json& l) {
   e.edited = l.value("edited", false);
   e.detected_p0 = l.contains("detected_p0") ? toVec(l["detected_p0"], "line detected_p0") : e.p0;
   e.detected_p1 = l.contains("detected_p1") ? toVec(l["detected_p1"], "line detected_p1") : e.p1;
-  e.origin = l.value("origin", -1);
+  e.origin = l.contains("origin") ? toWhole<int>(l["origin"], "line origin") : -1;
   if (!e.p0.allFinite() || !e.p1.allFinite()) throw Error("a line has coordinates that are not numbers");
   return e;
 }
@@ -192,7 +221,8 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
   }
   if (!j.is_object() || !j.contains("version"))
     throw Error("'" + name + "' is not a Seamline session (no version)");
-  if (!j["version"].is_number_integer() || j["version"].get<int>() != kVersion)
+  // Compared as JSON numbers: get<int> would read 4294967297 as 1.
+  if (!j["version"].is_number_integer() || j["version"] != kVersion)
     throw Error("'" + name + "' is a session of version " + j["version"].dump() + "; this Seamline reads version " +
                 std::to_string(kVersion));
   const QDir base = QFileInfo(session_path).absoluteDir();
@@ -201,7 +231,7 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
     for (const auto& c : j.at("clouds")) {
       CloudSource s;
       s.path = QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(c.at("path").get<std::string>())));
-      s.bytes = c.at("bytes").get<qint64>();
+      s.bytes = toWhole<qint64>(c.at("bytes"), "a cloud's bytes");
       s.sha256 = QByteArray::fromStdString(c.at("sha256").get<std::string>());
       d.clouds.push_back(s);
     }
@@ -222,11 +252,12 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
     for (const auto& l : j.at("lines")) d.lines.push_back(lineFromJson(l));
     if (j.contains("deleted"))
       for (const auto& l : j["deleted"]) d.deleted.push_back(lineFromJson(l));
-    d.next_hand_uid = j.value("next_hand_uid", edit::kHandUidBase);
+    d.next_hand_uid =
+        j.contains("next_hand_uid") ? toWhole<int>(j["next_hand_uid"], "next_hand_uid") : edit::kHandUidBase;
     if (j.contains("paths"))
       for (const auto& p : j["paths"]) {
         edit::SeamPath path;
-        path.id = p.at("id").get<int>();
+        path.id = toWhole<int>(p.at("id"), "path id");
         path.name = p.value("name", std::string());
         for (const auto& q : p.at("points")) {
           if (!q.is_array() || q.size() != 9) throw Error("a path sample must be 9 numbers (x y z tx ty tz nx ny nz)");

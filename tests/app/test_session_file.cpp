@@ -1,0 +1,77 @@
+// The session file's reader alone (as its fuzz target builds it): Qt Core, no
+// display. Numbers a session cannot hold are errors that name the key, not a
+// cast: json::get<int> on 1e300 is undefined behaviour, and on 4294967297 it
+// wraps to 1.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "app/session_file.h"
+#include "core/errors.h"
+
+namespace seamline::app {
+namespace {
+
+const QString kPath = QStringLiteral("/tmp/fuzz-free/s.seamline");
+
+std::string session(const std::string& line, const std::string& extra = "") {
+  return R"({"version": 1, "clouds": [{"path": "c.pcd", "bytes": 10, "sha256": "ab"}], "lines": [)" + line + "]" +
+         extra + "}";
+}
+
+std::string line(const std::string& fields) { return R"({"p0": [0, 0, 0], "p1": [1, 0, 0], )" + fields + "}"; }
+
+std::string parseError(const std::string& text) {
+  try {
+    parseSessionJson(text, kPath);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(parsed)";
+}
+
+TEST(SessionFile, WholeNumbersAreReadWithinTheirRange) {
+  const SessionData d = parseSessionJson(
+      session(line(R"("id": 3.0, "planes": [1, 2], "origin": 7)"), R"(, "next_hand_uid": 1000005)"), kPath);
+  ASSERT_EQ(d.lines.size(), 1u);
+  EXPECT_EQ(d.lines[0].uid, 3);  // a whole floating value, as before
+  EXPECT_EQ(d.lines[0].planes[1], 2);
+  EXPECT_EQ(d.lines[0].origin, 7);
+  EXPECT_EQ(d.next_hand_uid, 1000005);
+  EXPECT_EQ(d.clouds.at(0).bytes, 10);
+}
+
+TEST(SessionFile, NumbersBeyondTheirTypeAreErrorsNamingTheKey) {
+  const std::pair<std::string, std::string> cases[] = {
+      {session(line(R"("id": 1e300)")), "line id must be a whole number"},
+      {session(line(R"("id": -1e300)")), "line id must be a whole number"},
+      {session(line(R"("id": 2.5)")), "line id must be a whole number"},
+      {session(line(R"("id": 4294967297)")), "line id must be a whole number"},
+      {session(line(R"("id": 18446744073709551615)")), "line id must be a whole number"},
+      {session(line(R"("id": 1, "planes": [1e20, 0])")), "line planes must be a whole number"},
+      {session(line(R"("id": 1, "origin": -3e9)")), "line origin must be a whole number"},
+      {session(line(R"("id": 1)"), R"(, "next_hand_uid": 1e10)"), "next_hand_uid must be a whole number"},
+      {session("", R"(, "paths": [{"id": 1e300, "points": []}])"), "path id must be a whole number"},
+      {session("", R"(, "paths": [{"id": -2147483649, "points": []}])"), "path id must be a whole number"},
+      {R"({"version": 1, "clouds": [{"path": "c.pcd", "bytes": 1e300, "sha256": "ab"}], "lines": []})",
+       "a cloud's bytes must be a whole number"},
+      {session("", R"(, "config": {"seam": {"hue": [4294967326, 50]}})"), "config key 'seam.hue' must be a whole number"},
+      {session("", R"(, "config": {"planes": {"hypotheses": 18446744073709551615}})"),
+       "config key 'planes.hypotheses' must be a whole number"},
+  };
+  for (const auto& [text, message] : cases) {
+    SCOPED_TRACE(text);
+    const std::string e = parseError(text);
+    EXPECT_NE(e.find("'/tmp/fuzz-free/s.seamline': " + message), std::string::npos) << e;
+  }
+}
+
+TEST(SessionFile, AVersionBeyondIntIsNotVersionOne) {
+  // get<int> read 4294967297 as 1 and took the file for a version 1 session.
+  EXPECT_NE(parseError(session("", "").replace(12, 1, "4294967297")).find("is a session of version 4294967297"),
+            std::string::npos);
+  EXPECT_EQ(parseError(session("")), "(parsed)");
+}
+
+}  // namespace
+}  // namespace seamline::app
