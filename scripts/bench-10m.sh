@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Ten million points through seamline-cli (docs/benchmarks.md, "Ten million
-# points"): the detection's time and peak memory against the raw cloud, and how
-# long Ctrl+C takes to end the run when it comes at different moments.
+# Ten million points through seamline-cli and the workbench (docs/benchmarks.md,
+# "Ten million points"): the detection's time and peak memory against the raw
+# cloud, the workbench's peak memory through its window, and how long Ctrl+C
+# takes to end a CLI run when it comes at different moments.
 # Usage: scripts/bench-10m.sh [BUILD_DIR] [WORK_DIR]
 set -euo pipefail
 build=${1:-build}
@@ -21,6 +22,17 @@ import json, sys
 t = json.load(open(sys.argv[1]))["timings_ms"]
 print("stages (ms):", ", ".join("%s %.0f" % (k, v) for k, v in t.items()))
 PY
+
+# The workbench on the same cloud through its real window under Xvfb: open,
+# detect, render every point, grab the window, exit (--detect --screenshot).
+# time runs inside xvfb-run, so the peak is the workbench's, not Xvfb's.
+app="$build/bin/seamline"
+if [ -x "$app" ] && command -v xvfb-run >/dev/null; then
+  xvfb-run -a -s "-screen 0 1600x1000x24" /usr/bin/time -f "%e s wall, %M KiB peak resident" \
+    "$app" "$cloud" --detect --screenshot "$work/workbench.png" >"$work/app.out" 2>"$work/app.err" || {
+    echo "workbench: failed"; cat "$work/app.err"; exit 1; }
+  echo "workbench (open + detect + full render + grab): $(tail -n 1 "$work/app.err")"
+fi
 
 # Ctrl+C at 1, 2, ... s after the start: the time from the signal to the exit.
 for delay in 1 2 3 4 5 6 7 8; do

@@ -7,7 +7,8 @@
 //    on 1.3 M points off the UI thread, and the one full render after it;
 //  - the engine time of a re-run from the lines stage after a parameter change
 //    on 307 k points, with page faults and allocations.
-// Run: xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_view
+// Run: xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_view [WxH]
+// (WxH: only the orbit, on a cloud of that size, without the plain VTK reference)
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSurfaceFormat>
@@ -143,7 +144,9 @@ double plainVtkFps(const PointCloud& cloud, double seconds) {
   return frames * 1000.0 / static_cast<double>(clock.elapsed());
 }
 
-void renderingSpeed(int width, int height) {
+// reference: also time plain VTK on the same cloud (left out for 10 M points,
+// where VTK's defaults would need gigabytes more and minutes a frame).
+void renderingSpeed(int width, int height, bool reference = true) {
   Session session;
   SceneView view(&session);
   view.resize(1280, 800);
@@ -159,6 +162,12 @@ void renderingSpeed(int width, int height) {
   const double lodFps = orbit(view, true, 3.0);
   const std::size_t lodPoints = view.cloudActor()->lodCount();
   const double fullFps = orbit(view, false, 4.0);
+  if (!reference) {
+    std::printf("  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
+                "at rest %.2f frames/s with every point (%.0f ms a frame)\n",
+                view.cloudActor()->pointCount(), lodFps, lodPoints, fullFps, 1000.0 / fullFps);
+    return;
+  }
   const double plainFps = plainVtkFps(*cloud, 3.0);
   std::printf("  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
               "at rest %.2f frames/s with every point (%.0f ms a frame); plain VTK with its defaults %.2f frames/s: "
@@ -260,6 +269,12 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   std::printf("bench_view: Mesa software rendering under Xvfb; times on this machine only.\n");
   std::printf("Rendering while the camera orbits:\n");
+  // bench_view WxH: the orbit alone on a WxH cloud (4000x2500: ten million points).
+  int w = 0, h = 0;
+  if (argc == 2 && std::sscanf(argv[1], "%dx%d", &w, &h) == 2 && w > 0 && h > 0) {
+    renderingSpeed(w, h, false);
+    return 0;
+  }
   renderingSpeed(640, 480);
   renderingSpeed(1280, 1024);
   std::printf("The UI thread while the engine works:\n");
