@@ -386,10 +386,6 @@ TEST(CloudIo, HeadersClaimingHugeCloudsFailFastWithLittleMemory) {
       {"claim-ascii.pcd", pcdHeader("2000000000", "1", "ascii") + "0 0 0\n"},
       {"claim-binary.pcd", pcdHeader("1000000000", "1", "binary") + std::string(24, '\0')},
       {"claim-overflow.pcd", pcdHeader("4294967296", "4294967296", "binary")},
-      // 2^31 points of 2^33 bytes (2^18 fields of 4096 doubles): the product is
-      // 2^64, which wrapped to 0 and passed the size check.
-      {"claim-wrap-binary.pcd", wideHeader("binary") + std::string(24, '\0')},
-      {"claim-wrap-compressed.pcd", wideHeader("binary_compressed") + std::string(8, '\0')},
       {"claim-binary.ply", plyHeader},
       {"claim-ascii.ply", "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
                           "property float z\nend_header\n0 0 0\n"},
@@ -401,6 +397,24 @@ TEST(CloudIo, HeadersClaimingHugeCloudsFailFastWithLittleMemory) {
     EXPECT_NE(r.message.find("cannot read"), std::string::npos) << name << ": " << r.message;
     EXPECT_LT(r.peak_mib, 200) << name;
     EXPECT_LT(r.seconds, 5) << name;
+  }
+}
+
+TEST(CloudIo, APointSizeTimesTheCountThatWrapsIsStillAClaimTooLarge) {
+  // 2^31 points of 2^33 bytes (2^18 fields of 4096 doubles): the product is
+  // 2^64, which wrapped to 0 and passed the size check. The header alone is
+  // 2.4 MB of words, so the limits are not the ones above (under ASan its parse
+  // takes 9 s and 220 MiB); reading the claim would allocate 2^31 points, 24 GiB.
+  const std::pair<std::string, std::string> files[] = {
+      {"claim-wrap-binary.pcd", wideHeader("binary") + std::string(24, '\0')},
+      {"claim-wrap-compressed.pcd", wideHeader("binary_compressed") + std::string(8, '\0')},
+  };
+  for (const auto& [name, bytes] : files) {
+    std::ofstream(tmp(name), std::ios::binary) << bytes;
+    const ChildLoad r = loadInChild(tmp(name));
+    EXPECT_TRUE(r.error) << name << ": " << r.message;
+    EXPECT_NE(r.message.find("cannot read"), std::string::npos) << name << ": " << r.message;
+    EXPECT_LT(r.peak_mib, 1024) << name;
   }
 }
 
