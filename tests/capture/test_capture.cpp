@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <cmath>
 #include <thread>
@@ -203,6 +204,34 @@ TEST(Playback, MissingOrBrokenRecordingsAreErrors) {
   PlaybackSource none(::testing::TempDir() + "/no-such-recording");
   EXPECT_THROW(none.open(""), Error);
   EXPECT_THROW(PlaybackSource("").open(""), Error);
+}
+
+// An index that yaml-cpp reads but is no mapping, or whose depth_to_color is
+// not numbers: yaml-cpp's own exceptions (BadSubscript, BadConversion) escaped
+// open() and ended the program (found by fuzz_recording).
+TEST(Playback, AnIntrinsicsFileOfTheWrongShapeIsAnError) {
+  const std::string dir = ::testing::TempDir() + "/seamline-bad-intrinsics";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/associations.txt") << "0.0 - depth/000000.png\n";
+  const std::string k = "{width: 4, height: 3, fx: 5, fy: 5, cx: 2, cy: 1.5}";
+  const std::pair<std::string, std::string> cases[] = {
+      {"color:seamline re:# se/", "not a YAML mapping"},  // the fuzzer's input: one scalar
+      {"- depth\n- color\n", "not a YAML mapping"},
+      {"depth: " + k + "\ndepth_scale: 0.001\ndepth_to_color: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, x]]\n",
+       "depth_to_color must be 4 rows of 4 numbers"},
+      {"depth: " + k + "\ndepth_scale: 0.001\ndepth_to_color: [a, b, c, d]\n", "depth_to_color must be 4 rows"},
+  };
+  for (const auto& [yaml, message] : cases) {
+    SCOPED_TRACE(yaml);
+    std::ofstream(dir + "/intrinsics.yaml", std::ios::trunc) << yaml;
+    PlaybackSource play(dir);
+    try {
+      play.open("");
+      ADD_FAILURE() << "opened";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Playback, AMissingFrameIsAnErrorNamingItNotTheEnd) {

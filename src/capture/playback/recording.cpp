@@ -113,6 +113,11 @@ void PlaybackSource::open(const std::string& uri) {
   } catch (const YAML::Exception& e) {
     throw Error("'" + yamlPath + "' is not valid YAML: " + e.msg);
   }
+  // yaml-cpp throws its own exceptions from operator[] on a scalar or a list
+  // (BadSubscript) and from as<> (a fuzzer found the first: a file that is one
+  // line of text): only a mapping is an index, and every YAML exception while
+  // reading it becomes an error naming the file.
+  if (!y.IsMap()) throw Error("'" + yamlPath + "' is not a recording's intrinsics (not a YAML mapping)");
   layout_ = RgbdFrame{};
   layout_.depth_intrinsics = readIntrinsics(y["depth"], yamlPath);
   layout_.color_intrinsics = y["color"] ? readIntrinsics(y["color"], yamlPath) : layout_.depth_intrinsics;
@@ -124,8 +129,12 @@ void PlaybackSource::open(const std::string& uri) {
   if (!(layout_.depth_scale > 0)) throw Error("'" + yamlPath + "': depth_scale must be greater than 0");
   if (y["depth_to_color"] && y["depth_to_color"].IsSequence() && y["depth_to_color"].size() == 4) {
     Eigen::Matrix4d m;
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) m(r, c) = y["depth_to_color"][r][c].as<double>();
+    try {
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m(r, c) = y["depth_to_color"][r][c].as<double>();
+    } catch (const YAML::Exception& e) {
+      throw Error("'" + yamlPath + "': depth_to_color must be 4 rows of 4 numbers (" + e.msg + ")");
+    }
     layout_.depth_to_color.matrix() = m;
   }
   entries_.clear();
