@@ -13,7 +13,8 @@ function(seamline_add_test name)
   target_compile_definitions(${name} PRIVATE
     SEAMLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SEAMLINE_CLI="$<TARGET_FILE:seamline-cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Labelled by the binary, so a preset can pick suites (asan-core: docs/testing.md).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp
