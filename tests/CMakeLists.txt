@@ -21,7 +21,8 @@ function(seamline_add_test name)
   target_compile_definitions(${name} PRIVATE
     SEAMLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SEAMLINE_CLI="$<TARGET_FILE:seamline-cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Labelled by the binary, so a preset can pick suites (asan-core: docs/testing.md).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp
@@ -78,6 +79,11 @@ if(SEAMLINE_PACKAGE_TEST)
                    ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
   set_tests_properties(package.deb PROPERTIES TIMEOUT 600 LABELS package)
 endif()
+
+# The workbench's session reader alone, as its fuzz target builds it (Qt Core, no display).
+find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
+seamline_add_test(test_session_file app/test_session_file.cpp ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp)
+target_link_libraries(test_session_file PRIVATE seamline_edit Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
 
 # Benchmarks are no tests: the sanitizer build leaves them out.
 option(SEAMLINE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench)" ON)

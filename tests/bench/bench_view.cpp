@@ -7,7 +7,8 @@
 //    on 1.3 M points off the UI thread, and the one full render after it;
 //  - the engine time of a re-run from the lines stage after a parameter change
 //    on 307 k points, with page faults and allocations.
-// Run: xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_view
+// Run: xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_view [render|colour|ui|WxH]
+// (one part only; WxH: only the orbit, on a cloud of that size, without the plain VTK reference)
 #include <QAction>
 #include <QApplication>
 #include <QMouseEvent>
@@ -149,7 +150,9 @@ double plainVtkFps(const PointCloud& cloud, double seconds) {
   return frames * 1000.0 / static_cast<double>(clock.elapsed());
 }
 
-void renderingSpeed(int width, int height) {
+// reference: also time plain VTK on the same cloud (left out for 10 M points,
+// where VTK's defaults would need gigabytes more and minutes a frame).
+void renderingSpeed(int width, int height, bool reference = true) {
   Session session;
   SceneView view(&session);
   view.resize(1280, 800);
@@ -165,6 +168,12 @@ void renderingSpeed(int width, int height) {
   const double lodFps = orbit(view, true, 3.0);
   const std::size_t lodPoints = view.cloudActor()->lodCount();
   const double fullFps = orbit(view, false, 4.0);
+  if (!reference) {
+    std::printf("  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
+                "at rest %.2f frames/s with every point (%.0f ms a frame)\n",
+                view.cloudActor()->pointCount(), lodFps, lodPoints, fullFps, 1000.0 / fullFps);
+    return;
+  }
   const double plainFps = plainVtkFps(*cloud, 3.0);
   std::printf("  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
               "at rest %.2f frames/s with every point (%.0f ms a frame); plain VTK with its defaults %.2f frames/s: "
@@ -324,8 +333,15 @@ int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   std::printf("bench_view: Mesa software rendering under Xvfb; times on this machine only.\n");
-  // An argument picks one part: "render", "colour" or "ui".
+  // An argument picks one part: "render", "colour", "ui", or WxH: the orbit alone on a
+  // WxH cloud (4000x2500: ten million points).
   const std::string only = argc > 1 ? argv[1] : "";
+  int w = 0, h = 0;
+  if (argc == 2 && std::sscanf(argv[1], "%dx%d", &w, &h) == 2 && w > 0 && h > 0) {
+    std::printf("Rendering while the camera orbits:\n");
+    renderingSpeed(w, h, false);
+    return 0;
+  }
   if (only.empty() || only == "render") {
     std::printf("Rendering while the camera orbits:\n");
     renderingSpeed(640, 480);
