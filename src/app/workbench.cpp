@@ -188,8 +188,13 @@ void Workbench::applyConfigOnly(const Config& config) {
 void Workbench::startRerun() {
   if (!pending_config_) return;
   if (jobs_.busy()) {
-    // The running job is obsolete; its completion starts this re-run.
-    jobs_.cancel();
+    // A running detection is obsolete: its completion starts this re-run. Any
+    // other job (an open, a colour seam, a calibration) finishes first; the
+    // change waits another pause.
+    if (edge_job_running_)
+      jobs_.cancel();
+    else
+      rerun_timer_.start();
     return;
   }
   const Config config = *pending_config_;
@@ -209,6 +214,7 @@ void Workbench::startDetection(const Config& config, const QString& title, EdgeS
   auto previous = session_.result();
   auto next = std::make_shared<edges::EdgeResult>();
   auto engineMs = std::make_shared<double>(0);
+  edge_job_running_ = true;
   jobs_.start(
       title,
       [cloud, previous, next, config, from, engineMs](Progress& progress) {
@@ -219,6 +225,7 @@ void Workbench::startDetection(const Config& config, const QString& title, EdgeS
         *engineMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       },
       [this, next, config, from, title, engineMs](const JobOutcome& outcome) {
+        edge_job_running_ = false;
         if (outcome.status == JobOutcome::Status::Cancelled) {
           log(LogLevel::Info, tr("%1: cancelled; the previous result is unchanged").arg(title));
           emit detectionFinished(false);
@@ -632,7 +639,7 @@ bool Workbench::loadConfigFile(const QString& path) {
   }
   for (const auto& w : warnings) log(LogLevel::Warning, qs(w));
   log(LogLevel::Info, tr("Configuration %1 loaded").arg(path));
-  requestConfig(config);
+  applyConfigNow(config);  // one action, no pause: re-run now (or just take it, before a detection)
   return true;
 }
 

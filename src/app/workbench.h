@@ -135,6 +135,7 @@ class Workbench : public QObject {
   JobRunner jobs_;
   QTimer rerun_timer_;
   std::optional<Config> pending_config_;
+  bool edge_job_running_ = false;  // the job running is a detection or a re-run
   std::optional<calib::CalibrationFile> computed_calibration_;
   double last_engine_ms_ = 0;
   QString opened_original_path_;
