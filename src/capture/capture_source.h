@@ -20,6 +20,9 @@ struct VideoMode {
   bool operator==(const VideoMode& o) const { return width == o.width && height == o.height && fps == o.fps; }
 };
 
+// "640x480 at 30 fps", for lists and messages.
+std::string formatVideoMode(const VideoMode& mode);
+
 struct GrabResult {
   bool ok = true;
   std::string error;  // why not, when !ok (e.g. "device unplugged")
@@ -36,6 +39,11 @@ class CaptureSource {
   // Throws Error with a message for the user.
   virtual void open(const std::string& uri) = 0;
   virtual std::vector<VideoMode> videoModes() const = 0;
+  // The mode of the frames from the next start on: one of videoModes(). Throws
+  // Error naming the modes there are when it is not one of them, or when the
+  // backend cannot change it now. A backend with a single mode needs no
+  // override: this one accepts that mode and refuses every other.
+  virtual void setVideoMode(const VideoMode& mode);
   virtual void start() = 0;
   virtual GrabResult grab(RgbdFrame& frame) = 0;
   virtual void stop() = 0;

@@ -420,5 +420,72 @@ TEST(FrameProcessing, RegisteredDepthAtHalfTheColourSize) {
   EXPECT_EQ(countFinite(c), 1u);
 }
 
+TEST(VideoModes, SimulatorChangesItsSizeAndKeepsItsFieldOfView) {
+  SimParams p;
+  p.width = 64;
+  p.height = 48;
+  p.focal_px = 52.5;
+  SimSource s(p);
+  s.open("box");
+  const auto modes = s.videoModes();
+  ASSERT_GE(modes.size(), 2u);
+  EXPECT_EQ(modes.front(), (VideoMode{64, 48, 30})) << "the configured size first";
+  s.setVideoMode(VideoMode{320, 240, 30});
+  s.start();
+  RgbdFrame f;
+  ASSERT_TRUE(s.grab(f).ok);
+  EXPECT_EQ(f.depth_intrinsics.width, 320);
+  EXPECT_EQ(f.depth_intrinsics.height, 240);
+  EXPECT_DOUBLE_EQ(f.depth_intrinsics.fx, 52.5 * 5) << "a configured focal length scales with the width";
+  try {
+    s.setVideoMode(VideoMode{1000, 10, 30});
+    FAIL() << "a size the simulator does not offer was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no video mode 1000x10 at 30 fps"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("640x480 at 30 fps"), std::string::npos) << "names the modes there are";
+  }
+}
+
+TEST(VideoModes, OneModeBackendsTakeOnlyTheirOwn) {
+  const std::string dir = ::testing::TempDir() + "/seamline-mode-recording";
+  {
+    SimParams p;
+    p.width = 32;
+    p.height = 24;
+    SimSource s(p);
+    s.open("box");
+    s.start();
+    Recorder rec(dir);
+    RgbdFrame f;
+    ASSERT_TRUE(s.grab(f).ok);
+    rec.write(f);
+  }
+  PlaybackSource play(dir);
+  play.open("");
+  EXPECT_NO_THROW(play.setVideoMode(VideoMode{32, 24, 30}));
+  EXPECT_THROW(play.setVideoMode(VideoMode{64, 48, 30}), Error);
+}
+
+TEST(VideoModes, OpenNI2DummyDeviceOffersItsModeAndRefusesOthers) {
+  OpenNI2Source s;
+  EXPECT_THROW(s.setVideoMode(VideoMode{320, 240, 30}), Error) << "not open yet";
+  s.open("Dummy");
+  const auto modes = s.videoModes();
+  ASSERT_EQ(modes.size(), 1u) << "Debian's Dummy driver has one depth mode";
+  EXPECT_EQ(modes.front(), (VideoMode{320, 240, 30}));
+  EXPECT_NO_THROW(s.setVideoMode(modes.front()));
+  try {
+    s.setVideoMode(VideoMode{640, 480, 30});
+    FAIL() << "a mode the device does not have was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("320x240 at 30 fps"), std::string::npos) << e.what();
+  }
+  s.start();
+  RgbdFrame f;
+  ASSERT_TRUE(s.grab(f).ok);
+  EXPECT_EQ(f.depth_intrinsics.width, 320);
+  EXPECT_THROW(s.setVideoMode(modes.front()), Error) << "the streams run: too late";
+}
+
 }  // namespace
 }  // namespace seamline

@@ -38,6 +38,10 @@ Intrinsics intrinsicsOf(openni::VideoStream& s) {
   return k;
 }
 
+bool isMetricDepth(openni::PixelFormat f) {
+  return f == openni::PIXEL_FORMAT_DEPTH_1_MM || f == openni::PIXEL_FORMAT_DEPTH_100_UM;
+}
+
 }  // namespace
 
 struct OpenNI2Source::Impl {
@@ -110,10 +114,50 @@ std::vector<VideoMode> OpenNI2Source::videoModes() const {
   const openni::SensorInfo& info = impl_->depth.getSensorInfo();
   const auto& modes = info.getSupportedVideoModes();
   for (int i = 0; i < modes.getSize(); ++i) {
+    if (!isMetricDepth(modes[i].getPixelFormat())) continue;  // grab() reads millimetres or 100 um only
     const VideoMode m{modes[i].getResolutionX(), modes[i].getResolutionY(), modes[i].getFps()};
     if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
   }
   return out;
+}
+
+void OpenNI2Source::setVideoMode(const VideoMode& mode) {
+  if (!impl_->open) throw Error("open an OpenNI2 device before choosing its video mode");
+  if (impl_->streaming)
+    throw Error("the OpenNI2 streams already run: the video mode is chosen before the first start "
+                "(restarting a stream crashes Debian's OpenNI2)");
+  const auto& modes = impl_->depth.getSensorInfo().getSupportedVideoModes();
+  int pick = -1;
+  for (int i = 0; i < modes.getSize(); ++i) {
+    if (!isMetricDepth(modes[i].getPixelFormat()) || modes[i].getResolutionX() != mode.width ||
+        modes[i].getResolutionY() != mode.height || modes[i].getFps() != mode.fps)
+      continue;
+    // Millimetres where the device has both: the unit every other backend uses.
+    if (pick < 0 || modes[i].getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_1_MM) pick = i;
+  }
+  if (pick < 0) CaptureSource::setVideoMode(mode);  // throws, naming the modes there are
+  // The mode the stream already has is not set again: Debian's Dummy driver
+  // refuses every setProperty, also of its one mode.
+  const openni::VideoMode current = impl_->depth.getVideoMode();
+  const bool same = current.getResolutionX() == mode.width && current.getResolutionY() == mode.height &&
+                    current.getFps() == mode.fps && isMetricDepth(current.getPixelFormat());
+  if (!same && impl_->depth.setVideoMode(modes[pick]) != openni::STATUS_OK)
+    throw Error("the OpenNI2 device refused the depth mode " + formatVideoMode(mode) + ": " +
+                openni::OpenNI::getExtendedError());
+  if (!impl_->hasColor) return;
+  // Colour of the same size and rate where there is one; otherwise it keeps its
+  // own mode (registration and alignment map depth into it either way).
+  const auto& colorModes = impl_->color.getSensorInfo().getSupportedVideoModes();
+  const openni::VideoMode currentColor = impl_->color.getVideoMode();
+  if (currentColor.getResolutionX() == mode.width && currentColor.getResolutionY() == mode.height &&
+      currentColor.getFps() == mode.fps && currentColor.getPixelFormat() == openni::PIXEL_FORMAT_RGB888)
+    return;
+  for (int i = 0; i < colorModes.getSize(); ++i)
+    if (colorModes[i].getPixelFormat() == openni::PIXEL_FORMAT_RGB888 && colorModes[i].getResolutionX() == mode.width &&
+        colorModes[i].getResolutionY() == mode.height && colorModes[i].getFps() == mode.fps) {
+      impl_->color.setVideoMode(colorModes[i]);
+      break;
+    }
 }
 
 void OpenNI2Source::start() {

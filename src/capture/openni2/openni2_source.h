@@ -17,6 +17,8 @@ class OpenNI2Source : public CaptureSource {
   std::vector<DeviceInfo> listDevices() override;
   void open(const std::string& uri) override;  // "" = the first device; "Dummy" = no hardware
   std::vector<VideoMode> videoModes() const override;
+  // Before the first start only: the driver's streams start once per source (see stop()).
+  void setVideoMode(const VideoMode& mode) override;
   void start() override;
   GrabResult grab(RgbdFrame& frame) override;
   void stop() override;

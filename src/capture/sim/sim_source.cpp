@@ -1,5 +1,6 @@
 #include "capture/sim/sim_source.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
@@ -23,7 +24,22 @@ void SimSource::open(const std::string& uri) {
   frame_ = 0;
 }
 
-std::vector<VideoMode> SimSource::videoModes() const { return {{params_.width, params_.height, 30}}; }
+std::vector<VideoMode> SimSource::videoModes() const {
+  std::vector<VideoMode> out{{params_.width, params_.height, 30}};
+  for (const VideoMode& m : {VideoMode{320, 240, 30}, VideoMode{640, 480, 30}, VideoMode{848, 480, 30}, VideoMode{1280, 720, 30}})
+    if (!(m == out.front())) out.push_back(m);
+  return out;
+}
+
+void SimSource::setVideoMode(const VideoMode& mode) {
+  const std::vector<VideoMode> modes = videoModes();
+  if (std::find(modes.begin(), modes.end(), mode) == modes.end()) CaptureSource::setVideoMode(mode);  // throws
+  // The same horizontal field of view at the new width: a configured focal length
+  // scales with it (0, the sensor's own, does so by itself).
+  if (params_.focal_px > 0) params_.focal_px *= double(mode.width) / params_.width;
+  params_.width = mode.width;
+  params_.height = mode.height;
+}
 
 GrabResult SimSource::grab(RgbdFrame& f) {
   if (scene_.empty()) return {false, "the simulated sensor is not open"};

@@ -12,7 +12,9 @@ class SimSource : public CaptureSource {
   std::string backend() const override { return "sim"; }
   std::vector<DeviceInfo> listDevices() override;
   void open(const std::string& uri) override;
+  // The configured size and the usual sensor sizes (320x240 to 1280x720), 30 fps.
   std::vector<VideoMode> videoModes() const override;
+  void setVideoMode(const VideoMode& mode) override;
   void start() override { running_ = true; }
   GrabResult grab(RgbdFrame& frame) override;
   void stop() override { running_ = false; }
