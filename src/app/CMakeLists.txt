@@ -12,6 +12,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 add_library(seamline_app STATIC
   app_options.cpp
   autosave.cpp
+  capture_feed.cpp
   jobs.cpp
   main_window.cpp
   session.cpp
@@ -21,6 +22,7 @@ add_library(seamline_app STATIC
   commands/line_edit_command.cpp
   commands/replace_detection_command.cpp
   commands/set_kept_command.cpp
+  dialogs/capture_dialog.cpp
   dialogs/export_dialog.cpp
   panels/inspector_panel.cpp
   panels/lines_model.cpp
@@ -57,7 +59,7 @@ target_include_directories(seamline_app SYSTEM PUBLIC ${VTK_INCLUDE_DIRS})
 # The forms' generated headers, for the tests that drive the window's actions.
 target_include_directories(seamline_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/seamline_app_autogen/include)
 target_link_libraries(seamline_app
-  PUBLIC seamline_edit seamline_edges seamline_calib seamline_core Qt5::Widgets ${VTK_LIBRARIES}
+  PUBLIC seamline_edit seamline_edges seamline_calib seamline_capture seamline_core Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE seamline_warnings nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS seamline_app MODULES ${VTK_LIBRARIES})
 

@@ -19,6 +19,7 @@
 #include <QUndoView>
 
 #include "app/autosave.h"
+#include "app/dialogs/capture_dialog.h"
 #include "app/dialogs/export_dialog.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/lines_panel.h"
@@ -191,6 +192,24 @@ void MainWindow::connectActions() {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QDialog::accepted, this, [this, dialog] { workbench_->exportLines(dialog->request()); });
     dialog->open();
+  });
+  // File > Capture...: one non-modal dialog, kept while the window lives. A
+  // grabbed cloud opens through Workbench::openClouds behind the unsaved guard.
+  auto* capture = new QAction(QIcon(":/icons/capture.svg"), tr("&Capture..."), this);
+  capture->setObjectName("actionCapture");
+  capture->setShortcut(QKeySequence("Ctrl+G"));
+  capture->setToolTip(tr("Capture a cloud from a sensor, the simulator or a recording (live preview, grab, record)"));
+  ui_->menuFile->insertAction(ui_->menuRecent->menuAction(), capture);
+  ui_->toolbar->insertAction(ui_->actionSaveSession, capture);
+  connect(capture, &QAction::triggered, this, [this] {
+    auto* dialog = findChild<CaptureDialog*>();
+    if (!dialog) {
+      dialog = new CaptureDialog(workbench_.get(), [this] { return maybeSave(); }, this);
+      connect(dialog, &CaptureDialog::logMessage, log_, &LogPanel::append);
+    }
+    dialog->show();
+    dialog->raise();
+    dialog->activateWindow();
   });
   connect(ui_->actionLoadCalibration, &QAction::triggered, this, [this] {
     const QString file = QFileDialog::getOpenFileName(this, tr("Load calibration"), QString(),

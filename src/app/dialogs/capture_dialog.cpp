@@ -1,0 +1,664 @@
+#include "app/dialogs/capture_dialog.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHideEvent>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPixmap>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QVBoxLayout>
+
+#include "app/view/scene_view.h"
+#include "capture/frame_processing.h"
+#include "core/cloud_io.h"
+#include "core/errors.h"
+#include "core/progress.h"
+#include "ui_capture_dialog.h"
+
+namespace seamline::app {
+
+namespace {
+
+// About this many points in the 3D preview: Mesa's software renderer draws them
+// at the sensor's rate in a view of this size (the frame's cloud has 300 k).
+constexpr std::size_t kPreviewPoints = 30000;
+constexpr int kMaxPlaybackFolders = 8;
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+QString framesText(std::uint64_t n) {
+  return n == 1 ? QObject::tr("1 frame") : QObject::tr("%1 frames").arg(n);
+}
+
+QString backendLabel(const QString& backend) {
+  if (backend == "openni2") return QObject::tr("OpenNI2 (Kinect, Xtion)");
+  if (backend == "realsense") return QObject::tr("RealSense D400");
+  if (backend == "freenect") return QObject::tr("Kinect v1 (libfreenect)");
+  if (backend == "sim") return QObject::tr("Simulated sensor");
+  if (backend == "playback") return QObject::tr("Recording (playback)");
+  return backend;  // a backend this dialog does not know by name yet works all the same
+}
+
+QString defaultCaptureFolder() {
+  QString base = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  if (base.isEmpty()) base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  return QDir(base).filePath("Seamline captures");
+}
+
+void putImage(QLabel* label, const QImage& image, const QString& none) {
+  if (image.isNull()) {
+    label->setPixmap(QPixmap());
+    label->setText(none);
+    return;
+  }
+  // Whole pixels when the label is at least twice the image: a depth map
+  // smoothed by interpolation would show depths that were not measured.
+  const QSize room = label->contentsRect().size();
+  const bool blocky = room.width() >= 2 * image.width() && room.height() >= 2 * image.height();
+  label->setPixmap(QPixmap::fromImage(
+      image.scaled(room, Qt::KeepAspectRatio, blocky ? Qt::FastTransformation : Qt::SmoothTransformation)));
+}
+
+}  // namespace
+
+CaptureDialog::CaptureDialog(Workbench* workbench, std::function<bool()> confirmReplace, QWidget* parent)
+    : QDialog(parent),
+      ui_(std::make_unique<Ui::CaptureDialog>()),
+      workbench_(workbench),
+      confirm_replace_(std::move(confirmReplace)) {
+  ui_->setupUi(this);
+  setObjectName("captureDialog");
+  setModal(false);
+  setSizeGripEnabled(true);
+  // The images follow the label, never the other way round (a pixmap would grow
+  // its label, and the next frame's pixmap with it).
+  for (QLabel* l : {ui_->colorImage, ui_->depthImage}) l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+  view_ = new SceneView(&preview_session_, ui_->cloudHolder);
+  auto* holder = new QVBoxLayout(ui_->cloudHolder);
+  holder->setContentsMargins(0, 0, 0, 0);
+  holder->addWidget(view_);
+
+  ui_->merge->addItem(tr("Temporal median"), "median");
+  ui_->merge->addItem(tr("Concatenation"), "concat");
+  QSettings settings;
+  ui_->frames->setValue(settings.value("capture/frames", 5).toInt());
+  ui_->merge->setCurrentIndex(std::max(0, ui_->merge->findData(settings.value("capture/merge", "median"))));
+  ui_->clip->setValue(settings.value("capture/clip", 0.0).toDouble());
+  ui_->captureFolder->setText(settings.value("capture/folder", defaultCaptureFolder()).toString());
+  ui_->recordFolder->setText(suggestRecordingFolder());
+
+  connect(ui_->backend, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &CaptureDialog::backendChanged);
+  connect(ui_->device, &QComboBox::editTextChanged, this, &CaptureDialog::deviceEdited);
+  connect(ui_->refresh, &QToolButton::clicked, this, &CaptureDialog::refreshDevices);
+  connect(ui_->browsePlayback, &QPushButton::clicked, this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Recording to play back"), device());
+    if (!folder.isEmpty()) setDevice(folder);
+  });
+  connect(ui_->resolution, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &CaptureDialog::resolutionChanged);
+  connect(ui_->clip, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double clip) {
+    QSettings().setValue("capture/clip", clip);
+    if (feed_) feed_->setCloudOptions(cloudOptions());
+  });
+  connect(ui_->startButton, &QPushButton::clicked, this, &CaptureDialog::start);
+  connect(ui_->stopButton, &QPushButton::clicked, this, &CaptureDialog::stop);
+  connect(ui_->frames, QOverload<int>::of(&QSpinBox::valueChanged), this, [this](int n) {
+    QSettings().setValue("capture/frames", n);
+    updateButtons();
+  });
+  connect(ui_->merge, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this] { QSettings().setValue("capture/merge", ui_->merge->currentData()); });
+  connect(ui_->captureFolder, &QLineEdit::editingFinished, this,
+          [this] { QSettings().setValue("capture/folder", ui_->captureFolder->text().trimmed()); });
+  connect(ui_->browseCapture, &QToolButton::clicked, this, [this] {
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Folder for grabbed clouds"), ui_->captureFolder->text());
+    if (folder.isEmpty()) return;
+    ui_->captureFolder->setText(folder);
+    QSettings().setValue("capture/folder", folder);
+  });
+  connect(ui_->browseRecord, &QToolButton::clicked, this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("A new or empty folder for the recording"),
+                                                             QFileInfo(ui_->recordFolder->text()).absolutePath());
+    if (!folder.isEmpty()) ui_->recordFolder->setText(folder);
+  });
+  connect(ui_->grabButton, &QPushButton::clicked, this, &CaptureDialog::grab);
+  connect(ui_->recordButton, &QPushButton::clicked, this, &CaptureDialog::toggleRecording);
+  connect(ui_->buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+
+  rate_timer_.setInterval(1000);
+  connect(&rate_timer_, &QTimer::timeout, this, &CaptureDialog::updateRate);
+  // A device typed by hand is opened once the typing pauses, not at every key.
+  prepare_timer_.setSingleShot(true);
+  prepare_timer_.setInterval(400);
+  connect(&prepare_timer_, &QTimer::timeout, this, &CaptureDialog::prepareSource);
+
+  populateBackends();
+  updateButtons();
+}
+
+CaptureDialog::~CaptureDialog() {
+  // The feed first (its worker calls into this dialog), then the view, which
+  // observes the preview's session: a member, gone before the child widgets.
+  feed_.reset();
+  prepared_.reset();
+  delete view_;
+  view_ = nullptr;
+}
+
+QString CaptureDialog::message() const { return ui_->message->text(); }
+QString CaptureDialog::backend() const { return ui_->backend->currentData().toString(); }
+QString CaptureDialog::device() const { return ui_->device->currentText().trimmed(); }
+
+void CaptureDialog::setBackend(const QString& backend) {
+  const int i = ui_->backend->findData(backend);
+  if (i >= 0) ui_->backend->setCurrentIndex(i);
+}
+
+void CaptureDialog::setDevice(const QString& device) { ui_->device->setEditText(device); }
+
+void CaptureDialog::populateBackends() {
+  {
+    QSignalBlocker block(ui_->backend);
+    ui_->backend->clear();
+    for (const auto& b : capture::availableBackends()) ui_->backend->addItem(backendLabel(qs(b)), qs(b));
+    const int remembered = ui_->backend->findData(QSettings().value("capture/backend", "sim"));
+    ui_->backend->setCurrentIndex(std::max(0, remembered));
+  }
+  backendChanged();
+}
+
+void CaptureDialog::backendChanged() {
+  dropFeed();
+  releaseSource();
+  const QString b = backend();
+  QSettings().setValue("capture/backend", b);
+  const bool playback = b == "playback";
+  ui_->browsePlayback->setVisible(playback);
+  ui_->deviceLabel->setText(playback ? tr("Folder") : b == "sim" ? tr("Scene") : tr("Device"));
+  ui_->device->lineEdit()->setPlaceholderText(playback        ? tr("a recording folder")
+                                              : b == "openni2" ? tr("empty: the first; Dummy: the test device")
+                                                               : QString());
+  refreshDevices();
+}
+
+void CaptureDialog::refreshDevices() {
+  dropFeed();
+  releaseSource();
+  showMessage(QString(), false);
+  const QString b = backend();
+  const QString remembered = QSettings().value("capture/device/" + b).toString();
+  {
+    QSignalBlocker block(ui_->device);
+    ui_->device->clear();
+    if (b == "playback") {
+      ui_->device->addItems(QSettings().value("capture/playbackFolders").toStringList());
+    } else {
+      try {
+        auto source = capture::makeCaptureSource(b.toStdString(), captureOptions());
+        for (const auto& d : source->listDevices()) {
+          ui_->device->addItem(qs(d.uri));
+          ui_->device->setItemData(ui_->device->count() - 1, qs(d.name), Qt::ToolTipRole);
+        }
+      } catch (const Error& e) {
+        reportError(tr("Cannot list the devices of %1: %2").arg(backendLabel(b), qs(e.what())));
+      }
+    }
+    const int i = ui_->device->findText(remembered);
+    if (i >= 0)
+      ui_->device->setCurrentIndex(i);
+    else if (!remembered.isEmpty())
+      ui_->device->setEditText(remembered);
+    else if (ui_->device->count() > 0)
+      ui_->device->setCurrentIndex(0);
+  }
+  deviceEdited();
+  prepareSource();
+}
+
+void CaptureDialog::deviceEdited() {
+  // Another device: what runs or is open belongs to the old one.
+  dropFeed();
+  releaseSource();
+  const int i = ui_->device->findText(device());
+  ui_->deviceName->setText(i >= 0 ? ui_->device->itemData(i, Qt::ToolTipRole).toString() : QString());
+  prepare_timer_.start();
+  updateButtons();
+}
+
+void CaptureDialog::prepareSource() {
+  prepare_timer_.stop();
+  releaseSource();
+  const QString b = backend(), d = device();
+  const capture::VideoMode previous = chosenMode();
+  QSignalBlocker block(ui_->resolution);
+  ui_->resolution->clear();
+  ui_->resolution->setEnabled(false);
+  if (b == "openni2" && d.isEmpty() && ui_->device->count() == 0) {
+    reportError(tr("No OpenNI2 device is connected: plug one in and press Refresh, or type Dummy for OpenNI2's "
+                   "test device."));
+    updateButtons();
+    return;
+  }
+  if (b == "playback" && d.isEmpty()) {
+    showMessage(tr("Choose a recording folder (one that seamline-cli capture --record or Record wrote)."), false);
+    updateButtons();
+    return;
+  }
+  try {
+    auto source = capture::makeCaptureSource(b.toStdString(), captureOptions());
+    source->open(d.toStdString());
+    const std::vector<capture::VideoMode> modes = source->videoModes();
+    int pick = 0;
+    for (const auto& m : modes) {
+      if (m == previous) pick = ui_->resolution->count();
+      ui_->resolution->addItem(qs(capture::formatVideoMode(m)), QVariantList{m.width, m.height, m.fps});
+    }
+    ui_->resolution->setCurrentIndex(pick);
+    ui_->resolution->setEnabled(modes.size() > 1);
+    prepared_ = std::move(source);
+    QSettings settings;
+    settings.setValue("capture/device/" + b, d);
+    if (b == "playback") {
+      QStringList folders = settings.value("capture/playbackFolders").toStringList();
+      folders.removeAll(d);
+      folders.prepend(d);
+      while (folders.size() > kMaxPlaybackFolders) folders.removeLast();
+      settings.setValue("capture/playbackFolders", folders);
+    }
+    if (message_is_error_) showMessage(QString(), false);
+  } catch (const Error& e) {
+    reportError(tr("%1 did not open: %2").arg(d.isEmpty() ? backendLabel(b) : "'" + d + "'", qs(e.what())));
+  }
+  updateButtons();
+}
+
+void CaptureDialog::resolutionChanged() {
+  // The mode is set on a source before its first start (OpenNI2 cannot restart
+  // its streams): a running preview starts again on a fresh source.
+  if (!feed_) return;
+  const bool wasRunning = feed_->running();
+  dropFeed();
+  prepareSource();
+  if (wasRunning) start();
+}
+
+capture::CaptureOptions CaptureDialog::captureOptions() const {
+  capture::CaptureOptions o;
+  if (workbench_) o.sim = workbench_->session()->config().sim;  // the sim: section of the session's configuration
+  if (backend() == "playback") o.input = device().toStdString();
+  return o;
+}
+
+capture::CloudOptions CaptureDialog::cloudOptions() const {
+  capture::CloudOptions o;
+  o.clip_distance = ui_->clip->value();
+  return o;
+}
+
+capture::VideoMode CaptureDialog::chosenMode() const {
+  const QVariantList m = ui_->resolution->currentData().toList();
+  if (m.size() != 3) return {};
+  return capture::VideoMode{m[0].toInt(), m[1].toInt(), m[2].toInt()};
+}
+
+bool CaptureDialog::ensureFeed() {
+  if (feed_ && !feed_->finished()) return true;
+  // After a failure or the end of a recording the source is opened again: that
+  // is how a replugged device, or a recording from its start, comes back.
+  dropFeed();
+  if (!prepared_) prepareSource();
+  if (!prepared_) return false;
+  const capture::VideoMode mode = chosenMode();
+  try {
+    if (mode.width > 0) prepared_->setVideoMode(mode);
+  } catch (const Error& e) {
+    reportError(qs(e.what()));
+    releaseSource();
+    return false;
+  }
+  feed_ = std::make_unique<CaptureFeed>(std::move(prepared_), mode.fps > 0 ? mode.fps : 30);
+  feed_->setCloudOptions(cloudOptions());
+  feed_->setPreviewPoints(kPreviewPoints);
+  connect(feed_.get(), &CaptureFeed::previewReady, this, &CaptureDialog::showPreview);
+  connect(feed_.get(), &CaptureFeed::grabbed, this, &CaptureDialog::grabbed);
+  connect(feed_.get(), &CaptureFeed::failed, this, &CaptureDialog::feedFailed);
+  connect(feed_.get(), &CaptureFeed::ended, this, &CaptureDialog::feedEnded);
+  preview_camera_set_ = false;  // a new source: the preview starts from its viewpoint
+  last_shown_ = last_source_ = 0;
+  return true;
+}
+
+void CaptureDialog::start() {
+  if (feed_ && feed_->running()) return;
+  if (message_is_error_) showMessage(QString(), false);
+  if (!ensureFeed()) return;
+  feed_->start();
+  clock_.start();
+  last_rate_ms_ = 0;
+  last_shown_ = feed_->shownFrames();
+  last_source_ = feed_->sourceFrames();
+  rate_timer_.start();
+  ui_->rate->setText(tr("Starting..."));
+  updateButtons();
+}
+
+void CaptureDialog::stop() {
+  if (!feed_) return;
+  finishRecording(tr("the preview was stopped"));
+  if (grab_frames_ > 0) {
+    feed_->cancelGrab();
+    grab_frames_ = 0;
+    showMessage(tr("The grab was cancelled."), false);
+  }
+  feed_->stop();
+  rate_timer_.stop();
+  preview_fps_ = source_fps_ = 0;
+  ui_->rate->setText(tr("Stopped after %1").arg(framesText(feed_->sourceFrames())));
+  updateButtons();
+}
+
+void CaptureDialog::grab() {
+  if (jobs_.busy() || grab_frames_ > 0) return;
+  const int n = ui_->frames->value();
+  if (!ensureFeed()) return;
+  // Asked before a new source starts, so that its first frames are the grab's.
+  feed_->grab(n);
+  grab_frames_ = n;
+  showMessage(tr("Grabbing %1...").arg(framesText(n)), false);
+  if (!feed_->running()) start();
+  updateButtons();
+}
+
+void CaptureDialog::grabbed() {
+  if (!feed_) return;
+  std::vector<capture::RgbdFrame> frames = feed_->takeGrabbed();
+  const int asked = grab_frames_;
+  grab_frames_ = 0;
+  if (frames.empty()) {
+    updateButtons();
+    return;
+  }
+  QString error;
+  const QString path = nextCapturePath(&error);
+  if (path.isEmpty()) {
+    reportError(error);
+    emit grabFinished(false, QString());
+    updateButtons();
+    return;
+  }
+  const capture::MergeMode mode = capture::parseMergeMode(ui_->merge->currentData().toString().toStdString());
+  const capture::CloudOptions options = cloudOptions();
+  const int count = static_cast<int>(frames.size());
+  const QString how = ui_->merge->currentText().toLower();
+  auto input = std::make_shared<std::vector<capture::RgbdFrame>>(std::move(frames));
+  auto valid = std::make_shared<std::size_t>(0);
+  showMessage(tr("Merging %1...").arg(framesText(count)), false);
+  jobs_.start(
+      tr("Merge the grabbed frames"),
+      [input, mode, options, path, valid](Progress& progress) {
+        const PointCloud cloud = capture::mergeFrames(*input, mode, options);
+        *valid = countFinite(cloud);
+        if (*valid == 0)
+          throw Error(std::string("the grabbed frames have no valid depth") +
+                      (options.clip_distance > 0 ? " nearer than the clipping distance" : ""));
+        progress.throwIfCancelled();
+        saveCloudPcd(cloud, path.toStdString());  // atomically: a failed write leaves no half file
+      },
+      [this, path, count, asked, how, valid](const JobOutcome& outcome) {
+        updateButtons();
+        if (!outcome.ok()) {
+          reportError(tr("The grab was not saved: %1").arg(outcome.error));
+          emit grabFinished(false, QString());
+          return;
+        }
+        QString summary =
+            tr("%1 merged by %2: %3 valid points, saved as %4").arg(framesText(count), how).arg(*valid).arg(path);
+        if (count < asked) summary += tr(" (the recording ended after %1 of %2)").arg(count).arg(framesText(asked));
+        emit logMessage(LogLevel::Info, tr("Capture: %1").arg(summary));
+        openInSession(path, summary);
+      });
+  updateButtons();
+}
+
+void CaptureDialog::openInSession(const QString& path, const QString& summary) {
+  if (!workbench_) return;
+  // The window's guard, as File > Open asks it: a changed session is saved,
+  // discarded or kept (and then the file waits in its folder).
+  if (confirm_replace_ && !confirm_replace_()) {
+    showMessage(tr("%1. Not opened: the session was kept (File > Open cloud opens the file later).").arg(summary), false);
+    emit grabFinished(false, path);
+    return;
+  }
+  auto once = std::make_shared<QMetaObject::Connection>();
+  *once = connect(workbench_, &Workbench::cloudsOpened, this, [this, once, path, summary](bool ok) {
+    disconnect(*once);
+    if (ok)
+      showMessage(tr("%1, and opened in the session.").arg(summary), false);
+    else
+      showMessage(tr("%1, but opening it failed (see the log).").arg(summary), true);
+    emit grabFinished(ok, path);
+  });
+  workbench_->openClouds({path});
+}
+
+QString CaptureDialog::nextCapturePath(QString* error) const {
+  const QString folder = ui_->captureFolder->text().trimmed();
+  if (folder.isEmpty()) {
+    *error = tr("Choose a folder for the grabbed clouds.");
+    return {};
+  }
+  if (!QDir().mkpath(folder)) {
+    *error = tr("Cannot create the folder '%1' for the grabbed clouds.").arg(folder);
+    return {};
+  }
+  QSettings().setValue("capture/folder", folder);
+  QString name = backend() == "playback" ? QFileInfo(device()).fileName() : device();
+  name.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "_");
+  name = name.left(32);
+  if (name.isEmpty()) name = "device";
+  const QString base = QString("%1-%2-%3").arg(backend(), name, QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
+  QString path = QDir(folder).filePath(base + ".pcd");
+  for (int i = 2; QFileInfo::exists(path); ++i) path = QDir(folder).filePath(QString("%1-%2.pcd").arg(base).arg(i));
+  return path;
+}
+
+QString CaptureDialog::suggestRecordingFolder() const {
+  const QString parent = ui_->captureFolder->text().trimmed().isEmpty() ? defaultCaptureFolder()
+                                                                       : ui_->captureFolder->text().trimmed();
+  const QString base = QDir(parent).filePath("recording-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
+  QString path = base;
+  for (int i = 2; QFileInfo::exists(path); ++i) path = QString("%1-%2").arg(base).arg(i);
+  return path;
+}
+
+void CaptureDialog::toggleRecording() {
+  if (feed_ && feed_->recording()) {
+    finishRecording(QString());
+    return;
+  }
+  const QString folder = ui_->recordFolder->text().trimmed();
+  if (folder.isEmpty()) {
+    reportError(tr("Choose a folder for the recording."));
+    return;
+  }
+  // A folder with files: an old recording is replaced only when confirmed; any
+  // other files are never touched (the feed refuses them with its message).
+  bool replace = false;
+  const QDir dir(QDir::cleanPath(folder));
+  if (dir.exists() && !dir.isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden) &&
+      CaptureFeed::holdsRecording(folder)) {
+    QMessageBox box(QMessageBox::Question, tr("Replace the recording?"),
+                    tr("The folder %1 already holds a recording. Replace it with the new one? (The old one "
+                       "stays until the new recording is stopped and put in its place.)")
+                        .arg(QDir::toNativeSeparators(folder)),
+                    QMessageBox::Yes | QMessageBox::Cancel, this);
+    box.setObjectName("replaceRecordingBox");
+    box.setDefaultButton(QMessageBox::Cancel);
+    if (box.exec() != QMessageBox::Yes) {
+      showMessage(tr("Not recording: the recording in %1 was kept.").arg(folder), false);
+      return;
+    }
+    replace = true;
+  }
+  if (!ensureFeed()) return;
+  QDir().mkpath(QFileInfo(QDir::cleanPath(folder)).absolutePath());  // a new folder needs its parent
+  try {
+    feed_->startRecording(folder, replace);
+  } catch (const Error& e) {
+    reportError(tr("Not recording: %1").arg(qs(e.what())));
+    return;
+  }
+  record_folder_ = folder;
+  ui_->recordStatus->setText(tr("Recording into %1").arg(folder));
+  if (!feed_->running()) start();
+  updateButtons();
+}
+
+void CaptureDialog::finishRecording(const QString& why) {
+  if (!feed_ || !feed_->recording()) return;
+  try {
+    const std::size_t n = feed_->stopRecording();
+    QString text = n ? tr("Recorded %1 into %2").arg(framesText(n), record_folder_) : tr("Nothing was recorded");
+    if (!why.isEmpty()) text += tr(" (%1)").arg(why);
+    ui_->recordStatus->setText(text);
+    emit logMessage(LogLevel::Info, tr("Capture: %1").arg(text));
+    if (n) ui_->recordFolder->setText(suggestRecordingFolder());
+  } catch (const Error& e) {
+    reportError(tr("The recording could not be put in place: %1").arg(qs(e.what())));
+  }
+  updateButtons();
+}
+
+void CaptureDialog::feedFailed(const QString& message) {
+  rate_timer_.stop();
+  preview_fps_ = source_fps_ = 0;
+  ui_->rate->setText(tr("Stopped"));
+  finishRecording(tr("the source stopped"));
+  grab_frames_ = 0;
+  // In the dialog, once (the worker reports a failure once): no box per frame.
+  reportError(tr("The source stopped: %1. Press Start to open it again, or choose another source.").arg(message));
+  updateButtons();
+}
+
+void CaptureDialog::feedEnded() {
+  rate_timer_.stop();
+  preview_fps_ = source_fps_ = 0;
+  ui_->rate->setText(tr("Stopped"));
+  finishRecording(tr("the recording ended"));
+  showMessage(tr("End of the recording: %1 played. Start plays it again.").arg(framesText(feed_->sourceFrames())), false);
+  updateButtons();
+}
+
+void CaptureDialog::showPreview(const CapturePreview& p) {
+  color_image_ = p.color;
+  depth_image_ = p.depth;
+  showImages();
+  ui_->depthLegend->setText(tr("Depth: red %1 m, blue %2 m; black: no return%3")
+                                .arg(p.near_m, 0, 'f', 3)
+                                .arg(p.far_m, 0, 'f', 3)
+                                .arg(ui_->clip->value() > 0 ? tr("; grey: beyond the clipping distance") : QString()));
+  // The operator's camera stays from frame to frame; the first frame is seen
+  // from the sensor.
+  if (preview_camera_set_) preview_session_.setCamera(view_->cameraState());
+  preview_session_.setClouds({}, p.cloud);
+  preview_camera_set_ = true;
+  // Drawn now, not at the next idle moment: the next preview is made only after
+  // this returns, so the rate shown is the rate drawn.
+  if (view_->isVisible()) view_->renderFull();
+  ui_->cloudInfo->setText(tr("%1 valid points in the frame; the 3D preview draws %2 of them")
+                              .arg(p.valid_points)
+                              .arg(countFinite(*p.cloud)));
+}
+
+void CaptureDialog::showImages() {
+  putImage(ui_->colorImage, color_image_, tr("No colour stream"));
+  putImage(ui_->depthImage, depth_image_, tr("Depth"));
+}
+
+void CaptureDialog::updateRate() {
+  if (!feed_) return;
+  const qint64 now = clock_.elapsed();
+  const qint64 dt = now - last_rate_ms_;
+  if (dt <= 0) return;
+  const std::uint64_t shown = feed_->shownFrames(), source = feed_->sourceFrames();
+  preview_fps_ = double(shown - last_shown_) * 1000.0 / double(dt);
+  source_fps_ = double(source - last_source_) * 1000.0 / double(dt);
+  last_shown_ = shown;
+  last_source_ = source;
+  last_rate_ms_ = now;
+  ui_->rate->setText(tr("Preview %1 fps, source %2 fps (%3, %4 not shown)")
+                         .arg(preview_fps_, 0, 'f', 1)
+                         .arg(source_fps_, 0, 'f', 1)
+                         .arg(framesText(source))
+                         .arg(feed_->droppedFrames()));
+  if (feed_->recording())
+    ui_->recordStatus->setText(tr("Recording into %1: %2").arg(record_folder_, framesText(feed_->recordedFrames())));
+  if (grab_frames_ > 0) showMessage(tr("Grabbing: %1 of %2").arg(feed_->grabProgress()).arg(framesText(grab_frames_)), false);
+}
+
+void CaptureDialog::updateButtons() {
+  const bool running = feed_ && feed_->running();
+  const bool recording = feed_ && feed_->recording();
+  const bool grabbing = jobs_.busy() || grab_frames_ > 0;
+  ui_->startButton->setEnabled(!running);
+  ui_->stopButton->setEnabled(running);
+  ui_->grabButton->setEnabled(!grabbing);
+  ui_->grabButton->setText(tr("Grab %1").arg(framesText(ui_->frames->value())));
+  ui_->recordButton->setText(recording ? tr("Stop recording") : tr("Record"));
+  ui_->recordFolder->setEnabled(!recording);
+  ui_->browseRecord->setEnabled(!recording);
+  // The source stays while frames are being recorded or grabbed from it.
+  for (QWidget* w : {static_cast<QWidget*>(ui_->backend), static_cast<QWidget*>(ui_->device),
+                     static_cast<QWidget*>(ui_->refresh), static_cast<QWidget*>(ui_->browsePlayback)})
+    w->setEnabled(!recording && !grabbing);
+}
+
+void CaptureDialog::dropFeed() {
+  if (!feed_) return;
+  finishRecording(tr("the source was closed"));
+  grab_frames_ = 0;
+  rate_timer_.stop();
+  feed_.reset();  // joins the worker, then closes the device (OpenNI2 waits for its driver there)
+  preview_fps_ = source_fps_ = 0;
+  ui_->rate->setText(tr("Stopped"));
+}
+
+void CaptureDialog::releaseSource() { prepared_.reset(); }
+
+void CaptureDialog::showMessage(const QString& text, bool error) {
+  message_is_error_ = error && !text.isEmpty();
+  ui_->message->setText(text);
+  ui_->message->setStyleSheet(message_is_error_ ? "color: #b3261e;" : "");
+}
+
+void CaptureDialog::reportError(const QString& text) {
+  showMessage(text, true);
+  emit logMessage(LogLevel::Error, tr("Capture: %1").arg(text));
+}
+
+void CaptureDialog::hideEvent(QHideEvent* event) {
+  // Closed: the device is let go (another program, or the next start, may want
+  // it); what was being recorded is kept.
+  if (!event->spontaneous()) {
+    dropFeed();
+    releaseSource();
+  }
+  QDialog::hideEvent(event);
+}
+
+void CaptureDialog::showEvent(QShowEvent* event) {
+  QDialog::showEvent(event);
+  if (!event->spontaneous() && !prepared_ && !feed_) prepareSource();
+}
+
+void CaptureDialog::resizeEvent(QResizeEvent* event) {
+  QDialog::resizeEvent(event);
+  showImages();
+}
+
+}  // namespace seamline::app

@@ -1,0 +1,123 @@
+#pragma once
+// File > Capture: a live sensor (or the simulator, or a recording) in a
+// non-modal dialog. The operator chooses backend, device and video mode, sees
+// the colour and depth images and a decimated 3D preview at the sensor's rate,
+// grabs N frames (temporal median or concatenation) into the session, and
+// records or plays back the raw frames. The engine's work runs off the UI
+// thread: the frames on the capture worker (capture_feed.h), the merge as a job.
+// A grabbed cloud is written as a PCD file and opened through the workbench's
+// own open path, so the unsaved guard, the recent files and sessions treat it
+// like any opened cloud.
+#include <QDialog>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QPointer>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+
+#include "app/capture_feed.h"
+#include "app/jobs.h"
+#include "app/session.h"
+#include "app/workbench.h"
+
+namespace Ui {
+class CaptureDialog;
+}
+
+namespace seamline::app {
+
+class SceneView;
+
+class CaptureDialog : public QDialog {
+  Q_OBJECT
+ public:
+  // `confirmReplace` runs before a grabbed cloud replaces the session (the
+  // window's unsaved-changes guard); when it says no, the session stays and the
+  // file is kept where it was written.
+  CaptureDialog(Workbench* workbench, std::function<bool()> confirmReplace, QWidget* parent = nullptr);
+  ~CaptureDialog() override;
+
+  Ui::CaptureDialog* ui() { return ui_.get(); }
+  SceneView* previewView() { return view_; }
+  // The running (or paused) capture; null when none was started since the
+  // source was last chosen.
+  CaptureFeed* feed() { return feed_.get(); }
+  // The message line: what went wrong, or what was done.
+  QString message() const;
+  bool messageIsError() const { return message_is_error_; }
+  // Frames a second shown in the preview and delivered by the source, over the
+  // last second (0 while stopped).
+  double previewRate() const { return preview_fps_; }
+  double sourceRate() const { return source_fps_; }
+  // The backend and device the next start opens.
+  QString backend() const;
+  QString device() const;
+  void setBackend(const QString& backend);
+  void setDevice(const QString& device);
+
+ signals:
+  void logMessage(seamline::app::LogLevel level, const QString& text);
+  // A grab ended: `path` was written, and opened in the session or not
+  // (the guard said no, or opening failed); empty `path` when the grab failed.
+  void grabFinished(bool opened, const QString& path);
+
+ protected:
+  void hideEvent(QHideEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void populateBackends();
+  void backendChanged();
+  void refreshDevices();
+  void deviceEdited();
+  void prepareSource();
+  void resolutionChanged();
+  void start();
+  void stop();
+  bool ensureFeed();
+  void grab();
+  void grabbed();
+  void openInSession(const QString& path, const QString& summary);
+  void toggleRecording();
+  void finishRecording(const QString& why);
+  void feedFailed(const QString& message);
+  void feedEnded();
+  void showPreview(const CapturePreview& preview);
+  void updateRate();
+  void updateButtons();
+  void dropFeed();
+  void releaseSource();
+  void showMessage(const QString& text, bool error);
+  void reportError(const QString& text);
+  void showImages();
+  QString nextCapturePath(QString* error) const;
+  QString suggestRecordingFolder() const;
+  capture::CaptureOptions captureOptions() const;
+  capture::CloudOptions cloudOptions() const;
+  capture::VideoMode chosenMode() const;
+
+  std::unique_ptr<Ui::CaptureDialog> ui_;
+  QPointer<Workbench> workbench_;
+  std::function<bool()> confirm_replace_;
+  SceneView* view_ = nullptr;
+  Session preview_session_;  // the 3D preview's own document, never the workbench's
+  bool preview_camera_set_ = false;
+  // The source opened for the chosen device (its video modes listed), until a start hands it to a feed.
+  std::unique_ptr<capture::CaptureSource> prepared_;
+  std::unique_ptr<CaptureFeed> feed_;
+  JobRunner jobs_;  // the merge of grabbed frames
+  QTimer rate_timer_, prepare_timer_;
+  QElapsedTimer clock_;  // since the start, for the rates
+  std::uint64_t last_shown_ = 0, last_source_ = 0;
+  qint64 last_rate_ms_ = 0;
+  double preview_fps_ = 0, source_fps_ = 0;
+  QImage color_image_, depth_image_;
+  bool message_is_error_ = false;
+  QString record_folder_;  // the folder being recorded into
+  int grab_frames_ = 0;    // frames asked for by the grab in progress (0: none)
+};
+
+}  // namespace seamline::app
