@@ -71,3 +71,14 @@ set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
 seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots)
+
+# File > Capture: the simulator against its truth, OpenNI2's Dummy device, failing
+# sources, record and play back.
+seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
+  simulatorPreviewAndGrabMatchTheTruth
+  grabIsGuardedByTheUnsavedQuestion
+  openni2DummyDevicePreviews
+  failingSourceIsReportedOnceAndTheDialogRecovers
+  recordAndPlayBack
+  clippingDistanceDropsTheBackground)
+target_link_libraries(test_capture_dialog PRIVATE seamline_capture)
