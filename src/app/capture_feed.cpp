@@ -145,7 +145,9 @@ struct CaptureFeed::Shared {
   std::mutex mutex;  // everything below but the counters and the recorder
   capture::CloudOptions cloud;
   std::size_t preview_points = 30000;
-  bool preview_pending = false;  // a preview waits for the UI thread
+  // Two stages: the UI thread shows one preview while the worker makes the next
+  // into the slot; a frame that finds the slot still full is dropped unmade.
+  bool slot_full = false;  // a finished preview waits for the UI thread
   CapturePreview slot;
   int grab_target = 0;  // > 0 while a grab collects frames
   std::vector<capture::RgbdFrame> grab_frames;
@@ -188,7 +190,7 @@ CaptureFeed::CaptureFeed(std::unique_ptr<capture::CaptureSource> source, int fps
           grabDone = true;
         }
       }
-      pending = shared->preview_pending;
+      pending = shared->slot_full;
       options = shared->cloud;
       points = shared->preview_points;
     }
@@ -201,8 +203,10 @@ CaptureFeed::CaptureFeed(std::unique_ptr<capture::CaptureSource> source, int fps
     {
       std::lock_guard<std::mutex> lock(shared->mutex);
       shared->slot = std::move(p);
-      shared->preview_pending = true;
+      shared->slot_full = true;
     }
+    // One queued call per preview: the slot is emptied (by that call) before
+    // the next preview can be put in it.
     QMetaObject::invokeMethod(this, [this] { deliverPreview(); }, Qt::QueuedConnection);
   };
   // Once, after the worker's loop ended (also from the worker thread).
@@ -334,15 +338,16 @@ void CaptureFeed::deliverPreview() {
   CapturePreview p;
   {
     std::lock_guard<std::mutex> lock(shared_->mutex);
-    if (!shared_->preview_pending) return;
+    if (!shared_->slot_full) return;
     p = std::move(shared_->slot);
     shared_->slot = CapturePreview{};
+    // The worker makes the next preview while this one is drawn; one that is
+    // ready before the drawing ends waits in the slot, and frames after it are
+    // dropped until the UI thread takes it.
+    shared_->slot_full = false;
   }
   ++shared_->shown;
   emit previewReady(p);
-  // Only now: the next frame's preview is made once this one is on screen.
-  std::lock_guard<std::mutex> lock(shared_->mutex);
-  shared_->preview_pending = false;
 }
 
 void CaptureFeed::workerEnded(const QString& message) {

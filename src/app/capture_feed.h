@@ -2,8 +2,9 @@
 // A live capture for the workbench: one open CaptureSource run by a
 // CaptureWorker. The worker thread does the per-frame work (the preview images
 // and the decimated cloud, the frames of a grab, the recording); the UI thread
-// gets previews by queued calls, at most one in flight, so that frames are
-// dropped, never queued up, when the UI is behind. A source that fails, or a
+// gets previews by queued calls: while it draws one, the worker makes the next,
+// and the frames after that one are dropped (never queued up) until the UI
+// thread takes it. A source that fails, or a
 // recording that ends, is reported once.
 #include <QImage>
 #include <QObject>

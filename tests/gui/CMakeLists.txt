@@ -70,7 +70,7 @@ add_test(NAME gui.seamline.screenshot
 set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300)
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
-seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots)
+seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots captureScreenshot)
 
 # File > Capture: the simulator against its truth, OpenNI2's Dummy device, failing
 # sources, record and play back.
@@ -80,5 +80,6 @@ seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   openni2DummyDevicePreviews
   failingSourceIsReportedOnceAndTheDialogRecovers
   recordAndPlayBack
+  previewDropsFramesItCannotShow
   clippingDistanceDropsTheBackground)
 target_link_libraries(test_capture_dialog PRIVATE seamline_capture)

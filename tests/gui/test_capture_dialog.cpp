@@ -351,6 +351,52 @@ class CaptureDialogTest : public QObject {
     QVERIFY(session().cloud()->size() > 3 * 320 * 240 / 2);
   }
 
+  // A 640x480 recording played at 30 fps: what the preview keeps up with on this
+  // machine (printed, not asserted: a loaded machine is slower), and every frame
+  // either shown or counted as dropped, none queued up.
+  void previewDropsFramesItCannotShow() {
+    // Ten simulated frames; recorded once, and nine times over (3 s at 30 fps).
+    const QString folder = tempPath("vga-recording"), longer = tempPath("vga-recording-long");
+    {
+      capture::SimSource s(SimParams{});
+      s.open("corner");
+      s.start();
+      std::vector<capture::RgbdFrame> frames(10);
+      for (auto& f : frames) QVERIFY(s.grab(f).ok);
+      capture::Recorder once(folder.toStdString()), many(longer.toStdString());
+      for (const auto& f : frames) once.write(f);
+      for (int i = 0; i < 9; ++i)
+        for (capture::RgbdFrame f : frames) {
+          f.timestamp_us += i * 333333;
+          many.write(f);
+        }
+    }
+    choose("playback", folder);
+    QVERIFY2(!d().messageIsError(), qPrintable(d().message()));
+    QCOMPARE(ui().resolution->currentText(), QString("640x480 at 30 fps"));
+    for (int round = 0; round < 3; ++round) {  // Start plays it again from its start
+      QTest::mouseClick(ui().startButton, Qt::LeftButton);
+      QVERIFY(QTest::qWaitFor([&] { return d().message().startsWith("End of the recording"); }, 30000));
+      QApplication::processEvents();
+      CaptureFeed* feed = d().feed();
+      QCOMPARE(feed->sourceFrames(), std::uint64_t(10));
+      QCOMPARE(feed->shownFrames() + feed->droppedFrames(), feed->sourceFrames());
+      QVERIFY(feed->shownFrames() > 0);
+    }
+    choose("playback", longer);
+    QTest::mouseClick(ui().startButton, Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return d().previewRate() > 0; }, 10000));
+    QTest::qWait(1050);
+    qInfo("640x480 recording at 30 fps: %s", qPrintable(ui().rate->text()));
+    QVERIFY(QTest::qWaitFor([&] { return d().message().startsWith("End of the recording"); }, 30000));
+    QApplication::processEvents();
+    CaptureFeed* feed = d().feed();
+    QCOMPARE(feed->sourceFrames(), std::uint64_t(90));
+    QCOMPARE(feed->shownFrames() + feed->droppedFrames(), feed->sourceFrames());
+    qInfo("shown %llu, dropped %llu of 90", static_cast<unsigned long long>(feed->shownFrames()),
+          static_cast<unsigned long long>(feed->droppedFrames()));
+  }
+
   // The clipping distance drops the far depths from the preview and the grab.
   void clippingDistanceDropsTheBackground() {
     choose("sim", "tjoint");

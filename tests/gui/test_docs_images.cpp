@@ -3,16 +3,25 @@
 // the pass-through box. The states are checked every run; the images are
 // written to docs/images only with SEAMLINE_DOCS_IMAGES=1.
 #include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
 #include <QDir>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include "app/capture_feed.h"
+#include "app/dialogs/capture_dialog.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/passthrough_panel.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "edit/line_ops.h"
 #include "gui/gui_support.h"
+#include "ui_capture_dialog.h"
 #include "ui_inspector_panel.h"
 #include "ui_passthrough_panel.h"
 
@@ -72,6 +81,56 @@ class DocsImagesTest : public QObject {
     QVERIFY(box.kept->text().startsWith("Kept: "));
     shoot(w, "edit-passthrough");
     s->markSaved();
+  }
+
+  // File > Capture with the simulated Kinect on the T joint: the preview
+  // running after a 5-frame grab went into the session.
+  void captureScreenshot() {
+    MainWindow w;
+    w.resize(1500, 920);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.findChild<QAction*>("actionCapture")->trigger();
+    auto* dialog = w.findChild<CaptureDialog*>();
+    QVERIFY(dialog);
+    QVERIFY(QTest::qWaitForWindowExposed(dialog));
+    dialog->resize(1180, 760);
+    Ui::CaptureDialog& ui = *dialog->ui();
+    ui.captureFolder->setText(testing::tempPath("captures"));
+    dialog->setBackend("sim");
+    dialog->setDevice("tjoint");
+    QTest::qWait(600);
+    QCOMPARE(ui.resolution->currentText(), QString("640x480 at 30 fps"));
+    QTest::mouseClick(ui.startButton, Qt::LeftButton);
+    QVERIFY(dialog->feed());
+    QVERIFY(QTest::qWaitFor([&] { return dialog->previewRate() > 0; }, 30000));
+    QSignalSpy done(dialog, &CaptureDialog::grabFinished);
+    QTest::mouseClick(ui.grabButton, Qt::LeftButton);
+    QVERIFY(done.wait(60000));
+    testing::waitIdle(w);
+    QVERIFY(done.front().at(0).toBool());
+    QVERIFY(w.workbench()->session()->hasCloud());
+    QTest::qWait(2500);  // two rate updates after the grab: the steady rate
+    // The path of the grabbed file is the test's temporary folder: a plain one in the picture.
+    const QString shown = dialog->message();
+    QVERIFY(shown.contains("opened in the session"));
+    ui.grabButton->setFocus();
+    ui.captureFolder->setText("/home/operator/Documents/Seamline captures");
+    ui.message->setText(shown.left(shown.indexOf(", saved as ")) +
+                        ", saved as /home/operator/Documents/Seamline captures/sim-tjoint-20261214-221500.pcd, and opened "
+                        "in the session.");
+    ui.recordFolder->setText("/home/operator/Documents/Seamline captures/recording-20261214-221500");
+    ui.captureFolder->setCursorPosition(0);
+    ui.recordFolder->setCursorPosition(0);
+    QApplication::processEvents();
+    QVERIFY(ui.rate->text().startsWith("Preview "));
+    const QImage image = dialog->grab().toImage();
+    QVERIFY(!image.isNull());
+    if (qEnvironmentVariableIsSet("SEAMLINE_DOCS_IMAGES"))
+      QVERIFY(image.save(QDir(SEAMLINE_SOURCE_DIR).filePath("docs/images/capture-dialog.png")));
+    else
+      QVERIFY(image.save(testing::tempPath("capture-dialog.png")));
+    w.workbench()->session()->markSaved();
   }
 };
 

@@ -126,11 +126,11 @@ CaptureDialog::CaptureDialog(Workbench* workbench, std::function<bool()> confirm
                                                              QFileInfo(ui_->recordFolder->text()).absolutePath());
     if (!folder.isEmpty()) ui_->recordFolder->setText(folder);
   });
-  connect(ui_->grabButton, &QPushButton::clicked, this, &CaptureDialog::grab);
+  connect(ui_->grabButton, &QPushButton::clicked, this, &CaptureDialog::grabFrames);
   connect(ui_->recordButton, &QPushButton::clicked, this, &CaptureDialog::toggleRecording);
   connect(ui_->buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
 
-  rate_timer_.setInterval(1000);
+  rate_timer_.setInterval(500);
   connect(&rate_timer_, &QTimer::timeout, this, &CaptureDialog::updateRate);
   // A device typed by hand is opened once the typing pauses, not at every key.
   prepare_timer_.setSingleShot(true);
@@ -325,23 +325,22 @@ bool CaptureDialog::ensureFeed() {
   feed_->setCloudOptions(cloudOptions());
   feed_->setPreviewPoints(kPreviewPoints);
   connect(feed_.get(), &CaptureFeed::previewReady, this, &CaptureDialog::showPreview);
-  connect(feed_.get(), &CaptureFeed::grabbed, this, &CaptureDialog::grabbed);
+  connect(feed_.get(), &CaptureFeed::grabbed, this, &CaptureDialog::framesGrabbed);
   connect(feed_.get(), &CaptureFeed::failed, this, &CaptureDialog::feedFailed);
   connect(feed_.get(), &CaptureFeed::ended, this, &CaptureDialog::feedEnded);
   preview_camera_set_ = false;  // a new source: the preview starts from its viewpoint
-  last_shown_ = last_source_ = 0;
+  rate_samples_.clear();
   return true;
 }
 
 void CaptureDialog::start() {
   if (feed_ && feed_->running()) return;
-  if (message_is_error_) showMessage(QString(), false);
+  // What the last run ended with is old news now (a grab's own line stays).
+  if (grab_frames_ == 0) showMessage(QString(), false);
   if (!ensureFeed()) return;
   feed_->start();
   clock_.start();
-  last_rate_ms_ = 0;
-  last_shown_ = feed_->shownFrames();
-  last_source_ = feed_->sourceFrames();
+  rate_samples_.assign(1, RateSample{0, feed_->shownFrames(), feed_->sourceFrames()});
   rate_timer_.start();
   ui_->rate->setText(tr("Starting..."));
   updateButtons();
@@ -362,7 +361,7 @@ void CaptureDialog::stop() {
   updateButtons();
 }
 
-void CaptureDialog::grab() {
+void CaptureDialog::grabFrames() {
   if (jobs_.busy() || grab_frames_ > 0) return;
   const int n = ui_->frames->value();
   if (!ensureFeed()) return;
@@ -374,7 +373,7 @@ void CaptureDialog::grab() {
   updateButtons();
 }
 
-void CaptureDialog::grabbed() {
+void CaptureDialog::framesGrabbed() {
   if (!feed_) return;
   std::vector<capture::RgbdFrame> frames = feed_->takeGrabbed();
   const int asked = grab_frames_;
@@ -581,16 +580,16 @@ void CaptureDialog::showImages() {
 }
 
 void CaptureDialog::updateRate() {
-  if (!feed_) return;
+  if (!feed_ || rate_samples_.empty()) return;
   const qint64 now = clock_.elapsed();
-  const qint64 dt = now - last_rate_ms_;
-  if (dt <= 0) return;
   const std::uint64_t shown = feed_->shownFrames(), source = feed_->sourceFrames();
-  preview_fps_ = double(shown - last_shown_) * 1000.0 / double(dt);
-  source_fps_ = double(source - last_source_) * 1000.0 / double(dt);
-  last_shown_ = shown;
-  last_source_ = source;
-  last_rate_ms_ = now;
+  rate_samples_.push_back(RateSample{now, shown, source});
+  while (rate_samples_.size() > 2 && now - rate_samples_[1].ms >= 2000) rate_samples_.pop_front();
+  const RateSample& first = rate_samples_.front();
+  const qint64 dt = now - first.ms;
+  if (dt <= 0) return;
+  preview_fps_ = double(shown - first.shown) * 1000.0 / double(dt);
+  source_fps_ = double(source - first.source) * 1000.0 / double(dt);
   ui_->rate->setText(tr("Preview %1 fps, source %2 fps (%3, %4 not shown)")
                          .arg(preview_fps_, 0, 'f', 1)
                          .arg(source_fps_, 0, 'f', 1)

@@ -14,6 +14,7 @@
 #include <QPointer>
 #include <QTimer>
 
+#include <deque>
 #include <functional>
 #include <memory>
 
@@ -48,7 +49,7 @@ class CaptureDialog : public QDialog {
   QString message() const;
   bool messageIsError() const { return message_is_error_; }
   // Frames a second shown in the preview and delivered by the source, over the
-  // last second (0 while stopped).
+  // last two seconds (0 while stopped).
   double previewRate() const { return preview_fps_; }
   double sourceRate() const { return source_fps_; }
   // The backend and device the next start opens.
@@ -78,8 +79,8 @@ class CaptureDialog : public QDialog {
   void start();
   void stop();
   bool ensureFeed();
-  void grab();
-  void grabbed();
+  void grabFrames();  // not grab(): that is QWidget::grab, the picture of the widget
+  void framesGrabbed();
   void openInSession(const QString& path, const QString& summary);
   void toggleRecording();
   void finishRecording(const QString& why);
@@ -111,8 +112,13 @@ class CaptureDialog : public QDialog {
   JobRunner jobs_;  // the merge of grabbed frames
   QTimer rate_timer_, prepare_timer_;
   QElapsedTimer clock_;  // since the start, for the rates
-  std::uint64_t last_shown_ = 0, last_source_ = 0;
-  qint64 last_rate_ms_ = 0;
+  // The counters sampled every half second over the last two: the rates of
+  // that window (a one-second window jumps by a frame's worth either way).
+  struct RateSample {
+    qint64 ms;
+    std::uint64_t shown, source;
+  };
+  std::deque<RateSample> rate_samples_;
   double preview_fps_ = 0, source_fps_ = 0;
   QImage color_image_, depth_image_;
   bool message_is_error_ = false;
