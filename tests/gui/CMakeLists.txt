@@ -89,5 +89,6 @@ seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   failingSourceIsReportedOnceAndTheDialogRecovers
   recordAndPlayBack
   previewDropsFramesItCannotShow
+  unpluggedDeviceIsReportedOnceByTheFeed
   clippingDistanceDropsTheBackground)
 target_link_libraries(test_capture_dialog PRIVATE seamline_capture)

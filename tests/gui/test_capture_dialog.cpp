@@ -50,6 +50,29 @@ struct LogLines {
   }
 };
 
+// A sensor that delivers `good` frames of a flat wall at 1 m, then is "unplugged".
+class UnpluggedSource : public capture::CaptureSource {
+ public:
+  explicit UnpluggedSource(int good) : good_(good) {}
+  std::string backend() const override { return "test"; }
+  std::vector<capture::DeviceInfo> listDevices() override { return {{"cable", "a sensor on a loose cable"}}; }
+  void open(const std::string&) override {}
+  std::vector<capture::VideoMode> videoModes() const override { return {{32, 24, 30}}; }
+  void start() override {}
+  capture::GrabResult grab(capture::RgbdFrame& f) override {
+    if (sent_ >= good_) return {false, "the device was unplugged"};
+    ++sent_;
+    f.depth_intrinsics = f.color_intrinsics = capture::Intrinsics{32, 24, 30, 30, 15.5, 11.5};
+    f.depth.assign(32 * 24, 1000);
+    f.color.assign(32 * 24, Rgb{200, 100, 50});
+    return {};
+  }
+  void stop() override {}
+
+ private:
+  int good_, sent_ = 0;
+};
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
   const std::size_t k = static_cast<std::size_t>(q * (v.size() - 1));
@@ -395,6 +418,31 @@ class CaptureDialogTest : public QObject {
     QCOMPARE(feed->shownFrames() + feed->droppedFrames(), feed->sourceFrames());
     qInfo("shown %llu, dropped %llu of 90", static_cast<unsigned long long>(feed->shownFrames()),
           static_cast<unsigned long long>(feed->droppedFrames()));
+  }
+
+  // A device lost in the middle of a grab: the feed says so once, after its
+  // worker stopped, hands out no partial grab, and starts no more.
+  void unpluggedDeviceIsReportedOnceByTheFeed() {
+    CaptureFeed feed(std::make_unique<UnpluggedSource>(4), 100);
+    QSignalSpy failed(&feed, &CaptureFeed::failed), ended(&feed, &CaptureFeed::ended),
+        grabbed(&feed, &CaptureFeed::grabbed);
+    feed.grab(10);  // more than it will deliver
+    feed.start();
+    QVERIFY(failed.wait(10000));
+    QTest::qWait(300);
+    QCOMPARE(failed.size(), 1);
+    QCOMPARE(failed.front().at(0).toString(), QString("the device was unplugged"));
+    QCOMPARE(ended.size(), 0);
+    QCOMPARE(grabbed.size(), 0);
+    QVERIFY(feed.takeGrabbed().empty());
+    QVERIFY(!feed.grabbing());
+    QVERIFY(feed.finished());
+    QVERIFY(!feed.running());
+    QCOMPARE(feed.sourceFrames(), std::uint64_t(4));
+    feed.start();  // a finished feed does not start again (the dialog opens a new one)
+    QTest::qWait(100);
+    QCOMPARE(failed.size(), 1);
+    QCOMPARE(feed.sourceFrames(), std::uint64_t(4));
   }
 
   // The clipping distance drops the far depths from the preview and the grab.
