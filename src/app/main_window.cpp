@@ -224,7 +224,7 @@ void MainWindow::connectActions() {
   });
   // File > Capture...: one non-modal dialog, kept while the window lives. A
   // grabbed cloud opens through Workbench::openClouds behind the unsaved guard.
-  auto* capture = new QAction(QIcon(":/icons/capture.svg"), tr("&Capture..."), this);
+  auto* capture = new QAction(QIcon(":/icons/capture.svg"), tr("Ca&pture..."), this);
   capture->setObjectName("actionCapture");
   capture->setShortcut(QKeySequence("Ctrl+G"));
   capture->setToolTip(tr("Capture a cloud from a sensor, the simulator or a recording (live preview, grab, record)"));
