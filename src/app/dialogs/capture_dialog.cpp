@@ -180,9 +180,10 @@ void CaptureDialog::backendChanged() {
   const bool playback = b == "playback";
   ui_->browsePlayback->setVisible(playback);
   ui_->deviceLabel->setText(playback ? tr("Folder") : b == "sim" ? tr("Scene") : tr("Device"));
-  ui_->device->lineEdit()->setPlaceholderText(playback        ? tr("a recording folder")
-                                              : b == "openni2" ? tr("empty: the first; Dummy: the test device")
-                                                               : QString());
+  ui_->device->lineEdit()->setPlaceholderText(playback         ? tr("a recording folder")
+                                              : b == "openni2"  ? tr("empty: the first; Dummy: the test device; or an .oni file")
+                                              : b == "freenect" ? tr("empty: the first Kinect")
+                                                                : QString());
   refreshDevices();
 }
 
