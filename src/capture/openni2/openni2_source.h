@@ -19,6 +19,8 @@ class OpenNI2Source : public CaptureSource {
   // = a recording (OpenNI2's OniFile driver), played once from its start.
   void open(const std::string& uri) override;
   std::vector<VideoMode> videoModes() const override;
+  // Before the first start only: the driver's streams start once per source (see stop()).
+  void setVideoMode(const VideoMode& mode) override;
   void start() override;
   GrabResult grab(RgbdFrame& frame) override;
   void stop() override;
