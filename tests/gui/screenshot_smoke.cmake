@@ -1,8 +1,21 @@
 # seamline SAMPLE --detect --screenshot OUT: exit 0, a PNG of the window; a
 # missing file: exit 1 and no PNG; --seam on the marked sample.
+# xvfb-run itself sometimes fails its cleanup on this shared machine ("problem
+# while cleaning up temporary directory", exit 5) after the program ran: that
+# is not seamline's result, so such a run is made once more.
+macro(run_under_xvfb)
+  foreach(attempt 1 2)
+    execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${ARGN}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT (status EQUAL 5 AND err MATCHES "cleaning up temporary directory"))
+      break()
+    endif()
+    message(STATUS "xvfb-run failed its cleanup; running again: ${err}")
+  endforeach()
+endmacro()
+
 file(REMOVE ${OUT})
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${SEAMLINE} ${SAMPLE} --detect --screenshot ${OUT}
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+run_under_xvfb(${SEAMLINE} ${SAMPLE} --detect --screenshot ${OUT})
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "seamline --screenshot exited ${status}: ${out} ${err}")
 endif()
@@ -16,8 +29,7 @@ endif()
 
 set(missing_out ${OUT}.missing.png)
 file(REMOVE ${missing_out})
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${SEAMLINE} /nonexistent/cloud.pcd --screenshot ${missing_out}
-                RESULT_VARIABLE status ERROR_VARIABLE err)
+run_under_xvfb(${SEAMLINE} /nonexistent/cloud.pcd --screenshot ${missing_out})
 if(NOT status EQUAL 1 OR EXISTS ${missing_out})
   message(FATAL_ERROR "a missing cloud must exit 1 without a screenshot; got ${status}: ${err}")
 endif()
@@ -28,16 +40,13 @@ endif()
 # --seam on the marked sample with the green marker's ranges: a path, logged, and the screenshot.
 set(seam_out ${OUT}.seam.png)
 file(REMOVE ${seam_out})
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${SEAMLINE} ${SEAM_SAMPLE} --config ${GREEN_CONFIG}
-                        --seam --screenshot ${seam_out}
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+run_under_xvfb(${SEAMLINE} ${SEAM_SAMPLE} --config ${GREEN_CONFIG} --seam --screenshot ${seam_out})
 if(NOT status EQUAL 0 OR NOT EXISTS ${seam_out})
   message(FATAL_ERROR "seamline --seam --screenshot exited ${status}: ${out} ${err}")
 endif()
 # The default (red) ranges find no marker there: exit 1, the reason on stderr, no screenshot.
 file(REMOVE ${seam_out})
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${SEAMLINE} ${SEAM_SAMPLE} --seam --screenshot ${seam_out}
-                RESULT_VARIABLE status ERROR_VARIABLE err)
+run_under_xvfb(${SEAMLINE} ${SEAM_SAMPLE} --seam --screenshot ${seam_out})
 if(NOT status EQUAL 1 OR EXISTS ${seam_out} OR NOT err MATCHES "colour")
   message(FATAL_ERROR "--seam without a marker of the range must exit 1 with the reason; got ${status}: ${err}")
 endif()
