@@ -41,6 +41,13 @@ class MillimetreDelegate : public QStyledItemDelegate {
   }
 };
 
+// The control points a calibration file lists (weights are not kept there).
+std::vector<calib::PointPair> pairsOf(const calib::CalibrationFile& c) {
+  std::vector<calib::PointPair> p;
+  for (const auto& r : c.pairs) p.push_back({r.sensor, r.robot, 1.0});
+  return p;
+}
+
 QString mm(double metres, int decimals = 3) { return QString::number(metres * 1000, 'f', decimals); }
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 }  // namespace
@@ -136,11 +143,7 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
   if (const auto& c = workbench_->session()->calibration()) {
     result_ = *c;
     result_path_ = workbench_->session()->calibrationPath();
-    setPairs([&] {
-      std::vector<calib::PointPair> p;
-      for (const auto& r : c->pairs) p.push_back({r.sensor, r.robot, 1.0});
-      return p;
-    }());
+    setPairs(pairsOf(*c));
     showResult();
   }
 }
@@ -220,11 +223,7 @@ bool CalibrationDialog::loadYaml(const QString& path) {
     return false;
   }
   result_path_ = path;
-  if (!result_->pairs.empty()) {
-    std::vector<calib::PointPair> p;
-    for (const auto& r : result_->pairs) p.push_back({r.sensor, r.robot, 1.0});
-    setPairs(p);
-  }
+  if (!result_->pairs.empty()) setPairs(pairsOf(*result_));
   showResult();
   showNote(tr("Loaded %1.").arg(QFileInfo(path).fileName()), false);
   return true;
