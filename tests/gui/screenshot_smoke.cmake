@@ -1,17 +1,19 @@
 # seamline SAMPLE --detect --screenshot OUT: exit 0, a PNG of the window; a
 # missing file: exit 1 and no PNG; --seam on the marked sample.
-# xvfb-run itself sometimes fails its cleanup on this shared machine ("problem
-# while cleaning up temporary directory", exit 5) after the program ran: that
-# is not seamline's result, so such a run is made once more.
+# xvfb-run's own cleanup fails now and then on this machine ("problem while
+# cleaning up temporary directory", exit 5), and then its exit status is not the
+# program's. The program's own status is written to a file by a shell around it
+# and read from there.
+set(status_file ${OUT}.status)
 macro(run_under_xvfb)
-  foreach(attempt 1 2)
-    execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${ARGN}
-                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-    if(NOT (status EQUAL 5 AND err MATCHES "cleaning up temporary directory"))
-      break()
-    endif()
-    message(STATUS "xvfb-run failed its cleanup; running again: ${err}")
-  endforeach()
+  file(REMOVE ${status_file})
+  execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" sh -c "\"$@\"; echo $? > ${status_file}" sh ${ARGN}
+                  RESULT_VARIABLE xvfb_status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(EXISTS ${status_file})
+    file(STRINGS ${status_file} status LIMIT_COUNT 1)
+  else()
+    set(status "xvfb-run ${xvfb_status}, the program did not finish")
+  endif()
 endmacro()
 
 file(REMOVE ${OUT})
