@@ -21,6 +21,7 @@
 
 #include "app/panels/log_panel.h"
 #include "app/panels/parameters_panel.h"
+#include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "core/cloud_io.h"
 #include "core/config_params.h"
@@ -234,6 +235,10 @@ class CatalogueTest : public QObject {
     waitIdle(w());
     QVERIFY2(session().cloud() && session().cloud()->size() == 2048u * 2048u, qPrintable(w().lastError()));
     for (const QString stage : {"pass-through", "voxel grid", "planes", "inliers"}) {
+      // The view's full render of the 4 M points now, not during the run: it holds the
+      // UI thread for seconds under load, and a stage's progress delivered after that
+      // could arrive when the run has already finished (then nothing is left to cancel).
+      w().view()->renderFull();
       QElapsedTimer clock;
       qint64 cancelledAt = -1, endedAt = -1;
       JobOutcome outcome;
