@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPointer>
 #include <QTemporaryDir>
@@ -66,6 +67,11 @@ void answerNextFileDialog(const QString& path) {
     state->seen = true;
     state->dialog = dialog;
     dialog->selectFile(path);
+    // selectFile leaves the name field alone while it has the keyboard focus,
+    // which the dialog gets whenever the window manager activated it before
+    // this tick: the dialog then kept "accepting" its folder. The field takes
+    // an absolute path.
+    if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit")) name->setText(path);
     QMetaObject::invokeMethod(dialog, "accept");  // protected in QFileDialog, a slot all the same
   });
   timer->start();
