@@ -10,6 +10,7 @@ add_library(seamline_capture
   openni2/openni2_source.cpp
   playback/recording.cpp
   sim/sim_source.cpp
+  source_factory.cpp
 )
 target_include_directories(seamline_capture SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(seamline_capture

@@ -45,11 +45,25 @@ seamline_fuzz_target(poses LIBS seamline_poses)
 seamline_fuzz_target(pairs LIBS seamline_calib)
 seamline_fuzz_target(calibration LIBS seamline_calib)
 seamline_fuzz_target(config LIBS seamline_core)
-# The session reader alone (not the workbench library): Qt Core, no display.
-seamline_fuzz_target(session SOURCES ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp
-                     LIBS seamline_edit seamline_calib Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+# The session reader and the recording player: in the fuzz build only the sources
+# they use, not the edge, simulator and capture libraries behind seamline_edit and
+# seamline_capture (PCL, VTK, OpenNI2: most of a cold clang build's hour), so CI
+# can build and run every target in minutes.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
-seamline_fuzz_target(recording LIBS seamline_capture ${OpenCV_LIBS})
+set(src ${PROJECT_SOURCE_DIR}/src)
+if(SEAMLINE_FUZZ)
+  seamline_fuzz_target(session
+    SOURCES ${src}/app/session_file.cpp ${src}/edit/line_set.cpp ${src}/edit/line_edit.cpp ${src}/edit/path_ops.cpp
+    LIBS seamline_seam seamline_calib Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+  seamline_fuzz_target(recording
+    SOURCES ${src}/capture/playback/recording.cpp ${src}/capture/frame_processing.cpp ${src}/capture/capture_source.cpp
+    LIBS seamline_core ${OpenCV_LIBS} yaml-cpp)
+else()
+  # The session reader alone (not the workbench library): Qt Core, no display.
+  seamline_fuzz_target(session SOURCES ${src}/app/session_file.cpp
+                       LIBS seamline_edit seamline_calib Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+  seamline_fuzz_target(recording LIBS seamline_capture ${OpenCV_LIBS})
+endif()
 target_include_directories(fuzz_recording SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_custom_target(seamline_fuzzers DEPENDS ${fuzz_targets})
