@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/errors.h"
 #include "core/grid_key.h"
@@ -116,17 +117,24 @@ void checkCellRange(const PointCloud& cloud, const std::vector<std::uint32_t>* i
                     double cell, const std::string& key) {
   // One cell of margin for the neighbour lookups at +-1.
   const double limit = double(1 << 20) - 2;
-  double worst = 0;
+  // The farthest point along each axis is a corner of the bounding box: one
+  // pass of min and max, no division per point (this runs on every detection).
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
+  bool any = false;
   auto visit = [&](const Eigen::Vector3f& p) {
     if (!isFinite(p)) return;
-    const double d = ((p.cast<double>() - origin) / cell).cwiseAbs().maxCoeff();
-    worst = std::max(worst, d);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    any = true;
   };
   if (indices) {
     for (auto i : *indices) visit(cloud.points[i]);
   } else {
     for (const auto& p : cloud.points) visit(p);
   }
+  if (!any) return;
+  const double worst = std::max((lo.cast<double>() - origin).cwiseAbs().maxCoeff(),
+                                (hi.cast<double>() - origin).cwiseAbs().maxCoeff()) / cell;
   if (worst > limit)
     throw Error("the cloud reaches " + fmt(worst * cell, "%.4g") + " from " +
                 (origin.isZero() ? std::string("the origin") : std::string("its first point")) + ", more than the " +

@@ -86,7 +86,7 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
   const double thr = p.distance_threshold;
   // Like PCL's normal-plane model: an inlier must also face the plane's way, so a
   // narrow face (a bevel) is not swallowed by a big plane it crosses.
-  const std::vector<Eigen::Vector3f> normals = grid.neighbourhoodNormals();
+  const std::vector<Eigen::Vector3f>& normals = grid.neighbourhoodNormals();
   const float cosTol = static_cast<float>(std::cos(p.normal_tolerance_deg * M_PI / 180.0));
   // A voxel without a clear normal is an edge, a flying pixel, or noise thicker
   // than its neighbourhood. When most voxels have one (a clean sensor), the
@@ -104,6 +104,7 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
   std::vector<std::uint32_t> stamp(M, 0);
   std::uint32_t round = 0;
   std::vector<std::uint32_t> inliers, queue, sample;
+  std::vector<float> sx, sy, sz, snx, sny, snz, sfree;
   int failures = 0;
   const int maxFailures = 5;
 
@@ -117,6 +118,18 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
     sample.resize(S);
     std::uniform_int_distribution<std::size_t> anyPos(0, pool.size() - 1);
     for (auto& s : sample) s = pool[anyPos(rng)];
+    // The sample gathered once into plain float arrays, relative to the grid's
+    // reference: each hypothesis then scores it in one vectorisable pass instead
+    // of chasing 4000 voxels through the grid.
+    sx.resize(S), sy.resize(S), sz.resize(S), snx.resize(S), sny.resize(S), snz.resize(S), sfree.resize(S);
+    for (std::size_t i = 0; i < S; ++i) {
+      const Eigen::Vector3d c = grid.centroid(sample[i]) - grid.reference();
+      const Eigen::Vector3f& n = normals[sample[i]];
+      sx[i] = float(c.x()), sy[i] = float(c.y()), sz[i] = float(c.z());
+      snx[i] = n.x(), sny[i] = n.y(), snz[i] = n.z();
+      // An unclear normal passes or fails the normal test whatever the hypothesis.
+      sfree[i] = p.normal_tolerance_deg >= 90.0 || (n.isZero() && unclearPasses) ? 1.0f : 0.0f;
+    }
 
     // Hypotheses are drawn in one seeded sequence, then scored on all cores.
     std::vector<PlaneModel> hyps;
@@ -137,11 +150,18 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
       seeds.push_back(cells.order[pos]);
     }
     std::vector<std::size_t> scores(hyps.size(), 0);
+    const float thrf = static_cast<float>(thr);
 #pragma omp parallel for schedule(static)
     for (std::int64_t h = 0; h < static_cast<std::int64_t>(hyps.size()); ++h) {
       const Eigen::Vector3f nf = hyps[h].normal.cast<float>();
-      std::size_t score = 0;
-      for (std::uint32_t v : sample) score += std::abs(hyps[h].signedDistance(grid.centroid(v))) < thr && agrees(v, nf);
+      const float a = nf.x(), b = nf.y(), c = nf.z();
+      const float d = static_cast<float>(hyps[h].signedDistance(grid.reference()));
+      std::uint32_t score = 0;
+      for (std::size_t i = 0; i < S; ++i) {
+        const bool near = std::abs(a * sx[i] + b * sy[i] + c * sz[i] + d) < thrf;
+        const bool facing = std::abs(a * snx[i] + b * sny[i] + c * snz[i]) >= cosTol || sfree[i] != 0.0f;
+        score += near & facing;
+      }
       scores[h] = score;
     }
     PlaneModel best;

@@ -24,41 +24,37 @@ std::uint64_t VoxelGrid::key(int ix, int iy, int iz) {
 }
 
 std::int64_t VoxelGrid::lookup(std::uint64_t k) const {
-  if (slot_keys_.empty()) return -1;
+  if (slots_.empty()) return -1;
   for (std::size_t s = mix(k) & mask_;; s = (s + 1) & mask_) {
-    if (slot_keys_[s] == k) return slot_values_[s];
-    if (slot_keys_[s] == kEmpty) return -1;
+    if (slots_[s].key == k) return slots_[s].value;
+    if (slots_[s].key == kEmpty) return -1;
   }
 }
 
 void VoxelGrid::grow() {
-  const std::size_t cap = slot_keys_.empty() ? 1 << 14 : slot_keys_.size() * 2;
-  std::vector<std::uint64_t> keys(cap, kEmpty);
-  std::vector<std::uint32_t> values(cap);
+  const std::size_t cap = slots_.empty() ? 1 << 16 : slots_.size() * 2;
+  std::vector<Slot> slots(cap);
   const std::size_t mask = cap - 1;
-  for (std::size_t i = 0; i < slot_keys_.size(); ++i) {
-    if (slot_keys_[i] == kEmpty) continue;
-    std::size_t s = mix(slot_keys_[i]) & mask;
-    while (keys[s] != kEmpty) s = (s + 1) & mask;
-    keys[s] = slot_keys_[i];
-    values[s] = slot_values_[i];
+  for (const Slot& old : slots_) {
+    if (old.key == kEmpty) continue;
+    std::size_t s = mix(old.key) & mask;
+    while (slots[s].key != kEmpty) s = (s + 1) & mask;
+    slots[s] = old;
   }
-  slot_keys_.swap(keys);
-  slot_values_.swap(values);
+  slots_.swap(slots);
   mask_ = mask;
 }
 
 std::uint32_t VoxelGrid::insert(std::uint64_t k) {
-  if ((cells_.size() + 1) * 2 > slot_keys_.size()) grow();
+  if ((cells_.size() + 1) * 2 > slots_.size()) grow();
   std::size_t s = mix(k) & mask_;
   while (true) {
-    if (slot_keys_[s] == k) return slot_values_[s];
-    if (slot_keys_[s] == kEmpty) break;
+    if (slots_[s].key == k) return slots_[s].value;
+    if (slots_[s].key == kEmpty) break;
     s = (s + 1) & mask_;
   }
   const auto v = static_cast<std::uint32_t>(cells_.size());
-  slot_keys_[s] = k;
-  slot_values_[s] = v;
+  slots_[s] = {k, v};
   cells_.push_back({static_cast<int>((k >> 42) & 0x1fffff) - kBias, static_cast<int>((k >> 21) & 0x1fffff) - kBias,
                     static_cast<int>(k & 0x1fffff) - kBias});
   return v;
@@ -78,28 +74,56 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
   // that follows from it) is the same on any number of cores.
   std::uint64_t lastKey = kEmpty;
   std::uint32_t lastVoxel = 0;
-  for (std::int64_t k = 0; k < n; ++k) {
-    if ((k & 0xfffff) == 0) checkCancelled(progress);  // every million points
-    const Eigen::Vector3d rel = cloud.points[indices[k]].cast<double>() - reference_;
-    const std::uint64_t kk = key(static_cast<int>(std::floor(rel.x() * inv)), static_cast<int>(std::floor(rel.y() * inv)),
-                                 static_cast<int>(std::floor(rel.z() * inv)));
-    // Neighbouring pixels usually share a voxel: skip the hash for them.
-    if (kk != lastKey) {
-      lastKey = kk;
-      lastVoxel = insert(kk);
+  // The voxels met lately, direct-mapped by the low 4 bits of each cell index:
+  // a scan line meets the voxels of the lines before it, and this small table
+  // stays in the cache where the hash table does not.
+  struct Recent {
+    std::uint64_t key = kEmpty;
+    std::uint32_t voxel = 0;
+  };
+  std::vector<Recent> recent(4096);
+  // Keys are computed on all cores a block at a time (a block's keys stay in
+  // the cache, and no array of n keys is allocated), then numbered in order.
+  constexpr std::int64_t kBlock = 1 << 16;
+  std::vector<std::uint64_t> keys(static_cast<std::size_t>(std::min(n, kBlock)));
+  for (std::int64_t b0 = 0; b0 < n; b0 += kBlock) {
+    if ((b0 & 0xfffff) == 0) checkCancelled(progress);  // every million points
+    const std::int64_t b1 = std::min(n, b0 + kBlock);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = b0; k < b1; ++k) {
+      // The caller checked the range (checkCellRange): rel / size + kBias is
+      // positive, so truncation is the floor, without a call to floor() per axis.
+      const Eigen::Vector3d rel = (cloud.points[indices[k]].cast<double>() - reference_) * inv;
+      keys[k - b0] = key(static_cast<int>(rel.x() + kBias) - kBias, static_cast<int>(rel.y() + kBias) - kBias,
+                         static_cast<int>(rel.z() + kBias) - kBias);
     }
-    point_voxel_[k] = lastVoxel;
+    for (std::int64_t k = b0; k < b1; ++k) {
+      const std::uint64_t kk = keys[k - b0];
+      // Neighbouring pixels usually share a voxel: skip the hash for them.
+      if (kk != lastKey) {
+        lastKey = kk;
+        // The low 4 bits of each axis' cell index.
+        Recent& r = recent[((kk >> 34) & 0xf00) | ((kk >> 17) & 0xf0) | (kk & 0xf)];
+        if (r.key != kk) r = {kk, insert(kk)};
+        lastVoxel = r.voxel;
+      }
+      point_voxel_[k] = lastVoxel;
+    }
   }
   moments_.assign(cells_.size(), LocalMoments{});
-  // Each thread sums the voxels of its own residue class: no two write one voxel.
+  // Each thread sums the voxels of its own range of numbers: no two write one
+  // voxel, and each voxel's sum runs in point order on any number of cores.
+  // (A range, not v % threads: that division per point was a fifth of the stage.)
 #pragma omp parallel
   {
-    const std::uint32_t threads = static_cast<std::uint32_t>(omp_get_num_threads());
-    const std::uint32_t me = static_cast<std::uint32_t>(omp_get_thread_num());
+    const std::uint64_t threads = static_cast<std::uint64_t>(omp_get_num_threads());
+    const std::uint64_t me = static_cast<std::uint64_t>(omp_get_thread_num());
+    const std::uint32_t lo = static_cast<std::uint32_t>(cells_.size() * me / threads);
+    const std::uint32_t hi = static_cast<std::uint32_t>(cells_.size() * (me + 1) / threads);
     for (std::int64_t k = 0; k < n; ++k) {
       if ((k & 0xfffff) == 0 && progress && progress->isCancelled()) break;  // thrown below
       const std::uint32_t v = point_voxel_[k];
-      if (v % threads != me) continue;
+      if (v < lo || v >= hi) continue;
       const auto& c = cells_[v];
       const Eigen::Vector3d rel = cloud.points[indices[k]].cast<double>() - reference_;
       const float x = static_cast<float>(rel.x() - c[0] * voxel_size);
@@ -121,6 +145,7 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
                     Eigen::Vector3d(m.sx, m.sy, m.sz) / m.n;
   }
   buildAdjacency();
+  computeNormals();
 }
 
 Moments VoxelGrid::moments(std::uint32_t v) const {
@@ -173,32 +198,35 @@ void VoxelGrid::buildAdjacency() {
       adjacency_[at[nb]++] = static_cast<std::uint32_t>(v);
     }
   // Neighbours are all anyone asks for from here on: the hash can go.
-  slot_keys_ = {};
-  slot_values_ = {};
+  slots_ = {};
   mask_ = 0;
 }
 
 std::int64_t VoxelGrid::find(int ix, int iy, int iz) const { return lookup(key(ix, iy, iz)); }
 
 
-Eigen::Vector3f VoxelGrid::neighbourhoodNormal(std::uint32_t v) const {
+void VoxelGrid::computeNormals() {
   // 0.10: a patch whose noise is well under a third of its extent. The Kinect
   // at 0.9 m gives about 0.07 on a flat face; edges, corners and flying pixels
   // give 0.15 to 0.33, and so does noise thicker than the neighbourhood, which
   // then leaves most voxels unclear and the caller drops the normal test.
   constexpr double kFlat = 0.10;
-  Moments m = moments(v);
-  for (auto it = neighboursBegin(v); it != neighboursEnd(v); ++it) m.add(moments(*it));
-  const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
-  return fit.ok && fit.variation <= kFlat ? Eigen::Vector3f(fit.plane.normal.cast<float>()) : Eigen::Vector3f::Zero();
-}
-
-std::vector<Eigen::Vector3f> VoxelGrid::neighbourhoodNormals() const {
-  std::vector<Eigen::Vector3f> normals(size());
+  const std::int64_t M = static_cast<std::int64_t>(size());
+  // Each voxel's moments are shifted to the reference once, not once for each
+  // of the up to 27 neighbourhoods it is part of.
+  std::vector<Moments> shifted(size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t v = 0; v < static_cast<std::int64_t>(size()); ++v)
-    normals[v] = neighbourhoodNormal(static_cast<std::uint32_t>(v));
-  return normals;
+  for (std::int64_t v = 0; v < M; ++v) shifted[v] = moments(static_cast<std::uint32_t>(v));
+  normals_.resize(size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < M; ++v) {
+    Moments m = shifted[v];
+    for (auto it = neighboursBegin(static_cast<std::uint32_t>(v)); it != neighboursEnd(static_cast<std::uint32_t>(v)); ++it)
+      m.add(shifted[*it]);
+    const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
+    normals_[v] = fit.ok && fit.variation <= kFlat ? Eigen::Vector3f(fit.plane.normal.cast<float>())
+                                                   : Eigen::Vector3f::Zero();
+  }
 }
 
 }  // namespace seamline::edges

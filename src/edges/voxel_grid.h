@@ -17,7 +17,8 @@ namespace seamline::edges {
 class VoxelGrid {
  public:
   VoxelGrid() = default;
-  // `indices` selects the points of `cloud` to use (all finite).
+  // `indices` selects the points of `cloud` to use (all finite), all within
+  // 2^20 - 2 voxels of the first of them: checkCellRange first.
   // Polls `progress` (may be null) for a cancel: 10 M points take seconds.
   VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, double voxel_size,
             const Progress* progress = nullptr);
@@ -45,9 +46,9 @@ class VoxelGrid {
   // Unit surface normal per voxel from the points of its 3x3x3 neighbourhood; zero
   // where those points are not clearly flat (noise thicker than the neighbourhood,
   // or an edge), so that callers can skip a normal test there. Sign arbitrary.
-  std::vector<Eigen::Vector3f> neighbourhoodNormals() const;
-  // The same for one voxel.
-  Eigen::Vector3f neighbourhoodNormal(std::uint32_t v) const;
+  // Computed once with the grid (the planes and cylinders stages both ask).
+  const std::vector<Eigen::Vector3f>& neighbourhoodNormals() const { return normals_; }
+  const Eigen::Vector3f& neighbourhoodNormal(std::uint32_t v) const { return normals_[v]; }
 
  private:
   static std::uint64_t key(int ix, int iy, int iz);
@@ -55,6 +56,7 @@ class VoxelGrid {
   std::uint32_t insert(std::uint64_t k);
   void grow();
   void buildAdjacency();
+  void computeNormals();
 
   double voxel_size_ = 0.005;
   Eigen::Vector3d reference_ = Eigen::Vector3d::Zero();
@@ -70,9 +72,14 @@ class VoxelGrid {
   std::vector<std::array<int, 3>> cells_;
   std::vector<std::uint32_t> point_voxel_;
   std::vector<std::uint32_t> adjacency_, adjacency_start_{0};
+  std::vector<Eigen::Vector3f> normals_;
   // Open addressing, linear probing; kEmpty marks a free slot.
-  std::vector<std::uint64_t> slot_keys_;
-  std::vector<std::uint32_t> slot_values_;
+  // Key and value side by side: one cache miss a probe, not two.
+  struct Slot {
+    std::uint64_t key = ~std::uint64_t(0);
+    std::uint32_t value = 0;
+  };
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
 };
 
