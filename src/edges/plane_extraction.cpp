@@ -156,11 +156,19 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
       const Eigen::Vector3f nf = hyps[h].normal.cast<float>();
       const float a = nf.x(), b = nf.y(), c = nf.z();
       const float d = static_cast<float>(hyps[h].signedDistance(grid.reference()));
+      // Branch-free, so that the compiler vectorises it.
       std::uint32_t score = 0;
+      const float* x = sx.data();
+      const float* y = sy.data();
+      const float* z = sz.data();
+      const float* nx = snx.data();
+      const float* ny = sny.data();
+      const float* nz = snz.data();
+      const float* fr = sfree.data();
       for (std::size_t i = 0; i < S; ++i) {
-        const bool near = std::abs(a * sx[i] + b * sy[i] + c * sz[i] + d) < thrf;
-        const bool facing = std::abs(a * snx[i] + b * sny[i] + c * snz[i]) >= cosTol || sfree[i] != 0.0f;
-        score += near & facing;
+        const float dist = std::fabs(a * x[i] + b * y[i] + c * z[i] + d);
+        const float facing = std::fabs(a * nx[i] + b * ny[i] + c * nz[i]) + fr[i];  // sfree is 0 or 1 (>= cosTol)
+        score += static_cast<std::uint32_t>(dist < thrf) & static_cast<std::uint32_t>(facing >= cosTol);
       }
       scores[h] = score;
     }
