@@ -171,15 +171,32 @@ void VoxelGrid::buildAdjacency() {
 #pragma omp parallel for schedule(static)
   for (std::int64_t v = 0; v < M; ++v) {
     const auto& c = cells_[v];
-    std::uint8_t k = 0;
+    // The 13 probes go to random places of a table larger than the cache: all
+    // their first slots are requested before any is read, so that the misses
+    // overlap instead of coming one after the other.
+    std::array<std::uint64_t, 13> keys;
+    std::array<std::size_t, 13> first;
+    int q = 0;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
           // Forward: the first non-zero offset is positive.
           if (!(dx > 0 || (dx == 0 && (dy > 0 || (dy == 0 && dz > 0))))) continue;
-          const std::int64_t nb = find(c[0] + dx, c[1] + dy, c[2] + dz);
-          if (nb >= 0) forward[v][k++] = static_cast<std::uint32_t>(nb);
+          keys[q] = key(c[0] + dx, c[1] + dy, c[2] + dz);
+          first[q] = mix(keys[q]) & mask_;
+          __builtin_prefetch(&slots_[first[q]]);
+          ++q;
         }
+    std::uint8_t k = 0;
+    for (int i = 0; i < 13; ++i) {
+      for (std::size_t s = first[i];; s = (s + 1) & mask_) {
+        if (slots_[s].key == keys[i]) {
+          forward[v][k++] = slots_[s].value;
+          break;
+        }
+        if (slots_[s].key == kEmpty) break;
+      }
+    }
     forwardCount[v] = k;
   }
   std::vector<std::uint32_t> count(size() + 1, 0);
