@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_set>
 
 #include "edges/plane_extraction.h"
 
@@ -201,16 +200,28 @@ double footprintOverlap(const VoxelGrid& grid, const Plane& big, const Plane& sm
   Eigen::Vector3d e1, e2;
   basis(big.model.normal, e1, e2);
   const double inv = 1.0 / grid.voxelSize();
-  std::unordered_set<std::uint64_t> cells;
-  cells.reserve(big.voxels.size() * 2);
+  // The big plane's footprint cells in one open-addressed table: a node-based
+  // set cost one allocation per voxel (40 k a run, most of the pipeline's).
+  constexpr std::uint64_t kFree = ~std::uint64_t(0);  // no key: cellKey stays below 2^63
+  std::size_t cap = 16;
+  while (cap < 2 * big.voxels.size()) cap *= 2;
+  std::vector<std::uint64_t> table(cap, kFree);
+  const std::size_t mask = cap - 1;
+  auto slot = [&](std::uint64_t k) {
+    std::size_t s = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+    while (table[s] != kFree && table[s] != k) s = (s + 1) & mask;
+    return s;
+  };
   for (std::uint32_t v : big.voxels) {
     const Eigen::Vector3d c = grid.centroid(v) - grid.reference();
-    cells.insert(cellKey(c.dot(e1), c.dot(e2), inv));
+    const std::uint64_t k = cellKey(c.dot(e1), c.dot(e2), inv);
+    table[slot(k)] = k;
   }
   std::size_t hit = 0;
   for (std::uint32_t v : small.voxels) {
     const Eigen::Vector3d c = grid.centroid(v) - grid.reference();
-    hit += cells.count(cellKey(c.dot(e1), c.dot(e2), inv));
+    const std::uint64_t k = cellKey(c.dot(e1), c.dot(e2), inv);
+    hit += table[slot(k)] == k;
   }
   return small.voxels.empty() ? 0.0 : double(hit) / double(small.voxels.size());
 }
