@@ -40,6 +40,7 @@ add_library(seamline_app STATIC
   view/cloud_actor.cpp
   view/edit_handles.cpp
   view/frame_axes.cpp
+  view/glyph_actors.cpp
   view/interaction_style.cpp
   view/line_drag.cpp
   view/lines_actor.cpp

@@ -2,14 +2,12 @@
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
-#include <vtkGlyph3D.h>
 #include <vtkLineSource.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
 
 #include <Eigen/Geometry>
@@ -17,35 +15,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/view/glyph_actors.h"
+
 namespace seamline::app {
 
 namespace {
 
 constexpr int kRingSegments = 72;
 
-vtkSmartPointer<vtkActor> spheres(const std::vector<Eigen::Vector3d>& centres, double radius, double r, double g,
-                                  double b) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  for (const auto& c : centres) points->InsertNextPoint(c.data());
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-  sphere->SetRadius(radius);
-  sphere->SetThetaResolution(16);
-  sphere->SetPhiResolution(12);
-  auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
-  glyphs->SetInputData(data);
-  glyphs->SetSourceConnection(sphere->GetOutputPort());
-  glyphs->ScalingOff();
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(glyphs->GetOutputPort());
-  mapper->ScalarVisibilityOff();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  actor->GetProperty()->SetAmbient(0.4);
-  actor->PickableOff();
-  return actor;
+// Handles are finer and brighter than the line ends they sit on.
+SphereGlyphStyle handleStyle(double radius, std::array<double, 3> rgb) {
+  SphereGlyphStyle s;
+  s.radius = radius;
+  s.rgb = rgb;
+  s.ambient = 0.4;
+  s.theta_resolution = 16;
+  s.phi_resolution = 12;
+  return s;
 }
 
 vtkSmartPointer<vtkActor> tube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, double r, double g,
@@ -108,7 +94,7 @@ void EditHandles::setSelection(const edit::LineSet& lines, const std::vector<int
       if (selected.size() == 1) ring_line_ = *l;
     }
   if (!ends.empty()) {
-    handles_ = spheres(ends, radius * 2.4, 1.0, 0.9, 0.15);
+    handles_ = sphereGlyphActor(ends, handleStyle(radius * 2.4, {1.0, 0.9, 0.15}));
     handles_->SetVisibility(visible_);
     renderer_->AddActor(handles_);
   }
@@ -129,7 +115,7 @@ void EditHandles::setFirstPoint(const std::optional<Eigen::Vector3d>& point, dou
   if (first_) renderer_->RemoveActor(first_);
   first_ = nullptr;
   if (!point) return;
-  first_ = spheres({*point}, radius * 2.0, 0.2, 0.9, 1.0);
+  first_ = sphereGlyphActor({*point}, handleStyle(radius * 2.0, {0.2, 0.9, 1.0}));
   renderer_->AddActor(first_);
 }
 

@@ -3,17 +3,17 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkGlyph3D.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+
+#include "app/view/glyph_actors.h"
 
 namespace seamline::app {
 
@@ -55,30 +55,6 @@ vtkSmartPointer<vtkActor> tubeActor(vtkPolyData* lines, double radius) {
   actor->GetProperty()->SetAmbient(0.3);
   actor->GetProperty()->SetDiffuse(0.8);
   actor->GetProperty()->SetSpecular(0.15);
-  actor->PickableOff();
-  return actor;
-}
-
-vtkSmartPointer<vtkActor> sphereActor(const std::vector<Eigen::Vector3d>& centres, double radius, const double* rgb) {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  for (const auto& c : centres) points->InsertNextPoint(c.data());
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-  sphere->SetRadius(radius);
-  sphere->SetThetaResolution(14);
-  sphere->SetPhiResolution(10);
-  auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
-  glyphs->SetInputData(pd);
-  glyphs->SetSourceConnection(sphere->GetOutputPort());
-  glyphs->ScalingOff();
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(glyphs->GetOutputPort());
-  mapper->ScalarVisibilityOff();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-  actor->GetProperty()->SetAmbient(0.3);
   actor->PickableOff();
   return actor;
 }
@@ -127,8 +103,7 @@ void LinesActor::setLines(const edit::LineSet& lines, const std::vector<int>& se
     highlight_->GetProperty()->SetOpacity(0.75);
     renderer_->AddActor(highlight_);
   }
-  const double white[3] = {0.95, 0.95, 0.95};
-  endpoints_ = sphereActor(ends, radius * 1.5, white);
+  endpoints_ = sphereGlyphActor(ends, {radius * 1.5, {0.95, 0.95, 0.95}});
   renderer_->AddActor(endpoints_);
   setVisible(lines_visible_, corners_visible_);
 }
@@ -137,7 +112,8 @@ void LinesActor::setCorners(const std::vector<Eigen::Vector3d>& corners, double 
   if (corners_) renderer_->RemoveActor(corners_);
   corners_ = nullptr;
   if (corners.empty()) return;
-  corners_ = sphereActor(corners, radius * 2.2, SeamColors::corner);
+  const double* c = SeamColors::corner;
+  corners_ = sphereGlyphActor(corners, {radius * 2.2, {c[0], c[1], c[2]}});
   renderer_->AddActor(corners_);
   setVisible(lines_visible_, corners_visible_);
 }

@@ -11,10 +11,11 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
 
 #include <algorithm>
+
+#include "app/view/glyph_actors.h"
 
 namespace seamline::app {
 
@@ -116,19 +117,12 @@ void PathActor::setPaths(const std::vector<edit::SeamPath>& paths, double radius
   actors_.push_back(withMapper(tube->GetOutputPort(), kPathRgb));
 
   // The start of travel: a sphere, so that a reversed path reads as such.
-  auto startPoints = vtkSmartPointer<vtkPoints>::New();
-  for (const auto& s : starts) startPoints->InsertNextPoint(s.data());
-  auto startData = vtkSmartPointer<vtkPolyData>::New();
-  startData->SetPoints(startPoints);
-  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-  sphere->SetRadius(radius * 1.6);
-  sphere->SetThetaResolution(14);
-  sphere->SetPhiResolution(10);
-  auto startGlyphs = vtkSmartPointer<vtkGlyph3D>::New();
-  startGlyphs->SetInputData(startData);
-  startGlyphs->SetSourceConnection(sphere->GetOutputPort());
-  startGlyphs->ScalingOff();
-  actors_.push_back(withMapper(startGlyphs->GetOutputPort(), kPathRgb));
+  SphereGlyphStyle start;
+  start.radius = radius * 1.6;
+  start.rgb = {kPathRgb[0], kPathRgb[1], kPathRgb[2]};
+  start.ambient = 0.35;
+  start.diffuse = 0.8;
+  actors_.push_back(sphereGlyphActor(starts, start));
 
   // Long enough to read, short against the path.
   const double arrow = std::clamp(0.1 * length, 6 * radius, 0.05);
