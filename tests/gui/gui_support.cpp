@@ -34,6 +34,20 @@ void keepAlive(const std::shared_ptr<QTimer>& timer) {
 QString sourcePath(const QString& relative) { return QDir(SEAMLINE_SOURCE_DIR).filePath(relative); }
 QString tempPath(const QString& name) { return scratch().filePath(name); }
 
+std::unique_ptr<app::MainWindow> showMainWindow() {
+  auto window = std::make_unique<app::MainWindow>();
+  window->resize(1400, 900);
+  window->show();
+  if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
+  return window;
+}
+
+void closeMainWindow(std::unique_ptr<app::MainWindow>& window) {
+  if (!window) return;
+  window->workbench()->session()->markSaved();
+  window.reset();
+}
+
 void waitIdle(app::MainWindow& window, int timeout_ms) {
   QElapsedTimer clock;
   clock.start();

@@ -6,6 +6,7 @@
 #include <QString>
 
 #include <functional>
+#include <memory>
 
 #include "app/main_window.h"
 
@@ -15,6 +16,13 @@ namespace seamline::testing {
 
 QString sourcePath(const QString& relative);  // a file of the source tree
 QString tempPath(const QString& name);        // in a folder that lives as long as the test
+
+// A main window at the size the tests and the baselines assume, shown and
+// exposed; null when the display did not expose it.
+std::unique_ptr<app::MainWindow> showMainWindow();
+// Closes the window without the unsaved-changes question (the tests decide
+// about unsaved changes themselves).
+void closeMainWindow(std::unique_ptr<app::MainWindow>& window);
 
 // Until no job runs and no re-run waits (the parameter pause included).
 void waitIdle(app::MainWindow& window, int timeout_ms = 60000);

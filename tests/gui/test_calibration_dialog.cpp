@@ -78,16 +78,11 @@ class CalibrationDialogTest : public QObject {
 
  private slots:
   void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_ = seamline::testing::showMainWindow();
+    QVERIFY(window_);
   }
 
-  void cleanup() {
-    session().markSaved();
-    window_.reset();
-  }
+  void cleanup() { seamline::testing::closeMainWindow(window_); }
 
   void importedPairsComputeAsTheEngineAndTheTruth() {
     // The seed data (tests/gui/data; its header says how it was made: the truth() below plus noise).

@@ -127,10 +127,8 @@ class CaptureDialogTest : public QObject {
 
  private slots:
   void init() {
-    window_ = std::make_unique<MainWindow>();
-    w().resize(1400, 900);
-    w().show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w()));
+    window_ = seamline::testing::showMainWindow();
+    QVERIFY(window_);
     QAction* action = w().findChild<QAction*>("actionCapture");
     QVERIFY(action);
     QVERIFY(w().ui()->menuFile->actions().contains(action));
@@ -147,8 +145,7 @@ class CaptureDialogTest : public QObject {
   }
 
   void cleanup() {
-    session().markSaved();
-    window_.reset();
+    seamline::testing::closeMainWindow(window_);
     dialog_ = nullptr;
   }
 

@@ -116,10 +116,8 @@ class CatalogueTest : public QObject {
 
  private slots:
   void initTestCase() {
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_ = seamline::testing::showMainWindow();
+    QVERIFY(window_);
     // A session with something to lose: a cloud, a detection, a calibration.
     answerNextFileDialog(sourcePath("data/samples/tjoint_kinect.pcd"));
     w().ui()->actionOpenCloud->trigger();
@@ -136,10 +134,7 @@ class CatalogueTest : public QObject {
     QVERIFY(w().workbench()->loadCalibration(calib));
   }
 
-  void cleanupTestCase() {
-    session().markSaved();
-    window_.reset();
-  }
+  void cleanupTestCase() { seamline::testing::closeMainWindow(window_); }
 
   void badInputLeavesTheSessionAsItWas_data() {
     QTest::addColumn<int>("index");

@@ -103,17 +103,12 @@ class EditingTest : public QObject {
 
  private slots:
   void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_ = seamline::testing::showMainWindow();
+    QVERIFY(window_);
     openCornerAndDetect();
   }
 
-  void cleanup() {
-    session().markSaved();
-    window_.reset();
-  }
+  void cleanup() { seamline::testing::closeMainWindow(window_); }
 
   // Inspector: move by typed values; undo and redo restore exactly.
   void translateByTypedValues() {

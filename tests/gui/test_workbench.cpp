@@ -87,17 +87,11 @@ class WorkbenchTest : public QObject {
 
  private slots:
   void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_ = seamline::testing::showMainWindow();
+    QVERIFY(window_);
   }
 
-  void cleanup() {
-    // Closing must not ask: the tests decide about unsaved changes themselves.
-    session().markSaved();
-    window_.reset();
-  }
+  void cleanup() { seamline::testing::closeMainWindow(window_); }
 
   // The sample through File > Open and Detect seams: the table shows its true seam.
   void openDetectAndCheckTheTableAgainstTheTruth() {
