@@ -45,7 +45,11 @@ LinesFile parseLinesFile(const std::string& text, const std::string& name) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (!sawVersion) {
-      if (line.rfind(kVersion, 0) != 0)
+      // "v1" is a prefix of "v10": the version must end the word.
+      const std::string version = kVersion;
+      const bool match = line.rfind(version, 0) == 0 && (line.size() == version.size() ||
+                                                         line[version.size()] == ' ' || line[version.size()] == '\t');
+      if (!match)
         throw Error("'" + name + "' is not a seamline lines v1 file (first line must be '" + kVersion + "')");
       sawVersion = true;
       continue;

@@ -45,6 +45,15 @@ TEST(LinesFile, ReadsPlainSixColumnRowsAndRejectsBadOnes) {
   EXPECT_THROW(parseLinesFile("# seamline lines v1\n0 0 0 1 x 1\n", "t"), Error);
 }
 
+TEST(LinesFile, AnotherVersionIsRefusedEvenWhenItStartsWithV1) {
+  EXPECT_EQ(parseLinesFile("# seamline lines v1 \n0 0 0 1 1 1\n", "t").lines.size(), 1u);
+  EXPECT_EQ(parseLinesFile("# seamline lines v1\r\n0 0 0 1 1 1\n", "t").lines.size(), 1u);
+  for (const char* head : {"# seamline lines v10", "# seamline lines v1.1", "# seamline lines v1x"}) {
+    SCOPED_TRACE(head);
+    EXPECT_THROW(parseLinesFile(std::string(head) + "\n0 0 0 1 1 1\n", "t"), Error);
+  }
+}
+
 TEST(LinesFile, TheIdMustBeAWholeNumberWithinInt) {
   const std::string head = "# seamline lines v1\n0 0 0 1 0 0 ";
   const std::string tail = " 0 0 1 1 0 0 1 1\n";
