@@ -10,11 +10,13 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QSettings>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoView>
 
@@ -284,6 +286,27 @@ void MainWindow::connectActions() {
     sizes->addAction(a);
     connect(a, &QAction::triggered, this, [this, px] { view_->setPointSize(px); });
   }
+  // How many points the view draws at most (an even subset of a bigger cloud):
+  // the memory and the time of a frame follow this, not the cloud's size.
+  auto* drawnMenu = new QMenu(tr("Points &drawn at most"), this);
+  drawnMenu->setObjectName("menuDrawnPoints");
+  const QList<QAction*> viewActions = ui_->menuView->actions();
+  const int afterSize = viewActions.indexOf(ui_->menuPointSize->menuAction()) + 1;
+  ui_->menuView->insertMenu(afterSize < viewActions.size() ? viewActions[afterSize] : nullptr, drawnMenu);
+  auto* budgets = new QActionGroup(this);
+  const qulonglong budget =
+      QSettings().value("view/maxDrawnPoints", qulonglong(CloudActor::kDefaultDrawBudget)).toULongLong();
+  view_->setDrawBudget(static_cast<std::size_t>(budget));
+  for (const qulonglong millions : {1ULL, 3ULL, 10ULL, 30ULL}) {
+    QAction* a = drawnMenu->addAction(tr("%1 million").arg(millions));
+    a->setCheckable(true);
+    a->setChecked(millions * 1000000 == view_->drawBudget());
+    budgets->addAction(a);
+    connect(a, &QAction::triggered, this, [this, millions] {
+      QSettings().setValue("view/maxDrawnPoints", millions * 1000000);
+      view_->setDrawBudget(static_cast<std::size_t>(millions * 1000000));
+    });
+  }
   const std::pair<QAction*, Layer> layers[] = {{ui_->actionShowCloud, Layer::Cloud},
                                                {ui_->actionShowPlanes, Layer::Planes},
                                                {ui_->actionShowLines, Layer::Lines},
@@ -372,8 +395,11 @@ void MainWindow::connectWorkbench() {
     ui_->actionColorHeight->setChecked(view_->colorMode() == ColorMode::Height);
     QSignalBlocker block(colour_);
     colour_->setCurrentIndex(static_cast<int>(view_->colorMode()));
+    const QString drawn = view_->drawnPointsNote();
+    // Queued: after the workbench's "Loaded ..." line, which follows this signal.
+    if (!drawn.isEmpty()) QTimer::singleShot(0, log_, [this, drawn] { log_->append(LogLevel::Info, drawn); });
     if (workbench_->session()->hasCloud() && workbench_->session()->lines().empty())
-      status_->setText(tr("Loaded. Detect seams (Ctrl+D) to find the lines."));
+      status_->setText(tr("Loaded. Detect seams (Ctrl+D) to find the lines.") + (drawn.isEmpty() ? "" : " " + drawn));
   });
   connect(s, &Session::linesChanged, this, &MainWindow::updateActions);
   connect(s, &Session::selectionChanged, this, &MainWindow::updateActions);

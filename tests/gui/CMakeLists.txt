@@ -34,7 +34,8 @@ seamline_gui_test(test_workbench SOURCES test_workbench.cpp FUNCTIONS
   impossibleParameterIsMarkedAndNotApplied
   selectionFollowsBetweenViewAndTable
   keepCheckBoxIsUndoable
-  dropOpensAndRecentFilesReopen)
+  dropOpensAndRecentFilesReopen
+  aCloudBeyondTheDrawBudgetIsDrawnAsAnEvenSubset)
 
 seamline_gui_test(test_editing SOURCES test_editing.cpp FUNCTIONS
   translateByTypedValues

@@ -12,10 +12,12 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSettings>
 #include <QTableView>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 
@@ -410,6 +412,52 @@ class WorkbenchTest : public QObject {
     QCOMPARE(session().lines().find(uid)->kept, was);
     w().findChild<QAction*>("actionRedo")->trigger();
     QCOMPARE(session().lines().find(uid)->kept, !was);
+  }
+
+  // A cloud beyond the view's budget is drawn as an even subset, and the status bar
+  // says so; View > Points drawn at most changes it at once, keeping the plane
+  // colours, and is remembered.
+  void aCloudBeyondTheDrawBudgetIsDrawnAsAnEvenSubset() {
+    SceneView* view = w().view();
+    view->setDrawBudget(100000);
+    openThroughTheMenu(kTJoint);
+    CloudActor* cloud = view->cloudActor();
+    QCOMPARE(cloud->pointCount(), std::size_t(100000));
+    QVERIFY(cloud->finiteCount() > 250000);
+    QVERIFY2(w().statusText().contains("Drawing an even 0.1 M of the cloud's"), qPrintable(w().statusText()));
+    QVERIFY(w().logPanel()->text().contains("Drawing an even 0.1 M"));
+    detect();
+    w().ui()->actionColorPlane->trigger();
+    QCOMPARE(cloud->colorMode(), ColorMode::Plane);
+    // Even: each plane's share of the drawn points is its share of the cloud.
+    const auto result = session().result();
+    const std::vector<std::uint32_t> drawn = cloud->drawnPoints();
+    for (const auto& plane : result->planes) {
+      std::size_t in = 0;
+      for (std::uint32_t i : drawn) in += cloud->planeOf(i) == plane.id;
+      const double all = double(plane.inliers.size()) / double(cloud->finiteCount());
+      const double shown = double(in) / double(drawn.size());
+      QVERIFY2(std::abs(shown - all) < 0.01, qPrintable(QString("plane %1: %2 of the drawn points, %3 of the cloud")
+                                                          .arg(plane.id).arg(shown).arg(all)));
+    }
+    QMenu* menu = w().findChild<QMenu*>("menuDrawnPoints");
+    QVERIFY(menu);
+    QAction* one = nullptr;
+    for (QAction* a : menu->actions())
+      if (a->text() == "1 million") one = a;
+    QVERIFY(one);
+    one->trigger();
+    QCOMPARE(cloud->pointCount(), cloud->finiteCount());
+    QCOMPARE(cloud->colorMode(), ColorMode::Plane);
+    const std::uint32_t inlier = result->planes.front().inliers.front();
+    QCOMPARE(cloud->planeOf(inlier), result->planes.front().id);
+    QCOMPARE(QSettings().value("view/maxDrawnPoints").toULongLong(), 1000000ULL);
+    // A new window starts with the remembered budget.
+    seamline::testing::closeMainWindow(window_);
+    window_ = seamline::testing::showMainWindow();
+    QVERIFY(window_);
+    QCOMPARE(w().view()->drawBudget(), std::size_t(1000000));
+    QSettings().remove("view/maxDrawnPoints");
   }
 };
 

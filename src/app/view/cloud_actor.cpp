@@ -78,14 +78,35 @@ void CloudActor::clear() {
   if (subset_actor_) renderer_->RemoveActor(subset_actor_);
   full_actor_ = subset_actor_ = nullptr;
   full_ = subset_ = nullptr;
+  coords_ = nullptr;
   order_.clear();
   labels_.clear();
   rgb_.clear();
-  points_.clear();
   height_.clear();
   cloud_size_ = 0;
+  finite_count_ = 0;
   inside_.clear();
   marked_.clear();
+}
+
+void CloudActor::setDrawBudget(std::size_t points, const PointCloud* cloud) {
+  draw_budget_ = std::max<std::size_t>(points, 100000);
+  if (!cloud || !full_ || std::min(finite_count_, draw_budget_) == order_.size()) return;
+  // What setCloud clears, kept across the rebuild.
+  auto labels = std::move(labels_);
+  auto inside = std::move(inside_);
+  auto marked = std::move(marked_);
+  const Eigen::Vector3d up = up_;
+  const ColorMode mode = mode_;
+  const bool lod = lod_;
+  setCloud(*cloud);
+  labels_ = std::move(labels);
+  inside_ = std::move(inside);
+  marked_ = std::move(marked);
+  up_ = up;
+  mode_ = mode;
+  updateColors();
+  setLod(lod);
 }
 
 void CloudActor::setCloud(const PointCloud& cloud) {
@@ -93,21 +114,26 @@ void CloudActor::setCloud(const PointCloud& cloud) {
   cloud_size_ = cloud.size();
   for (std::uint32_t i = 0; i < cloud.size(); ++i)
     if (isFinite(cloud.points[i])) order_.push_back(i);
+  finite_count_ = order_.size();
   // A fixed seed: the same cloud gives the same subset (screenshots stay comparable).
   std::mt19937 rng(12345);
   std::shuffle(order_.begin(), order_.end(), rng);
+  if (order_.size() > draw_budget_) {
+    order_.resize(draw_budget_);
+    order_.shrink_to_fit();
+  }
   const std::size_t n = order_.size();
   auto coords = vtkSmartPointer<vtkFloatArray>::New();
   coords->SetNumberOfComponents(3);
   coords->SetNumberOfTuples(static_cast<vtkIdType>(n));
   float* dst = coords->GetPointer(0);
-  points_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    points_[k] = cloud.points[order_[k]];
-    dst[3 * k] = points_[k].x();
-    dst[3 * k + 1] = points_[k].y();
-    dst[3 * k + 2] = points_[k].z();
+    const Eigen::Vector3f& p = cloud.points[order_[k]];
+    dst[3 * k] = p.x();
+    dst[3 * k + 1] = p.y();
+    dst[3 * k + 2] = p.z();
   }
+  coords_ = coords;
   has_color_ = cloud.hasColor();
   if (has_color_) {
     rgb_.resize(n);
@@ -168,7 +194,8 @@ void CloudActor::updateColors() {
     // Between the 1st and 99th percentile, so a few outliers do not flatten the ramp.
     height_.resize(n);
     const Eigen::Vector3f up = up_.cast<float>();
-    for (std::size_t k = 0; k < n; ++k) height_[k] = points_[k].dot(up);
+    const float* xyz = coords_->GetPointer(0);
+    for (std::size_t k = 0; k < n; ++k) height_[k] = up.x() * xyz[3 * k] + up.y() * xyz[3 * k + 1] + up.z() * xyz[3 * k + 2];
     std::vector<float> sorted(height_.begin(), height_.begin() + std::min<std::size_t>(n, 20000));
     std::sort(sorted.begin(), sorted.end());
     const float lo = sorted.empty() ? 0 : sorted[sorted.size() / 100];

@@ -13,6 +13,7 @@
 
 class vtkActor;
 class vtkCellArray;
+class vtkFloatArray;
 class vtkPolyData;
 class vtkRenderer;
 class vtkUnsignedCharArray;
@@ -30,8 +31,18 @@ class CloudActor {
   explicit CloudActor(vtkRenderer* renderer);
   ~CloudActor();
 
-  // Rebuilds from `cloud` (points without coordinates are left out).
+  // Rebuilds from `cloud` (points without coordinates are left out). At most
+  // drawBudget() points are drawn: an even subset (the first of the shuffled
+  // order) when the cloud has more, so that a 10 M-point capture neither holds
+  // the view's copies of every point nor takes seconds a frame.
   void setCloud(const PointCloud& cloud);
+  static constexpr std::size_t kDefaultDrawBudget = 3'000'000;
+  // At least 100 000. With `cloud` (the one drawn now) it applies at once and
+  // keeps the labels, masks and colour mode; without, from the next setCloud.
+  void setDrawBudget(std::size_t points, const PointCloud* cloud = nullptr);
+  std::size_t drawBudget() const { return draw_budget_; }
+  // The cloud's points with coordinates (pointCount() of them are drawn).
+  std::size_t finiteCount() const { return finite_count_; }
   void clear();
   // Plane labels for ColorMode::Plane and the "height" direction (the largest
   // plane's free-space normal); null clears them.
@@ -50,7 +61,9 @@ class CloudActor {
   // Draw the subset (true) or the whole cloud.
   void setLod(bool lod);
   bool lod() const { return lod_; }
-  std::size_t pointCount() const { return order_.size(); }
+  std::size_t pointCount() const { return order_.size(); }  // drawn
+  // The cloud indices of the drawn points, in vtk order.
+  const std::vector<std::uint32_t>& drawnPoints() const { return order_; }
   std::size_t lodCount() const { return lod_count_; }
   // Points of the subset; rebuilt only when it changes by more than a quarter.
   void setLodCount(std::size_t count);
@@ -68,7 +81,8 @@ class CloudActor {
   vtkSmartPointer<vtkPolyData> full_, subset_;
   vtkSmartPointer<vtkActor> full_actor_, subset_actor_;
   vtkSmartPointer<vtkUnsignedCharArray> colors_;
-  std::vector<std::uint32_t> order_;        // vtk point k = cloud point order_[k]
+  vtkSmartPointer<vtkFloatArray> coords_;  // the drawn points' x y z, in vtk order
+  std::vector<std::uint32_t> order_;        // vtk point k = cloud point order_[k] (the drawn ones)
   std::vector<std::int32_t> labels_;        // plane id per cloud point (-1: none)
   std::vector<Rgb> rgb_;                    // cloud colours in vtk order (empty: none)
   std::vector<float> height_;               // height along up_ per vtk point
@@ -82,7 +96,8 @@ class CloudActor {
   bool visible_ = true;
   std::size_t lod_count_ = 0;
   std::size_t cloud_size_ = 0;
-  std::vector<Eigen::Vector3f> points_;     // vtk order, for the height colours
+  std::size_t finite_count_ = 0;
+  std::size_t draw_budget_ = kDefaultDrawBudget;
 };
 
 // The colour of plane `id` in the view and in the lines table.

@@ -215,6 +215,25 @@ double SceneView::tubeRadius() const {
   return std::max(0.0025, 0.004 * diagonal);
 }
 
+void SceneView::setDrawBudget(std::size_t points) {
+  const auto cloud = session_->cloud();
+  cloud_->setDrawBudget(points, cloud.get());
+  if (cloud) {
+    const QString note = drawnPointsNote();
+    emit statusMessage(note.isEmpty() ? tr("Drawing all %1 points.").arg(cloud_->pointCount()) : note);
+  }
+  requestRender();
+}
+
+std::size_t SceneView::drawBudget() const { return cloud_->drawBudget(); }
+
+QString SceneView::drawnPointsNote() const {
+  if (cloud_->pointCount() >= cloud_->finiteCount()) return {};
+  return tr("Drawing an even %1 M of the cloud's %2 M points (View > Points drawn at most).")
+      .arg(double(cloud_->pointCount()) / 1e6, 0, 'f', 1)
+      .arg(double(cloud_->finiteCount()) / 1e6, 0, 'f', 1);
+}
+
 void SceneView::rebuildCloud() {
   bounds_.setEmpty();
   if (auto cloud = session_->cloud()) {

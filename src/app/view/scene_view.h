@@ -39,6 +39,12 @@ class SceneView : public QWidget {
   ColorMode colorMode() const;
   bool cloudHasColor() const;
   void setPointSize(double pixels);
+  // The most points the view draws (an even subset of a bigger cloud); applies
+  // to the cloud shown now and the next ones.
+  void setDrawBudget(std::size_t points);
+  std::size_t drawBudget() const;
+  // "Drawing an even N of M points ..." when the cloud is beyond the budget, else empty.
+  QString drawnPointsNote() const;
   void setLayerVisible(Layer layer, bool visible);
   void applyPreset(ViewPreset preset);
   // Looks along the first selected line; false when nothing is selected.
