@@ -6,6 +6,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDateTime>
+#include <QDialog>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -101,7 +102,21 @@ MainWindow::MainWindow(QWidget* parent)
   updateActions();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The panels, the view and the dialogs read the workbench's session until they
+  // are gone, and QWidget's destructor would delete them only after the members,
+  // the workbench among them (the lines table asked its freed session for its
+  // row count while being hidden: found by ASan). So they go first, and nothing
+  // of the workbench's reaches this window's slots while it is taken down.
+  // The dialogs and the colour tool use the view in their destructors: before it.
+  autosave_.reset();
+  QObject::disconnect(workbench_.get(), nullptr, this, nullptr);
+  QObject::disconnect(workbench_->session(), nullptr, this, nullptr);
+  qDeleteAll(findChildren<QDialog*>(QString(), Qt::FindDirectChildrenOnly));
+  delete colour_tool_;
+  colour_tool_ = nullptr;
+  qDeleteAll(findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
+}
 
 CalibrationDialog* MainWindow::calibrationDialog() {
   if (!calibration_dialog_) calibration_dialog_ = new CalibrationDialog(workbench_.get(), view_, this);

@@ -23,12 +23,6 @@ QTemporaryDir& scratch() {
   static QTemporaryDir dir;
   return dir;
 }
-
-// The answering timers live until the test process ends (a stopped timer costs nothing).
-void keepAlive(const std::shared_ptr<QTimer>& timer) {
-  static std::vector<std::shared_ptr<QTimer>> timers;
-  timers.push_back(timer);
-}
 }  // namespace
 
 QString sourcePath(const QString& relative) { return QDir(SEAMLINE_SOURCE_DIR).filePath(relative); }
@@ -61,7 +55,8 @@ void waitIdle(app::MainWindow& window, int timeout_ms) {
 }
 
 void answerNextFileDialog(const QString& path) {
-  auto timer = std::make_shared<QTimer>();
+  // Lives as long as the application (a stopped timer costs nothing).
+  auto* timer = new QTimer(qApp);
   timer->setInterval(20);
   // The dialog it answered: accepted again until it closes (a dialog still
   // listing its folder may not take the first accept), and no later dialog is
@@ -71,7 +66,7 @@ void answerNextFileDialog(const QString& path) {
     QPointer<QFileDialog> dialog;
   };
   auto state = std::make_shared<State>();
-  QObject::connect(timer.get(), &QTimer::timeout, [timer, path, state] {
+  QObject::connect(timer, &QTimer::timeout, [timer, path, state] {
     auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
     if (state->seen && (state->dialog.isNull() || dialog != state->dialog)) {
       timer->stop();
@@ -89,13 +84,13 @@ void answerNextFileDialog(const QString& path) {
     QMetaObject::invokeMethod(dialog, "accept");  // protected in QFileDialog, a slot all the same
   });
   timer->start();
-  keepAlive(timer);
 }
 
 void answerNextMessageBox(const QString& object_name, int button, QString* text) {
-  auto timer = std::make_shared<QTimer>();
+  // Lives as long as the application (a stopped timer costs nothing).
+  auto* timer = new QTimer(qApp);
   timer->setInterval(20);
-  QObject::connect(timer.get(), &QTimer::timeout, [timer, object_name, button, text] {
+  QObject::connect(timer, &QTimer::timeout, [timer, object_name, button, text] {
     auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
     if (!box || box->objectName() != object_name) return;
     timer->stop();
@@ -103,7 +98,6 @@ void answerNextMessageBox(const QString& object_name, int button, QString* text)
     box->button(static_cast<QMessageBox::StandardButton>(button))->click();
   });
   timer->start();
-  keepAlive(timer);
 }
 
 QMessageBox* visibleMessageBox(const QString& object_name) {
