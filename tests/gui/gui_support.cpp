@@ -55,7 +55,7 @@ void waitIdle(app::MainWindow& window, int timeout_ms) {
 }
 
 void answerNextFileDialog(const QString& path) {
-  // Lives as long as the application (a stopped timer costs nothing).
+  // Owned by the application, deleted once it has answered.
   auto* timer = new QTimer(qApp);
   timer->setInterval(20);
   // The dialog it answered: accepted again until it closes (a dialog still
@@ -70,6 +70,7 @@ void answerNextFileDialog(const QString& path) {
     auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
     if (state->seen && (state->dialog.isNull() || dialog != state->dialog)) {
       timer->stop();
+      timer->deleteLater();
       return;
     }
     if (!dialog) return;
@@ -87,13 +88,14 @@ void answerNextFileDialog(const QString& path) {
 }
 
 void answerNextMessageBox(const QString& object_name, int button, QString* text) {
-  // Lives as long as the application (a stopped timer costs nothing).
+  // Owned by the application, deleted once it has answered.
   auto* timer = new QTimer(qApp);
   timer->setInterval(20);
   QObject::connect(timer, &QTimer::timeout, [timer, object_name, button, text] {
     auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
     if (!box || box->objectName() != object_name) return;
     timer->stop();
+    timer->deleteLater();
     if (text) *text = box->text();
     box->button(static_cast<QMessageBox::StandardButton>(button))->click();
   });
