@@ -17,18 +17,21 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
   std::vector<std::int16_t> label(M, -1);
   for (int k = 0; k < P; ++k)
     for (std::uint32_t v : planes[k].voxels) label[v] = static_cast<std::int16_t>(k);
-  // Candidate planes per voxel: its own and its neighbours' (up to four).
-  std::vector<Cand> cand(M, Cand{-1, -1, -1, -1});
-  std::vector<std::uint32_t> nbrs;
-  for (std::uint32_t v = 0; v < M; ++v) {
-    grid.neighbours(v, nbrs);
-    nbrs.push_back(v);  // own voxel first (read backwards)
+  // Candidate planes per voxel: its own and its neighbours' (up to four), the
+  // neighbours read backwards. Each voxel's list depends only on the labels.
+  std::vector<Cand> cand(M);
+  const std::int64_t voxels = static_cast<std::int64_t>(M);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < voxels; ++v) {
+    Cand c{-1, -1, -1, -1};
     int n = 0;
-    for (auto it = nbrs.rbegin(); it != nbrs.rend() && n < 4; ++it) {
-      const std::int16_t l = label[*it];
-      if (l < 0 || std::find(cand[v].begin(), cand[v].begin() + n, l) != cand[v].begin() + n) continue;
-      cand[v][n++] = l;
-    }
+    const auto vv = static_cast<std::uint32_t>(v);
+    const auto take = [&](std::int16_t l) {
+      if (l >= 0 && std::find(c.begin(), c.begin() + n, l) == c.begin() + n) c[n++] = l;
+    };
+    take(label[vv]);
+    for (const std::uint32_t* it = grid.neighboursEnd(vv); it != grid.neighboursBegin(vv) && n < 4;) take(label[*--it]);
+    cand[vv] = c;
   }
 
   // Voxels on edges and corners often have no clear normal, so no plane took
@@ -96,18 +99,50 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     }
   }
 
-  for (auto& p : planes) {
-    p.inliers.clear();
-    p.min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-    p.max = -p.min;
+  // Each block of points is counted and bounded on its own (whichever thread
+  // takes it); the blocks are then written in order, so every plane's inliers stay in point order.
+  const std::int64_t n = static_cast<std::int64_t>(kept.size());
+  std::vector<std::vector<std::size_t>> count(threads, std::vector<std::size_t>(P, 0));
+  std::vector<std::vector<Eigen::Vector3d>> lo(threads), hi(threads);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int me = 0; me < threads; ++me) {
+    const std::int64_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
+    auto& cnt = count[me];
+    std::vector<Eigen::Vector3d> mn(P, Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
+    std::vector<Eigen::Vector3d> mx(P, -mn.front());
+    for (std::int64_t k = b0; k < b1; ++k) {
+      const std::int16_t l = pointLabel[k];
+      if (l < 0) continue;
+      ++cnt[l];
+      const Eigen::Vector3d q = cloud.points[kept[k]].cast<double>();
+      mn[l] = mn[l].cwiseMin(q);
+      mx[l] = mx[l].cwiseMax(q);
+    }
+    lo[me] = std::move(mn);
+    hi[me] = std::move(mx);
   }
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    const std::int16_t l = pointLabel[k];
-    if (l < 0) continue;
-    planes[l].inliers.push_back(kept[k]);
-    const Eigen::Vector3d q = cloud.points[kept[k]].cast<double>();
-    planes[l].min = planes[l].min.cwiseMin(q);
-    planes[l].max = planes[l].max.cwiseMax(q);
+  std::vector<std::vector<std::size_t>> offset(threads, std::vector<std::size_t>(P, 0));
+  for (int k = 0; k < P; ++k) {
+    Plane& p = planes[k];
+    p.min = lo[0][k];
+    p.max = hi[0][k];
+    std::size_t total = 0;
+    for (int t = 0; t < threads; ++t) {
+      offset[t][k] = total;
+      total += count[t][k];
+      p.min = p.min.cwiseMin(lo[t][k]);
+      p.max = p.max.cwiseMax(hi[t][k]);
+    }
+    p.inliers.resize(total);  // every element is written below
+  }
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int me = 0; me < threads; ++me) {
+    const std::int64_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
+    auto& at = offset[me];
+    for (std::int64_t k = b0; k < b1; ++k) {
+      const std::int16_t l = pointLabel[k];
+      if (l >= 0) planes[l].inliers[at[l]++] = kept[k];
+    }
   }
   planes.erase(std::remove_if(planes.begin(), planes.end(), [](const Plane& p) { return p.inliers.size() < 10; }),
                planes.end());
