@@ -3,6 +3,7 @@
 #include "core/grid_key.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -19,10 +20,36 @@ struct CoarseCells {
 };
 
 std::vector<std::pair<std::uint64_t, std::uint32_t>> sortByCoarseCell(const VoxelGrid& grid, double radius) {
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-  keyed.reserve(grid.size());
-  for (std::uint32_t v = 0; v < grid.size(); ++v) keyed.emplace_back(cellKey(grid.centroid(v) - grid.reference(), radius), v);
-  std::sort(keyed.begin(), keyed.end());
+  const std::size_t M = grid.size();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(M);
+  if (M == 0) return keyed;
+  std::vector<std::uint64_t> keys(M);
+  for (std::uint32_t v = 0; v < M; ++v) keys[v] = cellKey(grid.centroid(v) - grid.reference(), radius);
+  // The key packs (x, y, z) cell numbers, x highest, so key order is the order
+  // of a dense index over the occupied box. When that box is not much larger
+  // than the voxel count, a counting sort (stable: voxel order within a cell)
+  // gives exactly what sorting the (key, voxel) pairs gives, in linear time.
+  std::array<std::uint64_t, 3> lo{~0ull, ~0ull, ~0ull}, hi{0, 0, 0};
+  const auto field = [](std::uint64_t k, int axis) { return (k >> (42 - 21 * axis)) & 0x1fffff; };
+  for (const std::uint64_t k : keys)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], field(k, a));
+      hi[a] = std::max(hi[a], field(k, a));
+    }
+  const std::uint64_t ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
+  const std::uint64_t box = (hi[0] - lo[0] + 1) * ny * nz;  // at most 2^63
+  if (box > 4 * M + (1 << 16)) {
+    for (std::uint32_t v = 0; v < M; ++v) keyed[v] = {keys[v], v};
+    std::sort(keyed.begin(), keyed.end());
+    return keyed;
+  }
+  const auto dense = [&](std::uint64_t k) {
+    return ((field(k, 0) - lo[0]) * ny + (field(k, 1) - lo[1])) * nz + (field(k, 2) - lo[2]);
+  };
+  std::vector<std::uint32_t> start(box + 1, 0);
+  for (const std::uint64_t k : keys) ++start[dense(k) + 1];
+  for (std::size_t i = 1; i <= box; ++i) start[i] += start[i - 1];
+  for (std::uint32_t v = 0; v < M; ++v) keyed[start[dense(keys[v])]++] = {keys[v], v};
   return keyed;
 }
 
@@ -63,7 +90,9 @@ PlaneFit refitFromVoxels(const VoxelGrid& grid, const std::vector<std::uint32_t>
   // Count-weighted voxel centroids: the scatter inside a voxel barely changes a
   // plane's normal, and the final fit is redone from the points anyway.
   Moments m;
-  for (std::uint32_t v : voxels) {
+  for (std::size_t i = 0; i < voxels.size(); ++i) {
+    if (i + 16 < voxels.size()) grid.prefetch(voxels[i + 16]);
+    const std::uint32_t v = voxels[i];
     const double w = grid.count(v);
     const Eigen::Vector3d c = grid.centroid(v) - grid.reference();
     m.n += w;
@@ -205,12 +234,16 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
         stamp[bestSeed] = round - 1;
         queue.push_back(bestSeed);
       }
-      for (std::size_t q = 0; q < queue.size(); ++q)
+      // The queue runs in search order, its neighbour lists far apart in memory:
+      // each is asked for a few voxels ahead.
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        if (q + 8 < queue.size()) __builtin_prefetch(grid.neighboursBegin(queue[q + 8]));
         for (auto nb = grid.neighboursBegin(queue[q]); nb != grid.neighboursEnd(queue[q]); ++nb)
           if (stamp[*nb] == round) {
             stamp[*nb] = round - 1;
             queue.push_back(*nb);
           }
+      }
       ++round;
       // Noise thicker than half the threshold breaks the patch apart: then the
       // surface is not coherent at that scale and all inliers are used.
@@ -231,6 +264,7 @@ std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& p, co
       stamp[seed] = round - 1;  // visited (any value other than `round`)
       queue.assign(1, seed);
       for (std::size_t q = 0; q < queue.size(); ++q) {
+        if (q + 8 < queue.size()) __builtin_prefetch(grid.neighboursBegin(queue[q + 8]));
         for (auto it = grid.neighboursBegin(queue[q]); it != grid.neighboursEnd(queue[q]); ++it)
           if (const std::uint32_t n = *it; stamp[n] == round) {
             stamp[n] = round - 1;

@@ -29,6 +29,12 @@ class VoxelGrid {
   // The voxel's moments relative to reference() (its points' count, sum, outer products).
   Moments moments(std::uint32_t v) const;
   double count(std::uint32_t v) const { return moments_[v].n; }
+  // Asks for v's centroid and count ahead of use: loops that visit voxels in
+  // search order (not memory order) otherwise wait on every one of them.
+  void prefetch(std::uint32_t v) const {
+    __builtin_prefetch(&centroids_[v]);
+    __builtin_prefetch(&moments_[v]);
+  }
   const Eigen::Vector3d& reference() const { return reference_; }
   const std::array<int, 3>& cell(std::uint32_t v) const { return cells_[v]; }
   // Voxel index for each entry of the `indices` given to the constructor.
