@@ -31,8 +31,9 @@ std::int64_t VoxelGrid::lookup(std::uint64_t k) const {
   }
 }
 
-void VoxelGrid::grow() {
-  const std::size_t cap = slots_.empty() ? 1 << 16 : slots_.size() * 2;
+void VoxelGrid::grow(std::size_t cells) {
+  std::size_t cap = slots_.empty() ? 1 << 16 : slots_.size() * 2;
+  while (cap < 2 * cells) cap *= 2;
   std::vector<Slot> slots(cap);
   const std::size_t mask = cap - 1;
   for (const Slot& old : slots_) {
@@ -46,7 +47,7 @@ void VoxelGrid::grow() {
 }
 
 std::uint32_t VoxelGrid::insert(std::uint64_t k) {
-  if ((cells_.size() + 1) * 2 > slots_.size()) grow();
+  if ((cells_.size() + 1) * 2 > slots_.size()) grow(cells_.size() + 1);
   std::size_t s = mix(k) & mask_;
   while (true) {
     if (slots_[s].key == k) return slots_[s].value;
@@ -74,14 +75,15 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
   // that follows from it) is the same on any number of cores.
   std::uint64_t lastKey = kEmpty;
   std::uint32_t lastVoxel = 0;
-  // The voxels met lately, direct-mapped by the low 4 bits of each cell index:
-  // a scan line meets the voxels of the lines before it, and this small table
-  // stays in the cache where the hash table does not.
+  // The voxels met lately, direct-mapped by a multiplicative hash of the key: a
+  // scan line meets the voxels of the lines before it (a few hundred voxels
+  // back, in any direction the sensor's rows run), and this table stays in the
+  // cache where the hash table does not. Almost every miss is a new voxel.
   struct Recent {
     std::uint64_t key = kEmpty;
     std::uint32_t voxel = 0;
   };
-  std::vector<Recent> recent(4096);
+  std::vector<Recent> recent(1 << 14);
   // Keys are computed on all cores a block at a time (a block's keys stay in
   // the cache, and no array of n keys is allocated), then numbered in order.
   constexpr std::int64_t kBlock = 1 << 16;
@@ -102,13 +104,15 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
       // Neighbouring pixels usually share a voxel: skip the hash for them.
       if (kk != lastKey) {
         lastKey = kk;
-        // The low 4 bits of each axis' cell index.
-        Recent& r = recent[((kk >> 34) & 0xf00) | ((kk >> 17) & 0xf0) | (kk & 0xf)];
+        Recent& r = recent[(kk * 0x9E3779B97F4A7C15ULL) >> 50];
         if (r.key != kk) r = {kk, insert(kk)};
         lastVoxel = r.voxel;
       }
       point_voxel_[k] = lastVoxel;
     }
+    // The first block's voxels, scaled to the cloud, size the table once: each
+    // doubling rehashes it and touches fresh memory (page faults on first use).
+    if (b0 == 0 && b1 < n) grow(static_cast<std::size_t>(double(cells_.size()) * double(n) / double(b1)));
   }
   moments_.assign(cells_.size(), LocalMoments{});
   // Each thread sums the voxels of its own range of numbers: no two write one

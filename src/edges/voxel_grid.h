@@ -60,7 +60,8 @@ class VoxelGrid {
   static std::uint64_t key(int ix, int iy, int iz);
   std::int64_t lookup(std::uint64_t k) const;
   std::uint32_t insert(std::uint64_t k);
-  void grow();
+  // Doubles the table, or more until `cells` fit at half load.
+  void grow(std::size_t cells);
   void buildAdjacency();
   void computeNormals();
 
