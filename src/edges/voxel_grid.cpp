@@ -234,16 +234,33 @@ void VoxelGrid::computeNormals() {
   constexpr double kFlat = 0.10;
   const std::int64_t M = static_cast<std::int64_t>(size());
   // Each voxel's moments are shifted to the reference once, not once for each
-  // of the up to 27 neighbourhoods it is part of.
-  std::vector<Moments> shifted(size());
+  // of the up to 27 neighbourhoods it is part of, and kept as the ten numbers
+  // the fit reads (the solver reads the lower triangle only): the neighbourhood
+  // sums below are bound by reading them.
+  struct Shifted {
+    double n, sx, sy, sz, xx, yx, zx, yy, zy, zz;
+  };
+  std::vector<Shifted> shifted(size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t v = 0; v < M; ++v) shifted[v] = moments(static_cast<std::uint32_t>(v));
+  for (std::int64_t v = 0; v < M; ++v) {
+    const Moments m = moments(static_cast<std::uint32_t>(v));
+    const Eigen::Matrix3d& o = m.outer;
+    shifted[v] = {m.n, m.sum.x(), m.sum.y(), m.sum.z(), o(0, 0), o(1, 0), o(2, 0), o(1, 1), o(2, 1), o(2, 2)};
+  }
   normals_.resize(size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t v = 0; v < M; ++v) {
-    Moments m = shifted[v];
-    for (auto it = neighboursBegin(static_cast<std::uint32_t>(v)); it != neighboursEnd(static_cast<std::uint32_t>(v)); ++it)
-      m.add(shifted[*it]);
+    Shifted s = shifted[v];
+    for (auto it = neighboursBegin(static_cast<std::uint32_t>(v)); it != neighboursEnd(static_cast<std::uint32_t>(v)); ++it) {
+      const Shifted& t = shifted[*it];
+      s.n += t.n;
+      s.sx += t.sx, s.sy += t.sy, s.sz += t.sz;
+      s.xx += t.xx, s.yx += t.yx, s.zx += t.zx, s.yy += t.yy, s.zy += t.zy, s.zz += t.zz;
+    }
+    Moments m;
+    m.n = s.n;
+    m.sum = Eigen::Vector3d(s.sx, s.sy, s.sz);
+    m.outer << s.xx, s.yx, s.zx, s.yx, s.yy, s.zy, s.zx, s.zy, s.zz;
     const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
     normals_[v] = fit.ok && fit.variation <= kFlat ? Eigen::Vector3f(fit.plane.normal.cast<float>())
                                                    : Eigen::Vector3f::Zero();
