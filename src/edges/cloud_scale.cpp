@@ -168,7 +168,21 @@ CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_
   }
 
   std::vector<double> nearest, across, rms;
-  std::vector<Eigen::Vector3d> nb;
+  // Every sample measured on its own (on all cores), the results kept in sample
+  // order so that the medians do not depend on the number of cores.
+  const auto measureAll = [&samples](std::size_t count, double radius, const auto& neighbours) {
+    std::vector<LocalMeasure> out(count);
+#pragma omp parallel
+    {
+      std::vector<Eigen::Vector3d> nb;
+#pragma omp for schedule(static)
+      for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
+        neighbours(static_cast<std::size_t>(k), nb);
+        out[k] = measure(samples[k], nb, radius);
+      }
+    }
+    return out;
+  };
   if (cloud.isOrganized()) {
     // Image neighbours: a 7 x 7 window holds the nearest samples of a depth
     // image and, at the rows' spacing, those of the next scan lines.
@@ -184,20 +198,18 @@ CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_
           if (isFinite(q)) out.push_back(q.cast<double>());
         }
     };
-    for (std::size_t k = 0; k < pick.size(); ++k) {
-      window(pick[k], nb);
-      const LocalMeasure m = measure(samples[k], nb, 0);
+    const auto inWindow = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { window(pick[k], out); };
+    const auto m1 = measureAll(samples.size(), 0, inWindow);
+    for (const LocalMeasure& m : m1) {
       if (m.nearest > 0) nearest.push_back(m.nearest);
       if (m.across > 0) across.push_back(m.across);
     }
     s.spacing = median(nearest);
     s.line_spacing = across.empty() ? s.spacing : median(across);
     const double radius = 3 * std::max(s.spacing, s.line_spacing);
-    for (std::size_t k = 0; k < pick.size(); ++k) {
-      window(pick[k], nb);
-      const LocalMeasure m = measure(samples[k], nb, radius);
+    const auto m2 = measureAll(samples.size(), radius, inWindow);
+    for (const LocalMeasure& m : m2)
       if (m.rms >= 0) rms.push_back(m.rms);
-    }
   } else {
     // A first cell from the sample's box (a scan is a surface), then one from
     // the measured spacing for the noise neighbourhoods.
@@ -210,9 +222,9 @@ CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_
       const SampleNeighbourhoods hood(cloud, kept, samples, ref, cell);
       nearest.clear();
       across.clear();
-      for (const auto& p : samples) {
-        hood.around(p, nb);
-        const LocalMeasure m = measure(p, nb, 0);
+      const auto inCells = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { hood.around(samples[k], out); };
+      const auto m1 = measureAll(samples.size(), 0, inCells);
+      for (const LocalMeasure& m : m1) {
         if (m.nearest > 0) nearest.push_back(m.nearest);
         if (m.across > 0 && m.across <= cell) across.push_back(m.across);
       }
@@ -224,11 +236,10 @@ CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_
     s.line_spacing = across.empty() ? s.spacing : median(across);
     const double radius = 3 * std::max(s.spacing, s.line_spacing);
     const SampleNeighbourhoods hood(cloud, kept, samples, ref, radius);
-    for (const auto& p : samples) {
-      hood.around(p, nb);
-      const LocalMeasure m = measure(p, nb, radius);
+    const auto inCells = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { hood.around(samples[k], out); };
+    const auto m2 = measureAll(samples.size(), radius, inCells);
+    for (const LocalMeasure& m : m2)
       if (m.rms >= 0) rms.push_back(m.rms);
-    }
   }
   s.noise = median(rms);
   s.line_scanner = s.line_spacing > 2 * s.spacing;
