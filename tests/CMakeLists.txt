@@ -25,7 +25,7 @@ function(seamline_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
-seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp
+seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp core/test_heap_setup.cpp
                   core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp)
 seamline_add_test(test_sim sim/test_simulator.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp

@@ -1,6 +1,4 @@
 // seamline-cli: the headless face of Seamline (see docs/cli.md).
-#include <malloc.h>
-
 #include <exception>
 #include <iostream>
 #include <string>
@@ -13,6 +11,7 @@
 #include "cli/run_progress.h"
 #include "core/build_info.h"
 #include "core/errors.h"
+#include "core/heap_setup.h"
 
 namespace {
 
@@ -36,11 +35,9 @@ const char* kSynopsis =
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Keep freed memory in the heap: on virtual machines first-touch page faults
-  // cost more than the pipeline's arithmetic, and each stage frees what the
-  // next one allocates.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // First-touch page faults cost more than the pipeline's arithmetic on
+  // virtual machines: freed memory stays in the heap, and huge pages back it.
+  seamline::setUpHeap();
 
   CLI::App app{"Seamline: weld seams from point clouds, in metres.", "seamline-cli"};
   app.footer(kSynopsis);

@@ -4,6 +4,7 @@ add_library(seamline_core
   cloud_checks.cpp
   cloud_io.cpp
   config.cpp
+  heap_setup.cpp
   lines_file.cpp
   output_set.cpp
   pcd_reader.cpp

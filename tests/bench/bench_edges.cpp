@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/heap_setup.h"
 #include "edges/edge_pipeline.h"
 #include "edges/intersection_lines.h"
 #include "edges/plane_merge.h"
@@ -150,8 +151,8 @@ void run(int width, int height, int repeats, bool withReference) {
               *std::min_element(times.begin(), times.end()));
   std::printf("  stages (median ms):");
   for (const auto& [name, ms] : ours.timings_ms) std::printf(" %s %.1f", name.c_str(), medianOf(stages[name]));
-  std::printf("\n  per run: %.0f minor page faults (first run %.0f), %.0f allocations (%.1f MiB)\n", medianOf(faults),
-              faults.front(), medianOf(allocations), medianOf(bytes) / (1 << 20));
+  std::printf("\n  per run: %.0f minor page faults, %.0f allocations (%.1f MiB); first run %.1f ms, %.0f page faults\n",
+              medianOf(faults), medianOf(allocations), medianOf(bytes) / (1 << 20), times.front(), faults.front());
   std::printf("  %s\n", seamline::testing::scoreEdges(sim.truth, ours.lines).describe().c_str());
 
   // A re-run from the lines stage, on a copy of the result as the workbench makes it.
@@ -194,9 +195,13 @@ void run(int width, int height, int repeats, bool withReference) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);  // as seamline-cli does
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+  // As seamline-cli does; --no-huge-pages shows what the huge pages are worth.
+  seamline::HeapSetup heap;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--no-huge-pages") heap.huge_page_bytes = 0;
+  std::printf("heap: freed memory kept, huge pages %s\n", seamline::setUpHeap(heap) ? "advised" : "not used");
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) quick = quick || std::string(argv[i]) == "--quick";
   run(640, 480, quick ? 3 : 7, !quick);
   run(1280, 1024, quick ? 3 : 5, !quick);
   return 0;

@@ -1,0 +1,30 @@
+#include "core/heap_setup.h"
+
+#include <malloc.h>
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
+
+namespace seamline {
+
+bool setUpHeap(const HeapSetup& setup) {
+  if (setup.keep_freed) {
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  }
+  // The reserve comes from the top of the heap (below the mmap threshold) and
+  // goes straight back to it, untouched: later blocks are carved from memory
+  // that carries the advice. Only with the heap kept, or free() trims it away.
+  if (!setup.keep_freed || setup.huge_page_bytes == 0 || setup.huge_page_bytes >= (std::size_t(1) << 30)) return false;
+  void* block = std::malloc(setup.huge_page_bytes);
+  if (block == nullptr) return false;
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + setup.huge_page_bytes) & ~(kHuge - 1);
+  const bool advised = end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
+  std::free(block);
+  return advised;
+}
+
+}  // namespace seamline

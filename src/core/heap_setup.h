@@ -1,0 +1,21 @@
+#pragma once
+// How a command-line program's heap is set up, once, first thing in main().
+#include <cstddef>
+
+namespace seamline {
+
+struct HeapSetup {
+  // Freed memory stays in the heap (no trimming, no mmap per large block): each
+  // pipeline stage frees what the next one allocates, and on virtual machines
+  // a first-touch page fault costs more than the arithmetic on that page.
+  bool keep_freed = true;
+  // Bytes of the heap, reserved (not touched) at start-up, that the kernel is
+  // asked to back with transparent huge pages (madvise): one fault per 2 MiB
+  // instead of 512. 0: none. No effect where THP is off ("never").
+  std::size_t huge_page_bytes = std::size_t(512) << 20;
+};
+
+// Returns whether the kernel accepted the huge-page advice.
+bool setUpHeap(const HeapSetup& setup = {});
+
+}  // namespace seamline
