@@ -9,8 +9,13 @@
 #include "app/main_window.h"
 #include "app/startup.h"
 #include "core/build_info.h"
+#include "core/heap_setup.h"
 
 int main(int argc, char** argv) {
+  // As the CLI does: a cloud's first detection and a big file's load are
+  // mostly first-touch page faults otherwise. Freed memory then stays with the
+  // workbench for the next cloud instead of going back to the system.
+  seamline::setUpHeap();
   // Parsed under a QCoreApplication first: --help, --version and usage errors
   // need no display (the parser's texts need an application object).
   seamline::app::ParsedOptions parsed;
