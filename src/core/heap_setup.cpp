@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -17,6 +18,12 @@ bool setUpHeap(const HeapSetup& setup) {
   // goes straight back to it, untouched: later blocks are carved from memory
   // that carries the advice. Only with the heap kept, or free() trims it away.
   if (!setup.keep_freed || setup.huge_page_bytes == 0 || setup.huge_page_bytes >= (std::size_t(1) << 30)) return false;
+  // Under a tight address-space limit (ulimit -v) the reserve would be taken
+  // from what the program needs: then go without.
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      limit.rlim_cur < 8 * static_cast<rlim_t>(setup.huge_page_bytes))
+    return false;
   void* block = std::malloc(setup.huge_page_bytes);
   if (block == nullptr) return false;
   constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
