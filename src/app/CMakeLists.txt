@@ -9,6 +9,7 @@ set(CMAKE_AUTORCC ON)
 set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 
 add_library(seamline_app STATIC
+  sanitizer_gl.cpp
   app_options.cpp
   autosave.cpp
   capture_feed.cpp
@@ -60,6 +61,10 @@ target_link_libraries(seamline_app
   PUBLIC seamline_edit seamline_edges seamline_calib seamline_capture seamline_core Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE seamline_warnings nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS seamline_app MODULES ${VTK_LIBRARIES})
+# Where Debian's Mesa keeps its DRI drivers (sanitizer builds keep one loaded: sanitizer_gl.h).
+set_source_files_properties(sanitizer_gl.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SEAMLINE_MESA_DRI_DIR=\"/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri\"")
+target_link_libraries(seamline_app PRIVATE ${CMAKE_DL_LIBS})
 
 add_executable(seamline main.cpp)
 target_link_libraries(seamline PRIVATE seamline_app seamline_warnings)

@@ -7,6 +7,7 @@
 
 #include "app/app_options.h"
 #include "app/main_window.h"
+#include "app/sanitizer_gl.h"
 #include "app/startup.h"
 #include "core/build_info.h"
 #include "core/heap_setup.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   // mostly first-touch page faults otherwise. Freed memory then stays with the
   // workbench for the next cloud instead of going back to the system.
   seamline::setUpHeap();
+  seamline::app::keepGlDriverLoadedForLeakChecks();  // a no-op outside sanitizer builds
   // Parsed under a QCoreApplication first: --help, --version and usage errors
   // need no display (the parser's texts need an application object).
   seamline::app::ParsedOptions parsed;

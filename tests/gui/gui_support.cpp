@@ -14,6 +14,7 @@
 
 #include <memory>
 
+#include "app/sanitizer_gl.h"
 #include "app/workbench.h"
 
 namespace seamline::testing {
@@ -110,6 +111,7 @@ QMessageBox* visibleMessageBox(const QString& object_name) {
 }
 
 int runGuiTest(int argc, char** argv, const std::function<int(int, char**)>& run) {
+  app::keepGlDriverLoadedForLeakChecks();  // the leak checks of the asan preset
   // The tests' settings (recent files, last folders, recovery files) stay out of
   // the user's; a test that starts itself as a child passes its folder on.
   QTemporaryDir config;
