@@ -4,6 +4,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include <unistd.h>
@@ -42,6 +43,18 @@ extern "C" void onInterrupt(int sig) {
   if (Progress* p = g_progress.load()) p->cancel();
 }
 
+// SEAMLINE_PROGRESS_QUIET_MS, when it is a number of milliseconds (0 to an
+// hour), replaces the half second: scripts and tests that want every stage's
+// progress, however fast the machine, set it to 0.
+std::chrono::milliseconds quietPeriod() {
+  const char* text = std::getenv("SEAMLINE_PROGRESS_QUIET_MS");
+  if (text == nullptr || *text == '\0') return kQuietFor;
+  char* end = nullptr;
+  const long ms = std::strtol(text, &end, 10);
+  if (*end != '\0' || ms < 0 || ms > 3600000) return kQuietFor;
+  return std::chrono::milliseconds(ms);
+}
+
 void install(void (*handler)(int)) {
   struct sigaction sa {};
   sa.sa_handler = handler;
@@ -57,7 +70,8 @@ RunProgress::RunProgress()
     : progress_([this](double f, const std::string& s) { show(f, s); }),
       tty_(isatty(STDERR_FILENO) == 1),
       start_(Clock::now()),
-      last_(start_ - kRedrawEvery) {
+      last_(start_ - kRedrawEvery),
+      quiet_(quietPeriod()) {
   g_signal.store(0);
   g_progress.store(&progress_);
   install(onInterrupt);
@@ -71,7 +85,7 @@ RunProgress::~RunProgress() {
 
 void RunProgress::show(double fraction, const std::string& stage) {
   const auto now = Clock::now();
-  if (now - start_ < kQuietFor) return;
+  if (now - start_ < quiet_) return;
   const int percent = static_cast<int>(std::floor(fraction * 100));
   if (tty_) {
     if (now - last_ < kRedrawEvery && stage == lastStage_ && fraction < 1.0) return;

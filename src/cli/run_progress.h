@@ -55,6 +55,7 @@ class RunProgress {
   bool tty_ = false;
   bool shown_ = false;  // a bar or a line is on the screen
   std::chrono::steady_clock::time_point start_, last_;
+  std::chrono::milliseconds quiet_;  // no progress before this much time has passed
   std::string lastStage_;
   int lastTenth_ = -1;
 };

@@ -16,6 +16,7 @@
 #include <utime.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,6 +41,9 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& out, const 
     dup2(o, 1);
     dup2(e, 2);
     dup2(in, 0);
+    // Every stage's progress from the start: on a fast machine the half second
+    // of quiet would swallow the stages these tests wait for.
+    setenv("SEAMLINE_PROGRESS_QUIET_MS", "0", 1);
     std::vector<char*> argv;
     static const std::string cli = SEAMLINE_CLI;
     argv.push_back(const_cast<char*>(cli.c_str()));
@@ -141,12 +145,15 @@ TEST(Interrupt, CtrlCCancelsWithExit130AndLeavesEveryOutput) {
   const long long m1 = mtimeNs(lines), m2 = mtimeNs(json);
   const std::string err = dir() + "/i.err";
   const pid_t pid = spawn({"detect-edges", cloud, "-o", lines, "--json", json}, dir() + "/i.out", err);
-  // Once the pipeline reports (a progress line on stderr), Ctrl+C.
+  // Once the pipeline reports from its voxel grid or a later stage (a progress
+  // line on stderr), Ctrl+C: the voxel grid, planes and inliers of 4 M points
+  // are a few hundred milliseconds of work still to come.
   bool running = false;
   const auto give_up = Clock::now() + std::chrono::minutes(5);
   while (!running && Clock::now() < give_up) {
     const std::string e = slurp(err);
-    running = e.find("% planes") != std::string::npos || e.find("% inliers") != std::string::npos;
+    running = e.find("% voxel grid") != std::string::npos || e.find("% planes") != std::string::npos ||
+              e.find("% inliers") != std::string::npos;
     if (!running) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_TRUE(running) << slurp(err);
@@ -190,6 +197,7 @@ TEST(Interrupt, OnATerminalProgressIsABarRedrawnInPlace) {
   const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
   ASSERT_GE(pid, 0);
   if (pid == 0) {
+    setenv("SEAMLINE_PROGRESS_QUIET_MS", "0", 1);
     execl(SEAMLINE_CLI, SEAMLINE_CLI, "detect-edges", cloud.c_str(), "-o", lines.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
