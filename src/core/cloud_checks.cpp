@@ -84,13 +84,10 @@ std::vector<std::string> overlapWarnings(const std::vector<PointCloud>& clouds, 
     for (std::size_t j = 0; j < clouds.size(); ++j) {
       if (j == k) continue;
       for (std::uint64_t key : cells[j]) {
-        const auto ix = static_cast<std::int64_t>(key >> 42), iy = static_cast<std::int64_t>((key >> 21) & 0x1fffff),
-                   iz = static_cast<std::int64_t>(key & 0x1fffff);
+        const std::uint64_t ix = cellKeyField(key, 0), iy = cellKeyField(key, 1), iz = cellKeyField(key, 2);
         for (int dx = -1; dx <= 1; ++dx)
           for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz)
-              others.push_back((std::uint64_t((ix + dx) & 0x1fffff) << 42) | (std::uint64_t((iy + dy) & 0x1fffff) << 21) |
-                               std::uint64_t((iz + dz) & 0x1fffff));
+            for (int dz = -1; dz <= 1; ++dz) others.push_back(packCellKey(ix + dx, iy + dy, iz + dz));
       }
     }
     std::sort(others.begin(), others.end());

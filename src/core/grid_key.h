@@ -8,11 +8,20 @@
 
 namespace seamline {
 
+// Three cell numbers, biased by 2^20 and each taken modulo 2^21, packed x
+// highest: the key order is the (x, y, z) order of the cells.
+inline std::uint64_t packCellKey(std::uint64_t fx, std::uint64_t fy, std::uint64_t fz) {
+  return ((fx & 0x1fffff) << 42) | ((fy & 0x1fffff) << 21) | (fz & 0x1fffff);
+}
+
+// The biased cell number along `axis` (0 x, 1 y, 2 z) of a packed key.
+inline std::uint64_t cellKeyField(std::uint64_t key, int axis) { return (key >> (42 - 21 * axis)) & 0x1fffff; }
+
 inline std::uint64_t cellKey(const Eigen::Vector3d& q, double size, int dx = 0, int dy = 0, int dz = 0) {
   auto axis = [size](double x, int d) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / size)) + d + (1 << 20)) & 0x1fffff;
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / size)) + d + (1 << 20));
   };
-  return (axis(q.x(), dx) << 42) | (axis(q.y(), dy) << 21) | axis(q.z(), dz);
+  return packCellKey(axis(q.x(), dx), axis(q.y(), dy), axis(q.z(), dz));
 }
 
 }  // namespace seamline

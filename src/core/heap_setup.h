@@ -1,5 +1,6 @@
 #pragma once
-// How a command-line program's heap is set up, once, first thing in main().
+// How a program's heap is set up, once, first thing in main() (the CLI and the
+// workbench).
 #include <cstddef>
 
 namespace seamline {

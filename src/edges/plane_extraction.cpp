@@ -30,11 +30,10 @@ std::vector<std::pair<std::uint64_t, std::uint32_t>> sortByCoarseCell(const Voxe
   // than the voxel count, a counting sort (stable: voxel order within a cell)
   // gives exactly what sorting the (key, voxel) pairs gives, in linear time.
   std::array<std::uint64_t, 3> lo{~0ull, ~0ull, ~0ull}, hi{0, 0, 0};
-  const auto field = [](std::uint64_t k, int axis) { return (k >> (42 - 21 * axis)) & 0x1fffff; };
   for (const std::uint64_t k : keys)
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], field(k, a));
-      hi[a] = std::max(hi[a], field(k, a));
+      lo[a] = std::min(lo[a], cellKeyField(k, a));
+      hi[a] = std::max(hi[a], cellKeyField(k, a));
     }
   const std::uint64_t ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
   const std::uint64_t box = (hi[0] - lo[0] + 1) * ny * nz;  // at most 2^63
@@ -44,7 +43,7 @@ std::vector<std::pair<std::uint64_t, std::uint32_t>> sortByCoarseCell(const Voxe
     return keyed;
   }
   const auto dense = [&](std::uint64_t k) {
-    return ((field(k, 0) - lo[0]) * ny + (field(k, 1) - lo[1])) * nz + (field(k, 2) - lo[2]);
+    return ((cellKeyField(k, 0) - lo[0]) * ny + (cellKeyField(k, 1) - lo[1])) * nz + (cellKeyField(k, 2) - lo[2]);
   };
   std::vector<std::uint32_t> start(box + 1, 0);
   for (const std::uint64_t k : keys) ++start[dense(k) + 1];

@@ -100,7 +100,8 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
   }
 
   // Each block of points is counted and bounded on its own (whichever thread
-  // takes it); the blocks are then written in order, so every plane's inliers stay in point order.
+  // takes it); the blocks are then written in order, so every plane's inliers
+  // stay in point order.
   const std::int64_t n = static_cast<std::int64_t>(kept.size());
   std::vector<std::vector<std::size_t>> count(threads, std::vector<std::size_t>(P, 0));
   std::vector<std::vector<Eigen::Vector3d>> lo(threads), hi(threads);
