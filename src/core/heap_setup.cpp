@@ -14,6 +14,7 @@ bool setUpHeap(const HeapSetup& setup) {
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
   }
+  if (setup.one_arena) mallopt(M_ARENA_MAX, 1);
   // The reserve comes from the top of the heap (below the mmap threshold) and
   // goes straight back to it, untouched: later blocks are carved from memory
   // that carries the advice. Only with the heap kept, or free() trims it away.

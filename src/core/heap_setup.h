@@ -10,6 +10,11 @@ struct HeapSetup {
   // pipeline stage frees what the next one allocates, and on virtual machines
   // a first-touch page fault costs more than the arithmetic on that page.
   bool keep_freed = true;
+  // Every thread allocates from the main heap (M_ARENA_MAX 1): the workbench
+  // runs the engine on a worker thread, and a thread's own arena is fresh
+  // memory outside the reserve below (the 307 k sample opened and detected:
+  // 25 k page faults with per-thread arenas, 15 k without).
+  bool one_arena = true;
   // Bytes of the heap, reserved (not touched) at start-up, that the kernel is
   // asked to back with transparent huge pages (madvise): one fault per 2 MiB
   // instead of 512. 0: none. No effect where THP is off ("never").
