@@ -26,11 +26,13 @@ inline std::string slurp(const std::string& path) {
 
 inline void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-// ctest runs test cases as parallel processes: each gets its own folder.
+// ctest runs test cases as parallel processes: each gets a new, empty folder of
+// its own (mkdtemp: a folder named by the process id could be one a test of an
+// earlier run left behind under a reused id).
 inline std::string dir(const std::string& prefix) {
   static const std::string d = [&] {
-    const std::string path = ::testing::TempDir() + "/" + prefix + std::to_string(getpid());
-    mkdir(path.c_str(), 0755);
+    std::string path = ::testing::TempDir() + "/" + prefix + "XXXXXX";
+    if (mkdtemp(path.data()) == nullptr) ADD_FAILURE() << "cannot make a folder like " << path;
     return path;
   }();
   return d;

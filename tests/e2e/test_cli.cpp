@@ -17,6 +17,7 @@
 #include "core/cloud_checks.h"
 #include "core/cloud_io.h"
 #include "core/lines_file.h"
+#include "e2e/cli_run.h"
 #include "seam/paths_file.h"
 #include "sim/simulator.h"
 #include "support/seam_match.h"
@@ -35,15 +36,8 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// ctest runs test cases as parallel processes: each gets its own folder.
-std::string dir() {
-  static const std::string d = [] {
-    const std::string path = ::testing::TempDir() + "/seamline-e2e-" + std::to_string(getpid());
-    mkdir(path.c_str(), 0755);
-    return path;
-  }();
-  return d;
-}
+// ctest runs test cases as parallel processes: each gets a new folder (e2e::dir).
+std::string dir() { return seamline::e2e::dir("seamline-e2e-"); }
 
 CliRun cli(const std::string& args) {
   const std::string o = dir() + "/cli.out", e = dir() + "/cli.err";
