@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <dirent.h>
+#include <filesystem>
 #include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -16,6 +17,10 @@ namespace {
 
 std::string freshDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "/seamline-outputs-" + std::to_string(getpid()) + "-" + name;
+  // Emptied first: an earlier run's test under the same (reused) process id may
+  // have left the folder behind.
+  std::error_code ignored;
+  std::filesystem::remove_all(d, ignored);
   mkdir(d.c_str(), 0755);
   return d;
 }
