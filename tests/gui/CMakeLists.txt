@@ -1,6 +1,8 @@
 # GUI tests: QtTest driving the real widgets, under Xvfb (VTK renders through
 # Mesa there). One ctest test per test function; they share one lock, since
-# several Xvfb servers started at once can race for a display.
+# several Xvfb servers started at once can race for a display. A high COST makes
+# ctest start them first: they run one at a time, so the other core takes the
+# other suites beside them instead of leaving a serial tail of GUI tests.
 find_package(Qt5 REQUIRED COMPONENTS Widgets Test)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 set(CMAKE_AUTOMOC ON)
@@ -19,7 +21,7 @@ function(seamline_gui_test name)
   target_link_libraries(${name} PRIVATE seamline_gui_test_support seamline_test_support seamline_sim seamline_warnings)
   foreach(fn ${ARG_FUNCTIONS})
     add_test(NAME gui.${name}.${fn} COMMAND ${SEAMLINE_XVFB} $<TARGET_FILE:${name}> ${fn})
-    set_tests_properties(gui.${name}.${fn} PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300)
+    set_tests_properties(gui.${name}.${fn} PROPERTIES LABELS gui RESOURCE_LOCK xvfb COST 1000 TIMEOUT 300)
   endforeach()
 endfunction()
 
@@ -81,7 +83,7 @@ add_test(NAME gui.seamline.screenshot
           -DSEAM_SAMPLE=${PROJECT_SOURCE_DIR}/data/samples/usweep_d435.pcd
           -DGREEN_CONFIG=${PROJECT_SOURCE_DIR}/config/green-marker.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_smoke.cmake)
-set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300)
+set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK xvfb COST 1000 TIMEOUT 300)
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
 seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots colourToolScreenshots
