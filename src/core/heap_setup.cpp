@@ -7,6 +7,20 @@
 #include <cstdint>
 #include <cstdlib>
 
+// Under AddressSanitizer malloc is the sanitizer's: the reserve would not be in
+// glibc's heap, and poisoning then quarantining 512 MiB costs 0.6 s at every
+// start (the end-to-end suite starts the CLI some thousand times).
+#if defined(__SANITIZE_ADDRESS__)
+#define SEAMLINE_HEAP_IS_THE_SANITIZERS true
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SEAMLINE_HEAP_IS_THE_SANITIZERS true
+#endif
+#endif
+#ifndef SEAMLINE_HEAP_IS_THE_SANITIZERS
+#define SEAMLINE_HEAP_IS_THE_SANITIZERS false
+#endif
+
 namespace seamline {
 
 bool setUpHeap(const HeapSetup& setup) {
@@ -18,7 +32,9 @@ bool setUpHeap(const HeapSetup& setup) {
   // The reserve comes from the top of the heap (below the mmap threshold) and
   // goes straight back to it, untouched: later blocks are carved from memory
   // that carries the advice. Only with the heap kept, or free() trims it away.
-  if (!setup.keep_freed || setup.huge_page_bytes == 0 || setup.huge_page_bytes >= (std::size_t(1) << 30)) return false;
+  if (SEAMLINE_HEAP_IS_THE_SANITIZERS || !setup.keep_freed || setup.huge_page_bytes == 0 ||
+      setup.huge_page_bytes >= (std::size_t(1) << 30))
+    return false;
   // Under a tight address-space limit (ulimit -v) the reserve would be taken
   // from what the program needs: then go without.
   rlimit limit{};

@@ -41,7 +41,9 @@ TEST(HeapSetup, NothingAskedNothingAdvised) {
 
 TEST(HeapSetup, LaterLargeBlocksComeFromTheAdvisedReserve) {
 #if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "AddressSanitizer's allocator does not carve blocks from the heap's top";
+  // The sanitizer's allocator does not carve blocks from glibc's heap: no
+  // reserve is taken (it cost 0.6 s a start), so nothing is advised.
+  EXPECT_FALSE(seamline::setUpHeap());
 #else
   if (!seamline::setUpHeap()) GTEST_SKIP() << "this kernel has no transparent huge pages (madvise failed)";
   // A block of the pipeline's size, allocated after the set-up: it lies in a
