@@ -63,7 +63,8 @@ seamline_gui_test(test_rendering SOURCES test_rendering.cpp FUNCTIONS
   cornerSeamsFromTheSensor
   cornerPlanesFromTheTop
   cornerPlanePatchesFromTheSide
-  tjointHeightWithoutLines)
+  tjointHeightWithoutLines
+  cloudDrawnInPiecesIsTheSinglePicture)
 
 seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
   greenRangesThroughTheSlidersExtractThePath

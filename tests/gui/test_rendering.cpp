@@ -2,10 +2,15 @@
 // tolerance: the corner sample with its seams in RGB from the sensor, and by
 // plane from the top. A fixed view size and camera; Mesa renders under Xvfb.
 #include <QTest>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <memory>
 
 #include "app/session.h"
+#include "app/view/cloud_actor.h"
 #include "app/view/scene_view.h"
 #include "core/cloud_io.h"
 #include "edges/edge_pipeline.h"
@@ -70,6 +75,47 @@ class RenderingTest : public QObject {
     view_->setLayerVisible(Layer::Cloud, false);
     view_->applyPreset(ViewPreset::Side);
     check("corner_plane_patches_side");
+  }
+
+  // At rest the cloud is drawn in pieces that wait for each other (Mesa would
+  // otherwise queue hundreds of MB of binned points); the picture must be the
+  // one a single draw of every point gives: the subset, grown to the whole
+  // cloud, is that single draw.
+  void cloudDrawnInPiecesIsTheSinglePicture() {
+    const PointCloud cloud = loadCloud(testing::sourcePath("data/samples/tjoint_kinect.pcd").toStdString());
+    auto renderer = vtkSmartPointer<vtkRenderer>::New();
+    renderer->SetBackground(0.1, 0.1, 0.12);
+    auto window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetSize(640, 480);
+    window->AddRenderer(renderer);
+    CloudActor actor(renderer);
+    actor.setCloud(cloud);
+    const std::size_t n = actor.pointCount();
+    QVERIFY2(n > 3 * CloudActor::kPiecePoints, "the sample must make several pieces");
+    renderer->ResetCamera();
+    auto pixels = [&] {
+      window->Render();
+      auto data = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      window->GetPixelData(0, 0, 639, 479, 0, data);
+      return data;
+    };
+    actor.setLod(false);
+    const auto pieces = pixels();
+    actor.setLodCount(n);
+    QCOMPARE(actor.lodCount(), n);
+    actor.setLod(true);
+    const auto single = pixels();
+    QCOMPARE(pieces->GetNumberOfValues(), single->GetNumberOfValues());
+    long lit = 0, differ = 0;
+    const unsigned char* a = pieces->GetPointer(0);
+    const unsigned char* b = single->GetPointer(0);
+    for (vtkIdType i = 0; i < pieces->GetNumberOfValues(); i += 3) {
+      const bool background = b[i] < 40 && b[i + 1] < 40 && b[i + 2] < 45;
+      lit += !background;
+      differ += a[i] != b[i] || a[i + 1] != b[i + 1] || a[i + 2] != b[i + 2];
+    }
+    QVERIFY2(lit > 20000, qPrintable(QString("only %1 pixels show points").arg(lit)));
+    QVERIFY2(differ == 0, qPrintable(QString("%1 of %2 lit pixels differ").arg(differ).arg(lit)));
   }
 
   void tjointHeightWithoutLines() {

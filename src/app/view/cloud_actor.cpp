@@ -3,6 +3,8 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLPolyDataMapper.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -12,8 +14,11 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <vtk_glew.h>
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <random>
 
@@ -32,20 +37,76 @@ Rgb planeColor(int id) {
 
 namespace {
 
-vtkSmartPointer<vtkCellArray> vertexCells(std::size_t count) {
+// Mesa's software renderer (llvmpipe) bins every point of a draw into scenes
+// that its rasterizer threads consume; the binning on the UI thread outruns
+// them, and the scenes queue up: a 3 M-point draw held 274 MB of them (about
+// 91 bytes a point) on top of everything else. So the whole cloud is drawn in
+// pieces, and after each piece the renderer waits until the piece before it is
+// rasterized: at most two pieces are in flight, and the binning of one still
+// overlaps the rasterizing of the other. On a GPU the waits cost next to
+// nothing (a piece is drawn long before the next one is submitted).
+class PieceFences {
+ public:
+  // After a piece's draw call; `last`: the cloud's last piece of this frame.
+  void pieceDrawn(bool last) {
+    GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    wait(pending_);
+    pending_ = fence;
+    // Nothing is left pending at the end of a frame, so no sync object outlives it.
+    if (last) wait(pending_);
+  }
+
+ private:
+  static void wait(GLsync& fence) {
+    if (!fence) return;
+    glClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(5'000'000'000));
+    glDeleteSync(fence);
+    fence = nullptr;
+  }
+  GLsync pending_ = nullptr;
+};
+
+class PieceMapper : public vtkOpenGLPolyDataMapper {
+ public:
+  static PieceMapper* New();
+  vtkTypeMacro(PieceMapper, vtkOpenGLPolyDataMapper);
+  void setPiece(std::shared_ptr<PieceFences> fences, bool last) {
+    fences_ = std::move(fences);
+    last_ = last;
+  }
+
+ protected:
+  PieceMapper() = default;
+  ~PieceMapper() override = default;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override {
+    Superclass::RenderPieceFinish(ren, act);
+    if (fences_) fences_->pieceDrawn(last_);
+  }
+
+ private:
+  std::shared_ptr<PieceFences> fences_;
+  bool last_ = false;
+};
+vtkStandardNewMacro(PieceMapper);
+
+// The points [begin, end) as one poly-vertex cell: 4 bytes a point, where a
+// vertex cell a point would take 8 (its offset too).
+vtkSmartPointer<vtkCellArray> vertexCells(std::size_t begin, std::size_t end) {
+  const std::size_t count = end - begin;
   auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
   auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(count + 1));
+  offsets->SetNumberOfValues(2);
+  offsets->SetValue(0, 0);
+  offsets->SetValue(1, static_cast<std::int32_t>(count));
   connectivity->SetNumberOfValues(static_cast<vtkIdType>(count));
-  for (std::size_t i = 0; i <= count; ++i) offsets->SetValue(static_cast<vtkIdType>(i), static_cast<std::int32_t>(i));
-  for (std::size_t i = 0; i < count; ++i) connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i < count; ++i)
+    connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<std::int32_t>(begin + i));
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
   return cells;
 }
 
-vtkSmartPointer<vtkActor> pointActor(vtkPolyData* data) {
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+vtkSmartPointer<vtkActor> pointActor(vtkPolyData* data, vtkSmartPointer<vtkPolyDataMapper> mapper) {
   mapper->SetInputData(data);
   mapper->SetScalarModeToUsePointData();
   mapper->SetColorModeToDirectScalars();
@@ -74,10 +135,12 @@ CloudActor::CloudActor(vtkRenderer* renderer) : renderer_(renderer) {}
 CloudActor::~CloudActor() { clear(); }
 
 void CloudActor::clear() {
-  if (full_actor_) renderer_->RemoveActor(full_actor_);
+  for (const auto& a : piece_actors_) renderer_->RemoveActor(a);
   if (subset_actor_) renderer_->RemoveActor(subset_actor_);
-  full_actor_ = subset_actor_ = nullptr;
-  full_ = subset_ = nullptr;
+  piece_actors_.clear();
+  pieces_.clear();
+  subset_actor_ = nullptr;
+  subset_ = nullptr;
   coords_ = nullptr;
   order_.clear();
   labels_.clear();
@@ -91,7 +154,7 @@ void CloudActor::clear() {
 
 void CloudActor::setDrawBudget(std::size_t points, const PointCloud* cloud) {
   draw_budget_ = std::max<std::size_t>(points, 100000);
-  if (!cloud || !full_ || std::min(finite_count_, draw_budget_) == order_.size()) return;
+  if (!cloud || !coords_ || std::min(finite_count_, draw_budget_) == order_.size()) return;
   // What setCloud clears, kept across the rebuild.
   auto labels = std::move(labels_);
   auto inside = std::move(inside_);
@@ -141,22 +204,39 @@ void CloudActor::setCloud(const PointCloud& cloud) {
   }
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coords);
+  // RGBA: VTK draws four unsigned bytes a point as they are, where three would
+  // be converted into a new RGBA copy for each mapper (each piece).
   colors_ = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colors_->SetNumberOfComponents(3);
+  colors_->SetNumberOfComponents(4);
   colors_->SetNumberOfTuples(static_cast<vtkIdType>(n));
   colors_->SetName("colors");
-  full_ = vtkSmartPointer<vtkPolyData>::New();
-  full_->SetPoints(points);
-  full_->SetVerts(vertexCells(n));
-  full_->GetPointData()->SetScalars(colors_);
+  {
+    std::uint8_t* rgba = colors_->GetPointer(0);
+    for (std::size_t k = 0; k < n; ++k) rgba[4 * k + 3] = 255;
+  }
+  // The pieces share the points and colours (one buffer each on the GPU: VTK
+  // caches a buffer per data array); each has its own range of vertex cells.
+  auto fences = std::make_shared<PieceFences>();
+  for (std::size_t begin = 0; begin < n || begin == 0; begin += kPiecePoints) {
+    const std::size_t end = std::min(n, begin + kPiecePoints);
+    auto piece = vtkSmartPointer<vtkPolyData>::New();
+    piece->SetPoints(points);
+    piece->SetVerts(vertexCells(begin, end));
+    piece->GetPointData()->SetScalars(colors_);
+    auto mapper = vtkSmartPointer<PieceMapper>::New();
+    mapper->setPiece(fences, end == n);
+    auto actor = pointActor(piece, mapper);
+    renderer_->AddActor(actor);
+    pieces_.push_back(piece);
+    piece_actors_.push_back(actor);
+    if (end == n) break;
+  }
   subset_ = vtkSmartPointer<vtkPolyData>::New();
   subset_->SetPoints(points);  // shared: the subset draws the first lod_count_ of them
   subset_->GetPointData()->SetScalars(colors_);
   lod_count_ = std::min<std::size_t>(n, 60000);
   rebuildLodCells();
-  full_actor_ = pointActor(full_);
-  subset_actor_ = pointActor(subset_);
-  renderer_->AddActor(full_actor_);
+  subset_actor_ = pointActor(subset_, vtkSmartPointer<vtkPolyDataMapper>::New());
   renderer_->AddActor(subset_actor_);
   up_ = -Eigen::Vector3d::UnitY();
   if (!has_color_ && mode_ == ColorMode::Rgb) mode_ = ColorMode::Height;
@@ -169,13 +249,14 @@ void CloudActor::setResult(const edges::EdgeResult* result) {
   labels_.assign(cloud_size_, -1);
   up_ = -Eigen::Vector3d::UnitY();
   if (result) {
+    // 2 bytes a point: planes.max_planes is at most 1000.
     for (const auto& p : result->planes)
       for (std::uint32_t i : p.inliers)
-        if (i < labels_.size()) labels_[i] = p.id;
+        if (i < labels_.size()) labels_[i] = static_cast<std::int16_t>(p.id);
     // The largest plane is most often the table: its free-space side is up.
     if (!result->planes.empty()) up_ = result->planes.front().model.normal;
   }
-  if (full_) updateColors();
+  if (coords_) updateColors();
 }
 
 int CloudActor::planeOf(std::size_t cloud_index) const {
@@ -184,7 +265,7 @@ int CloudActor::planeOf(std::size_t cloud_index) const {
 
 void CloudActor::setColorMode(ColorMode mode) {
   mode_ = mode == ColorMode::Rgb && !has_color_ ? ColorMode::Height : mode;
-  if (full_) updateColors();
+  if (coords_) updateColors();
 }
 
 void CloudActor::updateColors() {
@@ -203,34 +284,34 @@ void CloudActor::updateColors() {
     const float span = std::max(hi - lo, 1e-6f);
     for (std::size_t k = 0; k < n; ++k) {
       const Rgb c = ramp((height_[k] - lo) / span);
-      out[3 * k] = c.r;
-      out[3 * k + 1] = c.g;
-      out[3 * k + 2] = c.b;
+      out[4 * k] = c.r;
+      out[4 * k + 1] = c.g;
+      out[4 * k + 2] = c.b;
     }
   } else if (mode_ == ColorMode::Plane) {
     for (std::size_t k = 0; k < n; ++k) {
       const Rgb c = planeColor(labels_.empty() ? -1 : labels_[order_[k]]);
-      out[3 * k] = c.r;
-      out[3 * k + 1] = c.g;
-      out[3 * k + 2] = c.b;
+      out[4 * k] = c.r;
+      out[4 * k + 1] = c.g;
+      out[4 * k + 2] = c.b;
     }
   } else {
     for (std::size_t k = 0; k < n; ++k) {
-      out[3 * k] = rgb_[k].r;
-      out[3 * k + 1] = rgb_[k].g;
-      out[3 * k + 2] = rgb_[k].b;
+      out[4 * k] = rgb_[k].r;
+      out[4 * k + 1] = rgb_[k].g;
+      out[4 * k + 2] = rgb_[k].b;
     }
   }
   if (inside_.size() == cloud_size_ && cloud_size_ > 0) {
     // Outside the box being set up: faded towards a neutral grey.
     for (std::size_t k = 0; k < n; ++k)
       if (!inside_[order_[k]])
-        for (int c = 0; c < 3; ++c) out[3 * k + c] = static_cast<std::uint8_t>(0.25 * out[3 * k + c] + 0.75 * 70);
+        for (int c = 0; c < 3; ++c) out[4 * k + c] = static_cast<std::uint8_t>(0.25 * out[4 * k + c] + 0.75 * 70);
   }
   if (marked_.size() == cloud_size_ && cloud_size_ > 0) {
     const std::uint8_t mark[3] = {mark_colour_.r, mark_colour_.g, mark_colour_.b};
     for (std::size_t k = 0; k < n; ++k) {
-      std::uint8_t* c = out + 3 * k;
+      std::uint8_t* c = out + 4 * k;
       if (marked_[order_[k]]) {
         c[0] = mark[0], c[1] = mark[1], c[2] = mark[2];
       } else {
@@ -240,7 +321,7 @@ void CloudActor::updateColors() {
     }
   }
   colors_->Modified();
-  full_->Modified();
+  for (const auto& piece : pieces_) piece->Modified();
   subset_->Modified();
 }
 
@@ -249,7 +330,7 @@ void CloudActor::setInsideMask(const std::vector<std::uint8_t>* inside) {
     inside_ = *inside;
   else
     inside_.clear();
-  if (full_) updateColors();
+  if (coords_) updateColors();
 }
 
 void CloudActor::setMarkMask(const std::vector<std::uint8_t>* marked, Rgb colour) {
@@ -258,19 +339,19 @@ void CloudActor::setMarkMask(const std::vector<std::uint8_t>* marked, Rgb colour
   else
     marked_.clear();
   mark_colour_ = colour;
-  if (full_) updateColors();
+  if (coords_) updateColors();
 }
 
 void CloudActor::setPointSize(double pixels) {
-  if (!full_actor_) return;
-  full_actor_->GetProperty()->SetPointSize(static_cast<float>(pixels));
+  if (!subset_actor_) return;
+  for (const auto& a : piece_actors_) a->GetProperty()->SetPointSize(static_cast<float>(pixels));
   subset_actor_->GetProperty()->SetPointSize(static_cast<float>(pixels));
 }
 
 void CloudActor::setVisible(bool visible) {
   visible_ = visible;
-  if (!full_actor_) return;
-  full_actor_->SetVisibility(visible && !lod_);
+  if (!subset_actor_) return;
+  for (const auto& a : piece_actors_) a->SetVisibility(visible && !lod_);
   subset_actor_->SetVisibility(visible && lod_);
 }
 
@@ -289,7 +370,7 @@ void CloudActor::setLodCount(std::size_t count) {
 
 void CloudActor::rebuildLodCells() {
   if (subset_) {
-    subset_->SetVerts(vertexCells(lod_count_));
+    subset_->SetVerts(vertexCells(0, lod_count_));
     subset_->Modified();
   }
 }

@@ -37,6 +37,9 @@ class CloudActor {
   // the view's copies of every point nor takes seconds a frame.
   void setCloud(const PointCloud& cloud);
   static constexpr std::size_t kDefaultDrawBudget = 3'000'000;
+  // At rest the cloud is drawn in pieces of this many points, each waiting for
+  // the one before it (cloud_actor.cpp says why).
+  static constexpr std::size_t kPiecePoints = 100'000;
   // At least 100 000. With `cloud` (the one drawn now) it applies at once and
   // keeps the labels, masks and colour mode; without, from the next setCloud.
   void setDrawBudget(std::size_t points, const PointCloud* cloud = nullptr);
@@ -78,12 +81,15 @@ class CloudActor {
   void rebuildLodCells();
 
   vtkRenderer* renderer_;
-  vtkSmartPointer<vtkPolyData> full_, subset_;
-  vtkSmartPointer<vtkActor> full_actor_, subset_actor_;
+  // The whole cloud in pieces of kPiecePoints (drawn at rest), and the subset.
+  std::vector<vtkSmartPointer<vtkPolyData>> pieces_;
+  std::vector<vtkSmartPointer<vtkActor>> piece_actors_;
+  vtkSmartPointer<vtkPolyData> subset_;
+  vtkSmartPointer<vtkActor> subset_actor_;
   vtkSmartPointer<vtkUnsignedCharArray> colors_;
   vtkSmartPointer<vtkFloatArray> coords_;  // the drawn points' x y z, in vtk order
   std::vector<std::uint32_t> order_;        // vtk point k = cloud point order_[k] (the drawn ones)
-  std::vector<std::int32_t> labels_;        // plane id per cloud point (-1: none)
+  std::vector<std::int16_t> labels_;        // plane id per cloud point (-1: none)
   std::vector<Rgb> rgb_;                    // cloud colours in vtk order (empty: none)
   std::vector<float> height_;               // height along up_ per vtk point
   std::vector<std::uint8_t> inside_;        // per cloud point; empty: no greying
