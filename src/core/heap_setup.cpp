@@ -8,8 +8,8 @@
 #include <cstdlib>
 
 // Under AddressSanitizer malloc is the sanitizer's: the reserve would not be in
-// glibc's heap, and poisoning then quarantining 512 MiB costs 0.6 s at every
-// start (the end-to-end suite starts the CLI some thousand times).
+// glibc's heap, and poisoning then quarantining 512 MiB cost 0.4 s of the ASan
+// CLI's 0.8 s start (the end-to-end suite starts the CLI hundreds of times).
 #if defined(__SANITIZE_ADDRESS__)
 #define SEAMLINE_HEAP_IS_THE_SANITIZERS true
 #elif defined(__has_feature)

@@ -49,6 +49,7 @@ class PieceFences {
  public:
   // After a piece's draw call; `last`: the cloud's last piece of this frame.
   void pieceDrawn(bool last) {
+    if (glFenceSync == nullptr) return;  // no sync objects (before OpenGL 3.2): draw unthrottled
     GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     wait(pending_);
     pending_ = fence;
@@ -95,9 +96,9 @@ vtkSmartPointer<vtkCellArray> vertexCells(std::size_t begin, std::size_t end) {
   const std::size_t count = end - begin;
   auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
   auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
-  offsets->SetNumberOfValues(2);
+  offsets->SetNumberOfValues(count > 0 ? 2 : 1);  // no points: no cell
   offsets->SetValue(0, 0);
-  offsets->SetValue(1, static_cast<std::int32_t>(count));
+  if (count > 0) offsets->SetValue(1, static_cast<std::int32_t>(count));
   connectivity->SetNumberOfValues(static_cast<vtkIdType>(count));
   for (std::size_t i = 0; i < count; ++i)
     connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<std::int32_t>(begin + i));
@@ -217,7 +218,8 @@ void CloudActor::setCloud(const PointCloud& cloud) {
   // The pieces share the points and colours (one buffer each on the GPU: VTK
   // caches a buffer per data array); each has its own range of vertex cells.
   auto fences = std::make_shared<PieceFences>();
-  for (std::size_t begin = 0; begin < n || begin == 0; begin += kPiecePoints) {
+  std::size_t begin = 0;
+  do {
     const std::size_t end = std::min(n, begin + kPiecePoints);
     auto piece = vtkSmartPointer<vtkPolyData>::New();
     piece->SetPoints(points);
@@ -229,8 +231,8 @@ void CloudActor::setCloud(const PointCloud& cloud) {
     renderer_->AddActor(actor);
     pieces_.push_back(piece);
     piece_actors_.push_back(actor);
-    if (end == n) break;
-  }
+    begin = end;
+  } while (begin < n);
   subset_ = vtkSmartPointer<vtkPolyData>::New();
   subset_->SetPoints(points);  // shared: the subset draws the first lod_count_ of them
   subset_->GetPointData()->SetScalars(colors_);
