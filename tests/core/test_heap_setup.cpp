@@ -42,7 +42,7 @@ TEST(HeapSetup, NothingAskedNothingAdvised) {
 TEST(HeapSetup, LaterLargeBlocksComeFromTheAdvisedReserve) {
 #if defined(__SANITIZE_ADDRESS__)
   // The sanitizer's allocator does not carve blocks from glibc's heap: no
-  // reserve is taken (it cost 0.6 s a start), so nothing is advised.
+  // reserve is taken (it cost 0.4 s a start), so nothing is advised.
   EXPECT_FALSE(seamline::setUpHeap());
 #else
   if (!seamline::setUpHeap()) GTEST_SKIP() << "this kernel has no transparent huge pages (madvise failed)";

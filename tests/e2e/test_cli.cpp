@@ -3,11 +3,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <dirent.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -24,33 +21,14 @@
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using seamline::e2e::CliRun;
+using seamline::e2e::slurp;
+using seamline::e2e::write;
 
 // ctest runs test cases as parallel processes: each gets a new folder (e2e::dir).
 std::string dir() { return seamline::e2e::dir("seamline-e2e-"); }
 
-CliRun cli(const std::string& args) {
-  const std::string o = dir() + "/cli.out", e = dir() + "/cli.err";
-  const std::string cmd = std::string(SEAMLINE_CLI) + " " + args + " >" + o + " 2>" + e + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
-}
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+CliRun cli(const std::string& args) { return seamline::e2e::runCli(dir(), args); }
 
 class Cli : public ::testing::Test {
  protected:
