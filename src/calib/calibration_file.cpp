@@ -88,6 +88,8 @@ CalibrationFile parseCalibrationText(const std::string& text, const std::string&
         for (int k = 0; k < 3; ++k) r.percent_error[k] = p["percent_error"][k].as<double>(std::nan(""));
       if (p["percent_of_span"]) r.percent_of_span = number(p["percent_of_span"], "pairs.percent_of_span", name);
       if (p["leave_one_out_error"]) r.leave_one_out_error = number(p["leave_one_out_error"], "pairs.leave_one_out_error", name);
+      if (p["weight"]) r.weight = number(p["weight"], "pairs.weight", name);
+      if (!(r.weight >= 0)) throw Error("calibration '" + name + "': a pair's weight must not be negative");
       c.pairs.push_back(r);
     }
   }
@@ -120,7 +122,9 @@ std::string formatCalibrationYaml(const CalibrationFile& c) {
     s << "  - {sensor: " << fmt(p.sensor) << ", robot: " << fmt(p.robot) << ", transformed: " << fmt(p.transformed)
       << ", error: " << fmt(p.error) << ", percent_error: " << fmt(p.percent_error)
       << ", percent_of_span: " << fmt(p.percent_of_span)
-      << ", leave_one_out_error: " << fmt(p.leave_one_out_error) << "}\n";
+      << ", leave_one_out_error: " << fmt(p.leave_one_out_error);
+    if (p.weight != 1.0) s << ", weight: " << fmt(p.weight);
+    s << "}\n";
   }
   if (!c.warnings.empty()) {
     s << "warnings:\n";

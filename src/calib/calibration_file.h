@@ -21,12 +21,16 @@ struct PairResidual {
   double percent_of_span = 0;
   double leave_one_out_error = 0;                                // m, predicted from the other pairs
   bool suspicious = false;                                       // residual far above the rest
+  // The pair's weight in the fit; 0: left out by the operator (shown, not used:
+  // neither in the fit nor in rms, span, the leave-one-out flags or warnings).
+  double weight = 1.0;
+  bool used() const { return weight > 0; }
 };
 
 struct CalibrationFile {
   SimilarityTransform transform;
-  double rms = 0;
-  double span = 0;  // m, the largest distance between two robot control points
+  double rms = 0;   // m, sqrt(sum w error^2 / sum w): the pairs with a weight above 0
+  double span = 0;  // m, the largest distance between two robot control points used
   std::vector<PairResidual> pairs;
   std::vector<std::string> warnings;
 };

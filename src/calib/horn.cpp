@@ -50,6 +50,47 @@ std::string mm(double metres) {
   return buf;
 }
 
+// Leave-one-out over the pairs the fit uses (`used`): each predicted from the
+// others (needs 3 others), and flagged when it stands far above their median.
+// A left-out pair is predicted by the fit itself, which never saw it.
+void addLeaveOneOut(const std::vector<PointPair>& pairs, const std::vector<std::size_t>& used,
+                    const CalibrationOptions& options, CalibrationFile& c) {
+  for (auto& r : c.pairs)
+    if (!r.used()) r.leave_one_out_error = r.error;
+  if (used.size() < 4) {
+    c.warnings.push_back("with " + std::to_string(used.size()) +
+                         " pairs the fit has no redundancy: a mis-measured point cannot be detected; use 5 or more");
+    return;
+  }
+  std::vector<double> loo;
+  for (std::size_t i : used) {
+    std::vector<PointPair> rest;
+    for (std::size_t j : used)
+      if (j != i) rest.push_back(pairs[j]);
+    try {
+      const SimilarityTransform t = solveHorn(rest, options.estimate_scale);
+      c.pairs[i].leave_one_out_error = (t.apply(pairs[i].sensor) - pairs[i].robot).norm();
+    } catch (const Error&) {
+      c.pairs[i].leave_one_out_error = std::numeric_limits<double>::quiet_NaN();
+    }
+    loo.push_back(c.pairs[i].leave_one_out_error);
+  }
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    std::vector<double> others;
+    for (std::size_t j = 0; j < loo.size(); ++j)
+      if (j != k && std::isfinite(loo[j])) others.push_back(loo[j]);
+    if (others.empty() || !std::isfinite(loo[k])) continue;
+    std::nth_element(others.begin(), others.begin() + others.size() / 2, others.end());
+    const double median = others[others.size() / 2];
+    if (loo[k] > options.suspicious_factor * median && loo[k] > options.suspicious_min_error) {
+      c.pairs[used[k]].suspicious = true;
+      c.warnings.push_back("pair " + std::to_string(used[k] + 1) + " is off by " + mm(loo[k]) +
+                           " when predicted from the others (their median: " + mm(median) +
+                           "): re-measure it or leave it out (weight 0)");
+    }
+  }
+}
+
 }  // namespace
 
 SimilarityTransform solveHorn(const std::vector<PointPair>& pairs, bool estimate_scale) {
@@ -118,61 +159,35 @@ SimilarityTransform solveHorn(const std::vector<PointPair>& pairs, bool estimate
 CalibrationFile calibrate(const std::vector<PointPair>& pairs, const CalibrationOptions& options) {
   CalibrationFile c;
   c.transform = solveHorn(pairs, options.estimate_scale);
-  double sum2 = 0;
-  for (const auto& p : pairs) {
+  // A pair with weight 0 is one the operator left out: it is listed with its
+  // residual, but rms, span, leave-one-out flags and warnings are about the rest.
+  double sum2 = 0, wsum = 0;
+  std::vector<std::size_t> used;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const PointPair& p = pairs[i];
     PairResidual r;
     r.sensor = p.sensor;
     r.robot = p.robot;
+    r.weight = p.weight;
     r.transformed = c.transform.apply(p.sensor);
     r.error = (r.transformed - p.robot).norm();
     for (int k = 0; k < 3; ++k)
       r.percent_error[k] = std::abs(p.robot[k]) > 1e-12 ? std::abs((r.transformed[k] - p.robot[k]) / p.robot[k]) * 100
                                                          : std::numeric_limits<double>::quiet_NaN();
-    sum2 += r.error * r.error;
+    sum2 += p.weight * r.error * r.error;
+    wsum += p.weight;
+    if (r.used()) used.push_back(i);
     c.pairs.push_back(r);
   }
-  c.rms = std::sqrt(sum2 / double(pairs.size()));
-  for (const auto& a : pairs)
-    for (const auto& b : pairs) c.span = std::max(c.span, (a.robot - b.robot).norm());
+  c.rms = std::sqrt(sum2 / wsum);  // solveHorn refused a total weight of 0
+  for (std::size_t a : used)
+    for (std::size_t b : used) c.span = std::max(c.span, (pairs[a].robot - pairs[b].robot).norm());
   for (auto& r : c.pairs) r.percent_of_span = c.span > 0 ? r.error / c.span * 100 : 0;
+  addLeaveOneOut(pairs, used, options, c);
 
-  // Leave-one-out: each pair predicted from the others (needs 3 others).
-  std::vector<double> loo;
-  if (pairs.size() >= 4) {
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      std::vector<PointPair> rest;
-      for (std::size_t j = 0; j < pairs.size(); ++j)
-        if (j != i) rest.push_back(pairs[j]);
-      try {
-        const SimilarityTransform t = solveHorn(rest, options.estimate_scale);
-        c.pairs[i].leave_one_out_error = (t.apply(pairs[i].sensor) - pairs[i].robot).norm();
-      } catch (const Error&) {
-        c.pairs[i].leave_one_out_error = std::numeric_limits<double>::quiet_NaN();
-      }
-      loo.push_back(c.pairs[i].leave_one_out_error);
-    }
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      std::vector<double> others;
-      for (std::size_t j = 0; j < loo.size(); ++j)
-        if (j != i && std::isfinite(loo[j])) others.push_back(loo[j]);
-      if (others.empty() || !std::isfinite(loo[i])) continue;
-      std::nth_element(others.begin(), others.begin() + others.size() / 2, others.end());
-      const double median = others[others.size() / 2];
-      if (loo[i] > options.suspicious_factor * median && loo[i] > options.suspicious_min_error) {
-        c.pairs[i].suspicious = true;
-        c.warnings.push_back("pair " + std::to_string(i + 1) + " is off by " + mm(loo[i]) +
-                             " when predicted from the others (their median: " + mm(median) +
-                             "): re-measure it or leave it out");
-      }
-    }
-  } else {
-    c.warnings.push_back("with " + std::to_string(pairs.size()) +
-                         " pairs the fit has no redundancy: a mis-measured point cannot be detected; use 5 or more");
-  }
-
-  // Nearly degenerate layouts.
+  // Nearly degenerate layouts, of the points the fit uses.
   std::vector<Eigen::Vector3d> pts;
-  for (const auto& p : pairs) pts.push_back(p.sensor);
+  for (std::size_t i : used) pts.push_back(pairs[i].sensor);
   const Spread s = spreadOf(pts);
   if (s.sqrt_eigen[1] < 0.05 * s.sqrt_eigen[0])
     c.warnings.push_back("the points are almost collinear (" + mm(s.sqrt_eigen[1]) + " across a line of spread " +
@@ -281,7 +296,8 @@ std::string calibrationJson(const CalibrationFile& c) {
                           {"error", p.error},
                           {"percent_error", json::array({maybe(p.percent_error.x()), maybe(p.percent_error.y()),
                                                          maybe(p.percent_error.z())})},
-                          {"percent_of_span", p.percent_of_span}});
+                          {"percent_of_span", p.percent_of_span},
+                          {"weight", p.weight}});
   return j.dump(2) + "\n";
 }
 
@@ -310,7 +326,7 @@ std::string residualTable(const CalibrationFile& c) {
                   i + 1, p.sensor.x(), p.sensor.y(), p.sensor.z(), p.robot.x(), p.robot.y(), p.robot.z(),
                   p.transformed.x(), p.transformed.y(), p.transformed.z(), p.error * 1000, p.percent_of_span,
                   pct(0).c_str(), pct(1).c_str(), pct(2).c_str(), p.leave_one_out_error * 1000,
-                  p.suspicious ? "  <- check" : "");
+                  p.suspicious ? "  <- check" : p.used() ? "" : "  (weight 0: left out)");
     s << buf;
   }
   std::snprintf(buf, sizeof buf,

@@ -193,6 +193,32 @@ TEST(Horn, InverseMapsBack) {
   EXPECT_LT((t.inverse().apply(t.apply(p)) - p).norm(), 1e-12);
 }
 
+// A pair left out (weight 0) is listed with its residual, but the rms, the span,
+// the leave-one-out flags and the warnings are about the pairs the fit uses.
+TEST(Horn, APairLeftOutIsNeitherInTheRmsNorFlagged) {
+  const SimilarityTransform t = known();
+  auto pairs = pairsFor(t, 0.0003, 6);
+  pairs[4].robot += Eigen::Vector3d(0, 0.012, 0);  // 12 mm off
+  pairs[4].weight = 0;
+  const auto c = calib::calibrate(pairs, calib::CalibrationOptions{});
+  auto rest = pairs;
+  rest.erase(rest.begin() + 4);
+  const auto without = calib::calibrate(rest, calib::CalibrationOptions{});
+  EXPECT_NEAR(c.rms, without.rms, 1e-12) << "the rms of the pairs used";
+  EXPECT_NEAR(c.span, without.span, 1e-12);
+  EXPECT_LT(c.rms, 0.001);
+  ASSERT_EQ(c.pairs.size(), 7u);
+  EXPECT_DOUBLE_EQ(c.pairs[4].weight, 0.0);
+  EXPECT_NEAR(c.pairs[4].error, 0.012, 0.002) << "the left-out pair still shows how far off it is";
+  for (const auto& p : c.pairs) EXPECT_FALSE(p.suspicious);
+  for (const auto& w : c.warnings) EXPECT_EQ(w.find("pair 5"), std::string::npos) << w;
+  // The weight survives the calibration file.
+  const auto back = calib::parseCalibrationText(calib::formatCalibrationYaml(c), "c.yaml");
+  EXPECT_DOUBLE_EQ(back.pairs[4].weight, 0.0);
+  EXPECT_DOUBLE_EQ(back.pairs[3].weight, 1.0);
+  EXPECT_NE(calib::residualTable(c).find("left out"), std::string::npos);
+}
+
 TEST(CalibrationFile, YamlRoundTrip) {
   const auto c = calib::calibrate(pairsFor(known(1.01), 0.0005, 9), calib::CalibrationOptions{true});
   const std::string path = ::testing::TempDir() + "/calib.yaml";

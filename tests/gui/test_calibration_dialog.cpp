@@ -6,6 +6,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QLabel>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -140,6 +141,55 @@ class CalibrationDialogTest : public QObject {
     dialog().setPairs(line);
     QVERIFY(!computeThroughTheButton());
     QVERIFY2(dialog().note().startsWith("Not computed"), qPrintable(dialog().note()));
+  }
+
+  // A pair left out with weight 0 in the CSV stays out in the dialog: it shows,
+  // edits, imports and exports the weight, and computes what `seamline-cli
+  // calibrate` computes from the same file (its rms without the left-out pair).
+  void aPairWithWeightZeroIsLeftOutAsByTheCli() {
+    auto pairs = pairsWithNoise(11);
+    pairs[3].robot.x() += 0.010;  // 10 mm off: excluded by the operator
+    pairs[3].weight = 0;
+    const QString csv = tempPath("weighted-pairs.csv");
+    calib::writePairsCsv(pairs, csv.toStdString());
+    const QString yaml = tempPath("weighted-cli.yaml");
+    QCOMPARE(QProcess::execute(QStringLiteral(SEAMLINE_BINARY_DIR "/bin/seamline-cli"),
+                               {"calibrate", csv, "-o", yaml}),
+             0);
+    const calib::CalibrationFile cli = calib::readCalibrationFile(yaml.toStdString());
+
+    w().findChild<QAction*>("actionCalibration")->trigger();
+    answerNextFileDialog(csv);
+    dialog().ui()->importCsv->click();
+    QCOMPARE(dialog().ui()->pairs->rowCount(), int(pairs.size()));
+    QCOMPARE(dialog().ui()->pairs->columnCount(), 7);
+    QCOMPARE(dialog().ui()->pairs->item(3, 6)->data(Qt::EditRole).toDouble(), 0.0);
+    QCOMPARE(dialog().ui()->pairs->item(2, 6)->data(Qt::EditRole).toDouble(), 1.0);
+    QVERIFY(computeThroughTheButton());
+    const auto& got = *dialog().result();
+    QVERIFY((got.transform.rotation - cli.transform.rotation).norm() < 1e-5);
+    QVERIFY((got.transform.translation - cli.transform.translation).norm() < 1e-6);
+    QVERIFY2(std::abs(got.rms - cli.rms) < 1e-6, qPrintable(QString("%1 vs %2").arg(got.rms).arg(cli.rms)));
+    QVERIFY2(got.rms < 0.0005, qPrintable(QString::number(got.rms)));  // the 10 mm pair is not in it
+    QCOMPARE(dialog().ui()->residuals->item(3, 12)->text(), QString("left out (weight 0)"));
+    QVERIFY(dialog().ui()->transform->text().contains("1 left out"));
+
+    // Exported with the column, and read back as the CLI reads it.
+    const QString out = tempPath("weighted-out.csv");
+    QVERIFY(dialog().exportCsv(out));
+    const auto back = calib::readPairsCsv(out.toStdString());
+    QCOMPARE(back[3].weight, 0.0);
+    QCOMPARE(back[0].weight, 1.0);
+
+    // Typed back to 1, the pair is used and flagged.
+    dialog().ui()->pairs->item(3, 6)->setData(Qt::EditRole, 1.0);
+    QVERIFY(computeThroughTheButton());
+    QCOMPARE(dialog().ui()->residuals->item(3, 12)->text(), QString("check this pair"));
+    QVERIFY(dialog().result()->rms > 0.002);
+    // A negative weight names its pair.
+    dialog().ui()->pairs->item(1, 6)->setData(Qt::EditRole, -1.0);
+    QVERIFY(!computeThroughTheButton());
+    QVERIFY2(dialog().note().contains("pair 2, weight"), qPrintable(dialog().note()));
   }
 
   void sensorPointPickedInTheViewSnapsToTheCorner() {

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/view/scene_view.h"
@@ -41,11 +42,30 @@ class MillimetreDelegate : public QStyledItemDelegate {
   }
 };
 
-// The control points a calibration file lists (weights are not kept there).
+// A pair's weight: 0 leaves it out of the fit.
+class WeightDelegate : public QStyledItemDelegate {
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+  QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&, const QModelIndex&) const override {
+    auto* box = new QDoubleSpinBox(parent);
+    box->setRange(0, 1e6);
+    box->setDecimals(3);
+    box->setFrame(false);
+    return box;
+  }
+};
+
+constexpr int kWeightColumn = 6;
+
+// The control points a calibration file lists, with their weights.
 std::vector<calib::PointPair> pairsOf(const calib::CalibrationFile& c) {
   std::vector<calib::PointPair> p;
-  for (const auto& r : c.pairs) p.push_back({r.sensor, r.robot, 1.0});
+  for (const auto& r : c.pairs) p.push_back({r.sensor, r.robot, r.weight});
   return p;
+}
+
+int usedPairs(const calib::CalibrationFile& c) {
+  return static_cast<int>(std::count_if(c.pairs.begin(), c.pairs.end(), [](const auto& p) { return p.used(); }));
 }
 
 QString mm(double metres, int decimals = 3) { return QString::number(metres * 1000, 'f', decimals); }
@@ -57,6 +77,7 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
   ui_->setupUi(this);
   setModal(false);
   ui_->pairs->setItemDelegate(new MillimetreDelegate(ui_->pairs));
+  ui_->pairs->setItemDelegateForColumn(kWeightColumn, new WeightDelegate(ui_->pairs));
   ui_->pairs->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   ui_->pairs->setSelectionBehavior(QAbstractItemView::SelectRows);
   ui_->transform->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
@@ -137,7 +158,11 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
     result_ = workbench_->computedCalibration();
     result_path_.clear();
     showResult();
-    showNote(tr("Computed from %1 pairs.").arg(result_->pairs.size()), false);
+    const int used = usedPairs(*result_);
+    const int out = static_cast<int>(result_->pairs.size()) - used;
+    showNote(out ? tr("Computed from %1 pairs (%2 left out: weight 0).").arg(used).arg(out)
+                 : tr("Computed from %1 pairs.").arg(used),
+             false);
     emit computed(true);
   });
   if (const auto& c = workbench_->session()->calibration()) {
@@ -161,6 +186,9 @@ void CalibrationDialog::addRow(const calib::PointPair& pair) {
     item->setData(Qt::EditRole, std::round(v * 1e6) / 1e3);  // mm, to the micrometre
     ui_->pairs->setItem(row, c, item);
   }
+  auto* weight = new QTableWidgetItem;
+  weight->setData(Qt::EditRole, pair.weight);
+  ui_->pairs->setItem(row, kWeightColumn, weight);
 }
 
 std::vector<calib::PointPair> CalibrationDialog::pairs() const {
@@ -175,6 +203,13 @@ std::vector<calib::PointPair> CalibrationDialog::pairs() const {
         throw Error("pair " + std::to_string(r + 1) + ", " +
                     ui_->pairs->horizontalHeaderItem(c)->text().toStdString() + ": not a number");
       (c < 3 ? p.sensor[c] : p.robot[c - 3]) = v / 1000.0;
+    }
+    // A row without a weight cell (none typed yet) weighs 1, as a CSV row without the column.
+    if (const QTableWidgetItem* item = ui_->pairs->item(r, kWeightColumn)) {
+      bool ok = false;
+      p.weight = item->data(Qt::EditRole).toDouble(&ok);
+      if (!ok || !std::isfinite(p.weight) || p.weight < 0)
+        throw Error("pair " + std::to_string(r + 1) + ", weight: not a number of 0 or more");
     }
     out.push_back(p);
   }
@@ -326,9 +361,12 @@ void CalibrationDialog::showResult() {
               .arg(aa.axis().z(), 0, 'f', 4)
               .arg(aa.angle() * 180 / M_PI, 0, 'f', 3);
   text += tr("T = (%1, %2, %3) mm   scale %4\n").arg(mm(t.translation.x())).arg(mm(t.translation.y())).arg(mm(t.translation.z())).arg(t.scale, 0, 'g', 9);
-  text += tr("RMS %1 mm over %2 pairs; span of the robot points %3 mm")
+  const int used = usedPairs(*result_);
+  text += tr("RMS %1 mm over %2 pairs%3; span of the robot points %4 mm")
               .arg(mm(result_->rms))
-              .arg(result_->pairs.size())
+              .arg(used)
+              .arg(used < int(result_->pairs.size()) ? tr(" (%1 left out)").arg(int(result_->pairs.size()) - used)
+                                                     : QString())
               .arg(mm(result_->span, 1));
   if (!result_path_.isEmpty()) text += tr("\nfile: %1").arg(result_path_);
   ui_->transform->setText(text);
@@ -341,11 +379,12 @@ void CalibrationDialog::showResult() {
                                QString::number(p.percent_error.y(), 'f', 3), QString::number(p.percent_error.z(), 'f', 3),
                                QString::number(p.percent_of_span, 'f', 3),
                                std::isfinite(p.leave_one_out_error) ? mm(p.leave_one_out_error) : QString("-"),
-                               p.suspicious ? tr("check this pair") : QString()};
+                               p.suspicious ? tr("check this pair") : p.used() ? QString() : tr("left out (weight 0)")};
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       if (p.suspicious) item->setBackground(QColor(250, 205, 195));
+      if (!p.used()) item->setForeground(QColor(128, 128, 128));
       ui_->residuals->setItem(row, c, item);
     }
   }
