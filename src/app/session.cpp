@@ -72,8 +72,12 @@ void Session::setPreview(const std::optional<edit::LineSet>& lines) {
 }
 
 void Session::setSelection(std::vector<int> uids) {
-  std::sort(uids.begin(), uids.end());
-  uids.erase(std::unique(uids.begin(), uids.end()), uids.end());
+  // The order of selection is kept: "Trim to" trims the first selected line to
+  // the second, and the inspector shows the first. A repeated uid keeps its first place.
+  std::vector<int> unique;
+  for (int uid : uids)
+    if (std::find(unique.begin(), unique.end(), uid) == unique.end()) unique.push_back(uid);
+  uids = std::move(unique);
   if (uids == selection_) return;
   selection_ = std::move(uids);
   emit selectionChanged();

@@ -87,7 +87,7 @@ class Session : public QObject {
   void setPreview(const std::optional<edit::LineSet>& lines);
   const std::optional<edit::LineSet>& preview() const { return preview_; }
 
-  // Selected line uids (not part of the undo history).
+  // Selected line uids in the order they were selected (not part of the undo history).
   const std::vector<int>& selection() const { return selection_; }
   void setSelection(std::vector<int> uids);
 

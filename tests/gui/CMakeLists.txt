@@ -45,6 +45,8 @@ seamline_gui_test(test_editing SOURCES test_editing.cpp FUNCTIONS
   dragAnEndAndTheRing
   lengthAndDelete
   trimTwoCrossingLines
+  trimToFollowsTheOrderOfSelection
+  splitMergeSnapAndTrimToPlaneByTheirButtons
   addByTwoPicksAndBoxSelect
   passThroughBoxKeepsWhatTheEngineKeeps
   editsSurviveAParameterChange)
@@ -74,6 +76,7 @@ seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
 
 seamline_gui_test(test_calibration_dialog SOURCES test_calibration_dialog.cpp FUNCTIONS
   importedPairsComputeAsTheEngineAndTheTruth
+  aPairWithWeightZeroIsLeftOutAsByTheCli
   sensorPointPickedInTheViewSnapsToTheCorner
   savedLoadedAppliedAndKeptBySession)
 

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QTableView>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -16,6 +17,7 @@
 #include <memory>
 
 #include "app/panels/inspector_panel.h"
+#include "app/panels/lines_panel.h"
 #include "app/panels/param_editor.h"
 #include "app/panels/parameters_panel.h"
 #include "app/panels/passthrough_panel.h"
@@ -253,6 +255,135 @@ class EditingTest : public QObject {
     QVERIFY2(ea < kTenthMm && eb < kTenthMm, "both lines end at the crossing within 0.1 mm");
     session().undoStack()->undo();
     QVERIFY(*session().lines().find(a) == la);
+  }
+
+  // Two hand lines on the table that cross: a (the smaller uid) and b.
+  std::pair<int, int> addCrossingLines() {
+    const auto& table = session().result()->planes.front();
+    const Eigen::Vector3d n = table.model.normal, c = table.centroid;
+    const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+    const Eigen::Vector3d base = c + 0.25 * u;  // off the part
+    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+      return edit::addLine(s, base - 0.08 * u - 0.05 * v, base + 0.02 * u + 0.01 * v);
+    });
+    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+      return edit::addLine(s, base - 0.05 * u + 0.07 * v, base + 0.04 * u - 0.06 * v);
+    });
+    view().renderFull();
+    return {edit::kHandUidBase, edit::kHandUidBase + 1};
+  }
+
+  // Trim to trims the line selected first, whichever uid is smaller: the
+  // selection keeps its order (in the view and in the table).
+  void trimToFollowsTheOrderOfSelection() {
+    const auto [a, b] = addCrossingLines();
+    const edit::EditableLine la = *session().lines().find(a), lb = *session().lines().find(b);
+    Eigen::Vector3d onA, onB;
+    QVERIFY(edit::closestPoints(la.p0, la.p1, lb.p0, lb.p1, onA, onB));
+    clickLine(b);
+    clickLine(a, true);
+    QCOMPARE(session().selection(), (std::vector<int>{b, a}));
+    QVERIFY(inspector().summary->text().contains("line H2"));  // the inspector shows the first selected
+    QVERIFY(inspector().trimTo->isEnabled());
+    inspector().trimTo->click();
+    const edit::EditableLine tb = *session().lines().find(b);
+    QVERIFY2(std::min((tb.p0 - onB).norm(), (tb.p1 - onB).norm()) < kTenthMm, "b, selected first, ends at a");
+    QVERIFY(*session().lines().find(a) == la);
+    session().undoStack()->undo();
+    QVERIFY(*session().lines().find(b) == lb);
+    // The other order, through the table: a first, then b with Ctrl.
+    QTableView* table = w().linesPanel()->table();
+    auto rowOf = [&](int uid) {
+      for (int r = 0; r < table->model()->rowCount(); ++r)
+        if (table->model()->index(r, 0).data(Qt::UserRole + 1).toInt() == uid) return r;
+      return -1;
+    };
+    session().setSelection({});
+    auto clickRow = [&](int uid, Qt::KeyboardModifiers mod) {
+      const int row = rowOf(uid);
+      QVERIFY(row >= 0);
+      table->scrollTo(table->model()->index(row, 1));
+      const QRect r = table->visualRect(table->model()->index(row, 1));
+      QTest::mouseClick(table->viewport(), Qt::LeftButton, mod, r.center());
+    };
+    clickRow(a, Qt::NoModifier);
+    clickRow(b, Qt::ControlModifier);
+    QCOMPARE(session().selection(), (std::vector<int>{a, b}));
+    inspector().trimTo->click();
+    const edit::EditableLine ta = *session().lines().find(a);
+    QVERIFY2(std::min((ta.p0 - onA).norm(), (ta.p1 - onA).norm()) < kTenthMm, "a, selected first, ends at b");
+    QVERIFY(*session().lines().find(b) == lb);
+  }
+
+  // Split, Merge, Snap ends and Trim to plane by their buttons, each one undo step.
+  void splitMergeSnapAndTrimToPlaneByTheirButtons() {
+    const auto [a, b] = addCrossingLines();
+    const edit::EditableLine la = *session().lines().find(a);
+    clickLine(a);
+    const int steps = session().undoStack()->count();
+    QVERIFY(inspector().split->isEnabled());
+    inspector().split->click();  // no point picked: at the middle
+    QVERIFY(!session().lines().find(a));
+    QCOMPARE(session().undoStack()->count(), steps + 1);
+    const int h1 = edit::kHandUidBase + 2, h2 = edit::kHandUidBase + 3;
+    const edit::EditableLine* s1 = session().lines().find(h1);
+    const edit::EditableLine* s2 = session().lines().find(h2);
+    QVERIFY(s1 && s2);
+    QVERIFY((s1->p1 - 0.5 * (la.p0 + la.p1)).norm() < 1e-9);
+    // Merge the two halves back: one line over the original's ends.
+    session().setSelection({h1, h2});
+    QVERIFY(inspector().merge->isEnabled());
+    inspector().merge->click();
+    const edit::EditableLine* m = session().lines().find(edit::kHandUidBase + 4);
+    QVERIFY(m);
+    QVERIFY((m->p0 - la.p0).norm() < 1e-9 && (m->p1 - la.p1).norm() < 1e-9);
+    QCOMPARE(session().undoStack()->count(), steps + 2);
+    // Not with a line that crosses it: refused, nothing changes, the reason in the status.
+    session().setSelection({m->uid, b});
+    const edit::LineSet before = session().lines();
+    inspector().merge->click();
+    QVERIFY(session().lines() == before);
+    QCOMPARE(session().undoStack()->count(), steps + 2);
+
+    // Snap ends: an end 4 mm from the detected corner moves onto the nearest target.
+    QVERIFY(!session().result()->corners.empty());
+    const Eigen::Vector3d corner = session().result()->corners.front().point;
+    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+      return edit::addLine(s, corner + Eigen::Vector3d(0.004, 0, 0), corner + Eigen::Vector3d(0.004, 0.1, 0.05));
+    });
+    const int snapUid = edit::kHandUidBase + 5;
+    const edit::LineSet beforeSnap = session().lines();
+    std::vector<Eigen::Vector3d> corners;
+    for (const auto& c : session().result()->corners) corners.push_back(c.point);
+    const edit::LineEdit expected = edit::snapEnds(beforeSnap, snapUid, corners, 0.01);
+    edit::LineSet want = beforeSnap;
+    expected.apply(want);
+    session().setSelection({snapUid});
+    QVERIFY(inspector().snap->isEnabled());
+    inspector().snap->click();
+    const edit::EditableLine* snapped = session().lines().find(snapUid);
+    QVERIFY(snapped && *snapped == *want.find(snapUid));
+    QVERIFY((snapped->p0 - corner).norm() < 0.004);  // it moved towards the corner's targets
+    session().undoStack()->undo();
+    QVERIFY(session().lines() == beforeSnap);
+
+    // Trim to plane: the nearer end onto the chosen plane of the detection.
+    session().setSelection({b});
+    QVERIFY(inspector().trimToPlane->isEnabled());
+    // A plane the line crosses steeply (not the table it lies on).
+    const edit::EditableLine lineB = *session().lines().find(b);
+    const Eigen::Vector3d dirB = (lineB.p1 - lineB.p0).normalized();
+    const edges::PlaneModel* model = nullptr;
+    for (int i = 0; i < inspector().plane->count() && !model; ++i)
+      for (const auto& p : session().result()->planes)
+        if (p.id == inspector().plane->itemData(i).toInt() && std::abs(p.model.normal.dot(dirB)) > 0.3) {
+          inspector().plane->setCurrentIndex(i);
+          model = &p.model;
+        }
+    QVERIFY(model);
+    inspector().trimToPlane->click();
+    const edit::EditableLine* tp = session().lines().find(b);
+    QVERIFY(std::min(std::abs(model->signedDistance(tp->p0)), std::abs(model->signedDistance(tp->p1))) < 1e-9);
   }
 
   // Edit > Add line: two clicks on the cloud; Alt+drag selects the lines inside the box.

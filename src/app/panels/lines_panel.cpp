@@ -3,6 +3,8 @@
 #include <QHeaderView>
 #include <QItemSelectionModel>
 
+#include <algorithm>
+
 #include "app/panels/lines_model.h"
 #include "ui_lines_panel.h"
 
@@ -42,9 +44,16 @@ LinesPanel::~LinesPanel() = default;
 QTableView* LinesPanel::table() const { return ui_->table; }
 
 std::vector<int> LinesPanel::selectedUids() const {
-  std::vector<int> uids;
+  std::vector<int> rows;
   for (const QModelIndex& i : ui_->table->selectionModel()->selectedRows())
-    uids.push_back(filter_->data(i, LinesModel::UidRole).toInt());
+    rows.push_back(filter_->data(i, LinesModel::UidRole).toInt());
+  // The session's order for the lines that stay selected, then the newly selected
+  // ones: a Ctrl+click in the table adds at the end, as in the view.
+  std::vector<int> uids;
+  for (int uid : session_->selection())
+    if (std::find(rows.begin(), rows.end(), uid) != rows.end()) uids.push_back(uid);
+  for (int uid : rows)
+    if (std::find(uids.begin(), uids.end(), uid) == uids.end()) uids.push_back(uid);
   return uids;
 }
 

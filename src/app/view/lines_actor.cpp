@@ -76,7 +76,7 @@ void LinesActor::setLines(const edit::LineSet& lines, const std::vector<int>& se
   Segments kept, dropped, chosen;
   std::vector<Eigen::Vector3d> ends;
   for (const auto& l : lines.lines()) {
-    const bool isSelected = std::binary_search(selected.begin(), selected.end(), l.uid);
+    const bool isSelected = std::find(selected.begin(), selected.end(), l.uid) != selected.end();
     const double* type = l.concave ? SeamColors::concave : SeamColors::convex;
     if (l.kept) {
       kept.add(l.p0, l.p1, type);
