@@ -293,7 +293,7 @@ void Workbench::startDetection(const Config& config, const QString& title, EdgeS
         for (const auto& u : unmatched)
           log(LogLevel::Warning,
               u.edited ? tr("Line %1 (edited) matches no detected seam any more: it stays, as a line drawn by hand "
-                            "(now line %2)").arg(u.origin).arg(u.uid)
+                            "(now line %2)").arg(u.origin).arg(qs(edit::lineLabel(u.uid)))
                        : tr("A saved line matches no detected seam any more (the cloud or the engine changed): "
                             "%1 mm long, it is not shown").arg(u.length() * 1000, 0, 'f', 1));
         emit displayedConfigChanged();

@@ -13,6 +13,14 @@ namespace {
 const char* kVersion = "# seamline lines v1";
 const char* kColumns =
     "# columns: x0 y0 z0 x1 y1 z1 id n0x n0y n0z n1x n1y n1z concave length";
+const std::string kNameKey = "# name:";
+
+// A name on one comment line: line breaks become spaces.
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
 }  // namespace
 
 std::string formatLinesFile(const LinesFile& file) {
@@ -20,6 +28,7 @@ std::string formatLinesFile(const LinesFile& file) {
   out << kVersion << "\n# frame: " << file.frame << "\n" << kColumns << "\n";
   char buf[512];
   for (const auto& l : file.lines) {
+    if (!l.name.empty()) out << kNameKey << " " << oneLine(l.name) << "\n";
     std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.6f %d %.6f %.6f %.6f %.6f %.6f %.6f %d %.6f\n",
                   l.p0.x(), l.p0.y(), l.p0.z(), l.p1.x(), l.p1.y(), l.p1.z(), l.id, l.normal0.x(),
                   l.normal0.y(), l.normal0.z(), l.normal1.x(), l.normal1.y(), l.normal1.z(),
@@ -40,6 +49,7 @@ LinesFile parseLinesFile(const std::string& text, const std::string& name) {
   LinesFile file;
   bool sawVersion = false;
   std::size_t lineNo = 0;
+  std::string pendingName;  // a "# name:" line names the row after it
   while (std::getline(in, line)) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -59,6 +69,9 @@ LinesFile parseLinesFile(const std::string& text, const std::string& name) {
       if (line.rfind(key, 0) == 0) {
         std::istringstream fs(line.substr(key.size()));
         fs >> file.frame;
+      } else if (line.rfind(kNameKey, 0) == 0) {
+        const auto b = line.find_first_not_of(" \t", kNameKey.size());
+        pendingName = b == std::string::npos ? std::string() : line.substr(b);
       }
       continue;
     }
@@ -91,6 +104,8 @@ LinesFile parseLinesFile(const std::string& text, const std::string& name) {
       r.normal1 = {v[10], v[11], v[12]};
       r.concave = v[13] != 0.0;
     }
+    r.name = std::move(pendingName);
+    pendingName.clear();
     file.lines.push_back(r);
   }
   if (!sawVersion) throw Error("'" + name + "' is empty, not a seamline lines file");

@@ -16,6 +16,9 @@ struct LineRecord {
   Eigen::Vector3d normal0 = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal1 = Eigen::Vector3d::Zero();
   bool concave = false;
+  // The operator's name for the line (empty: none), written as a "# name: ..."
+  // comment line just before the row, so readers of the numbers skip it.
+  std::string name;
 
   double length() const { return (p1 - p0).norm(); }
 };

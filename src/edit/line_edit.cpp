@@ -10,7 +10,7 @@ namespace {
 std::size_t positionOf(const std::vector<EditableLine>& lines, int uid) {
   for (std::size_t i = 0; i < lines.size(); ++i)
     if (lines[i].uid == uid) return i;
-  throw Error("the edit does not fit the lines: no line " + std::to_string(uid));
+  throw Error("the edit does not fit the lines: no line " + lineLabel(uid));
 }
 }  // namespace
 

@@ -23,7 +23,7 @@ std::string mm(double m) {
 
 const EditableLine& line(const LineSet& set, int uid) {
   const EditableLine* l = set.find(uid);
-  if (!l) throw Error("there is no line " + std::to_string(uid));
+  if (!l) throw Error("there is no line " + lineLabel(uid));
   return *l;
 }
 
@@ -86,7 +86,7 @@ LineEdit translateAlong(const LineSet& set, int uid, Axis axis, double distance)
   Eigen::Vector3d v = directionOf(l);
   if (axis != Axis::Direction) {
     v = l.normals[axis == Axis::Normal0 ? 0 : 1];
-    if (v.norm() < 0.5) throw Error("line " + std::to_string(uid) + " has no plane to move along (drawn by hand)");
+    if (v.norm() < 0.5) throw Error("line " + lineLabel(uid) + " has no plane to move along (drawn by hand)");
     v.normalize();
   }
   return translate(set, {uid}, distance * v);
@@ -125,7 +125,7 @@ LineEdit setLength(const LineSet& set, int uid, double length, Anchor anchor) {
     p0 = m - 0.5 * length * d;
     p1 = m + 0.5 * length * d;
   }
-  LineEdit e("Length of line " + std::to_string(uid) + " to " + mm(length));
+  LineEdit e("Length of line " + lineLabel(uid) + " to " + mm(length));
   e.change(l, moved(l, p0, p1));
   return e;
 }
@@ -134,7 +134,7 @@ LineEdit moveEndpoint(const LineSet& set, int uid, End end, const Eigen::Vector3
   const EditableLine& l = line(set, uid);
   const EditableLine m = moved(l, end == End::First ? to : l.p0, end == End::Second ? to : l.p1);
   requireLength(m, "moving the endpoint");
-  LineEdit e("Move an end of line " + std::to_string(uid));
+  LineEdit e("Move an end of line " + lineLabel(uid));
   e.change(l, m);
   return e;
 }
@@ -179,8 +179,8 @@ LineEdit trimToLine(const LineSet& set, int uid, int other) {
   const EditableLine& o = line(set, other);
   Eigen::Vector3d onL, onO;
   if (!closestPoints(l.p0, l.p1, o.p0, o.p1, onL, onO))
-    throw Error("lines " + std::to_string(uid) + " and " + std::to_string(other) + " are parallel: they do not meet");
-  LineEdit e("Trim line " + std::to_string(uid) + " to line " + std::to_string(other));
+    throw Error("lines " + lineLabel(uid) + " and " + lineLabel(other) + " are parallel: they do not meet");
+  LineEdit e("Trim line " + lineLabel(uid) + " to line " + lineLabel(other));
   e.change(l, trimmedTo(l, onL));
   return e;
 }
@@ -191,8 +191,8 @@ LineEdit trimBoth(const LineSet& set, int a, int b) {
   const EditableLine& lb = line(set, b);
   Eigen::Vector3d onA, onB;
   if (!closestPoints(la.p0, la.p1, lb.p0, lb.p1, onA, onB))
-    throw Error("lines " + std::to_string(a) + " and " + std::to_string(b) + " are parallel: they do not meet");
-  LineEdit e("Trim lines " + std::to_string(a) + " and " + std::to_string(b) + " to each other");
+    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are parallel: they do not meet");
+  LineEdit e("Trim lines " + lineLabel(a) + " and " + lineLabel(b) + " to each other");
   e.change(la, trimmedTo(la, onA));
   e.change(lb, trimmedTo(lb, onB));
   return e;
@@ -202,9 +202,9 @@ LineEdit trimToPlane(const LineSet& set, int uid, const edges::PlaneModel& plane
   const EditableLine& l = line(set, uid);
   const double d0 = plane.signedDistance(l.p0), d1 = plane.signedDistance(l.p1);
   if (std::abs(d1 - d0) < 1e-9 * std::max(1.0, std::abs(d0)))
-    throw Error("line " + std::to_string(uid) + " is parallel to the plane: it does not cross it");
+    throw Error("line " + lineLabel(uid) + " is parallel to the plane: it does not cross it");
   const Eigen::Vector3d at = l.p0 + (d0 / (d0 - d1)) * (l.p1 - l.p0);
-  LineEdit e("Trim line " + std::to_string(uid) + " to a plane");
+  LineEdit e("Trim line " + lineLabel(uid) + " to a plane");
   e.change(l, trimmedTo(l, at));
   return e;
 }
@@ -215,9 +215,9 @@ LineEdit split(const LineSet& set, int uid, const Eigen::Vector3d& at) {
   const Eigen::Vector3d d = directionOf(l);
   const double t = (at - l.p0).dot(d);
   if (!(t >= kMinLength && t <= l.length() - kMinLength))
-    throw Error("the split point must lie inside line " + std::to_string(uid));
+    throw Error("the split point must lie inside line " + lineLabel(uid));
   const Eigen::Vector3d cut = l.p0 + t * d;
-  LineEdit e("Split line " + std::to_string(uid));
+  LineEdit e("Split line " + lineLabel(uid));
   e.remove(set, uid);
   const int first = e.newUid(set);
   e.add(handFrom(l, first, l.p0, cut));
@@ -233,15 +233,23 @@ LineEdit merge(const LineSet& set, int a, int b, const MergeLimits& limits) {
   requireLength(lb, "merge");
   const Eigen::Vector3d da = directionOf(la), db = directionOf(lb);
   if (std::abs(da.dot(db)) < std::cos(limits.max_angle_deg * M_PI / 180.0))
-    throw Error("lines " + std::to_string(a) + " and " + std::to_string(b) + " are more than " +
+    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are more than " +
                 std::to_string(static_cast<int>(limits.max_angle_deg)) + " deg apart: not one seam");
   auto offLine = [&](const Eigen::Vector3d& q) {
     const Eigen::Vector3d r = q - la.p0;
     return (r - r.dot(da) * da).norm();
   };
   if (offLine(lb.p0) > limits.max_distance || offLine(lb.p1) > limits.max_distance)
-    throw Error("lines " + std::to_string(a) + " and " + std::to_string(b) + " are more than " +
+    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are more than " +
                 mm(limits.max_distance) + " apart: not one seam");
+  // The gap between the two spans along the first line's direction.
+  auto along = [&](const Eigen::Vector3d& q) { return (q - la.p0).dot(da); };
+  const double a0 = std::min(along(la.p0), along(la.p1)), a1 = std::max(along(la.p0), along(la.p1));
+  const double b0 = std::min(along(lb.p0), along(lb.p1)), b1 = std::max(along(lb.p0), along(lb.p1));
+  const double gap = std::max({0.0, b0 - a1, a0 - b1});
+  if (gap > limits.max_gap)
+    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are " + mm(gap) + " apart along the seam (more than " +
+                mm(limits.max_gap) + "): not one seam");
   // The farthest pair of the four endpoints spans the merged line.
   const Eigen::Vector3d ends[4] = {la.p0, la.p1, lb.p0, lb.p1};
   double best = -1;
@@ -254,7 +262,7 @@ LineEdit merge(const LineSet& set, int a, int b, const MergeLimits& limits) {
         p1 = ends[j];
       }
   if ((p1 - p0).dot(da) < 0) std::swap(p0, p1);  // the first line's direction
-  LineEdit e("Merge lines " + std::to_string(a) + " and " + std::to_string(b));
+  LineEdit e("Merge lines " + lineLabel(a) + " and " + lineLabel(b));
   e.remove(set, a);
   e.remove(set, b);
   EditableLine m = handFrom(la, e.newUid(set), p0, p1);
@@ -309,9 +317,9 @@ LineEdit snapEndpoint(const LineSet& set, int uid, End end, const std::vector<Ei
   const Eigen::Vector3d* best =
       nearestTarget(set, uid, end == End::First ? l.p0 : l.p1, targets, max_distance, distance);
   if (!best)
-    throw Error("no corner or line end within " + mm(max_distance) + " of that end of line " + std::to_string(uid));
+    throw Error("no corner or line end within " + mm(max_distance) + " of that end of line " + lineLabel(uid));
   LineEdit e = moveEndpoint(set, uid, end, *best);
-  e.setText("Snap an end of line " + std::to_string(uid) + " (" + mm(distance) + ")");
+  e.setText("Snap an end of line " + lineLabel(uid) + " (" + mm(distance) + ")");
   return e;
 }
 
@@ -321,10 +329,10 @@ LineEdit snapEnds(const LineSet& set, int uid, const std::vector<Eigen::Vector3d
   const Eigen::Vector3d* t0 = nearestTarget(set, uid, l.p0, targets, max_distance, d0);
   const Eigen::Vector3d* t1 = nearestTarget(set, uid, l.p1, targets, max_distance, d1);
   if (!t0 && !t1)
-    throw Error("no corner or line end within " + mm(max_distance) + " of either end of line " + std::to_string(uid));
+    throw Error("no corner or line end within " + mm(max_distance) + " of either end of line " + lineLabel(uid));
   const EditableLine m = moved(l, t0 ? *t0 : l.p0, t1 ? *t1 : l.p1);
   requireLength(m, "snapping");
-  LineEdit e("Snap the ends of line " + std::to_string(uid));
+  LineEdit e("Snap the ends of line " + lineLabel(uid));
   e.change(l, m);
   return e;
 }

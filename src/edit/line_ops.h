@@ -50,6 +50,9 @@ LineEdit split(const LineSet& set, int uid, const Eigen::Vector3d& at);
 struct MergeLimits {
   double max_angle_deg = 5.0;  // between the two directions
   double max_distance = 0.005; // m, of the second line's endpoints from the first's line
+  // m, along the direction between the two lines' spans: pieces of one seam cut by
+  // a tack weld (10-30 mm) or a short occlusion merge; two seams in a row do not.
+  double max_gap = 0.05;
 };
 // One line over both, from the farthest pair of their endpoints.
 LineEdit merge(const LineSet& set, int a, int b, const MergeLimits& limits = {});

@@ -147,6 +147,15 @@ LineSet LineSet::restore(const std::vector<EditableLine>& lines, const std::vect
   return fromDetection(fresh, previous, unmatched);
 }
 
+std::string lineLabel(int uid) {
+  return uid >= kHandUidBase ? "H" + std::to_string(uid - kHandUidBase + 1) : std::to_string(uid);
+}
+
+std::string lineKind(const EditableLine& line) {
+  if (line.drawn()) return "drawn";
+  return line.concave ? "concave" : "convex";
+}
+
 LinesFile toLinesFile(const LineSet& set, LineChoice choice, const std::vector<int>& selected,
                       const SimilarityTransform* robot) {
   LinesFile f;
@@ -166,6 +175,7 @@ LinesFile toLinesFile(const LineSet& set, LineChoice choice, const std::vector<i
     r.normal0 = robot ? robot->applyToDirection(l.normals[0]) : l.normals[0];
     r.normal1 = robot ? robot->applyToDirection(l.normals[1]) : l.normals[1];
     r.concave = l.concave;
+    r.name = l.name;
     f.lines.push_back(r);
   }
   return f;

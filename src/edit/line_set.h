@@ -37,6 +37,8 @@ struct EditableLine {
   std::string name;
 
   double length() const { return (p1 - p0).norm(); }
+  // No planes: drawn by hand between two points (not split or merged from a seam).
+  bool drawn() const { return planes[0] < 0 && planes[1] < 0; }
   bool operator==(const EditableLine& o) const;  // every field, exactly
   bool operator!=(const EditableLine& o) const { return !(*this == o); }
 };
@@ -76,6 +78,13 @@ class LineSet {
   std::vector<EditableLine> deleted_;
   int next_hand_uid_ = kHandUidBase;
 };
+
+// What the operator reads for a line: its number ("12") for a detected seam,
+// "H3" for the third line made by hand (split, merge, add): the uids of hand
+// lines start at kHandUidBase, which is no number to read.
+std::string lineLabel(int uid);
+// "concave", "convex", or "drawn" for a line drawn by hand without planes.
+std::string lineKind(const EditableLine& line);
 
 // Which lines an export writes.
 enum class LineChoice { Kept, Concave, Selected, All };

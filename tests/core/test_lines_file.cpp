@@ -30,6 +30,23 @@ TEST(LinesFile, RoundTrip) {
   EXPECT_TRUE(g.lines[0].normal1.isApprox(r.normal1));
 }
 
+// The operator's names go on a comment line before their row: the numbers stay
+// as they were for readers that skip comments, and ours reads the name back.
+TEST(LinesFile, NamesAreCommentLinesBeforeTheirRow) {
+  LinesFile f;
+  LineRecord a, b;
+  a.p1 = {1, 0, 0};
+  a.name = "root, left\nside";
+  b.p1 = {0, 1, 0};
+  f.lines = {a, b};
+  const std::string text = formatLinesFile(f);
+  EXPECT_NE(text.find("\n# name: root, left side\n0.000000 "), std::string::npos) << text;
+  const LinesFile g = parseLinesFile(text, "t");
+  ASSERT_EQ(g.lines.size(), 2u);
+  EXPECT_EQ(g.lines[0].name, "root, left side");
+  EXPECT_EQ(g.lines[1].name, "") << "a name belongs to the one row after it";
+}
+
 TEST(LinesFile, FormatStartsWithVersionAndFrame) {
   LinesFile f;
   const std::string text = formatLinesFile(f);

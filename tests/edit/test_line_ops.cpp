@@ -176,6 +176,33 @@ TEST(LineOps, SplitAndMergeAreInverseInGeometry) {
   EXPECT_THROW(split(base(), 0, {0.5, 0, 0}), Error);  // beyond the end
 }
 
+// Two collinear lines 1 m apart are two seams, not one: merge refuses a gap along
+// the direction beyond MergeLimits::max_gap (50 mm), and joins pieces closer than it.
+TEST(LineOps, MergeRefusesAGapAlongTheSeam) {
+  LineSet s = base();
+  const LineEdit far = addLine(s, {1.3, 0, 0}, {1.5, 0, 0});  // on seam 0's line, 1 m beyond its end at 0.3
+  far.apply(s);
+  try {
+    merge(s, 0, kHandUidBase);
+    FAIL() << "merged across 1 m";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("1000.0 mm apart along the seam"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("H1"), std::string::npos) << "hand lines by their label: " << e.what();
+  }
+  LineSet t = base();
+  const LineEdit near = addLine(t, {0.34, 0, 0}, {0.5, 0, 0});  // 40 mm beyond: a tack's gap
+  near.apply(t);
+  merge(t, 0, kHandUidBase).apply(t);
+  const EditableLine* m = t.find(kHandUidBase + 1);
+  ASSERT_TRUE(m);
+  expectNear(m->p1, {0.5, 0, 0});
+  t = base();
+  near.apply(t);
+  MergeLimits tight;
+  tight.max_gap = 0.03;
+  EXPECT_THROW(merge(t, 0, kHandUidBase, tight), Error);
+}
+
 TEST(LineOps, AddAndSnap) {
   roundTrip(addLine(base(), {0.3, 0, 0}, {0.3, 0.2, 0}), [](const LineSet& s) {
     const EditableLine* h = s.find(kHandUidBase);

@@ -68,7 +68,7 @@ void InspectorPanel::refresh() {
     return;
   }
   QString summary = count > 1 ? tr("%1 lines selected; the first: ").arg(count) : QString();
-  summary += tr("line %1, %2, %3").arg(l->uid).arg(l->concave ? tr("concave") : tr("convex"))
+  summary += tr("line %1, %2, %3").arg(QString::fromStdString(edit::lineLabel(l->uid)), tr(edit::lineKind(*l).c_str()))
                  .arg(l->source == edit::LineSource::Hand ? tr("drawn or made by hand") : tr("detected"));
   if (l->edited) summary += tr(", edited");
   ui_->summary->setText(summary);

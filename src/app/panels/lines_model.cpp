@@ -43,7 +43,8 @@ QVariant LinesModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::TextAlignmentRole && (c == Id || c == Length || c == Angle))
     return int(Qt::AlignRight | Qt::AlignVCenter);
   if (role == Qt::ToolTipRole && c == Type)
-    return l.concave ? tr("Concave: an inside corner, a weld candidate") : tr("Convex: an outside edge");
+    return l.drawn() ? tr("Drawn by hand between two points (no planes)")
+                     : l.concave ? tr("Concave: an inside corner, a weld candidate") : tr("Convex: an outside edge");
   if (role == SortRole) {
     switch (c) {
       case Keep: return l.kept;
@@ -58,8 +59,8 @@ QVariant LinesModel::data(const QModelIndex& index, int role) const {
   }
   if (role != Qt::DisplayRole) return {};
   switch (c) {
-    case Id: return l.uid;
-    case Type: return l.concave ? tr("concave") : tr("convex");
+    case Id: return QString::fromStdString(edit::lineLabel(l.uid));
+    case Type: return tr(edit::lineKind(l).c_str());
     case Length: return QString::number(l.length() * 1000, 'f', 1);
     case Angle: return QString::number(l.angle_deg, 'f', 1);
     case Start: return mm(l.p0);
@@ -73,7 +74,7 @@ QVariant LinesModel::headerData(int section, Qt::Orientation orientation, int ro
   if (role == Qt::ToolTipRole) {
     switch (section) {
       case Keep: return tr("Only kept lines are exported with \"kept lines\"");
-      case Id: return tr("The line's number; it stays when the seams are detected again");
+      case Id: return tr("The line's number; it stays when the seams are detected again (H1, H2...: made by hand)");
       case Angle: return tr("Angle between the two planes' free-space normals");
       case Start: return tr("First endpoint, mm, in the sensor frame");
       case End: return tr("Second endpoint, mm, in the sensor frame");

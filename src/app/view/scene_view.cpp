@@ -557,8 +557,10 @@ void SceneView::clickAt(const QPoint& pixel, bool ctrl) {
       selection = {uid};
     session_->setSelection(selection);
     const edit::EditableLine* l = session_->lines().find(uid);
-    emit statusMessage(tr("Line %1: %2 mm, %3").arg(uid).arg(l->length() * 1000, 0, 'f', 1)
-                           .arg(l->concave ? tr("concave") : tr("convex")));
+    emit statusMessage(tr("Line %1: %2 mm, %3")
+                           .arg(QString::fromStdString(edit::lineLabel(uid)))
+                           .arg(l->length() * 1000, 0, 'f', 1)
+                           .arg(tr(edit::lineKind(*l).c_str())));
     return;
   }
   if (!ctrl) session_->setSelection({});
