@@ -13,6 +13,7 @@ add_library(seamline_app STATIC
   app_options.cpp
   autosave.cpp
   capture_feed.cpp
+  input_guards.cpp
   colour_tool.cpp
   jobs.cpp
   main_window.cpp

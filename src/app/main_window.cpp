@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include <QActionGroup>
+#include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
@@ -26,6 +27,7 @@
 #include "app/dialogs/calibration_dialog.h"
 #include "app/dialogs/capture_dialog.h"
 #include "app/dialogs/export_dialog.h"
+#include "app/input_guards.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/lines_panel.h"
@@ -53,6 +55,9 @@ const QString kSessionFilter = QObject::tr("Seamline sessions (*.seamline);;All 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), ui_(std::make_unique<Ui::MainWindow>()), workbench_(std::make_unique<Workbench>()) {
   initResources();
+  // Before the widgets exist: they are polished (and their wheel focus taken) when first shown.
+  qApp->installEventFilter(new WheelGuard(this));
+  qApp->installEventFilter(new UndoGuard(this));
   ui_->setupUi(this);
   setWindowIcon(QIcon(":/seamline.svg"));
   setAcceptDrops(true);
@@ -182,7 +187,11 @@ void MainWindow::connectActions() {
   QAction* undo = session->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = session->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({QKeySequence("Ctrl+Shift+Z"), QKeySequence::Redo});
+  // The platform's Redo keys, and Ctrl+Shift+Z where the platform has other ones:
+  // the same sequence twice makes the shortcut ambiguous, and then no key works.
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  if (!redoKeys.contains(QKeySequence("Ctrl+Shift+Z"))) redoKeys.prepend(QKeySequence("Ctrl+Shift+Z"));
+  redo->setShortcuts(redoKeys);
   undo->setObjectName("actionUndo");
   redo->setObjectName("actionRedo");
   ui_->menuEdit->addAction(undo);

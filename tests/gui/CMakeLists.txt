@@ -55,6 +55,11 @@ seamline_gui_test(test_recovery SOURCES test_recovery.cpp FUNCTIONS
   killedWorkbenchIsOfferedAndRestored
   refusedOfferAndCleanExit)
 
+seamline_gui_test(test_input SOURCES test_input.cpp FUNCTIONS
+  wheelOverThePanelsScrollsThemAndEditsNothing
+  undoAndRedoKeysReachTheHistoryFromAField
+  aTypedParameterAppliesOnEnterThenReruns)
+
 # The catalogue of bad inputs (docs/failure-catalogue.md), the workbench's paths.
 seamline_gui_test(test_catalogue SOURCES test_catalogue.cpp FUNCTIONS
   badInputLeavesTheSessionAsItWas

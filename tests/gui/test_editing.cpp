@@ -386,7 +386,7 @@ class EditingTest : public QObject {
     QVERIFY(std::min(std::abs(model->signedDistance(tp->p0)), std::abs(model->signedDistance(tp->p1))) < 1e-9);
   }
 
-  // Edit > Add line: two clicks on the cloud; Alt+drag selects the lines inside the box.
+  // Edit > Add line: two clicks on the cloud; Ctrl+Shift+drag selects the lines inside the box.
   void addByTwoPicksAndBoxSelect() {
     const std::size_t count = session().lines().size();
     w().findChild<QAction*>("actionAddLine")->trigger();
@@ -401,9 +401,14 @@ class EditingTest : public QObject {
     QVERIFY(h && h->source == edit::LineSource::Hand);
     QVERIFY((view().screenPosition(h->p0) - p).manhattanLength() < 8);
     QVERIFY((view().screenPosition(h->p1) - q).manhattanLength() < 8);
-    // The whole view boxed: every line selected.
-    dragInView(QPoint(2, 2), QPoint(view().width() - 3, view().height() - 3), Qt::AltModifier);
+    QVERIFY2(w().statusText().contains("drawn"), qPrintable(w().statusText()));  // the prompt is gone
+    // The whole view boxed with Ctrl+Shift (Alt+drag moves the window on most desktops): every line selected.
+    dragInView(QPoint(2, 2), QPoint(view().width() - 3, view().height() - 3), Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(session().selection().size(), session().lines().size());
+    // The left half only: the box replaces the selection.
+    session().setSelection({});
+    dragInView(QPoint(2, 2), QPoint(view().width() / 2, view().height() - 3), Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(session().selection().size() < session().lines().size());
   }
 
   // The pass-through box: typed limits, the kept count is the engine's, Apply re-runs.

@@ -134,7 +134,7 @@ void InspectorPanel::connectTools() {
     const std::string name = ui_->name->text().trimmed().toStdString();
     if (!l || l->name == name) return;
     workbench_->applyEdit([&](const edit::LineSet& s) {
-      edit::LineEdit e("Name line " + std::to_string(l->uid) + " '" + name + "'");
+      edit::LineEdit e("Name line " + edit::lineLabel(l->uid) + " '" + name + "'");
       edit::EditableLine named = *s.find(l->uid);
       named.name = name;
       e.change(*s.find(l->uid), named);

@@ -542,6 +542,8 @@ void SceneView::clickAt(const QPoint& pixel, bool ctrl) {
     first_point_.reset();
     handles_->setFirstPoint(std::nullopt, tubeRadius());
     widget_->unsetCursor();
+    // The prompt goes: the line is made (or the reason it is not comes after this).
+    emit statusMessage(tr("Add line: a line of %1 mm drawn").arg((p - p0).norm() * 1000, 0, 'f', 1));
     emit lineDrawn(p0, p);
     return;
   }
@@ -589,7 +591,9 @@ DragConstraint constraintOf(const MouseState& m) {
 
 bool SceneView::press(const MouseState& m) {
   if (adding_line_ || pick_ != PickPurpose::None) return false;  // the click takes the point
-  if (m.alt) {
+  // Ctrl+Shift+drag (Alt+drag where the desktop leaves it to the window: Openbox,
+  // GNOME and KDE move windows with it).
+  if ((m.ctrl && m.shift) || m.alt) {
     boxing_ = true;
     box_origin_ = QPoint(m.x, m.y) / widget_->devicePixelRatioF();
     band_->setGeometry(QRect(box_origin_, QSize()));
@@ -689,7 +693,7 @@ void SceneView::release(const MouseState& m) {
     band_->hide();
     const ScreenProjection proj = projection();
     const double ratio = widget_->devicePixelRatioF();
-    std::vector<int> selection = m.ctrl ? session_->selection() : std::vector<int>{};
+    std::vector<int> selection;
     for (const auto& l : session_->lines().lines()) {
       Eigen::Vector2d a, b;
       if (!proj.toScreen(l.p0, a) || !proj.toScreen(l.p1, b)) continue;
