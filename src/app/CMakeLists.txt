@@ -28,6 +28,7 @@ add_library(seamline_app STATIC
   dialogs/calibration_dialog.cpp
   dialogs/capture_dialog.cpp
   dialogs/export_dialog.cpp
+  dialogs/help_dialogs.cpp
   dialogs/path_export_dialog.cpp
   panels/inspector_panel.cpp
   panels/lines_model.cpp
@@ -62,6 +63,10 @@ target_link_libraries(seamline_app
   PUBLIC seamline_edit seamline_edges seamline_calib seamline_capture seamline_core Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE seamline_warnings nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS seamline_app MODULES ${VTK_LIBRARIES})
+# Help > User guide from a build folder: the source tree's guide (an installed
+# program uses the installed one, dialogs/help_dialogs.cpp).
+set_source_files_properties(dialogs/help_dialogs.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SEAMLINE_SOURCE_DOCS=\"${PROJECT_SOURCE_DIR}/docs\"")
 # Where Debian's Mesa keeps its DRI drivers (sanitizer builds keep one loaded: sanitizer_gl.h).
 set_source_files_properties(sanitizer_gl.cpp PROPERTIES
   COMPILE_DEFINITIONS "SEAMLINE_MESA_DRI_DIR=\"/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri\"")

@@ -16,17 +16,21 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QTimer>
 #include <QToolButton>
 #include <QUndoView>
 
+#include <algorithm>
+
 #include "app/autosave.h"
 #include "app/colour_tool.h"
 #include "app/dialogs/calibration_dialog.h"
 #include "app/dialogs/capture_dialog.h"
 #include "app/dialogs/export_dialog.h"
+#include "app/dialogs/help_dialogs.h"
 #include "app/input_guards.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
@@ -206,6 +210,8 @@ void MainWindow::connectActions() {
     if (uids.empty()) return;
     workbench_->applyEdit([&](const edit::LineSet& s) { return edit::remove(s, uids); });
   });
+  ui_->menuEdit->addActions(inspector_->toolActions());
+  ui_->menuEdit->addSeparator();
   QAction* add = ui_->menuEdit->addAction(tr("&Add line (two points)"));
   add->setObjectName("actionAddLine");
   add->setShortcut(QKeySequence("Ctrl+Shift+A"));
@@ -342,6 +348,17 @@ void MainWindow::connectActions() {
     const Layer l = layer;
     connect(action, &QAction::toggled, this, [this, l](bool on) { view_->setLayerVisible(l, on); });
   }
+  connect(ui_->actionUserGuide, &QAction::triggered, this, [this] {
+    auto* guide = findChild<UserGuideDialog*>();
+    if (!guide) guide = new UserGuideDialog(this);
+    guide->show();
+    guide->raise();
+  });
+  connect(ui_->actionKeyboard, &QAction::triggered, this, [this] {
+    auto* keys = new KeyboardDialog(this, this);
+    keys->setAttribute(Qt::WA_DeleteOnClose);
+    keys->show();
+  });
   connect(ui_->actionAbout, &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About Seamline"),
                        tr("<b>Seamline %1</b><p>Finds weld seams in 3D captures of a workpiece and exports them for the "
@@ -584,11 +601,34 @@ bool MainWindow::maybeSave() {
   }
 }
 
+void MainWindow::restoreWorkspace() {
+  keep_workspace_ = true;
+  QSettings settings;
+  const QByteArray geometry = settings.value("window/geometry").toByteArray();
+  if (geometry.isEmpty() || !restoreGeometry(geometry)) {
+    // The first start: most of the screen, so the inspector's tools fit without scrolling.
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+      const QRect free = screen->availableGeometry();
+      resize(std::max(width(), free.width() * 9 / 10), std::max(height(), free.height() * 9 / 10));
+      move(free.center() - rect().center());
+    }
+  }
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+void MainWindow::saveWorkspace() {
+  if (!keep_workspace_) return;
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!maybeSave()) {
     event->ignore();
     return;
   }
+  saveWorkspace();
   workbench_->cancel();
   workbench_->jobs()->wait();
   event->accept();

@@ -58,6 +58,12 @@ class MainWindow : public QMainWindow {
   // The last error shown, for --screenshot and the tests.
   QString lastError() const { return last_error_; }
 
+  // The window's size and place and the docks' layout as the operator left them
+  // (the first start: most of the screen); kept again when the window closes. Not
+  // for --screenshot, whose pictures must not depend on a user's layout.
+  void restoreWorkspace();
+  void saveWorkspace();
+
   // Asks to save unsaved changes; false when the operator cancels.
   bool maybeSave();
   bool saveSessionAs();
@@ -96,6 +102,7 @@ class MainWindow : public QMainWindow {
   QToolButton* cancel_ = nullptr;
   QComboBox* colour_ = nullptr;
   bool interactive_errors_ = true;
+  bool keep_workspace_ = false;
   QString last_error_;
 };
 

@@ -58,6 +58,8 @@ seamline_gui_test(test_recovery SOURCES test_recovery.cpp FUNCTIONS
 seamline_gui_test(test_input SOURCES test_input.cpp FUNCTIONS
   wheelOverThePanelsScrollsThemAndEditsNothing
   undoAndRedoKeysReachTheHistoryFromAField
+  helpShowsTheGuideAndEveryKey
+  workspaceIsRestoredAtTheNextStart
   aTypedParameterAppliesOnEnterThenReruns)
 
 # The catalogue of bad inputs (docs/failure-catalogue.md), the workbench's paths.

@@ -5,6 +5,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QFile>
+#include <QMenu>
+#include <QScreen>
+#include <QTableWidget>
+#include <QTextBrowser>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QTest>
@@ -14,6 +19,7 @@
 
 #include <memory>
 
+#include "app/dialogs/help_dialogs.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/param_editor.h"
 #include "app/panels/parameters_panel.h"
@@ -138,6 +144,66 @@ class InputTest : public QObject {
     QTest::keyClick(field, Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(session().lines() == before);
     QVERIFY(!inspector().startX->text().startsWith("99"));
+  }
+
+  // Help: the user guide in a window, and the keys of every action; the guide's
+  // keyboard table names every key the window has, and no key it does not have.
+  void helpShowsTheGuideAndEveryKey() {
+    w().findChild<QAction*>("actionUserGuide")->trigger();
+    auto* guide = w().findChild<UserGuideDialog*>();
+    QVERIFY(guide && guide->isVisible());
+    QVERIFY2(guide->browser()->toPlainText().contains("The workbench: a session from open to export"),
+             qPrintable(guide->browser()->toPlainText().left(200)));
+    w().findChild<QAction*>("actionKeyboard")->trigger();
+    auto* keys = w().findChild<KeyboardDialog*>();
+    QVERIFY(keys && keys->isVisible());
+    QStringList listed;
+    for (int r = 0; r < keys->table()->rowCount(); ++r) listed << keys->table()->item(r, 0)->text().split(", ");
+    QFile file(sourcePath("docs/user-guide.md"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(file.readAll());
+    const QString table = text.mid(text.indexOf("## Keyboard"), text.indexOf("## Not in this version") - text.indexOf("## Keyboard"));
+    QStringList documented;
+    for (const QString& line : table.split('\n'))
+      if (line.startsWith("| ") && !line.startsWith("| keys") && line.contains(" | "))
+        for (const QString& k : line.mid(2, line.indexOf(" | ") - 2).split(", ")) documented << k.trimmed();
+    for (const QString& k : listed)
+      QVERIFY2(documented.contains(k), qPrintable("not in the guide's keyboard table: " + k));
+    for (const QString& k : documented) {
+      if (k.contains(' ') || k.contains('/')) continue;  // modifiers while dragging
+      QVERIFY2(listed.contains(k), qPrintable("in the guide, but no action has it: " + k));
+    }
+    for (const char* k : {"Ctrl+Shift+X", "Ctrl+Shift+M", "Ctrl+Shift+T", "Ctrl+Shift+P", "Ctrl+Shift+N", "F1"})
+      QVERIFY2(listed.contains(k), k);
+    // Every line tool is in the Edit menu.
+    QMenu* edit = w().findChild<QMenu*>("menuEdit");
+    for (const char* name : {"actionSplit", "actionMerge", "actionTrimTo", "actionTrimBoth", "actionTrimToPlane",
+                             "actionSnapEnds"})
+      QVERIFY2(edit->actions().contains(w().findChild<QAction*>(name)), name);
+  }
+
+  // The window's size and its docks' layout come back at the next start; the
+  // first start takes most of the screen.
+  void workspaceIsRestoredAtTheNextStart() {
+    seamline::testing::closeMainWindow(window_);
+    auto first = std::make_unique<MainWindow>();
+    first->restoreWorkspace();
+    const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
+    QVERIFY(first->width() >= screen.width() * 9 / 10 - 1);
+    first->show();
+    QVERIFY(QTest::qWaitForWindowExposed(first.get()));
+    first->findChild<QDockWidget*>("logDock")->hide();
+    first->resize(1200, 800);
+    QApplication::processEvents();
+    first->close();  // saves the workspace
+    auto second = std::make_unique<MainWindow>();
+    second->restoreWorkspace();
+    second->show();
+    QVERIFY(QTest::qWaitForWindowExposed(second.get()));
+    QCOMPARE(second->size(), QSize(1200, 800));
+    QVERIFY(!second->findChild<QDockWidget*>("logDock")->isVisible());
+    QVERIFY(second->findChild<QDockWidget*>("linesDock")->isVisible());
+    second->close();
   }
 
   // A typed value takes effect on Enter (or when the field is left), and the

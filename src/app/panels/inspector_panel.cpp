@@ -1,5 +1,6 @@
 #include "app/panels/inspector_panel.h"
 
+#include <QAction>
 #include <QSignalBlocker>
 
 #include <cmath>
@@ -28,6 +29,7 @@ InspectorPanel::InspectorPanel(Workbench* workbench, QWidget* parent)
   connect(session_, &Session::linesChanged, this, &InspectorPanel::refresh);
   connect(session_, &Session::detectionChanged, this, &InspectorPanel::refresh);
   connectTools();
+  createToolActions();
   refresh();
 }
 
@@ -62,6 +64,7 @@ void InspectorPanel::refresh() {
   ui_->trimBoth->setEnabled(count == 2);
   ui_->addLine->setEnabled(session_->hasCloud());
   ui_->moveAlong->setEnabled(l && count == 1);
+  for (QAction* a : tool_actions_) a->setEnabled(qobject_cast<QAbstractButton*>(a->property("button").value<QObject*>())->isEnabled());
   if (!l) {
     ui_->summary->setText(tr("Select a line in the view or the table (Ctrl+click for several)"));
     refreshing_ = false;
@@ -188,29 +191,46 @@ void InspectorPanel::connectTools() {
     const auto uids = selected();
     workbench_->applyEdit([&](const edit::LineSet& s) { return edit::remove(s, uids); });
   });
-  connect(ui_->split, &QPushButton::clicked, this, [this] {
+  connect(ui_->addLine, &QPushButton::clicked, this, &InspectorPanel::addLineRequested);
+}
+
+QAction* InspectorPanel::toolAction(QAbstractButton* button, const char* name, const QString& text, const char* keys,
+                                    const std::function<void()>& run) {
+  auto* a = new QAction(text, this);
+  a->setObjectName(name);
+  a->setShortcut(QKeySequence(keys));
+  a->setToolTip(button->toolTip().isEmpty() ? text : button->toolTip());
+  a->setProperty("button", QVariant::fromValue<QObject*>(button));
+  connect(a, &QAction::triggered, this, run);
+  connect(button, &QAbstractButton::clicked, a, &QAction::trigger);
+  tool_actions_ << a;
+  return a;
+}
+
+void InspectorPanel::createToolActions() {
+  toolAction(ui_->split, "actionSplit", tr("S&plit line"), "Ctrl+Shift+X", [this] {
     const edit::EditableLine* l = session_->lines().find(current());
     if (!l) return;
     const int uid = l->uid;
     const Eigen::Vector3d at = picked_ ? *picked_ : Eigen::Vector3d(0.5 * (l->p0 + l->p1));
     workbench_->applyEdit([&](const edit::LineSet& s) { return edit::split(s, uid, at); });
   });
-  connect(ui_->merge, &QPushButton::clicked, this, [this] {
+  toolAction(ui_->merge, "actionMerge", tr("&Merge two lines"), "Ctrl+Shift+M", [this] {
     const auto uids = selected();
     if (uids.size() != 2) return;
     workbench_->applyEdit([&](const edit::LineSet& s) { return edit::merge(s, uids[0], uids[1]); });
   });
-  connect(ui_->trimTo, &QPushButton::clicked, this, [this] {
+  toolAction(ui_->trimTo, "actionTrimTo", tr("&Trim first to second"), "Ctrl+Shift+T", [this] {
     const auto uids = selected();
     if (uids.size() != 2) return;
     workbench_->applyEdit([&](const edit::LineSet& s) { return edit::trimToLine(s, uids[0], uids[1]); });
   });
-  connect(ui_->trimBoth, &QPushButton::clicked, this, [this] {
+  toolAction(ui_->trimBoth, "actionTrimBoth", tr("Trim &both to their crossing"), "Ctrl+Shift+R", [this] {
     const auto uids = selected();
     if (uids.size() != 2) return;
     workbench_->applyEdit([&](const edit::LineSet& s) { return edit::trimBoth(s, uids[0], uids[1]); });
   });
-  connect(ui_->trimToPlane, &QPushButton::clicked, this, [this] {
+  toolAction(ui_->trimToPlane, "actionTrimToPlane", tr("Trim to &plane"), "Ctrl+Shift+P", [this] {
     const auto result = session_->result();
     if (!result || ui_->plane->currentIndex() < 0) return;
     const int id = ui_->plane->currentData().toInt();
@@ -218,14 +238,13 @@ void InspectorPanel::connectTools() {
     for (const auto& p : result->planes)
       if (p.id == id) workbench_->applyEdit([&](const edit::LineSet& s) { return edit::trimToPlane(s, uid, p.model); });
   });
-  connect(ui_->snap, &QPushButton::clicked, this, [this] {
+  toolAction(ui_->snap, "actionSnapEnds", tr("S&nap ends"), "Ctrl+Shift+N", [this] {
     const int uid = current();
     std::vector<Eigen::Vector3d> corners;
     if (const auto result = session_->result())
       for (const auto& c : result->corners) corners.push_back(c.point);
     workbench_->applyEdit([&](const edit::LineSet& s) { return edit::snapEnds(s, uid, corners, 0.01); });
   });
-  connect(ui_->addLine, &QPushButton::clicked, this, &InspectorPanel::addLineRequested);
 }
 
 }  // namespace seamline::app
