@@ -70,6 +70,31 @@ Eigen::Vector3d toVec(const json& j, const std::string& what) {
   return {toNumber(j[0], what), toNumber(j[1], what), toNumber(j[2], what)};
 }
 
+// nlohmann's "[json.exception.type_error.302] type must be string, but is number"
+// as a person reads it: "expected a string, got a number".
+std::string plainJsonError(const json::exception& e) {
+  std::string m = e.what();
+  const auto close = m.find("] ");
+  if (m.rfind("[json.exception.", 0) == 0 && close != std::string::npos) m = m.substr(close + 2);
+  const auto rephrase = [&](const std::string& head, const std::string& mid, const std::string& to, const std::string& to_mid) {
+    if (m.rfind(head, 0) != 0) return false;
+    const auto at = m.find(mid, head.size());
+    if (mid.empty() || at == std::string::npos) return false;
+    m = to + m.substr(head.size(), at - head.size()) + to_mid + m.substr(at + mid.size());
+    return true;
+  };
+  if (rephrase("type must be ", ", but is ", "expected a ", ", got a ")) {
+    for (const char* word : {"array", "object"})
+      for (auto at = m.find(std::string("a ") + word); at != std::string::npos; at = m.find(std::string("a ") + word))
+        m.replace(at, 1, "an");
+    return m;
+  }
+  if (m.rfind("cannot use at() with ", 0) == 0) return "expected an object with named fields, got a " + m.substr(21);
+  if (m.rfind("cannot use operator[] with ", 0) == 0) return "expected an object, got a " + m.substr(27);
+  if (rephrase("key '", "' not found", "the field '", "' is missing")) return m;
+  return m;
+}
+
 json paramToJson(const ParamValue& v) {
   struct Visitor {
     json operator()(bool b) const { return b; }
@@ -227,7 +252,9 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
                 std::to_string(kVersion));
   const QDir base = QFileInfo(session_path).absoluteDir();
   SessionData d;
+  std::string part = "clouds";  // what is being read, for the message
   try {
+    if (!j.at("clouds").is_array()) throw Error("not a valid Seamline session: 'clouds' must be a list of clouds");
     for (const auto& c : j.at("clouds")) {
       CloudSource s;
       s.path = QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(c.at("path").get<std::string>())));
@@ -235,6 +262,7 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
       s.sha256 = QByteArray::fromStdString(c.at("sha256").get<std::string>());
       d.clouds.push_back(s);
     }
+    part = "config";
     if (j.contains("config")) {
       for (const auto& [section, keys] : j["config"].items()) {
         if (!keys.is_object()) throw Error("config section '" + section + "' must be an object");
@@ -248,12 +276,14 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
       }
       validateConfig(d.config);
     }
+    part = "lines";
     d.detected = j.value("detected", false);
     for (const auto& l : j.at("lines")) d.lines.push_back(lineFromJson(l));
     if (j.contains("deleted"))
       for (const auto& l : j["deleted"]) d.deleted.push_back(lineFromJson(l));
     d.next_hand_uid =
         j.contains("next_hand_uid") ? toWhole<int>(j["next_hand_uid"], "next_hand_uid") : edit::kHandUidBase;
+    part = "paths";
     if (j.contains("paths"))
       for (const auto& p : j["paths"]) {
         edit::SeamPath path;
@@ -271,11 +301,13 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
         }
         d.paths.push_back(std::move(path));
       }
+    part = "calibration";
     if (j.contains("calibration") && !j["calibration"].is_null()) {
       d.calibration = calibrationFromJson(j["calibration"]);
       if (j.contains("calibration_path"))
         d.calibration_path = QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(j["calibration_path"].get<std::string>())));
     }
+    part = "camera";
     if (j.contains("original_path")) d.original_path = QString::fromStdString(j["original_path"].get<std::string>());
     if (j.contains("camera") && !j["camera"].is_null()) {
       const json& c = j["camera"];
@@ -286,7 +318,7 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
       d.camera.view_angle = c.at("view_angle").get<double>();
     }
   } catch (const json::exception& e) {
-    throw Error("'" + name + "' is not a valid Seamline session: " + e.what());
+    throw Error("'" + name + "' is not a valid Seamline session: in '" + part + "', " + plainJsonError(e));
   } catch (const Error& e) {
     throw Error("'" + name + "': " + e.what());
   }

@@ -33,7 +33,7 @@ QStringList changedKeys(const Config& before, const Config& after) {
   QStringList out;
   for (const auto& p : configParams()) {
     const ParamValue a = p.get(before), b = p.get(after);
-    if (a != b) out << QString("%1 %2 -> %3").arg(qs(p.key), qs(formatParamValue(a)), qs(formatParamValue(b)));
+    if (a != b) out << QString("%1 %2 -> %3").arg(qs(p.key), qs(describeParamValue(a)), qs(describeParamValue(b)));
   }
   return out;
 }

@@ -307,6 +307,19 @@ std::string formatParamValue(const ParamValue& v) {
   return std::visit(Visitor{}, v);
 }
 
+std::string describeParamValue(const ParamValue& v) {
+  const auto real = [](double d) -> std::string {
+    if (std::isinf(d)) return d > 0 ? "inf" : "-inf";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.7g", d);
+    return buf;
+  };
+  if (const auto* d = std::get_if<double>(&v)) return real(*d);
+  if (const auto* r = std::get_if<Range>(&v)) return "[" + real(r->min) + ", " + real(r->max) + "]";
+  if (const auto* p = std::get_if<Eigen::Vector3d>(&v)) return "[" + real(p->x()) + ", " + real(p->y()) + ", " + real(p->z()) + "]";
+  return formatParamValue(v);
+}
+
 std::string ParamInfo::describeLimits() const {
   auto lim = [this](double x) {
     return kind == ParamKind::Int || kind == ParamKind::IntRange ? std::to_string(static_cast<long long>(x))

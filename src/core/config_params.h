@@ -74,5 +74,8 @@ SeamStage firstAffectedSeamStage(const SeamParams& before, const SeamParams& aft
 
 // "0.005", "-.inf", "[160, 180]", "points": the YAML spelling of a value.
 std::string formatParamValue(const ParamValue& v);
+// The same for a person (logs, undo texts, tooltips): reals to 7 significant
+// digits (0.5984, not 0.5983999999999999), open limits as inf and -inf.
+std::string describeParamValue(const ParamValue& v);
 
 }  // namespace seamline

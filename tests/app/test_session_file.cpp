@@ -66,6 +66,26 @@ TEST(SessionFile, NumbersBeyondTheirTypeAreErrorsNamingTheKey) {
   }
 }
 
+// A field of the wrong type: a message a person reads (what was expected, where),
+// not nlohmann's "[json.exception.type_error.304] cannot use at() with number".
+TEST(SessionFile, AWronglyTypedFieldSaysWhatWasExpectedAndWhere) {
+  const std::pair<std::string, std::string> cases[] = {
+      {R"({"version": 1, "clouds": [{"path": 3, "bytes": 1, "sha256": "ab"}], "lines": []})",
+       "in 'clouds', expected a string, got a number"},
+      {R"({"version": 1, "clouds": [3], "lines": []})", "in 'clouds', expected an object with named fields, got a number"},
+      {R"({"version": 1, "clouds": [{"bytes": 1, "sha256": "ab"}], "lines": []})", "in 'clouds', the field 'path' is missing"},
+      {R"({"version": 1, "clouds": 3, "lines": []})", "'clouds' must be a list of clouds"},
+      {session("", R"(, "camera": {"position": "here"})"), "in 'camera', expected an array, got a string"},
+  };
+  for (const auto& [text, message] : cases) {
+    SCOPED_TRACE(text);
+    const std::string e = parseError(text);
+    EXPECT_NE(e.find(message), std::string::npos) << e;
+    EXPECT_NE(e.find("not a valid Seamline session"), std::string::npos) << e;
+    EXPECT_EQ(e.find("json.exception"), std::string::npos) << e;
+  }
+}
+
 TEST(SessionFile, AVersionBeyondIntIsNotVersionOne) {
   // get<int> read 4294967297 as 1 and took the file for a version 1 session.
   EXPECT_NE(parseError(session("", "").replace(12, 1, "4294967297")).find("is a session of version 4294967297"),

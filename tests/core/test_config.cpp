@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +36,18 @@ TEST(Config, DefaultYamlIsTheTableWrittenOut) {
     FAIL() << "config/default.yaml differs from the parameter table; the table's version is in " << out
            << " (copy it over config/default.yaml if the table is right)";
   }
+}
+
+// What a person reads in the log and the undo texts: no YAML spellings (-.inf)
+// and no binary-to-decimal noise (0.5983999999999999 is 598.4 mm / 1000).
+TEST(Config, ValuesForPeopleAreShortAndPlain) {
+  EXPECT_EQ(describeParamValue(598.4 / 1000), "0.5984");
+  EXPECT_EQ(formatParamValue(598.4 / 1000), "0.5983999999999999") << "the file keeps the exact value";
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(describeParamValue(Range{-inf, 0.25}), "[-inf, 0.25]");
+  EXPECT_EQ(describeParamValue(Eigen::Vector3d(0, 1.5, -2)), "[0, 1.5, -2]");
+  EXPECT_EQ(describeParamValue(IntRange{160, 180}), "[160, 180]");
+  EXPECT_EQ(describeParamValue(std::string("points")), "points");
 }
 
 TEST(Config, DefaultYamlLoadsToTheBuiltInDefaults) {

@@ -81,7 +81,7 @@ class DocsImagesTest : public QObject {
     QApplication::processEvents();
     Ui::PassThroughPanel& box = *w.passThroughPanel()->ui();
     const Eigen::AlignedBox3d cloud = w.view()->cloudBounds();
-    box.zMax->setValue((cloud.min().z() + 0.65 * cloud.sizes().z()) * 1000);
+    box.zMax->setValue((cloud.min().z() + 0.65 * cloud.sizes().z()));
     QApplication::processEvents();
     QVERIFY(box.kept->text().startsWith("Kept: "));
     shoot(w, "edit-passthrough");

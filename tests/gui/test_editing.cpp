@@ -417,8 +417,8 @@ class EditingTest : public QObject {
     QApplication::processEvents();
     Ui::PassThroughPanel& box = *w().passThroughPanel()->ui();
     const Eigen::AlignedBox3d cloud = view().cloudBounds();
-    box.zMax->setValue((cloud.min().z() + 0.6 * cloud.sizes().z()) * 1000);
-    box.xMin->setValue((cloud.min().x() + 0.15 * cloud.sizes().x()) * 1000);
+    box.zMax->setValue((cloud.min().z() + 0.6 * cloud.sizes().z()));
+    box.xMin->setValue((cloud.min().x() + 0.15 * cloud.sizes().x()));
     QApplication::processEvents();
     const PassThroughParams limits = w().passThroughPanel()->params();
     const auto kept = edges::passThrough(*session().cloud(), limits, session().cloud()->sensor_origin.cast<double>());
@@ -430,6 +430,10 @@ class EditingTest : public QObject {
     QCOMPARE(session().config().edges.passthrough.z.max, limits.z.max);
     QCOMPARE(session().result()->kept->size(), kept.size());
     QVERIFY(session().undoStack()->undoText().startsWith("Change passthrough"));
+    // In metres as the parameters, and short: no "0.5983999999999999" from a mm-to-m division.
+    QVERIFY2(!session().undoStack()->undoText().contains("9999") && !session().undoStack()->undoText().contains("0000"),
+             qPrintable(session().undoStack()->undoText()));
+    QVERIFY(box.zMax->suffix() == " m");
     session().undoStack()->undo();
     QCOMPARE(session().result(), before);
   }

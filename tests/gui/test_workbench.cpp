@@ -288,7 +288,7 @@ class WorkbenchTest : public QObject {
     QVERIFY2(w().logPanel()->text().contains("re-ran from the lines stage"), qPrintable(w().logPanel()->text()));
     QVERIFY(w().workbench()->lastEngineMs() > 0);
     QCOMPARE(session().undoStack()->undoText(), QString("Change lines.min_length 0.02 -> %1")
-                                                    .arg(QString::fromStdString(formatParamValue(spin->quantity()))));
+                                                    .arg(QString::fromStdString(describeParamValue(spin->quantity()))));
     session().undoStack()->undo();
     QCOMPARE(session().result(), resultBefore);
     QCOMPARE(session().lines().size(), before);

@@ -7,6 +7,8 @@
 
 namespace seamline::app {
 
+// Metres, as the pass-through parameters it writes (the parameters panel shows
+// passthrough.x/y/z and max_range in metres too), to the tenth of a millimetre.
 PassThroughPanel::PassThroughPanel(QWidget* parent) : QWidget(parent), ui_(std::make_unique<Ui::PassThroughPanel>()) {
   ui_->setupUi(this);
   for (QDoubleSpinBox* s : {ui_->xMin, ui_->xMax, ui_->yMin, ui_->yMax, ui_->zMin, ui_->zMax})
@@ -25,25 +27,25 @@ PassThroughPanel::~PassThroughPanel() = default;
 
 void PassThroughPanel::setBox(const Eigen::AlignedBox3d& b) {
   updating_ = true;
-  ui_->xMin->setValue(b.min().x() * 1000);
-  ui_->xMax->setValue(b.max().x() * 1000);
-  ui_->yMin->setValue(b.min().y() * 1000);
-  ui_->yMax->setValue(b.max().y() * 1000);
-  ui_->zMin->setValue(b.min().z() * 1000);
-  ui_->zMax->setValue(b.max().z() * 1000);
+  ui_->xMin->setValue(b.min().x());
+  ui_->xMax->setValue(b.max().x());
+  ui_->yMin->setValue(b.min().y());
+  ui_->yMax->setValue(b.max().y());
+  ui_->zMin->setValue(b.min().z());
+  ui_->zMax->setValue(b.max().z());
   updating_ = false;
 }
 
 void PassThroughPanel::setMaxRange(double metres) {
   updating_ = true;
-  ui_->maxRange->setValue(std::isfinite(metres) ? metres * 1000 : 0.0);
+  ui_->maxRange->setValue(std::isfinite(metres) ? metres : 0.0);
   updating_ = false;
 }
 
 Eigen::AlignedBox3d PassThroughPanel::box() const {
   const Eigen::Vector3d lo(ui_->xMin->value(), ui_->yMin->value(), ui_->zMin->value());
   const Eigen::Vector3d hi(ui_->xMax->value(), ui_->yMax->value(), ui_->zMax->value());
-  return Eigen::AlignedBox3d(lo.cwiseMin(hi) / 1000, lo.cwiseMax(hi) / 1000);
+  return Eigen::AlignedBox3d(lo.cwiseMin(hi), lo.cwiseMax(hi));
 }
 
 PassThroughParams PassThroughPanel::params() const {
@@ -53,7 +55,7 @@ PassThroughParams PassThroughPanel::params() const {
   p.x = {b.min().x(), b.max().x()};
   p.y = {b.min().y(), b.max().y()};
   p.z = {b.min().z(), b.max().z()};
-  p.max_range = ui_->maxRange->value() > 0 ? ui_->maxRange->value() / 1000 : std::numeric_limits<double>::infinity();
+  p.max_range = ui_->maxRange->value() > 0 ? ui_->maxRange->value() : std::numeric_limits<double>::infinity();
   return p;
 }
 
