@@ -24,7 +24,10 @@ bool processRuns(qint64 pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid)
 }  // namespace
 
 QString Autosave::folder() {
-  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation)).filePath("recovery");
+  // Beside the settings file (~/.config/Seamline/Seamline.conf): ~/.config/Seamline/recovery,
+  // not AppConfigLocation's ~/.config/Seamline/Seamline/.
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::GenericConfigLocation))
+      .filePath(QCoreApplication::organizationName() + "/recovery");
 }
 
 QStringList Autosave::orphans() {

@@ -110,5 +110,6 @@ seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   recordAndPlayBack
   previewDropsFramesItCannotShow
   unpluggedDeviceIsReportedOnceByTheFeed
-  clippingDistanceDropsTheBackground)
+  clippingDistanceDropsTheBackground
+  recordFolderFollowsTheGrabFolder)
 target_link_libraries(test_capture_dialog PRIVATE seamline_capture)

@@ -459,6 +459,20 @@ class CaptureDialogTest : public QObject {
     QVERIFY(ui().depthLegend->text().contains("grey: beyond the clipping distance"));
     ui().clip->setValue(0);
   }
+
+  // The Record folder is suggested inside the grab folder, and follows it when
+  // the grab folder changes; a folder the operator chose stays.
+  void recordFolderFollowsTheGrabFolder() {
+    const QString grabs = tempPath("elsewhere");
+    ui().captureFolder->setText(grabs);
+    emit ui().captureFolder->editingFinished();
+    QVERIFY2(ui().recordFolder->text().startsWith(grabs + "/recording-"), qPrintable(ui().recordFolder->text()));
+    const QString mine = tempPath("my-recording");
+    ui().recordFolder->setText(mine);
+    ui().captureFolder->setText(tempPath("third"));
+    emit ui().captureFolder->editingFinished();
+    QCOMPARE(ui().recordFolder->text(), mine);
+  }
 };
 
 SEAMLINE_GUI_TEST_MAIN(CaptureDialogTest)

@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QElapsedTimer>
 #include <QMessageBox>
 #include <QFile>
@@ -118,6 +119,9 @@ class RecoveryTest : public QObject {
     QVERIFY2(!recoveryFile.isEmpty(), qPrintable("the child did not get ready: exit " + QString::number(child.exitCode()) +
                                                  " " + child.readAllStandardError()));
     QVERIFY(QFile::exists(recoveryFile));
+    // Where the user guide says: beside the settings, in the configuration folder's recovery/.
+    QCOMPARE(QFileInfo(recoveryFile).absolutePath(),
+             QDir(qEnvironmentVariable("XDG_CONFIG_HOME")).filePath(QCoreApplication::organizationName() + "/recovery"));
     // A crash: no destructor runs, the recovery file stays.
     ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
     QVERIFY(child.waitForFinished(10000));

@@ -91,6 +91,7 @@ CaptureDialog::CaptureDialog(Workbench* workbench, std::function<bool()> confirm
   ui_->clip->setValue(settings.value("capture/clip", 0.0).toDouble());
   ui_->captureFolder->setText(settings.value("capture/folder", defaultCaptureFolder()).toString());
   ui_->recordFolder->setText(suggestRecordingFolder());
+  suggested_record_folder_ = ui_->recordFolder->text();
 
   connect(ui_->backend, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &CaptureDialog::backendChanged);
   connect(ui_->device, &QComboBox::editTextChanged, this, &CaptureDialog::deviceEdited);
@@ -112,14 +113,17 @@ CaptureDialog::CaptureDialog(Workbench* workbench, std::function<bool()> confirm
   });
   connect(ui_->merge, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           [this] { QSettings().setValue("capture/merge", ui_->merge->currentData()); });
-  connect(ui_->captureFolder, &QLineEdit::editingFinished, this,
-          [this] { QSettings().setValue("capture/folder", ui_->captureFolder->text().trimmed()); });
+  connect(ui_->captureFolder, &QLineEdit::editingFinished, this, [this] {
+    QSettings().setValue("capture/folder", ui_->captureFolder->text().trimmed());
+    followGrabFolder();
+  });
   connect(ui_->browseCapture, &QToolButton::clicked, this, [this] {
     const QString folder =
         QFileDialog::getExistingDirectory(this, tr("Folder for grabbed clouds"), ui_->captureFolder->text());
     if (folder.isEmpty()) return;
     ui_->captureFolder->setText(folder);
     QSettings().setValue("capture/folder", folder);
+    followGrabFolder();
   });
   connect(ui_->browseRecord, &QToolButton::clicked, this, [this] {
     const QString folder = QFileDialog::getExistingDirectory(this, tr("A new or empty folder for the recording"),
@@ -467,6 +471,13 @@ QString CaptureDialog::nextCapturePath(QString* error) const {
   return path;
 }
 
+void CaptureDialog::followGrabFolder() {
+  // A folder the operator typed or chose stays; the suggestion follows the grabs.
+  if (ui_->recordFolder->text() != suggested_record_folder_) return;
+  ui_->recordFolder->setText(suggestRecordingFolder());
+  suggested_record_folder_ = ui_->recordFolder->text();
+}
+
 QString CaptureDialog::suggestRecordingFolder() const {
   const QString parent = ui_->captureFolder->text().trimmed().isEmpty() ? defaultCaptureFolder()
                                                                        : ui_->captureFolder->text().trimmed();
@@ -527,7 +538,10 @@ void CaptureDialog::finishRecording(const QString& why) {
     if (!why.isEmpty()) text += tr(" (%1)").arg(why);
     ui_->recordStatus->setText(text);
     emit logMessage(LogLevel::Info, tr("Capture: %1").arg(text));
-    if (n) ui_->recordFolder->setText(suggestRecordingFolder());
+    if (n) {
+      ui_->recordFolder->setText(suggestRecordingFolder());
+      suggested_record_folder_ = ui_->recordFolder->text();
+    }
   } catch (const Error& e) {
     reportError(tr("The recording could not be put in place: %1").arg(qs(e.what())));
   }

@@ -96,6 +96,9 @@ class CaptureDialog : public QDialog {
   void showImages();
   QString nextCapturePath(QString* error) const;
   QString suggestRecordingFolder() const;
+  // A new grab folder: the recording folder suggested in it too, unless the
+  // operator chose one.
+  void followGrabFolder();
   capture::CaptureOptions captureOptions() const;
   capture::CloudOptions cloudOptions() const;
   capture::VideoMode chosenMode() const;
@@ -123,6 +126,7 @@ class CaptureDialog : public QDialog {
   QImage color_image_, depth_image_;
   bool message_is_error_ = false;
   QString record_folder_;  // the folder being recorded into
+  QString suggested_record_folder_;  // what the Record folder field was last set to by the dialog
   int grab_frames_ = 0;    // frames asked for by the grab in progress (0: none)
 };
 
