@@ -10,6 +10,7 @@ add_library(seamline_core
   pcd_reader.cpp
   ply_reader.cpp
   progress.cpp
+  text_rows.cpp
 )
 target_include_directories(seamline_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # seamline_build_config.h, written by src/CMakeLists.txt once the optional backends are known.

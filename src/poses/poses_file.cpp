@@ -8,12 +8,13 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/text_rows.h"
 #include "poses/program_text.h"
 
 namespace seamline::poses {
 
 namespace {
-const char* kVersion = "# seamline poses v1";
+const std::string kVersion = "# seamline poses v1";
 using detail::tidy;
 }  // namespace
 
@@ -45,44 +46,20 @@ void writePosesFile(const PoseSet& poses, const std::string& path) {
 }
 
 PoseSet parsePosesFile(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
-  std::string line;
+  // Eight numbers, then the pose's kind (a word).
+  const TextRows rows = parseTextRows(text, name, TextFormat{kVersion, "poses", 8});
   PoseSet set;
-  bool sawVersion = false;
-  std::size_t lineNo = 0;
+  if (const std::string frame = rows.comment("# frame:"); !frame.empty()) set.frame = frame;
+  set.source = rows.comment("# source:");
   std::set<int> finished;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    const std::string where = "'" + name + "' line " + std::to_string(lineNo);
-    if (!sawVersion) {
-      if (line != kVersion && line.rfind(std::string(kVersion) + " ", 0) != 0)
-        throw Error("'" + name + "' is not a seamline poses v1 file (first line must be '" + kVersion + "')");
-      sawVersion = true;
-      continue;
-    }
-    if (line[0] == '#') {
-      for (const std::string key : {"# frame:", "# source:"}) {
-        if (line.rfind(key, 0) != 0) continue;
-        std::string value = line.substr(key.size());
-        value.erase(0, value.find_first_not_of(" \t"));
-        (key == "# frame:" ? set.frame : set.source) = value;
-      }
-      continue;
-    }
-    std::istringstream ls(line.substr(0, line.find('#')));
-    std::vector<std::string> tok;
-    for (std::string t; ls >> t;) tok.push_back(t);
+  for (const TextRow& row : rows.rows) {
+    const std::string where = row.where(name);
+    const auto& tok = row.tokens;
     if (tok.size() != 9) throw Error(where + ": a poses row needs 9 fields (seam x y z qw qx qy qz kind), got " +
                                      std::to_string(tok.size()));
-    double v[8];
-    for (int i = 0; i < 8; ++i) {
-      char* end = nullptr;
-      v[i] = std::strtod(tok[i].c_str(), &end);
-      if (end == tok[i].c_str() || *end != '\0' || !std::isfinite(v[i]))
-        throw Error(where + ": '" + tok[i] + "' is not a number");
-    }
+    const std::vector<double>& v = row.values;
+    for (int i = 0; i < 8; ++i)
+      if (!std::isfinite(v[i])) throw Error(where + ": '" + tok[i] + "' is not a number");
     if (v[0] != std::floor(v[0]) || std::abs(v[0]) > 2e9) throw Error(where + ": the seam must be a whole number");
     Pose p;
     if (tok[8] == "approach") p.kind = PoseKind::approach;
@@ -106,7 +83,6 @@ PoseSet parsePosesFile(const std::string& text, const std::string& name) {
       seam.length += (p.position - seam.poses.back().position).norm();
     seam.poses.push_back(p);
   }
-  if (!sawVersion) throw Error("'" + name + "' is empty, not a seamline poses file");
   return set;
 }
 

@@ -5,7 +5,6 @@ add_library(seamline_seam
   path_ordering.cpp
   seam_pipeline.cpp
   smoothing_spline.cpp
-  text_rows.cpp
 )
 target_link_libraries(seamline_seam
   PUBLIC seamline_core

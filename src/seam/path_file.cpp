@@ -7,7 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
-#include "seam/text_rows.h"
+#include "core/text_rows.h"
 
 namespace seamline::seam {
 
@@ -41,7 +41,7 @@ void writePathFile(const std::vector<PathPoint>& path, const SimilarityTransform
 }
 
 PathFile parsePathFile(const std::string& text, const std::string& name) {
-  const TextRows rows = parseTextRows(text, name, "# seamline path v1", "path");
+  const TextRows rows = parseTextRows(text, name, TextFormat{"# seamline path v1", "path"});
   PathFile out;
   out.frame = rows.frame;
   for (const TextRow& r : rows.rows) {

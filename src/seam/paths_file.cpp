@@ -7,7 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
-#include "seam/text_rows.h"
+#include "core/text_rows.h"
 
 namespace seamline::seam {
 
@@ -32,7 +32,7 @@ void writePathsFile(const PathsFile& file, const std::string& path) {
 }
 
 PathsFile parsePathsFile(const std::string& text, const std::string& name) {
-  const TextRows rows = parseTextRows(text, name, "# seamline paths v1", "paths");
+  const TextRows rows = parseTextRows(text, name, TextFormat{"# seamline paths v1", "paths"});
   PathsFile out;
   out.frame = rows.frame;
   std::set<int> finished;  // ids whose rows have ended
