@@ -61,15 +61,15 @@ ColourTool::ColourTool(Workbench* workbench, SceneView* view, ColourPanel* panel
           [this](edit::PathEnd end, double metres) { trim(end == edit::PathEnd::Start ? 0 : 1, metres); });
   connect(panel_, &ColourPanel::reverseRequested, this, [this] {
     workbench_->applyPathEdit(
-        [](const std::vector<edit::SeamPath>& paths) {
-          std::vector<edit::SeamPath> out;
+        [](const std::vector<OrientedPath>& paths) {
+          std::vector<OrientedPath> out;
           for (const auto& p : paths) out.push_back(edit::reversePath(p));
           return out;
         },
         tr("Reverse the path"));
   });
   connect(panel_, &ColourPanel::deleteRequested, this, [this] {
-    workbench_->applyPathEdit([](const std::vector<edit::SeamPath>&) { return std::vector<edit::SeamPath>{}; },
+    workbench_->applyPathEdit([](const std::vector<OrientedPath>&) { return std::vector<OrientedPath>{}; },
                               tr("Delete the path"));
   });
   connect(panel_, &ColourPanel::exportRequested, this, &ColourTool::exportPath);
@@ -152,8 +152,8 @@ void ColourTool::pickAt(qint64 index) {
 void ColourTool::trim(int end, double metres) {
   const edit::PathEnd which = end == 0 ? edit::PathEnd::Start : edit::PathEnd::End;
   workbench_->applyPathEdit(
-      [which, metres](const std::vector<edit::SeamPath>& paths) {
-        std::vector<edit::SeamPath> out;
+      [which, metres](const std::vector<OrientedPath>& paths) {
+        std::vector<OrientedPath> out;
         for (const auto& p : paths) out.push_back(edit::trimPath(p, which, metres));
         return out;
       },

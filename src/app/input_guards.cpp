@@ -6,9 +6,7 @@
 #include <QEvent>
 #include <QKeyEvent>
 #include <QLineEdit>
-#include <QPointer>
 #include <QScrollBar>
-#include <QTimer>
 #include <QVariant>
 
 namespace seamline::app {
@@ -24,6 +22,7 @@ bool takesWheelValues(const QWidget* w) {
 }
 
 constexpr const char* kCommitted = "seamlineCommittedText";
+constexpr const char* kWatched = "seamlineCommitWatched";
 
 // The text of a field a person types into (a line edit or a spin box), or null.
 const QWidget* textField(const QObject* o) {
@@ -68,34 +67,27 @@ bool WheelGuard::eventFilter(QObject* watched, QEvent* event) {
 bool UndoGuard::eventFilter(QObject* watched, QEvent* event) {
   const QWidget* field = textField(watched);
   if (!field) return false;
-  switch (event->type()) {
-    case QEvent::FocusIn:
-      watched->setProperty(kCommitted, textOf(field));
-      break;
-    case QEvent::KeyPress: {
-      const int key = static_cast<QKeyEvent*>(event)->key();
-      if (key == Qt::Key_Return || key == Qt::Key_Enter) {
-        // After the field has taken the Enter (a spin box re-formats its text).
-        QPointer<QObject> target(watched);
-        QTimer::singleShot(0, watched, [target] {
-          if (target) target->setProperty(kCommitted, textOf(textField(target)));
-        });
-      }
-      break;
+  if (event->type() == QEvent::FocusIn) {
+    watched->setProperty(kCommitted, textOf(field));
+    // Enter (or leaving the field) commits: editingFinished comes while the key is
+    // handled, after the field has taken the value and written it back.
+    if (!watched->property(kWatched).toBool()) {
+      watched->setProperty(kWatched, true);
+      auto record = [watched, field] { watched->setProperty(kCommitted, textOf(field)); };
+      if (auto* spin = qobject_cast<const QAbstractSpinBox*>(field))
+        connect(spin, &QAbstractSpinBox::editingFinished, this, record);
+      else
+        connect(static_cast<const QLineEdit*>(field), &QLineEdit::editingFinished, this, record);
     }
-    case QEvent::ShortcutOverride: {
-      auto* key = static_cast<QKeyEvent*>(event);
-      if (!key->matches(QKeySequence::Undo) && !key->matches(QKeySequence::Redo)) break;
-      if (!typedSinceCommit(field, watched->property(kCommitted))) {
-        // Not accepted, not delivered: the shortcut map gives it to the window's action.
-        event->ignore();
-        return true;
-      }
-      break;
-    }
-    default: break;
+    return false;
   }
-  return false;
+  if (event->type() != QEvent::ShortcutOverride) return false;
+  auto* key = static_cast<QKeyEvent*>(event);
+  if (!key->matches(QKeySequence::Undo) && !key->matches(QKeySequence::Redo)) return false;
+  if (typedSinceCommit(field, watched->property(kCommitted))) return false;  // the field's own undo
+  // Not accepted, not delivered: the shortcut map gives it to the window's action.
+  event->ignore();
+  return true;
 }
 
 }  // namespace seamline::app

@@ -42,7 +42,7 @@ void Session::setDetection(Detection detection) {
   if (selection_.size() != before) emit selectionChanged();
 }
 
-void Session::setPaths(std::vector<edit::SeamPath> paths) {
+void Session::setPaths(std::vector<OrientedPath> paths) {
   detection_.paths = std::move(paths);
   emit pathsChanged();
 }

@@ -48,7 +48,7 @@ struct Detection {
   std::shared_ptr<const edges::EdgeResult> result;  // null: nothing detected yet
   edit::LineSet lines;
   std::shared_ptr<const seam::SeamResult> seam;     // null: no colour seam extracted
-  std::vector<edit::SeamPath> paths;                // the colour-seam paths, editable
+  std::vector<OrientedPath> paths;                // the colour-seam paths, editable
 };
 
 class Session : public QObject {
@@ -70,9 +70,9 @@ class Session : public QObject {
   std::shared_ptr<const edges::EdgeResult> result() const { return detection_.result; }
   const edit::LineSet& lines() const { return detection_.lines; }
   std::shared_ptr<const seam::SeamResult> seamResult() const { return detection_.seam; }
-  const std::vector<edit::SeamPath>& paths() const { return detection_.paths; }
+  const std::vector<OrientedPath>& paths() const { return detection_.paths; }
   // For undo commands: the paths after an edit (or its undo).
-  void setPaths(std::vector<edit::SeamPath> paths);
+  void setPaths(std::vector<OrientedPath> paths);
   const Detection& detection() const { return detection_; }
 
   // For undo commands (and loading): replaces config, result and lines at once.

@@ -286,12 +286,12 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
     part = "paths";
     if (j.contains("paths"))
       for (const auto& p : j["paths"]) {
-        edit::SeamPath path;
+        OrientedPath path;
         path.id = toWhole<int>(p.at("id"), "path id");
         path.name = p.value("name", std::string());
         for (const auto& q : p.at("points")) {
           if (!q.is_array() || q.size() != 9) throw Error("a path sample must be 9 numbers (x y z tx ty tz nx ny nz)");
-          seam::PathPoint s;
+          OrientedPoint s;
           s.position = {toNumber(q[0], "path"), toNumber(q[1], "path"), toNumber(q[2], "path")};
           s.tangent = {toNumber(q[3], "path"), toNumber(q[4], "path"), toNumber(q[5], "path")};
           s.normal = {toNumber(q[6], "path"), toNumber(q[7], "path"), toNumber(q[8], "path")};

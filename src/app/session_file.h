@@ -19,7 +19,7 @@ struct SessionData {
   std::vector<edit::EditableLine> lines;
   std::vector<edit::EditableLine> deleted;  // detected lines the operator deleted
   int next_hand_uid = edit::kHandUidBase;
-  std::vector<edit::SeamPath> paths;        // colour-seam paths
+  std::vector<OrientedPath> paths;        // colour-seam paths
   std::optional<calib::CalibrationFile> calibration;
   QString calibration_path;
   CameraState camera;

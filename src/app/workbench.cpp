@@ -571,7 +571,7 @@ void Workbench::extractSeam(const SeamParams& params) {
         for (const auto& [name, ms] : next->timings_ms) stages << QString("%1 %2").arg(qs(name)).arg(ms, 0, 'f', 1);
         log(LogLevel::Info, tr("Colour seam: a path of %1 mm in %2 samples%3, spline residual %4 mm rms; points after "
                                "each stage: %5; ms per stage: %6")
-                                .arg(edit::pathLength(next->path) * 1000, 0, 'f', 1)
+                                .arg(pathLength(next->path) * 1000, 0, 'f', 1)
                                 .arg(next->path.size())
                                 .arg(next->closed ? tr(" (a closed loop)") : QString())
                                 .arg(next->spline.residual_rms * 1000, 0, 'f', 3)
@@ -579,15 +579,15 @@ void Workbench::extractSeam(const SeamParams& params) {
         Detection d = session_.detection();
         d.config.seam = params;
         d.seam = next;
-        d.paths = {edit::SeamPath{0, next->path, std::string()}};
+        d.paths = {OrientedPath{0, next->path, std::string()}};
         session_.undoStack()->push(new ReplaceDetectionCommand(&session_, d, tr("Extract the colour seam")));
         emit seamFinished(true);
       });
 }
 
-bool Workbench::applyPathEdit(const std::function<std::vector<edit::SeamPath>(const std::vector<edit::SeamPath>&)>& tool,
+bool Workbench::applyPathEdit(const std::function<std::vector<OrientedPath>(const std::vector<OrientedPath>&)>& tool,
                               const QString& text) {
-  std::vector<edit::SeamPath> after;
+  std::vector<OrientedPath> after;
   try {
     after = tool(session_.paths());
   } catch (const Error& err) {

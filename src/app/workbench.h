@@ -57,7 +57,7 @@ class Workbench : public QObject {
   // the colour tool's live view (a pass over the cloud, on the UI thread).
   std::vector<std::uint8_t> previewColourMask(const SeamParams& params, std::size_t* marked) const;
   // Undoable: an edit of the colour-seam paths (delete, trim, reverse).
-  bool applyPathEdit(const std::function<std::vector<edit::SeamPath>(const std::vector<edit::SeamPath>&)>& tool,
+  bool applyPathEdit(const std::function<std::vector<OrientedPath>(const std::vector<OrientedPath>&)>& tool,
                      const QString& text);
 
   // The calibration of `pairs` (Horn's method), off the UI thread; the result

@@ -64,7 +64,7 @@ int run(const Options& o) {
     seam::PathsFile paths;
     paths.frame = lines.frame;
     for (const auto& c : edges::curvePaths(result, robot)) {
-      seam::SeamPath sp;
+      OrientedPath sp;
       sp.id = c.id;
       for (const auto& q : c.points) sp.points.push_back({q.position, q.tangent, q.normal});
       paths.seams.push_back(std::move(sp));

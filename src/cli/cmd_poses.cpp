@@ -20,8 +20,8 @@ namespace seamline::cli {
 
 namespace {
 
-std::vector<poses::PathSample> samples(const std::vector<seam::PathPoint>& points) {
-  std::vector<poses::PathSample> out;
+std::vector<OrientedPoint> samples(const std::vector<OrientedPoint>& points) {
+  std::vector<OrientedPoint> out;
   for (const auto& p : points) out.push_back({p.position, p.tangent, p.normal});
   return out;
 }
@@ -53,7 +53,7 @@ poses::PoseSet computePoses(const std::string& file, const poses::PoseOptions& o
     }
     if (isVersion(first, "# seamline paths v1")) {
       const seam::PathsFile paths = seam::parsePathsFile(text, file);
-      std::vector<poses::PathSeam> seams;
+      std::vector<OrientedPath> seams;
       for (const auto& s : paths.seams) seams.push_back({s.id, samples(s.points)});
       return poses::posesForPaths(seams, paths.frame, options, robot);
     }

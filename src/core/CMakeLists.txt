@@ -6,6 +6,7 @@ add_library(seamline_core
   config.cpp
   heap_setup.cpp
   lines_file.cpp
+  oriented_path.cpp
   output_set.cpp
   pcd_reader.cpp
   ply_reader.cpp

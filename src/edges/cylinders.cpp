@@ -448,7 +448,7 @@ std::vector<EdgeCurve> findCurves(const VoxelGrid& grid, const std::vector<Plane
         const int count = closed ? N + 1 : last - first + 2;  // bin edges from first to last + 1
         for (int k = 0; k < count; ++k) {
           const double phi = (first + k) * 2 * M_PI / N;
-          CurvePoint cp;
+          OrientedPoint cp;
           cp.position = at(phi, &cp.tangent);
           const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
           cp.normal = (n + radial).normalized();

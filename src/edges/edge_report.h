@@ -15,7 +15,7 @@ LinesFile toLinesFile(const EdgeResult& result, const SimilarityTransform* robot
 // `robot` is given: what --curves writes as a paths file.
 struct CurvePath {
   int id = 0;
-  std::vector<CurvePoint> points;
+  std::vector<OrientedPoint> points;
 };
 std::vector<CurvePath> curvePaths(const EdgeResult& result, const SimilarityTransform* robot);
 

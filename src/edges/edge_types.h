@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/oriented_path.h"
 #include "edges/cloud_scale.h"
 #include "edges/plane_model.h"
 #include "edges/voxel_grid.h"
@@ -64,11 +65,6 @@ struct FoundCylinder {
   double area = 0;                        // m^2, of the inlier voxels
 };
 
-struct CurvePoint {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d tangent = Eigen::Vector3d::UnitX();  // unit, in travel order
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit: the bisector of the plane's and the pipe's normals
-};
 
 // The seam of a cylinder and a plane, trimmed to where both have points.
 struct EdgeCurve {
@@ -80,7 +76,7 @@ struct EdgeCurve {
   int plane = 0;                          // plane id
   int cylinder = 0;                       // cylinder id
   bool concave = true;                    // the pipe stands on the plane's free side (a fillet)
-  std::vector<CurvePoint> points;         // every cylinders.curve_step along the curve
+  std::vector<OrientedPoint> points;         // every cylinders.curve_step along the curve
   double length() const;
 };
 

@@ -7,38 +7,23 @@
 
 namespace seamline::edit {
 
-bool SeamPath::operator==(const SeamPath& o) const {
-  if (id != o.id || name != o.name || points.size() != o.points.size()) return false;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (points[i].position != o.points[i].position || points[i].tangent != o.points[i].tangent ||
-        points[i].normal != o.points[i].normal)
-      return false;
-  return true;
-}
-
-double pathLength(const std::vector<seam::PathPoint>& points) {
-  double l = 0;
-  for (std::size_t i = 1; i < points.size(); ++i) l += (points[i].position - points[i - 1].position).norm();
-  return l;
-}
-
 namespace {
 
 // The samples after the first `length` metres of the path, the first of them
 // interpolated where that length ends.
-std::vector<seam::PathPoint> dropFront(const std::vector<seam::PathPoint>& p, double length) {
+std::vector<OrientedPoint> dropFront(const std::vector<OrientedPoint>& p, double length) {
   double walked = 0;
   for (std::size_t i = 1; i < p.size(); ++i) {
     const double step = (p[i].position - p[i - 1].position).norm();
     if (walked + step >= length) {
       const double f = step > 0 ? (length - walked) / step : 0;
-      seam::PathPoint cut;
+      OrientedPoint cut;
       cut.position = p[i - 1].position + f * (p[i].position - p[i - 1].position);
       cut.tangent = ((1 - f) * p[i - 1].tangent + f * p[i].tangent).normalized();
       Eigen::Vector3d n = (1 - f) * p[i - 1].normal + f * p[i].normal;
       n -= n.dot(cut.tangent) * cut.tangent;
       cut.normal = n.norm() > 1e-12 ? Eigen::Vector3d(n.normalized()) : p[i].normal;
-      std::vector<seam::PathPoint> out{cut};
+      std::vector<OrientedPoint> out{cut};
       // A sample closer than a micrometre to the cut would be a zero-length step.
       const std::size_t from = (p[i].position - cut.position).norm() < 1e-6 ? i + 1 : i;
       out.insert(out.end(), p.begin() + static_cast<std::ptrdiff_t>(std::min(from, p.size())), p.end());
@@ -51,24 +36,24 @@ std::vector<seam::PathPoint> dropFront(const std::vector<seam::PathPoint>& p, do
 
 }  // namespace
 
-SeamPath trimPath(const SeamPath& path, PathEnd end, double length) {
+OrientedPath trimPath(const OrientedPath& path, PathEnd end, double length) {
   if (!(length > 0) || !std::isfinite(length)) throw Error("trim a path by a length greater than 0");
   const double total = pathLength(path.points);
   if (total - length < 0.001)
     throw Error("trimming " + std::to_string(static_cast<int>(std::lround(length * 1000))) + " mm would leave less than 1 mm of the " +
                 std::to_string(static_cast<int>(std::lround(total * 1000))) + " mm path");
-  SeamPath out = path;
+  OrientedPath out = path;
   if (end == PathEnd::Start) {
     out.points = dropFront(path.points, length);
   } else {
     // The end, trimmed as the start of the reversed path, then turned back.
-    out.points = reversePath(SeamPath{path.id, dropFront(reversePath(path).points, length), path.name}).points;
+    out.points = reversePath(OrientedPath{path.id, dropFront(reversePath(path).points, length), path.name}).points;
   }
   return out;
 }
 
-SeamPath reversePath(const SeamPath& path) {
-  SeamPath out = path;
+OrientedPath reversePath(const OrientedPath& path) {
+  OrientedPath out = path;
   std::reverse(out.points.begin(), out.points.end());
   for (auto& p : out.points) p.tangent = -p.tangent;
   return out;

@@ -6,25 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "seam/seam_pipeline.h"
+#include "core/oriented_path.h"
 
 namespace seamline::edit {
-
-struct SeamPath {
-  int id = 0;
-  std::vector<seam::PathPoint> points;  // in travel order
-  std::string name;
-  bool operator==(const SeamPath& o) const;
-};
-
-double pathLength(const std::vector<seam::PathPoint>& points);
 
 enum class PathEnd { Start, End };
 // The path without its first (or last) `length` metres: samples inside are
 // dropped and the new end is interpolated on the polyline. Throws Error when
 // less than 1 mm would be left.
-SeamPath trimPath(const SeamPath& path, PathEnd end, double length);
+OrientedPath trimPath(const OrientedPath& path, PathEnd end, double length);
 // Travelled the other way: the samples in reverse order, the tangents negated.
-SeamPath reversePath(const SeamPath& path);
+OrientedPath reversePath(const OrientedPath& path);
 
 }  // namespace seamline::edit

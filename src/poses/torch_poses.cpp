@@ -190,7 +190,7 @@ PoseSet posesForLines(const LinesFile& file, const PoseOptions& o, const Similar
   return set;
 }
 
-PoseSet posesForPaths(const std::vector<PathSeam>& paths, const std::string& frame, const PoseOptions& o,
+PoseSet posesForPaths(const std::vector<OrientedPath>& paths, const std::string& frame, const PoseOptions& o,
                       const SimilarityTransform* calibration) {
   validatePoseOptions(o);
   PoseSet set;
@@ -199,13 +199,13 @@ PoseSet posesForPaths(const std::vector<PathSeam>& paths, const std::string& fra
   if (paths.empty()) throw Error("there are no path rows in the file, so there is no seam to make poses for");
   const double work = o.work_angle_deg * kDeg, travelAngle = o.travel_angle_deg * kDeg;
 
-  for (const PathSeam& path : paths) {
+  for (const OrientedPath& path : paths) {
     const std::string who = "path " + std::to_string(path.id);
     if (path.points.size() < 2)
       throw Error(who + " has " + std::to_string(path.points.size()) + " row(s); a seam needs at least 2");
-    std::vector<PathSample> pts = path.points;
+    std::vector<OrientedPoint> pts = path.points;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      PathSample& p = pts[i];
+      OrientedPoint& p = pts[i];
       const std::string at = who + ", point " + std::to_string(i + 1);
       if (!finite(p.position) || !finite(p.tangent) || !finite(p.normal))
         throw Error(at + ": a coordinate, tangent or normal is not a number (NaN or infinite)");
@@ -243,8 +243,8 @@ PoseSet posesForPaths(const std::vector<PathSeam>& paths, const std::string& fra
       while (j + 2 < pts.size() && s[j + 1] < sk) ++j;
       const double seg = s[j + 1] - s[j];
       const double u = seg > 0 ? std::clamp((sk - s[j]) / seg, 0.0, 1.0) : 0.0;
-      const PathSample& a = pts[j];
-      const PathSample& b = pts[j + 1];
+      const OrientedPoint& a = pts[j];
+      const OrientedPoint& b = pts[j + 1];
       // Linear blends of unit vectors, renormalised: the rows are dense enough
       // that a slerp would differ by far less than the spline's own error. At a
       // cusp the blend can vanish; the nearer row's vector then stands.

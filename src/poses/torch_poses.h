@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/lines_file.h"
+#include "core/oriented_path.h"
 #include "core/types.h"
 
 namespace seamline::poses {
@@ -63,16 +64,6 @@ struct PoseSet {
 };
 
 // One row of a path or paths file.
-struct PathSample {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d tangent = Eigen::Vector3d::UnitX();  // unit, in travel order
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit surface normal, towards free space
-};
-
-struct PathSeam {
-  int id = 0;
-  std::vector<PathSample> points;  // in travel order, at least 2
-};
 
 // The tool frame for a travel direction and the direction from the torch into
 // the joint at zero angles. `travel` is kept exactly (it is the reference of the
@@ -96,7 +87,7 @@ PoseSet posesForLines(const LinesFile& lines, const PoseOptions& options,
 // at a distance s along the polyline interpolates position, tangent and normal
 // between the two rows around s. Throws Error for fewer than 2 rows, NaN, zero
 // length, a normal along the tangent, tangents against the row order.
-PoseSet posesForPaths(const std::vector<PathSeam>& paths, const std::string& frame, const PoseOptions& options,
+PoseSet posesForPaths(const std::vector<OrientedPath>& paths, const std::string& frame, const PoseOptions& options,
                       const SimilarityTransform* calibration = nullptr);
 
 }  // namespace seamline::poses

@@ -12,9 +12,9 @@
 namespace seamline::seam {
 
 namespace {
-PathPoint mapped(const PathPoint& p, const SimilarityTransform* robot) {
+OrientedPoint mapped(const OrientedPoint& p, const SimilarityTransform* robot) {
   if (!robot) return p;
-  PathPoint q;
+  OrientedPoint q;
   q.position = robot->apply(p.position);
   q.tangent = robot->applyToDirection(p.tangent);
   q.normal = robot->applyToDirection(p.normal);
@@ -22,12 +22,12 @@ PathPoint mapped(const PathPoint& p, const SimilarityTransform* robot) {
 }
 }  // namespace
 
-std::string formatPathFile(const std::vector<PathPoint>& path, const SimilarityTransform* robot) {
+std::string formatPathFile(const std::vector<OrientedPoint>& path, const SimilarityTransform* robot) {
   std::ostringstream s;
   s << "# seamline path v1\n# frame: " << (robot ? "robot" : "sensor") << "\n# columns: x y z tx ty tz nx ny nz\n";
   char buf[256];
   for (const auto& p0 : path) {
-    const PathPoint p = mapped(p0, robot);
+    const OrientedPoint p = mapped(p0, robot);
     std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", p.position.x(), p.position.y(),
                   p.position.z(), p.tangent.x(), p.tangent.y(), p.tangent.z(), p.normal.x(), p.normal.y(), p.normal.z());
     s << buf;
@@ -35,7 +35,7 @@ std::string formatPathFile(const std::vector<PathPoint>& path, const SimilarityT
   return s.str();
 }
 
-void writePathFile(const std::vector<PathPoint>& path, const SimilarityTransform* robot, const std::string& file) {
+void writePathFile(const std::vector<OrientedPoint>& path, const SimilarityTransform* robot, const std::string& file) {
   const std::string text = formatPathFile(path, robot);
   writeFileAtomically(file, [&](std::ostream& o) { o << text; });
 }
@@ -49,7 +49,7 @@ PathFile parsePathFile(const std::string& text, const std::string& name) {
     if (v.size() < 9)
       throw Error("'" + name + "' line " + std::to_string(r.line) + ": a path row needs 9 numbers (x y z tx ty tz nx ny nz), got " +
                   std::to_string(v.size()));
-    PathPoint p;
+    OrientedPoint p;
     p.position = {v[0], v[1], v[2]};
     p.tangent = {v[3], v[4], v[5]};
     p.normal = {v[6], v[7], v[8]};
@@ -58,7 +58,7 @@ PathFile parsePathFile(const std::string& text, const std::string& name) {
   return out;
 }
 
-std::vector<PathPoint> readPathFile(const std::string& file) { return parsePathFile(readTextFile(file), file).points; }
+std::vector<OrientedPoint> readPathFile(const std::string& file) { return parsePathFile(readTextFile(file), file).points; }
 
 std::string seamReportJson(const SeamResult& r, const SimilarityTransform* robot,
                            const std::vector<std::pair<std::string, double>>& extra_timings) {
@@ -73,13 +73,13 @@ std::string seamReportJson(const SeamResult& r, const SimilarityTransform* robot
                  {"knots", r.spline.control.size() > 3 ? r.spline.control.size() - 3 + 1 : 0},
                  {"smoothing", r.spline.smoothing},
                  {"smoothing_chosen_by", r.spline.chosen_by_gcv ? "generalised cross-validation" : "config"},
-                 {"length", r.spline.t1 - r.spline.t0},
+                 {"length", pathLength(r.path)},  // the path delivered, as the workbench gives it
                  {"marker_width", r.marker_width},
                  {"closed", r.closed}};
   j["residual_rms"] = r.spline.residual_rms;
   j["points"] = json::array();
   for (const auto& p0 : r.path) {
-    const PathPoint p = mapped(p0, robot);
+    const OrientedPoint p = mapped(p0, robot);
     j["points"].push_back({{"position", vec(p.position)}, {"tangent", vec(p.tangent)}, {"normal", vec(p.normal)}});
   }
   json timings = json::object();

@@ -10,12 +10,12 @@ namespace seamline::seam {
 // "# seamline path v1", "# frame: ...", rows "x y z tx ty tz nx ny nz".
 struct PathFile {
   std::string frame = "sensor";  // "sensor" or "robot"
-  std::vector<PathPoint> points;
+  std::vector<OrientedPoint> points;
 };
 
-std::string formatPathFile(const std::vector<PathPoint>& path, const SimilarityTransform* robot);
-void writePathFile(const std::vector<PathPoint>& path, const SimilarityTransform* robot, const std::string& file);
-std::vector<PathPoint> readPathFile(const std::string& file);
+std::string formatPathFile(const std::vector<OrientedPoint>& path, const SimilarityTransform* robot);
+void writePathFile(const std::vector<OrientedPoint>& path, const SimilarityTransform* robot, const std::string& file);
+std::vector<OrientedPoint> readPathFile(const std::string& file);
 // Throws Error naming the file and line of a row that is not 9 numbers.
 PathFile parsePathFile(const std::string& text, const std::string& name);
 

@@ -15,8 +15,8 @@ std::string formatPathsFile(const PathsFile& file) {
   std::ostringstream s;
   s << "# seamline paths v1\n# frame: " << file.frame << "\n# columns: id x y z tx ty tz nx ny nz\n";
   char buf[300];
-  for (const SeamPath& seam : file.seams) {
-    for (const PathPoint& p : seam.points) {
+  for (const OrientedPath& seam : file.seams) {
+    for (const OrientedPoint& p : seam.points) {
       std::snprintf(buf, sizeof buf, "%d %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", seam.id, p.position.x(),
                     p.position.y(), p.position.z(), p.tangent.x(), p.tangent.y(), p.tangent.z(), p.normal.x(),
                     p.normal.y(), p.normal.z());
@@ -51,9 +51,9 @@ PathsFile parsePathsFile(const std::string& text, const std::string& name) {
       if (finished.count(id))
         throw Error(where + ": the rows of seam " + std::to_string(id) +
                     " are not consecutive (another seam's rows come between them)");
-      out.seams.push_back(SeamPath{id, {}});
+      out.seams.push_back(OrientedPath{id, {}});
     }
-    PathPoint p;
+    OrientedPoint p;
     p.position = {v[1], v[2], v[3]};
     p.tangent = {v[4], v[5], v[6]};
     p.normal = {v[7], v[8], v[9]};

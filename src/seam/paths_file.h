@@ -5,18 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "seam/seam_pipeline.h"
+#include "core/oriented_path.h"
 
 namespace seamline::seam {
 
-struct SeamPath {
-  int id = 0;
-  std::vector<PathPoint> points;  // in travel order
-};
 
 struct PathsFile {
   std::string frame = "sensor";  // "sensor" or "robot"
-  std::vector<SeamPath> seams;   // in file order
+  std::vector<OrientedPath> seams;   // in file order
 };
 
 std::string formatPathsFile(const PathsFile& file);

@@ -64,7 +64,7 @@ class SurfaceGrid {
 // is fitted as w = a + b |u - mean u| (u across the stroke): a is the vertex
 // (the root of a V, the apex of a ridge) and a - mean w the shift to it. A flat
 // stroke gives b = 0 and no shift.
-double crossSectionVertexShift(const OrderedPoints& ordered, double t, const PathPoint& at) {
+double crossSectionVertexShift(const OrderedPoints& ordered, double t, const OrientedPoint& at) {
   constexpr double kHalfSlice = 0.004;  // m along the path
   const auto first = std::lower_bound(ordered.arc.begin(), ordered.arc.end(), t - kHalfSlice) - ordered.arc.begin();
   const auto last = std::upper_bound(ordered.arc.begin(), ordered.arc.end(), t + kHalfSlice) - ordered.arc.begin();
@@ -105,7 +105,7 @@ double crossSectionVertexShift(const OrderedPoints& ordered, double t, const Pat
 
 }  // namespace
 
-Eigen::Vector4d torchQuaternion(const PathPoint& p) {
+Eigen::Vector4d torchQuaternion(const OrientedPoint& p) {
   Eigen::Matrix3d R;
   R.col(0) = p.tangent;
   R.col(2) = -p.normal;
@@ -118,7 +118,7 @@ namespace {
 
 // The path samples with their frames: the spline sampled, each point's normal
 // from the unmarked surface around it, and the groove/ridge vertex shift.
-std::vector<PathPoint> pathFrames(const PointCloud& cloud, const SeamParams& p, const std::vector<std::uint8_t>& mask,
+std::vector<OrientedPoint> pathFrames(const PointCloud& cloud, const SeamParams& p, const std::vector<std::uint8_t>& mask,
                                   const OrderedPoints& ordered, const SmoothingSpline& spline, double width) {
   double t0 = spline.t0, t1 = spline.t1;
   if (!ordered.closed && t1 - t0 > 4 * width) {  // a loop has no ends
@@ -150,10 +150,10 @@ std::vector<PathPoint> pathFrames(const PointCloud& cloud, const SeamParams& p, 
     surface.add(q.cast<double>());
   }
   const Eigen::Vector3d viewpoint = cloud.sensor_origin.cast<double>();
-  std::vector<PathPoint> path;
+  std::vector<OrientedPoint> path;
   std::vector<double> shifts;
   for (double t : ts) {
-    PathPoint pp;
+    OrientedPoint pp;
     pp.position = spline.position(t);
     pp.tangent = spline.derivative(t).normalized();
     Eigen::Vector3d n = surface.normalAt(pp.position, viewpoint);
@@ -275,7 +275,7 @@ void rerunSeamPipeline(const PointCloud& cloud, const SeamParams& p, SeamStage f
   // pen's round tip). The width follows from the spread across the stroke: a
   // uniform band of width w has w / sqrt(12) of it.
   const double width = std::sqrt(12.0) * splineIn->residual_rms;
-  std::vector<PathPoint> path = pathFrames(cloud, p, *maskIn, *orderedIn, *splineIn, width);
+  std::vector<OrientedPoint> path = pathFrames(cloud, p, *maskIn, *orderedIn, *splineIn, width);
   counts.emplace_back("path", path.size());
   lap("frames");
   reportProgress(progress, 1.0, "done");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/oriented_path.h"
 #include "core/progress.h"
 #include "core/types.h"
 #include "seam/path_ordering.h"
@@ -15,11 +16,6 @@
 
 namespace seamline::seam {
 
-struct PathPoint {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d tangent = Eigen::Vector3d::UnitX();  // unit, along the path
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit surface normal, towards the sensor, orthogonal to the tangent
-};
 
 using SeamStage = seamline::SeamStage;
 
@@ -31,7 +27,7 @@ struct SeamResult {
   std::size_t blobs_found = 0;
   OrderedPoints ordered;                 // Ordering: the backbone and the points along it
   SmoothingSpline spline;                // Spline
-  std::vector<PathPoint> path;           // Frames
+  std::vector<OrientedPoint> path;           // Frames
   double marker_width = 0;  // m, estimated from the spread across the stroke
   bool closed = false;      // a closed loop: the path ends where it starts
   std::vector<std::pair<std::string, std::size_t>> counts;  // points after each stage
@@ -51,6 +47,6 @@ void rerunSeamPipeline(const PointCloud& cloud, const SeamParams& params, SeamSt
 
 // The torch orientation at a path point as a quaternion (w, x, y, z): x along the
 // tangent, z against the surface normal (the torch points into the seam).
-Eigen::Vector4d torchQuaternion(const PathPoint& p);
+Eigen::Vector4d torchQuaternion(const OrientedPoint& p);
 
 }  // namespace seamline::seam

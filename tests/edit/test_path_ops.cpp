@@ -7,11 +7,11 @@ namespace seamline::edit {
 namespace {
 
 // A straight path along x, 100 mm in 10 mm samples, normal +z.
-SeamPath straight() {
-  SeamPath p;
+OrientedPath straight() {
+  OrientedPath p;
   p.id = 3;
   for (int i = 0; i <= 10; ++i) {
-    seam::PathPoint q;
+    OrientedPoint q;
     q.position = {0.01 * i, 0, 0};
     q.tangent = Eigen::Vector3d::UnitX();
     q.normal = Eigen::Vector3d::UnitZ();
@@ -21,26 +21,26 @@ SeamPath straight() {
 }
 
 TEST(PathOps, TrimEitherEndByALength) {
-  const SeamPath p = straight();
+  const OrientedPath p = straight();
   EXPECT_NEAR(pathLength(p.points), 0.1, 1e-15);
-  const SeamPath start = trimPath(p, PathEnd::Start, 0.025);
+  const OrientedPath start = trimPath(p, PathEnd::Start, 0.025);
   EXPECT_NEAR(pathLength(start.points), 0.075, 1e-12);
   EXPECT_NEAR(start.points.front().position.x(), 0.025, 1e-15);
   EXPECT_EQ(start.points.back().position, p.points.back().position);
-  const SeamPath end = trimPath(p, PathEnd::End, 0.03);
+  const OrientedPath end = trimPath(p, PathEnd::End, 0.03);
   EXPECT_NEAR(end.points.back().position.x(), 0.07, 1e-12);
   EXPECT_EQ(end.points.front().position, p.points.front().position);
   EXPECT_EQ(end.points.back().tangent, Eigen::Vector3d::UnitX());
   // On a sample: no duplicate point.
-  const SeamPath onSample = trimPath(p, PathEnd::Start, 0.02);
+  const OrientedPath onSample = trimPath(p, PathEnd::Start, 0.02);
   EXPECT_EQ(onSample.points.size(), 9u);
   EXPECT_THROW(trimPath(p, PathEnd::Start, 0.0995), Error);
   EXPECT_THROW(trimPath(p, PathEnd::Start, -1), Error);
 }
 
 TEST(PathOps, ReverseTwiceIsTheSamePathExactly) {
-  const SeamPath p = straight();
-  const SeamPath r = reversePath(p);
+  const OrientedPath p = straight();
+  const OrientedPath r = reversePath(p);
   EXPECT_EQ(r.points.front().position, p.points.back().position);
   EXPECT_EQ(r.points.front().tangent, -Eigen::Vector3d::UnitX());
   EXPECT_EQ(r.points.front().normal, Eigen::Vector3d::UnitZ());

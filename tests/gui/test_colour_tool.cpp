@@ -12,6 +12,10 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
 #include <QSpinBox>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
@@ -26,6 +30,7 @@
 #include "app/panels/range_slider.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
+#include "core/config_params.h"
 #include "gui/gui_support.h"
 #include "seam/color_mask.h"
 #include "seam/path_file.h"
@@ -91,7 +96,7 @@ class ColourToolTest : public QObject {
   }
 
   // RMS distance of the path's samples to the true marker centreline, mm.
-  double rmseToTruthMm(const std::vector<seam::PathPoint>& path) {
+  double rmseToTruthMm(const std::vector<OrientedPoint>& path) {
     const sim::Truth truth = sim::readTruthFile(sourcePath("data/samples/usweep_d435.truth").toStdString());
     if (truth.paths.empty()) return 1e9;
     double sum = 0;
@@ -134,7 +139,7 @@ class ColourToolTest : public QObject {
     QVERIFY(panel().ui()->image->isVisible());
     extract();
     if (QTest::currentTestFailed()) return;
-    const std::vector<seam::PathPoint> path = session().paths().front().points;
+    const std::vector<OrientedPoint> path = session().paths().front().points;
     QVERIFY(path.size() >= 50);
     const double rmse = rmseToTruthMm(path);
     qInfo("path: %zu samples, %.3f mm rms from the true centreline", path.size(), rmse);
@@ -148,6 +153,21 @@ class ColourToolTest : public QObject {
     }
     QVERIFY(w().view()->pathGlyphCount() >= 5);
     QVERIFY(w().logPanel()->text().contains("spline residual"));
+    // One length: the panel's is extract-seam's on the same sample and ranges.
+    Config config;
+    config.seam = p;
+    const QString yaml = seamline::testing::tempPath("seam.yaml"), json = seamline::testing::tempPath("seam.json");
+    saveConfigFile(config, yaml.toStdString());
+    QCOMPARE(QProcess::execute(QStringLiteral(SEAMLINE_BINARY_DIR "/bin/seamline-cli"),
+                               {"extract-seam", sourcePath("data/samples/usweep_d435.pcd"), "--config", yaml, "-o",
+                                seamline::testing::tempPath("seam.txt"), "--json", json}),
+             0);
+    QFile report(json);
+    QVERIFY(report.open(QIODevice::ReadOnly));
+    const double cliLength = QJsonDocument::fromJson(report.readAll())["spline"]["length"].toDouble();
+    QVERIFY2(std::abs(cliLength - pathLength(path)) < 1e-9, qPrintable(QString("%1 vs %2").arg(cliLength).arg(pathLength(path))));
+    QVERIFY2(panel().ui()->pathInfo->text().startsWith(QString::number(cliLength * 1000, 'f', 1) + " mm"),
+             qPrintable(panel().ui()->pathInfo->text()));
     QCOMPARE(session().undoStack()->undoText(), QString("Extract the colour seam"));
     QCOMPARE(session().config().seam.hue.min, 30);
     session().undoStack()->undo();
@@ -205,14 +225,14 @@ class ColourToolTest : public QObject {
     if (QTest::currentTestFailed()) return;
     extract();
     if (QTest::currentTestFailed()) return;
-    const edit::SeamPath original = session().paths().front();
-    const double length = edit::pathLength(original.points);
+    const OrientedPath original = session().paths().front();
+    const double length = pathLength(original.points);
     panel().ui()->trimLength->setValue(10);
     panel().ui()->trimStart->click();
-    QVERIFY(std::abs(edit::pathLength(session().paths().front().points) - (length - 0.010)) < 1e-4);
+    QVERIFY(std::abs(pathLength(session().paths().front().points) - (length - 0.010)) < 1e-4);
     QVERIFY((session().paths().front().points.back().position - original.points.back().position).norm() < 1e-12);
     panel().ui()->reverse->click();
-    const edit::SeamPath reversed = session().paths().front();
+    const OrientedPath reversed = session().paths().front();
     QVERIFY((reversed.points.front().position - original.points.back().position).norm() < 1e-12);
     QVERIFY((reversed.points.front().tangent + original.points.back().tangent).norm() < 1e-12);
     panel().ui()->deletePath->click();
@@ -233,7 +253,7 @@ class ColourToolTest : public QObject {
     dialog->findChild<QLineEdit*>("path")->setText(out);
     dialog->findChild<QDialogButtonBox*>("buttons")->button(QDialogButtonBox::Save)->click();
     QApplication::processEvents();
-    const std::vector<seam::PathPoint> back = seam::readPathFile(out.toStdString());
+    const std::vector<OrientedPoint> back = seam::readPathFile(out.toStdString());
     QCOMPARE(back.size(), original.points.size());
     for (std::size_t i = 0; i < back.size(); ++i) {
       QVERIFY((back[i].position - original.points[i].position).norm() < 1e-6);  // 6 decimals: 1 um

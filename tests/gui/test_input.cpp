@@ -125,9 +125,13 @@ class InputTest : public QObject {
     QVERIFY(!(moved == before));
     QVERIFY(field->hasFocus());
     QTest::keyClick(field, Qt::Key_Z, Qt::ControlModifier);
-    QVERIFY2(session().lines() == before, "Ctrl+Z in the committed field undid the move");
+    const auto state = [&] {
+      return QString("field '%1', focus %2, undo index %3 of %4").arg(inspector().startX->text())
+          .arg(field->hasFocus()).arg(session().undoStack()->index()).arg(session().undoStack()->count());
+    };
+    QVERIFY2(session().lines() == before, qPrintable("Ctrl+Z in the committed field undoes the move: " + state()));
     QTest::keyClick(field, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
-    QVERIFY2(session().lines() == moved, "Ctrl+Shift+Z redid it");
+    QVERIFY2(session().lines() == moved, qPrintable("Ctrl+Shift+Z redoes it: " + state()));
     // With nothing focused, the platform's Redo keys work too.
     session().undoStack()->undo();
     w().view()->setFocus();

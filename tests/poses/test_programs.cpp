@@ -56,7 +56,7 @@ poses::PoseSet samplePoses() {
   o.travel_angle_deg = 12;
   o.step = 0.03;
   poses::PoseSet set = poses::posesForLines(lines, o);
-  std::vector<poses::PathSample> plusX, minusY;
+  std::vector<OrientedPoint> plusX, minusY;
   for (int i = 0; i <= 4; ++i) {
     plusX.push_back({V(0.5 + 0.02 * i, 0.1, 0.05), V(1, 0, 0), V(0, 0, 1)});
     minusY.push_back({V(0.3, 0.2 - 0.02 * i, 0.05), V(0, -1, 0), V(0, 0, 1)});

@@ -279,8 +279,8 @@ TEST(TorchPoses, ConvexEdgesGiveAWarning) {
   EXPECT_NE(set.warnings[0].find("row 2 (id 1) is a convex edge"), std::string::npos) << set.warnings[0];
 }
 
-std::vector<poses::PathSample> flatPath(const V& from, const V& to, int rows) {
-  std::vector<poses::PathSample> out;
+std::vector<OrientedPoint> flatPath(const V& from, const V& to, int rows) {
+  std::vector<OrientedPoint> out;
   for (int i = 0; i < rows; ++i) {
     const double u = static_cast<double>(i) / (rows - 1);
     out.push_back({from + u * (to - from), (to - from).normalized(), V::UnitZ()});
@@ -296,7 +296,7 @@ TEST(TorchPoses, PathFrameIsMinusNormalAndTangent) {
     EXPECT_LT((R.col(2) - V(0, 0, -1)).norm(), 1e-12);
     EXPECT_LT((R.col(0) - V(1, 0, 0)).norm(), 1e-12);
     // The same frame as the seam module's torchQuaternion (w x y z), up to sign.
-    seam::PathPoint pp;
+    OrientedPoint pp;
     pp.position = p.position;
     pp.tangent = V::UnitX();
     pp.normal = V::UnitZ();
@@ -328,7 +328,7 @@ TEST(TorchPoses, PathWorkAndTravelAngles) {
 
 TEST(TorchPoses, CurvedPathSampledByArcLength) {
   // A quarter circle of radius 0.1 m on a horizontal plate, 91 rows.
-  std::vector<poses::PathSample> arc;
+  std::vector<OrientedPoint> arc;
   for (int i = 0; i <= 90; ++i) {
     const double a = i * kDeg;
     arc.push_back({V(0.1 * std::cos(a), 0.1 * std::sin(a), 0), V(-std::sin(a), std::cos(a), 0), V::UnitZ()});

@@ -19,8 +19,8 @@ void expectError(F&& f, const std::string& words) {
   }
 }
 
-seam::PathPoint point(double x, double y, double z) {
-  seam::PathPoint p;
+OrientedPoint point(double x, double y, double z) {
+  OrientedPoint p;
   p.position = {x, y, z};
   p.tangent = {1, 0, 0};
   p.normal = {0, 0, 1};

@@ -38,7 +38,7 @@ struct PathScore {
   bool folds = false;
 };
 
-PathScore score(const std::vector<seam::PathPoint>& path, const std::vector<Eigen::Vector3d>& truth) {
+PathScore score(const std::vector<OrientedPoint>& path, const std::vector<Eigen::Vector3d>& truth) {
   PathScore s;
   double sum2 = 0;
   for (const auto& p : path) sum2 += std::pow(distanceToPolyline(p.position, truth), 2);

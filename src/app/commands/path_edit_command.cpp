@@ -2,7 +2,7 @@
 
 namespace seamline::app {
 
-PathEditCommand::PathEditCommand(Session* session, std::vector<edit::SeamPath> after, const QString& text)
+PathEditCommand::PathEditCommand(Session* session, std::vector<OrientedPath> after, const QString& text)
     : QUndoCommand(text), session_(session), before_(session->paths()), after_(std::move(after)) {}
 
 }  // namespace seamline::app

@@ -11,13 +11,13 @@ namespace seamline::app {
 
 class PathEditCommand : public QUndoCommand {
  public:
-  PathEditCommand(Session* session, std::vector<edit::SeamPath> after, const QString& text);
+  PathEditCommand(Session* session, std::vector<OrientedPath> after, const QString& text);
   void undo() override { session_->setPaths(before_); }
   void redo() override { session_->setPaths(after_); }
 
  private:
   Session* session_;
-  std::vector<edit::SeamPath> before_, after_;
+  std::vector<OrientedPath> before_, after_;
 };
 
 }  // namespace seamline::app

@@ -21,7 +21,7 @@ PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
   if (!session.paths().empty()) {
     const auto& p = session.paths().front();
     ui_->summary->setText(tr("The path: %1 mm in %2 samples.")
-                              .arg(edit::pathLength(p.points) * 1000, 0, 'f', 1)
+                              .arg(pathLength(p.points) * 1000, 0, 'f', 1)
                               .arg(p.points.size()));
   }
   const bool calibrated = session.calibration().has_value();

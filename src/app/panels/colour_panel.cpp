@@ -206,7 +206,7 @@ void ColourPanel::setImage(const QImage& image) {
   ui_->image->setPixmap(QPixmap::fromImage(image.scaledToWidth(w, Qt::FastTransformation)));
 }
 
-void ColourPanel::setPaths(const std::vector<edit::SeamPath>& paths, bool has_calibration) {
+void ColourPanel::setPaths(const std::vector<OrientedPath>& paths, bool has_calibration) {
   const bool any = !paths.empty();
   for (auto* b : {ui_->trimStart, ui_->trimEnd, ui_->reverse, ui_->deletePath, ui_->exportPath}) b->setEnabled(any);
   ui_->trimLength->setEnabled(any);
@@ -216,7 +216,7 @@ void ColourPanel::setPaths(const std::vector<edit::SeamPath>& paths, bool has_ca
   }
   const auto& p = paths.front();
   ui_->pathInfo->setText(tr("%1 mm, %2 samples%3")
-                             .arg(edit::pathLength(p.points) * 1000, 0, 'f', 1)
+                             .arg(pathLength(p.points) * 1000, 0, 'f', 1)
                              .arg(p.points.size())
                              .arg(has_calibration ? tr("; a calibration is loaded (robot frame available)") : QString()));
 }

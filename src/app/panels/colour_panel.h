@@ -49,7 +49,7 @@ class ColourPanel : public QWidget {
   void setMarked(std::size_t marked, std::size_t total);
   // The 2D view of an organized cloud (a null image hides it).
   void setImage(const QImage& image);
-  void setPaths(const std::vector<edit::SeamPath>& paths, bool has_calibration);
+  void setPaths(const std::vector<OrientedPath>& paths, bool has_calibration);
   void setPicking(bool on);
   double trimLength() const;  // m
 

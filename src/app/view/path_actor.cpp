@@ -79,7 +79,7 @@ void PathActor::removeAll() {
   glyphs_ = 0;
 }
 
-void PathActor::setPaths(const std::vector<edit::SeamPath>& paths, double radius, int every) {
+void PathActor::setPaths(const std::vector<OrientedPath>& paths, double radius, int every) {
   removeAll();
   every = std::max(1, every);
   std::vector<Eigen::Vector3d> at, tangents, normals, starts;
@@ -88,7 +88,7 @@ void PathActor::setPaths(const std::vector<edit::SeamPath>& paths, double radius
   double length = 0;
   for (const auto& path : paths) {
     if (path.points.size() < 2) continue;
-    length = std::max(length, edit::pathLength(path.points));
+    length = std::max(length, pathLength(path.points));
     std::vector<vtkIdType> ids;
     for (const auto& p : path.points) ids.push_back(points->InsertNextPoint(p.position.data()));
     cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());

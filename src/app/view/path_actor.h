@@ -19,7 +19,7 @@ class PathActor {
   ~PathActor();
 
   // `radius` of the tube in metres; a glyph pair every `every` samples (and at both ends).
-  void setPaths(const std::vector<edit::SeamPath>& paths, double radius, int every = 10);
+  void setPaths(const std::vector<OrientedPath>& paths, double radius, int every = 10);
   void setVisible(bool visible);
   // How many glyph pairs are drawn (for the tests).
   int glyphCount() const { return glyphs_; }
