@@ -9,7 +9,8 @@ target_link_libraries(seamline_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LI
 target_compile_definitions(seamline_pcl INTERFACE ${PCL_DEFINITIONS})
 include(GoogleTest)
 
-add_library(seamline_test_support STATIC support/seam_match.cpp support/param_perturb.cpp support/program_readers.cpp)
+add_library(seamline_test_support STATIC support/seam_match.cpp support/param_perturb.cpp support/program_readers.cpp
+            support/oni_writer.cpp)
 target_include_directories(seamline_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seamline_test_support PUBLIC seamline_edges seamline_seam seamline_sim seamline_core)
 
