@@ -41,7 +41,7 @@ target_link_libraries(test_seam PRIVATE seamline_seam)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_include_directories(test_seam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_seam PRIVATE ${OpenCV_LIBS})
-seamline_add_test(test_capture capture/test_capture.cpp)
+seamline_add_test(test_capture capture/test_capture.cpp capture/test_openni2.cpp)
 target_link_libraries(test_capture PRIVATE seamline_capture)
 # The library's SEAMLINE_HAVE_REALSENSE is private to it; the test states what
 # CMake found, to check against what the library reports at run time.

@@ -48,6 +48,9 @@ bool isOniFile(const std::string& uri) {
   return uri.size() > 4 && (uri.compare(uri.size() - 4, 4, ".oni") == 0 || uri.compare(uri.size() - 4, 4, ".ONI") == 0);
 }
 
+// The URIs Debian's Dummy driver answers to (its tryDevice()).
+bool isTestDevice(const std::string& uri) { return uri == "Dummy" || uri == "Oz" || uri == "PingPong"; }
+
 }  // namespace
 
 struct OpenNI2Source::Impl {
@@ -84,12 +87,15 @@ std::vector<DeviceInfo> OpenNI2Source::listDevices() {
   ensureRuntime();
   openni::Array<openni::DeviceInfo> list;
   openni::OpenNI::enumerateDevices(&list);
-  // Only what the drivers enumerate: connected devices. The Dummy test device
-  // and .oni recordings open by name (--device Dummy, --device FILE.oni) but
-  // are not sensors that are there.
+  // Only connected devices. The Dummy test device and .oni recordings open by
+  // name (--device Dummy, --device FILE.oni) but are not sensors that are
+  // there; OpenNI2 enumerates them too once they were opened in this process.
   std::vector<DeviceInfo> out;
-  for (int i = 0; i < list.getSize(); ++i)
-    out.push_back({list[i].getUri(), std::string(list[i].getVendor()) + " " + list[i].getName()});
+  for (int i = 0; i < list.getSize(); ++i) {
+    const std::string uri = list[i].getUri();
+    if (isTestDevice(uri) || isOniFile(uri)) continue;
+    out.push_back({uri, std::string(list[i].getVendor()) + " " + list[i].getName()});
+  }
   return out;
 }
 
