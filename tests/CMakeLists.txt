@@ -47,7 +47,7 @@ target_link_libraries(test_capture PRIVATE seamline_capture)
 # CMake found, to check against what the library reports at run time.
 find_package(realsense2 QUIET)
 target_compile_definitions(test_capture PRIVATE SEAMLINE_TEST_HAVE_REALSENSE=$<BOOL:${realsense2_FOUND}>)
-# The OniFile test records with openni::Recorder itself.
+# The OpenNI2 tests record with openni::Recorder and read the file's frame count.
 target_include_directories(test_capture SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIR})
 target_link_libraries(test_capture PRIVATE ${OPENNI2_LIBRARY})
 # The Kinect v1 backend against libfreenect's fakenect player (libfreenect0.5

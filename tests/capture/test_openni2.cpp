@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <thread>
 
@@ -45,97 +47,32 @@ OniStreamData depthStream(int width, int height, int frames) {
   return s;
 }
 
+OniStreamData colorStream(int width, int height, int frames) {
+  OniStreamData s;
+  s.kind = OniStreamData::Kind::Color;
+  s.width = width;
+  s.height = height;
+  for (int k = 0; k < frames; ++k) {
+    std::vector<std::uint8_t> c(static_cast<std::size_t>(width) * height * 3);
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] = static_cast<std::uint8_t>((i * 3 + k * 17) % 251);
+    s.colorFrames.push_back(c);
+    s.timestampsUs.push_back(1500 + 33333ull * k);
+  }
+  return s;
+}
+
+std::vector<std::uint8_t> bytesOf(const std::vector<Rgb>& color) {
+  std::vector<std::uint8_t> out;
+  for (const Rgb& c : color) out.insert(out.end(), {c.r, c.g, c.b});
+  return out;
+}
+
 bool enumerated(const std::string& uri) {
   openni::Array<openni::DeviceInfo> list;
   openni::OpenNI::enumerateDevices(&list);
   for (int i = 0; i < list.getSize(); ++i)
     if (uri == list[i].getUri()) return true;
   return false;
-}
-
-TEST(OpenNI2, EveryListedDeviceOpensAndOnlyConnectedOnesAreListed) {
-  // The list is what --list prints and what a user picks from: each entry must
-  // open, and neither the Dummy test device nor a recording is an entry of it,
-  // also after they were opened (OpenNI2 enumerates what was opened once).
-  const std::string path = tempOni("listed");
-  test::writeOni(path, {depthStream(32, 24, 1)});
-  OpenNI2Source dummy, recording;
-  ASSERT_NO_THROW(dummy.open("Dummy")) << "Debian's libopenni2 ships the Dummy driver; it opens by name";
-  ASSERT_NO_THROW(recording.open(path));
-  ASSERT_TRUE(enumerated("Dummy") && enumerated(path)) << "OpenNI2 lists both now: the backend must not";
-  OpenNI2Source lister;
-  const auto devices = lister.listDevices();
-  for (const auto& d : devices) {
-    EXPECT_NE(d.uri, "Dummy") << "the test device is not a connected sensor";
-    EXPECT_NE(d.uri, path) << "a recording is not a connected sensor";
-    OpenNI2Source s;
-    EXPECT_NO_THROW(s.open(d.uri)) << d.uri;
-  }
-  std::remove(path.c_str());
-}
-
-// An .oni file recorded by openni::Recorder from the Dummy device plays back as
-// a device (OpenNI2's OniFile driver): the same depth values, then its end.
-TEST(OpenNI2, OniRecordingOpensAsADevice) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("seamline-" + std::to_string(getpid()) + ".oni")).string();
-  std::remove(path.c_str());
-  ASSERT_EQ(openni::OpenNI::initialize(), openni::STATUS_OK);
-  int recorded = 0;
-  {
-    openni::Device dev;
-    ASSERT_EQ(dev.open("Dummy"), openni::STATUS_OK);
-    openni::VideoStream depth;
-    ASSERT_EQ(depth.create(dev, openni::SENSOR_DEPTH), openni::STATUS_OK);
-    openni::Recorder rec;
-    ASSERT_EQ(rec.create(path.c_str()), openni::STATUS_OK);
-    ASSERT_EQ(rec.attach(depth), openni::STATUS_OK);
-    ASSERT_EQ(depth.start(), openni::STATUS_OK);
-    ASSERT_EQ(rec.start(), openni::STATUS_OK);
-    openni::VideoStream* streams[] = {&depth};
-    while (recorded < 5) {
-      int ready = -1;
-      ASSERT_EQ(openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000), openni::STATUS_OK);
-      openni::VideoFrameRef f;
-      ASSERT_EQ(depth.readFrame(&f), openni::STATUS_OK);
-      ++recorded;
-    }
-    rec.stop();
-    depth.stop();
-    // The Dummy driver's frame thread outlives stop() (docs/capture.md).
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    rec.destroy();
-    depth.destroy();
-    dev.close();
-  }
-  OpenNI2Source s;
-  s.open(path);
-  const auto modes = s.videoModes();
-  ASSERT_FALSE(modes.empty());
-  EXPECT_EQ(modes.front().width, 320) << "the recorded stream's mode";
-  s.start();
-  // Debian's OpenNI2 2.2 OniFile player delivers no frame from recordings of the
-  // Dummy device (waitForAnyStream times out, readFrame blocks: seen at speeds
-  // -1, 0 and 1). What must hold: grab() comes back (no hang), and any frame it
-  // gives is the recorded one; then the end of the recording.
-  int played = 0;
-  RgbdFrame f;
-  GrabResult r;
-  const auto t0 = std::chrono::steady_clock::now();
-  while ((r = s.grab(f)).ok) {
-    ++played;
-    int far = 0;
-    for (std::uint16_t z : f.depth) far += z == 2000;
-    EXPECT_EQ(far, 320) << "the Dummy device's row at 2 m, recorded and played";
-    ASSERT_LE(played, recorded + 2) << "the recording does not end";
-  }
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));
-  if (played > 0) EXPECT_TRUE(r.end) << r.error;
-  else EXPECT_NE(r.error.find("recording"), std::string::npos) << r.error;
-  std::printf("recorded %d frames; played %d (%s)\n", recorded, played, r.ok ? "" : r.error.c_str());
-  s.stop();
-  std::remove(path.c_str());
-  OpenNI2Source missing;
-  EXPECT_THROW(missing.open("/no/such/recording.oni"), Error);
 }
 
 TEST(OpenNI2, DummyDeviceEndToEnd) {
@@ -185,6 +122,197 @@ TEST(OpenNI2, DummyDeviceEndToEnd) {
   EXPECT_FALSE(s.grab(g).ok) << "a stopped device is an error value, not a crash";
   OpenNI2Source missing;
   EXPECT_THROW(missing.open("no-such-device-uri"), Error);
+}
+
+TEST(OpenNI2, EveryListedDeviceOpensAndOnlyConnectedOnesAreListed) {
+  // The list is what --list prints and what a user picks from: each entry must
+  // open, and neither the Dummy test device nor a recording is an entry of it,
+  // also after they were opened (OpenNI2 enumerates what was opened once).
+  const std::string path = tempOni("listed");
+  test::writeOni(path, {depthStream(32, 24, 1)});
+  OpenNI2Source dummy, recording;
+  ASSERT_NO_THROW(dummy.open("Dummy")) << "Debian's libopenni2 ships the Dummy driver; it opens by name";
+  ASSERT_NO_THROW(recording.open(path));
+  ASSERT_TRUE(enumerated("Dummy") && enumerated(path)) << "OpenNI2 lists both now: the backend must not";
+  OpenNI2Source lister;
+  const auto devices = lister.listDevices();
+  for (const auto& d : devices) {
+    EXPECT_NE(d.uri, "Dummy") << "the test device is not a connected sensor";
+    EXPECT_NE(d.uri, path) << "a recording is not a connected sensor";
+    OpenNI2Source s;
+    EXPECT_NO_THROW(s.open(d.uri)) << d.uri;
+  }
+  std::remove(path.c_str());
+}
+
+// Depth and colour written as .oni play through Debian's OniFile driver frame by
+// frame: every pixel and timestamp as recorded, the recorded field of view, then
+// the end of the recording.
+TEST(OpenNI2, OniRecordingPlaysEveryFrameAsRecorded) {
+  const int frames = 4;
+  const OniStreamData depth = depthStream(320, 240, frames), color = colorStream(320, 240, frames);
+  const std::string path = tempOni("played");
+  test::writeOni(path, {depth, color});
+  OpenNI2Source s;
+  s.open(path);
+  ASSERT_EQ(s.videoModes().size(), 1u);
+  EXPECT_EQ(s.videoModes().front(), (VideoMode{320, 240, 30})) << "the recorded stream's mode";
+  s.start();
+  RgbdFrame f;
+  for (int k = 0; k < frames; ++k) {
+    const GrabResult r = s.grab(f);
+    ASSERT_TRUE(r.ok) << "frame " << k + 1 << ": " << r.error;
+    EXPECT_TRUE(f.depth == depth.depthFrames[k]) << "depth of frame " << k + 1;
+    ASSERT_EQ(f.color.size(), 320u * 240u) << "frame " << k + 1;
+    EXPECT_TRUE(bytesOf(f.color) == color.colorFrames[k]) << "colour of frame " << k + 1;
+    EXPECT_EQ(f.timestamp_us, depth.timestampsUs[k]);
+    EXPECT_EQ(f.depth_scale, 0.001);
+    EXPECT_NEAR(f.depth_intrinsics.fx, 160 / std::tan(depth.hfov / 2), 0.01) << "from the recorded field of view";
+    EXPECT_NEAR(f.depth_intrinsics.fy, 120 / std::tan(depth.vfov / 2), 0.01);
+  }
+  const GrabResult end = s.grab(f);
+  EXPECT_FALSE(end.ok);
+  EXPECT_TRUE(end.end) << end.error;
+  EXPECT_TRUE(s.grab(f).end) << "and it stays at its end";
+  CloudOptions depthOnly;
+  depthOnly.align_to_color = false;  // the recording has no depth-to-colour transform
+  EXPECT_EQ(countFinite(frameToCloud(f, depthOnly)), 320u * 240u - 1) << "one hole per frame";
+  std::remove(path.c_str());
+}
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Debian's player reads on from the closed file in a busy loop once it has
+// played the last frame; the backend's end of the recording stops that. CPU
+// time, not wall time: the spinning thread takes 0.3-0.6 s of each second on
+// the shared 2-core machine, an idle one about 0.006 s.
+TEST(OpenNI2, TheEndOfARecordingLeavesNoBusyThread) {
+  const std::string path = tempOni("idle");
+  test::writeOni(path, {depthStream(32, 24, 3)});
+  OpenNI2Source s;
+  s.open(path);
+  s.start();
+  RgbdFrame f;
+  while (s.grab(f).ok) {
+  }
+  const double before = processCpuSeconds();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  EXPECT_LT(processCpuSeconds() - before, 0.15) << "CPU seconds in the second after the end";
+  std::remove(path.c_str());
+}
+
+// Five frames of the Dummy device's depth recorded with openni::Recorder into
+// `path`; `recorded` gets the frames as read while recording.
+void recordDummyDepth(const std::string& path, OniStreamData& recorded) {
+  std::remove(path.c_str());
+  ASSERT_EQ(openni::OpenNI::initialize(), openni::STATUS_OK);
+  recorded.width = 320;
+  recorded.height = 240;
+  openni::Device dev;
+  ASSERT_EQ(dev.open("Dummy"), openni::STATUS_OK);
+  openni::VideoStream depth;
+  ASSERT_EQ(depth.create(dev, openni::SENSOR_DEPTH), openni::STATUS_OK);
+  openni::Recorder rec;
+  ASSERT_EQ(rec.create(path.c_str()), openni::STATUS_OK);
+  ASSERT_EQ(rec.attach(depth), openni::STATUS_OK);
+  ASSERT_EQ(depth.start(), openni::STATUS_OK);
+  ASSERT_EQ(rec.start(), openni::STATUS_OK);
+  openni::VideoStream* streams[] = {&depth};
+  while (recorded.depthFrames.size() < 5) {
+    int ready = -1;
+    ASSERT_EQ(openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000), openni::STATUS_OK);
+    openni::VideoFrameRef f;
+    ASSERT_EQ(depth.readFrame(&f), openni::STATUS_OK);
+    ASSERT_EQ(f.getDataSize(), 320 * 240 * 2);
+    const auto* p = static_cast<const std::uint16_t*>(f.getData());
+    recorded.depthFrames.emplace_back(p, p + 320 * 240);
+    recorded.timestampsUs.push_back(f.getTimestamp());
+  }
+  rec.stop();
+  depth.stop();
+  // The Dummy driver's frame thread outlives stop() (docs/capture.md).
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  rec.destroy();
+  depth.destroy();
+  dev.close();
+}
+
+// Recorded with openni::Recorder from the Dummy device, which has no cropping
+// property: Debian's player drops every frame of it. The backend says so when it
+// opens the file, at once; the same frames written with the property play.
+TEST(OpenNI2, DummyRecordingIsRefusedNamingTheMissingCroppingProperty) {
+  const std::string path = tempOni("dummy");
+  OniStreamData recorded;
+  ASSERT_NO_FATAL_FAILURE(recordDummyDepth(path, recorded));
+  {
+    // The recorder wrote the frames (the player, not the recording, is what
+    // fails): the ones that came while it ran, 4 to 6 of the 5 read here.
+    openni::Device file;
+    ASSERT_EQ(file.open(path.c_str()), openni::STATUS_OK);
+    openni::VideoStream depth;
+    ASSERT_EQ(depth.create(file, openni::SENSOR_DEPTH), openni::STATUS_OK);
+    const int frames = file.getPlaybackControl()->getNumberOfFrames(depth);
+    EXPECT_GE(frames, 4);
+    EXPECT_LE(frames, 6);
+    depth.destroy();
+    file.close();
+  }
+  OpenNI2Source s;
+  try {
+    s.open(path);
+    FAIL() << "a recording Debian's player cannot play was opened";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("without the cropping property"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  // The same frames, written with the property, play as they were recorded.
+  test::writeOni(path, {recorded});
+  OpenNI2Source replay;
+  replay.open(path);
+  replay.start();
+  RgbdFrame f;
+  for (std::size_t k = 0; k < recorded.depthFrames.size(); ++k) {
+    const GrabResult r = replay.grab(f);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(f.depth == recorded.depthFrames[k]) << "the Dummy device's frame " << k + 1;
+    EXPECT_TRUE(f.color.empty());
+  }
+  EXPECT_TRUE(replay.grab(f).end);
+  std::remove(path.c_str());
+  OpenNI2Source missing;
+  EXPECT_THROW(missing.open("/no/such/recording.oni"), Error);
+}
+
+// A colour stream recorded without the property cannot play either: depth plays
+// alone (and a depth stream without it is refused as above).
+TEST(OpenNI2, OniColourWithoutCroppingPropertyPlaysDepthAlone) {
+  OniStreamData depth = depthStream(64, 48, 3), color = colorStream(64, 48, 3);
+  color.croppingProperty = false;
+  const std::string path = tempOni("colourless");
+  test::writeOni(path, {depth, color});
+  OpenNI2Source s;
+  s.open(path);
+  s.start();
+  RgbdFrame f;
+  for (int k = 0; k < 3; ++k) {
+    const GrabResult r = s.grab(f);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(f.depth == depth.depthFrames[k]);
+    EXPECT_TRUE(f.color.empty());
+  }
+  EXPECT_TRUE(s.grab(f).end);
+  // Another file: OpenNI2 hands out the open device again for a path that is open.
+  const std::string depthless = tempOni("depthless");
+  depth.croppingProperty = false;
+  test::writeOni(depthless, {depth});
+  OpenNI2Source refused;
+  EXPECT_THROW(refused.open(depthless), Error);
+  std::remove(path.c_str());
+  std::remove(depthless.c_str());
 }
 
 }  // namespace

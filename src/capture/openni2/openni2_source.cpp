@@ -51,6 +51,42 @@ bool isOniFile(const std::string& uri) {
 // The URIs Debian's Dummy driver answers to (its tryDevice()).
 bool isTestDevice(const std::string& uri) { return uri == "Dummy" || uri == "Oz" || uri == "PingPong"; }
 
+// Debian's OniFile player (2.2) drops every frame of a recorded stream that has
+// no cropping property: PlayerStream::OnNewDataCallback reads it and returns when
+// it is missing. openni::Recorder writes the property only for a stream that has
+// one (PrimeSense devices do; the Dummy device does not).
+bool hasCroppingProperty(openni::VideoStream& s) {
+  OniCropping cropping;
+  return s.getProperty<OniCropping>(openni::STREAM_PROPERTY_CROPPING, &cropping) == openni::STATUS_OK;
+}
+
+// Waits at most 2 s (no hang on a recording that delivers nothing). Waiting
+// also triggers the next frame of a recording played in manual mode.
+bool waitForFrame(openni::VideoStream& s) {
+  openni::VideoStream* streams[] = {&s};
+  int ready = -1;
+  return openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000) == openni::STATUS_OK;
+}
+
+void copyDepth(const openni::VideoFrameRef& d, RgbdFrame& f) {
+  f.depth.resize(static_cast<std::size_t>(d.getWidth()) * d.getHeight());
+  for (int v = 0; v < d.getHeight(); ++v) {
+    const auto* row = reinterpret_cast<const std::uint16_t*>(static_cast<const char*>(d.getData()) +
+                                                             static_cast<std::size_t>(v) * d.getStrideInBytes());
+    std::copy(row, row + d.getWidth(), f.depth.begin() + static_cast<std::ptrdiff_t>(v) * d.getWidth());
+  }
+}
+
+void copyColor(const openni::VideoFrameRef& c, RgbdFrame& f) {
+  f.color.resize(static_cast<std::size_t>(c.getWidth()) * c.getHeight());
+  for (int v = 0; v < c.getHeight(); ++v) {
+    const auto* row = reinterpret_cast<const std::uint8_t*>(static_cast<const char*>(c.getData()) +
+                                                            static_cast<std::size_t>(v) * c.getStrideInBytes());
+    for (int u = 0; u < c.getWidth(); ++u)
+      f.color[static_cast<std::size_t>(v) * c.getWidth() + u] = Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
+  }
+}
+
 }  // namespace
 
 struct OpenNI2Source::Impl {
@@ -61,6 +97,7 @@ struct OpenNI2Source::Impl {
   bool registered = false;  // the device aligns depth to colour itself
   bool file = false;        // an .oni recording played by the OniFile driver
   int fileFrames = 0, framesRead = 0;
+  bool endStopped = false;  // the streams of a played recording stopped at its end
 };
 
 OpenNI2Source::OpenNI2Source() : impl_(std::make_unique<Impl>()) {}
@@ -116,14 +153,29 @@ void OpenNI2Source::open(const std::string& uri) {
     impl_->device.close();
     throw Error("the OpenNI2 device has no depth stream: " + std::string(openni::OpenNI::getExtendedError()));
   }
+  if (impl_->file && !hasCroppingProperty(impl_->depth)) {
+    impl_->depth.destroy();
+    impl_->device.close();
+    throw Error("the OpenNI2 recording '" + uri +
+                "' cannot be played: its depth stream was recorded without the cropping property, and "
+                "Debian's OpenNI2 player drops every frame of such a stream (recordings of OpenNI2's Dummy "
+                "device are like this; PrimeSense devices record the property)");
+  }
   impl_->hasColor = impl_->device.hasSensor(openni::SENSOR_COLOR) &&
                     impl_->color.create(impl_->device, openni::SENSOR_COLOR) == openni::STATUS_OK;
+  if (impl_->hasColor && impl_->file && !hasCroppingProperty(impl_->color)) {
+    // Its frames would never come (see hasCroppingProperty): depth plays alone.
+    impl_->color.destroy();
+    impl_->hasColor = false;
+  }
   if (impl_->hasColor && impl_->device.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR))
     impl_->registered =
         impl_->device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) == openni::STATUS_OK;
   if (impl_->file) {
     // A recording plays once, from its start, frame after frame: in manual mode
-    // (speed -1) a frame comes when it is read, so none passes before start().
+    // (speed -1) the player hands over the next frame when a wait asks for it,
+    // so none is lost before start() or while a slow consumer works. At speed 0
+    // it runs ahead and a stream keeps only its newest frame (1 of 5 seen).
     if (openni::PlaybackControl* pc = impl_->device.getPlaybackControl()) {
       pc->setRepeatEnabled(false);
       pc->setSpeed(-1.0f);
@@ -206,16 +258,10 @@ void OpenNI2Source::stop() {
 
 GrabResult OpenNI2Source::grab(RgbdFrame& f) {
   if (!impl_->started) return {false, "the OpenNI2 device is not started"};
-  if (impl_->file && impl_->fileFrames > 0 && impl_->framesRead >= impl_->fileFrames)
-    return GrabResult{false, "the end of the OpenNI2 recording", true};
-  openni::VideoStream* streams[] = {&impl_->depth};
-  int ready = -1;
-  // Waited for also in a recording: Debian's OniFile player may deliver no
-  // frame at all (seen with recordings of the Dummy device), and readFrame
-  // would then block for ever.
-  if (openni::OpenNI::waitForAnyStream(streams, 1, &ready, 2000) != openni::STATUS_OK) {
+  if (impl_->file && impl_->fileFrames > 0 && impl_->framesRead >= impl_->fileFrames) return endOfRecording();
+  if (!waitForFrame(impl_->depth)) {
     // A recording whose frame count the driver did not tell ends this way.
-    if (impl_->file && impl_->framesRead > 0) return GrabResult{false, "the end of the OpenNI2 recording", true};
+    if (impl_->file && impl_->framesRead > 0) return endOfRecording();
     if (impl_->file)
       return {false, "the OpenNI2 recording delivered no frame in 2 s (its player could not read it)"};
     return {false, "the OpenNI2 device sent no depth frame for 2 s (unplugged?): " +
@@ -230,34 +276,22 @@ GrabResult OpenNI2Source::grab(RgbdFrame& f) {
   f.depth_intrinsics.height = d.getHeight();
   const openni::PixelFormat fmt = d.getVideoMode().getPixelFormat();
   f.depth_scale = fmt == openni::PIXEL_FORMAT_DEPTH_100_UM ? 0.0001 : 0.001;
-  f.depth.resize(static_cast<std::size_t>(d.getWidth()) * d.getHeight());
-  for (int v = 0; v < d.getHeight(); ++v) {
-    const auto* row = reinterpret_cast<const std::uint16_t*>(static_cast<const char*>(d.getData()) +
-                                                             static_cast<std::size_t>(v) * d.getStrideInBytes());
-    std::copy(row, row + d.getWidth(), f.depth.begin() + static_cast<std::ptrdiff_t>(v) * d.getWidth());
-  }
+  copyDepth(d, f);
   f.timestamp_us = d.getTimestamp();
   f.color.clear();
   f.color_intrinsics = f.depth_intrinsics;
   f.depth_to_color = Eigen::Isometry3d::Identity();  // registered by the device, or unknown
-  if (impl_->hasColor) {
-    openni::VideoFrameRef c;
-    if (impl_->color.readFrame(&c) == openni::STATUS_OK && c.isValid() &&
-        c.getVideoMode().getPixelFormat() == openni::PIXEL_FORMAT_RGB888) {
-      f.color_intrinsics = intrinsicsOf(impl_->color);
-      f.color_intrinsics.width = c.getWidth();
-      f.color_intrinsics.height = c.getHeight();
-      f.color.resize(static_cast<std::size_t>(c.getWidth()) * c.getHeight());
-      for (int v = 0; v < c.getHeight(); ++v) {
-        const auto* row = reinterpret_cast<const std::uint8_t*>(static_cast<const char*>(c.getData()) +
-                                                                static_cast<std::size_t>(v) * c.getStrideInBytes());
-        for (int u = 0; u < c.getWidth(); ++u)
-          f.color[static_cast<std::size_t>(v) * c.getWidth() + u] = Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
-      }
-      // Registered depth is seen from the colour camera, at its own resolution
-      // (the buffer keeps the depth size when the colour image is larger).
-      if (impl_->registered) f.depth_intrinsics = registeredDepthIntrinsics(f.color_intrinsics, d.getWidth(), d.getHeight());
-    }
+  openni::VideoFrameRef c;
+  // Waited for like depth: a recording plays its colour frame only when asked.
+  if (impl_->hasColor && waitForFrame(impl_->color) && impl_->color.readFrame(&c) == openni::STATUS_OK &&
+      c.isValid() && c.getVideoMode().getPixelFormat() == openni::PIXEL_FORMAT_RGB888) {
+    f.color_intrinsics = intrinsicsOf(impl_->color);
+    f.color_intrinsics.width = c.getWidth();
+    f.color_intrinsics.height = c.getHeight();
+    copyColor(c, f);
+    // Registered depth is seen from the colour camera, at its own resolution
+    // (the buffer keeps the depth size when the colour image is larger).
+    if (impl_->registered) f.depth_intrinsics = registeredDepthIntrinsics(f.color_intrinsics, d.getWidth(), d.getHeight());
   }
   try {
     checkFrameLayout(f);
@@ -265,6 +299,18 @@ GrabResult OpenNI2Source::grab(RgbdFrame& f) {
     return {false, std::string("the OpenNI2 driver delivered an inconsistent frame: ") + e.what()};
   }
   return {};
+}
+
+GrabResult OpenNI2Source::endOfRecording() {
+  // Stopped streams idle the player's thread, which otherwise spins on a whole
+  // core from the end of the file until the device closes (PlayerDevice::MainLoop
+  // reads on from a closed file). A recording is never started again.
+  if (impl_->streaming && !impl_->endStopped) {
+    impl_->depth.stop();
+    if (impl_->hasColor) impl_->color.stop();
+    impl_->endStopped = true;
+  }
+  return GrabResult{false, "the end of the OpenNI2 recording", true};
 }
 
 }  // namespace seamline::capture

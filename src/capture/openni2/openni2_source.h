@@ -16,7 +16,10 @@ class OpenNI2Source : public CaptureSource {
   std::string backend() const override { return "openni2"; }
   std::vector<DeviceInfo> listDevices() override;
   // "" = the first device; "Dummy" = OpenNI2's test device; a path ending in .oni
-  // = a recording (OpenNI2's OniFile driver), played once from its start.
+  // = a recording (OpenNI2's OniFile driver), played once from its start, frame
+  // by frame (every recorded frame, none skipped). A recording whose depth
+  // stream Debian's player cannot deliver (recorded without the cropping
+  // property, as the Dummy device's are) is refused here, naming the cause.
   void open(const std::string& uri) override;
   std::vector<VideoMode> videoModes() const override;
   // Before the first start only: the driver's streams start once per source (see stop()).
@@ -26,6 +29,7 @@ class OpenNI2Source : public CaptureSource {
   void stop() override;
 
  private:
+  GrabResult endOfRecording();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
