@@ -5,11 +5,15 @@
 #include <OpenNI.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "capture/frame_processing.h"
@@ -206,7 +210,7 @@ TEST(OpenNI2, TheEndOfARecordingLeavesNoBusyThread) {
 }
 
 // Five frames of the Dummy device's depth recorded with openni::Recorder into
-// `path`; `recorded` gets the frames as read while recording.
+// `path` (its 16zT codec); `recorded` gets the frames as read while recording.
 void recordDummyDepth(const std::string& path, OniStreamData& recorded) {
   std::remove(path.c_str());
   ASSERT_EQ(openni::OpenNI::initialize(), openni::STATUS_OK);
@@ -219,8 +223,8 @@ void recordDummyDepth(const std::string& path, OniStreamData& recorded) {
   openni::Recorder rec;
   ASSERT_EQ(rec.create(path.c_str()), openni::STATUS_OK);
   ASSERT_EQ(rec.attach(depth), openni::STATUS_OK);
+  ASSERT_EQ(rec.start(), openni::STATUS_OK);  // before the stream: from its first frame on
   ASSERT_EQ(depth.start(), openni::STATUS_OK);
-  ASSERT_EQ(rec.start(), openni::STATUS_OK);
   openni::VideoStream* streams[] = {&depth};
   while (recorded.depthFrames.size() < 5) {
     int ready = -1;
@@ -241,26 +245,36 @@ void recordDummyDepth(const std::string& path, OniStreamData& recorded) {
   dev.close();
 }
 
+// Puts the cropping property (off) into a recording openni::Recorder made of
+// the Dummy device, in place of a record of the same size the player ignores:
+// the Dummy's list of supported modes ("xnSupportedMapOutputModes", one mode
+// of 12 bytes, as large as XnCropping). The name keeps its length, padded with
+// NULs; the player reads it as a C string. No offset in the file moves.
+void addCroppingProperty(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::string name("xnSupportedMapOutputModes\0", 26);
+  const std::size_t at = bytes.find(name);
+  ASSERT_NE(at, std::string::npos) << "no list of modes in " << path;
+  std::uint32_t size = 0;
+  std::memcpy(&size, bytes.data() + at + name.size(), 4);
+  ASSERT_EQ(size, 12u) << "the Dummy device has one mode";
+  std::string cropping("xnCropping");
+  cropping.resize(name.size(), '\0');
+  bytes.replace(at, name.size(), cropping);
+  bytes.replace(at + name.size() + 4, 12, std::string(12, '\0'));  // {bEnabled, x, y, width, height} = 0
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
 // Recorded with openni::Recorder from the Dummy device, which has no cropping
 // property: Debian's player drops every frame of it. The backend says so when it
-// opens the file, at once; the same frames written with the property play.
+// opens the file, at once. With the property put in, the same file plays every
+// frame the Dummy device sent, decoded from OpenNI's 16zT codec pixel for pixel.
 TEST(OpenNI2, DummyRecordingIsRefusedNamingTheMissingCroppingProperty) {
   const std::string path = tempOni("dummy");
   OniStreamData recorded;
   ASSERT_NO_FATAL_FAILURE(recordDummyDepth(path, recorded));
-  {
-    // The recorder wrote the frames (the player, not the recording, is what
-    // fails): the ones that came while it ran, 4 to 6 of the 5 read here.
-    openni::Device file;
-    ASSERT_EQ(file.open(path.c_str()), openni::STATUS_OK);
-    openni::VideoStream depth;
-    ASSERT_EQ(depth.create(file, openni::SENSOR_DEPTH), openni::STATUS_OK);
-    const int frames = file.getPlaybackControl()->getNumberOfFrames(depth);
-    EXPECT_GE(frames, 4);
-    EXPECT_LE(frames, 6);
-    depth.destroy();
-    file.close();
-  }
   OpenNI2Source s;
   try {
     s.open(path);
@@ -269,19 +283,25 @@ TEST(OpenNI2, DummyRecordingIsRefusedNamingTheMissingCroppingProperty) {
     EXPECT_NE(std::string(e.what()).find("without the cropping property"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
-  // The same frames, written with the property, play as they were recorded.
-  test::writeOni(path, {recorded});
+  ASSERT_NO_FATAL_FAILURE(addCroppingProperty(path));
   OpenNI2Source replay;
   replay.open(path);
   replay.start();
   RgbdFrame f;
-  for (std::size_t k = 0; k < recorded.depthFrames.size(); ++k) {
-    const GrabResult r = replay.grab(f);
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_TRUE(f.depth == recorded.depthFrames[k]) << "the Dummy device's frame " << k + 1;
+  std::size_t played = 0, first = recorded.depthFrames.size();
+  GrabResult r;
+  while ((r = replay.grab(f)).ok && played < recorded.depthFrames.size()) {
+    // The recorder's first frame is the first one read (it started before the
+    // stream); the one after the last read may be in the file too, or the last not.
+    if (played == 0) first = std::find(recorded.depthFrames.begin(), recorded.depthFrames.end(), f.depth) -
+                             recorded.depthFrames.begin();
+    ASSERT_LT(first + played, recorded.depthFrames.size()) << "frame " << played + 1 << " is none the Dummy sent";
+    EXPECT_TRUE(f.depth == recorded.depthFrames[first + played]) << "frame " << played + 1 << " out of order";
     EXPECT_TRUE(f.color.empty());
+    ++played;
   }
-  EXPECT_TRUE(replay.grab(f).end);
+  EXPECT_GE(played, 4u) << "of the 5 read while recording";
+  EXPECT_TRUE(r.ok || r.end) << r.error;
   std::remove(path.c_str());
   OpenNI2Source missing;
   EXPECT_THROW(missing.open("/no/such/recording.oni"), Error);
