@@ -93,7 +93,7 @@ struct OpenNI2Source::Impl {
   openni::Device device;
   openni::VideoStream depth, color;
   bool hasColor = false, open = false, started = false;
-  bool streaming = false;   // the driver's streams run (from the first start to the destructor)
+  bool streaming = false;   // the driver's streams run (from the first start to the destructor or a recording's end)
   bool registered = false;  // the device aligns depth to colour itself
   bool file = false;        // an .oni recording played by the OniFile driver
   int fileFrames = 0, framesRead = 0;
@@ -258,7 +258,8 @@ void OpenNI2Source::stop() {
 
 GrabResult OpenNI2Source::grab(RgbdFrame& f) {
   if (!impl_->started) return {false, "the OpenNI2 device is not started"};
-  if (impl_->file && impl_->fileFrames > 0 && impl_->framesRead >= impl_->fileFrames) return endOfRecording();
+  if (impl_->endStopped || (impl_->file && impl_->fileFrames > 0 && impl_->framesRead >= impl_->fileFrames))
+    return endOfRecording();
   if (!waitForFrame(impl_->depth)) {
     // A recording whose frame count the driver did not tell ends this way.
     if (impl_->file && impl_->framesRead > 0) return endOfRecording();
