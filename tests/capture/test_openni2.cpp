@@ -307,6 +307,24 @@ TEST(OpenNI2, DummyRecordingIsRefusedNamingTheMissingCroppingProperty) {
   EXPECT_THROW(missing.open("/no/such/recording.oni"), Error);
 }
 
+// A player closed right after it opened waits 3 s for a thread that missed the
+// close, then kills it (Debian's OniFile, 3 of 10 times): a refusal must not
+// stall the user, so each must come back well before that 3 s. Not a speed
+// limit: a refusal takes about 0.15 s.
+TEST(OpenNI2, ARefusedRecordingComesBackWithoutThePlayersStall) {
+  OniStreamData depth = depthStream(32, 24, 2);
+  depth.croppingProperty = false;
+  const std::string path = tempOni("stall");
+  test::writeOni(path, {depth});
+  for (int i = 0; i < 10; ++i) {  // without the backend's wait, 1 to 3 of them stall
+    const auto t0 = std::chrono::steady_clock::now();
+    OpenNI2Source s;
+    EXPECT_THROW(s.open(path), Error);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2)) << "refusal " << i + 1;
+  }
+  std::remove(path.c_str());
+}
+
 // A colour stream recorded without the property cannot play either: depth plays
 // alone (and a depth stream without it is refused as above).
 TEST(OpenNI2, OniColourWithoutCroppingPropertyPlaysDepthAlone) {

@@ -98,6 +98,16 @@ struct OpenNI2Source::Impl {
   bool file = false;        // an .oni recording played by the OniFile driver
   int fileFrames = 0, framesRead = 0;
   bool endStopped = false;  // the streams of a played recording stopped at its end
+  std::chrono::steady_clock::time_point openedAt;
+
+  void closeDevice() {
+    // Debian's OniFile player thread marks itself running once it has started:
+    // a player closed before that runs on, and close() waits 3 s for it, then
+    // kills it (seen in 3 of 10 recordings refused at open). A tenth of a second
+    // after the open it has started.
+    if (file) std::this_thread::sleep_until(openedAt + std::chrono::milliseconds(100));
+    device.close();
+  }
 };
 
 OpenNI2Source::OpenNI2Source() : impl_(std::make_unique<Impl>()) {}
@@ -116,7 +126,7 @@ OpenNI2Source::~OpenNI2Source() {
   if (impl_->open) {
     impl_->depth.destroy();
     if (impl_->hasColor) impl_->color.destroy();
-    impl_->device.close();
+    impl_->closeDevice();
   }
 }
 
@@ -149,13 +159,14 @@ void OpenNI2Source::open(const std::string& uri) {
   if (impl_->device.open(target) != openni::STATUS_OK)
     throw Error("cannot open OpenNI2 device '" + (uri.empty() ? std::string("(any)") : uri) +
                 "': " + openni::OpenNI::getExtendedError() + " (the list of devices shows what is connected)");
+  impl_->openedAt = std::chrono::steady_clock::now();
   if (impl_->depth.create(impl_->device, openni::SENSOR_DEPTH) != openni::STATUS_OK) {
-    impl_->device.close();
+    impl_->closeDevice();
     throw Error("the OpenNI2 device has no depth stream: " + std::string(openni::OpenNI::getExtendedError()));
   }
   if (impl_->file && !hasCroppingProperty(impl_->depth)) {
     impl_->depth.destroy();
-    impl_->device.close();
+    impl_->closeDevice();
     throw Error("the OpenNI2 recording '" + uri +
                 "' cannot be played: its depth stream was recorded without the cropping property, and "
                 "Debian's OpenNI2 player drops every frame of such a stream (recordings of OpenNI2's Dummy "
