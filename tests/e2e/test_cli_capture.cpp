@@ -36,7 +36,8 @@ TEST(CliCapture, OniRecordingGivesTheCloudOfItsFrames) {
   test::writeOni(oni, {planeRecording()});
   const e2e::CliRun r = cli("capture --backend openni2 --device " + oni + " --frames 5 -o " + out);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("3 frame(s) from openni2"), std::string::npos) << "the recording's end ends the capture: " << r.out;
+  EXPECT_NE(r.out.find("3 frame(s) from openni2"), std::string::npos)
+      << "the recording's end ends the capture: " << r.out;
   const PointCloud c = loadCloud(out);
   ASSERT_EQ(c.width, 64u);
   ASSERT_EQ(c.height, 48u);
