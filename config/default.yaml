@@ -100,3 +100,20 @@ sim:                          # the simulator: seamline-cli generate, tests, ben
   outlier_rate: 0.0005        # fraction of pixels with a random depth
   marker: red                 # marker colour of the marked scenes (butt, usweep, tube, loop, vgroove)
   seed: 1
+  plate_thickness: 0.0        # m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 20 mm)
+  weld: none                  # weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe): none | bead (a root pass) | tacks | fillet (a finished fillet weld)
+  weld_size: 0.008            # m; the weld metal's leg: how far it reaches along each face from the root
+  tack_length: 0.02           # m; one tack weld, end to end (shops: 10-30 mm)
+  tack_pitch: 0.1             # m; between tack centres (shops: 100-300 mm)
+  root_radius: 0.0            # m; tjoint: a rolled section's concave radius at the roots (5-15 mm; 0 = sharp)
+  root_gap: 0.0               # m; buttjoint: the gap between the plates (0-4 mm); tjoint: the web stands this far above the base
+  high_low: 0.0               # m; buttjoint: the second plate's top this much higher (misalignment)
+  bevel_deg: 45.0             # deg; bevel: the bevel's angle from the vertical (30-45: V and half-V preparations)
+  turn_deg: 0.0               # deg; tubepipe: the square tube's turn about the vertical
+  views: 1                    # captures of the part from this many sensor poses, each in the world frame with its pose as VIEWPOINT
+  view_step_deg: 0.0          # deg; azimuth between the poses; 0 = evenly around (360 / views)
+  disparity_steps: false      # Kinect v1: disparity in 1/8 pixel (580 px, 75 mm baseline), depth steps of 2.9e-3 z^2 (1.4 mm at 0.7 m)
+  correlation_window_px: 0    # px; block matching: the depth is the mean disparity of this window, smearing edges (0 = off; Kinect v1 about 9)
+  specular_cone_deg: 0.0      # deg; bright metal seen within this angle of its normal (the mirror direction) returns little (0 = off)
+  specular_dropout: 0.9       # fraction of those returns lost
+  grazing_holes_deg: 0.0      # deg; D435: holes from this incidence angle, growing to none returned at 81 deg (0 = off)

@@ -28,7 +28,7 @@ endfunction()
 
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp core/test_heap_setup.cpp
                   core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp)
-seamline_add_test(test_sim sim/test_simulator.cpp)
+seamline_add_test(test_sim sim/test_simulator.cpp sim/test_real_parts.cpp sim/test_sensor_artefacts.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp
                   edges/test_world_frame.cpp edges/test_cylinders.cpp)

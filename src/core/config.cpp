@@ -157,7 +157,7 @@ std::vector<ParamInfo> makeParams() {
   using E = EdgeStage;
   using S = SeamStage;
   std::vector<Row> rows;
-  rows.reserve(80);
+  rows.reserve(100);
   // Each row is finished before the next is added (the lambda returns a reference into `rows`).
   SL_ROW("passthrough.enabled", edges.passthrough.enabled, Bool, "").edges(E::PassThrough);
   SL_ROW("passthrough.x", edges.passthrough.x, Range, "limits in the cloud's frame").unit("m").limits(-kInf, kInf).edges(E::PassThrough);
@@ -248,6 +248,23 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("sim.outlier_rate", sim.outlier_rate, Real, "fraction of pixels with a random depth").limits(0, 1).sim();
   SL_ROW("sim.marker", sim.marker, Choice, "marker colour of the marked scenes (butt, usweep, tube, loop, vgroove)").choices(choicesOf<MarkerColour>()).sim();
   SL_ROW("sim.seed", sim.seed, Int, "").limits(0, kMaxSeed).sim();
+  SL_ROW("sim.plate_thickness", sim.plate_thickness, Real, "0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 20 mm)").unit("m").limits(0.002, 0.05).zeroOff().sim();
+  SL_ROW("sim.weld", sim.weld, Choice, "weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe): none | bead (a root pass) | tacks | fillet (a finished fillet weld)").choices(choicesOf<WeldKind>()).sim();
+  SL_ROW("sim.weld_size", sim.weld_size, Real, "the weld metal's leg: how far it reaches along each face from the root").unit("m").above(0, 0.04).sim();
+  SL_ROW("sim.tack_length", sim.tack_length, Real, "one tack weld, end to end (shops: 10-30 mm)").unit("m").limits(0.005, 0.1).sim();
+  SL_ROW("sim.tack_pitch", sim.tack_pitch, Real, "between tack centres (shops: 100-300 mm)").unit("m").limits(0.02, 1).sim();
+  SL_ROW("sim.root_radius", sim.root_radius, Real, "tjoint: a rolled section's concave radius at the roots (5-15 mm; 0 = sharp)").unit("m").limits(0, 0.03).sim();
+  SL_ROW("sim.root_gap", sim.root_gap, Real, "buttjoint: the gap between the plates (0-4 mm); tjoint: the web stands this far above the base").unit("m").limits(0, 0.03).sim();
+  SL_ROW("sim.high_low", sim.high_low, Real, "buttjoint: the second plate's top this much higher (misalignment)").unit("m").limits(0, 0.03).sim();
+  SL_ROW("sim.bevel_deg", sim.bevel_deg, Real, "bevel: the bevel's angle from the vertical (30-45: V and half-V preparations)").unit("deg").limits(10, 60).sim();
+  SL_ROW("sim.turn_deg", sim.turn_deg, Real, "tubepipe: the square tube's turn about the vertical").unit("deg").limits(-180, 180).sim();
+  SL_ROW("sim.views", sim.views, Int, "captures of the part from this many sensor poses, each in the world frame with its pose as VIEWPOINT").limits(1, 4).sim();
+  SL_ROW("sim.view_step_deg", sim.view_step_deg, Real, "azimuth between the poses; 0 = evenly around (360 / views)").unit("deg").limits(0, 180).sim();
+  SL_ROW("sim.disparity_steps", sim.disparity_steps, Bool, "Kinect v1: disparity in 1/8 pixel (580 px, 75 mm baseline), depth steps of 2.9e-3 z^2 (1.4 mm at 0.7 m)").sim();
+  SL_ROW("sim.correlation_window_px", sim.correlation_window_px, Int, "block matching: the depth is the mean disparity of this window, smearing edges (0 = off; Kinect v1 about 9)").unit("px").limits(3, 31).zeroOff().sim();
+  SL_ROW("sim.specular_cone_deg", sim.specular_cone_deg, Real, "bright metal seen within this angle of its normal (the mirror direction) returns little (0 = off)").unit("deg").limits(0, 45).sim();
+  SL_ROW("sim.specular_dropout", sim.specular_dropout, Real, "fraction of those returns lost").limits(0, 1).sim();
+  SL_ROW("sim.grazing_holes_deg", sim.grazing_holes_deg, Real, "D435: holes from this incidence angle, growing to none returned at 81 deg (0 = off)").unit("deg").limits(30, 81).zeroOff().sim();
   std::vector<ParamInfo> out;
   out.reserve(rows.size());
   for (auto& r : rows) out.push_back(std::move(r.info));

@@ -25,6 +25,7 @@ enum class AdjacencyMethod { Points, Kf, Both, All };
 enum class ColorSpace { Hsv, Rgb };
 enum class SensorKind { Kinect, D435, Ideal, LineScanner };
 enum class MarkerColour { Red, Green, Blue, Gold };
+enum class WeldKind { None, Bead, Tacks, Fillet };
 
 // Name tables, in the order of the enumerators.
 template <class E> struct EnumNames;
@@ -39,6 +40,9 @@ template <> struct EnumNames<SensorKind> {
 };
 template <> struct EnumNames<MarkerColour> {
   static constexpr std::array<const char*, 4> names{"red", "green", "blue", "gold"};
+};
+template <> struct EnumNames<WeldKind> {
+  static constexpr std::array<const char*, 4> names{"none", "bead", "tacks", "fillet"};
 };
 
 template <class E> const char* enumName(E e) { return EnumNames<E>::names[static_cast<std::size_t>(e)]; }
@@ -189,6 +193,25 @@ struct SimParams {
   double outlier_rate = 0.0005;   // fraction of pixels with a random depth
   MarkerColour marker = MarkerColour::Red;  // marker colour of the marked scenes
   std::uint64_t seed = 1;
+  // Real parts (docs/simulator.md): the scene's plates, its weld metal and fit-up.
+  double plate_thickness = 0.0;   // m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 20 mm)
+  WeldKind weld = WeldKind::None; // weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe)
+  double weld_size = 0.008;       // m; how far the weld metal reaches along each face from the root (the leg)
+  double tack_length = 0.02;      // m; one tack weld, end to end
+  double tack_pitch = 0.1;        // m; between tack centres
+  double root_radius = 0.0;       // m; tjoint: a rolled section's concave radius at the roots (0 = sharp)
+  double root_gap = 0.0;          // m; buttjoint: the gap between the plates; tjoint: the web stands this far above the base
+  double high_low = 0.0;          // m; buttjoint: the second plate's top this much higher
+  double bevel_deg = 45.0;        // deg; bevel: the bevel's angle from the vertical
+  double turn_deg = 0.0;          // deg; tubepipe: the square tube's turn about the vertical
+  int views = 1;                  // captures of the part from this many sensor poses (world frame)
+  double view_step_deg = 0.0;     // deg of azimuth between the poses; 0 = evenly around (360 / views)
+  // Real sensors' artefacts (all off by default: the scenes of the accuracy table stay as they were).
+  bool disparity_steps = false;   // Kinect v1: disparity in 1/8 pixel (580 px, 75 mm baseline): depth steps of 2.9e-3 z^2
+  int correlation_window_px = 0;  // px; block matching: depth is the mean disparity of this window (0 = off; Kinect 9)
+  double specular_cone_deg = 0.0; // deg; bright metal seen within this of its normal returns little (0 = off)
+  double specular_dropout = 0.9;  // fraction of those returns lost
+  double grazing_holes_deg = 0.0; // deg; D435: holes from this incidence up to the 81 deg cut-off (0 = off)
 };
 
 struct Config {

@@ -1,8 +1,14 @@
 add_library(seamline_sim
   convex_solid.cpp
+  multi_view.cpp
+  part_scenes.cpp
+  round_shapes.cpp
+  scene_cast.cpp
   scenes.cpp
+  sensor_artefacts.cpp
   sensor_model.cpp
   simulator.cpp
+  weld_features.cpp
 )
 target_link_libraries(seamline_sim
   PUBLIC seamline_core

@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 
 #include "core/errors.h"
+#include "sim/scene_build.h"
+#include "sim/weld_features.h"
 
 namespace seamline::sim {
 
@@ -12,43 +14,27 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-TrueEdge edge(const V& p0, const V& p1, const V& n0, const V& u0, const V& n1, const V& u1, bool seam) {
-  TrueEdge e;
-  e.p0 = p0;
-  e.p1 = p1;
-  e.n0 = n0.normalized();
-  e.u0 = u0.normalized();
-  e.n1 = n1.normalized();
-  e.u1 = u1.normalized();
-  e.concave = true;
-  e.seam = seam;
-  return e;
-}
 
-// Where an axis-aligned block stands on the table (z = 0): the concave edges of
-// its four sides with the table top.
-void addContactEdges(Scene& s, const V& lo, const V& hi) {
-  const V up(0, 0, 1);
-  s.edges.push_back(edge({lo.x(), hi.y(), 0}, {hi.x(), hi.y(), 0}, up, {0, 1, 0}, {0, 1, 0}, up, false));
-  s.edges.push_back(edge({lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, up, {0, -1, 0}, {0, -1, 0}, up, false));
-  s.edges.push_back(edge({hi.x(), lo.y(), 0}, {hi.x(), hi.y(), 0}, up, {1, 0, 0}, {1, 0, 0}, up, false));
-  s.edges.push_back(edge({lo.x(), lo.y(), 0}, {lo.x(), hi.y(), 0}, up, {-1, 0, 0}, {-1, 0, 0}, up, false));
-}
-
-const Rgb kSteel{70, 72, 78};
-const Rgb kTable{150, 140, 120};
-
-Scene tJoint(bool table) {
+// The web is `web_t` thick (the base plate stays 10 mm) and stands `gap` above
+// the base (a root opening; beyond 5 mm, which the codes accept, it is no joint
+// and has no seam in the truth).
+Scene tJoint(bool table, double web_t, double gap) {
   Scene s;
   s.name = "tjoint";
-  const double t = 0.010;  // plate thickness
+  const double t = 0.010;  // base plate thickness
   const V baseLo(-0.15, -0.10, 0), baseHi(0.15, 0.10, t);
   s.solids.push_back(makeAlignedBox("base plate", baseLo, baseHi));
-  s.solids.push_back(makeAlignedBox("web plate", {-0.12, -t / 2, t}, {0.12, t / 2, t + 0.10}));
+  s.solids.push_back(makeAlignedBox("web plate", {-0.12, -web_t / 2, t + gap}, {0.12, web_t / 2, t + gap + 0.10}));
   for (auto& so : s.solids) so.albedo = kSteel;
   const V up(0, 0, 1);
-  s.edges.push_back(edge({-0.12, t / 2, t}, {0.12, t / 2, t}, up, {0, 1, 0}, {0, 1, 0}, up, true));
-  s.edges.push_back(edge({-0.12, -t / 2, t}, {0.12, -t / 2, t}, up, {0, -1, 0}, {0, -1, 0}, up, true));
+  if (gap <= 0.005)
+    for (double side : {1.0, -1.0}) {
+      TrueEdge e = makeEdge({-0.12, side * web_t / 2, t}, {0.12, side * web_t / 2, t}, up, {0, side, 0},
+                            {0, side, 0}, up, true);
+      e.gap = gap;
+      e.o1 = V(0, 0, gap);
+      s.edges.push_back(e);
+    }
   if (table) addContactEdges(s, baseLo, baseHi);
   s.target = V(0, 0, 0.03);
   s.base_azimuth_deg = 90;
@@ -66,9 +52,11 @@ Scene insideCorner(bool table) {
   for (auto& so : s.solids) so.albedo = kSteel;
   const V up(0, 0, 1);
   const double xw = -0.15 + t, yw = 0.15 - t;
-  s.edges.push_back(edge({xw, yw, t}, {0.15, yw, t}, up, {0, -1, 0}, {0, -1, 0}, up, true));
-  s.edges.push_back(edge({xw, -0.15, t}, {xw, yw, t}, up, {1, 0, 0}, {1, 0, 0}, up, true));
-  s.edges.push_back(edge({xw, yw, t}, {xw, yw, t + h}, {0, -1, 0}, {1, 0, 0}, {1, 0, 0}, {0, -1, 0}, true));
+  const JointKind corner = JointKind::InsideCorner;
+  s.edges.push_back(makeEdge({xw, yw, t}, {0.15, yw, t}, up, {0, -1, 0}, {0, -1, 0}, up, true, corner));
+  s.edges.push_back(makeEdge({xw, -0.15, t}, {xw, yw, t}, up, {1, 0, 0}, {1, 0, 0}, up, true, corner));
+  s.edges.push_back(
+      makeEdge({xw, yw, t}, {xw, yw, t + h}, {0, -1, 0}, {1, 0, 0}, {1, 0, 0}, {0, -1, 0}, true, corner));
   s.corners.push_back({xw, yw, t});
   if (table) addContactEdges(s, floorLo, floorHi);
   s.target = V(0, 0, 0.06);
@@ -100,8 +88,8 @@ Scene vGroove(bool table, const Rgb& marker) {
   left.albedo = right.albedo = kSteel;
   s.solids.push_back(left);
   s.solids.push_back(right);
-  s.edges.push_back(edge({0, -half, 0}, {0, half, 0}, {1, 0, tanb}, {-tanb, 0, 1}, {-1, 0, tanb},
-                         {tanb, 0, 1}, true));
+  s.edges.push_back(makeEdge({0, -half, 0}, {0, half, 0}, {1, 0, tanb}, {-tanb, 0, 1}, {-1, 0, tanb},
+                             {tanb, 0, 1}, true, JointKind::Groove));
   // The seam drawn into the groove: the pen inks both bevels near the root.
   Marker m;
   m.albedo = marker;
@@ -110,11 +98,11 @@ Scene vGroove(bool table, const Rgb& marker) {
   s.markers.push_back(m);
   if (table) {
     const V up(0, 0, 1);
-    s.edges.push_back(edge({-w, -half, 0}, {-w, half, 0}, up, {-1, 0, 0}, {-1, 0, 0}, up, false));
-    s.edges.push_back(edge({w, -half, 0}, {w, half, 0}, up, {1, 0, 0}, {1, 0, 0}, up, false));
+    s.edges.push_back(makeEdge({-w, -half, 0}, {-w, half, 0}, up, {-1, 0, 0}, {-1, 0, 0}, up, false));
+    s.edges.push_back(makeEdge({w, -half, 0}, {w, half, 0}, up, {1, 0, 0}, {1, 0, 0}, up, false));
     for (double sy : {-1.0, 1.0}) {
-      s.edges.push_back(edge({-w, sy * half, 0}, {0, sy * half, 0}, up, {0, sy, 0}, {0, sy, 0}, up, false));
-      s.edges.push_back(edge({0, sy * half, 0}, {w, sy * half, 0}, up, {0, sy, 0}, {0, sy, 0}, up, false));
+      s.edges.push_back(makeEdge({-w, sy * half, 0}, {0, sy * half, 0}, up, {0, sy, 0}, {0, sy, 0}, up, false));
+      s.edges.push_back(makeEdge({0, sy * half, 0}, {w, sy * half, 0}, up, {0, sy, 0}, {0, sy, 0}, up, false));
     }
   }
   s.target = V(0, 0, 0.0);
@@ -122,7 +110,6 @@ Scene vGroove(bool table, const Rgb& marker) {
   return s;
 }
 
-const Rgb kDarkSteel{48, 50, 55};
 
 // A 200 mm straight butt joint of two 8 mm plates, tilted 3 deg about the seam's
 // normal direction, the marker drawn along the joint.
@@ -290,10 +277,10 @@ Scene squareTube(bool table) {
     }
   const V up(0, 0, 1);
   const double a = half - r;
-  s.edges.push_back(edge({half, -a, t}, {half, a, t}, up, {1, 0, 0}, {1, 0, 0}, up, true));
-  s.edges.push_back(edge({-half, -a, t}, {-half, a, t}, up, {-1, 0, 0}, {-1, 0, 0}, up, true));
-  s.edges.push_back(edge({-a, half, t}, {a, half, t}, up, {0, 1, 0}, {0, 1, 0}, up, true));
-  s.edges.push_back(edge({-a, -half, t}, {a, -half, t}, up, {0, -1, 0}, {0, -1, 0}, up, true));
+  s.edges.push_back(makeEdge({half, -a, t}, {half, a, t}, up, {1, 0, 0}, {1, 0, 0}, up, true));
+  s.edges.push_back(makeEdge({-half, -a, t}, {-half, a, t}, up, {-1, 0, 0}, {-1, 0, 0}, up, true));
+  s.edges.push_back(makeEdge({-a, half, t}, {a, half, t}, up, {0, 1, 0}, {0, 1, 0}, up, true));
+  s.edges.push_back(makeEdge({-a, -half, t}, {a, -half, t}, up, {0, -1, 0}, {0, -1, 0}, up, true));
   if (table) addContactEdges(s, plateLo, plateHi);
   s.target = V(0, 0, 0.05);
   s.base_azimuth_deg = -45;
@@ -313,32 +300,53 @@ Rgb markerAlbedo(MarkerColour colour) {
 }
 
 std::vector<std::string> sceneNames() {
-  return {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube", "loop", "pipe", "squaretube"};
+  return {"tjoint", "corner",    "box",       "vgroove", "butt",  "usweep",  "tube",
+          "loop",   "pipe",      "squaretube", "buttjoint", "lapjoint", "bevel", "tubepipe"};
 }
 
-Scene makeScene(const std::string& name, bool with_table, MarkerColour marker, double tilt_deg) {
-  Scene s;
-  if (name == "tjoint") s = tJoint(with_table);
-  else if (name == "corner") s = insideCorner(with_table);
-  else if (name == "box") s = boxPart(with_table);
-  else if (name == "vgroove") s = vGroove(with_table, markerAlbedo(marker));
-  else if (name == "butt") s = buttJoint(with_table, markerAlbedo(marker));
-  else if (name == "usweep") s = uSweep(with_table, markerAlbedo(marker));
-  else if (name == "tube") s = tube(with_table, markerAlbedo(marker));
-  else if (name == "loop") s = loopSeam(with_table, markerAlbedo(marker));
-  else if (name == "pipe") s = pipeOnPlate(with_table, tilt_deg);
-  else if (name == "squaretube") s = squareTube(with_table);
-  else {
-    std::string list;
-    for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;
-    throw Error("unknown scene '" + name + "'; scenes: " + list);
-  }
-  if (with_table) {
+namespace {
+
+Scene buildPart(const std::string& name, const SimParams& p) {
+  const Rgb marker = markerAlbedo(p.marker);
+  if (name == "tjoint") return tJoint(p.table, p.plate_thickness > 0 ? p.plate_thickness : 0.010, p.root_gap);
+  if (name == "corner") return insideCorner(p.table);
+  if (name == "box") return boxPart(p.table);
+  if (name == "vgroove") return vGroove(p.table, marker);
+  if (name == "butt") return buttJoint(p.table, marker);
+  if (name == "usweep") return uSweep(p.table, marker);
+  if (name == "tube") return tube(p.table, marker);
+  if (name == "loop") return loopSeam(p.table, marker);
+  if (name == "pipe") return pipeOnPlate(p.table, p.tilt_deg);
+  if (name == "squaretube") return squareTube(p.table);
+  if (name == "buttjoint") return buttJointScene(p);
+  if (name == "lapjoint") return lapJointScene(p);
+  if (name == "bevel") return bevelScene(p);
+  if (name == "tubepipe") return tubePipeScene(p);
+  std::string list;
+  for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;
+  throw Error("unknown scene '" + name + "'; scenes: " + list);
+}
+
+}  // namespace
+
+Scene makeScene(const std::string& name, const SimParams& params) {
+  Scene s = buildPart(name, params);
+  addRootFeatures(s, params);
+  if (params.table) {
     ConvexSolid table = makeAlignedBox("table", {-1.5, -1.5, -0.05}, {1.5, 1.5, 0.0});
     table.albedo = kTable;
+    s.table_solid = static_cast<int>(s.solids.size());
     s.solids.push_back(table);
   }
   return s;
+}
+
+Scene makeScene(const std::string& name, bool with_table, MarkerColour marker, double tilt_deg) {
+  SimParams p;
+  p.table = with_table;
+  p.marker = marker;
+  p.tilt_deg = tilt_deg;
+  return makeScene(name, p);
 }
 
 }  // namespace seamline::sim

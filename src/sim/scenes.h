@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/joint_kind.h"
 #include "sim/convex_solid.h"
+#include "sim/round_shapes.h"
 
 namespace seamline::sim {
 
@@ -18,6 +20,15 @@ struct TrueEdge {
   Eigen::Vector3d n0, n1, u0, u1;
   bool concave = true;
   bool seam = true;  // a weld seam of the part (false: the part resting on the table)
+  // What a welder is told about it: the joint and its fit-up (m); `tacks` counts tack welds.
+  JointKind joint = JointKind::Fillet;
+  double gap = 0, high_low = 0, weld_metal = 0;
+  int tacks = 0;
+  // What the camera must see of each face to see the seam: a point this far from
+  // the edge along u0 (u1), moved by o0 (o1) (a butt joint's plates lie at two
+  // heights; weld metal covers the first millimetres).
+  double sample_distance = 0.004;
+  Eigen::Vector3d o0 = Eigen::Vector3d::Zero(), o1 = Eigen::Vector3d::Zero();
 };
 
 // A curved seam: where a pipe meets a plate (a circle, an ellipse when the pipe
@@ -46,6 +57,9 @@ struct Scene {
   std::string name;
   std::vector<ConvexSolid> solids;
   std::vector<Cylinder> cylinders;
+  std::vector<Capsule> capsules;     // weld beads and tacks
+  std::vector<CarvedSolid> carved;   // concave root radii and fillet welds
+  int table_solid = -1;              // index of the table among `solids` (not bright metal), -1 without one
   std::vector<Marker> markers;
   std::vector<TrueEdge> edges;
   std::vector<TrueCurve> curves;
@@ -60,6 +74,10 @@ std::vector<std::string> sceneNames();
 // (butt, usweep, tube, loop, vgroove); `tilt_deg` tilts the pipe of `pipe`.
 Scene makeScene(const std::string& name, bool with_table, MarkerColour marker = MarkerColour::Red,
                 double tilt_deg = 0.0);
+// The scene of `name` with everything of `params` that shapes it: the marker,
+// the pipe's tilt, the plates' thickness, weld metal, root radius, gap,
+// high-low, bevel and the tube's turn (docs/simulator.md).
+Scene makeScene(const std::string& name, const SimParams& params);
 // The marker colours of the thesis on dark steel.
 Rgb markerAlbedo(MarkerColour colour);
 

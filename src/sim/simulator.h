@@ -30,6 +30,9 @@ struct TruthEdge {
   bool concave = true;
   bool seam = true;
   double visible_fraction = 0;
+  JointKind joint = JointKind::Fillet;
+  double gap = 0, high_low = 0, weld_metal = 0;  // m
+  int tacks = 0;
 };
 
 // A curved seam in the sensor frame: every millimetre, and whether the camera
@@ -53,6 +56,7 @@ struct TruthCorner {
 
 struct Truth {
   std::string scene;
+  std::string frame = "sensor";  // "world" for captures from several poses
   std::vector<TruthEdge> edges;
   std::vector<TruthCurve> curves;
   std::vector<TruthCorner> corners;
@@ -68,8 +72,16 @@ struct SimOutput {
 Camera makeCamera(const SimParams& params, const Scene& scene);
 SimOutput simulate(const std::string& scene_name, const SimParams& params);
 
+// The pieces of simulate(), for captures from several poses (multi_view.h):
+// the organized cloud of one camera in its frame, the truth of what any of the
+// cameras sees in the world frame, and that truth in one camera's frame.
+PointCloud renderCloud(const Scene& scene, const Camera& camera, const SimParams& params);
+Truth truthFor(const Scene& scene, const std::vector<Camera>& cameras);
+Truth truthInCamera(Truth truth, const Camera& camera);
+
 // The truth file: "# seamline truth v1", then rows
-// "edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction", "corner x y z visible"
+// "edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction [joint gap high_low
+// weld_metal tacks]" (the bracketed columns optional when read), "corner x y z visible"
 // "path K x y z" (point of marker centreline K, every 0.5 mm), and for curved
 // seams "cylinder K cx cy cz ax ay az radius" then "curve K x y z visible"
 // (every millimetre).

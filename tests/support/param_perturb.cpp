@@ -21,6 +21,7 @@ ParamValue perturbedValue(const ParamInfo& p, const ParamValue& v) {
     case ParamKind::Bool: return !std::get<bool>(v);
     case ParamKind::Int: {
       const long long i = std::get<long long>(v);
+      if (i == 0 && p.zero_means_off) return static_cast<long long>(std::max(p.min, 1.0));  // off to the smallest on
       return i + 1 <= p.max ? i + 1 : i - 1;
     }
     case ParamKind::Real: return movedReal(p, std::get<double>(v));
