@@ -139,7 +139,8 @@ void writePcd(const PointCloud& cloud, std::ostream& out) {
                  : "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n")
       << "WIDTH " << width << "\nHEIGHT " << height << "\n"
       << "VIEWPOINT " << cloud.sensor_origin.x() << ' ' << cloud.sensor_origin.y() << ' '
-      << cloud.sensor_origin.z() << " 1 0 0 0\n"
+      << cloud.sensor_origin.z() << ' ' << cloud.sensor_orientation.w() << ' ' << cloud.sensor_orientation.x() << ' '
+      << cloud.sensor_orientation.y() << ' ' << cloud.sensor_orientation.z() << "\n"
       << "POINTS " << cloud.size() << "\nDATA binary\n";
   const std::size_t stride = colour ? 16 : 12;
   std::vector<char> buffer(stride * std::min<std::size_t>(cloud.size(), 65536));

@@ -254,6 +254,11 @@ PointCloud readPcd(const std::string& path) {
       cloud.sensor_origin[k] = *v;
     }
   }
+  if (viewpoint.size() >= 7) {
+    // w x y z; kept only when it is a rotation (a zero or non-finite one is left as identity).
+    const Eigen::Quaterniond q(viewpoint[3], viewpoint[4], viewpoint[5], viewpoint[6]);
+    if (q.coeffs().allFinite() && q.norm() > 1e-6) cloud.sensor_orientation = q.normalized().cast<float>();
+  }
   cloud.points.resize(n);
   if (frgb) cloud.colors.resize(n);
 

@@ -22,6 +22,9 @@ struct PointCloud {
   std::uint32_t width = 0;
   std::uint32_t height = 1;
   Eigen::Vector3f sensor_origin = Eigen::Vector3f::Zero();
+  // The sensor's orientation in the cloud's frame (the PCD VIEWPOINT's
+  // quaternion); only written and read back: free-space sides need the origin.
+  Eigen::Quaternionf sensor_orientation = Eigen::Quaternionf::Identity();
   // Several clouds concatenated (step 1 of the edge method) keep each one's
   // sensor: view k saw the points from views[k].begin up to the next view's
   // begin. Empty: every point was seen from sensor_origin.
