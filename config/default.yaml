@@ -39,6 +39,7 @@ adjacency:                    # step 7: which planes touch
   kf: 0.6                     # the paper's factor (0.55 - 0.7), for kf, both and all
   near_distance: 0.0          # m; points this close to a line count as touching it; 0 = three voxels
   min_points: 0               # voxels of each plane near the line; 0 = as many as cover 200 mm^2 (8 of 5 mm), at least 3
+  max_fill: 0.03              # m; beyond near_distance, planes touch only through surface in their corner (weld metal, a root radius: fillet legs and radii up to about 25 mm), up to this far from their line; free space joins nothing; also the biggest weld metal taken out of the planes
 
 lines:                        # steps 6 and 9, and duplicate suppression
   min_plane_angle_deg: 20.0   # deg; planes closer to parallel than this give no line

@@ -192,6 +192,8 @@ std::vector<ParamInfo> makeParams() {
   // when planes are oriented (planes stage), hence that stage.
   SL_ROW("adjacency.near_distance", edges.adjacency.near_distance, Real, "points this close to a line count as touching it; 0 = three voxels").unit("m").above(0, 10).zeroOff().edges(E::Planes);
   SL_ROW("adjacency.min_points", edges.adjacency.min_points, Int, "voxels of each plane near the line; 0 = as many as cover 200 mm^2 (8 of 5 mm), at least 3").limits(1, 1000000).zeroOff().edges(E::Lines);
+  // Also the weld metal taken out of the planes and cylinders (points stage), hence that stage.
+  SL_ROW("adjacency.max_fill", edges.adjacency.max_fill, Real, "beyond near_distance, planes touch only through surface in their corner (weld metal, a root radius: fillet legs and radii up to about 25 mm), up to this far from their line; free space joins nothing; also the biggest weld metal taken out of the planes").unit("m").limits(0, 0.2).edges(E::Points);
 
   SL_ROW("lines.min_plane_angle_deg", edges.lines.min_plane_angle_deg, Real, "planes closer to parallel than this give no line").unit("deg").limits(0, 90).edges(E::Lines);
   SL_ROW("lines.min_length", edges.lines.min_length, Real, "").unit("m").above(0, 100).edges(E::Lines);

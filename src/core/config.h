@@ -103,6 +103,7 @@ struct AdjacencyParams {
   double kf = 0.6;                // the paper's factor, 0.55-0.7
   double near_distance = 0.0;     // m; points this close to the line count as touching it; 0 = 3 voxels
   int min_points = 0;             // voxels of each plane near the line; 0 = those of 200 mm^2 (8 of 5 mm), at least 3
+  double max_fill = 0.03;         // m; farther than near_distance, planes touch only through fill (weld metal, a radius) up to this from their line
 };
 
 // Steps 6, 9 and the duplicate suppression.

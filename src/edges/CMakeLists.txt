@@ -11,6 +11,7 @@ add_library(seamline_edges
   plane_merge.cpp
   plane_model.cpp
   point_assignment.cpp
+  root_fill.cpp
   voxel_grid.cpp
 )
 target_link_libraries(seamline_edges

@@ -15,6 +15,7 @@
 #include "edges/plane_extraction.h"
 #include "edges/plane_merge.h"
 #include "edges/point_assignment.h"
+#include "edges/root_fill.h"
 
 namespace seamline::edges {
 
@@ -81,6 +82,54 @@ void numberLines(std::vector<EdgeLine>& lines) {
   for (std::size_t i = 0; i < lines.size(); ++i) lines[i].id = static_cast<int>(i);
 }
 
+// Several captures, each with its own sensor (not all at the origin: a world
+// frame's files carry the origin): the first cloud index of each, for a voxel
+// grid split by capture. Empty otherwise.
+std::vector<std::uint32_t> captureBegins(const PointCloud& cloud, const ViewpointParams& params) {
+  if (!params.from_file || cloud.views.size() < 2) return {};
+  bool located = false;
+  for (const auto& v : cloud.views) located = located || !v.origin.isZero();
+  if (!located) return {};
+  std::vector<std::uint32_t> begins;
+  for (const auto& v : cloud.views) begins.push_back(v.begin);
+  return begins;
+}
+
+ViewSensors sensorsOf(const std::vector<PointCloud::View>& views) {
+  ViewSensors s;
+  for (const auto& v : views) s.push_back(v.origin.cast<double>());
+  return s;
+}
+
+// The weld metal's floor is the sensor's own rounding of a sharp corner: two
+// scan lines, two and a half times the planes' noise, at least 3 mm; its steps
+// along a seam hold two scan lines, at least 5 mm.
+LineContext lineContext(const EdgeConfig& rc, const CloudScale& scale, const std::vector<Plane>& planes,
+                        const std::vector<std::uint32_t>* kept, const ViewSensors* sensors) {
+  std::vector<std::pair<double, std::size_t>> rms;
+  std::size_t total = 0;
+  for (const auto& p : planes) {
+    rms.emplace_back(p.rms, p.inliers.size());
+    total += p.inliers.size();
+  }
+  std::sort(rms.begin(), rms.end());
+  double median = 0;
+  std::size_t seen = 0;
+  for (const auto& [r, n] : rms)
+    if (2 * (seen += n) >= total) {
+      median = r;
+      break;
+    }
+  LineContext c;
+  c.kept = kept;
+  c.sensors = sensors;
+  c.threshold = rc.planes.distance_threshold;
+  c.max_fill = rc.adjacency.max_fill;
+  c.floor = std::max({0.003, 2 * scale.line_spacing, 2.5 * median});
+  c.bin = std::max(0.005, 2 * scale.line_spacing);
+  return c;
+}
+
 // Overall progress per stage (measured shares of a 307 k-point run, rounded).
 constexpr double kPassThroughEnd = 0.02, kGridEnd = 0.15, kPlanesEnd = 0.70, kMergeEnd = 0.75,
                  kPointsEnd = 0.90, kLinesEnd = 0.98;
@@ -134,13 +183,16 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
       // The grid keys its cells relative to the first kept point, 21 bits per axis.
       checkCellRange(cloud, kept.get(), cloud.points[kept->front()].cast<double>(), rc.planes.voxel_size,
                      "planes.voxel_size");
-      grid = std::make_shared<const VoxelGrid>(cloud, *kept, rc.planes.voxel_size, progress);
+      const std::vector<std::uint32_t> begins = captureBegins(cloud, config.viewpoint);
+      grid = std::make_shared<const VoxelGrid>(cloud, *kept, rc.planes.voxel_size, progress,
+                                               begins.empty() ? nullptr : &begins);
       lap("voxel_grid");
     }
     Progress::Span span(progress, kGridEnd, kPlanesEnd, "planes");
-    raw = extractPlanes(*grid, rc.planes, rc.outliers, progress);
-    const double onPlane = 2 * rc.adjacency.near_distance;
     const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+    const ViewSensors sensors = sensorsOf(views);
+    raw = extractPlanes(*grid, rc.planes, rc.outliers, progress, &sensors);
+    const double onPlane = 2 * rc.adjacency.near_distance;
     sidesData = sidesFromData(views, config.viewpoint, scale, *grid, raw, onPlane);
     if (sidesData) {
       orientPlanesFromData(*grid, raw, rc.adjacency.near_distance, rc.planes.distance_threshold);
@@ -195,7 +247,14 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
     const bool oneSensor = views.size() == 1 && !sidesData;
     cylinders = findCylinders(cloud, *kept, *grid, planes, rc.cylinders, thr, oneSensor ? &sensor : nullptr, progress);
     lap("cylinders");
-    assignPoints(cloud, *kept, *grid, planes, thr, 1, progress);
+    // Weld metal and root radii in the corners of two planes: neither planes
+    // nor pipes, and their points join no plane.
+    const FillParams fill{rc.adjacency.max_fill, thr, rc.lines.min_plane_angle_deg, rc.adjacency.min_points};
+    std::vector<std::uint32_t> fillVoxels = removeRootFillCylinders(*grid, planes, cylinders, fill);
+    const std::vector<std::uint32_t> fillPlanes = removeRootFillPlanes(*grid, planes, fill);
+    fillVoxels.insert(fillVoxels.end(), fillPlanes.begin(), fillPlanes.end());
+    lap("root_fill");
+    assignPoints(cloud, *kept, *grid, planes, thr, 1, progress, &fillVoxels);
     numberPlanes(planes);
     planesIn = &planes;
     lap("inliers");
@@ -207,6 +266,7 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
     lap("curves");
   } else {
     reuse("cylinders");
+    reuse("root_fill");
     reuse("inliers");
     reuse("curves");
   }
@@ -216,7 +276,10 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   int nextUid = r.next_line_uid;
   if (from <= EdgeStage::Lines) {
     Progress::Span span(progress, kPointsEnd, kLinesEnd, "lines");
-    candidates = findLines(cloud, *grid, *planesIn, rc.adjacency, rc.lines, progress);
+    const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+    const ViewSensors sensors = sensorsOf(views);
+    const LineContext context = lineContext(rc, scale, *planesIn, kept.get(), &sensors);
+    candidates = findLines(cloud, *grid, *planesIn, rc.adjacency, rc.lines, progress, &context);
     candidates = suppressDuplicateLines(std::move(candidates), rc.lines, planesIn);
     numberLines(candidates);
     if (r.complete) {

@@ -9,12 +9,16 @@
 #include <utility>
 #include <vector>
 
+#include "core/joint_kind.h"
 #include "core/oriented_path.h"
 #include "edges/cloud_scale.h"
 #include "edges/plane_model.h"
 #include "edges/voxel_grid.h"
 
 namespace seamline::edges {
+
+// The sensor of each capture, by the capture's index (VoxelGrid::view).
+using ViewSensors = std::vector<Eigen::Vector3d>;
 
 struct Plane {
   int id = 0;
@@ -30,14 +34,28 @@ struct Plane {
   double rms = 0;                         // m, inlier distance to the plane
 };
 
+// The fit-up of a seam, m: the root opening (a butt joint's gap), the high-low
+// (misalignment of a butt joint's plates), the weld metal already in the root
+// (the leg of a bead, tack or fillet weld) and the number of tack welds seen.
+struct FitUp {
+  double gap = 0, high_low = 0, weld_metal = 0;
+  int tacks = 0;
+};
+
 struct EdgeLine {
   int id = 0;                             // position in the result: concave first, then by length
   int uid = -1;                           // identity that survives re-detection (line_identity.h)
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p1 = Eigen::Vector3d::Zero();
   std::array<int, 2> planes{0, 0};        // plane ids
   double angle_deg = 0;                   // between the two oriented normals
-  bool concave = false;                   // an inside corner: a weld candidate
+  bool concave = false;                   // an inside corner: a weld candidate (butt and lap seams too)
   int support = 0;                        // points of the weaker plane near the line
+  // What a welder is told (joint_classify.h): the kind of joint, its fit-up and
+  // how sure the engine is of the seam (0-1).
+  JointKind joint = JointKind::Fillet;
+  FitUp fitup;
+  double confidence = 0;
+  double coverage = 1;                    // share of the seam where both planes (or weld metal between them) are seen
   double length() const { return (p1 - p0).norm(); }
 };
 

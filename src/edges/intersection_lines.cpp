@@ -1,5 +1,7 @@
 #include "edges/intersection_lines.h"
 
+#include "edges/root_fill.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,21 +31,6 @@ void nearPoints(const PointCloud& cloud, const Plane& p, const Line3& line, doub
     if (s < lo || s > hi) continue;
     if ((r - s * line.dir).squaredNorm() < near * near) t.push_back(s);
   }
-}
-
-// Mean of the voxel centroids of `p` near the line within [t0, t1].
-Eigen::Vector3d nearMean(const VoxelGrid& grid, const Plane& p, const Line3& line, double near, double t0,
-                         double t1, int& count) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  count = 0;
-  for (std::uint32_t v : p.voxels) {
-    const Eigen::Vector3d r = grid.centroid(v) - line.point;
-    const double s = r.dot(line.dir);
-    if (s < t0 || s > t1 || (r - s * line.dir).squaredNorm() >= near * near) continue;
-    sum += grid.centroid(v);
-    ++count;
-  }
-  return count ? Eigen::Vector3d(sum / count) : line.point;
 }
 
 // Step 9 with the plane limits only: the part of the line inside both boxes.
@@ -139,85 +126,188 @@ bool kfAdjacent(const Plane& a, const Plane& b, double kf) {
   return true;
 }
 
+namespace {
+
+// The line stage of one run: what every pair of planes reads.
+class PairLines {
+ public:
+  PairLines(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes,
+            const AdjacencyParams& adj, const LineParams& lp, const LineContext* ctx)
+      : cloud_(cloud), grid_(grid), planes_(planes), adj_(adj), lp_(lp), ctx_(ctx) {
+    if (ctx && ctx->max_fill > adj.near_distance && ctx->kept) {
+      label_ = voxelLabels(grid, planes);
+      minCount_ = fillMinCount(grid, planes);
+      reach_ = ctx->max_fill;
+    }
+  }
+  void add(std::size_t i, std::size_t j, std::vector<EdgeLine>& lines);
+
+ private:
+  // The seam candidates of the pair along `line`: where both planes have voxels
+  // near it (or joined to it through fill), refined by the full-resolution points.
+  std::vector<Interval> pointSegments(const Plane& a, const Plane& b, int ia, int ib, const Line3& line,
+                                      bool& bridged);
+  Interval refine(const Plane& a, const Plane& b, const Line3& line, const Interval& coarse, double radius);
+  // Concave when each plane's voxels near the line lie in front of the other plane
+  // (with captures, only those whose sensor sees the other plane's free side).
+  Eigen::Vector3d nearMeanSeen(const Plane& p, const Plane& other, const Line3& line, double radius, double t0,
+                               double t1, int& count) const;
+
+  const PointCloud& cloud_;
+  const VoxelGrid& grid_;
+  const std::vector<Plane>& planes_;
+  const AdjacencyParams& adj_;
+  const LineParams& lp_;
+  const LineContext* ctx_;
+  std::vector<std::int16_t> label_;
+  std::vector<std::uint8_t> mark_;
+  double minCount_ = 1, reach_ = 0, bridgeRadius_ = 0;
+  std::vector<double> ta_, tb_, ja_, jb_;
+};
+
+Interval PairLines::refine(const Plane& a, const Plane& b, const Line3& line, const Interval& coarse, double radius) {
+  // Endpoints from the full-resolution points near the coarse segment.
+  const double lo = coarse.t0 - 3 * lp_.max_gap, hi = coarse.t1 + 3 * lp_.max_gap;
+  nearPoints(cloud_, a, line, radius, lo, hi, ta_);
+  nearPoints(cloud_, b, line, radius, lo, hi, tb_);
+  Interval bestFine = coarse;
+  double bestCover = 0;
+  const double bin = 0.002;
+  for (const Interval& f : overlapRuns(denseRunsOf(ta_, lp_.max_gap, bin), denseRunsOf(tb_, lp_.max_gap, bin),
+                                       lp_.min_length)) {
+    const double cover = std::min(f.t1, coarse.t1) - std::max(f.t0, coarse.t0);
+    if (cover > bestCover) {
+      bestCover = cover;
+      bestFine = Interval{f.t0, f.t1, coarse.count};
+    }
+  }
+  return bestFine;
+}
+
+std::vector<Interval> PairLines::pointSegments(const Plane& a, const Plane& b, int ia, int ib, const Line3& line,
+                                               bool& bridged) {
+  std::vector<Interval> segments;
+  const double near = adj_.near_distance;
+  nearVoxels(grid_, a, line, near, ta_);
+  nearVoxels(grid_, b, line, near, tb_);
+  bridged = false;
+  double radius = near;
+  if (reach_ > 0) {
+    // Beyond near_distance only through fill: weld metal, a radius, smeared pixels.
+    joinThroughFill(grid_, label_, ia, ib, planes_, line, reach_, ctx_->threshold, minCount_, mark_, ja_, jb_);
+    // Where each face's joined voxels begin: the points out to there (and two
+    // voxels more) trim the seam.
+    auto start = [&](const Plane& p, std::vector<double>& t) {
+      std::vector<double> d;
+      for (std::uint32_t v : p.voxels) {
+        const Eigen::Vector3d r = grid_.centroid(v) - line.point;
+        const double s = r.dot(line.dir);
+        const double dd = (r - s * line.dir).norm();
+        if (dd < reach_) d.push_back(dd);
+      }
+      if (d.size() < 10 || t.empty()) return 0.0;
+      std::nth_element(d.begin(), d.begin() + d.size() / 10, d.end());
+      return d[d.size() / 10];
+    };
+    const std::size_t na = ta_.size(), nb = tb_.size();
+    if (!ja_.empty() && !jb_.empty())
+      radius = std::min(reach_, std::max({near, start(a, ja_) + 2 * grid_.voxelSize(), start(b, jb_) + 2 * grid_.voxelSize()}));
+    ta_.insert(ta_.end(), ja_.begin(), ja_.end());
+    tb_.insert(tb_.end(), jb_.begin(), jb_.end());
+    bridged = radius > near || static_cast<int>(na) < adj_.min_points || static_cast<int>(nb) < adj_.min_points;
+    if (bridged) radius = std::max(radius, near);
+  }
+  if (static_cast<int>(ta_.size()) < adj_.min_points || static_cast<int>(tb_.size()) < adj_.min_points) return segments;
+  bridgeRadius_ = radius;
+  for (const Interval& coarse : overlapRuns(runsOf(ta_, lp_.max_gap), runsOf(tb_, lp_.max_gap), lp_.min_length)) {
+    if (coarse.count < adj_.min_points) continue;
+    segments.push_back(refine(a, b, line, coarse, radius));
+  }
+  return segments;
+}
+
+Eigen::Vector3d PairLines::nearMeanSeen(const Plane& p, const Plane& other, const Line3& line, double radius,
+                                        double t0, double t1, int& count) const {
+  const bool byView = ctx_ && ctx_->sensors && grid_.splitByView();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  count = 0;
+  for (std::uint32_t v : p.voxels) {
+    const Eigen::Vector3d r = grid_.centroid(v) - line.point;
+    const double s = r.dot(line.dir);
+    if (s < t0 || s > t1 || (r - s * line.dir).squaredNorm() >= radius * radius) continue;
+    if (byView && other.model.signedDistance((*ctx_->sensors)[grid_.view(v)]) <= 0) continue;
+    sum += grid_.centroid(v);
+    ++count;
+  }
+  return count ? Eigen::Vector3d(sum / count) : line.point;
+}
+
+void PairLines::add(std::size_t i, std::size_t j, std::vector<EdgeLine>& lines) {
+  const Plane& a = planes_[i];
+  const Plane& b = planes_[j];
+  const double minAngle = lp_.min_plane_angle_deg * kDeg;
+  const double cosang = std::clamp(a.model.normal.dot(b.model.normal), -1.0, 1.0);
+  const double angle = std::acos(cosang);
+  if (angle < minAngle || angle > M_PI - minAngle) return;
+  Line3 line;
+  if (!intersectPlanes(a.model, b.model, line)) return;
+  const bool usePoints = adj_.method != AdjacencyMethod::Kf;
+  const bool useKf = adj_.method != AdjacencyMethod::Points;
+  const bool kf = useKf && kfAdjacent(a, b, adj_.kf);
+
+  std::vector<Interval> segments;
+  bool bridged = false;
+  if (usePoints && (adj_.method != AdjacencyMethod::All || kf))
+    segments = pointSegments(a, b, static_cast<int>(i), static_cast<int>(j), line, bridged);
+  if (segments.empty() && kf && adj_.method != AdjacencyMethod::All) {
+    Interval box;
+    if (clipToBoxes(line, a, b, adj_.near_distance, box) && box.length() >= lp_.min_length) segments.push_back(box);
+  }
+
+  // Pieces of one pair that overlap or nearly touch are one seam.
+  std::sort(segments.begin(), segments.end(), [](const Interval& x, const Interval& y) { return x.t0 < y.t0; });
+  std::vector<Interval> joined;
+  for (const Interval& s : segments) {
+    if (!joined.empty() && s.t0 <= joined.back().t1 + lp_.max_gap) {
+      joined.back().t1 = std::max(joined.back().t1, s.t1);
+      joined.back().count += s.count;
+    } else {
+      joined.push_back(s);
+    }
+  }
+  const double radius = bridged ? bridgeRadius_ : adj_.near_distance;
+  for (const Interval& s : joined) {
+    EdgeLine e;
+    e.p0 = line.point + s.t0 * line.dir;
+    e.p1 = line.point + s.t1 * line.dir;
+    e.planes = {a.id, b.id};
+    e.angle_deg = angle / kDeg;
+    int na = 0, nb = 0;
+    const Eigen::Vector3d ma = nearMeanSeen(a, b, line, radius, s.t0, s.t1, na);
+    const Eigen::Vector3d mb = nearMeanSeen(b, a, line, radius, s.t0, s.t1, nb);
+    e.concave = na > 0 && nb > 0 && a.model.signedDistance(mb) > 0 && b.model.signedDistance(ma) > 0;
+    e.support = std::min(na, nb);
+    if (reach_ > 0 && e.concave) {
+      const RootMeasure m = measureRoot(cloud_, *ctx_->kept, grid_, label_, a, b, line, s.t0, s.t1, reach_,
+                                        ctx_->floor, ctx_->bin, minCount_);
+      e.fitup = m.fitup;
+      e.coverage = m.coverage;
+    }
+    lines.push_back(e);
+  }
+}
+
+}  // namespace
+
 std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes,
-                                const AdjacencyParams& adj, const LineParams& lp, Progress* progress) {
+                                const AdjacencyParams& adj, const LineParams& lp, Progress* progress,
+                                const LineContext* context) {
   std::vector<EdgeLine> lines;
-  const double minAngle = lp.min_plane_angle_deg * kDeg;
-  const double near = adj.near_distance;
-  const bool usePoints = adj.method != AdjacencyMethod::Kf;
-  const bool useKf = adj.method != AdjacencyMethod::Points;
-  std::vector<double> ta, tb;
+  PairLines pairs(cloud, grid, planes, adj, lp, context);
   const std::size_t P = planes.size();
   for (std::size_t i = 0; i < P; ++i) {
     checkCancelled(progress);
-    for (std::size_t j = i + 1; j < P; ++j) {
-      const Plane& a = planes[i];
-      const Plane& b = planes[j];
-      const double cosang = std::clamp(a.model.normal.dot(b.model.normal), -1.0, 1.0);
-      const double angle = std::acos(cosang);
-      if (angle < minAngle || angle > M_PI - minAngle) continue;
-      Line3 line;
-      if (!intersectPlanes(a.model, b.model, line)) continue;
-      const bool kf = useKf && kfAdjacent(a, b, adj.kf);
-
-      std::vector<Interval> segments;
-      if (usePoints && (adj.method != AdjacencyMethod::All || kf)) {
-        nearVoxels(grid, a, line, near, ta);
-        nearVoxels(grid, b, line, near, tb);
-        if (static_cast<int>(ta.size()) >= adj.min_points && static_cast<int>(tb.size()) >= adj.min_points) {
-          for (const Interval& coarse :
-               overlapRuns(runsOf(ta, lp.max_gap), runsOf(tb, lp.max_gap), lp.min_length)) {
-            if (coarse.count < adj.min_points) continue;
-            // Endpoints from the full-resolution points near the coarse segment.
-            const double lo = coarse.t0 - 3 * lp.max_gap, hi = coarse.t1 + 3 * lp.max_gap;
-            nearPoints(cloud, a, line, near, lo, hi, ta);
-            nearPoints(cloud, b, line, near, lo, hi, tb);
-            Interval bestFine = coarse;
-            double bestCover = 0;
-            const double bin = 0.002;
-            for (const Interval& f : overlapRuns(denseRunsOf(ta, lp.max_gap, bin), denseRunsOf(tb, lp.max_gap, bin),
-                                                 lp.min_length)) {
-              const double cover = std::min(f.t1, coarse.t1) - std::max(f.t0, coarse.t0);
-              if (cover > bestCover) {
-                bestCover = cover;
-                bestFine = Interval{f.t0, f.t1, coarse.count};
-              }
-            }
-            segments.push_back(bestFine);
-          }
-        }
-      }
-      if (segments.empty() && kf && adj.method != AdjacencyMethod::All) {
-        Interval box;
-        if (clipToBoxes(line, a, b, near, box) && box.length() >= lp.min_length) segments.push_back(box);
-      }
-
-      // Pieces of one pair that overlap or nearly touch are one seam.
-      std::sort(segments.begin(), segments.end(), [](const Interval& x, const Interval& y) { return x.t0 < y.t0; });
-      std::vector<Interval> joined;
-      for (const Interval& s : segments) {
-        if (!joined.empty() && s.t0 <= joined.back().t1 + lp.max_gap) {
-          joined.back().t1 = std::max(joined.back().t1, s.t1);
-          joined.back().count += s.count;
-        } else {
-          joined.push_back(s);
-        }
-      }
-      for (const Interval& s : joined) {
-        EdgeLine e;
-        e.p0 = line.point + s.t0 * line.dir;
-        e.p1 = line.point + s.t1 * line.dir;
-        e.planes = {a.id, b.id};
-        e.angle_deg = angle / kDeg;
-        // Concave when each plane's side of the line lies in front of the other plane.
-        int na = 0, nb = 0;
-        const Eigen::Vector3d ma = nearMean(grid, a, line, near, s.t0, s.t1, na);
-        const Eigen::Vector3d mb = nearMean(grid, b, line, near, s.t0, s.t1, nb);
-        e.concave = na > 0 && nb > 0 && a.model.signedDistance(mb) > 0 && b.model.signedDistance(ma) > 0;
-        e.support = std::min(na, nb);
-        lines.push_back(e);
-      }
-    }
+    for (std::size_t j = i + 1; j < P; ++j) pairs.add(i, j, lines);
     reportProgress(progress, double(i + 1) / double(P), "lines");
   }
   return lines;

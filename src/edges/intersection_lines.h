@@ -37,10 +37,23 @@ std::vector<Interval> overlapRuns(const std::vector<Interval>& a, const std::vec
 // farther apart on any axis than kf times the sum of the two extents on it.
 bool kfAdjacent(const Plane& a, const Plane& b, double kf);
 
-// All lines between adjacent planes, trimmed, with angle and concavity; ids unset.
+// What the line stage knows beyond the parameters (all optional: without it
+// lines come from the points within adjacency.near_distance only, as in the
+// published method).
+struct LineContext {
+  const std::vector<std::uint32_t>* kept = nullptr;  // the grid's points: needed for the weld metal (max_fill > 0)
+  const ViewSensors* sensors = nullptr;  // with a grid split by capture: concavity from what each sensor saw
+  double threshold = 0.005;              // m: planes.distance_threshold
+  double max_fill = 0;                   // m: adjacency.max_fill; 0: no fill bridged
+  double floor = 0.003;                  // m: the sensor's own rounding of a sharp corner (no weld metal below)
+  double bin = 0.005;                    // m: the steps along a seam in which its fit-up is measured
+};
+
+// All lines between adjacent planes, trimmed, with angle, concavity and (with
+// a context) the weld metal at their root; ids unset.
 std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes,
                                 const AdjacencyParams& adjacency, const LineParams& lines,
-                                Progress* progress = nullptr);
+                                Progress* progress = nullptr, const LineContext* context = nullptr);
 
 // The paper's future work: of nearly collinear, overlapping lines keep the best
 // supported. With `planes` (ids as in the lines), two lines are duplicates only

@@ -12,8 +12,11 @@ namespace seamline::edges {
 // refit by least squares, stripped of inliers not connected to a large enough
 // component (the outlier removal), and removed from the pool. Fills `model`,
 // `voxels`, `area` and `rms` of each plane; deterministic for a given seed.
+// With `sensors` (one per capture) and a grid split by capture, a plane takes
+// only voxels whose sensor lies on one side of it: a surface is seen from its
+// free side, so the two faces of a thin plate are two planes.
 std::vector<Plane> extractPlanes(const VoxelGrid& grid, const PlaneParams& params, const OutlierParams& outliers,
-                                 Progress* progress = nullptr);
+                                 Progress* progress = nullptr, const ViewSensors* sensors = nullptr);
 
 // Area of a set of voxels lying on a plane with the given normal, m^2.
 double voxelArea(std::size_t voxels, double voxel_size, const Eigen::Vector3d& normal);

@@ -9,7 +9,8 @@
 namespace seamline::edges {
 
 void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
-                  std::vector<Plane>& planes, double threshold, int refits, const Progress* progress) {
+                  std::vector<Plane>& planes, double threshold, int refits, const Progress* progress,
+                  const std::vector<std::uint32_t>* blocked) {
   const std::size_t M = grid.size();
   const int P = static_cast<int>(planes.size());
   if (P == 0) return;
@@ -34,6 +35,14 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     cand[vv] = c;
   }
 
+  std::vector<std::uint8_t> isBlocked;
+  if (blocked && !blocked->empty()) {
+    isBlocked.assign(M, 0);
+    for (std::uint32_t v : *blocked) {
+      isBlocked[v] = 1;
+      cand[v] = Cand{-1, -1, -1, -1};
+    }
+  }
   // Voxels on edges and corners often have no clear normal, so no plane took
   // them or their neighbours; up to three more rings of neighbours give their
   // points candidates, or a seam would stop short of a corner or a part's end.
@@ -41,7 +50,7 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     const std::vector<Cand> previous = cand;
     bool grew = false;
     for (std::uint32_t v = 0; v < M; ++v) {
-      if (cand[v][0] >= 0) continue;
+      if (cand[v][0] >= 0 || (!isBlocked.empty() && isBlocked[v])) continue;
       int n = 0;
       for (auto it = grid.neighboursBegin(v); it != grid.neighboursEnd(v) && n < 4; ++it)
         for (std::int16_t l : previous[*it]) {

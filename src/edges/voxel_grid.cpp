@@ -23,10 +23,15 @@ std::uint64_t VoxelGrid::key(int ix, int iy, int iz) {
   return (std::uint64_t(ix + kBias) << 42) | (std::uint64_t(iy + kBias) << 21) | std::uint64_t(iz + kBias);
 }
 
-std::int64_t VoxelGrid::lookup(std::uint64_t k) const {
+// One hash for a cell of one capture; capture 0 hashes as the key alone.
+inline std::uint64_t slotHash(std::uint64_t k, std::uint32_t view) {
+  return mix(k ^ (std::uint64_t(view) * 0x9E3779B97F4A7C15ULL));
+}
+
+std::int64_t VoxelGrid::lookup(std::uint64_t k, std::uint32_t view) const {
   if (slots_.empty()) return -1;
-  for (std::size_t s = mix(k) & mask_;; s = (s + 1) & mask_) {
-    if (slots_[s].key == k) return slots_[s].value;
+  for (std::size_t s = slotHash(k, view) & mask_;; s = (s + 1) & mask_) {
+    if (slots_[s].key == k && slots_[s].view == view) return slots_[s].value;
     if (slots_[s].key == kEmpty) return -1;
   }
 }
@@ -38,7 +43,7 @@ void VoxelGrid::grow(std::size_t cells) {
   const std::size_t mask = cap - 1;
   for (const Slot& old : slots_) {
     if (old.key == kEmpty) continue;
-    std::size_t s = mix(old.key) & mask;
+    std::size_t s = slotHash(old.key, old.view) & mask;
     while (slots[s].key != kEmpty) s = (s + 1) & mask;
     slots[s] = old;
   }
@@ -46,23 +51,27 @@ void VoxelGrid::grow(std::size_t cells) {
   mask_ = mask;
 }
 
-std::uint32_t VoxelGrid::insert(std::uint64_t k) {
+std::uint32_t VoxelGrid::insert(std::uint64_t k, std::uint32_t view) {
   if ((cells_.size() + 1) * 2 > slots_.size()) grow(cells_.size() + 1);
-  std::size_t s = mix(k) & mask_;
+  std::size_t s = slotHash(k, view) & mask_;
   while (true) {
-    if (slots_[s].key == k) return slots_[s].value;
+    if (slots_[s].key == k && slots_[s].view == view) return slots_[s].value;
     if (slots_[s].key == kEmpty) break;
     s = (s + 1) & mask_;
   }
   const auto v = static_cast<std::uint32_t>(cells_.size());
-  slots_[s] = {k, v};
+  slots_[s] = {k, v, view};
+  if (!views_.empty() || view != 0) {
+    views_.resize(cells_.size(), 0);
+    views_.push_back(view);
+  }
   cells_.push_back({static_cast<int>((k >> 42) & 0x1fffff) - kBias, static_cast<int>((k >> 21) & 0x1fffff) - kBias,
                     static_cast<int>(k & 0x1fffff) - kBias});
   return v;
 }
 
 VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, double voxel_size,
-                     const Progress* progress)
+                     const Progress* progress, const std::vector<std::uint32_t>* view_begins)
     : voxel_size_(voxel_size) {
   if (indices.empty()) return;
   reference_ = cloud.points[indices.front()].cast<double>();
@@ -88,6 +97,14 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
   // the cache, and no array of n keys is allocated), then numbered in order.
   constexpr std::int64_t kBlock = 1 << 16;
   std::vector<std::uint64_t> keys(static_cast<std::size_t>(std::min(n, kBlock)));
+  // The capture of the points being numbered (indices ascend, captures are ranges).
+  const bool split = view_begins && view_begins->size() > 1;
+  std::uint32_t view = 0;
+  auto nextViewAt = [&]() -> std::uint64_t {
+    return split && view + 1 < view_begins->size() ? (*view_begins)[view + 1] : ~std::uint64_t(0);
+  };
+  std::uint64_t viewEnd = nextViewAt();
+  if (split) views_.reserve(cells_.capacity());
   for (std::int64_t b0 = 0; b0 < n; b0 += kBlock) {
     if ((b0 & 0xfffff) == 0) checkCancelled(progress);  // every million points
     const std::int64_t b1 = std::min(n, b0 + kBlock);
@@ -100,12 +117,21 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
                          static_cast<int>(rel.z() + kBias) - kBias);
     }
     for (std::int64_t k = b0; k < b1; ++k) {
+      if (indices[k] >= viewEnd) {
+        // A new capture: nothing met so far is one of its voxels.
+        while (indices[k] >= viewEnd) {
+          ++view;
+          viewEnd = nextViewAt();
+        }
+        lastKey = kEmpty;
+        std::fill(recent.begin(), recent.end(), Recent{});
+      }
       const std::uint64_t kk = keys[k - b0];
       // Neighbouring pixels usually share a voxel: skip the hash for them.
       if (kk != lastKey) {
         lastKey = kk;
         Recent& r = recent[(kk * 0x9E3779B97F4A7C15ULL) >> 50];
-        if (r.key != kk) r = {kk, insert(kk)};
+        if (r.key != kk) r = {kk, insert(kk, view)};
         lastVoxel = r.voxel;
       }
       point_voxel_[k] = lastVoxel;
@@ -175,6 +201,7 @@ void VoxelGrid::buildAdjacency() {
 #pragma omp parallel for schedule(static)
   for (std::int64_t v = 0; v < M; ++v) {
     const auto& c = cells_[v];
+    const std::uint32_t vw = view(static_cast<std::uint32_t>(v));
     // The 13 probes go to random places of a table larger than the cache: all
     // their first slots are requested before any is read, so that the misses
     // overlap instead of coming one after the other.
@@ -187,14 +214,14 @@ void VoxelGrid::buildAdjacency() {
           // Forward: the first non-zero offset is positive.
           if (!(dx > 0 || (dx == 0 && (dy > 0 || (dy == 0 && dz > 0))))) continue;
           keys[q] = key(c[0] + dx, c[1] + dy, c[2] + dz);
-          first[q] = mix(keys[q]) & mask_;
+          first[q] = slotHash(keys[q], vw) & mask_;
           __builtin_prefetch(&slots_[first[q]]);
           ++q;
         }
     std::uint8_t k = 0;
     for (int i = 0; i < 13; ++i) {
       for (std::size_t s = first[i];; s = (s + 1) & mask_) {
-        if (slots_[s].key == keys[i]) {
+        if (slots_[s].key == keys[i] && slots_[s].view == vw) {
           forward[v][k++] = slots_[s].value;
           break;
         }
@@ -223,7 +250,7 @@ void VoxelGrid::buildAdjacency() {
   mask_ = 0;
 }
 
-std::int64_t VoxelGrid::find(int ix, int iy, int iz) const { return lookup(key(ix, iy, iz)); }
+std::int64_t VoxelGrid::find(int ix, int iy, int iz, std::uint32_t view) const { return lookup(key(ix, iy, iz), view); }
 
 
 void VoxelGrid::computeNormals() {

@@ -20,8 +20,12 @@ class VoxelGrid {
   // `indices` selects the points of `cloud` to use (all finite), all within
   // 2^20 - 2 voxels of the first of them: checkCellRange first.
   // Polls `progress` (may be null) for a cancel: 10 M points take seconds.
+  // With `view_begins` (the first cloud index of each capture, ascending, as
+  // PointCloud::views) and more than one capture, each capture's points get
+  // voxels of their own: a voxel's points were all seen from one sensor, so the
+  // two faces of a thin plate seen from its two sides never share one.
   VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, double voxel_size,
-            const Progress* progress = nullptr);
+            const Progress* progress = nullptr, const std::vector<std::uint32_t>* view_begins = nullptr);
 
   std::size_t size() const { return centroids_.size(); }
   double voxelSize() const { return voxel_size_; }
@@ -37,12 +41,15 @@ class VoxelGrid {
   }
   const Eigen::Vector3d& reference() const { return reference_; }
   const std::array<int, 3>& cell(std::uint32_t v) const { return cells_[v]; }
+  // The capture whose points the voxel holds (0 when the grid is not split by capture).
+  std::uint32_t view(std::uint32_t v) const { return views_.empty() ? 0u : views_[v]; }
+  bool splitByView() const { return !views_.empty(); }
   // Voxel index for each entry of the `indices` given to the constructor.
   const std::vector<std::uint32_t>& pointVoxel() const { return point_voxel_; }
 
   // -1 when the cell is empty; only while the grid is being built (the hash is
   // freed once the neighbour lists exist).
-  std::int64_t find(int ix, int iy, int iz) const;
+  std::int64_t find(int ix, int iy, int iz, std::uint32_t view = 0) const;
   // The occupied voxels among the 26 around v (precomputed once).
   const std::uint32_t* neighboursBegin(std::uint32_t v) const { return adjacency_.data() + adjacency_start_[v]; }
   const std::uint32_t* neighboursEnd(std::uint32_t v) const { return adjacency_.data() + adjacency_start_[v + 1]; }
@@ -58,8 +65,8 @@ class VoxelGrid {
 
  private:
   static std::uint64_t key(int ix, int iy, int iz);
-  std::int64_t lookup(std::uint64_t k) const;
-  std::uint32_t insert(std::uint64_t k);
+  std::int64_t lookup(std::uint64_t k, std::uint32_t view) const;
+  std::uint32_t insert(std::uint64_t k, std::uint32_t view);
   // Doubles the table, or more until `cells` fit at half load.
   void grow(std::size_t cells);
   void buildAdjacency();
@@ -77,6 +84,7 @@ class VoxelGrid {
   };
   std::vector<LocalMoments> moments_;
   std::vector<std::array<int, 3>> cells_;
+  std::vector<std::uint32_t> views_;  // per voxel, only when split by capture
   std::vector<std::uint32_t> point_voxel_;
   std::vector<std::uint32_t> adjacency_, adjacency_start_{0};
   std::vector<Eigen::Vector3f> normals_;
@@ -85,6 +93,7 @@ class VoxelGrid {
   struct Slot {
     std::uint64_t key = ~std::uint64_t(0);
     std::uint32_t value = 0;
+    std::uint32_t view = 0;  // in the padding: still 16 bytes a slot
   };
   std::vector<Slot> slots_;
   std::size_t mask_ = 0;
