@@ -47,6 +47,9 @@ lines:                        # steps 6 and 9, and duplicate suppression
   max_gap: 0.0                # m; a gap this long along a line splits it into two segments; 0 = three voxels or three scan lines
   duplicate_angle_deg: 3.0    # deg
   duplicate_distance: 0.01    # m
+  max_root_opening: 0.01      # m; butt joints: two plates side by side at most this far apart (root openings 0-6 mm, 10 mm on a backing bar); a plane with such a gap across it is two plates
+  lap_min_step: 0.003         # m; a step between plates side by side beyond this is a lap; within it a butt joint's high-low (codes accept up to 10 % of the plate, at most 3 mm)
+  lap_max_step: 0.025         # m; a lap's upper plate is at most this thick (a block on a plate is a T joint)
 
 corners:                      # method D: where three adjacent planes meet
   enabled: true
@@ -101,7 +104,7 @@ sim:                          # the simulator: seamline-cli generate, tests, ben
   outlier_rate: 0.0005        # fraction of pixels with a random depth
   marker: red                 # marker colour of the marked scenes (butt, usweep, tube, loop, vgroove)
   seed: 1
-  plate_thickness: 0.0        # m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 20 mm)
+  plate_thickness: 0.0        # m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 25 mm)
   weld: none                  # weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe): none | bead (a root pass) | tacks | fillet (a finished fillet weld)
   weld_size: 0.008            # m; the weld metal's leg: how far it reaches along each face from the root
   tack_length: 0.02           # m; one tack weld, end to end (shops: 10-30 mm)

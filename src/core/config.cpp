@@ -200,6 +200,10 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("lines.max_gap", edges.lines.max_gap, Real, "a gap this long along a line splits it into two segments; 0 = three voxels or three scan lines").unit("m").above(0, 100).zeroOff().edges(E::Lines);
   SL_ROW("lines.duplicate_angle_deg", edges.lines.duplicate_angle_deg, Real, "").unit("deg").limits(0, 90).edges(E::Lines);
   SL_ROW("lines.duplicate_distance", edges.lines.duplicate_distance, Real, "").unit("m").limits(0, 10).edges(E::Lines);
+  // Also the gap that cuts a plane into two plates (points stage), hence that stage.
+  SL_ROW("lines.max_root_opening", edges.lines.max_root_opening, Real, "butt joints: two plates side by side at most this far apart (root openings 0-6 mm, 10 mm on a backing bar); a plane with such a gap across it is two plates").unit("m").above(0, 0.1).edges(E::Points);
+  SL_ROW("lines.lap_min_step", edges.lines.lap_min_step, Real, "a step between plates side by side beyond this is a lap; within it a butt joint's high-low (codes accept up to 10 % of the plate, at most 3 mm)").unit("m").above(0, 0.1).edges(E::Lines);
+  SL_ROW("lines.lap_max_step", edges.lines.lap_max_step, Real, "a lap's upper plate is at most this thick (a block on a plate is a T joint)").unit("m").above(0, 1).edges(E::Lines);
 
   SL_ROW("corners.enabled", edges.corners.enabled, Bool, "").edges(E::Corners);
   SL_ROW("corners.max_distance", edges.corners.max_distance, Real, "distance from the corner to each of its three lines").unit("m").above(0, 10).edges(E::Corners);
@@ -250,7 +254,7 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("sim.outlier_rate", sim.outlier_rate, Real, "fraction of pixels with a random depth").limits(0, 1).sim();
   SL_ROW("sim.marker", sim.marker, Choice, "marker colour of the marked scenes (butt, usweep, tube, loop, vgroove)").choices(choicesOf<MarkerColour>()).sim();
   SL_ROW("sim.seed", sim.seed, Int, "").limits(0, kMaxSeed).sim();
-  SL_ROW("sim.plate_thickness", sim.plate_thickness, Real, "0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 20 mm)").unit("m").limits(0.002, 0.05).zeroOff().sim();
+  SL_ROW("sim.plate_thickness", sim.plate_thickness, Real, "0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 25 mm)").unit("m").limits(0.002, 0.05).zeroOff().sim();
   SL_ROW("sim.weld", sim.weld, Choice, "weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe): none | bead (a root pass) | tacks | fillet (a finished fillet weld)").choices(choicesOf<WeldKind>()).sim();
   SL_ROW("sim.weld_size", sim.weld_size, Real, "the weld metal's leg: how far it reaches along each face from the root").unit("m").above(0, 0.04).sim();
   SL_ROW("sim.tack_length", sim.tack_length, Real, "one tack weld, end to end (shops: 10-30 mm)").unit("m").limits(0.005, 0.1).sim();

@@ -113,6 +113,9 @@ struct LineParams {
   double max_gap = 0.0;               // m; a gap this long along the line splits a segment; 0 = 3 voxels or 3 scan lines
   double duplicate_angle_deg = 3.0;
   double duplicate_distance = 0.01;   // m
+  double max_root_opening = 0.01;     // m; butt joints: plates side by side at most this far apart (root openings 0-6 mm, 10 mm on a backing bar)
+  double lap_min_step = 0.003;        // m; a step between side-by-side plates beyond this is a lap, within it a butt joint's high-low
+  double lap_max_step = 0.025;        // m; a lap's upper plate is at most this thick (a block on a plate is a T joint)
 };
 
 // Method D: a corner where three pairwise adjacent planes meet.
@@ -195,7 +198,7 @@ struct SimParams {
   MarkerColour marker = MarkerColour::Red;  // marker colour of the marked scenes
   std::uint64_t seed = 1;
   // Real parts (docs/simulator.md): the scene's plates, its weld metal and fit-up.
-  double plate_thickness = 0.0;   // m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 20 mm)
+  double plate_thickness = 0.0;   // m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 25 mm)
   WeldKind weld = WeldKind::None; // weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe)
   double weld_size = 0.008;       // m; how far the weld metal reaches along each face from the root (the leg)
   double tack_length = 0.02;      // m; one tack weld, end to end

@@ -29,6 +29,7 @@ std::string formatLinesFile(const LinesFile& file) {
   out << kVersion << "\n# frame: " << file.frame << "\n" << kColumns << "\n";
   char buf[512];
   for (const auto& l : file.lines) {
+    if (!l.comment.empty()) out << "# " << oneLine(l.comment) << "\n";
     if (!l.name.empty()) out << kNameKey << " " << oneLine(l.name) << "\n";
     std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.6f %d %.6f %.6f %.6f %.6f %.6f %.6f %d %.6f\n",
                   l.p0.x(), l.p0.y(), l.p0.z(), l.p1.x(), l.p1.y(), l.p1.z(), l.id, l.normal0.x(),

@@ -19,6 +19,9 @@ struct LineRecord {
   // The operator's name for the line (empty: none), written as a "# name: ..."
   // comment line just before the row, so readers of the numbers skip it.
   std::string name;
+  // What the engine says of the line (its joint and fit-up), written as a
+  // comment row before the name's and the line's; not read back.
+  std::string comment;
 
   double length() const { return (p1 - p0).norm(); }
 };

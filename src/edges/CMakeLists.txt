@@ -5,11 +5,14 @@ add_library(seamline_edges
   edge_pipeline.cpp
   edge_report.cpp
   intersection_lines.cpp
+  joint_classify.cpp
   line_identity.cpp
   passthrough.cpp
   plane_extraction.cpp
   plane_merge.cpp
   plane_model.cpp
+  plate_joints.cpp
+  plate_split.cpp
   point_assignment.cpp
   root_fill.cpp
   voxel_grid.cpp

@@ -10,10 +10,13 @@
 #include "edges/corners.h"
 #include "edges/cylinders.h"
 #include "edges/intersection_lines.h"
+#include "edges/joint_classify.h"
 #include "edges/line_identity.h"
 #include "edges/passthrough.h"
 #include "edges/plane_extraction.h"
 #include "edges/plane_merge.h"
+#include "edges/plate_joints.h"
+#include "edges/plate_split.h"
 #include "edges/point_assignment.h"
 #include "edges/root_fill.h"
 
@@ -255,9 +258,18 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
     fillVoxels.insert(fillVoxels.end(), fillPlanes.begin(), fillPlanes.end());
     lap("root_fill");
     assignPoints(cloud, *kept, *grid, planes, thr, 1, progress, &fillVoxels);
+    lap("inliers");
+    // Plates side by side in one plane: the gap cuts it, each plate is a plane.
+    PlateSplitParams split;
+    split.max_opening = rc.lines.max_root_opening;
+    split.threshold = thr;
+    split.min_area = rc.planes.min_area;
+    split.min_length = rc.lines.min_length;
+    split.cell = std::max(0.001, 1.5 * scale.line_spacing);
+    splitPlates(cloud, *grid, planes, split);
     numberPlanes(planes);
     planesIn = &planes;
-    lap("inliers");
+    lap("plates");
     // Gaps of three voxels (or scan lines) are bridged and a curve is at least
     // four samples long: not the lines.* keys, which re-run from the lines stage.
     const double curveGap = std::max(3 * rc.planes.voxel_size, 3 * scale.line_spacing);
@@ -268,6 +280,7 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
     reuse("cylinders");
     reuse("root_fill");
     reuse("inliers");
+    reuse("plates");
     reuse("curves");
   }
 
@@ -280,6 +293,17 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
     const ViewSensors sensors = sensorsOf(views);
     const LineContext context = lineContext(rc, scale, *planesIn, kept.get(), &sensors);
     candidates = findLines(cloud, *grid, *planesIn, rc.adjacency, rc.lines, progress, &context);
+    // Butt and lap seams between parallel plates side by side.
+    PlateJointParams pj;
+    pj.max_opening = rc.lines.max_root_opening;
+    pj.lap_min_step = rc.lines.lap_min_step;
+    pj.max_step = rc.lines.lap_max_step;
+    pj.min_length = rc.lines.min_length;
+    pj.max_gap = rc.lines.max_gap;
+    pj.min_points = rc.adjacency.min_points;
+    std::vector<EdgeLine> plateLines = findPlateJoints(cloud, *kept, *grid, *planesIn, pj);
+    mergeLapDuplicates(candidates, plateLines, rc.lines.duplicate_distance, rc.lines.duplicate_angle_deg);
+    candidates.insert(candidates.end(), plateLines.begin(), plateLines.end());
     candidates = suppressDuplicateLines(std::move(candidates), rc.lines, planesIn);
     numberLines(candidates);
     if (r.complete) {
@@ -304,6 +328,12 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
                              [&](const EdgeLine& l) { return l.length() < rc.lines.min_length; }),
               lines.end());
   for (std::size_t i = 0; i < lines.size(); ++i) lines[i].id = static_cast<int>(i);
+  ClassifyParams cp;
+  cp.lap_min_step = rc.lines.lap_min_step;
+  cp.lap_max_step = rc.lines.lap_max_step;
+  cp.threshold = rc.planes.distance_threshold;
+  cp.min_points = rc.adjacency.min_points;
+  classifyJoints(lines, *planesIn, corners, cp);
   lap("corners");
   reportProgress(progress, 1.0, "done");
 

@@ -63,6 +63,14 @@ std::string describeScale(const EdgeResult& r) {
   return buf;
 }
 
+std::string describeFitUp(const EdgeLine& l, double scale) {
+  char buf[240];
+  std::snprintf(buf, sizeof buf, "seam %d: %s, gap %.1f mm, high-low %.1f mm, weld metal %.1f mm, %d tacks, confidence %.2f",
+                l.id, enumName(l.joint), 1e3 * scale * l.fitup.gap, 1e3 * scale * l.fitup.high_low,
+                1e3 * scale * l.fitup.weld_metal, l.fitup.tacks, l.confidence);
+  return buf;
+}
+
 LinesFile toLinesFile(const EdgeResult& result, const SimilarityTransform* robot) {
   LinesFile f;
   f.frame = robot ? "robot" : "sensor";
@@ -77,6 +85,7 @@ LinesFile toLinesFile(const EdgeResult& result, const SimilarityTransform* robot
     r.normal0 = mapDir(robot, byId.at(l.planes[0])->model.normal);
     r.normal1 = mapDir(robot, byId.at(l.planes[1])->model.normal);
     r.concave = l.concave;
+    r.comment = describeFitUp(l, robot ? robot->scale : 1.0);
     f.lines.push_back(r);
   }
   return f;
@@ -113,6 +122,7 @@ std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, co
   }
   j["planes"] = planes;
   json lines = json::array();
+  const double scale = robot ? robot->scale : 1.0;
   for (const auto& l : result.lines) {
     const Eigen::Vector3d p0 = mapPoint(robot, l.p0), p1 = mapPoint(robot, l.p1);
     lines.push_back({{"id", l.id},
@@ -121,7 +131,14 @@ std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, co
                      {"planes", json::array({l.planes[0], l.planes[1]})},
                      {"angle_deg", l.angle_deg},
                      {"concave", l.concave},
-                     {"length", (p1 - p0).norm()}});
+                     {"length", (p1 - p0).norm()},
+                     {"joint", enumName(l.joint)},
+                     {"fitup",
+                      {{"gap", l.fitup.gap * scale},
+                       {"high_low", l.fitup.high_low * scale},
+                       {"weld_metal", l.fitup.weld_metal * scale},
+                       {"tacks", l.fitup.tacks}}},
+                     {"confidence", l.confidence}});
   }
   j["lines"] = lines;
   json corners = json::array();

@@ -8,6 +8,11 @@
 
 namespace seamline::edges {
 
+// "seam 3: fillet, gap 0.0 mm, high-low 0.0 mm, weld metal 6.5 mm, 3 tacks,
+// confidence 0.92": the lines file's comment row before each line (lengths
+// times `scale`, the calibration's).
+std::string describeFitUp(const EdgeLine& line, double scale);
+
 // Lines in the sensor frame, or in the robot frame when `robot` is given.
 LinesFile toLinesFile(const EdgeResult& result, const SimilarityTransform* robot);
 

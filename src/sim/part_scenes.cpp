@@ -85,7 +85,7 @@ Scene lapJointScene(const SimParams& p) {
 Scene bevelScene(const SimParams& p) {
   Scene s;
   s.name = "bevel";
-  const double t = thickness(p, 0.020), half = 0.1, b = p.bevel_deg * kDeg;
+  const double t = thickness(p, 0.025), half = 0.1, b = p.bevel_deg * kDeg;
   ConvexSolid left = makeAlignedBox("bevelled plate", {-0.15, -half, 0}, {0.0, half, t});
   left.faces.push_back({V(std::cos(b), 0, std::sin(b)), 0.0});
   ConvexSolid right = makeAlignedBox("square plate", {0.0, -half, 0}, {0.15, half, t});

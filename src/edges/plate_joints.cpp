@@ -1,0 +1,432 @@
+#include "edges/plate_joints.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <unordered_map>
+
+#include "edges/intersection_lines.h"
+
+namespace seamline::edges {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Coordinates in the plane of `a`: s along the boundary, u across it towards `b`.
+struct Frame2 {
+  Eigen::Vector3d origin, e1, e2;
+  Eigen::Vector2d at(const Eigen::Vector3d& p) const { return {(p - origin).dot(e1), (p - origin).dot(e2)}; }
+};
+
+struct Side {
+  std::vector<Eigen::Vector2d> a, b;  // boundary voxels of each plate, 2D
+};
+
+// The boundary pairs split into straight sides: lines through b's voxels by
+// RANSAC (seeded; the band of b's boundary voxels within `reach` of the line,
+// the pair's direction across it), the most supported first, each taking its pairs.
+std::vector<Side> straightSides(const Side& all, double voxel, double reach) {
+  std::vector<Side> sides;
+  std::vector<std::uint8_t> taken(all.b.size(), 0);
+  std::mt19937 rng(7);
+  for (int round = 0; round < 8; ++round) {
+    std::vector<std::size_t> free;
+    for (std::size_t i = 0; i < all.b.size(); ++i)
+      if (!taken[i]) free.push_back(i);
+    if (free.size() < 8) break;
+    std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+    std::vector<std::size_t> best, in;
+    for (int h = 0; h < 100; ++h) {
+      const Eigen::Vector2d p0 = all.b[free[pick(rng)]], p1 = all.b[free[pick(rng)]];
+      if ((p1 - p0).norm() < 2 * voxel) continue;
+      const Eigen::Vector2d d = (p1 - p0).normalized(), n(-d.y(), d.x());
+      in.clear();
+      for (std::size_t i : free) {
+        const Eigen::Vector2d across = all.b[i] - all.a[i];
+        if (std::abs((all.b[i] - p0).dot(n)) < reach && std::abs(across.normalized().dot(d)) < 0.5) in.push_back(i);
+      }
+      if (in.size() > best.size()) best = in;
+    }
+    if (best.size() < 8) break;
+    Side side;
+    for (std::size_t i : best) {
+      taken[i] = 1;
+      side.a.push_back(all.a[i]);
+      side.b.push_back(all.b[i]);
+    }
+    sides.push_back(std::move(side));
+  }
+  return sides;
+}
+
+// Boundary voxels: those of b within `reach` (2D) of a's, each with the
+// nearest of a's, split into the straight sides of the plates' outlines.
+std::vector<Side> boundarySides(const VoxelGrid& grid, const Plane& a, const Plane& b, const Frame2& f, double reach,
+                                double max_step) {
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> cells;
+  auto cellKey = [](long long cx, long long cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+  };
+  auto key = [&](const Eigen::Vector2d& q) {
+    return cellKey(static_cast<long long>(std::floor(q.x() / reach)), static_cast<long long>(std::floor(q.y() / reach)));
+  };
+  // Only the voxels within reach of the other plate's box can be boundary voxels.
+  auto box = [&](const Plane& p) {
+    Eigen::AlignedBox2d bb;
+    for (std::uint32_t v : p.voxels) bb.extend(f.at(grid.centroid(v)));
+    bb.min() -= Eigen::Vector2d::Constant(reach);
+    bb.max() += Eigen::Vector2d::Constant(reach);
+    return bb;
+  };
+  const Eigen::AlignedBox2d boxA = box(a), boxB = box(b);
+  for (std::uint32_t v : a.voxels) {
+    const Eigen::Vector2d q = f.at(grid.centroid(v));
+    if (boxB.contains(q)) cells[key(q)].push_back(q);
+  }
+  Side all;  // every boundary pair: b's voxel and the nearest of a's
+  for (std::uint32_t v : b.voxels) {
+    const Eigen::Vector2d q = f.at(grid.centroid(v));
+    if (!boxA.contains(q) || std::abs(a.model.signedDistance(grid.centroid(v))) > max_step) continue;
+    const long long cx = static_cast<long long>(std::floor(q.x() / reach)), cy = static_cast<long long>(std::floor(q.y() / reach));
+    double best = reach;
+    Eigen::Vector2d nearest;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(cellKey(cx + dx, cy + dy));
+        if (it == cells.end()) continue;
+        for (const auto& p : it->second)
+          if ((p - q).norm() < best) {
+            best = (p - q).norm();
+            nearest = p;
+          }
+      }
+    if (best >= reach) continue;
+    all.b.push_back(q);
+    all.a.push_back(nearest);
+  }
+  return straightSides(all, grid.voxelSize(), reach);
+}
+
+// Where a plate's points end along u, going from `start` (inside the plate)
+// the way of `sign`: where their density (0.25 mm bins, smoothed over three)
+// first falls below half its value in the `band` before `start`. Noise blurs an
+// edge symmetrically, so the half-density point stays on it; points of the
+// plate's side face (within the threshold of its plane) pile up at the edge and
+// do not move it.
+double edgeOf(const std::vector<double>& u, double start, double band, double sign) {
+  const double bin = 0.00025, span = 0.03;
+  const int B = static_cast<int>((band + span) / bin);
+  std::vector<double> h(B, 0.0);
+  for (double x : u) {
+    const double d = sign * (x - start) + band;
+    const int k = static_cast<int>(d / bin);
+    if (d >= 0 && k < B) h[k] += 1;
+  }
+  const int inside = std::min(B, static_cast<int>(band / bin));
+  if (inside <= 0) return start;
+  std::vector<double> plateau;
+  plateau.reserve(static_cast<std::size_t>(inside));
+  for (int k = 0; k < inside; ++k) plateau.push_back(h[k]);
+  std::nth_element(plateau.begin(), plateau.begin() + plateau.size() / 2, plateau.end());
+  const double half = 0.5 * plateau[plateau.size() / 2];
+  auto smooth = [&](int k) { return (h[std::max(0, k - 1)] + h[k] + h[std::min(B - 1, k + 1)]) / 3.0; };
+  for (int k = inside; k < B; ++k) {
+    const double c = smooth(k);
+    if (c >= half) continue;
+    const double prev = smooth(k - 1);
+    const double frac = prev > c ? (prev - half) / (prev - c) : 0.5;
+    return start + sign * ((k - 1 + 0.5 + frac) * bin - band);
+  }
+  return start + sign * span;
+}
+
+}  // namespace
+
+namespace {
+
+// One side where two plates meet, measured: its frame, the two edges' u and the s-range.
+struct Boundary {
+  Eigen::Vector2d origin, d, u;  // 2D frame in plane a: s along d, u across from a to b
+  double edgeA = 0, edgeB = 0;
+  double s0 = 0, s1 = 0;
+};
+
+// The points of each voxel and the plane of each point (by position in `kept`),
+// so that a band along a boundary is gathered from its voxels, not from all of
+// a plane's inliers.
+struct PointIndex {
+  std::vector<std::uint32_t> start, items;  // voxel v's points: items[start[v] .. start[v + 1])
+  std::vector<std::int16_t> plane;          // per kept point: plane index, -1 none
+  const std::vector<std::uint32_t>* kept = nullptr;
+
+  PointIndex(const VoxelGrid& grid, const std::vector<std::uint32_t>& k, const std::vector<Plane>& planes) : kept(&k) {
+    const auto& pv = grid.pointVoxel();
+    start.assign(grid.size() + 1, 0);
+    for (std::uint32_t v : pv) ++start[v + 1];
+    for (std::size_t v = 0; v < grid.size(); ++v) start[v + 1] += start[v];
+    items.resize(pv.size());
+    std::vector<std::uint32_t> at(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < pv.size(); ++i) items[at[pv[i]]++] = static_cast<std::uint32_t>(i);
+    plane.assign(k.size(), -1);
+    for (std::size_t p = 0; p < planes.size(); ++p) {
+      std::size_t j = 0;  // inliers and kept both ascend
+      for (std::uint32_t c : planes[p].inliers) {
+        while (j < k.size() && k[j] < c) ++j;
+        if (j < k.size() && k[j] == c) plane[j] = static_cast<std::int16_t>(p);
+      }
+    }
+  }
+};
+
+class PlatePair {
+ public:
+  PlatePair(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t ia,
+            std::size_t ib, const PointIndex& index, const PlateJointParams& p)
+      : cloud_(cloud), grid_(grid), a_(planes[ia]), b_(planes[ib]), ia_(static_cast<int>(ia)),
+        ib_(static_cast<int>(ib)), index_(index), p_(p), v_(grid.voxelSize()) {
+    f_.e1 = (std::abs(a_.model.normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(a_.model.normal).normalized();
+    f_.e2 = a_.model.normal.cross(f_.e1);
+    f_.origin = a_.centroid;
+  }
+  void add(std::vector<EdgeLine>& out);
+
+ private:
+  bool measure(const Side& side, Boundary& bd);
+  void edges(Boundary& bd, double sa, double sb) const;
+  // The 3D point at (s, u) of the frame on plane p.
+  Eigen::Vector3d lift(const Boundary& bd, double s, double u, const Plane& p) const {
+    const Eigen::Vector2d q = bd.origin + s * bd.d + u * bd.u;
+    const Eigen::Vector3d x = f_.origin + q.x() * f_.e1 + q.y() * f_.e2;
+    return x - (p.model.signedDistance(x) / p.model.normal.dot(a_.model.normal)) * a_.model.normal;
+  }
+
+  // Cloud indices of plane p's points with s in [s0, s1] (a voxel more) and u in [lo, hi].
+  std::vector<std::uint32_t> band(const Plane& p, const Boundary& bd, double lo, double hi) const {
+    std::vector<std::uint32_t> out;
+    const int want = &p == &a_ ? ia_ : ib_;
+    for (std::uint32_t v : candidates_) {
+      const Eigen::Vector2d q = f_.at(grid_.centroid(v)) - bd.origin;
+      const double s = q.dot(bd.d), u = q.dot(bd.u);
+      if (s < bd.s0 - v_ || s > bd.s1 + v_ || u < lo - v_ || u > hi + v_) continue;
+      for (std::uint32_t k = index_.start[v]; k < index_.start[v + 1]; ++k) {
+        const std::uint32_t i = index_.items[k];
+        if (index_.plane[i] != want) continue;
+        const std::uint32_t c = (*index_.kept)[i];
+        const Eigen::Vector2d r = f_.at(cloud_.points[c].cast<double>()) - bd.origin;
+        const double rs = r.dot(bd.d), ru = r.dot(bd.u);
+        if (rs >= bd.s0 && rs <= bd.s1 && ru >= lo && ru <= hi) out.push_back(c);
+      }
+    }
+    return out;
+  }
+
+  const PointCloud& cloud_;
+  const VoxelGrid& grid_;
+  const Plane& a_;
+  const Plane& b_;
+  const int ia_, ib_;
+  const PointIndex& index_;
+  const PlateJointParams& p_;
+  const double v_;
+  Frame2 f_;
+  std::vector<std::uint32_t> candidates_;  // the voxels around the side being measured
+};
+
+// Each plate's edge from its points in the band along the boundary (s within
+// [s0, s1]), starting 1.5 voxels inside from the guesses sa and sb.
+void PlatePair::edges(Boundary& bd, double sa, double sb) const {
+  std::vector<double> ua, ub;
+  const double reach = p_.max_opening + 2 * v_;
+  // The plates' own points: within twice their noise of their plane (a side
+  // face's points near the edge, within the threshold, would thicken it).
+  const double tightA = 2 * a_.rms, tightB = 2 * b_.rms;
+  for (std::uint32_t i : band(a_, bd, sa - 4 * v_, sa + reach)) {
+    const Eigen::Vector3d p = cloud_.points[i].cast<double>();
+    if (std::abs(a_.model.signedDistance(p)) < tightA) ua.push_back((f_.at(p) - bd.origin).dot(bd.u));
+  }
+  for (std::uint32_t i : band(b_, bd, sb - reach, sb + 4 * v_)) {
+    const Eigen::Vector3d p = cloud_.points[i].cast<double>();
+    if (std::abs(b_.model.signedDistance(p)) < tightB) ub.push_back((f_.at(p) - bd.origin).dot(bd.u));
+  }
+  bd.edgeA = edgeOf(ua, sa - 1.5 * v_, 2 * v_, 1);
+  bd.edgeB = edgeOf(ub, sb + 1.5 * v_, 2 * v_, -1);
+}
+
+bool PlatePair::measure(const Side& side, Boundary& bd) {
+  if (static_cast<int>(side.a.size()) < p_.min_points || static_cast<int>(side.b.size()) < p_.min_points) return false;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero(), ma = Eigen::Vector2d::Zero(), mb = Eigen::Vector2d::Zero();
+  for (const auto& q : side.a) ma += q;
+  for (const auto& q : side.b) mb += q;
+  mean = (ma + mb) / double(side.a.size() + side.b.size());
+  ma /= double(side.a.size());
+  mb /= double(side.b.size());
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const auto* set : {&side.a, &side.b})
+    for (const auto& q : *set) C += (q - mean) * (q - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+  bd.origin = mean;
+  bd.d = es.eigenvectors().col(1);
+  bd.u = Eigen::Vector2d(-bd.d.y(), bd.d.x());
+  if ((mb - ma).dot(bd.u) < 0) bd.u = -bd.u;
+  std::vector<double> s, ua, ub;
+  for (const auto& q : side.a) {
+    s.push_back((q - mean).dot(bd.d));
+    ua.push_back((q - mean).dot(bd.u));
+  }
+  for (const auto& q : side.b) {
+    s.push_back((q - mean).dot(bd.d));
+    ub.push_back((q - mean).dot(bd.u));
+  }
+  std::sort(s.begin(), s.end());
+  bd.s0 = s.front();
+  bd.s1 = s.back();
+  // A side of a plate's outline is seen along its length: at least a voxel of
+  // each plate per voxel of it (what is left at an outline's corners is not).
+  if (bd.s1 - bd.s0 < p_.min_length || double(std::min(side.a.size(), side.b.size())) * v_ < bd.s1 - bd.s0)
+    return false;
+  // The voxels' guesses of the edges: the outermost tenth of each side's voxels.
+  std::sort(ua.begin(), ua.end());
+  std::sort(ub.begin(), ub.end());
+  const double sa = ua[ua.size() * 9 / 10], sb = ub[ub.size() / 10];
+  // Straight: the boundary voxels lie within 1.5 voxels of their line.
+  double off = 0;
+  for (double u : ua) off += (u - ua[ua.size() / 2]) * (u - ua[ua.size() / 2]);
+  for (double u : ub) off += (u - ub[ub.size() / 2]) * (u - ub[ub.size() / 2]);
+  if (off > 2.25 * v_ * v_ * double(ua.size() + ub.size()) * 4) return false;
+  // The voxels the bands are gathered from, once for this side.
+  const double reach = p_.max_opening + 2 * v_, margin = 3 * p_.max_gap + 2 * v_;
+  candidates_.clear();
+  for (std::uint32_t v = 0; v < grid_.size(); ++v) {
+    const Eigen::Vector2d q = f_.at(grid_.centroid(v)) - mean;
+    const double s = q.dot(bd.d), u = q.dot(bd.u);
+    if (s > bd.s0 - margin && s < bd.s1 + margin && u > sa - reach - 6 * v_ && u < sb + reach + 6 * v_)
+      candidates_.push_back(v);
+  }
+  // The boundary's direction refined: each half's edges give its slope.
+  const double mid = 0.5 * (bd.s0 + bd.s1);
+  Boundary lo = bd, hi = bd;
+  lo.s1 = mid;
+  hi.s0 = mid;
+  edges(lo, sa, sb);
+  edges(hi, sa, sb);
+  const double slope = 0.5 * ((hi.edgeA - lo.edgeA) + (hi.edgeB - lo.edgeB)) / (0.5 * (bd.s1 - bd.s0));
+  const double turn = std::atan(slope);
+  bd.d = Eigen::Rotation2Dd(turn) * bd.d;
+  bd.u = Eigen::Rotation2Dd(turn) * bd.u;
+  edges(bd, sa, sb);
+  return true;
+}
+
+void PlatePair::add(std::vector<EdgeLine>& out) {
+  const double reach = p_.max_opening + 2 * v_;
+  for (const Side& side : boundarySides(grid_, a_, b_, f_, reach, p_.max_step + 2 * v_)) {
+    Boundary bd;
+    if (!measure(side, bd)) continue;
+    const double gap = bd.edgeB - bd.edgeA;
+    if (gap > p_.max_opening || gap < -2 * v_) continue;
+    // Along the seam: where both plates have points at their edges.
+    std::vector<double> sa, sb;
+    auto along = [&](const Plane& p, double edge, double sign, std::vector<double>& t) {
+      Boundary wide = bd;
+      wide.s0 -= 3 * p_.max_gap;
+      wide.s1 += 3 * p_.max_gap;
+      const double lo = sign > 0 ? edge - 2 * v_ : edge, hi = sign > 0 ? edge : edge + 2 * v_;
+      for (std::uint32_t i : band(p, wide, lo, hi))
+        t.push_back((f_.at(cloud_.points[i].cast<double>()) - bd.origin).dot(bd.d));
+    };
+    along(a_, bd.edgeA, 1, sa);
+    along(b_, bd.edgeB, -1, sb);
+    Interval best;
+    for (const Interval& r : overlapRuns(denseRunsOf(sa, p_.max_gap, 0.002), denseRunsOf(sb, p_.max_gap, 0.002), p_.min_length))
+      if (r.length() > best.length()) best = r;
+    if (best.length() < p_.min_length) continue;
+    const double sm = 0.5 * (best.t0 + best.t1);
+    const double step = a_.model.signedDistance(lift(bd, sm, bd.edgeB, b_));
+    if (std::abs(step) > p_.max_step) continue;
+    EdgeLine e;
+    e.planes = {a_.id, b_.id};
+    e.angle_deg = std::acos(std::clamp(a_.model.normal.dot(b_.model.normal), -1.0, 1.0)) / kDeg;
+    e.concave = true;
+    e.support = static_cast<int>(std::min(side.a.size(), side.b.size()));
+    if (std::abs(step) > p_.lap_min_step) {
+      // The upper plate's edge, down on the lower plate. Seen from the lower
+      // plate's side its points reach the upper plate's edge face: then the
+      // two edges lie together and their middle is the seam (each is pushed
+      // out by the edge face's own points, the two the opposite ways).
+      const bool bUpper = step > 0;
+      const Plane& lower = bUpper ? a_ : b_;
+      double edge = bUpper ? bd.edgeB : bd.edgeA;
+      if (std::abs(gap) < 2 * v_) edge = 0.5 * (bd.edgeA + bd.edgeB);
+      e.joint = JointKind::Lap;
+      e.p0 = lift(bd, best.t0, edge, lower);
+      e.p1 = lift(bd, best.t1, edge, lower);
+    } else {
+      e.joint = JointKind::Butt;
+      e.p0 = 0.5 * (lift(bd, best.t0, bd.edgeA, a_) + lift(bd, best.t0, bd.edgeB, b_));
+      e.p1 = 0.5 * (lift(bd, best.t1, bd.edgeA, a_) + lift(bd, best.t1, bd.edgeB, b_));
+      e.fitup.gap = std::max(0.0, gap);
+      e.fitup.high_low = std::abs(step);
+    }
+    out.push_back(e);
+  }
+}
+
+}  // namespace
+
+std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+                                      const VoxelGrid& grid, const std::vector<Plane>& planes,
+                                      const PlateJointParams& p) {
+  std::vector<EdgeLine> out;
+  const double cosMax = std::cos(p.max_angle_deg * kDeg);
+  std::unique_ptr<PointIndex> index;  // built for the first parallel pair
+  // The background: a plane three times the area of any other (the table or
+  // fixture the parts stand on) is no plate; a part resting on it is no joint.
+  std::size_t support = planes.size();
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    bool dominates = true;
+    for (std::size_t j = 0; j < planes.size(); ++j) dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
+    if (dominates) support = i;
+  }
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    for (std::size_t j = i + 1; j < planes.size(); ++j) {
+      if (i == support || j == support) continue;
+      if (planes[i].model.normal.dot(planes[j].model.normal) < cosMax) continue;
+      if (!index) index = std::make_unique<PointIndex>(grid, kept, planes);
+      PlatePair pair(cloud, grid, planes, i, j, *index, p);
+      pair.add(out);
+    }
+  return out;
+}
+
+void mergeLapDuplicates(std::vector<EdgeLine>& intersection, std::vector<EdgeLine>& boundary, double distance,
+                        double angle_deg) {
+  const double cosMax = std::cos(angle_deg * kDeg);
+  std::vector<EdgeLine> kept;
+  for (const EdgeLine& b : boundary) {
+    const Eigen::Vector3d db = (b.p1 - b.p0).normalized();
+    bool duplicate = false;
+    for (EdgeLine& l : intersection) {
+      if (!l.concave) continue;
+      const Eigen::Vector3d dl = (l.p1 - l.p0).normalized();
+      if (std::abs(dl.dot(db)) < cosMax) continue;
+      const Eigen::Vector3d r = 0.5 * (b.p0 + b.p1) - l.p0;
+      if ((r - r.dot(dl) * dl).norm() > distance) continue;
+      const double s0 = (b.p0 - l.p0).dot(dl), s1 = (b.p1 - l.p0).dot(dl);
+      const double overlap = std::min(std::max(s0, s1), l.length()) - std::max(std::min(s0, s1), 0.0);
+      if (overlap < 0.5 * std::min(l.length(), b.length())) continue;
+      l.joint = b.joint;
+      l.fitup.gap = b.fitup.gap;
+      l.fitup.high_low = b.fitup.high_low;
+      duplicate = true;
+    }
+    if (!duplicate) kept.push_back(b);
+  }
+  boundary = std::move(kept);
+}
+
+}  // namespace seamline::edges
