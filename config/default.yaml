@@ -114,6 +114,7 @@ sim:                          # the simulator: seamline-cli generate, tests, ben
   high_low: 0.0               # m; buttjoint: the second plate's top this much higher (misalignment)
   bevel_deg: 45.0             # deg; bevel: the bevel's angle from the vertical (30-45: V and half-V preparations)
   turn_deg: 0.0               # deg; tubepipe: the square tube's turn about the vertical
+  corner_radius: 0.008        # m; tubepipe: the square tube's outer corner radius (EN 10219 hollow sections: 1.6-2.4 times the wall)
   views: 1                    # captures of the part from this many sensor poses, each in the world frame with its pose as VIEWPOINT
   view_step_deg: 0.0          # deg; azimuth between the poses; 0 = evenly around (360 / views)
   disparity_steps: false      # Kinect v1: disparity in 1/8 pixel (580 px, 75 mm baseline), depth steps of 2.9e-3 z^2 (1.4 mm at 0.7 m)

@@ -31,7 +31,7 @@ seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core
 seamline_add_test(test_sim sim/test_simulator.cpp sim/test_real_parts.cpp sim/test_sensor_artefacts.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp
-                  edges/test_world_frame.cpp edges/test_cylinders.cpp)
+                  edges/test_world_frame.cpp edges/test_cylinders.cpp edges/test_real_parts.cpp)
 seamline_add_test(test_calib calib/test_horn.cpp)
 seamline_add_test(test_edit edit/test_line_ops.cpp edit/test_path_ops.cpp edit/test_feature_snap.cpp)
 target_link_libraries(test_edit PRIVATE seamline_edit)

@@ -264,6 +264,7 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("sim.high_low", sim.high_low, Real, "buttjoint: the second plate's top this much higher (misalignment)").unit("m").limits(0, 0.03).sim();
   SL_ROW("sim.bevel_deg", sim.bevel_deg, Real, "bevel: the bevel's angle from the vertical (30-45: V and half-V preparations)").unit("deg").limits(10, 60).sim();
   SL_ROW("sim.turn_deg", sim.turn_deg, Real, "tubepipe: the square tube's turn about the vertical").unit("deg").limits(-180, 180).sim();
+  SL_ROW("sim.corner_radius", sim.corner_radius, Real, "tubepipe: the square tube's outer corner radius (EN 10219 hollow sections: 1.6-2.4 times the wall)").unit("m").limits(0.002, 0.04).sim();
   SL_ROW("sim.views", sim.views, Int, "captures of the part from this many sensor poses, each in the world frame with its pose as VIEWPOINT").limits(1, 4).sim();
   SL_ROW("sim.view_step_deg", sim.view_step_deg, Real, "azimuth between the poses; 0 = evenly around (360 / views)").unit("deg").limits(0, 180).sim();
   SL_ROW("sim.disparity_steps", sim.disparity_steps, Bool, "Kinect v1: disparity in 1/8 pixel (580 px, 75 mm baseline), depth steps of 2.9e-3 z^2 (1.4 mm at 0.7 m)").sim();

@@ -208,6 +208,7 @@ struct SimParams {
   double high_low = 0.0;          // m; buttjoint: the second plate's top this much higher
   double bevel_deg = 45.0;        // deg; bevel: the bevel's angle from the vertical
   double turn_deg = 0.0;          // deg; tubepipe: the square tube's turn about the vertical
+  double corner_radius = 0.008;   // m; tubepipe: the square tube's outer corner radius (EN 10219: 1.6-2.4 x the wall)
   int views = 1;                  // captures of the part from this many sensor poses (world frame)
   double view_step_deg = 0.0;     // deg of azimuth between the poses; 0 = evenly around (360 / views)
   // Real sensors' artefacts (all off by default: the scenes of the accuracy table stay as they were).

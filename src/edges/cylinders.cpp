@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "edges/plane_extraction.h"
@@ -143,6 +144,60 @@ void assignCylinderPoints(const PointCloud& cloud, const std::vector<std::uint32
     const std::vector<double> w(pts.size(), 1.0);
     refineCylinder(pts, w, c.model, &c.rms);
   }
+}
+
+// Model choice by the evidence: the patch is also fitted by two planes (the
+// best by seeded RANSAC on its voxel centroids within the cylinder's own rms
+// scatter, then the best of the rest, each refit); the cylinder is kept only
+// when the voxels' rms to it is below their rms to the nearer plane. Two faces
+// of a box with a rounded edge turn by 90 deg and fit a big cylinder, but
+// worse than their planes; a pipe's arc fits no two planes as well.
+bool planesExplainBetter(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels, const CylinderModel& m) {
+  if (voxels.size() < 12) return false;
+  std::vector<Eigen::Vector3d> pts;
+  double cyl = 0;
+  for (std::uint32_t v : voxels) {
+    pts.push_back(grid.centroid(v));
+    cyl += std::pow(m.surfaceDistance(pts.back()), 2);
+  }
+  cyl = std::sqrt(cyl / double(pts.size()));
+  const double band = std::max(2 * cyl, 0.5 * grid.voxelSize());
+  std::mt19937_64 rng(0x9a7e5ULL);
+  std::vector<std::uint8_t> taken(pts.size(), 0);
+  std::vector<PlaneModel> planes;
+  for (int k = 0; k < 2; ++k) {
+    std::uniform_int_distribution<std::size_t> any(0, pts.size() - 1);
+    std::size_t bestCount = 0;
+    PlaneModel best;
+    for (int h = 0; h < 60; ++h) {
+      PlaneModel cand;
+      const std::size_t i = any(rng), j = any(rng), l = any(rng);
+      if (taken[i] || taken[j] || taken[l] || !planeThrough(pts[i], pts[j], pts[l], cand)) continue;
+      std::size_t count = 0;
+      for (std::size_t q = 0; q < pts.size(); ++q) count += !taken[q] && std::abs(cand.signedDistance(pts[q])) < band;
+      if (count > bestCount) {
+        bestCount = count;
+        best = cand;
+      }
+    }
+    if (bestCount < 3) break;
+    Moments mo;
+    for (std::size_t q = 0; q < pts.size(); ++q)
+      if (!taken[q] && std::abs(best.signedDistance(pts[q])) < band) {
+        mo.add(pts[q] - grid.reference());
+        taken[q] = 1;
+      }
+    const PlaneFit fit = fitPlane(mo, grid.reference());
+    planes.push_back(fit.ok ? fit.plane : best);
+  }
+  if (planes.empty()) return false;
+  double two = 0;
+  for (const auto& q : pts) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& pl : planes) d = std::min(d, std::abs(pl.signedDistance(q)));
+    two += d * d;
+  }
+  return std::sqrt(two / double(pts.size())) < cyl;
 }
 
 }  // namespace
@@ -308,7 +363,7 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
     if (viewpoint)
       for (std::uint32_t v : biggest) facing += model.radial(grid.centroid(v)).dot(*viewpoint - grid.centroid(v)) > 0;
     const bool outside = !viewpoint || facing * 10 >= biggest.size() * 7;
-    if (area < p.min_area || turn < 90 * kDeg || !outside) {
+    if (area < p.min_area || turn < 90 * kDeg || !outside || planesExplainBetter(grid, biggest, model)) {
       ++failures;
       for (std::uint32_t v : (biggest.size() >= 3 ? biggest : inliers)) drop[v] = 1;
     } else {

@@ -98,6 +98,23 @@ std::vector<std::uint32_t> captureBegins(const PointCloud& cloud, const Viewpoin
   return begins;
 }
 
+// Seen from its voxels, the plane points at the sensor of the capture that
+// holds most of them (within 3 deg, or the threshold): a fan of that capture's
+// flying pixels, along its rays past a depth edge.
+bool throughOwnSensor(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors, double threshold) {
+  std::vector<std::size_t> count(sensors.size(), 0);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (std::uint32_t v : p.voxels) {
+    ++count[std::min<std::size_t>(grid.view(v), sensors.size() - 1)];
+    centre += grid.centroid(v);
+  }
+  if (p.voxels.empty()) return false;
+  centre /= double(p.voxels.size());
+  const std::size_t w = static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin());
+  const double d = std::abs(p.model.signedDistance(sensors[w]));
+  return d < threshold || d < std::sin(3 * M_PI / 180) * (sensors[w] - centre).norm();
+}
+
 ViewSensors sensorsOf(const std::vector<PointCloud::View>& views) {
   ViewSensors s;
   for (const auto& v : views) s.push_back(v.origin.cast<double>());
@@ -208,6 +225,14 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
                                  [&](const Plane& p) {
                                    return std::abs(p.model.signedDistance(views.front().origin.cast<double>())) <
                                           rc.planes.distance_threshold;
+                                 }),
+                  raw.end());
+      else if (grid->splitByView())
+        // Captures with voxels of their own: a plane through the sensor of the
+        // capture that holds most of it is that capture's fan of flying pixels.
+        raw.erase(std::remove_if(raw.begin(), raw.end(),
+                                 [&](const Plane& p) {
+                                   return throughOwnSensor(*grid, p, sensors, rc.planes.distance_threshold);
                                  }),
                   raw.end());
       orientPlanesByViews(*grid, *kept, raw, views, onPlane);

@@ -343,9 +343,12 @@ std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const 
   for (const auto& l : lines) {
     bool duplicate = false;
     const Eigen::Vector3d dl = (l.p1 - l.p0).normalized();
+    const bool plateJoint = l.joint == JointKind::Butt || l.joint == JointKind::Lap;
     for (const auto& k : kept) {
       const Eigen::Vector3d dk = (k.p1 - k.p0).normalized();
       if (std::abs(dl.dot(dk)) < cosMax) continue;
+      // A butt or lap seam (parallel plates) and an intersection line are not slices of one seam.
+      if (plateJoint != (k.joint == JointKind::Butt || k.joint == JointKind::Lap)) continue;
       if (!sameSurfaces(l, k)) continue;
       auto distToLine = [&](const Eigen::Vector3d& q) {
         const Eigen::Vector3d r = q - k.p0;

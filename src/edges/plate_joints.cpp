@@ -152,7 +152,8 @@ namespace {
 // One side where two plates meet, measured: its frame, the two edges' u and the s-range.
 struct Boundary {
   Eigen::Vector2d origin, d, u;  // 2D frame in plane a: s along d, u across from a to b
-  double edgeA = 0, edgeB = 0;
+  double edgeA = 0, edgeB = 0;    // from the plates' top points (butt joints)
+  double edgeAs = 0, edgeBs = 0;  // from the points on either side of each plane (laps)
   double s0 = 0, s1 = 0;
 };
 
@@ -240,21 +241,31 @@ class PlatePair {
 // Each plate's edge from its points in the band along the boundary (s within
 // [s0, s1]), starting 1.5 voxels inside from the guesses sa and sb.
 void PlatePair::edges(Boundary& bd, double sa, double sb) const {
-  std::vector<double> ua, ub;
+  std::vector<double> ua, ub, uas, ubs;
   const double reach = p_.max_opening + 2 * v_;
-  // The plates' own points: within twice their noise of their plane (a side
-  // face's points near the edge, within the threshold, would thicken it).
-  const double tightA = 2 * a_.rms, tightB = 2 * b_.rms;
+  // The plates' own top points: above their plane by under twice its noise. A
+  // plate's side face near its edge lies below the plane, within the
+  // threshold: its points would thicken the plate into the gap.
+  auto top = [](const Plane& p, const Eigen::Vector3d& q) {
+    const double r = p.model.signedDistance(q);
+    return r >= 0 && r < 2 * p.rms;
+  };
   for (std::uint32_t i : band(a_, bd, sa - 4 * v_, sa + reach)) {
     const Eigen::Vector3d p = cloud_.points[i].cast<double>();
-    if (std::abs(a_.model.signedDistance(p)) < tightA) ua.push_back((f_.at(p) - bd.origin).dot(bd.u));
+    const double u = (f_.at(p) - bd.origin).dot(bd.u);
+    if (top(a_, p)) ua.push_back(u);
+    if (std::abs(a_.model.signedDistance(p)) < 2 * a_.rms) uas.push_back(u);
   }
   for (std::uint32_t i : band(b_, bd, sb - reach, sb + 4 * v_)) {
     const Eigen::Vector3d p = cloud_.points[i].cast<double>();
-    if (std::abs(b_.model.signedDistance(p)) < tightB) ub.push_back((f_.at(p) - bd.origin).dot(bd.u));
+    const double u = (f_.at(p) - bd.origin).dot(bd.u);
+    if (top(b_, p)) ub.push_back(u);
+    if (std::abs(b_.model.signedDistance(p)) < 2 * b_.rms) ubs.push_back(u);
   }
   bd.edgeA = edgeOf(ua, sa - 1.5 * v_, 2 * v_, 1);
   bd.edgeB = edgeOf(ub, sb + 1.5 * v_, 2 * v_, -1);
+  bd.edgeAs = edgeOf(uas, sa - 1.5 * v_, 2 * v_, 1);
+  bd.edgeBs = edgeOf(ubs, sb + 1.5 * v_, 2 * v_, -1);
 }
 
 bool PlatePair::measure(const Side& side, Boundary& bd) {
@@ -307,15 +318,18 @@ bool PlatePair::measure(const Side& side, Boundary& bd) {
     if (s > bd.s0 - margin && s < bd.s1 + margin && u > sa - reach - 6 * v_ && u < sb + reach + 6 * v_)
       candidates_.push_back(v);
   }
-  // The boundary's direction refined: each half's edges give its slope.
-  const double mid = 0.5 * (bd.s0 + bd.s1);
-  Boundary lo = bd, hi = bd;
-  lo.s1 = mid;
-  hi.s0 = mid;
-  edges(lo, sa, sb);
-  edges(hi, sa, sb);
-  const double slope = 0.5 * ((hi.edgeA - lo.edgeA) + (hi.edgeB - lo.edgeB)) / (0.5 * (bd.s1 - bd.s0));
-  const double turn = std::atan(slope);
+  // The boundary's direction refined: the mean of the two edges in four
+  // pieces along it, a least-squares slope.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int k = 0; k < 4; ++k) {
+    Boundary piece = bd;
+    piece.s0 = bd.s0 + (bd.s1 - bd.s0) * k / 4;
+    piece.s1 = bd.s0 + (bd.s1 - bd.s0) * (k + 1) / 4;
+    edges(piece, sa, sb);
+    const double x = 0.5 * (piece.s0 + piece.s1), y = 0.25 * (piece.edgeA + piece.edgeB + piece.edgeAs + piece.edgeBs);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double turn = std::atan((4 * sxy - sx * sy) / std::max(1e-12, 4 * sxx - sx * sx));
   bd.d = Eigen::Rotation2Dd(turn) * bd.d;
   bd.u = Eigen::Rotation2Dd(turn) * bd.u;
   edges(bd, sa, sb);
@@ -354,14 +368,14 @@ void PlatePair::add(std::vector<EdgeLine>& out) {
     e.concave = true;
     e.support = static_cast<int>(std::min(side.a.size(), side.b.size()));
     if (std::abs(step) > p_.lap_min_step) {
-      // The upper plate's edge, down on the lower plate. Seen from the lower
-      // plate's side its points reach the upper plate's edge face: then the
-      // two edges lie together and their middle is the seam (each is pushed
-      // out by the edge face's own points, the two the opposite ways).
+      // The upper plate's edge, down on the lower plate. The upper plate's
+      // edge face is seen from the lower plate's side: its points, within the
+      // noise of both plates' planes, push each plate's edge over it, the two
+      // the opposite ways; their middle is the seam when they lie together.
       const bool bUpper = step > 0;
       const Plane& lower = bUpper ? a_ : b_;
-      double edge = bUpper ? bd.edgeB : bd.edgeA;
-      if (std::abs(gap) < 2 * v_) edge = 0.5 * (bd.edgeA + bd.edgeB);
+      double edge = bUpper ? bd.edgeBs : bd.edgeAs;
+      if (std::abs(bd.edgeBs - bd.edgeAs) < 2 * v_) edge = 0.5 * (bd.edgeAs + bd.edgeBs);
       e.joint = JointKind::Lap;
       e.p0 = lift(bd, best.t0, edge, lower);
       e.p1 = lift(bd, best.t1, edge, lower);
@@ -405,28 +419,27 @@ std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector
 
 void mergeLapDuplicates(std::vector<EdgeLine>& intersection, std::vector<EdgeLine>& boundary, double distance,
                         double angle_deg) {
+  // The boundary line is kept: it is measured on both plates' tops, where the
+  // intersection line leans on the edge face, a narrow plane (a plate's
+  // thickness) whose fit tilts with the noise.
   const double cosMax = std::cos(angle_deg * kDeg);
-  std::vector<EdgeLine> kept;
-  for (const EdgeLine& b : boundary) {
-    const Eigen::Vector3d db = (b.p1 - b.p0).normalized();
-    bool duplicate = false;
-    for (EdgeLine& l : intersection) {
-      if (!l.concave) continue;
-      const Eigen::Vector3d dl = (l.p1 - l.p0).normalized();
-      if (std::abs(dl.dot(db)) < cosMax) continue;
-      const Eigen::Vector3d r = 0.5 * (b.p0 + b.p1) - l.p0;
-      if ((r - r.dot(dl) * dl).norm() > distance) continue;
-      const double s0 = (b.p0 - l.p0).dot(dl), s1 = (b.p1 - l.p0).dot(dl);
-      const double overlap = std::min(std::max(s0, s1), l.length()) - std::max(std::min(s0, s1), 0.0);
-      if (overlap < 0.5 * std::min(l.length(), b.length())) continue;
-      l.joint = b.joint;
-      l.fitup.gap = b.fitup.gap;
-      l.fitup.high_low = b.fitup.high_low;
-      duplicate = true;
-    }
-    if (!duplicate) kept.push_back(b);
-  }
-  boundary = std::move(kept);
+  auto duplicates = [&](const EdgeLine& l, const EdgeLine& b) {
+    if (!l.concave) return false;
+    const Eigen::Vector3d db = (b.p1 - b.p0).normalized(), dl = (l.p1 - l.p0).normalized();
+    if (std::abs(dl.dot(db)) < cosMax) return false;
+    const Eigen::Vector3d r = 0.5 * (l.p0 + l.p1) - b.p0;
+    if ((r - r.dot(db) * db).norm() > distance) return false;
+    const double s0 = (l.p0 - b.p0).dot(db), s1 = (l.p1 - b.p0).dot(db);
+    const double overlap = std::min(std::max(s0, s1), b.length()) - std::max(std::min(s0, s1), 0.0);
+    return overlap >= 0.5 * std::min(l.length(), b.length());
+  };
+  intersection.erase(std::remove_if(intersection.begin(), intersection.end(),
+                                    [&](const EdgeLine& l) {
+                                      for (const EdgeLine& b : boundary)
+                                        if (duplicates(l, b)) return true;
+                                      return false;
+                                    }),
+                     intersection.end());
 }
 
 }  // namespace seamline::edges

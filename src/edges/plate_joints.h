@@ -33,8 +33,9 @@ std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector
                                       const PlateJointParams& params);
 
 // A lap found both ways (the upper plate's edge face is a plane of its own, so
-// its line with the lower plate is an intersection line too): the intersection
-// line is kept, marked lap. Drops the boundary lines that duplicate one.
+// its line with the lower plate is an intersection line too): the boundary line
+// is kept (measured on both plates' tops, not on the narrow edge face's tilted
+// fit). Drops the intersection lines that duplicate one.
 void mergeLapDuplicates(std::vector<EdgeLine>& intersection, std::vector<EdgeLine>& boundary, double distance,
                         double angle_deg);
 

@@ -69,6 +69,48 @@ bool inSomeCorner(const std::vector<Plane>& planes, int self, const Piece& accep
   return false;
 }
 
+// A narrow strip joining two parallel planes at a slant (their step's edge,
+// smeared by the sensor's correlation window into a ramp): within max_fill of
+// both along its width, at least 20 deg from square to them (a plate's own edge
+// face is square), smaller than both, and both have voxels next to it.
+bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t s, const FillParams& p) {
+  const Plane& S = planes[s];
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    for (std::size_t j = i + 1; j < planes.size(); ++j) {
+      if (i == s || j == s) continue;
+      const Plane& a = planes[i];
+      const Plane& b = planes[j];
+      if (a.model.normal.dot(b.model.normal) < std::cos(10 * kDeg)) continue;
+      if (S.voxels.size() >= std::min(a.voxels.size(), b.voxels.size())) continue;
+      const double slant = std::abs(S.model.normal.dot(a.model.normal));
+      if (slant < std::sin(20 * kDeg) || slant > std::cos(p.min_plane_angle_deg * kDeg)) continue;
+      // Between the two: each voxel within the step's height of both planes, and the
+      // step lower than max_fill.
+      // (Planes have no centroid before their points are assigned: b's voxels give it.)
+      Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+      for (std::uint32_t v : b.voxels) mid += grid.centroid(v);
+      const double step = std::abs(a.model.signedDistance(mid / double(std::max<std::size_t>(1, b.voxels.size()))));
+      if (step > p.max_fill || step < 2 * p.threshold) continue;
+      std::size_t between = 0;
+      for (std::uint32_t v : S.voxels) {
+        const Eigen::Vector3d c = grid.centroid(v);
+        const double da = std::abs(a.model.signedDistance(c)), db = std::abs(b.model.signedDistance(c));
+        between += da <= step + p.threshold && db <= step + p.threshold;
+      }
+      if (between * 10 < S.voxels.size() * 9) continue;
+      // It joins them: each has voxels next to the strip's (a bevel down to a
+      // root on the table is no ramp: the table is not there).
+      std::vector<std::uint8_t> near(grid.size(), 0);
+      for (std::uint32_t v : S.voxels)
+        for (auto it = grid.neighboursBegin(v); it != grid.neighboursEnd(v); ++it) near[*it] = 1;
+      int na = 0, nb = 0;
+      for (std::uint32_t v : a.voxels) na += near[v];
+      for (std::uint32_t v : b.voxels) nb += near[v];
+      if (na >= p.min_points && nb >= p.min_points) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::int16_t> voxelLabels(const VoxelGrid& grid, const std::vector<Plane>& planes) {
@@ -93,7 +135,7 @@ std::vector<std::uint32_t> removeRootFillPlanes(const VoxelGrid& grid, std::vect
         return false;
       return inCorner(grid, S.voxels, a, b, line, reach, p.threshold, p.min_points);
     };
-    remove[s] = inSomeCorner(planes, static_cast<int>(s), accept, p);
+    remove[s] = inSomeCorner(planes, static_cast<int>(s), accept, p) || isStepRamp(grid, planes, s, p);
   }
   std::size_t k = 0;
   for (std::size_t s = 0; s < planes.size(); ++s) {

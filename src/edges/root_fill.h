@@ -25,8 +25,10 @@ std::vector<std::int16_t> voxelLabels(const VoxelGrid& grid, const std::vector<P
 
 // Planes that lie in the concave corner of two other planes, along their line
 // and within max_fill of it, facing neither (a fillet weld's face, a bead's
-// flank, a facet of a root radius) are removed; their voxels are returned, so
-// that their points join no plane.
+// flank, a facet of a root radius) are removed, and so are narrow strips
+// joining two parallel planes at a slant (a step's edge smeared into a ramp by
+// the sensor's correlation window, the step lower than max_fill); their voxels
+// are returned, so that their points join no plane.
 std::vector<std::uint32_t> removeRootFillPlanes(const VoxelGrid& grid, std::vector<Plane>& planes,
                                                 const FillParams& params);
 // Likewise cylinders lying along the line of two planes in their corner, of

@@ -107,13 +107,13 @@ Scene bevelScene(const SimParams& p) {
   return s;
 }
 
-// A 100 x 100 mm square tube with 8 mm rounded corners turned by `turn_deg`
+// A 100 x 100 mm square tube with rounded corners (corner_radius) turned by `turn_deg`
 // about the vertical, and a 60.3 mm pipe beside it, on one 400 x 300 x 10 mm
 // plate: four straight fillets and a circle.
 Scene tubePipeScene(const SimParams& p) {
   Scene s;
   s.name = "tubepipe";
-  const double t = 0.010, half = 0.05, r = 0.008, h = 0.15, R = 0.0603 / 2;
+  const double t = 0.010, half = 0.05, r = p.corner_radius, h = 0.15, R = 0.0603 / 2;
   const V plateLo(-0.2, -0.15, 0), plateHi(0.2, 0.15, t);
   s.solids.push_back(makeAlignedBox("plate", plateLo, plateHi));
   const V centre(-0.09, 0, t), pipeAt(0.11, 0, t);

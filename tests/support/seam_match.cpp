@@ -104,3 +104,61 @@ std::string SceneScore::describe() const {
 }
 
 }  // namespace seamline::testing
+
+namespace seamline::testing {
+
+namespace {
+
+bool closeTo(const sim::TruthEdge& t, const edges::EdgeLine& l, SeamMatch& m) {
+  if (!matches(t, l, m)) return false;
+  return m.angle_deg < 2.0 && m.position_mm < 3.0;
+}
+
+}  // namespace
+
+StrictScore scoreSeamsStrictly(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines, double min_visible) {
+  StrictScore score;
+  std::vector<bool> used(lines.size(), false);
+  for (const auto& t : truth.edges) {
+    if (!t.concave) continue;
+    const bool counted = t.seam && t.visible_fraction >= min_visible && (t.p1 - t.p0).norm() >= 0.05;
+    StrictMatch best;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (lines[i].joint == JointKind::OutsideCorner) continue;
+      SeamMatch m;
+      if (!closeTo(t, lines[i], m)) continue;
+      used[i] = true;
+      ++best.lines_on_it;
+      if (!best.geometry.found || m.position_mm < best.geometry.position_mm) {
+        best.geometry = m;
+        best.geometry.line = static_cast<int>(i);
+        best.type_right = lines[i].joint == t.joint;
+        best.gap_error_mm = 1000 * std::abs(lines[i].fitup.gap - t.gap);
+        best.weld_metal_mm = 1000 * lines[i].fitup.weld_metal;
+        best.tacks = lines[i].fitup.tacks;
+      }
+    }
+    if (counted) score.seams.push_back(best);
+  }
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].joint != JointKind::OutsideCorner && !used[i]) ++score.extra;
+  return score;
+}
+
+std::string StrictScore::describe() const {
+  std::ostringstream s;
+  for (const auto& m : seams) {
+    if (!m.geometry.found) {
+      s << "[seam NOT FOUND] ";
+      continue;
+    }
+    s << "[angle " << m.geometry.angle_deg << " deg, position " << m.geometry.position_mm << " mm, ends "
+      << m.geometry.endpoint_mm << " mm, type " << (m.type_right ? "right" : "WRONG") << ", gap error "
+      << m.gap_error_mm << " mm, weld metal " << m.weld_metal_mm << " mm, tacks " << m.tacks << ", "
+      << m.lines_on_it << " line(s)] ";
+  }
+  s << "extra lines: " << extra;
+  return s.str();
+}
+
+}  // namespace seamline::testing

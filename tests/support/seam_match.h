@@ -31,6 +31,25 @@ double distanceToPolyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vec
 // by their y coordinate, then the same smoothing spline (1 cm knots, GCV).
 seam::SmoothingSpline thesisSortedSpline(const PointCloud& cloud, const SeamParams& params);
 
+// The strict score of the real-parts scenes (issue 22): every reported seam
+// (a line of any joint kind but outside_corner) must be one of the true
+// concave edges (within 2 deg and 3 mm of it, overlapping half of it): the
+// others are extra; each counted true seam gets its best such line, with its
+// joint kind and fit-up.
+struct StrictMatch {
+  SeamMatch geometry;
+  bool type_right = false;
+  double gap_error_mm = 0, weld_metal_mm = 0;
+  int tacks = 0, lines_on_it = 0;  // lines_on_it: reported lines that match this seam (one per root)
+};
+struct StrictScore {
+  std::vector<StrictMatch> seams;  // one per counted true seam
+  int extra = 0;                   // reported seams matching no true concave edge
+  std::string describe() const;
+};
+StrictScore scoreSeamsStrictly(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines,
+                               double min_visible = 0.5);
+
 // A true edge counts when at least `min_visible` of it is seen and its seen
 // part is at least 5 cm long.
 SceneScore scoreEdges(const sim::Truth& truth, const std::vector<edges::EdgeLine>& lines, double min_visible = 0.5);

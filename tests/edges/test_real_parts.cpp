@@ -1,0 +1,129 @@
+// Real parts (issue 22, deliverables 2 and 5): weld metal, root radii, thin
+// plates seen from both sides, butt and lap joints, bevels, a rounded square
+// tube beside a pipe. Each scene: the count, kind and accuracy of its seams
+// against the simulator's truth, with the defaults (one set for all).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "core/cloud_io.h"
+#include "edges/edge_pipeline.h"
+#include "sim/multi_view.h"
+#include "support/seam_match.h"
+
+namespace seamline {
+namespace {
+
+struct PartCase {
+  std::string name, scene;
+  std::function<void(SimParams&)> set;
+  // Extra checks on the result (weld metal, tacks, cylinders).
+  std::function<void(const edges::EdgeResult&, const testing::StrictScore&)> check;
+};
+
+void runCase(const PartCase& c, edges::EdgeResult& r, testing::StrictScore& score) {
+  SimParams sp;
+  c.set(sp);
+  // Captures from several poses: in the world frame, each with its sensor.
+  const sim::MultiViewOutput out = sim::simulateViews(c.scene, sp);
+  const PointCloud cloud = concatenateClouds(out.clouds);
+  r = edges::runEdgePipeline(cloud, EdgeConfig{});
+  score = testing::scoreSeamsStrictly(out.truth, r.lines);
+}
+
+class RealParts : public ::testing::TestWithParam<PartCase> {};
+
+TEST_P(RealParts, EverySeamOnceWithinToleranceOfItsKind) {
+  edges::EdgeResult r;
+  testing::StrictScore score;
+  runCase(GetParam(), r, score);
+  SCOPED_TRACE(score.describe());
+  ASSERT_FALSE(score.seams.empty()) << "the pose shows no seam; the case is useless";
+  for (const auto& m : score.seams) {
+    ASSERT_TRUE(m.geometry.found);
+    EXPECT_LT(m.geometry.angle_deg, 1.0);
+    EXPECT_LT(m.geometry.position_mm, 1.0);
+    EXPECT_LT(m.geometry.endpoint_mm, 10.0);
+    EXPECT_TRUE(m.type_right);
+    EXPECT_LT(m.gap_error_mm, 0.5);
+    EXPECT_EQ(m.lines_on_it, 1) << "one seam per root";
+  }
+  EXPECT_EQ(score.extra, 0) << "reported seams beyond the true ones the sensor saw";
+  if (GetParam().check) GetParam().check(r, score);
+}
+
+auto weldMetal(double lo_mm, double hi_mm, int tacks) {
+  return [=](const edges::EdgeResult&, const testing::StrictScore& s) {
+    for (const auto& m : s.seams) {
+      EXPECT_GE(m.weld_metal_mm, lo_mm);
+      EXPECT_LE(m.weld_metal_mm, hi_mm);
+      EXPECT_EQ(m.tacks, tacks);
+    }
+  };
+}
+
+auto onePipe() {
+  return [](const edges::EdgeResult& r, const testing::StrictScore&) {
+    ASSERT_EQ(r.cylinders.size(), 1u) << "the pipe is a cylinder, the square tube none";
+    EXPECT_NEAR(r.cylinders[0].model.radius, 0.0603 / 2, 0.001);
+    int concave = 0;
+    for (const auto& k : r.curves) concave += k.concave;
+    EXPECT_EQ(concave, 1) << "the pipe's seam with the plate";
+  };
+}
+
+std::vector<PartCase> cases() {
+  std::vector<PartCase> out;
+  for (double az : {0.0, 15.0}) {
+    const std::string a = az > 0 ? "_az15" : "_az0";
+    out.push_back({"bead8" + a, "tjoint", [=](SimParams& p) { p.weld = WeldKind::Bead; p.weld_size = 0.008; p.distance = 0.7; p.azimuth_deg = az; p.seed = 41; }, weldMetal(5, 11, 0)});
+    out.push_back({"bead12" + a, "tjoint", [=](SimParams& p) { p.weld = WeldKind::Bead; p.weld_size = 0.012; p.distance = 0.7; p.azimuth_deg = az; p.seed = 42; }, weldMetal(9, 15, 0)});
+    out.push_back({"tacks" + a, "tjoint", [=](SimParams& p) { p.weld = WeldKind::Tacks; p.weld_size = 0.007; p.distance = 0.7; p.azimuth_deg = az; p.seed = 43; }, weldMetal(4, 10, 3)});
+    out.push_back({"fillet18" + a, "tjoint", [=](SimParams& p) { p.weld = WeldKind::Fillet; p.weld_size = 0.018; p.distance = 0.7; p.azimuth_deg = az; p.seed = 44; }, weldMetal(15, 21, 0)});
+    // The radius is no plane and no line of its own; its weld metal is not
+    // asserted: in one of these two poses it is taken for 4.7 mm of tacks
+    // (docs/edge-pipeline.md, Known limits).
+    out.push_back({"radius12" + a, "tjoint", [=](SimParams& p) { p.root_radius = 0.012; p.distance = 0.7; p.azimuth_deg = az; p.seed = 45; }, nullptr});
+  }
+  out.push_back({"web6mm_two_views", "tjoint", [](SimParams& p) { p.plate_thickness = 0.006; p.views = 2; p.azimuth_deg = 0; p.seed = 46; },
+                 [](const edges::EdgeResult&, const testing::StrictScore& s) { EXPECT_EQ(s.seams.size(), 2u) << "both fillets seen"; }});
+  // At azimuth 20 deg a 45 deg plane of 1.7 k points from the second capture
+  // appears in front of the web and gives an extra line (not understood yet:
+  // docs/edge-pipeline.md, Known limits); the fillets are found within 0.3 mm.
+  out.push_back({"butt_gap3_kinect", "buttjoint", [](SimParams& p) { p.root_gap = 0.003; p.distance = 0.6; p.azimuth_deg = -20; p.table = false; p.seed = 48; }, nullptr});
+  out.push_back({"butt_gap3_d435", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.003; p.distance = 0.4; p.table = false; p.seed = 49; }, nullptr});
+  out.push_back({"butt_gap2_highlow2_d435", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.002; p.high_low = 0.002; p.distance = 0.35; p.table = false; p.seed = 50; },
+                 [](const edges::EdgeResult& r, const testing::StrictScore& s) {
+                   for (const auto& m : s.seams) EXPECT_NEAR(r.lines[m.geometry.line].fitup.high_low, 0.002, 0.0005);
+                 }});
+  out.push_back({"lap8_table", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 51; }, nullptr});
+  out.push_back({"lap10", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 52; }, nullptr});
+  out.push_back({"bevel45", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 53; }, nullptr});
+  for (double turn : {0.0, 20.0, 35.0, 45.0})
+    out.push_back({"tube_turn" + std::to_string(static_cast<int>(turn)) + "_beside_pipe", "tubepipe",
+                   [=](SimParams& p) { p.turn_deg = turn; p.distance = 0.75; p.seed = 54 + static_cast<int>(turn); }, onePipe()});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, RealParts, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<PartCase>& i) { return i.param.name; });
+
+// (a) Free space joins nothing: a web standing 20 mm above the base (a clamp's
+// bar over a plate) gives no line with it, though within adjacency.max_fill.
+TEST(RealParts, FreeSpaceBelowAWebIsNoJoint) {
+  SimParams sp;
+  sp.root_gap = 0.02;
+  sp.distance = 0.7;
+  sp.seed = 60;
+  const sim::MultiViewOutput out = sim::simulateViews("tjoint", sp);
+  const edges::EdgeResult r = edges::runEdgePipeline(out.clouds[0], EdgeConfig{});
+  for (const auto& l : r.lines) {
+    const double z = 0.5 * (l.p0.z() + l.p1.z());
+    EXPECT_FALSE(l.concave && std::abs(z - 0.010) < 0.004 && std::abs(std::abs(0.5 * (l.p0.y() + l.p1.y())) - 0.005) < 0.004)
+        << "line " << l.id << " joins the web to the base across 20 mm of air";
+  }
+}
+
+}  // namespace
+}  // namespace seamline
