@@ -269,8 +269,11 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
         hits += empty[std::size_t(y) * f.W + x];
       }
       if (hits * 10 < chord || chord * f.cell < p.min_length) continue;
-      if (all.empty())
+      if (all.empty()) {
+        // Reserved: grown by doubling, the pages of a big plane's copy cost more than the projection.
+        all.reserve(planes[k].inliers.size());
         for (std::uint32_t i : planes[k].inliers) all.push_back(f.coords(cloud.points[i].cast<double>()));
+      }
       pts.clear();
       for (const auto& q : all)
         if (std::abs(q.dot(n) - rho) < p.max_opening + 0.012) pts.push_back(q);

@@ -7,10 +7,13 @@
 #include <map>
 #include <set>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/cloud_io.h"
 #include "core/config.h"
 #include "edges/edge_pipeline.h"
 #include "edges/edge_report.h"
+#include "edges/intersection_lines.h"
 
 namespace seamline {
 namespace {
@@ -22,7 +25,8 @@ using PairSet = std::set<std::pair<int, int>>;
 // Prints the planes and lines per adjacency method, and checks what holds on any
 // scan: the methods share the planes (adjacency comes after them), the planes'
 // inliers are distinct points of the cloud within the threshold, every line joins
-// two different planes at least lines.min_plane_angle_deg apart and is at least
+// two different planes at least lines.min_plane_angle_deg apart (butt and lap
+// seams: parallel plates) and is at least
 // lines.min_length long, and "all" (both rules) keeps no pair that "points" or
 // "kf" alone rejects.
 void report(const std::string& name, const EdgeConfig& cfg) {
@@ -64,8 +68,11 @@ void report(const std::string& name, const EdgeConfig& cfg) {
       EXPECT_GE(l.planes[0], 0);
       EXPECT_LT(l.planes[1], static_cast<int>(r.planes.size()));
       EXPECT_GE(l.length(), c.lines.min_length - 1e-9);
+      // Butt and lap seams join parallel plates; every other line two planes apart.
       const double angle = std::min(l.angle_deg, 180.0 - l.angle_deg);
-      EXPECT_GE(angle, c.lines.min_plane_angle_deg - 1e-6) << "line " << l.id;
+      if (l.joint != JointKind::Butt && l.joint != JointKind::Lap) {
+        EXPECT_GE(angle, c.lines.min_plane_angle_deg - 1e-6) << "line " << l.id;
+      }
       pairs[method].insert({std::min(l.planes[0], l.planes[1]), std::max(l.planes[0], l.planes[1])});
     }
     if (std::string(method) != "points") continue;
@@ -173,6 +180,126 @@ TEST(RealScans, SquareTubeFilletsAreConcave) {
                 l.concave ? "concave" : "convex");
   }
   EXPECT_GE(fillets, 1) << "no fillet of the tube on the plate";
+}
+
+// Truth measured by hand (docs/edge-pipeline.md, "Real scans: the truth"):
+// a plane least-squares fitted, trimmed three times at 3 rms, to the points of a
+// hand-picked region (a box, and within a band of a rough plane read off the
+// scan's profiles); a seam is the intersection of two such planes, from `a0` to
+// `a1` along it (the face's points nearest the root, 5th to 95th percentile).
+struct Region {
+  Eigen::Vector3d lo, hi;       // the box
+  Eigen::Vector3d rough_n;      // the rough plane n . x + d = 0, and the band around it
+  double rough_d = 0, band = 1;
+};
+
+edges::PlaneModel fitRegion(const PointCloud& cloud, const Region& r, std::size_t* count) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& q : cloud.points) {
+    if (!isFinite(q)) continue;
+    const Eigen::Vector3d p = q.cast<double>();
+    if ((p.array() < r.lo.array()).any() || (p.array() > r.hi.array()).any()) continue;
+    if (std::abs(r.rough_n.normalized().dot(p) + r.rough_d) > r.band) continue;
+    pts.push_back(p);
+  }
+  edges::PlaneModel m;
+  for (int it = 0; it < 4 && pts.size() >= 3; ++it) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& p : pts) c += p;
+    c /= double(pts.size());
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (const auto& p : pts) C += (p - c) * (p - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    m.normal = es.eigenvectors().col(0);
+    m.d = -m.normal.dot(c);
+    const double rms = std::sqrt(es.eigenvalues()[0] / double(pts.size()));
+    std::vector<Eigen::Vector3d> kept;
+    for (const auto& p : pts)
+      if (std::abs(m.signedDistance(p)) < 3 * rms) kept.push_back(p);
+    pts.swap(kept);
+  }
+  if (count) *count = pts.size();
+  return m;
+}
+
+struct HandSeam {
+  const char* name;
+  Region face, base;
+  Region root;  // the face's points near the root: their extent along the line is the seam's
+};
+
+void checkHandSeams(const std::string& file, const std::vector<HandSeam>& seams) {
+  SCOPED_TRACE(file);
+  const PointCloud cloud = loadCloud(scan(file));
+  const edges::EdgeResult r = edges::runEdgePipeline(cloud, EdgeConfig{});
+  for (const auto& h : seams) {
+    std::size_t nf = 0, nb = 0;
+    const edges::PlaneModel f = fitRegion(cloud, h.face, &nf), b = fitRegion(cloud, h.base, &nb);
+    edges::Line3 line;
+    ASSERT_TRUE(edges::intersectPlanes(f, b, line)) << h.name;
+    std::vector<double> t;
+    for (const auto& q : cloud.points) {
+      if (!isFinite(q)) continue;
+      const Eigen::Vector3d p = q.cast<double>();
+      const Region& g = h.root;
+      if ((p.array() < g.lo.array()).any() || (p.array() > g.hi.array()).any()) continue;
+      if (std::abs(f.signedDistance(p)) < g.band) t.push_back((p - line.point).dot(line.dir));
+    }
+    ASSERT_GT(t.size(), 20u) << h.name;
+    std::sort(t.begin(), t.end());
+    const Eigen::Vector3d p0 = line.point + t[t.size() / 20] * line.dir, p1 = line.point + t[t.size() * 19 / 20] * line.dir;
+    // The engine's best concave line for it.
+    double bestPos = 1e9, bestAngle = 0, bestEnd = 0;
+    const edges::EdgeLine* best = nullptr;
+    for (const auto& l : r.lines) {
+      if (!l.concave) continue;
+      const Eigen::Vector3d d = (l.p1 - l.p0).normalized();
+      const Eigen::Vector3d m = 0.5 * (p0 + p1) - l.p0;
+      const double pos = (m - m.dot(d) * d).norm();
+      const double angle = std::acos(std::min(1.0, std::abs(d.dot(line.dir)))) * 180 / M_PI;
+      if (angle > 5 || pos >= bestPos) continue;
+      bestPos = pos;
+      bestAngle = angle;
+      bestEnd = std::max(std::min((p0 - l.p0).norm(), (p0 - l.p1).norm()), std::min((p1 - l.p0).norm(), (p1 - l.p1).norm()));
+      best = &l;
+    }
+    std::printf("%-34s %-22s truth (%.4f %.4f %.4f)-(%.4f %.4f %.4f), %.3f m, planes of %zu and %zu points; ",
+                file.c_str(), h.name, p0.x(), p0.y(), p0.z(), p1.x(), p1.y(), p1.z(), (p1 - p0).norm(), nf, nb);
+    if (!best) {
+      std::printf("NOT FOUND\n");
+      ADD_FAILURE() << h.name << " not found";
+      continue;
+    }
+    std::printf("line %d (%s): %.2f mm, %.2f deg, ends within %.1f mm\n", best->id, enumName(best->joint), bestPos * 1000,
+                bestAngle, bestEnd * 1000);
+    EXPECT_LT(bestPos, 0.0025) << h.name;
+    EXPECT_LT(bestAngle, 2.0) << h.name;
+    EXPECT_EQ(best->joint, JointKind::Fillet) << h.name;
+  }
+}
+
+TEST(RealScans, HandMeasuredFilletsAreFound) {
+  using V = Eigen::Vector3d;
+  const V up(0, 0, 1), faceA(-0.714, 0.700, 0), faceB(0.718, 0.696, 0.005);
+  // The T joint: face A (the bar's side) on the table, face B (the upright's
+  // front) on the bar's top, 45 mm above the table (docs: what the scan holds).
+  checkHandSeams("table_tee_45deg_long_clamps.pcd",
+                 {{"face A on the table",
+                   {V(0.07, -0.62, 0.012), V(0.23, -0.45, 0.04), faceA, 0.48, 0.006},
+                   {V(0.18, -0.40, -0.02), V(0.34, -0.20, 0.012), up, 0.002, 0.01},
+                   {V(0.0, -0.7, -0.01), V(0.4, -0.4, 0.012), up, 0, 0.004}},
+                  {"face B on the bar's top",
+                   {V(0.11, -0.62, 0.06), V(0.16, -0.56, 0.20), faceB, 0.317, 0.006},
+                   {V(0.13, -0.61, 0.035), V(0.20, -0.55, 0.055), up, -0.045, 0.006},
+                   {V(0.10, -0.63, 0.04), V(0.17, -0.55, 0.06), up, 0, 0.004}}});
+  // The square tube: its front face, the one face seen by more than 150 points
+  // that meets the plate in view (962 points; the others: 94, 89, and 260 on the
+  // back wall's inside above the rim), on the plate in front of it.
+  checkHandSeams("plate_square_tube.pcd",
+                 {{"front face on the plate",
+                   {V(-0.145, -0.10, 0.175), V(-0.075, -0.08, 0.25), V(0, 1, 0), 0.09, 0.012},
+                   {V(-0.16, -0.16, 0.14), V(-0.06, -0.11, 0.19), up, -0.16, 0.015},
+                   {V(-0.145, -0.10, 0.16), V(-0.075, -0.08, 0.185), up, 0, 0.004}}});
 }
 
 }  // namespace
