@@ -297,7 +297,10 @@ PlaneModel PlaneSearch::refine(const PlaneModel& best, std::uint32_t seed, int s
     const bool coherent = queue_.size() >= 3 && queue_.size() * 5 >= inliers_.size();
     const PlaneFit fit = refitFromVoxels(grid_, coherent ? queue_ : inliers_);
     if (!fit.ok) break;
+    // The fit's sign is arbitrary; the side of the sensors is read against it.
+    const bool flip = fit.plane.normal.dot(model.normal) < 0;
     model = fit.plane;
+    if (flip) model.flip();
     rms = fit.rms;
   }
   return model;

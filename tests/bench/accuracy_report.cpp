@@ -1,15 +1,97 @@
 // Prints the edge accuracy over the test matrix of test_edge_accuracy (and more
-// seeds), for the docs and closing notes. Not a test: it asserts nothing.
+// seeds), for the docs and closing notes; with --real-parts, the scenes of real
+// parts and sensor artefacts (issue 22). Not a test: it asserts nothing.
 #include <algorithm>
 #include <cstdio>
 
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/cloud_io.h"
 #include "core/config.h"
+#include "core/errors.h"
 #include "edges/edge_pipeline.h"
+#include "sim/multi_view.h"
 #include "sim/simulator.h"
 #include "support/seam_match.h"
 
-int main() {
+namespace {
+
+using namespace seamline;
+
+struct PartScene {
+  std::string name, scene;
+  std::function<void(SimParams&)> set;
+};
+
+// The real parts of issue 22 over three seeds each: the strict score (every
+// seam within 1 mm and 1 deg, ends within 10 mm, its kind right, gap within
+// 0.5 mm, no extra lines). Sensor artefacts last.
+void realParts() {
+  const std::vector<PartScene> scenes = {
+      {"bead 8 mm", "tjoint", [](SimParams& p) { p.weld = WeldKind::Bead; p.weld_size = 0.008; p.distance = 0.7; }},
+      {"bead 12 mm", "tjoint", [](SimParams& p) { p.weld = WeldKind::Bead; p.weld_size = 0.012; p.distance = 0.7; }},
+      {"tacks 7 mm", "tjoint", [](SimParams& p) { p.weld = WeldKind::Tacks; p.weld_size = 0.007; p.distance = 0.7; }},
+      {"fillet weld 18 mm", "tjoint", [](SimParams& p) { p.weld = WeldKind::Fillet; p.weld_size = 0.018; p.distance = 0.7; }},
+      {"root radius 12 mm", "tjoint", [](SimParams& p) { p.root_radius = 0.012; p.distance = 0.7; }},
+      {"6 mm web, 2 views", "tjoint", [](SimParams& p) { p.plate_thickness = 0.006; p.views = 2; p.azimuth_deg = 0; }},
+      {"butt gap 3 mm (Kinect 0.6 m)", "buttjoint", [](SimParams& p) { p.root_gap = 0.003; p.distance = 0.6; p.azimuth_deg = -20; p.table = false; }},
+      {"butt gap 3 mm (D435 0.4 m)", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.003; p.distance = 0.4; p.table = false; }},
+      {"butt gap 2 + high-low 2 (D435)", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.002; p.high_low = 0.002; p.distance = 0.35; p.table = false; }},
+      {"lap 8 mm on a table", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; }},
+      {"lap 10 mm", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; }},
+      {"bevel 45 deg, 25 mm", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; }},
+      {"square tube 35 deg + pipe", "tubepipe", [](SimParams& p) { p.turn_deg = 35; p.distance = 0.75; }},
+      {"T joint, Kinect steps + 9 px window", "tjoint", [](SimParams& p) { p.disparity_steps = true; p.correlation_window_px = 9; p.distance = 0.7; }},
+      {"T joint, Kinect disparity steps", "tjoint", [](SimParams& p) { p.disparity_steps = true; p.distance = 0.7; }},
+      {"T joint, bright metal (10 deg cone)", "tjoint", [](SimParams& p) { p.specular_cone_deg = 10; p.distance = 0.7; }},
+      {"T joint, D435 grazing holes from 65 deg", "tjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.grazing_holes_deg = 65; p.distance = 0.5; }},
+  };
+  for (const auto& sc : scenes) {
+    int seams = 0, found = 0, typeRight = 0, extra = 0, within = 0;
+    double worstAngle = 0, worstPos = 0, worstEnd = 0, worstGap = 0;
+    for (std::uint64_t seed : {101u, 102u, 103u}) {
+      SimParams sp;
+      sp.seed = seed;
+      sc.set(sp);
+      const sim::MultiViewOutput out = sim::simulateViews(sc.scene, sp);
+      edges::EdgeResult r;
+      try {
+        r = edges::runEdgePipeline(concatenateClouds(out.clouds), EdgeConfig{});
+      } catch (const Error& e) {
+        std::printf("  %s seed %llu: %s\n", sc.name.c_str(), static_cast<unsigned long long>(seed), e.what());
+      }
+      const testing::StrictScore score = testing::scoreSeamsStrictly(out.truth, r.lines);
+      extra += score.extra;
+      for (const auto& m : score.seams) {
+        ++seams;
+        if (!m.geometry.found) continue;
+        ++found;
+        typeRight += m.type_right;
+        worstAngle = std::max(worstAngle, m.geometry.angle_deg);
+        worstPos = std::max(worstPos, m.geometry.position_mm);
+        worstEnd = std::max(worstEnd, m.geometry.endpoint_mm);
+        worstGap = std::max(worstGap, m.gap_error_mm);
+        within += m.geometry.angle_deg < 1 && m.geometry.position_mm < 1 && m.geometry.endpoint_mm < 10 && m.type_right &&
+                  m.gap_error_mm < 0.5 && m.lines_on_it == 1;
+      }
+    }
+    std::printf("%-40s %d seams, %d found, %d within all tolerances; worst %.2f deg, %.2f mm, ends %.1f mm, gap error "
+                "%.2f mm; kind right %d; extra lines %d\n",
+                sc.name.c_str(), seams, found, within, worstAngle, worstPos, worstEnd, worstGap, typeRight, extra);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   using namespace seamline;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  if (argc > 1 && std::string(argv[1]) == "--real-parts") {
+    realParts();
+    return 0;
+  }
   for (const char* scene : {"tjoint", "corner"}) {
     double worstAngle = 0, worstPos = 0, worstEnd = 0, sumPos = 0;
     int seams = 0, missed = 0, extra = 0, maxExtra = 0, runs = 0;
