@@ -247,7 +247,16 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
   int cuts = 0;
   const int r = static_cast<int>(std::ceil(p.max_opening / p.cell)) + 1;
   const std::size_t limit = 2 * planes.size() + 2;
+  // The background (three times the area of any other plane, with parts on it:
+  // the table or floor) is not searched: plates side by side are parts.
+  std::size_t background = planes.size();
+  for (std::size_t i = 0; i < planes.size() && planes.size() > 1; ++i) {
+    bool dominates = true;
+    for (std::size_t j = 0; j < planes.size(); ++j) dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
+    if (dominates) background = i;
+  }
   for (std::size_t k = 0; k < planes.size() && static_cast<std::size_t>(cuts) < limit; ++k) {
+    if (k == background) continue;
     Footprint f;
     if (!makeFootprint(cloud, planes[k], p.cell, r + 2, p.max_cells, f)) continue;
     const std::vector<std::uint8_t> closed = close(f.occ, f.W, f.H, r);
