@@ -1,7 +1,9 @@
 #include "edges/edge_pipeline.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <map>
+#include <memory>
 
 #include "core/cloud_checks.h"
 #include "core/errors.h"
@@ -154,198 +156,165 @@ LineContext lineContext(const EdgeConfig& rc, const CloudScale& scale, const std
 constexpr double kPassThroughEnd = 0.02, kGridEnd = 0.15, kPlanesEnd = 0.70, kMergeEnd = 0.75,
                  kPointsEnd = 0.90, kLinesEnd = 0.98;
 
-}  // namespace
-
-void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeStage from, EdgeResult& r,
-                       Progress* progress) {
-  if (from == EdgeStage::None && r.complete) return;
-  if (!r.complete) from = EdgeStage::PassThrough;
-  StageTimer timer;
-  std::map<std::string, double> previousMs(r.timings_ms.begin(), r.timings_ms.end());
-  std::vector<std::pair<std::string, double>> timings;
-  auto lap = [&](const char* name) { timings.emplace_back(name, timer.lap(name)); };
-  auto reuse = [&](const char* name) {
-    const auto it = previousMs.find(name);
-    if (it != previousMs.end()) timings.emplace_back(name, it->second);
-  };
-
-  // Every stage writes into locals and reads its input from them or, when that
-  // stage is not re-run, from `r`; `r` changes only in the commit at the end.
-  Eigen::Vector3d viewpoint = r.viewpoint;
-  std::shared_ptr<const std::vector<std::uint32_t>> kept = r.kept;
-  CloudScale scale = r.scale;
-  if (from <= EdgeStage::PassThrough) {
-    Progress::Span span(progress, 0.0, kPassThroughEnd, "pass-through");
-    viewpoint = viewpointFor(cloud, config.viewpoint);
-    kept = std::make_shared<const std::vector<std::uint32_t>>(
-        passThrough(cloud, config.passthrough, viewpoint, progress));
-    lap("passthrough");
-    // A fixed seed: the scale is a measurement of the cloud, not a choice of
-    // planes.seed (which a re-run from the planes stage may change).
-    scale = estimateScale(cloud, *kept, 1);
-    lap("scale");
-  } else {
-    reuse("passthrough");
-    reuse("scale");
+// The stage timings of one (re-)run: a stage that runs gets its lap, one that
+// is not re-run keeps the time it took before.
+class StageLog {
+ public:
+  explicit StageLog(const std::vector<std::pair<std::string, double>>& previous)
+      : previous_(previous.begin(), previous.end()) {}
+  void lap(const char* name) { timings_.emplace_back(name, timer_.lap(name)); }
+  void reuse(std::initializer_list<const char*> names) {
+    for (const char* name : names) {
+      const auto it = previous_.find(name);
+      if (it != previous_.end()) timings_.emplace_back(name, it->second);
+    }
   }
-  // Every stage reads the parameters with the derived values filled in; they
-  // depend on the config and on `scale` (a pass-through output) only.
-  const EdgeConfig rc = resolvedConfig(config, scale);
-  const DerivedParams derived = deriveParams(config, scale);
+  std::vector<std::pair<std::string, double>> take() { return std::move(timings_); }
 
-  std::shared_ptr<const VoxelGrid> grid = r.grid;
+ private:
+  StageTimer timer_;
+  std::map<std::string, double> previous_;
+  std::vector<std::pair<std::string, double>> timings_;
+};
+
+// A sensor cannot see a surface edge-on: a plane through its one viewpoint is
+// made by the scan itself (one scan line of a line scanner, a fan of flying
+// pixels along a row), not by the part. Captures with voxels of their own: a
+// plane through the sensor of the capture that holds most of it is that
+// capture's fan of flying pixels.
+void dropPlanesThroughSensors(std::vector<Plane>& raw, const VoxelGrid& grid, const ViewSensors& sensors,
+                              double threshold) {
+  if (sensors.size() == 1)
+    raw.erase(std::remove_if(raw.begin(), raw.end(),
+                             [&](const Plane& p) {
+                               return std::abs(p.model.signedDistance(sensors.front())) < threshold;
+                             }),
+              raw.end());
+  else if (grid.splitByView())
+    raw.erase(std::remove_if(raw.begin(), raw.end(),
+                             [&](const Plane& p) { return throughOwnSensor(grid, p, sensors, threshold); }),
+              raw.end());
+}
+
+struct PlanesOut {
+  std::shared_ptr<const VoxelGrid> grid;
   std::vector<Plane> raw;
-  const std::vector<Plane>* rawIn = &r.raw_planes;
-  bool sidesData = r.sides_from_data;
-  if (from <= EdgeStage::Planes) {
-    {
-      Progress::Span span(progress, kPassThroughEnd, kGridEnd, "voxel grid");
-      // The grid keys its cells relative to the first kept point, 21 bits per axis.
-      checkCellRange(cloud, kept.get(), cloud.points[kept->front()].cast<double>(), rc.planes.voxel_size,
-                     "planes.voxel_size");
-      const std::vector<std::uint32_t> begins = captureBegins(cloud, config.viewpoint);
-      grid = std::make_shared<const VoxelGrid>(cloud, *kept, rc.planes.voxel_size, progress,
-                                               begins.empty() ? nullptr : &begins);
-      lap("voxel_grid");
-    }
-    Progress::Span span(progress, kGridEnd, kPlanesEnd, "planes");
-    const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
-    const ViewSensors sensors = sensorsOf(views);
-    raw = extractPlanes(*grid, rc.planes, rc.outliers, progress, &sensors);
-    const double onPlane = 2 * rc.adjacency.near_distance;
-    sidesData = sidesFromData(views, config.viewpoint, scale, *grid, raw, onPlane);
-    if (sidesData) {
-      orientPlanesFromData(*grid, raw, rc.adjacency.near_distance, rc.planes.distance_threshold);
-    } else {
-      // A sensor cannot see a surface edge-on: a plane through its one viewpoint
-      // is made by the scan itself (one scan line of a line scanner, a fan of
-      // flying pixels along a row), not by the part.
-      if (views.size() == 1)
-        raw.erase(std::remove_if(raw.begin(), raw.end(),
-                                 [&](const Plane& p) {
-                                   return std::abs(p.model.signedDistance(views.front().origin.cast<double>())) <
-                                          rc.planes.distance_threshold;
-                                 }),
-                  raw.end());
-      else if (grid->splitByView())
-        // Captures with voxels of their own: a plane through the sensor of the
-        // capture that holds most of it is that capture's fan of flying pixels.
-        raw.erase(std::remove_if(raw.begin(), raw.end(),
-                                 [&](const Plane& p) {
-                                   return throughOwnSensor(*grid, p, sensors, rc.planes.distance_threshold);
-                                 }),
-                  raw.end());
-      orientPlanesByViews(*grid, *kept, raw, views, onPlane);
-    }
-    rawIn = &raw;
-    lap("planes");
-    if (raw.empty())
-      throw Error("no plane found: " + std::to_string(kept->size()) +
-                  " points are too few or too scattered for a plane of planes.min_area " +
-                  std::to_string(config.planes.min_area) + " m^2");
-  } else {
-    reuse("voxel_grid");
-    reuse("planes");
-  }
+  bool sides_from_data = false;
+};
 
-  std::vector<Plane> merged;
-  const std::vector<Plane>* mergedIn = &r.merged_planes;
-  if (from <= EdgeStage::Merge) {
-    Progress::Span span(progress, kPlanesEnd, kMergeEnd, "merge");
-    merged = mergePlanes(*grid, *rawIn, rc.merge);
-    mergedIn = &merged;
-    lap("merge");
-  } else {
-    reuse("merge");
+PlanesOut planesStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc,
+                      const CloudScale& scale, const std::vector<std::uint32_t>& kept, StageLog& log,
+                      Progress* progress) {
+  PlanesOut out;
+  {
+    Progress::Span span(progress, kPassThroughEnd, kGridEnd, "voxel grid");
+    // The grid keys its cells relative to the first kept point, 21 bits per axis.
+    checkCellRange(cloud, &kept, cloud.points[kept.front()].cast<double>(), rc.planes.voxel_size,
+                   "planes.voxel_size");
+    const std::vector<std::uint32_t> begins = captureBegins(cloud, config.viewpoint);
+    out.grid = std::make_shared<const VoxelGrid>(cloud, kept, rc.planes.voxel_size, progress,
+                                                 begins.empty() ? nullptr : &begins);
+    log.lap("voxel_grid");
   }
+  Progress::Span span(progress, kGridEnd, kPlanesEnd, "planes");
+  const VoxelGrid& grid = *out.grid;
+  const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+  const ViewSensors sensors = sensorsOf(views);
+  out.raw = extractPlanes(grid, rc.planes, rc.outliers, progress, &sensors);
+  const double onPlane = 2 * rc.adjacency.near_distance;
+  out.sides_from_data = sidesFromData(views, config.viewpoint, scale, grid, out.raw, onPlane);
+  if (out.sides_from_data) {
+    orientPlanesFromData(grid, out.raw, rc.adjacency.near_distance, rc.planes.distance_threshold);
+  } else {
+    dropPlanesThroughSensors(out.raw, grid, sensors, rc.planes.distance_threshold);
+    orientPlanesByViews(grid, kept, out.raw, views, onPlane);
+  }
+  log.lap("planes");
+  if (out.raw.empty())
+    throw Error("no plane found: " + std::to_string(kept.size()) +
+                " points are too few or too scattered for a plane of planes.min_area " +
+                std::to_string(config.planes.min_area) + " m^2");
+  return out;
+}
 
+struct PointsOut {
   std::vector<Plane> planes;
-  const std::vector<Plane>* planesIn = &r.planes;
   std::vector<FoundCylinder> cylinders;
   std::vector<EdgeCurve> curves;
-  if (from <= EdgeStage::Points) {
-    Progress::Span span(progress, kMergeEnd, kPointsEnd, "inliers");
-    planes = *mergedIn;
-    const double thr = rc.planes.distance_threshold;
-    // Before the points are assigned: a plane that is a strip of a pipe goes to it.
-    // One sensor position to tell a pipe's outside from a rounded inside edge;
-    // clouds without one (world frames, several views) skip that test.
-    const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
-    const Eigen::Vector3d sensor = views.front().origin.cast<double>();
-    const bool oneSensor = views.size() == 1 && !sidesData;
-    cylinders = findCylinders(cloud, *kept, *grid, planes, rc.cylinders, thr, oneSensor ? &sensor : nullptr, progress);
-    lap("cylinders");
-    // Weld metal and root radii in the corners of two planes: neither planes
-    // nor pipes, and their points join no plane.
-    const FillParams fill{rc.adjacency.max_fill, thr, rc.lines.min_plane_angle_deg, rc.adjacency.min_points};
-    std::vector<std::uint32_t> fillVoxels = removeRootFillCylinders(*grid, planes, cylinders, fill);
-    const std::vector<std::uint32_t> fillPlanes = removeRootFillPlanes(*grid, planes, fill);
-    fillVoxels.insert(fillVoxels.end(), fillPlanes.begin(), fillPlanes.end());
-    lap("root_fill");
-    assignPoints(cloud, *kept, *grid, planes, thr, 1, progress, &fillVoxels);
-    lap("inliers");
-    // Plates side by side in one plane: the gap cuts it, each plate is a plane.
-    PlateSplitParams split;
-    split.max_opening = rc.lines.max_root_opening;
-    split.threshold = thr;
-    split.min_area = rc.planes.min_area;
-    split.min_length = rc.lines.min_length;
-    split.cell = std::max(0.001, 1.5 * scale.line_spacing);
-    splitPlates(cloud, *grid, planes, split);
-    numberPlanes(planes);
-    planesIn = &planes;
-    lap("plates");
-    // Gaps of three voxels (or scan lines) are bridged and a curve is at least
-    // four samples long: not the lines.* keys, which re-run from the lines stage.
-    const double curveGap = std::max(3 * rc.planes.voxel_size, 3 * scale.line_spacing);
-    curves = findCurves(*grid, planes, cylinders, rc.cylinders.curve_step, rc.adjacency.near_distance, curveGap,
-                        4 * rc.cylinders.curve_step, thr);
-    lap("curves");
-  } else {
-    reuse("cylinders");
-    reuse("root_fill");
-    reuse("inliers");
-    reuse("plates");
-    reuse("curves");
-  }
+};
 
-  std::vector<EdgeLine> candidates;
-  const std::vector<EdgeLine>* candidatesIn = &r.candidate_lines;
-  int nextUid = r.next_line_uid;
-  if (from <= EdgeStage::Lines) {
-    Progress::Span span(progress, kPointsEnd, kLinesEnd, "lines");
-    const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
-    const ViewSensors sensors = sensorsOf(views);
-    const LineContext context = lineContext(rc, scale, *planesIn, kept.get(), &sensors);
-    candidates = findLines(cloud, *grid, *planesIn, rc.adjacency, rc.lines, progress, &context);
-    // Butt and lap seams between parallel plates side by side.
-    PlateJointParams pj;
-    pj.max_opening = rc.lines.max_root_opening;
-    pj.lap_min_step = rc.lines.lap_min_step;
-    pj.max_step = rc.lines.lap_max_step;
-    pj.min_length = rc.lines.min_length;
-    pj.max_gap = rc.lines.max_gap;
-    pj.min_points = rc.adjacency.min_points;
-    std::vector<EdgeLine> plateLines = findPlateJoints(cloud, *kept, *grid, *planesIn, pj);
-    mergeLapDuplicates(candidates, plateLines, rc.lines.duplicate_distance, rc.lines.duplicate_angle_deg);
-    candidates.insert(candidates.end(), plateLines.begin(), plateLines.end());
-    candidates = suppressDuplicateLines(std::move(candidates), rc.lines, planesIn);
-    numberLines(candidates);
-    if (r.complete) {
-      carryLineUids(r.candidate_lines, r.planes, candidates, *planesIn, LineMatchParams{}, nextUid);
-    } else {
-      nextUid = 0;
-      for (auto& l : candidates) l.uid = nextUid++;
-    }
-    candidatesIn = &candidates;
-    lap("lines");
-  } else {
-    reuse("lines");
-  }
+PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc,
+                      const CloudScale& scale, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+                      const std::vector<Plane>& merged, bool sidesData, StageLog& log, Progress* progress) {
+  PointsOut out;
+  out.planes = merged;
+  std::vector<Plane>& planes = out.planes;
+  const double thr = rc.planes.distance_threshold;
+  // Before the points are assigned: a plane that is a strip of a pipe goes to it.
+  // One sensor position to tell a pipe's outside from a rounded inside edge;
+  // clouds without one (world frames, several views) skip that test.
+  const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+  const Eigen::Vector3d sensor = views.front().origin.cast<double>();
+  const bool oneSensor = views.size() == 1 && !sidesData;
+  out.cylinders = findCylinders(cloud, kept, grid, planes, rc.cylinders, thr, oneSensor ? &sensor : nullptr, progress);
+  log.lap("cylinders");
+  // Weld metal and root radii in the corners of two planes: neither planes
+  // nor pipes, and their points join no plane.
+  const FillParams fill{rc.adjacency.max_fill, thr, rc.lines.min_plane_angle_deg, rc.adjacency.min_points};
+  std::vector<std::uint32_t> fillVoxels = removeRootFillCylinders(grid, planes, out.cylinders, fill);
+  const std::vector<std::uint32_t> fillPlanes = removeRootFillPlanes(grid, planes, fill);
+  fillVoxels.insert(fillVoxels.end(), fillPlanes.begin(), fillPlanes.end());
+  log.lap("root_fill");
+  assignPoints(cloud, kept, grid, planes, thr, 1, progress, &fillVoxels);
+  log.lap("inliers");
+  // Plates side by side in one plane: the gap cuts it, each plate is a plane.
+  PlateSplitParams split;
+  split.max_opening = rc.lines.max_root_opening;
+  split.threshold = thr;
+  split.min_area = rc.planes.min_area;
+  split.min_length = rc.lines.min_length;
+  split.cell = std::max(0.001, 1.5 * scale.line_spacing);
+  splitPlates(cloud, grid, planes, split);
+  numberPlanes(planes);
+  log.lap("plates");
+  // Gaps of three voxels (or scan lines) are bridged and a curve is at least
+  // four samples long: not the lines.* keys, which re-run from the lines stage.
+  const double curveGap = std::max(3 * rc.planes.voxel_size, 3 * scale.line_spacing);
+  out.curves = findCurves(grid, planes, out.cylinders, rc.cylinders.curve_step, rc.adjacency.near_distance, curveGap,
+                          4 * rc.cylinders.curve_step, thr);
+  log.lap("curves");
+  return out;
+}
 
-  Progress::Span span(progress, kLinesEnd, 1.0, "corners");
-  std::vector<Corner> corners = findCorners(*planesIn, *candidatesIn, rc.corners);
-  std::vector<EdgeLine> lines = *candidatesIn;
+// Intersection lines of adjacent planes, and butt and lap seams between
+// parallel plates side by side, without duplicates.
+std::vector<EdgeLine> linesStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc,
+                                 const CloudScale& scale, const std::vector<std::uint32_t>& kept,
+                                 const VoxelGrid& grid, const std::vector<Plane>& planes, Progress* progress) {
+  const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+  const ViewSensors sensors = sensorsOf(views);
+  const LineContext context = lineContext(rc, scale, planes, &kept, &sensors);
+  std::vector<EdgeLine> candidates = findLines(cloud, grid, planes, rc.adjacency, rc.lines, progress, &context);
+  PlateJointParams pj;
+  pj.max_opening = rc.lines.max_root_opening;
+  pj.lap_min_step = rc.lines.lap_min_step;
+  pj.max_step = rc.lines.lap_max_step;
+  pj.min_length = rc.lines.min_length;
+  pj.max_gap = rc.lines.max_gap;
+  pj.min_points = rc.adjacency.min_points;
+  std::vector<EdgeLine> plateLines = findPlateJoints(cloud, kept, grid, planes, pj);
+  mergeLapDuplicates(candidates, plateLines, rc.lines.duplicate_distance, rc.lines.duplicate_angle_deg);
+  candidates.insert(candidates.end(), plateLines.begin(), plateLines.end());
+  candidates = suppressDuplicateLines(std::move(candidates), rc.lines, &planes);
+  numberLines(candidates);
+  return candidates;
+}
+
+// Corners, the lines snapped to them, and each seam's joint kind.
+void cornersStage(const EdgeConfig& rc, const std::vector<Plane>& planes, const std::vector<EdgeLine>& candidates,
+                  std::vector<Corner>& corners, std::vector<EdgeLine>& lines) {
+  corners = findCorners(planes, candidates, rc.corners);
+  lines = candidates;
   snapLinesToCorners(lines, corners, rc.adjacency.near_distance);
   // Both ends of a short line can snap to one corner (sparse scans, big voxels):
   // what is left is no seam.
@@ -358,36 +327,141 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   cp.lap_max_step = rc.lines.lap_max_step;
   cp.threshold = rc.planes.distance_threshold;
   cp.min_points = rc.adjacency.min_points;
-  classifyJoints(lines, *planesIn, corners, cp);
-  lap("corners");
-  reportProgress(progress, 1.0, "done");
+  classifyJoints(lines, planes, corners, cp);
+}
 
-  // Commit: moves only, none of which throws.
+// What one (re-)run computes; a stage that is not re-run leaves its part empty
+// and the next stage reads that stage's output from the result instead.
+struct RunOutputs {
+  Eigen::Vector3d viewpoint;
+  std::shared_ptr<const std::vector<std::uint32_t>> kept;
+  CloudScale scale;
+  PlanesOut planes;
+  std::vector<Plane> merged;
+  PointsOut points;
+  std::vector<EdgeLine> candidates;
+  int next_uid = 0;
+  std::vector<Corner> corners;
+  std::vector<EdgeLine> lines;
+};
+
+void passThroughStage(const PointCloud& cloud, const EdgeConfig& config, RunOutputs& o, StageLog& log,
+                      Progress* progress) {
+  Progress::Span span(progress, 0.0, kPassThroughEnd, "pass-through");
+  o.viewpoint = viewpointFor(cloud, config.viewpoint);
+  o.kept = std::make_shared<const std::vector<std::uint32_t>>(
+      passThrough(cloud, config.passthrough, o.viewpoint, progress));
+  log.lap("passthrough");
+  // A fixed seed: the scale is a measurement of the cloud, not a choice of
+  // planes.seed (which a re-run from the planes stage may change).
+  o.scale = estimateScale(cloud, *o.kept, 1);
+  log.lap("scale");
+}
+
+// Moves only, none of which throws.
+void commit(RunOutputs& o, EdgeStage from, const DerivedParams& derived, StageLog& log, EdgeResult& r) {
   if (from <= EdgeStage::PassThrough) {
-    r.viewpoint = viewpoint;
-    r.kept = std::move(kept);
-    r.scale = scale;
+    r.viewpoint = o.viewpoint;
+    r.kept = std::move(o.kept);
+    r.scale = o.scale;
   }
   if (from <= EdgeStage::Planes) {
-    r.grid = std::move(grid);
-    r.raw_planes = std::move(raw);
-    r.sides_from_data = sidesData;
+    r.grid = std::move(o.planes.grid);
+    r.raw_planes = std::move(o.planes.raw);
+    r.sides_from_data = o.planes.sides_from_data;
   }
   r.derived = derived;
-  if (from <= EdgeStage::Merge) r.merged_planes = std::move(merged);
+  if (from <= EdgeStage::Merge) r.merged_planes = std::move(o.merged);
   if (from <= EdgeStage::Points) {
-    r.planes = std::move(planes);
-    r.cylinders = std::move(cylinders);
-    r.curves = std::move(curves);
+    r.planes = std::move(o.points.planes);
+    r.cylinders = std::move(o.points.cylinders);
+    r.curves = std::move(o.points.curves);
   }
-  if (from <= EdgeStage::Lines) r.candidate_lines = std::move(candidates);
-  r.next_line_uid = nextUid;
-  r.lines = std::move(lines);
-  r.corners = std::move(corners);
-  r.timings_ms = std::move(timings);
+  if (from <= EdgeStage::Lines) r.candidate_lines = std::move(o.candidates);
+  r.next_line_uid = o.next_uid;
+  r.lines = std::move(o.lines);
+  r.corners = std::move(o.corners);
+  r.timings_ms = log.take();
   r.total_ms = 0;
   for (const auto& t : r.timings_ms) r.total_ms += t.second;
   r.complete = true;
+}
+
+}  // namespace
+
+void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeStage from, EdgeResult& r,
+                       Progress* progress) {
+  if (from == EdgeStage::None && r.complete) return;
+  if (!r.complete) from = EdgeStage::PassThrough;
+  StageLog log(r.timings_ms);
+  // Every stage writes into `o` and reads its input from it or, when that
+  // stage is not re-run, from `r`; `r` changes only in the commit at the end.
+  RunOutputs o;
+  o.viewpoint = r.viewpoint;
+  o.kept = r.kept;
+  o.scale = r.scale;
+  o.planes.grid = r.grid;
+  o.planes.sides_from_data = r.sides_from_data;
+  o.next_uid = r.next_line_uid;
+  if (from <= EdgeStage::PassThrough) passThroughStage(cloud, config, o, log, progress);
+  else log.reuse({"passthrough", "scale"});
+  // Every stage reads the parameters with the derived values filled in; they
+  // depend on the config and on `scale` (a pass-through output) only.
+  const EdgeConfig rc = resolvedConfig(config, o.scale);
+  const DerivedParams derived = deriveParams(config, o.scale);
+  const std::vector<std::uint32_t>& kept = *o.kept;
+
+  const std::vector<Plane>* rawIn = &r.raw_planes;
+  if (from <= EdgeStage::Planes) {
+    o.planes = planesStage(cloud, config, rc, o.scale, kept, log, progress);
+    rawIn = &o.planes.raw;
+  } else {
+    log.reuse({"voxel_grid", "planes"});
+  }
+  const VoxelGrid& grid = *o.planes.grid;
+
+  const std::vector<Plane>* mergedIn = &r.merged_planes;
+  if (from <= EdgeStage::Merge) {
+    Progress::Span span(progress, kPlanesEnd, kMergeEnd, "merge");
+    o.merged = mergePlanes(grid, *rawIn, rc.merge);
+    mergedIn = &o.merged;
+    log.lap("merge");
+  } else {
+    log.reuse({"merge"});
+  }
+
+  const std::vector<Plane>* planesIn = &r.planes;
+  if (from <= EdgeStage::Points) {
+    Progress::Span span(progress, kMergeEnd, kPointsEnd, "inliers");
+    o.points = pointsStage(cloud, config, rc, o.scale, kept, grid, *mergedIn, o.planes.sides_from_data, log, progress);
+    planesIn = &o.points.planes;
+  } else {
+    log.reuse({"cylinders", "root_fill", "inliers", "plates", "curves"});
+  }
+
+  const std::vector<EdgeLine>* candidatesIn = &r.candidate_lines;
+  if (from <= EdgeStage::Lines) {
+    Progress::Span span(progress, kPointsEnd, kLinesEnd, "lines");
+    o.candidates = linesStage(cloud, config, rc, o.scale, kept, grid, *planesIn, progress);
+    if (r.complete) {
+      carryLineUids(r.candidate_lines, r.planes, o.candidates, *planesIn, LineMatchParams{}, o.next_uid);
+    } else {
+      o.next_uid = 0;
+      for (auto& l : o.candidates) l.uid = o.next_uid++;
+    }
+    candidatesIn = &o.candidates;
+    log.lap("lines");
+  } else {
+    log.reuse({"lines"});
+  }
+
+  {
+    Progress::Span span(progress, kLinesEnd, 1.0, "corners");
+    cornersStage(rc, *planesIn, *candidatesIn, o.corners, o.lines);
+    log.lap("corners");
+    reportProgress(progress, 1.0, "done");
+  }
+  commit(o, from, derived, log, r);
 }
 
 EdgeResult runEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, Progress* progress) {
