@@ -153,12 +153,9 @@ struct Row {
     return rows.back();                                                                   \
   }()
 
-std::vector<ParamInfo> makeParams() {
+// Each row is finished before the next is added (the lambda returns a reference into `rows`).
+void addEdgeRows(std::vector<Row>& rows) {
   using E = EdgeStage;
-  using S = SeamStage;
-  std::vector<Row> rows;
-  rows.reserve(100);
-  // Each row is finished before the next is added (the lambda returns a reference into `rows`).
   SL_ROW("passthrough.enabled", edges.passthrough.enabled, Bool, "").edges(E::PassThrough);
   SL_ROW("passthrough.x", edges.passthrough.x, Range, "limits in the cloud's frame").unit("m").limits(-kInf, kInf).edges(E::PassThrough);
   SL_ROW("passthrough.y", edges.passthrough.y, Range, "").unit("m").limits(-kInf, kInf).edges(E::PassThrough);
@@ -221,6 +218,10 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("viewpoint.from_file", edges.viewpoint.from_file, Bool, "use each cloud's VIEWPOINT (its sensor origin); an origin inside the cloud is a world frame: sides from the data").edges(E::PassThrough);
   SL_ROW("viewpoint.position", edges.viewpoint.position, Vector3, "the sensor, used when from_file is false; [0, 0, 0] = unknown: sides from the data").unit("m").limits(-1e6, 1e6).edges(E::PassThrough);
 
+}
+
+void addSeamRows(std::vector<Row>& rows) {
+  using S = SeamStage;
   SL_ROW("seam.color_space", seam.color_space, Choice, "hsv | rgb").choices(choicesOf<ColorSpace>()).seam(S::Mask);
   SL_ROW("seam.hue", seam.hue, IntRange, "OpenCV 8-bit hue 0-179 (180 = 0); min > max wraps around red. The thesis' red").limits(0, 180).wraps().seam(S::Mask);
   SL_ROW("seam.sat", seam.sat, IntRange, "0-255 (green: hue [30, 50], sat [80, 255]; blue: hue [110, 120], sat [110, 255])").limits(0, 255).seam(S::Mask);
@@ -241,6 +242,9 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("seam.step", seam.step, Real, "sample at a fixed arc-length step instead").unit("m").limits(0.0001, 10).zeroOff().seam(S::Frames);
   SL_ROW("seam.normal_radius", seam.normal_radius, Real, "the surface around a path point that gives its normal").unit("m").limits(0.0005, 1).seam(S::Frames);
 
+}
+
+void addSimRows(std::vector<Row>& rows) {
   SL_ROW("sim.sensor", sim.sensor, Choice, "kinect | d435 | ideal | line_scanner (scan lines 3 pixels apart, 1.5 mm noise)").choices(choicesOf<SensorKind>()).sim();
   SL_ROW("sim.width", sim.width, Int, "").unit("px").limits(16, 8192).sim();
   SL_ROW("sim.height", sim.height, Int, "").unit("px").limits(16, 8192).sim();
@@ -272,6 +276,14 @@ std::vector<ParamInfo> makeParams() {
   SL_ROW("sim.specular_cone_deg", sim.specular_cone_deg, Real, "bright metal seen within this angle of its normal (the mirror direction) returns little (0 = off)").unit("deg").limits(0, 45).sim();
   SL_ROW("sim.specular_dropout", sim.specular_dropout, Real, "fraction of those returns lost").limits(0, 1).sim();
   SL_ROW("sim.grazing_holes_deg", sim.grazing_holes_deg, Real, "D435: holes from this incidence angle, growing to none returned at 81 deg (0 = off)").unit("deg").limits(30, 81).zeroOff().sim();
+}
+
+std::vector<ParamInfo> makeParams() {
+  std::vector<Row> rows;
+  rows.reserve(100);
+  addEdgeRows(rows);
+  addSeamRows(rows);
+  addSimRows(rows);
   std::vector<ParamInfo> out;
   out.reserve(rows.size());
   for (auto& r : rows) out.push_back(std::move(r.info));

@@ -77,6 +77,23 @@ Rgb unpack(std::uint32_t packed) {
              static_cast<std::uint8_t>(packed & 0xff)};
 }
 
+// VIEWPOINT tx ty tz qw qx qy qz: the sensor's pose.
+void setViewpoint(PointCloud& cloud, const std::vector<double>& viewpoint, const std::string& path) {
+  if (viewpoint.size() >= 3) {
+    // The sensor origin decides concave and convex: a position, finite.
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<float> v = floatOf(viewpoint[k]);
+      if (!v || !std::isfinite(*v)) bad(path, "VIEWPOINT " + shortNumber(viewpoint[k]) + " is not a finite position within the float range");
+      cloud.sensor_origin[k] = *v;
+    }
+  }
+  if (viewpoint.size() >= 7) {
+    // w x y z; kept only when it is a rotation (a zero or non-finite one is left as identity).
+    const Eigen::Quaterniond q(viewpoint[3], viewpoint[4], viewpoint[5], viewpoint[6]);
+    if (q.coeffs().allFinite() && q.norm() > 1e-6) cloud.sensor_orientation = q.normalized().cast<float>();
+  }
+}
+
 }  // namespace
 
 bool lzfDecompress(const unsigned char* in, std::size_t in_len, unsigned char* out, std::size_t out_len) {
@@ -246,19 +263,7 @@ PointCloud readPcd(const std::string& path) {
   PointCloud cloud;
   cloud.width = static_cast<std::uint32_t>(width);
   cloud.height = static_cast<std::uint32_t>(height);
-  if (viewpoint.size() >= 3) {
-    // The sensor origin decides concave and convex: a position, finite.
-    for (int k = 0; k < 3; ++k) {
-      const std::optional<float> v = floatOf(viewpoint[k]);
-      if (!v || !std::isfinite(*v)) bad(path, "VIEWPOINT " + shortNumber(viewpoint[k]) + " is not a finite position within the float range");
-      cloud.sensor_origin[k] = *v;
-    }
-  }
-  if (viewpoint.size() >= 7) {
-    // w x y z; kept only when it is a rotation (a zero or non-finite one is left as identity).
-    const Eigen::Quaterniond q(viewpoint[3], viewpoint[4], viewpoint[5], viewpoint[6]);
-    if (q.coeffs().allFinite() && q.norm() > 1e-6) cloud.sensor_orientation = q.normalized().cast<float>();
-  }
+  setViewpoint(cloud, viewpoint, path);
   cloud.points.resize(n);
   if (frgb) cloud.colors.resize(n);
 

@@ -91,55 +91,65 @@ LinesFile toLinesFile(const EdgeResult& result, const SimilarityTransform* robot
   return f;
 }
 
+namespace {
+
+// One plane; its box, in the robot's frame, is that of its inliers mapped there.
+json planeJson(const Plane& p, const PointCloud& cloud, const SimilarityTransform* robot) {
+  const Eigen::Vector3d n = mapDir(robot, p.model.normal);
+  const Eigen::Vector3d c = mapPoint(robot, p.centroid);
+  Eigen::Vector3d lo = p.min, hi = p.max;
+  if (robot) {
+    lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    for (std::uint32_t i : p.inliers) {
+      const Eigen::Vector3d q = robot->apply(cloud.points[i].cast<double>());
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+  }
+  return {{"id", p.id},
+          {"kind", "plane"},
+          {"normal", vec(n)},
+          {"d", -n.dot(c)},
+          {"inliers", p.inliers.size()},
+          {"centroid", vec(c)},
+          {"min", vec(lo)},
+          {"max", vec(hi)},
+          {"area", p.area},
+          {"rms", p.rms}};
+}
+
+// One seam: its ends and planes, its joint kind, fit-up (m) and confidence.
+json lineJson(const EdgeLine& l, const SimilarityTransform* robot) {
+  const double scale = robot ? robot->scale : 1.0;
+  const Eigen::Vector3d p0 = mapPoint(robot, l.p0), p1 = mapPoint(robot, l.p1);
+  return {{"id", l.id},
+          {"p0", vec(p0)},
+          {"p1", vec(p1)},
+          {"planes", json::array({l.planes[0], l.planes[1]})},
+          {"angle_deg", l.angle_deg},
+          {"concave", l.concave},
+          {"length", (p1 - p0).norm()},
+          {"joint", enumName(l.joint)},
+          {"fitup",
+           {{"gap", l.fitup.gap * scale},
+            {"high_low", l.fitup.high_low * scale},
+            {"weld_metal", l.fitup.weld_metal * scale},
+            {"tacks", l.fitup.tacks}}},
+          {"confidence", l.confidence}};
+}
+
+}  // namespace
+
 std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, const SimilarityTransform* robot,
                            const std::vector<std::pair<std::string, double>>& extra_timings) {
   json j;
   j["frame"] = robot ? "robot" : "sensor";
   json planes = json::array();
-  for (const auto& p : result.planes) {
-    const Eigen::Vector3d n = mapDir(robot, p.model.normal);
-    const Eigen::Vector3d c = mapPoint(robot, p.centroid);
-    Eigen::Vector3d lo = p.min, hi = p.max;
-    if (robot) {
-      lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-      hi = -lo;
-      for (std::uint32_t i : p.inliers) {
-        const Eigen::Vector3d q = robot->apply(cloud.points[i].cast<double>());
-        lo = lo.cwiseMin(q);
-        hi = hi.cwiseMax(q);
-      }
-    }
-    planes.push_back({{"id", p.id},
-                      {"kind", "plane"},
-                      {"normal", vec(n)},
-                      {"d", -n.dot(c)},
-                      {"inliers", p.inliers.size()},
-                      {"centroid", vec(c)},
-                      {"min", vec(lo)},
-                      {"max", vec(hi)},
-                      {"area", p.area},
-                      {"rms", p.rms}});
-  }
+  for (const auto& p : result.planes) planes.push_back(planeJson(p, cloud, robot));
   j["planes"] = planes;
   json lines = json::array();
-  const double scale = robot ? robot->scale : 1.0;
-  for (const auto& l : result.lines) {
-    const Eigen::Vector3d p0 = mapPoint(robot, l.p0), p1 = mapPoint(robot, l.p1);
-    lines.push_back({{"id", l.id},
-                     {"p0", vec(p0)},
-                     {"p1", vec(p1)},
-                     {"planes", json::array({l.planes[0], l.planes[1]})},
-                     {"angle_deg", l.angle_deg},
-                     {"concave", l.concave},
-                     {"length", (p1 - p0).norm()},
-                     {"joint", enumName(l.joint)},
-                     {"fitup",
-                      {{"gap", l.fitup.gap * scale},
-                       {"high_low", l.fitup.high_low * scale},
-                       {"weld_metal", l.fitup.weld_metal * scale},
-                       {"tacks", l.fitup.tacks}}},
-                     {"confidence", l.confidence}});
-  }
+  for (const auto& l : result.lines) lines.push_back(lineJson(l, robot));
   j["lines"] = lines;
   json corners = json::array();
   for (const auto& c : result.corners)

@@ -8,13 +8,31 @@
 
 namespace seamline::edges {
 
+namespace {
+
+using Cand = std::array<std::int16_t, 4>;
+
+// Voxels no plane may take (weld metal, root radii): no candidates, and a mark
+// that keeps the neighbours' from growing into them. Empty when there are none.
+std::vector<std::uint8_t> blockVoxels(std::vector<Cand>& cand, const std::vector<std::uint32_t>* blocked) {
+  std::vector<std::uint8_t> isBlocked;
+  if (!blocked || blocked->empty()) return isBlocked;
+  isBlocked.assign(cand.size(), 0);
+  for (std::uint32_t v : *blocked) {
+    isBlocked[v] = 1;
+    cand[v] = Cand{-1, -1, -1, -1};
+  }
+  return isBlocked;
+}
+
+}  // namespace
+
 void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
                   std::vector<Plane>& planes, double threshold, int refits, const Progress* progress,
                   const std::vector<std::uint32_t>* blocked) {
   const std::size_t M = grid.size();
   const int P = static_cast<int>(planes.size());
   if (P == 0) return;
-  using Cand = std::array<std::int16_t, 4>;
   std::vector<std::int16_t> label(M, -1);
   for (int k = 0; k < P; ++k)
     for (std::uint32_t v : planes[k].voxels) label[v] = static_cast<std::int16_t>(k);
@@ -35,14 +53,7 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     cand[vv] = c;
   }
 
-  std::vector<std::uint8_t> isBlocked;
-  if (blocked && !blocked->empty()) {
-    isBlocked.assign(M, 0);
-    for (std::uint32_t v : *blocked) {
-      isBlocked[v] = 1;
-      cand[v] = Cand{-1, -1, -1, -1};
-    }
-  }
+  const std::vector<std::uint8_t> isBlocked = blockVoxels(cand, blocked);
   // Voxels on edges and corners often have no clear normal, so no plane took
   // them or their neighbours; up to three more rings of neighbours give their
   // points candidates, or a seam would stop short of a corner or a part's end.

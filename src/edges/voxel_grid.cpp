@@ -140,6 +140,15 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
     // doubling rehashes it and touches fresh memory (page faults on first use).
     if (b0 == 0 && b1 < n) grow(static_cast<std::size_t>(double(cells_.size()) * double(n) / double(b1)));
   }
+  sumMoments(cloud, indices, progress);
+  buildAdjacency();
+  computeNormals();
+}
+
+// Each voxel's point moments, relative to its corner, and its centroid.
+void VoxelGrid::sumMoments(const PointCloud& cloud, const std::vector<std::uint32_t>& indices,
+                           const Progress* progress) {
+  const std::int64_t n = static_cast<std::int64_t>(indices.size());
   moments_.assign(cells_.size(), LocalMoments{});
   // Each thread sums the voxels of its own range of numbers: no two write one
   // voxel, and each voxel's sum runs in point order on any number of cores.
@@ -156,9 +165,9 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
       if (v < lo || v >= hi) continue;
       const auto& c = cells_[v];
       const Eigen::Vector3d rel = cloud.points[indices[k]].cast<double>() - reference_;
-      const float x = static_cast<float>(rel.x() - c[0] * voxel_size);
-      const float y = static_cast<float>(rel.y() - c[1] * voxel_size);
-      const float z = static_cast<float>(rel.z() - c[2] * voxel_size);
+      const float x = static_cast<float>(rel.x() - c[0] * voxel_size_);
+      const float y = static_cast<float>(rel.y() - c[1] * voxel_size_);
+      const float z = static_cast<float>(rel.z() - c[2] * voxel_size_);
       LocalMoments& m = moments_[v];
       m.n += 1;
       m.sx += x; m.sy += y; m.sz += z;
@@ -171,11 +180,9 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
   for (std::size_t v = 0; v < centroids_.size(); ++v) {
     const auto& m = moments_[v];
     const auto& c = cells_[v];
-    centroids_[v] = reference_ + voxel_size * Eigen::Vector3d(c[0], c[1], c[2]) +
+    centroids_[v] = reference_ + voxel_size_ * Eigen::Vector3d(c[0], c[1], c[2]) +
                     Eigen::Vector3d(m.sx, m.sy, m.sz) / m.n;
   }
-  buildAdjacency();
-  computeNormals();
 }
 
 Moments VoxelGrid::moments(std::uint32_t v) const {

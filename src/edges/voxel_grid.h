@@ -69,6 +69,7 @@ class VoxelGrid {
   std::uint32_t insert(std::uint64_t k, std::uint32_t view);
   // Doubles the table, or more until `cells` fit at half load.
   void grow(std::size_t cells);
+  void sumMoments(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, const Progress* progress);
   void buildAdjacency();
   void computeNormals();
 
