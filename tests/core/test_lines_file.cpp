@@ -47,6 +47,23 @@ TEST(LinesFile, NamesAreCommentLinesBeforeTheirRow) {
   EXPECT_EQ(g.lines[1].name, "") << "a name belongs to the one row after it";
 }
 
+// The engine's joint and fit-up go on a comment row before the name's: the
+// name is still read back, the comment is not.
+TEST(LinesFile, EngineCommentsGoBeforeTheName) {
+  LinesFile f;
+  LineRecord a;
+  a.p1 = {1, 0, 0};
+  a.comment = "seam 0: butt, gap 2.0 mm";
+  a.name = "root";
+  f.lines = {a};
+  const std::string text = formatLinesFile(f);
+  EXPECT_NE(text.find("\n# seam 0: butt, gap 2.0 mm\n# name: root\n0.000000 "), std::string::npos) << text;
+  const LinesFile g = parseLinesFile(text, "t");
+  ASSERT_EQ(g.lines.size(), 1u);
+  EXPECT_EQ(g.lines[0].name, "root");
+  EXPECT_EQ(g.lines[0].comment, "");
+}
+
 TEST(LinesFile, FormatStartsWithVersionAndFrame) {
   LinesFile f;
   const std::string text = formatLinesFile(f);
