@@ -14,8 +14,13 @@ add_library(seamline_app STATIC
   autosave.cpp
   capture_feed.cpp
   input_guards.cpp
-  colour_tool.cpp
-  jobs.cpp
+  jobs/calibration_jobs.cpp
+  jobs/colour_seam_jobs.cpp
+  jobs/detection_jobs.cpp
+  jobs/document_jobs.cpp
+  jobs/job_gate.cpp
+  jobs/notices.h
+  line_edits.cpp
   main_window.cpp
   session.cpp
   session_file.cpp
@@ -24,6 +29,7 @@ add_library(seamline_app STATIC
   commands/line_edit_command.cpp
   commands/path_edit_command.cpp
   commands/replace_detection_command.cpp
+  commands/set_calibration_command.cpp
   commands/set_kept_command.cpp
   dialogs/calibration_dialog.cpp
   dialogs/capture_dialog.cpp
@@ -40,6 +46,20 @@ add_library(seamline_app STATIC
   panels/range_slider.cpp
   panels/parameters_panel.cpp
   panels/quantity_edit.cpp
+  tools/calibration_tool.cpp
+  tools/capture_tool.cpp
+  tools/colour_seam_tool.cpp
+  tools/detection_tool.cpp
+  tools/document_tool.cpp
+  tools/help_tool.cpp
+  tools/history_tool.cpp
+  tools/jobs_tool.cpp
+  tools/line_edit_tool.cpp
+  tools/lines_tool.cpp
+  tools/log_tool.cpp
+  tools/passthrough_tool.cpp
+  tools/view_tool.cpp
+  tools/workbench_tool.cpp
   view/cloud_actor.cpp
   view/edit_handles.cpp
   view/frame_axes.cpp

@@ -72,7 +72,7 @@ bool Autosave::saveNow() {
   if (beforeSave) beforeSave();
   try {
     QDir().mkpath(folder());
-    writeSessionFile(workbench_->sessionData(), path_);
+    writeSessionFile(workbench_->documents()->sessionData(), path_);
   } catch (const Error&) {
     return false;  // a failed autosave must not disturb the work; the next one tries again
   }

@@ -1,18 +1,19 @@
 #pragma once
-// The main window: menus, toolbar, docks and status bar, wired to the
-// workbench (what the operator asks for) and the session (what is shown).
-// No algorithm and no VTK lives here.
+// The main window: the frame that lists the workbench's tools (tools/) and
+// places what they bring: their actions in the menus and the toolbar, their
+// docks; the 3D view in the middle; the status line and the error boxes. No
+// algorithm and no VTK lives here, and no action is defined here.
 #include <QMainWindow>
 
 #include <memory>
+#include <vector>
+
+#include "app/tools/workbench_tool.h"
 
 namespace Ui {
 class MainWindow;
 }
 class QLabel;
-class QProgressBar;
-class QToolButton;
-class QComboBox;
 
 namespace seamline::app {
 
@@ -24,9 +25,9 @@ class LogPanel;
 class InspectorPanel;
 class PassThroughPanel;
 class ColourPanel;
-class ColourTool;
+class ColourSeamTool;
 class CalibrationDialog;
-class Autosave;
+class DocumentTool;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -36,25 +37,31 @@ class MainWindow : public QMainWindow {
 
   Workbench* workbench() { return workbench_.get(); }
   SceneView* view() { return view_; }
-  ParametersPanel* parametersPanel() { return parameters_; }
-  LinesPanel* linesPanel() { return lines_; }
-  LogPanel* logPanel() { return log_; }
-  InspectorPanel* inspector() { return inspector_; }
-  PassThroughPanel* passThroughPanel() { return pass_through_; }
-  ColourPanel* colourPanel() { return colour_panel_; }
-  ColourTool* colourTool() { return colour_tool_; }
-  // The calibration dialog, created on first use (Tools > Calibration).
+  // The tool of type T (every tool is listed once).
+  template <class T> T* tool() const {
+    for (WorkbenchTool* t : tools_)
+      if (auto* found = qobject_cast<T*>(t)) return found;
+    return nullptr;
+  }
+  // An action of a tool, by its object name ("actionDetect"); null when none has it.
+  QAction* action(const QString& name) const;
+  // The tools' panels, for the tests.
+  ParametersPanel* parametersPanel();
+  LinesPanel* linesPanel();
+  LogPanel* logPanel();
+  InspectorPanel* inspector();
+  PassThroughPanel* passThroughPanel();
+  ColourPanel* colourPanel();
+  ColourSeamTool* colourTool();
   CalibrationDialog* calibrationDialog();
-  Autosave* autosave() { return autosave_.get(); }
-  // After a crash: offers the newest recovery file of a process that is gone (a
-  // question box); true when one was opened. The others are removed when refused.
-  bool offerRecovery();
+  DocumentTool* documents();
   Ui::MainWindow* ui() { return ui_.get(); }
   QString statusText() const;
 
-  // Errors appear in a message box that does not block (open(), not exec());
-  // off for --screenshot, where they go to stderr and the exit status.
-  void setInteractiveErrors(bool on) { interactive_errors_ = on; }
+  // Errors appear in a message box that does not block (open(), not exec()), and
+  // questions are asked; both off for --screenshot, where errors go to stderr
+  // and the exit status.
+  void setInteractiveErrors(bool on);
   // The last error shown, for --screenshot and the tests.
   QString lastError() const { return last_error_; }
 
@@ -64,43 +71,23 @@ class MainWindow : public QMainWindow {
   void restoreWorkspace();
   void saveWorkspace();
 
-  // Asks to save unsaved changes; false when the operator cancels.
-  bool maybeSave();
-  bool saveSessionAs();
-
  protected:
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
  private:
-  void createDocks();
-  void connectActions();
-  void connectWorkbench();
-  void connectPassThrough();
-  void openPaths(const QStringList& paths);
+  void createTools();
+  void placeActions();
+  void placeDocks();
   void showError(const QString& title, const QString& message);
   void updateTitle();
-  void updateActions();
-  void addRecentFile(const QString& path);
-  void rebuildRecentMenu();
 
   std::unique_ptr<Ui::MainWindow> ui_;
   std::unique_ptr<Workbench> workbench_;
-  std::unique_ptr<Autosave> autosave_;
   SceneView* view_ = nullptr;
-  ParametersPanel* parameters_ = nullptr;
-  LinesPanel* lines_ = nullptr;
-  LogPanel* log_ = nullptr;
-  InspectorPanel* inspector_ = nullptr;
-  PassThroughPanel* pass_through_ = nullptr;
-  ColourPanel* colour_panel_ = nullptr;
-  ColourTool* colour_tool_ = nullptr;
-  CalibrationDialog* calibration_dialog_ = nullptr;
+  std::vector<WorkbenchTool*> tools_;  // children of this window, in menu order
   QLabel* status_ = nullptr;
-  QProgressBar* progress_ = nullptr;
-  QToolButton* cancel_ = nullptr;
-  QComboBox* colour_ = nullptr;
   bool interactive_errors_ = true;
   bool keep_workspace_ = false;
   QString last_error_;

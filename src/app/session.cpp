@@ -30,7 +30,11 @@ void Session::setClouds(std::vector<CloudSource> sources, std::shared_ptr<const 
   setDirty(true);
 }
 
-void Session::setDetection(Detection detection) {
+void Session::openDetection(Detection detection) { replaceDetection(std::move(detection)); }
+
+void Session::setDetection(Detection detection, UndoAccess) { replaceDetection(std::move(detection)); }
+
+void Session::replaceDetection(Detection detection) {
   detection_ = std::move(detection);
   // Keep the selection on the seams that are still there.
   const auto gone = [this](int uid) { return detection_.lines.find(uid) == nullptr; };
@@ -42,22 +46,22 @@ void Session::setDetection(Detection detection) {
   if (selection_.size() != before) emit selectionChanged();
 }
 
-void Session::setPaths(std::vector<OrientedPath> paths) {
+void Session::setPaths(std::vector<OrientedPath> paths, UndoAccess) {
   detection_.paths = std::move(paths);
   emit pathsChanged();
 }
 
-void Session::setLineKept(int uid, bool kept) {
+void Session::setLineKept(int uid, bool kept, UndoAccess) {
   if (detection_.lines.setKept(uid, kept)) emit linesChanged();
 }
 
-void Session::applyLineEdit(const edit::LineEdit& edit) {
+void Session::applyLineEdit(const edit::LineEdit& edit, UndoAccess) {
   edit.apply(detection_.lines);
   emit linesChanged();
   setSelection(edit.result());
 }
 
-void Session::revertLineEdit(const edit::LineEdit& edit) {
+void Session::revertLineEdit(const edit::LineEdit& edit, UndoAccess) {
   edit.revert(detection_.lines);
   emit linesChanged();
   std::vector<int> still;
@@ -83,11 +87,18 @@ void Session::setSelection(std::vector<int> uids) {
   emit selectionChanged();
 }
 
-void Session::setCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path) {
+void Session::openCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path) {
+  replaceCalibration(std::move(calibration), path);
+}
+
+void Session::setCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path, UndoAccess) {
+  replaceCalibration(std::move(calibration), path);
+}
+
+void Session::replaceCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path) {
   calibration_ = std::move(calibration);
   calibration_path_ = calibration_ ? path : QString();
   emit calibrationChanged();
-  setDirty(true);
 }
 
 void Session::setFilePath(const QString& path) {

@@ -51,6 +51,18 @@ struct Detection {
   std::vector<OrientedPath> paths;                // the colour-seam paths, editable
 };
 
+// The key to the session's undoable mutators: only the undo commands
+// (commands/) can make one, so every change an operator makes goes through the
+// undo stack, and nothing else can change the document behind its back.
+class UndoAccess {
+  UndoAccess() = default;
+  friend class ReplaceDetectionCommand;
+  friend class SetKeptCommand;
+  friend class LineEditCommand;
+  friend class PathEditCommand;
+  friend class SetCalibrationCommand;
+};
+
 class Session : public QObject {
   Q_OBJECT
  public:
@@ -71,17 +83,21 @@ class Session : public QObject {
   const edit::LineSet& lines() const { return detection_.lines; }
   std::shared_ptr<const seam::SeamResult> seamResult() const { return detection_.seam; }
   const std::vector<OrientedPath>& paths() const { return detection_.paths; }
-  // For undo commands: the paths after an edit (or its undo).
-  void setPaths(std::vector<OrientedPath> paths);
   const Detection& detection() const { return detection_; }
 
-  // For undo commands (and loading): replaces config, result and lines at once.
-  void setDetection(Detection detection);
-  // For undo commands: the kept flag of one line.
-  void setLineKept(int uid, bool kept);
-  // For undo commands: an edit of the lines, and its exact undo.
-  void applyLineEdit(const edit::LineEdit& edit);
-  void revertLineEdit(const edit::LineEdit& edit);
+  // The state a document opens with (a session file, a recovery file, its
+  // re-detection): not an undo step; the history starts after it.
+  void openDetection(Detection detection);
+
+  // Undo commands only: replaces config, result and lines at once.
+  void setDetection(Detection detection, UndoAccess);
+  // Undo commands only: the kept flag of one line.
+  void setLineKept(int uid, bool kept, UndoAccess);
+  // Undo commands only: an edit of the lines, and its exact undo.
+  void applyLineEdit(const edit::LineEdit& edit, UndoAccess);
+  void revertLineEdit(const edit::LineEdit& edit, UndoAccess);
+  // Undo commands only: the paths after an edit (or its undo).
+  void setPaths(std::vector<OrientedPath> paths, UndoAccess);
   // A preview while the operator drags (not in the undo history): the view draws
   // these lines instead of the session's until it is cleared.
   void setPreview(const std::optional<edit::LineSet>& lines);
@@ -93,7 +109,10 @@ class Session : public QObject {
 
   const std::optional<calib::CalibrationFile>& calibration() const { return calibration_; }
   QString calibrationPath() const { return calibration_path_; }
-  void setCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path);
+  // The calibration a document opens with (not an undo step).
+  void openCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path);
+  // Undo commands only: a calibration applied, loaded or cleared.
+  void setCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path, UndoAccess);
 
   const CameraState& camera() const { return camera_; }
   void setCamera(const CameraState& camera) { camera_ = camera; }
@@ -123,6 +142,8 @@ class Session : public QObject {
 
  private:
   void setDirty(bool dirty);
+  void replaceDetection(Detection detection);
+  void replaceCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path);
 
   QUndoStack undo_;
   std::vector<CloudSource> sources_;

@@ -9,8 +9,9 @@
 #include "app/main_window.h"
 #include "app/view/scene_view.h"
 #include "app/panels/colour_panel.h"
+#include "app/tools/colour_seam_tool.h"
+#include "app/tools/document_tool.h"
 #include "app/workbench.h"
-#include "ui_main_window.h"
 
 namespace seamline::app {
 
@@ -22,8 +23,8 @@ void Startup::run() {
   const bool shot = !options_.screenshot.isEmpty();
   window_->setInteractiveErrors(!shot);
   // After a crash, the unsaved work comes first (not in the screenshot mode: no questions there).
-  if (!shot && window_->offerRecovery()) return;
-  if (!options_.config.isEmpty() && !w->loadConfigFile(options_.config)) {
+  if (!shot && window_->documents()->offerRecovery()) return;
+  if (!options_.config.isEmpty() && !w->detection()->loadConfigFile(options_.config)) {
     if (shot) finish(false, window_->lastError());
     return;
   }
@@ -31,11 +32,8 @@ void Startup::run() {
     if (shot) QTimer::singleShot(0, this, [this] { finish(true); });
     return;
   }
-  opened_ = connect(w, &Workbench::cloudsOpened, this, &Startup::afterOpen);
-  if (options_.files.size() == 1 && options_.files.front().endsWith(".seamline"))
-    w->openSession(options_.files.front());
-  else
-    w->openClouds(options_.files);
+  opened_ = connect(w->documents(), &DocumentJobs::opened, this, &Startup::afterOpen);
+  window_->documents()->openPaths(options_.files);
 }
 
 void Startup::afterOpen(bool ok) {
@@ -52,11 +50,11 @@ void Startup::afterOpen(bool ok) {
     afterDetect(true);
     return;
   }
-  detected_ = connect(w, &Workbench::detectionFinished, this, [this](bool done) {
+  detected_ = connect(w->detection(), &DetectionJobs::finished, this, [this](bool done) {
     disconnect(detected_);
     afterDetect(done);
   });
-  if (options_.detect && !w->jobs()->busy()) w->detect();
+  if (options_.detect && !w->jobs()->busy()) w->detection()->detect();
 }
 
 void Startup::afterDetect(bool ok) {
@@ -70,13 +68,13 @@ void Startup::afterDetect(bool ok) {
     return;
   }
   // The colour tool opens with the config's ranges, so the screenshot shows its mask too.
-  window_->ui()->actionColourSeam->setChecked(true);
+  window_->colourTool()->activate();
   Workbench* w = window_->workbench();
-  seam_ = connect(w, &Workbench::seamFinished, this, [this, shot](bool done) {
+  seam_ = connect(w->colourSeam(), &ColourSeamJobs::finished, this, [this, shot](bool done) {
     disconnect(seam_);
     if (shot) finish(done, done ? QString() : window_->lastError());
   });
-  w->extractSeam(window_->colourPanel()->params());
+  w->colourSeam()->extract(window_->colourPanel()->params());
 }
 
 void Startup::finish(bool ok, const QString& error) {

@@ -8,6 +8,7 @@
 #include "cli/run_progress.h"
 #include "core/cloud_checks.h"
 #include "core/cloud_io.h"
+#include "core/cloud_loading.h"
 #include "core/errors.h"
 #include "core/output_set.h"
 #include "core/stage_timer.h"
@@ -42,18 +43,15 @@ int run(const Options& o) {
   if (!o.calibration.empty()) calibration = calib::readCalibrationFile(o.calibration);
   RunProgress run;
   StageTimer timer;
-  std::vector<PointCloud> clouds;
-  for (const auto& path : o.clouds) {
+  // The workbench's policy too (core/cloud_loading.h): metres or --scale, and a
+  // warning for views of one part that were not registered into one frame.
+  const PointCloud cloud = [&] {
     run.stage("loading");
     RunProgress::Interruptible nothingWrittenYet;
-    clouds.push_back(loadCloud(path));
-    if (o.scaleOption->count()) scaleCloud(clouds.back(), o.scale);
-    else requireMetres(clouds.back(), path);
-  }
-  // Views of one part must be registered into one frame before they are joined.
-  for (const auto& w : overlapWarnings(clouds, o.clouds)) std::cerr << "seamline-cli: warning: " << w << "\n";
-  const PointCloud cloud = concatenateClouds(std::move(clouds));
-  clouds.clear();
+    LoadedClouds loaded = loadWithScaleOption(o.clouds, o.scaleOption->count() ? o.scale : 0.0, run.progress());
+    for (const auto& w : loaded.warnings) std::cerr << "seamline-cli: warning: " << w << "\n";
+    return std::move(loaded.cloud);
+  }();
   const double loadMs = timer.lap("load");
   const edges::EdgeResult result = edges::runEdgePipeline(cloud, config.edges, run.progress());
   const SimilarityTransform* robot = calibration ? &calibration->transform : nullptr;

@@ -51,9 +51,7 @@ int run(const Options& o) {
   {
     run.stage("loading");
     RunProgress::Interruptible nothingWrittenYet;
-    cloud = loadCloud(o.cloud);
-    if (o.scaleOption->count()) scaleCloud(cloud, o.scale);
-    else requireMetres(cloud, o.cloud);
+    cloud = loadWithScaleOption({o.cloud}, o.scaleOption->count() ? o.scale : 0.0, run.progress()).cloud;
   }
   const double loadMs = timer.lap("load");
 

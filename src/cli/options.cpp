@@ -168,12 +168,10 @@ Config loadConfigOption(const std::string& path) {
   return c;
 }
 
-void requireMetres(const PointCloud& cloud, const std::string& path) {
+LoadedClouds loadWithScaleOption(const std::vector<std::string>& paths, double scale, Progress* progress) {
   try {
-    checkCloudIsInMetres(cloud, path);
-  } catch (const CancelledError&) {
-    throw;
-  } catch (const Error& e) {
+    return loadClouds(paths, CloudLoadOptions{scale}, progress);
+  } catch (const NotInMetresError& e) {
     throw Error(std::string(e.what()) + "; on the command line: --scale 0.001");
   }
 }

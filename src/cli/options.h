@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/cloud_loading.h"
 #include "core/config.h"
 #include "core/types.h"
 
@@ -56,7 +57,8 @@ std::string rangeText(const IntRange& r);
 // Warnings (unknown keys) go to stderr.
 Config loadConfigOption(const std::string& path);
 
-// checkCloudIsInMetres with the command line's fix (--scale 0.001) in its message.
-void requireMetres(const PointCloud& cloud, const std::string& path);
+// loadClouds (core/cloud_loading.h, the workbench's policy too) with --scale
+// (0: none given) and the command line's fix (--scale 0.001) in the units message.
+LoadedClouds loadWithScaleOption(const std::vector<std::string>& paths, double scale, Progress* progress);
 
 }  // namespace seamline::cli

@@ -3,6 +3,7 @@ add_library(seamline_core
   build_info.cpp
   cloud_checks.cpp
   cloud_io.cpp
+  cloud_loading.cpp
   config.cpp
   heap_setup.cpp
   lines_file.cpp

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace seamline {
@@ -21,6 +22,10 @@ struct OrientedPoint {
 };
 
 struct OrientedPath {
+  // {id, points} reads as before; a path without a name has none. (Implicit:
+  // {id, points} is how the engine and the tests spell a path.)
+  OrientedPath(int id_ = 0, std::vector<OrientedPoint> points_ = {}, std::string name_ = {})
+      : id(id_), points(std::move(points_)), name(std::move(name_)) {}
   int id = 0;
   std::vector<OrientedPoint> points;  // in travel order
   std::string name;                   // the operator's, or empty

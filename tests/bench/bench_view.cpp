@@ -38,7 +38,7 @@
 #include <string>
 #include <vector>
 
-#include "app/colour_tool.h"
+#include "app/tools/colour_seam_tool.h"
 #include "app/main_window.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/range_slider.h"
@@ -152,6 +152,12 @@ double plainVtkFps(const PointCloud& cloud, double seconds) {
 
 // reference: also time plain VTK on the same cloud (left out for 10 M points,
 // where VTK's defaults would need gigabytes more and minutes a frame).
+// Until no job runs and no re-run waits (events handled meanwhile: the jobs'
+// completions come through the event loop).
+void waitIdle(MainWindow& window) {
+  while (!window.workbench()->idle()) QApplication::processEvents(QEventLoop::AllEvents, 5);
+}
+
 void renderingSpeed(int width, int height, bool reference = true) {
   Session session;
   SceneView view(&session);
@@ -163,7 +169,7 @@ void renderingSpeed(int width, int height, bool reference = true) {
   Detection d;
   d.result = std::make_shared<edges::EdgeResult>(edges::runEdgePipeline(*cloud, d.config.edges));
   d.lines = edit::LineSet::fromDetection(*d.result, {});
-  session.setDetection(d);
+  session.openDetection(d);
   view.renderFull();
   const double lodFps = orbit(view, true, 3.0);
   const std::size_t lodPoints = view.cloudActor()->lodCount();
@@ -205,16 +211,16 @@ void uiDuringDetection() {
     ++ticks;
   });
   double jobMs = 0;
-  QObject::connect(window.workbench()->jobs(), &JobRunner::started, [&] { running = true; last = clock.elapsed(); ticks = 0; });
-  QObject::connect(window.workbench()->jobs(), &JobRunner::finished, [&](const QString&, const JobOutcome& o) {
+  QObject::connect(window.workbench()->jobs(), &JobGate::started, [&] { running = true; last = clock.elapsed(); ticks = 0; });
+  QObject::connect(window.workbench()->jobs(), &JobGate::finished, [&](JobKind, const QString&, const JobOutcome& o) {
     running = false;
     jobMs = o.ms;
   });
   clock.start();
   tick.start();
   const Counters c;
-  window.workbench()->detect();
-  window.workbench()->jobs()->wait();
+  window.workbench()->detection()->detect();
+  waitIdle(window);
   tick.stop();
   const int runTicks = ticks;
   QElapsedTimer render;
@@ -252,20 +258,17 @@ void rerunFromLines() {
   // The same through the workbench: a parameter edit, its pause, the job, the log.
   MainWindow window;
   window.show();
-  window.workbench()->setRerunDelay(0);
+  window.workbench()->detection()->setRerunDelay(0);
   Session* s = window.workbench()->session();
   s->setClouds({}, std::make_shared<PointCloud>(cloud));
-  window.workbench()->detect();
-  window.workbench()->jobs()->wait();
+  window.workbench()->detection()->detect();
+  waitIdle(window);
   Config edited = s->config();
   edited.edges.lines.min_length = 0.03;
-  window.workbench()->requestConfig(edited);
-  while (window.workbench()->hasPendingConfig() || window.workbench()->jobs()->busy()) {
-    QApplication::processEvents(QEventLoop::AllEvents, 5);
-    window.workbench()->jobs()->wait();
-  }
+  window.workbench()->detection()->requestConfig(edited);
+  waitIdle(window);
   std::printf("  the same from the parameters panel: %.2f ms of engine time (shown in the log dock)\n",
-              window.workbench()->lastEngineMs());
+              window.workbench()->detection()->lastEngineMs());
 }
 
 // The colour tool's live mask: the hue handle dragged across its groove on a
@@ -290,7 +293,7 @@ void maskUpdates() {
   QApplication::processEvents();
   window.view()->renderFull();
   RangeSlider* hue = window.colourPanel()->slider(Channel::Hue);
-  ColourTool* tool = window.colourTool();
+  ColourSeamTool* tool = window.colourTool();
   // The reference: recompute and draw every point once.
   QElapsedTimer clock;
   clock.start();

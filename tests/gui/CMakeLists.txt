@@ -55,6 +55,11 @@ seamline_gui_test(test_recovery SOURCES test_recovery.cpp FUNCTIONS
   killedWorkbenchIsOfferedAndRestored
   refusedOfferAndCleanExit)
 
+seamline_gui_test(test_documents SOURCES test_documents.cpp FUNCTIONS
+  theUnsavedQuestionComesOnceTheFileHasLoaded
+  aMissingCloudOfASessionIsLocatedByHand
+  aMillimetreCloudOpensInMetresOnlyWhenConfirmed)
+
 seamline_gui_test(test_input SOURCES test_input.cpp FUNCTIONS
   wheelOverThePanelsScrollsThemAndEditsNothing
   undoAndRedoKeysReachTheHistoryFromAField
@@ -84,6 +89,7 @@ seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
 seamline_gui_test(test_calibration_dialog SOURCES test_calibration_dialog.cpp FUNCTIONS
   importedPairsComputeAsTheEngineAndTheTruth
   aPairWithWeightZeroIsLeftOutAsByTheCli
+  calibrationChangesAreUndoSteps
   sensorPointPickedInTheViewSnapsToTheCorner
   savedLoadedAppliedAndKeptBySession)
 

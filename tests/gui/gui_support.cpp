@@ -47,11 +47,8 @@ void waitIdle(app::MainWindow& window, int timeout_ms) {
   QElapsedTimer clock;
   clock.start();
   // A parameter edit waits in a timer before its job starts: wait for both.
-  do {
-    window.workbench()->jobs()->wait();
-    QTest::qWait(20);
-  } while ((window.workbench()->jobs()->busy() || window.workbench()->hasPendingConfig()) &&
-           clock.elapsed() < timeout_ms);
+  QTest::qWait(20);
+  while (!window.workbench()->idle() && clock.elapsed() < timeout_ms) QTest::qWait(10);
   QApplication::processEvents();
 }
 
@@ -82,6 +79,10 @@ void answerNextFileDialog(const QString& path) {
     // which the dialog gets whenever the window manager activated it before
     // this tick: the dialog then kept "accepting" its folder. The field takes
     // an absolute path.
+    if (path.isEmpty()) {
+      dialog->reject();  // the operator cancels it
+      return;
+    }
     if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit")) name->setText(path);
     QMetaObject::invokeMethod(dialog, "accept");  // protected in QFileDialog, a slot all the same
   });

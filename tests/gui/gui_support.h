@@ -28,7 +28,7 @@ void closeMainWindow(std::unique_ptr<app::MainWindow>& window);
 void waitIdle(app::MainWindow& window, int timeout_ms = 60000);
 
 // The next modal file dialog (QFileDialog, from a static getOpenFileName...)
-// gets `path` and is accepted.
+// gets `path` and is accepted; an empty `path` cancels it.
 void answerNextFileDialog(const QString& path);
 // The next modal message box named `object_name` gets `button` clicked; `text`
 // receives its text.

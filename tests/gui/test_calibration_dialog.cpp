@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QUndoStack>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -192,10 +193,38 @@ class CalibrationDialogTest : public QObject {
     QVERIFY2(dialog().note().contains("pair 2, weight"), qPrintable(dialog().note()));
   }
 
+  // Apply, Load and Clear are undo steps: the robot frame comes and goes with them.
+  void calibrationChangesAreUndoSteps() {
+    w().action("actionCalibration")->trigger();
+    dialog().setPairs(pairsWithNoise(5));
+    QVERIFY(computeThroughTheButton());
+    QUndoStack* undo = session().undoStack();
+    const int steps = undo->count();
+    dialog().ui()->apply->click();
+    QVERIFY(session().calibration());
+    QCOMPARE(undo->count(), steps + 1);
+    QVERIFY(w().action("actionClearCalibration")->isEnabled());
+    w().action("actionClearCalibration")->trigger();
+    QVERIFY(!session().calibration());
+    undo->undo();
+    QVERIFY(session().calibration());
+    QVERIFY((session().calibration()->transform.translation - dialog().result()->transform.translation).norm() < 1e-12);
+    undo->undo();
+    QVERIFY(!session().calibration());
+    QVERIFY(!w().action("actionClearCalibration")->isEnabled());
+    const QString yaml = tempPath("undo-calib.yaml");
+    QVERIFY(dialog().saveYaml(yaml));
+    QVERIFY(w().workbench()->calibration()->load(yaml));
+    QVERIFY(session().calibration());
+    QVERIFY(undo->undoText().startsWith("Load the calibration"));
+    undo->undo();
+    QVERIFY(!session().calibration());
+  }
+
   void sensorPointPickedInTheViewSnapsToTheCorner() {
-    w().workbench()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
+    w().workbench()->documents()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
     waitIdle(w());
-    w().workbench()->detect();
+    w().workbench()->detection()->detect();
     waitIdle(w());
     QVERIFY(session().result() && !session().result()->corners.empty());
     const Eigen::Vector3d corner = session().result()->corners.front().point;
@@ -229,7 +258,7 @@ class CalibrationDialogTest : public QObject {
   }
 
   void savedLoadedAppliedAndKeptBySession() {
-    w().workbench()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
+    w().workbench()->documents()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
     waitIdle(w());
     const auto pairs = pairsWithNoise(11);
     w().findChild<QAction*>("actionCalibration")->trigger();
@@ -253,11 +282,11 @@ class CalibrationDialogTest : public QObject {
     QVERIFY(dialog().note().contains("c.yaml"));
     // The session file keeps it.
     const QString file_path = tempPath("calibrated.seamline");
-    QVERIFY(w().workbench()->saveSession(file_path));
+    QVERIFY(w().workbench()->documents()->saveSession(file_path));
     session().markSaved();
     window_ = std::make_unique<MainWindow>();
     window_->show();
-    w().workbench()->openSession(file_path);
+    w().workbench()->documents()->openSession(file_path);
     waitIdle(w());
     QVERIFY(session().calibration());
     QVERIFY((session().calibration()->transform.translation - computed.transform.translation).norm() < 1e-9);

@@ -215,7 +215,7 @@ class CaptureDialogTest : public QObject {
     ui().resolution->setCurrentIndex(ui().resolution->findText("320x240 at 30 fps"));
     QVERIFY(grabAndWait(2));  // starts the preview by itself
     QCOMPARE(int(session().cloud()->width), 320);
-    w().workbench()->detect();
+    w().workbench()->detection()->detect();
     waitIdle(w());
     QVERIFY(session().isModified());
     const auto kept = session().cloud();

@@ -120,10 +120,10 @@ class CatalogueTest : public QObject {
     QVERIFY(window_);
     // A session with something to lose: a cloud, a detection, a calibration.
     answerNextFileDialog(sourcePath("data/samples/tjoint_kinect.pcd"));
-    w().ui()->actionOpenCloud->trigger();
+    w().action("actionOpenCloud")->trigger();
     waitIdle(w());
     QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
-    w().ui()->actionDetect->trigger();
+    w().action("actionDetect")->trigger();
     waitIdle(w());
     QVERIFY2(session().result(), qPrintable(w().lastError()));
     const QString calib = tempPath("good-calib.yaml");
@@ -131,7 +131,7 @@ class CatalogueTest : public QObject {
       std::ofstream out(calib.toStdString());
       out << "rotation:\n  - [1, 0, 0]\n  - [0, 0, -1]\n  - [0, 1, 0]\ntranslation: [0.5, -0.2, 0.3]\nscale: 1\nrms: 0.0004\n";
     }
-    QVERIFY(w().workbench()->loadCalibration(calib));
+    QVERIFY(w().workbench()->calibration()->load(calib));
   }
 
   void cleanupTestCase() { seamline::testing::closeMainWindow(window_); }
@@ -163,7 +163,7 @@ class CatalogueTest : public QObject {
     const auto cloud = session().cloud();
     const auto result = session().result();
     const std::size_t lines = session().lines().size();
-    const std::string config = configText(w().workbench()->displayedConfig());
+    const std::string config = configText(w().workbench()->detection()->displayedConfig());
     const Eigen::Vector3d translation = session().calibration()->transform.translation;
     const int steps = session().undoStack()->count();
     const int logLength = w().logPanel()->text().size();
@@ -171,15 +171,15 @@ class CatalogueTest : public QObject {
     switch (c.path) {
       case Path::OpenCloud:
         answerNextFileDialog(file);
-        w().ui()->actionOpenCloud->trigger();
+        w().action("actionOpenCloud")->trigger();
         break;
       case Path::OpenSession:
         answerNextFileDialog(file);
-        w().ui()->actionOpenSession->trigger();
+        w().action("actionOpenSession")->trigger();
         break;
       case Path::LoadCalibration:
         answerNextFileDialog(file);
-        w().ui()->actionLoadCalibration->trigger();
+        w().action("actionLoadCalibration")->trigger();
         break;
       case Path::LoadConfig: {
         QPushButton* load = nullptr;
@@ -206,7 +206,7 @@ class CatalogueTest : public QObject {
     QCOMPARE(session().cloud(), cloud);
     QCOMPARE(session().result(), result);
     QCOMPARE(session().lines().size(), lines);
-    QCOMPARE(configText(w().workbench()->displayedConfig()), config);
+    QCOMPARE(configText(w().workbench()->detection()->displayedConfig()), config);
     QVERIFY(session().calibration());
     QVERIFY((session().calibration()->transform.translation - translation).norm() == 0);
     QCOMPARE(session().undoStack()->count(), steps);
@@ -226,7 +226,7 @@ class CatalogueTest : public QObject {
     }
     session().markSaved();
     answerNextFileDialog(big);
-    w().ui()->actionOpenCloud->trigger();
+    w().action("actionOpenCloud")->trigger();
     waitIdle(w());
     QVERIFY2(session().cloud() && session().cloud()->size() == 2048u * 2048u, qPrintable(w().lastError()));
     for (const QString stage : {"pass-through", "voxel grid", "planes", "inliers"}) {
@@ -237,21 +237,21 @@ class CatalogueTest : public QObject {
       QElapsedTimer clock;
       qint64 cancelledAt = -1, endedAt = -1;
       JobOutcome outcome;
-      auto progress = connect(w().workbench()->jobs(), &JobRunner::progressChanged, this,
+      auto progress = connect(w().workbench()->jobs(), &JobGate::progressChanged, this,
                               [&](double, const QString& s) {
                                 if (s == stage && cancelledAt < 0) {
                                   cancelledAt = clock.elapsed();
-                                  w().ui()->actionCancel->trigger();
+                                  w().action("actionCancel")->trigger();
                                 }
                               });
-      auto finished = connect(w().workbench()->jobs(), &JobRunner::finished, this,
-                              [&](const QString&, const JobOutcome& o) {
+      auto finished = connect(w().workbench()->jobs(), &JobGate::finished, this,
+                              [&](JobKind, const QString&, const JobOutcome& o) {
                                 endedAt = clock.elapsed();
                                 outcome = o;
                               });
       const auto before = session().result();
       clock.start();
-      w().ui()->actionDetect->trigger();
+      w().action("actionDetect")->trigger();
       waitIdle(w());
       disconnect(progress);
       disconnect(finished);

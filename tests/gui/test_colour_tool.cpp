@@ -23,7 +23,7 @@
 #include <cmath>
 #include <memory>
 
-#include "app/colour_tool.h"
+#include "app/tools/colour_seam_tool.h"
 #include "app/dialogs/path_export_dialog.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/log_panel.h"
@@ -54,10 +54,10 @@ class ColourToolTest : public QObject {
   ColourPanel& panel() { return *w().colourPanel(); }
 
   void openMarkedSample() {
-    w().workbench()->openClouds({sourcePath("data/samples/usweep_d435.pcd")});
+    w().workbench()->documents()->openClouds({sourcePath("data/samples/usweep_d435.pcd")});
     waitIdle(w());
     QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
-    w().ui()->actionColourSeam->setChecked(true);
+    w().action("actionColourSeam")->setChecked(true);
     QApplication::processEvents();
     QVERIFY(w().findChild<QDockWidget*>("colourDock")->isVisible());
   }
@@ -262,11 +262,11 @@ class ColourToolTest : public QObject {
     // The session file keeps the edited path.
     panel().ui()->reverse->click();
     const QString file = tempPath("colour.seamline");
-    QVERIFY(w().workbench()->saveSession(file));
+    QVERIFY(w().workbench()->documents()->saveSession(file));
     session().markSaved();
     window_ = std::make_unique<MainWindow>();
     window_->show();
-    w().workbench()->openSession(file);
+    w().workbench()->documents()->openSession(file);
     waitIdle(w());
     QCOMPARE(session().paths().size(), std::size_t(1));
     QVERIFY((session().paths().front().points.front().position - original.points.back().position).norm() < 1e-9);
@@ -295,7 +295,7 @@ class ColourToolTest : public QObject {
     QCOMPARE(panel().params().color_space, ColorSpace::Rgb);
     QVERIFY(w().colourTool()->mask() == seam::colourMask(*session().cloud(), panel().params()));
     // Closing the tool takes the mask off the view.
-    w().ui()->actionColourSeam->setChecked(false);
+    w().action("actionColourSeam")->setChecked(false);
     QVERIFY(w().colourTool()->mask().empty());
   }
 };

@@ -51,9 +51,9 @@ class DocsImagesTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     Workbench* wb = w.workbench();
-    wb->openClouds({testing::sourcePath("data/samples/corner_kinect.pcd")});
+    wb->documents()->openClouds({testing::sourcePath("data/samples/corner_kinect.pcd")});
     testing::waitIdle(w);
-    wb->detect();
+    wb->detection()->detect();
     testing::waitIdle(w);
     Session* s = wb->session();
     QVERIFY(s->result());
@@ -69,8 +69,8 @@ class DocsImagesTest : public QObject {
     shoot(w, "edit-selected");
 
     // The same seam moved 15 mm up its plane, then its length set: the History lists both.
-    wb->applyEdit([&](const edit::LineSet& l) { return edit::translateAlong(l, line.uid, edit::Axis::Normal1, 0.015); });
-    wb->applyEdit([&](const edit::LineSet& l) { return edit::setLength(l, line.uid, 0.2, edit::Anchor::Middle); });
+    wb->edits()->apply([&](const edit::LineSet& l) { return edit::translateAlong(l, line.uid, edit::Axis::Normal1, 0.015); });
+    wb->edits()->apply([&](const edit::LineSet& l) { return edit::setLength(l, line.uid, 0.2, edit::Anchor::Middle); });
     QCOMPARE(s->undoStack()->count(), 3);  // the detection, the move, the length
     shoot(w, "edit-moved");
     s->undoStack()->undo();
@@ -94,7 +94,7 @@ class DocsImagesTest : public QObject {
     w.resize(1500, 920);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.workbench()->openClouds({testing::sourcePath("data/samples/usweep_d435.pcd")});
+    w.workbench()->documents()->openClouds({testing::sourcePath("data/samples/usweep_d435.pcd")});
     testing::waitIdle(w);
     w.findChild<QAction*>("actionColourSeam")->setChecked(true);
     w.colourPanel()->ui()->presetGreen->click();

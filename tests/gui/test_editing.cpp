@@ -51,9 +51,9 @@ class EditingTest : public QObject {
   Ui::InspectorPanel& inspector() { return *w().inspector()->ui(); }
 
   void openCornerAndDetect() {
-    w().workbench()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
+    w().workbench()->documents()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
     waitIdle(w());
-    w().workbench()->detect();
+    w().workbench()->detection()->detect();
     waitIdle(w());
     QVERIFY2(session().result(), qPrintable(w().lastError()));
     view().renderFull();
@@ -232,10 +232,10 @@ class EditingTest : public QObject {
     const Eigen::Vector3d n = table.model.normal, c = table.centroid;
     const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
     const Eigen::Vector3d base = c + 0.25 * u;  // off the part
-    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+    w().workbench()->edits()->apply([&](const edit::LineSet& s) {
       return edit::addLine(s, base - 0.08 * u - 0.05 * v, base + 0.06 * u + 0.04 * v);
     });
-    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+    w().workbench()->edits()->apply([&](const edit::LineSet& s) {
       return edit::addLine(s, base - 0.05 * u + 0.07 * v, base + 0.04 * u - 0.06 * v);
     });
     const int a = edit::kHandUidBase, b = edit::kHandUidBase + 1;
@@ -263,10 +263,10 @@ class EditingTest : public QObject {
     const Eigen::Vector3d n = table.model.normal, c = table.centroid;
     const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
     const Eigen::Vector3d base = c + 0.25 * u;  // off the part
-    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+    w().workbench()->edits()->apply([&](const edit::LineSet& s) {
       return edit::addLine(s, base - 0.08 * u - 0.05 * v, base + 0.02 * u + 0.01 * v);
     });
-    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+    w().workbench()->edits()->apply([&](const edit::LineSet& s) {
       return edit::addLine(s, base - 0.05 * u + 0.07 * v, base + 0.04 * u - 0.06 * v);
     });
     view().renderFull();
@@ -348,7 +348,7 @@ class EditingTest : public QObject {
     // Snap ends: an end 4 mm from the detected corner moves onto the nearest target.
     QVERIFY(!session().result()->corners.empty());
     const Eigen::Vector3d corner = session().result()->corners.front().point;
-    w().workbench()->applyEdit([&](const edit::LineSet& s) {
+    w().workbench()->edits()->apply([&](const edit::LineSet& s) {
       return edit::addLine(s, corner + Eigen::Vector3d(0.004, 0, 0), corner + Eigen::Vector3d(0.004, 0.1, 0.05));
     });
     const int snapUid = edit::kHandUidBase + 5;
@@ -441,10 +441,10 @@ class EditingTest : public QObject {
   // An edited seam keeps its edit when a parameter change re-detects the seams.
   void editsSurviveAParameterChange() {
     const int uid = session().lines().lines()[0].uid;
-    w().workbench()->applyEdit([&](const edit::LineSet& s) { return edit::translate(s, {uid}, {0, 0, 0.003}); });
+    w().workbench()->edits()->apply([&](const edit::LineSet& s) { return edit::translate(s, {uid}, {0, 0, 0.003}); });
     const edit::EditableLine edited = *session().lines().find(uid);
     const int gone = session().lines().lines()[1].uid;
-    w().workbench()->applyEdit([&](const edit::LineSet& s) { return edit::remove(s, {gone}); });
+    w().workbench()->edits()->apply([&](const edit::LineSet& s) { return edit::remove(s, {gone}); });
     auto* spin = w().parametersPanel()->editor("lines.max_gap")->findChild<QuantityEdit*>();
     spin->setValue(0.02);
     waitIdle(w());

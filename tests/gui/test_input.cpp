@@ -68,9 +68,9 @@ class InputTest : public QObject {
     // Keys and focus need the active window (Xvfb has no window manager to give it).
     QApplication::setActiveWindow(window_.get());
     QCOMPARE(QApplication::activeWindow(), window_.get());
-    w().workbench()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
+    w().workbench()->documents()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
     waitIdle(w());
-    w().workbench()->detect();
+    w().workbench()->detection()->detect();
     waitIdle(w());
     QVERIFY(session().result());
     session().setSelection({session().lines().lines()[0].uid});
@@ -102,7 +102,7 @@ class InputTest : public QObject {
     const double before = spin->quantity();
     wheelOver(spin, 2);
     QCOMPARE(spin->quantity(), before);
-    QVERIFY(!w().workbench()->hasPendingConfig());
+    QVERIFY(!w().workbench()->detection()->hasPendingConfig());
     // A field with the focus still takes the wheel: that is how to step it.
     inspector().startX->setFocus();
     wheelOver(inspector().startX, 1);
@@ -197,14 +197,16 @@ class InputTest : public QObject {
     first->show();
     QVERIFY(QTest::qWaitForWindowExposed(first.get()));
     first->findChild<QDockWidget*>("logDock")->hide();
-    first->resize(1200, 800);
+    first->resize(1300, 820);
     QApplication::processEvents();
+    const QSize size = first->size();  // at least its minimum
+    QVERIFY(size.height() == 820);
     first->close();  // saves the workspace
     auto second = std::make_unique<MainWindow>();
     second->restoreWorkspace();
     second->show();
     QVERIFY(QTest::qWaitForWindowExposed(second.get()));
-    QCOMPARE(second->size(), QSize(1200, 800));
+    QCOMPARE(second->size(), size);
     QVERIFY(!second->findChild<QDockWidget*>("logDock")->isVisible());
     QVERIFY(second->findChild<QDockWidget*>("linesDock")->isVisible());
     second->close();
@@ -221,10 +223,10 @@ class InputTest : public QObject {
     QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
     QTest::keyClicks(spin, "0.05");
     QTest::qWait(900);
-    QVERIFY(!w().workbench()->hasPendingConfig());
+    QVERIFY(!w().workbench()->detection()->hasPendingConfig());
     QCOMPARE(session().result(), result);
     QTest::keyClick(spin, Qt::Key_Return);
-    QVERIFY(w().workbench()->hasPendingConfig());
+    QVERIFY(w().workbench()->detection()->hasPendingConfig());
     waitIdle(w());
     QVERIFY(session().result() != result);
     QCOMPARE(session().config().edges.lines.min_length, 0.05);

@@ -24,6 +24,7 @@
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "edit/line_ops.h"
+#include "app/tools/document_tool.h"
 #include "gui/gui_support.h"
 #include "ui_inspector_panel.h"
 
@@ -53,11 +54,11 @@ int runChild() {
   window.resize(1400, 900);
   window.show();
   if (!QTest::qWaitForWindowExposed(&window)) return 2;
-  window.autosave()->setIntervals(60000, 300);
+  window.documents()->autosave()->setIntervals(60000, 300);
   Workbench* w = window.workbench();
-  w->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
+  w->documents()->openClouds({sourcePath("data/samples/corner_kinect.pcd")});
   waitIdle(window);
-  w->detect();
+  w->detection()->detect();
   waitIdle(window);
   Session* s = w->session();
   if (!s->result()) return 3;
@@ -72,17 +73,17 @@ int runChild() {
   window.inspector()->ui()->moveBy->click();
   // Delete another, drop a third from the kept lines, draw one by hand.
   const int second = s->lines().lines()[1].uid;
-  w->applyEdit([&](const edit::LineSet& l) { return edit::remove(l, {second}); });
-  w->setKept({s->lines().lines()[1].uid}, false);
-  w->applyEdit([&](const edit::LineSet& l) { return edit::addLine(l, {0.1, 0, 0.8}, {0.15, 0.02, 0.8}); });
+  w->edits()->apply([&](const edit::LineSet& l) { return edit::remove(l, {second}); });
+  w->edits()->setKept({s->lines().lines()[1].uid}, false);
+  w->edits()->apply([&](const edit::LineSet& l) { return edit::addLine(l, {0.1, 0, 0.8}, {0.15, 0.02, 0.8}); });
   bool saved = false;
-  QObject::connect(window.autosave(), &Autosave::saved, [&] { saved = true; });
+  QObject::connect(window.documents()->autosave(), &Autosave::saved, [&] { saved = true; });
   QElapsedTimer clock;
   clock.start();
   while (!saved && clock.elapsed() < 20000) QTest::qWait(50);
   if (!saved) return 5;
   for (const QString& line : describe(s->lines())) std::printf("LINE %s\n", qPrintable(line));
-  std::printf("READY %s\n", qPrintable(window.autosave()->path()));
+  std::printf("READY %s\n", qPrintable(window.documents()->autosave()->path()));
   std::fflush(stdout);
   for (;;) QTest::qWait(1000);  // until killed
 }
@@ -133,7 +134,7 @@ class RecoveryTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QString question;
     seamline::testing::answerNextMessageBox("recoveryBox", QMessageBox::Yes, &question);
-    QVERIFY(window.offerRecovery());
+    QVERIFY(window.documents()->offerRecovery());
     QVERIFY(question.contains("did not close properly"));
     waitIdle(window);
     Session* s = window.workbench()->session();
@@ -151,17 +152,17 @@ class RecoveryTest : public QObject {
     {
       MainWindow window;
       window.show();
-      window.workbench()->openClouds({sourcePath("data/samples/tjoint_kinect.pcd")});
+      window.workbench()->documents()->openClouds({sourcePath("data/samples/tjoint_kinect.pcd")});
       waitIdle(window);
-      QVERIFY(window.autosave()->saveNow());
-      ownFile = window.autosave()->path();
+      QVERIFY(window.documents()->autosave()->saveNow());
+      ownFile = window.documents()->autosave()->path();
       QVERIFY(QFile::exists(ownFile));
       // Not an orphan: this process runs.
       QVERIFY(!Autosave::orphans().contains(ownFile));
       window.workbench()->session()->markSaved();  // saving removes it too
       QVERIFY(!QFile::exists(ownFile));
       window.workbench()->session()->markModified();
-      QVERIFY(window.autosave()->saveNow());
+      QVERIFY(window.documents()->autosave()->saveNow());
     }
     QVERIFY2(!QFile::exists(ownFile), "a clean exit removes the recovery file");
 
@@ -173,7 +174,7 @@ class RecoveryTest : public QObject {
     MainWindow window;
     window.show();
     seamline::testing::answerNextMessageBox("recoveryBox", QMessageBox::No);
-    QVERIFY(!window.offerRecovery());
+    QVERIFY(!window.documents()->offerRecovery());
     QVERIFY(!QFile::exists(stale));
   }
 };

@@ -39,7 +39,7 @@ class RenderingTest : public QObject {
     Detection d;
     d.result = std::make_shared<edges::EdgeResult>(edges::runEdgePipeline(*cloud, d.config.edges));
     d.lines = edit::LineSet::fromDetection(*d.result, {});
-    session_->setDetection(d);
+    session_->openDetection(d);
   }
 
   void check(const QString& name) {

@@ -76,13 +76,13 @@ class WorkbenchTest : public QObject {
     // Opening replaces the document: the guard asks first when it has changes.
     if (session().isModified() && session().hasCloud()) answerNextMessageBox("unsavedBox", QMessageBox::Discard);
     answerNextFileDialog(relative.startsWith('/') ? relative : sourcePath(relative));
-    w().ui()->actionOpenCloud->trigger();
+    w().action("actionOpenCloud")->trigger();
     waitIdle(w());
     QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
   }
 
   void detect() {
-    w().ui()->actionDetect->trigger();
+    w().action("actionDetect")->trigger();
     waitIdle(w());
     QVERIFY2(session().result(), qPrintable(w().lastError()));
   }
@@ -133,17 +133,17 @@ class WorkbenchTest : public QObject {
     const std::size_t lines = session().lines().size();
     const int steps = session().undoStack()->count();
     bool cancelled = false;
-    auto connection = connect(w().workbench()->jobs(), &JobRunner::progressChanged, this,
+    auto connection = connect(w().workbench()->jobs(), &JobGate::progressChanged, this,
                               [&](double, const QString& stage) {
                                 if (stage == "planes" && !cancelled) {
                                   cancelled = true;
-                                  w().ui()->actionCancel->trigger();
+                                  w().action("actionCancel")->trigger();
                                 }
                               });
     JobOutcome outcome;
-    auto finished = connect(w().workbench()->jobs(), &JobRunner::finished, this,
-                            [&](const QString&, const JobOutcome& o) { outcome = o; });
-    w().ui()->actionDetect->trigger();
+    auto finished = connect(w().workbench()->jobs(), &JobGate::finished, this,
+                            [&](JobKind, const QString&, const JobOutcome& o) { outcome = o; });
+    w().action("actionDetect")->trigger();
     waitIdle(w());
     disconnect(connection);
     disconnect(finished);
@@ -183,7 +183,7 @@ class WorkbenchTest : public QObject {
     openThroughTheMenu(kCorner);
     detect();
     const QString out = tempPath("exported-lines.txt");
-    w().ui()->actionExportLines->trigger();
+    w().action("actionExportLines")->trigger();
     auto* dialog = w().findChild<ExportDialog*>();
     QVERIFY(dialog && dialog->isVisible());
     dialog->findChild<QRadioButton*>("all")->setChecked(true);
@@ -201,16 +201,16 @@ class WorkbenchTest : public QObject {
     }
     // Only kept lines: a line dropped in the table is not written.
     const int dropped = session().lines().lines().front().uid;
-    w().workbench()->setKept({dropped}, false);
+    w().workbench()->edits()->setKept({dropped}, false);
     const QString kept = tempPath("kept-lines.txt");
     ExportRequest request{kept, edit::LineChoice::Kept, false};
-    QVERIFY(w().workbench()->exportLines(request));
+    QVERIFY(w().workbench()->edits()->exportLines(request));
     int keptCount = 0;
     for (const auto& l : session().lines().lines()) keptCount += l.kept;
     QCOMPARE(readLinesFile(kept.toStdString()).lines.size(), std::size_t(keptCount));
     // The robot frame without a calibration is refused, and nothing is written.
     const QString robot = tempPath("robot-lines.txt");
-    QVERIFY(!w().workbench()->exportLines({robot, edit::LineChoice::All, true}));
+    QVERIFY(!w().workbench()->edits()->exportLines({robot, edit::LineChoice::All, true}));
     QVERIFY(!QFile::exists(robot));
     if (auto* box = seamline::testing::visibleMessageBox("errorBox")) box->close();
   }
@@ -226,11 +226,11 @@ class WorkbenchTest : public QObject {
     waitIdle(w());
     detect();
     const int dropped = session().lines().lines().back().uid;
-    w().workbench()->setKept({dropped}, false);
+    w().workbench()->edits()->setKept({dropped}, false);
     w().view()->applyPreset(ViewPreset::Top);
     const QString file = tempPath("corner.seamline");
     answerNextFileDialog(file);
-    w().ui()->actionSaveSessionAs->trigger();
+    w().action("actionSaveSessionAs")->trigger();
     QVERIFY2(QFile::exists(file), qPrintable(w().lastError()));
     QVERIFY(!w().windowTitle().contains("*"));
     QVERIFY(w().windowTitle().contains("corner.seamline"));
@@ -241,7 +241,7 @@ class WorkbenchTest : public QObject {
     fresh.show();
     QVERIFY(QTest::qWaitForWindowExposed(&fresh));
     answerNextFileDialog(file);
-    fresh.ui()->actionOpenSession->trigger();
+    fresh.action("actionOpenSession")->trigger();
     waitIdle(fresh);
     Session& s = *fresh.workbench()->session();
     QVERIFY2(s.result(), qPrintable(fresh.lastError()));
@@ -286,7 +286,7 @@ class WorkbenchTest : public QObject {
     waitIdle(w());
     QVERIFY(session().lines().size() < before);
     QVERIFY2(w().logPanel()->text().contains("re-ran from the lines stage"), qPrintable(w().logPanel()->text()));
-    QVERIFY(w().workbench()->lastEngineMs() > 0);
+    QVERIFY(w().workbench()->detection()->lastEngineMs() > 0);
     QCOMPARE(session().undoStack()->undoText(), QString("Change lines.min_length 0.02 -> %1")
                                                     .arg(QString::fromStdString(describeParamValue(spin->quantity()))));
     session().undoStack()->undo();
@@ -367,7 +367,7 @@ class WorkbenchTest : public QObject {
     QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
     QCOMPARE(session().sources().front().path, sourcePath(kCorner));
     delete data;
-    QMenu* recent = w().ui()->menuRecent;
+    QMenu* recent = w().findChild<QMenu*>("menuRecent");
     QVERIFY(!recent->actions().isEmpty());
     QCOMPARE(recent->actions().front()->toolTip(), sourcePath(kCorner));
 
@@ -427,7 +427,7 @@ class WorkbenchTest : public QObject {
     QVERIFY2(w().statusText().contains("Drawing an even 0.1 M of the cloud's"), qPrintable(w().statusText()));
     QVERIFY(w().logPanel()->text().contains("Drawing an even 0.1 M"));
     detect();
-    w().ui()->actionColorPlane->trigger();
+    w().action("actionColorPlane")->trigger();
     QCOMPARE(cloud->colorMode(), ColorMode::Plane);
     // Even: each plane's share of the drawn points is its share of the cloud.
     const auto result = session().result();

@@ -8,10 +8,10 @@ LineEditCommand::LineEditCommand(Session* session, edit::LineEdit edit)
       edit_(std::move(edit)),
       selection_before_(session->selection()) {}
 
-void LineEditCommand::redo() { session_->applyLineEdit(edit_); }
+void LineEditCommand::redo() { session_->applyLineEdit(edit_, UndoAccess()); }
 
 void LineEditCommand::undo() {
-  session_->revertLineEdit(edit_);
+  session_->revertLineEdit(edit_, UndoAccess());
   session_->setSelection(selection_before_);
 }
 

@@ -12,8 +12,8 @@ namespace seamline::app {
 class PathEditCommand : public QUndoCommand {
  public:
   PathEditCommand(Session* session, std::vector<OrientedPath> after, const QString& text);
-  void undo() override { session_->setPaths(before_); }
-  void redo() override { session_->setPaths(after_); }
+  void undo() override { session_->setPaths(before_, UndoAccess()); }
+  void redo() override { session_->setPaths(after_, UndoAccess()); }
 
  private:
   Session* session_;

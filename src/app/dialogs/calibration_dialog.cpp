@@ -148,14 +148,14 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
   connect(ui_->compute, &QPushButton::clicked, this, &CalibrationDialog::compute);
   connect(ui_->apply, &QPushButton::clicked, this, &CalibrationDialog::applyToSession);
   connect(ui_->close, &QPushButton::clicked, this, &QDialog::close);
-  connect(workbench_, &Workbench::calibrationComputed, this, [this](bool ok, const QString& why) {
+  connect(workbench_->calibration(), &CalibrationJobs::computed, this, [this](bool ok, const QString& why) {
     ui_->compute->setEnabled(true);
     if (!ok) {
       showNote(tr("Not computed: %1").arg(why), true);
       emit computed(false);
       return;
     }
-    result_ = workbench_->computedCalibration();
+    result_ = workbench_->calibration()->lastComputed();
     result_path_.clear();
     showResult();
     const int used = usedPairs(*result_);
@@ -290,12 +290,12 @@ void CalibrationDialog::compute() {
   options.estimate_scale = ui_->estimateScale->isChecked();
   ui_->compute->setEnabled(false);
   showNote(tr("Computing..."), false);
-  workbench_->computeCalibration(p, options);
+  workbench_->calibration()->compute(p, options);
 }
 
 void CalibrationDialog::applyToSession() {
   if (!result_) return;
-  workbench_->applyCalibration(*result_, result_path_);
+  workbench_->calibration()->apply(*result_, result_path_);
   showNote(tr("Applied: exports and the robot axes in the view use this calibration."), false);
 }
 

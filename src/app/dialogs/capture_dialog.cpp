@@ -66,11 +66,10 @@ void putImage(QLabel* label, const QImage& image, const QString& none) {
 
 }  // namespace
 
-CaptureDialog::CaptureDialog(Workbench* workbench, std::function<bool()> confirmReplace, QWidget* parent)
+CaptureDialog::CaptureDialog(Workbench* workbench, QWidget* parent)
     : QDialog(parent),
       ui_(std::make_unique<Ui::CaptureDialog>()),
-      workbench_(workbench),
-      confirm_replace_(std::move(confirmReplace)) {
+      workbench_(workbench) {
   ui_->setupUi(this);
   setObjectName("captureDialog");
   setModal(false);
@@ -403,7 +402,7 @@ void CaptureDialog::framesGrabbed() {
   auto valid = std::make_shared<std::size_t>(0);
   showMessage(tr("Merging %1...").arg(framesText(count)), false);
   jobs_.start(
-      tr("Merge the grabbed frames"),
+      JobKind::MergeFrames, tr("Merge the grabbed frames"),
       [input, mode, options, path, valid](Progress& progress) {
         const PointCloud cloud = capture::mergeFrames(*input, mode, options);
         *valid = countFinite(cloud);
@@ -431,23 +430,25 @@ void CaptureDialog::framesGrabbed() {
 
 void CaptureDialog::openInSession(const QString& path, const QString& summary) {
   if (!workbench_) return;
-  // The window's guard, as File > Open asks it: a changed session is saved,
-  // discarded or kept (and then the file waits in its folder).
-  if (confirm_replace_ && !confirm_replace_()) {
-    showMessage(tr("%1. Not opened: the session was kept (File > Open cloud opens the file later).").arg(summary), false);
-    emit grabFinished(false, path);
-    return;
-  }
+  // Opened as File > Open opens a cloud: the window's guard asks about a changed
+  // session (saved, discarded or kept; then the file waits in its folder).
+  DocumentJobs* docs = workbench_->documents();
+  auto kept = std::make_shared<bool>(false);
+  auto declined = std::make_shared<QMetaObject::Connection>();
+  *declined = connect(docs, &DocumentJobs::declined, this, [kept] { *kept = true; });
   auto once = std::make_shared<QMetaObject::Connection>();
-  *once = connect(workbench_, &Workbench::cloudsOpened, this, [this, once, path, summary](bool ok) {
+  *once = connect(docs, &DocumentJobs::opened, this, [this, once, declined, kept, path, summary](bool ok) {
     disconnect(*once);
+    disconnect(*declined);
     if (ok)
       showMessage(tr("%1, and opened in the session.").arg(summary), false);
+    else if (*kept)
+      showMessage(tr("%1. Not opened: the session was kept (File > Open cloud opens the file later).").arg(summary), false);
     else
       showMessage(tr("%1, but opening it failed (see the log).").arg(summary), true);
     emit grabFinished(ok, path);
   });
-  workbench_->openClouds({path});
+  docs->openClouds({path});
 }
 
 QString CaptureDialog::nextCapturePath(QString* error) const {

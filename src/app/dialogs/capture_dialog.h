@@ -19,7 +19,7 @@
 #include <memory>
 
 #include "app/capture_feed.h"
-#include "app/jobs.h"
+#include "app/jobs/job_gate.h"
 #include "app/session.h"
 #include "app/workbench.h"
 
@@ -34,10 +34,10 @@ class SceneView;
 class CaptureDialog : public QDialog {
   Q_OBJECT
  public:
-  // `confirmReplace` runs before a grabbed cloud replaces the session (the
-  // window's unsaved-changes guard); when it says no, the session stays and the
-  // file is kept where it was written.
-  CaptureDialog(Workbench* workbench, std::function<bool()> confirmReplace, QWidget* parent = nullptr);
+  // A grabbed cloud opens through the workbench's documents, behind the window's
+  // unsaved-changes guard; when it says no, the session stays and the file is
+  // kept where it was written.
+  CaptureDialog(Workbench* workbench, QWidget* parent = nullptr);
   ~CaptureDialog() override;
 
   Ui::CaptureDialog* ui() { return ui_.get(); }
@@ -105,14 +105,13 @@ class CaptureDialog : public QDialog {
 
   std::unique_ptr<Ui::CaptureDialog> ui_;
   QPointer<Workbench> workbench_;
-  std::function<bool()> confirm_replace_;
   SceneView* view_ = nullptr;
   Session preview_session_;  // the 3D preview's own document, never the workbench's
   bool preview_camera_set_ = false;
   // The source opened for the chosen device (its video modes listed), until a start hands it to a feed.
   std::unique_ptr<capture::CaptureSource> prepared_;
   std::unique_ptr<CaptureFeed> feed_;
-  JobRunner jobs_;  // the merge of grabbed frames
+  JobGate jobs_;  // the merge of grabbed frames (the dialog's own: a grab does not wait for a detection)
   QTimer rate_timer_, prepare_timer_;
   QElapsedTimer clock_;  // since the start, for the rates
   // The counters sampled every half second over the last two: the rates of

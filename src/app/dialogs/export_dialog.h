@@ -5,7 +5,8 @@
 
 #include <memory>
 
-#include "app/workbench.h"
+#include "app/line_edits.h"
+#include "app/session.h"
 
 namespace Ui {
 class ExportDialog;

@@ -112,8 +112,8 @@ void InspectorPanel::editEndpoint() {
   const int uid = l->uid;
   // Only the end whose fields changed moves (a spin box rounds to 0.01 mm).
   const bool first = (p0 / kMm - l->p0).norm() > 5e-6, second = (p1 / kMm - l->p1).norm() > 5e-6;
-  if (first) workbench_->applyEdit([&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::First, p0 / kMm); });
-  if (second) workbench_->applyEdit([&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::Second, p1 / kMm); });
+  if (first) workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::First, p0 / kMm); });
+  if (second) workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::Second, p1 / kMm); });
   refresh();
 }
 
@@ -124,7 +124,7 @@ void InspectorPanel::editLength() {
   const int uid = l->uid;
   const auto anchor = static_cast<edit::Anchor>(ui_->anchor->currentIndex());
   const double length = ui_->length->value() / kMm;
-  workbench_->applyEdit([&](const edit::LineSet& s) { return edit::setLength(s, uid, length, anchor); });
+  workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::setLength(s, uid, length, anchor); });
   refresh();
 }
 
@@ -136,7 +136,7 @@ void InspectorPanel::connectTools() {
     const edit::EditableLine* l = current() >= 0 ? session_->lines().find(current()) : nullptr;
     const std::string name = ui_->name->text().trimmed().toStdString();
     if (!l || l->name == name) return;
-    workbench_->applyEdit([&](const edit::LineSet& s) {
+    workbench_->edits()->apply([&](const edit::LineSet& s) {
       edit::LineEdit e("Name line " + edit::lineLabel(l->uid) + " '" + name + "'");
       edit::EditableLine named = *s.find(l->uid);
       named.name = name;
@@ -147,13 +147,13 @@ void InspectorPanel::connectTools() {
   connect(ui_->moveBy, &QPushButton::clicked, this, [this] {
     const Eigen::Vector3d by(ui_->dx->value() / kMm, ui_->dy->value() / kMm, ui_->dz->value() / kMm);
     const auto uids = selected();
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::translate(s, uids, by); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::translate(s, uids, by); });
   });
   connect(ui_->moveAlong, &QPushButton::clicked, this, [this] {
     const int uid = current();
     const auto axis = static_cast<edit::Axis>(ui_->alongAxis->currentIndex());
     const double distance = ui_->distance->value() / kMm;
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::translateAlong(s, uid, axis, distance); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::translateAlong(s, uid, axis, distance); });
   });
   connect(ui_->rotate, &QPushButton::clicked, this, [this] {
     const auto uids = selected();
@@ -173,7 +173,7 @@ void InspectorPanel::connectTools() {
       case 2: pivot.kind = edit::Pivot::Kind::End; break;
       case 3:
         if (!picked_) {
-          emit workbench_->status(tr("Click a point of the cloud first: it is the rotation's pivot"));
+          emit workbench_->notices()->status(tr("Click a point of the cloud first: it is the rotation's pivot"));
           return;
         }
         pivot = {edit::Pivot::Kind::Point, *picked_};
@@ -181,15 +181,15 @@ void InspectorPanel::connectTools() {
       default: break;
     }
     if (axis.norm() < 0.5) {
-      emit workbench_->status(tr("A line drawn by hand has no planes: rotate it about a sensor axis"));
+      emit workbench_->notices()->status(tr("A line drawn by hand has no planes: rotate it about a sensor axis"));
       return;
     }
     const double angle = ui_->angle->value() * kDeg;
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::rotate(s, uids, axis, angle, pivot); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::rotate(s, uids, axis, angle, pivot); });
   });
   connect(ui_->deleteLines, &QPushButton::clicked, this, [this] {
     const auto uids = selected();
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::remove(s, uids); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::remove(s, uids); });
   });
   connect(ui_->addLine, &QPushButton::clicked, this, &InspectorPanel::addLineRequested);
 }
@@ -213,22 +213,22 @@ void InspectorPanel::createToolActions() {
     if (!l) return;
     const int uid = l->uid;
     const Eigen::Vector3d at = picked_ ? *picked_ : Eigen::Vector3d(0.5 * (l->p0 + l->p1));
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::split(s, uid, at); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::split(s, uid, at); });
   });
   toolAction(ui_->merge, "actionMerge", tr("&Merge two lines"), "Ctrl+Shift+M", [this] {
     const auto uids = selected();
     if (uids.size() != 2) return;
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::merge(s, uids[0], uids[1]); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::merge(s, uids[0], uids[1]); });
   });
   toolAction(ui_->trimTo, "actionTrimTo", tr("&Trim first to second"), "Ctrl+Shift+T", [this] {
     const auto uids = selected();
     if (uids.size() != 2) return;
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::trimToLine(s, uids[0], uids[1]); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::trimToLine(s, uids[0], uids[1]); });
   });
   toolAction(ui_->trimBoth, "actionTrimBoth", tr("Trim &both to their crossing"), "Ctrl+Shift+R", [this] {
     const auto uids = selected();
     if (uids.size() != 2) return;
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::trimBoth(s, uids[0], uids[1]); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::trimBoth(s, uids[0], uids[1]); });
   });
   toolAction(ui_->trimToPlane, "actionTrimToPlane", tr("Trim to &plane"), "Ctrl+Shift+P", [this] {
     const auto result = session_->result();
@@ -236,14 +236,14 @@ void InspectorPanel::createToolActions() {
     const int id = ui_->plane->currentData().toInt();
     const int uid = current();
     for (const auto& p : result->planes)
-      if (p.id == id) workbench_->applyEdit([&](const edit::LineSet& s) { return edit::trimToPlane(s, uid, p.model); });
+      if (p.id == id) workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::trimToPlane(s, uid, p.model); });
   });
   toolAction(ui_->snap, "actionSnapEnds", tr("S&nap ends"), "Ctrl+Shift+N", [this] {
     const int uid = current();
     std::vector<Eigen::Vector3d> corners;
     if (const auto result = session_->result())
       for (const auto& c : result->corners) corners.push_back(c.point);
-    workbench_->applyEdit([&](const edit::LineSet& s) { return edit::snapEnds(s, uid, corners, 0.01); });
+    workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::snapEnds(s, uid, corners, 0.01); });
   });
 }
 

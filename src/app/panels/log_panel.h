@@ -3,7 +3,7 @@
 // found, timings per stage, warnings, errors.
 #include <QWidget>
 
-#include "app/workbench.h"
+#include "app/jobs/notices.h"
 
 class QPlainTextEdit;
 

@@ -1,9 +1,7 @@
-#include "app/jobs.h"
+#include "app/jobs/job_gate.h"
 
-#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QMetaObject>
-#include <QThread>
 
 #include <atomic>
 #include <chrono>
@@ -19,17 +17,24 @@ namespace {
 constexpr qint64 kProgressIntervalMs = 40;
 }  // namespace
 
-JobRunner::JobRunner(QObject* parent) : QObject(parent) { qRegisterMetaType<JobOutcome>(); }
+JobGate::JobGate(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<JobOutcome>();
+  qRegisterMetaType<JobKind>();
+}
 
-JobRunner::~JobRunner() {
+JobGate::~JobGate() {
   if (progress_) progress_->cancel();
   if (worker_.joinable()) worker_.join();
 }
 
-bool JobRunner::start(const QString& title, Work work, Done done) {
-  if (busy_) return false;
+bool JobGate::start(JobKind kind, const QString& title, Work work, Done done) {
+  if (busy_) {
+    emit refused(kind, title_);
+    return false;
+  }
   if (worker_.joinable()) worker_.join();
   busy_ = true;
+  kind_ = kind;
   title_ = title;
   done_ = std::move(done);
   auto lastReport = std::make_shared<std::atomic<qint64>>(-kProgressIntervalMs);
@@ -51,7 +56,7 @@ bool JobRunner::start(const QString& title, Work work, Done done) {
         },
         Qt::QueuedConnection);
   });
-  emit started(title);
+  emit started(kind, title);
   worker_ = std::thread([this, work = std::move(work), progress = progress_, clock] {
     JobOutcome outcome;
     try {
@@ -74,25 +79,18 @@ bool JobRunner::start(const QString& title, Work work, Done done) {
   return true;
 }
 
-void JobRunner::cancel() {
+void JobGate::cancel() {
   if (busy_ && progress_) progress_->cancel();
 }
 
-void JobRunner::wait() {
-  while (busy_) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    if (busy_) QThread::msleep(2);
-  }
-}
-
-void JobRunner::finish(const JobOutcome& outcome) {
+void JobGate::finish(const JobOutcome& outcome) {
   if (worker_.joinable()) worker_.join();
   busy_ = false;
   progress_.reset();
   const QString title = title_;
   Done done = std::move(done_);
   done_ = nullptr;
-  emit finished(title, outcome);
+  emit finished(kind_, title, outcome);
   // Last: the callback may start the next job (a re-run that was waiting).
   if (done) done(outcome);
 }

@@ -1,0 +1,54 @@
+#include "app/tools/line_edit_tool.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QMainWindow>
+
+#include "app/panels/inspector_panel.h"
+#include "app/view/scene_view.h"
+#include "app/workbench.h"
+#include "edit/line_ops.h"
+
+namespace seamline::app {
+
+LineEditTool::LineEditTool(const ToolContext& context) : WorkbenchTool(context) {
+  LineEdits* edits = workbench()->edits();
+  Session* s = workbench()->session();
+  panel_ = new InspectorPanel(workbench(), window());
+  dock_ = makeDock("inspectorDock", tr("Inspector"), panel_, true);
+  int order = 20;
+  for (QAction* a : panel_->toolActions()) actions_ << ToolAction{a, MenuId::Edit, order++};
+  QAction* remove = makeAction("actionDeleteLines", tr("&Delete lines"), {}, {}, tr("Delete the selected lines (undoable)"));
+  remove->setShortcut(QKeySequence::Delete);
+  connect(remove, &QAction::triggered, this, [edits, s] {
+    const auto uids = s->selection();
+    if (!uids.empty()) edits->apply([&](const edit::LineSet& set) { return edit::remove(set, uids); });
+  });
+  QAction* add = makeAction("actionAddLine", tr("&Add line (two points)"), "Ctrl+Shift+A");
+  connect(add, &QAction::triggered, view(), &SceneView::startAddLine);
+  QAction* all = makeAction("actionSelectAllLines", tr("Select &all lines"));
+  all->setShortcut(QKeySequence::SelectAll);
+  connect(all, &QAction::triggered, this, [s] {
+    std::vector<int> uids;
+    for (const auto& l : s->lines().lines()) uids.push_back(l.uid);
+    s->setSelection(uids);
+  });
+  actions_ << ToolAction{remove, MenuId::Edit, 30} << ToolAction{add, MenuId::Edit, 31} << ToolAction{all, MenuId::Edit, 32};
+  // What the hand does in the view.
+  connect(view(), &SceneView::pointPicked, panel_, &InspectorPanel::setPickedPoint);
+  connect(view(), &SceneView::editFinished, this,
+          [edits](const edit::LineEdit& e) { edits->apply([&](const edit::LineSet&) { return e; }); });
+  connect(view(), &SceneView::lineDrawn, this, [edits](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) {
+    edits->apply([&](const edit::LineSet& set) { return edit::addLine(set, p0, p1); });
+  });
+  connect(panel_, &InspectorPanel::addLineRequested, view(), &SceneView::startAddLine);
+}
+
+QList<ToolDock> LineEditTool::docks() { return {{dock_, Qt::RightDockWidgetArea, {}, "linesDock"}}; }
+
+void LineEditTool::activate() {
+  dock_->show();
+  dock_->raise();
+}
+
+}  // namespace seamline::app

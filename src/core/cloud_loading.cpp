@@ -1,0 +1,32 @@
+#include "core/cloud_loading.h"
+
+#include "core/cloud_checks.h"
+#include "core/cloud_io.h"
+#include "core/progress.h"
+
+namespace seamline {
+
+LoadedClouds loadClouds(const std::vector<std::string>& paths, const CloudLoadOptions& options, Progress* progress) {
+  std::vector<PointCloud> clouds;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const double n = double(paths.size());
+    Progress::Span span(progress, double(i) / n, double(i + 1) / n, "loading");
+    clouds.push_back(loadCloud(paths[i]));
+    if (options.scale > 0) {
+      scaleCloud(clouds.back(), options.scale);
+    } else {
+      try {
+        checkCloudIsInMetres(clouds.back(), paths[i]);
+      } catch (const Error& e) {
+        throw NotInMetresError(e.what(), 0.001);
+      }
+    }
+    if (progress) progress->throwIfCancelled();
+  }
+  LoadedClouds out;
+  out.warnings = overlapWarnings(clouds, paths);
+  out.cloud = concatenateClouds(std::move(clouds));
+  return out;
+}
+
+}  // namespace seamline
