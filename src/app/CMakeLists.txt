@@ -33,6 +33,7 @@ add_library(seamline_app STATIC
   commands/set_kept_command.cpp
   dialogs/calibration_dialog.cpp
   dialogs/capture_dialog.cpp
+  dialogs/capture_dialog_grab.cpp
   dialogs/export_dialog.cpp
   dialogs/help_dialogs.cpp
   dialogs/path_export_dialog.cpp
@@ -66,6 +67,10 @@ add_library(seamline_app STATIC
   view/glyph_actors.cpp
   view/interaction_style.cpp
   view/line_drag.cpp
+  view/modes/box_mode.cpp
+  view/modes/drag_mode.cpp
+  view/modes/point_modes.cpp
+  view/modes/select_mode.cpp
   view/lines_actor.cpp
   view/passthrough_box.cpp
   view/path_actor.cpp

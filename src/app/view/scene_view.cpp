@@ -26,6 +26,8 @@
 #include "app/view/frame_axes.h"
 #include "app/view/interaction_style.h"
 #include "app/view/lines_actor.h"
+#include "app/view/modes/point_modes.h"
+#include "app/view/modes/select_mode.h"
 #include "app/view/passthrough_box.h"
 #include "app/view/path_actor.h"
 #include "app/view/planes_actor.h"
@@ -65,6 +67,47 @@ SceneView::SceneView(Session* session, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(widget_);
+  setUpRenderers();
+  host_ = std::make_unique<Host>(this);
+  mode_ = std::make_unique<SelectMode>(host_.get());
+  connectInteraction();
+  timeRenders();
+  vtk_->scale = std::make_unique<ScaleBar>(vtk_->renderer);
+  vtk_->orientation->SetOrientationMarker(vtk_->orientationAxes);
+  vtk_->orientation->SetInteractor(vtk_->window->GetInteractor());
+  vtk_->orientation->SetViewport(0.0, 0.0, 0.12, 0.18);
+  vtk_->orientation->SetEnabled(1);
+  vtk_->orientation->InteractiveOff();
+  // The sensor's frame unlabelled: the reset view looks along it, and labels would cover the part.
+  vtk_->sensorAxes = std::make_unique<FrameAxes>(vtk_->renderer, "");
+  vtk_->robotAxes = std::make_unique<FrameAxes>(vtk_->renderer, "robot");
+  cloud_ = std::make_unique<CloudActor>(vtk_->renderer);
+  lines_ = std::make_unique<LinesActor>(vtk_->renderer);
+  planes_ = std::make_unique<PlanesActor>(vtk_->renderer);
+  handles_ = std::make_unique<EditHandles>(vtk_->overlay);
+  paths_ = std::make_unique<PathActor>(vtk_->renderer);
+  box_ = std::make_unique<PassThroughBox>(vtk_->window->GetInteractor());
+  box_->onChanged = [this](const Eigen::AlignedBox3d& b) { emit passThroughBoxChanged(b); };
+
+  lod_render_.setSingleShot(true);
+  lod_render_.setInterval(0);
+  connect(&lod_render_, &QTimer::timeout, this, [this] { renderNow(cloud_->pointCount() > kAlwaysWhole); });
+  settle_render_.setSingleShot(true);
+  settle_render_.setInterval(kSettleMs);
+  connect(&settle_render_, &QTimer::timeout, this, [this] {
+    if (!interacting_) renderNow(false);
+  });
+  connect(session_, &Session::cloudChanged, this, &SceneView::rebuildCloud);
+  connect(session_, &Session::detectionChanged, this, &SceneView::rebuildDetection);
+  connect(session_, &Session::linesChanged, this, &SceneView::rebuildLines);
+  connect(session_, &Session::selectionChanged, this, &SceneView::rebuildLines);
+  connect(session_, &Session::previewChanged, this, &SceneView::rebuildLines);
+  connect(session_, &Session::calibrationChanged, this, &SceneView::rebuildFrames);
+  connect(session_, &Session::pathsChanged, this, &SceneView::rebuildPaths);
+  setMinimumSize(320, 240);
+}
+
+void SceneView::setUpRenderers() {
   // Multisampling costs Mesa's software renderer more than the points themselves.
   vtk_->window->SetMultiSamples(0);
   widget_->setRenderWindow(vtk_->window);
@@ -77,6 +120,11 @@ SceneView::SceneView(Session* session, QWidget* parent)
   vtk_->renderer->GradientBackgroundOn();
   vtk_->renderer->SetBackground(0.20, 0.21, 0.24);
   vtk_->renderer->SetBackground2(0.45, 0.48, 0.53);
+}
+
+// The mouse through the interactor style to the active mode, and the subset
+// drawn while the camera moves, the whole cloud once it stops.
+void SceneView::connectInteraction() {
   vtkRenderWindowInteractor* interactor = vtk_->window->GetInteractor();
   interactor->SetInteractorStyle(vtk_->style);
   vtk_->style->onClick = [this](const MouseState& m) {
@@ -89,14 +137,17 @@ SceneView::SceneView(Session* session, QWidget* parent)
   vtk_->style->onHover = [this](const MouseState& m) { hover(m); };
   widget_->installEventFilter(this);
   band_ = new QRubberBand(QRubberBand::Rectangle, widget_);
-  // The subset while the camera moves, the whole cloud once it stops.
   vtk_->onInteraction->SetClientData(this);
   vtk_->onInteraction->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
     static_cast<SceneView*>(self)->setInteracting(event == vtkCommand::StartInteractionEvent);
   });
   vtk_->style->AddObserver(vtkCommand::StartInteractionEvent, vtk_->onInteraction);
   vtk_->style->AddObserver(vtkCommand::EndInteractionEvent, vtk_->onInteraction);
-  // Every render is timed, the interactor's own during a drag included.
+}
+
+// Every render is timed, the interactor's own during a drag included, and the
+// subset adapts to the machine.
+void SceneView::timeRenders() {
   vtk_->onRender->SetClientData(this);
   vtk_->onRender->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
     auto* view = static_cast<SceneView*>(self);
@@ -117,46 +168,11 @@ SceneView::SceneView(Session* session, QWidget* parent)
   });
   vtk_->window->AddObserver(vtkCommand::StartEvent, vtk_->onRender);
   vtk_->window->AddObserver(vtkCommand::EndEvent, vtk_->onRender);
-
-  vtk_->scale = std::make_unique<ScaleBar>(vtk_->renderer);
-
-  vtk_->orientation->SetOrientationMarker(vtk_->orientationAxes);
-  vtk_->orientation->SetInteractor(interactor);
-  vtk_->orientation->SetViewport(0.0, 0.0, 0.12, 0.18);
-  vtk_->orientation->SetEnabled(1);
-  vtk_->orientation->InteractiveOff();
-
-  // The sensor's frame unlabelled: the reset view looks along it, and labels would cover the part.
-  vtk_->sensorAxes = std::make_unique<FrameAxes>(vtk_->renderer, "");
-  vtk_->robotAxes = std::make_unique<FrameAxes>(vtk_->renderer, "robot");
-  cloud_ = std::make_unique<CloudActor>(vtk_->renderer);
-  lines_ = std::make_unique<LinesActor>(vtk_->renderer);
-  planes_ = std::make_unique<PlanesActor>(vtk_->renderer);
-  handles_ = std::make_unique<EditHandles>(vtk_->overlay);
-  paths_ = std::make_unique<PathActor>(vtk_->renderer);
-  box_ = std::make_unique<PassThroughBox>(interactor);
-  box_->onChanged = [this](const Eigen::AlignedBox3d& b) { emit passThroughBoxChanged(b); };
-
-  lod_render_.setSingleShot(true);
-  lod_render_.setInterval(0);
-  connect(&lod_render_, &QTimer::timeout, this, [this] { renderNow(cloud_->pointCount() > kAlwaysWhole); });
-  settle_render_.setSingleShot(true);
-  settle_render_.setInterval(kSettleMs);
-  connect(&settle_render_, &QTimer::timeout, this, [this] {
-    if (!interacting_) renderNow(false);
-  });
-
-  connect(session_, &Session::cloudChanged, this, &SceneView::rebuildCloud);
-  connect(session_, &Session::detectionChanged, this, &SceneView::rebuildDetection);
-  connect(session_, &Session::linesChanged, this, &SceneView::rebuildLines);
-  connect(session_, &Session::selectionChanged, this, &SceneView::rebuildLines);
-  connect(session_, &Session::previewChanged, this, &SceneView::rebuildLines);
-  connect(session_, &Session::calibrationChanged, this, &SceneView::rebuildFrames);
-  connect(session_, &Session::pathsChanged, this, &SceneView::rebuildPaths);
-  setMinimumSize(320, 240);
 }
 
 SceneView::~SceneView() {
+  mode_.reset();
+  retired_.reset();
   // The actors go before the renderer they are in.
   box_.reset();
   paths_.reset();
@@ -295,10 +311,7 @@ const edit::LineSet& SceneView::shownLines() const {
 void SceneView::rebuildLines() {
   lines_->setLines(shownLines(), session_->selection(), tubeRadius());
   handles_->setSelection(shownLines(), session_->selection(), tubeRadius());
-  if (hover_uid_ >= 0 && !shownLines().find(hover_uid_)) {
-    hover_uid_ = -1;
-    handles_->setHover(nullptr, tubeRadius());
-  }
+  if (mode_) mode_->linesChanged();
   requestRender();
 }
 
@@ -465,39 +478,78 @@ int SceneView::lineAt(const QPoint& pixel) const {
   return pickSegment(projection(), segments, Eigen::Vector2d(pixel.x() * ratio, pixel.y() * ratio), 6.0 * ratio);
 }
 
-void SceneView::startAddLine() {
-  adding_line_ = true;
-  first_point_.reset();
-  handles_->setFirstPoint(std::nullopt, tubeRadius());
-  widget_->setCursor(Qt::CrossCursor);
-  emit statusMessage(tr("Add line: click the first point on the cloud (Esc cancels)"));
+// What the interaction modes may use of the view, and the signals they raise.
+class SceneView::Host : public ModeHost {
+ public:
+  explicit Host(SceneView* view) : v_(view) {}
+  Session* session() const override { return v_->session_; }
+  ScreenProjection projection() const override { return v_->projection(); }
+  double pixelRatio() const override { return v_->widget_->devicePixelRatioF(); }
+  int lineAt(const QPoint& pixel) const override { return v_->lineAt(pixel); }
+  const edit::LineSet& shownLines() const override { return v_->shownLines(); }
+  EditHandles* handles() override { return v_->handles_.get(); }
+  CloudActor* cloudActor() override { return v_->cloud_.get(); }
+  QRubberBand* band() override { return v_->band_; }
+  QWidget* surface() override { return v_->widget_; }
+  double tubeRadius() const override { return v_->tubeRadius(); }
+  Eigen::Vector3d viewDirection() const override {
+    double dop[3];
+    v_->vtk_->renderer->GetActiveCamera()->GetDirectionOfProjection(dop);
+    return Eigen::Vector3d(dop[0], dop[1], dop[2]).normalized();
+  }
+  void setInteracting(bool on) override { v_->setInteracting(on); }
+  void requestRender() override { v_->requestRender(); }
+  void renderNow() override { v_->vtk_->window->Render(); }  // the subset: interacting
+  std::int64_t pointAt(const QPoint& pixel) const override {
+    const auto cloud = v_->session_->cloud();
+    if (!cloud) return -1;
+    const double ratio = pixelRatio();
+    return pickPoint(projection(), *cloud, Eigen::Vector2d(pixel.x() * ratio, pixel.y() * ratio), 4.0 * ratio);
+  }
+  void status(const QString& text) override { emit v_->statusMessage(text); }
+  void pointPicked(const Eigen::Vector3d& p, int plane) override { emit v_->pointPicked(p, plane); }
+  void editFinished(const edit::LineEdit& e) override { emit v_->editFinished(e); }
+  void lineDrawn(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) override { emit v_->lineDrawn(p0, p1); }
+  void toolPointPicked(PickPurpose purpose, std::int64_t index, const Eigen::Vector3d& p, const QPoint& pixel) override {
+    emit v_->toolPointPicked(purpose, index, p, pixel);
+  }
+  void switchTo(std::unique_ptr<InteractionMode> next) override { v_->setMode(std::move(next), true); }
+  void finishMode() override { v_->setMode(std::make_unique<SelectMode>(this), false); }
+  void click(const QPoint& pixel, bool ctrl) override { v_->mode_->click(pixel, ctrl); }
+
+ private:
+  SceneView* v_;
+};
+
+void SceneView::setMode(std::unique_ptr<InteractionMode> next, bool cancel_current) {
+  if (cancel_current && mode_) mode_->cancel();
+  // The mode that asked for this may still be running: it goes at the next event.
+  retired_ = std::move(mode_);
+  mode_ = std::move(next);
 }
+
+void SceneView::startAddLine() { setMode(std::make_unique<AddLineMode>(host_.get()), true); }
 
 void SceneView::startPick(PickPurpose purpose, const QString& prompt) {
-  if (adding_line_) cancelMode();
-  pick_ = purpose;
-  widget_->setCursor(Qt::CrossCursor);
-  emit statusMessage(prompt + tr(" (Esc cancels)"));
+  setMode(std::make_unique<PickMode>(host_.get(), purpose, prompt), true);
 }
 
+PickPurpose SceneView::pickPurpose() const {
+  const auto* pick = dynamic_cast<const PickMode*>(mode_.get());
+  return pick ? pick->purpose() : PickPurpose::None;
+}
+
+bool SceneView::addingLine() const { return dynamic_cast<const AddLineMode*>(mode_.get()) != nullptr; }
+
 void SceneView::cancelMode() {
-  if (pick_ != PickPurpose::None) {
-    pick_ = PickPurpose::None;
-    widget_->unsetCursor();
-    emit statusMessage(tr("Pick: cancelled"));
-  }
-  if (!adding_line_) return;
-  adding_line_ = false;
-  first_point_.reset();
-  handles_->setFirstPoint(std::nullopt, tubeRadius());
-  widget_->unsetCursor();
-  emit statusMessage(tr("Add line: cancelled"));
-  requestRender();
+  if (dynamic_cast<SelectMode*>(mode_.get())) return;
+  mode_->cancel();
+  setMode(std::make_unique<SelectMode>(host_.get()), false);
 }
 
 bool SceneView::eventFilter(QObject* watched, QEvent* event) {
   if (watched == widget_ && event->type() == QEvent::KeyPress &&
-      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape && (adding_line_ || pick_ != PickPurpose::None)) {
+      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape && (addingLine() || pickPurpose() != PickPurpose::None)) {
     cancelMode();
     return true;
   }
@@ -505,233 +557,22 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event) {
 }
 
 void SceneView::clickAt(const QPoint& pixel, bool ctrl) {
-  const ScreenProjection proj = projection();
-  const double ratio = widget_->devicePixelRatioF();
-  const Eigen::Vector2d px(pixel.x() * ratio, pixel.y() * ratio);
-  const auto cloud = session_->cloud();
-  if (pick_ != PickPurpose::None) {
-    const std::int64_t i = cloud ? pickPoint(proj, *cloud, px, 4.0 * ratio) : -1;
-    if (i < 0 && pick_ != PickPurpose::SensorPoint) {
-      emit statusMessage(tr("No point there: click on the cloud (Esc cancels)"));
-      return;
-    }
-    const PickPurpose purpose = pick_;
-    pick_ = PickPurpose::None;
-    widget_->unsetCursor();
-    const Eigen::Vector3d p = i >= 0 ? Eigen::Vector3d(cloud->points[static_cast<std::size_t>(i)].cast<double>())
-                                     : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-    emit toolPointPicked(purpose, i, p, pixel);
-    return;
-  }
-  if (adding_line_) {
-    const std::int64_t i = cloud ? pickPoint(proj, *cloud, px, 4.0 * ratio) : -1;
-    if (i < 0) {
-      emit statusMessage(tr("Add line: no point there; click on the cloud (Esc cancels)"));
-      return;
-    }
-    const Eigen::Vector3d p = cloud->points[static_cast<std::size_t>(i)].cast<double>();
-    if (!first_point_) {
-      first_point_ = p;
-      handles_->setFirstPoint(p, tubeRadius());
-      requestRender();
-      emit statusMessage(tr("Add line: click the second point"));
-      return;
-    }
-    const Eigen::Vector3d p0 = *first_point_;
-    adding_line_ = false;
-    first_point_.reset();
-    handles_->setFirstPoint(std::nullopt, tubeRadius());
-    widget_->unsetCursor();
-    // The prompt goes: the line is made (or the reason it is not comes after this).
-    emit statusMessage(tr("Add line: a line of %1 mm drawn").arg((p - p0).norm() * 1000, 0, 'f', 1));
-    emit lineDrawn(p0, p);
-    return;
-  }
-  const int uid = lineAt(pixel);
-  if (uid >= 0) {
-    std::vector<int> selection = session_->selection();
-    const auto it = std::find(selection.begin(), selection.end(), uid);
-    if (ctrl && it != selection.end())
-      selection.erase(it);
-    else if (ctrl)
-      selection.push_back(uid);
-    else
-      selection = {uid};
-    session_->setSelection(selection);
-    const edit::EditableLine* l = session_->lines().find(uid);
-    emit statusMessage(tr("Line %1: %2 mm, %3")
-                           .arg(QString::fromStdString(edit::lineLabel(uid)))
-                           .arg(l->length() * 1000, 0, 'f', 1)
-                           .arg(tr(edit::lineKind(*l).c_str())));
-    return;
-  }
-  if (!ctrl) session_->setSelection({});
-  if (!cloud) return;
-  const std::int64_t i = pickPoint(proj, *cloud, px, 4.0 * ratio);
-  if (i < 0) {
-    emit statusMessage(tr("No point there"));
-    return;
-  }
-  const Eigen::Vector3d p = cloud->points[static_cast<std::size_t>(i)].cast<double>();
-  const int plane = cloud_->planeOf(static_cast<std::size_t>(i));
-  emit statusMessage(tr("Point %1: x %2  y %3  z %4 mm%5")
-                         .arg(i)
-                         .arg(p.x() * 1000, 0, 'f', 1)
-                         .arg(p.y() * 1000, 0, 'f', 1)
-                         .arg(p.z() * 1000, 0, 'f', 1)
-                         .arg(plane >= 0 ? tr(", plane %1").arg(plane) : tr(", no plane")));
-  emit pointPicked(p, plane);
+  retired_.reset();
+  mode_->click(pixel, ctrl);
 }
-
-namespace {
-DragConstraint constraintOf(const MouseState& m) {
-  return m.shift ? DragConstraint::AlongLine : (m.ctrl ? DragConstraint::OnPlane : DragConstraint::ViewPlane);
-}
-}  // namespace
 
 bool SceneView::press(const MouseState& m) {
-  if (adding_line_ || pick_ != PickPurpose::None) return false;  // the click takes the point
-  // Ctrl+Shift+drag (Alt+drag where the desktop leaves it to the window: Openbox,
-  // GNOME and KDE move windows with it).
-  if ((m.ctrl && m.shift) || m.alt) {
-    boxing_ = true;
-    box_origin_ = QPoint(m.x, m.y) / widget_->devicePixelRatioF();
-    band_->setGeometry(QRect(box_origin_, QSize()));
-    band_->show();
-    return true;
-  }
-  const std::vector<int>& selected = session_->selection();
-  if (selected.empty() || !layers_[static_cast<int>(Layer::Lines)]) return false;
-  const ScreenProjection proj = projection();
-  const Eigen::Vector2d px(m.x, m.y);
-  const double ratio = widget_->devicePixelRatioF();
-  const Ray ray = proj.ray(px);
-  double dop[3];
-  vtk_->renderer->GetActiveCamera()->GetDirectionOfProjection(dop);
-  LineDrag d;
-  d.view_dir = Eigen::Vector3d(dop[0], dop[1], dop[2]).normalized();
-  bool found = false;
-  // An end handle first, then the ring, then the line itself.
-  for (int uid : selected) {
-    const edit::EditableLine* l = session_->lines().find(uid);
-    if (!l) continue;
-    for (edit::End end : {edit::End::First, edit::End::Second}) {
-      const Eigen::Vector3d p = end == edit::End::First ? l->p0 : l->p1;
-      Eigen::Vector2d s;
-      if (proj.toScreen(p, s) && (s - px).norm() <= 9 * ratio) {
-        d.kind = DragKind::Endpoint;
-        d.line = *l;
-        d.end = end;
-        // On the press ray, at the handle's depth: a press without a move moves nothing.
-        const double den = d.view_dir.dot(ray.dir);
-        d.grab = std::abs(den) > 1e-9 ? Eigen::Vector3d(ray.origin + (d.view_dir.dot(p - ray.origin) / den) * ray.dir) : p;
-        found = true;
-        break;
-      }
-    }
-    if (found) break;
-  }
-  if (!found && handles_->hasRing()) {
-    const Eigen::Vector3d c = handles_->ringCentre();
-    const Eigen::Vector3d onRing = c + handles_->ringRadius() * d.view_dir.unitOrthogonal();
-    Eigen::Vector2d sc, sr;
-    if (proj.toScreen(c, sc) && proj.toScreen(onRing, sr) && std::abs((px - sc).norm() - (sr - sc).norm()) <= 7 * ratio) {
-      d.kind = DragKind::Rotate;
-      d.line = *session_->lines().find(selected.front());
-      const double den = d.view_dir.dot(ray.dir);
-      d.grab = std::abs(den) > 1e-9 ? Eigen::Vector3d(ray.origin + (d.view_dir.dot(c - ray.origin) / den) * ray.dir) : onRing;
-      found = true;
-    }
-  }
-  if (!found) {
-    const int uid = lineAt(QPoint(m.x, m.y) / ratio);
-    if (uid >= 0 && std::find(selected.begin(), selected.end(), uid) != selected.end()) {
-      const edit::EditableLine* l = session_->lines().find(uid);
-      Eigen::Vector3d onLine, onRay;
-      d.kind = DragKind::Line;
-      d.line = *l;
-      // The point of the press ray nearest to the line: on the ray, so that a press
-      // without a move moves nothing.
-      d.grab = edit::closestPoints(l->p0, l->p1, ray.origin, ray.origin + ray.dir, onLine, onRay)
-                   ? onRay
-                   : Eigen::Vector3d(0.5 * (l->p0 + l->p1));
-      found = true;
-    }
-  }
-  if (!found) return false;
-  d.has_plane = facingPlane(d.line, d.view_dir, d.plane);
-  drag_ = d;
-  drag_constraint_ = constraintOf(m);
-  drag_press_ = QPoint(m.x, m.y);
-  setInteracting(true);
-  return true;
+  retired_.reset();
+  return mode_->press(m);
 }
 
-void SceneView::drag(const MouseState& m) {
-  if (boxing_) {
-    band_->setGeometry(QRect(box_origin_, QPoint(m.x, m.y) / widget_->devicePixelRatioF()).normalized());
-    return;
-  }
-  if (!drag_) return;
-  drag_constraint_ = constraintOf(m);
-  edit::LineSet preview = session_->lines();
-  try {
-    const edit::LineEdit e = drag_->edit(preview, projection().ray(Eigen::Vector2d(m.x, m.y)), drag_constraint_);
-    e.apply(preview);
-  } catch (const Error& err) {
-    emit statusMessage(QString::fromStdString(err.what()));
-    return;
-  }
-  session_->setPreview(preview);
-  vtk_->window->Render();  // the subset: interacting
-}
+void SceneView::drag(const MouseState& m) { mode_->move(m); }
 
-void SceneView::release(const MouseState& m) {
-  if (boxing_) {
-    boxing_ = false;
-    const QRect box = band_->geometry();
-    band_->hide();
-    const ScreenProjection proj = projection();
-    const double ratio = widget_->devicePixelRatioF();
-    std::vector<int> selection;
-    for (const auto& l : session_->lines().lines()) {
-      Eigen::Vector2d a, b;
-      if (!proj.toScreen(l.p0, a) || !proj.toScreen(l.p1, b)) continue;
-      if (box.contains(QPoint(int(a.x() / ratio), int(a.y() / ratio))) &&
-          box.contains(QPoint(int(b.x() / ratio), int(b.y() / ratio))))
-        selection.push_back(l.uid);
-    }
-    session_->setSelection(selection);
-    emit statusMessage(tr("%1 line(s) selected").arg(session_->selection().size()));
-    return;
-  }
-  if (!drag_) return;
-  const LineDrag d = *drag_;
-  drag_.reset();
-  session_->setPreview(std::nullopt);
-  setInteracting(false);
-  if ((QPoint(m.x, m.y) - drag_press_).manhattanLength() <= 3) {
-    // Hardly moved: a click on the selected line (Ctrl+click takes it out of the selection).
-    clickAt(QPoint(m.x, m.y) / widget_->devicePixelRatioF(), m.ctrl);
-    return;
-  }
-  edit::LineEdit e;
-  try {
-    e = d.edit(session_->lines(), projection().ray(Eigen::Vector2d(m.x, m.y)), drag_constraint_);
-  } catch (const Error& err) {
-    emit statusMessage(QString::fromStdString(err.what()));
-    return;
-  }
-  if (!e.empty()) emit editFinished(e);
-}
+void SceneView::release(const MouseState& m) { mode_->release(m); }
 
 void SceneView::hover(const MouseState& m) {
-  if (drag_ || boxing_) return;
-  const int uid = lineAt(QPoint(m.x, m.y) / widget_->devicePixelRatioF());
-  if (uid == hover_uid_) return;
-  hover_uid_ = uid;
-  handles_->setHover(uid >= 0 ? shownLines().find(uid) : nullptr, tubeRadius());
-  requestRender();
+  retired_.reset();
+  mode_->hover(m);
 }
 
 }  // namespace seamline::app

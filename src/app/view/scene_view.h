@@ -70,9 +70,10 @@ class SceneView : public QWidget {
   // The next click on the cloud gives a point to a tool (toolPointPicked); Esc or
   // cancelMode() stops.
   void startPick(PickPurpose purpose, const QString& prompt);
-  PickPurpose pickPurpose() const { return pick_; }
+  PickPurpose pickPurpose() const;
+  // Back to selecting (Esc does it for the add-line and pick modes).
   void cancelMode();
-  bool addingLine() const { return adding_line_; }
+  bool addingLine() const;
   // The line under `pixel` (within a few pixels), or -1: what a click would select.
   int lineAt(const QPoint& pixel) const;
 
@@ -115,6 +116,12 @@ class SceneView : public QWidget {
   void rebuildFrames();
   void rebuildPaths();
   const edit::LineSet& shownLines() const;
+  class Host;
+  void setUpRenderers();
+  void connectInteraction();
+  void timeRenders();
+  // The interaction mode (modes/): one at a time, select by default.
+  void setMode(std::unique_ptr<class InteractionMode> next, bool cancel_current);
   bool press(const struct MouseState& m);
   void drag(const struct MouseState& m);
   void release(const struct MouseState& m);
@@ -135,16 +142,9 @@ class SceneView : public QWidget {
   std::unique_ptr<class EditHandles> handles_;
   std::unique_ptr<class PassThroughBox> box_;
   std::unique_ptr<class PathActor> paths_;
-  PickPurpose pick_ = PickPurpose::None;
-  std::optional<LineDrag> drag_;
-  DragConstraint drag_constraint_ = DragConstraint::ViewPlane;
-  QPoint drag_press_;  // device pixels  // of the last move: a key let go at the release does not jump the line
-  bool boxing_ = false;
-  QPoint box_origin_;
+  std::unique_ptr<Host> host_;
+  std::unique_ptr<class InteractionMode> mode_, retired_;
   QRubberBand* band_ = nullptr;
-  int hover_uid_ = -1;
-  bool adding_line_ = false;
-  std::optional<Eigen::Vector3d> first_point_;
   QTimer lod_render_, settle_render_;
   bool interacting_ = false;
   bool camera_moved_ = false;  // by the operator, since the last preset
