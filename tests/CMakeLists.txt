@@ -26,6 +26,13 @@ function(seamline_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
+# The layering of src/ from its include lines (docs/architecture.md): light, no
+# project library, so it runs in every build.
+add_executable(test_layering architecture/test_layering.cpp)
+target_link_libraries(test_layering PRIVATE seamline_warnings GTest::gtest_main)
+target_compile_definitions(test_layering PRIVATE SEAMLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_layering DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS test_layering)
+
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp core/test_heap_setup.cpp
                   core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp)
 seamline_add_test(test_sim sim/test_simulator.cpp)

@@ -18,9 +18,12 @@
 #include "core/cloud_io.h"
 #include "core/errors.h"
 #include "core/progress.h"
+#include "app/dialogs/capture_text.h"
 #include "ui_capture_dialog.h"
 
 namespace seamline::app {
+
+using namespace capture_text;
 
 namespace {
 
@@ -28,12 +31,6 @@ namespace {
 // at the sensor's rate in a view of this size (the frame's cloud has 300 k).
 constexpr std::size_t kPreviewPoints = 30000;
 constexpr int kMaxPlaybackFolders = 8;
-
-QString qs(const std::string& s) { return QString::fromStdString(s); }
-
-QString framesText(std::uint64_t n) {
-  return n == 1 ? QObject::tr("1 frame") : QObject::tr("%1 frames").arg(n);
-}
 
 QString backendLabel(const QString& backend) {
   if (backend == "openni2") return QObject::tr("OpenNI2 (Kinect, Xtion)");
@@ -44,11 +41,6 @@ QString backendLabel(const QString& backend) {
   return backend;  // a backend this dialog does not know by name yet works all the same
 }
 
-QString defaultCaptureFolder() {
-  QString base = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
-  if (base.isEmpty()) base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-  return QDir(base).filePath("Seamline captures");
-}
 
 void putImage(QLabel* label, const QImage& image, const QString& none) {
   if (image.isNull()) {
@@ -365,189 +357,6 @@ void CaptureDialog::stop() {
   updateButtons();
 }
 
-void CaptureDialog::grabFrames() {
-  if (jobs_.busy() || grab_frames_ > 0) return;
-  const int n = ui_->frames->value();
-  if (!ensureFeed()) return;
-  // Asked before a new source starts, so that its first frames are the grab's.
-  feed_->grab(n);
-  grab_frames_ = n;
-  showMessage(tr("Grabbing %1...").arg(framesText(n)), false);
-  if (!feed_->running()) start();
-  updateButtons();
-}
-
-void CaptureDialog::framesGrabbed() {
-  if (!feed_) return;
-  std::vector<capture::RgbdFrame> frames = feed_->takeGrabbed();
-  const int asked = grab_frames_;
-  grab_frames_ = 0;
-  if (frames.empty()) {
-    updateButtons();
-    return;
-  }
-  QString error;
-  const QString path = nextCapturePath(&error);
-  if (path.isEmpty()) {
-    reportError(error);
-    emit grabFinished(false, QString());
-    updateButtons();
-    return;
-  }
-  const capture::MergeMode mode = capture::parseMergeMode(ui_->merge->currentData().toString().toStdString());
-  const capture::CloudOptions options = cloudOptions();
-  const int count = static_cast<int>(frames.size());
-  const QString how = ui_->merge->currentText().toLower();
-  auto input = std::make_shared<std::vector<capture::RgbdFrame>>(std::move(frames));
-  auto valid = std::make_shared<std::size_t>(0);
-  showMessage(tr("Merging %1...").arg(framesText(count)), false);
-  jobs_.start(
-      JobKind::MergeFrames, tr("Merge the grabbed frames"),
-      [input, mode, options, path, valid](Progress& progress) {
-        const PointCloud cloud = capture::mergeFrames(*input, mode, options);
-        *valid = countFinite(cloud);
-        if (*valid == 0)
-          throw Error(std::string("the grabbed frames have no valid depth") +
-                      (options.clip_distance > 0 ? " nearer than the clipping distance" : ""));
-        progress.throwIfCancelled();
-        saveCloudPcd(cloud, path.toStdString());  // atomically: a failed write leaves no half file
-      },
-      [this, path, count, asked, how, valid](const JobOutcome& outcome) {
-        updateButtons();
-        if (!outcome.ok()) {
-          reportError(tr("The grab was not saved: %1").arg(outcome.error));
-          emit grabFinished(false, QString());
-          return;
-        }
-        QString summary =
-            tr("%1 merged by %2: %3 valid points, saved as %4").arg(framesText(count), how).arg(*valid).arg(path);
-        if (count < asked) summary += tr(" (the recording ended after %1 of %2)").arg(count).arg(framesText(asked));
-        emit logMessage(LogLevel::Info, tr("Capture: %1").arg(summary));
-        openInSession(path, summary);
-      });
-  updateButtons();
-}
-
-void CaptureDialog::openInSession(const QString& path, const QString& summary) {
-  if (!workbench_) return;
-  // Opened as File > Open opens a cloud: the window's guard asks about a changed
-  // session (saved, discarded or kept; then the file waits in its folder).
-  DocumentJobs* docs = workbench_->documents();
-  auto kept = std::make_shared<bool>(false);
-  auto declined = std::make_shared<QMetaObject::Connection>();
-  *declined = connect(docs, &DocumentJobs::declined, this, [kept] { *kept = true; });
-  auto once = std::make_shared<QMetaObject::Connection>();
-  *once = connect(docs, &DocumentJobs::opened, this, [this, once, declined, kept, path, summary](bool ok) {
-    disconnect(*once);
-    disconnect(*declined);
-    if (ok)
-      showMessage(tr("%1, and opened in the session.").arg(summary), false);
-    else if (*kept)
-      showMessage(tr("%1. Not opened: the session was kept (File > Open cloud opens the file later).").arg(summary), false);
-    else
-      showMessage(tr("%1, but opening it failed (see the log).").arg(summary), true);
-    emit grabFinished(ok, path);
-  });
-  docs->openClouds({path});
-}
-
-QString CaptureDialog::nextCapturePath(QString* error) const {
-  const QString folder = ui_->captureFolder->text().trimmed();
-  if (folder.isEmpty()) {
-    *error = tr("Choose a folder for the grabbed clouds.");
-    return {};
-  }
-  if (!QDir().mkpath(folder)) {
-    *error = tr("Cannot create the folder '%1' for the grabbed clouds.").arg(folder);
-    return {};
-  }
-  QSettings().setValue("capture/folder", folder);
-  QString name = backend() == "playback" ? QFileInfo(device()).fileName() : device();
-  name.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "_");
-  name = name.left(32);
-  if (name.isEmpty()) name = "device";
-  const QString base = QString("%1-%2-%3").arg(backend(), name, QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
-  QString path = QDir(folder).filePath(base + ".pcd");
-  for (int i = 2; QFileInfo::exists(path); ++i) path = QDir(folder).filePath(QString("%1-%2.pcd").arg(base).arg(i));
-  return path;
-}
-
-void CaptureDialog::followGrabFolder() {
-  // A folder the operator typed or chose stays; the suggestion follows the grabs.
-  if (ui_->recordFolder->text() != suggested_record_folder_) return;
-  ui_->recordFolder->setText(suggestRecordingFolder());
-  suggested_record_folder_ = ui_->recordFolder->text();
-}
-
-QString CaptureDialog::suggestRecordingFolder() const {
-  const QString parent = ui_->captureFolder->text().trimmed().isEmpty() ? defaultCaptureFolder()
-                                                                       : ui_->captureFolder->text().trimmed();
-  const QString base = QDir(parent).filePath("recording-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
-  QString path = base;
-  for (int i = 2; QFileInfo::exists(path); ++i) path = QString("%1-%2").arg(base).arg(i);
-  return path;
-}
-
-void CaptureDialog::toggleRecording() {
-  if (feed_ && feed_->recording()) {
-    finishRecording(QString());
-    return;
-  }
-  const QString folder = ui_->recordFolder->text().trimmed();
-  if (folder.isEmpty()) {
-    reportError(tr("Choose a folder for the recording."));
-    return;
-  }
-  // A folder with files: an old recording is replaced only when confirmed; any
-  // other files are never touched (the feed refuses them with its message).
-  bool replace = false;
-  const QDir dir(QDir::cleanPath(folder));
-  if (dir.exists() && !dir.isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden) &&
-      CaptureFeed::holdsRecording(folder)) {
-    QMessageBox box(QMessageBox::Question, tr("Replace the recording?"),
-                    tr("The folder %1 already holds a recording. Replace it with the new one? (The old one "
-                       "stays until the new recording is stopped and put in its place.)")
-                        .arg(QDir::toNativeSeparators(folder)),
-                    QMessageBox::Yes | QMessageBox::Cancel, this);
-    box.setObjectName("replaceRecordingBox");
-    box.setDefaultButton(QMessageBox::Cancel);
-    if (box.exec() != QMessageBox::Yes) {
-      showMessage(tr("Not recording: the recording in %1 was kept.").arg(folder), false);
-      return;
-    }
-    replace = true;
-  }
-  if (!ensureFeed()) return;
-  QDir().mkpath(QFileInfo(QDir::cleanPath(folder)).absolutePath());  // a new folder needs its parent
-  try {
-    feed_->startRecording(folder, replace);
-  } catch (const Error& e) {
-    reportError(tr("Not recording: %1").arg(qs(e.what())));
-    return;
-  }
-  record_folder_ = folder;
-  ui_->recordStatus->setText(tr("Recording into %1").arg(folder));
-  if (!feed_->running()) start();
-  updateButtons();
-}
-
-void CaptureDialog::finishRecording(const QString& why) {
-  if (!feed_ || !feed_->recording()) return;
-  try {
-    const std::size_t n = feed_->stopRecording();
-    QString text = n ? tr("Recorded %1 into %2").arg(framesText(n), record_folder_) : tr("Nothing was recorded");
-    if (!why.isEmpty()) text += tr(" (%1)").arg(why);
-    ui_->recordStatus->setText(text);
-    emit logMessage(LogLevel::Info, tr("Capture: %1").arg(text));
-    if (n) {
-      ui_->recordFolder->setText(suggestRecordingFolder());
-      suggested_record_folder_ = ui_->recordFolder->text();
-    }
-  } catch (const Error& e) {
-    reportError(tr("The recording could not be put in place: %1").arg(qs(e.what())));
-  }
-  updateButtons();
-}
 
 void CaptureDialog::feedFailed(const QString& message) {
   rate_timer_.stop();
