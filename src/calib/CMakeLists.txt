@@ -1,7 +1,17 @@
+# OpenCV (calib3d) for the hand-eye closed forms and the chessboard; it stays
+# inside the .cpp files: no public header of this library includes it.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+
 add_library(seamline_calib
   calibration_file.cpp
+  hand_eye.cpp
+  hand_eye_closed_forms.cpp
+  hand_eye_io.cpp
+  hand_eye_refine.cpp
   horn.cpp
+  pose_math.cpp
 )
+target_include_directories(seamline_calib SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(seamline_calib
   PUBLIC seamline_core
-  PRIVATE seamline_warnings yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE seamline_warnings yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS})

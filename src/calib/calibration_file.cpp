@@ -46,6 +46,15 @@ std::string fmt(const Eigen::Vector3d& v) { return "[" + fmt(v.x()) + ", " + fmt
 }  // namespace
 
 CalibrationFile parseCalibrationText(const std::string& text, const std::string& name) {
+  CalibrationFile c = parseCalibrationTextAnyKind(text, name);
+  if (c.kind == "eye_in_hand")
+    throw Error("calibration '" + name + "' is an eye-in-hand calibration (the camera in the flange frame, from "
+                "seamline-cli handeye): it does not map a capture into the robot base; use it with seamline-cli "
+                "merge --hand-eye and the flange poses");
+  return c;
+}
+
+CalibrationFile parseCalibrationTextAnyKind(const std::string& text, const std::string& name) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -54,6 +63,13 @@ CalibrationFile parseCalibrationText(const std::string& text, const std::string&
   }
   if (!root.IsMap()) throw Error("calibration '" + name + "' must be a YAML map with rotation and translation");
   CalibrationFile c;
+  if (root["kind"]) {
+    const YAML::Node k = root["kind"];
+    c.kind = k.IsScalar() ? k.Scalar() : "?";
+    if (c.kind != "eye_in_hand" && c.kind != "eye_to_hand")
+      throw Error("calibration '" + name + "': kind must be eye_in_hand or eye_to_hand (or absent), got '" +
+                  c.kind.substr(0, 40) + "'");
+  }
   if (root["rotation"]) {
     const YAML::Node r = root["rotation"];
     if (!r.IsSequence() || r.size() != 3) throw Error("calibration '" + name + "': rotation must be 3 rows of 3 numbers");

@@ -33,12 +33,18 @@ struct CalibrationFile {
   double span = 0;  // m, the largest distance between two robot control points used
   std::vector<PairResidual> pairs;
   std::vector<std::string> warnings;
+  // The YAML's `kind`: empty for `calibrate`'s sensor-to-robot map, eye_to_hand
+  // (also one: the fixed camera in the base) or eye_in_hand (the camera in the
+  // flange frame, which maps a capture into the flange: no sensor-to-robot map).
+  std::string kind;
 };
 
 // Throws Error naming the file and the problem (missing keys, a rotation that
-// is not a rotation, a non-positive scale).
+// is not a rotation, a non-positive scale, an eye-in-hand file).
 CalibrationFile readCalibrationFile(const std::string& path);
 CalibrationFile parseCalibrationText(const std::string& text, const std::string& name);
+// The same for a file of any kind, eye-in-hand too (the hand-eye reader's).
+CalibrationFile parseCalibrationTextAnyKind(const std::string& text, const std::string& name);
 void writeCalibrationFile(const CalibrationFile& calibration, const std::string& path);
 std::string formatCalibrationYaml(const CalibrationFile& calibration);
 

@@ -3,6 +3,7 @@ add_library(seamline_sim
   scenes.cpp
   sensor_model.cpp
   simulator.cpp
+  virtual_robot.cpp
 )
 target_link_libraries(seamline_sim
   PUBLIC seamline_core
