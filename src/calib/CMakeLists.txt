@@ -3,6 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
 add_library(seamline_calib
+  board_detection.cpp
   calibration_file.cpp
   hand_eye.cpp
   hand_eye_closed_forms.cpp

@@ -1,4 +1,5 @@
 add_library(seamline_sim
+  chessboard.cpp
   convex_solid.cpp
   scenes.cpp
   sensor_model.cpp
