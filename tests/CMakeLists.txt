@@ -45,7 +45,7 @@ target_link_libraries(test_edit PRIVATE seamline_edit)
 seamline_add_test(test_seam seam/test_seam.cpp seam/test_seam_rerun.cpp seam/test_paths_file.cpp)
 target_link_libraries(test_seam PRIVATE seamline_seam)
 # OpenCV defines the HSV thresholds: the test compares our conversion with it.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_include_directories(test_seam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_seam PRIVATE ${OpenCV_LIBS})
 seamline_add_test(test_capture capture/test_capture.cpp capture/test_openni2.cpp)
@@ -73,10 +73,13 @@ endif()
 seamline_add_test(test_poses poses/test_torch_poses.cpp poses/test_rotations.cpp poses/test_programs.cpp)
 target_link_libraries(test_poses PRIVATE seamline_poses seamline_seam)
 seamline_add_test(test_e2e e2e/test_cli.cpp e2e/test_cli_poses.cpp e2e/test_cli_capture.cpp e2e/test_catalogue.cpp
-                  e2e/test_interrupt.cpp)
+                  e2e/test_interrupt.cpp e2e/test_cli_handeye.cpp)
 target_link_libraries(test_e2e PRIVATE seamline_poses nlohmann_json::nlohmann_json util)  # util: forkpty
 add_dependencies(test_e2e seamline-cli)
 target_link_libraries(test_e2e PRIVATE seamline_capture)  # --version against the backends built
+# The hand-eye tests write the simulated chessboard images as PNG files.
+target_include_directories(test_e2e SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(test_e2e PRIVATE ${OpenCV_LIBS})
 
 # The .deb: cpack, its contents and Depends, dpkg -x into a scratch root and the
 # installed programs run from there (tests/package/test_deb.sh). Off in the

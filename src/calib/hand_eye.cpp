@@ -16,10 +16,10 @@ namespace seamline::calib {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-// Below this spread of the motions' rotation axes the rotation about their
-// common axis is not determined (noise of a good robot and target is ~0.1 deg).
-constexpr double kMinAxisSpreadDeg = 2.0;
-constexpr double kWeakAxisSpreadDeg = 10.0;
+// Below this rotation about a second axis the rotation about the first is not
+// determined (a good robot's and target's noise is 0.01 to 0.1 deg).
+constexpr double kMinSecondAxisDeg = 2.0;
+constexpr double kWeakSecondAxisDeg = 10.0;
 constexpr double kMinRotationDeg = 2.0;
 constexpr double kWeakRotationDeg = 15.0;
 
@@ -51,23 +51,26 @@ void checkFinite(const std::vector<PosePair>& pairs) {
 }
 
 struct MotionSpread {
-  double largest_deg = 0, spread_deg = 0;
+  double largest_deg = 0, second_axis_deg = 0;
 };
 
-// The flange's rotations between every two poses, as axis-angles in its own
-// frame: AX = XB needs rotations about at least two different axes.
+// The flange's rotations between every two poses, as rotation vectors in its
+// own frame: AX = XB needs rotations about at least two different axes. The
+// main axis is the dominant direction of those vectors; the second number is
+// the largest rotation across it (0 when every motion turns about one axis).
 MotionSpread motionSpread(const std::vector<PosePair>& pairs) {
+  std::vector<Eigen::Vector3d> motions;
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
   MotionSpread s;
   for (std::size_t i = 0; i < pairs.size(); ++i)
     for (std::size_t j = i + 1; j < pairs.size(); ++j) {
-      const Eigen::Vector3d v = rotationLog(pairs[i].flange.linear().transpose() * pairs[j].flange.linear());
-      s.largest_deg = std::max(s.largest_deg, v.norm() / kDeg);
-      M += v * v.transpose();
+      motions.push_back(rotationLog(pairs[i].flange.linear().transpose() * pairs[j].flange.linear()));
+      s.largest_deg = std::max(s.largest_deg, motions.back().norm() / kDeg);
+      M += motions.back() * motions.back().transpose();
     }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
-  const double l1 = es.eigenvalues()(2), l2 = std::max(0.0, es.eigenvalues()(1));
-  s.spread_deg = l1 > 0 ? std::atan(std::sqrt(l2 / l1)) / kDeg : 0;
+  const Eigen::Vector3d axis = es.eigenvectors().col(2);
+  for (const auto& v : motions) s.second_axis_deg = std::max(s.second_axis_deg, (v - v.dot(axis) * axis).norm() / kDeg);
   return s;
 }
 
@@ -75,13 +78,14 @@ void checkMotions(const MotionSpread& s, std::vector<std::string>& warnings) {
   if (s.largest_deg < kMinRotationDeg)
     throw Error("hand-eye calibration needs the flange to rotate between the poses; the largest rotation is " +
                 fmt("%.2f deg", s.largest_deg) + ": turn it by 30 deg or more about at least two different axes");
-  if (s.spread_deg < kMinAxisSpreadDeg)
+  if (s.second_axis_deg < kMinSecondAxisDeg)
     throw Error("hand-eye calibration needs rotations about at least two different axes; the flange's rotations "
-                "between the poses are all about one axis (their axes spread " + fmt("%.2f deg", s.spread_deg) +
-                "): tilt the flange about a second axis for some poses");
-  if (s.spread_deg < kWeakAxisSpreadDeg)
-    warnings.push_back("the rotation axes between the poses differ by only " + fmt("%.1f deg", s.spread_deg) +
-                       ": the rotation about their common axis is poorly determined; add poses tilted about other axes");
+                "between the poses are all about one axis (at most " + fmt("%.2f deg", s.second_axis_deg) +
+                " about any other): tilt the flange about a second axis for some poses");
+  if (s.second_axis_deg < kWeakSecondAxisDeg)
+    warnings.push_back("the flange turns by at most " + fmt("%.1f deg", s.second_axis_deg) +
+                       " about a second axis: the rotation about the main one is poorly determined; add poses "
+                       "tilted about other axes by 20 deg or more");
   if (s.largest_deg < kWeakRotationDeg)
     warnings.push_back("the largest rotation between two poses is " + fmt("%.1f deg", s.largest_deg) +
                        ": with small rotations the translation is poorly determined; rotate by 30 deg or more");
@@ -303,7 +307,7 @@ HandEyeResult calibrateHandEye(const std::vector<PosePair>& pairs, const HandEye
   r.method = options.method;
   const MotionSpread spread = motionSpread(pairs);
   r.largest_rotation_deg = spread.largest_deg;
-  r.axis_spread_deg = spread.spread_deg;
+  r.second_axis_rotation_deg = spread.second_axis_deg;
   checkMotions(spread, r.warnings);
   reportProgress(progress, 0.0, "hand-eye");
   const HandEyeSolution s = solveHandEye(pairs, options);

@@ -84,9 +84,9 @@ struct HandEyeResult {
   int iterations = 0;          // of the refinement
   std::vector<PoseResidual> poses;
   std::vector<MethodScore> closed_forms;
-  // The motions between the poses: the largest rotation and how far their axes
-  // spread (deg; 0 = all about one axis).
-  double largest_rotation_deg = 0, axis_spread_deg = 0;
+  // The flange's motions between the poses: the largest rotation, and the
+  // largest rotation across their main axis (deg; 0 = all about one axis).
+  double largest_rotation_deg = 0, second_axis_rotation_deg = 0;
   std::vector<std::string> warnings;
 };
 

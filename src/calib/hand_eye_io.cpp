@@ -183,7 +183,7 @@ std::string formatHandEyeYaml(const HandEyeResult& r) {
   for (int i = 0; i < 3; ++i) s << "    - " << fmt(Eigen::Vector3d(r.target.linear().row(i).transpose())) << "\n";
   s << "  translation: " << fmt(r.target.translation()) << "\n";
   s << "motions: {largest_rotation_deg: " << fmt(r.largest_rotation_deg)
-    << ", axis_spread_deg: " << fmt(r.axis_spread_deg) << "}\n";
+    << ", second_axis_rotation_deg: " << fmt(r.second_axis_rotation_deg) << "}\n";
   s << "closed_forms:\n";
   for (const auto& c : r.closed_forms)
     s << "  - {method: " << c.method << ", rms_rotation_deg: " << fmt(c.failed ? NAN : c.rms_rotation_deg)
@@ -231,7 +231,7 @@ std::string handEyeJson(const HandEyeResult& r, const std::vector<PosePair>& pai
   j["rms_rotation_deg"] = r.rms_rotation_deg;
   j["iterations"] = r.iterations;
   j["target"] = pose(r.target);
-  j["motions"] = {{"largest_rotation_deg", r.largest_rotation_deg}, {"axis_spread_deg", r.axis_spread_deg}};
+  j["motions"] = {{"largest_rotation_deg", r.largest_rotation_deg}, {"second_axis_rotation_deg", r.second_axis_rotation_deg}};
   j["closed_forms"] = json::array();
   for (const auto& c : r.closed_forms)
     j["closed_forms"].push_back({{"method", c.method}, {"failed", c.failed},
@@ -294,8 +294,9 @@ std::string handEyeTable(const HandEyeResult& r) {
     else std::snprintf(buf, sizeof buf, " %s %.3f, %.4f;", c.method.c_str(), c.rms_translation * 1000, c.rms_rotation_deg);
     s << buf;
   }
-  std::snprintf(buf, sizeof buf, "\nmotions: the largest rotation between two poses %.1f deg, their axes spread %.1f deg\n",
-                r.largest_rotation_deg, r.axis_spread_deg);
+  std::snprintf(buf, sizeof buf,
+                "\nmotions: the largest rotation between two poses %.1f deg, about a second axis %.1f deg\n",
+                r.largest_rotation_deg, r.second_axis_rotation_deg);
   s << buf;
   for (const auto& w : r.warnings) s << "warning: " << w << "\n";
   return s.str();

@@ -6,6 +6,7 @@ add_executable(seamline-cli
   cmd_detect_edges.cpp
   cmd_extract_seam.cpp
   cmd_generate.cpp
+  cmd_handeye.cpp
   cmd_poses.cpp
   main.cpp
   options.cpp

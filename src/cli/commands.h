@@ -13,5 +13,6 @@ Command addCalibrate(CLI::App& app);
 Command addCapture(CLI::App& app);
 Command addGenerate(CLI::App& app);
 Command addPoses(CLI::App& app);
+Command addHandEye(CLI::App& app);
 
 }  // namespace seamline::cli

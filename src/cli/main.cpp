@@ -30,6 +30,10 @@ const char* kSynopsis =
     "                        [--marker COLOUR]\n"
     "  seamline-cli poses LINES.txt|PATH.txt|PATHS.txt -o OUT [--format poses|rapid|urscript|csv]\n"
     "                     [--work-angle DEG] [--travel-angle DEG] [--step M] [--standoff M] [--calibration F]\n"
+    "  seamline-cli handeye --pairs POSES.csv -o HANDEYE.yaml [--method tsai|park|horaud|andreff|daniilidis|refined]\n"
+    "                       [--eye-to-hand] [--json F]\n"
+    "  seamline-cli handeye --images DIR --flange-poses FLANGE.csv -o HANDEYE.yaml [--board WxH:SQUARE_M]\n"
+    "                       [--intrinsics F] [--method ...] [--json F] [--write-pairs F]\n"
     "Exit codes: 0 success, 1 an error in the input (the message says what), 2 a mistake in the command line.";
 
 }  // namespace
@@ -48,7 +52,8 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<std::string, seamline::cli::Command>> commands = {
       {"detect-edges", seamline::cli::addDetectEdges(app)}, {"extract-seam", seamline::cli::addExtractSeam(app)},
       {"calibrate", seamline::cli::addCalibrate(app)},       {"capture", seamline::cli::addCapture(app)},
-      {"generate", seamline::cli::addGenerate(app)},         {"poses", seamline::cli::addPoses(app)}};
+      {"generate", seamline::cli::addGenerate(app)},         {"poses", seamline::cli::addPoses(app)},
+      {"handeye", seamline::cli::addHandEye(app)}};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
