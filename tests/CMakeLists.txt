@@ -34,7 +34,7 @@ target_compile_definitions(test_layering PRIVATE SEAMLINE_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(test_layering DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS test_layering)
 
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp core/test_heap_setup.cpp
-                  core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp)
+                  core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp core/test_viewpoint_fields.cpp)
 seamline_add_test(test_sim sim/test_simulator.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp

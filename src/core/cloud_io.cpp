@@ -129,20 +129,36 @@ PointCloud concatenateClouds(std::vector<PointCloud> clouds) {
   return out;
 }
 
+namespace {
+
+// Several sensor positions (a merged cloud): each point's is written as fields
+// vp_x vp_y vp_z, which other tools read as any extra field.
+bool perPointViewpoints(const PointCloud& cloud) {
+  for (const auto& v : cloud.views)
+    if (v.origin != cloud.views.front().origin) return true;
+  return false;
+}
+
+}  // namespace
+
 void writePcd(const PointCloud& cloud, std::ostream& out) {
   const bool colour = cloud.hasColor();
+  const bool vp = perPointViewpoints(cloud);
   const std::uint32_t width = cloud.isOrganized() ? cloud.width : static_cast<std::uint32_t>(cloud.size());
   const std::uint32_t height = cloud.isOrganized() ? cloud.height : 1;
   out << "# .PCD v0.7 - Point Cloud Data file format (written by Seamline)\n"
       << "VERSION 0.7\n"
-      << (colour ? "FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\n"
-                 : "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n")
+      << "FIELDS x y z" << (colour ? " rgb" : "") << (vp ? " vp_x vp_y vp_z" : "") << "\n"
+      << "SIZE 4 4 4" << (colour ? " 4" : "") << (vp ? " 4 4 4" : "") << "\n"
+      << "TYPE F F F" << (colour ? " U" : "") << (vp ? " F F F" : "") << "\n"
+      << "COUNT 1 1 1" << (colour ? " 1" : "") << (vp ? " 1 1 1" : "") << "\n"
       << "WIDTH " << width << "\nHEIGHT " << height << "\n"
       << "VIEWPOINT " << cloud.sensor_origin.x() << ' ' << cloud.sensor_origin.y() << ' '
       << cloud.sensor_origin.z() << " 1 0 0 0\n"
       << "POINTS " << cloud.size() << "\nDATA binary\n";
-  const std::size_t stride = colour ? 16 : 12;
+  const std::size_t stride = 12 + (colour ? 4 : 0) + (vp ? 12 : 0);
   std::vector<char> buffer(stride * std::min<std::size_t>(cloud.size(), 65536));
+  std::size_t view = 0;
   for (std::size_t start = 0; start < cloud.size(); start += 65536) {
     const std::size_t count = std::min<std::size_t>(65536, cloud.size() - start);
     for (std::size_t k = 0; k < count; ++k) {
@@ -152,6 +168,10 @@ void writePcd(const PointCloud& cloud, std::ostream& out) {
         const Rgb& c = cloud.colors[start + k];
         const std::uint32_t packed = (std::uint32_t(c.r) << 16) | (std::uint32_t(c.g) << 8) | c.b;
         std::memcpy(dst + 12, &packed, 4);
+      }
+      if (vp) {
+        while (view + 1 < cloud.views.size() && cloud.views[view + 1].begin <= start + k) ++view;
+        std::memcpy(dst + (colour ? 16 : 12), cloud.views[view].origin.data(), 12);
       }
     }
     out.write(buffer.data(), static_cast<std::streamsize>(count * stride));

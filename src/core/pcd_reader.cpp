@@ -77,6 +77,27 @@ Rgb unpack(std::uint32_t packed) {
              static_cast<std::uint8_t>(packed & 0xff)};
 }
 
+// Each point's sensor position (fields vp_x vp_y vp_z of a merged cloud): a new
+// view where it changes. One position for every point says no more than
+// VIEWPOINT would: no views then, that position the sensor origin.
+struct ViewpointRuns {
+  std::vector<PointCloud::View> views;
+  void add(std::size_t i, double x, double y, double z, const std::string& path) {
+    const std::optional<float> fx = floatOf(x), fy = floatOf(y), fz = floatOf(z);
+    if (!fx || !fy || !fz || !std::isfinite(*fx) || !std::isfinite(*fy) || !std::isfinite(*fz))
+      bad(path, "point " + std::to_string(i + 1) + ": vp_x vp_y vp_z is not a finite position");
+    const Eigen::Vector3f o(*fx, *fy, *fz);
+    if (views.empty() || views.back().origin != o) views.push_back({static_cast<std::uint32_t>(i), o});
+  }
+  void finish(PointCloud& cloud) {
+    if (views.empty()) return;
+    cloud.sensor_origin = views.front().origin;
+    bool one = true;
+    for (const auto& v : views) one = one && v.origin == views.front().origin;
+    if (!one) cloud.views = std::move(views);
+  }
+};
+
 }  // namespace
 
 bool lzfDecompress(const unsigned char* in, std::size_t in_len, unsigned char* out, std::size_t out_len) {
@@ -196,6 +217,10 @@ PointCloud readPcd(const std::string& path) {
   const Field* frgb = find("rgb");
   if (!frgb) frgb = find("rgba");
   if (frgb && frgb->size != 4) frgb = nullptr;
+  // Each point's sensor position (a merged cloud, docs/file-formats.md): runs of
+  // equal positions become the cloud's views.
+  const Field* fvp[3] = {find("vp_x"), find("vp_y"), find("vp_z")};
+  const bool perPointViewpoint = fvp[0] && fvp[1] && fvp[2];
 
   // A coordinate as the float the cloud stores (NaN stays NaN: a missing point).
   auto coordinate = [&](double v, const Field* f, std::size_t i) {
@@ -256,7 +281,7 @@ PointCloud readPcd(const std::string& path) {
   }
   cloud.points.resize(n);
   if (frgb) cloud.colors.resize(n);
-
+  ViewpointRuns viewpoints;
   if (data == "ascii") {
     std::size_t i = 0;
     std::size_t values = 0;
@@ -272,6 +297,8 @@ PointCloud readPcd(const std::string& path) {
       return idx;
     };
     const std::size_t ix = at(fx), iy = at(fy), iz = at(fz), ic = frgb ? at(frgb) : 0;
+    const std::size_t iv[3] = {perPointViewpoint ? at(fvp[0]) : 0, perPointViewpoint ? at(fvp[1]) : 0,
+                               perPointViewpoint ? at(fvp[2]) : 0};
     while (i < n && std::getline(in, line)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       const char* s = line.c_str();
@@ -303,9 +330,11 @@ PointCloud readPcd(const std::string& path) {
         }
         cloud.colors[i] = unpack(packed);
       }
+      if (perPointViewpoint) viewpoints.add(i, v[iv[0]], v[iv[1]], v[iv[2]], path);
       ++i;
     }
     if (i < n) bad(path, "truncated: " + std::to_string(i) + " of " + std::to_string(n) + " points");
+    viewpoints.finish(cloud);
     return cloud;
   }
 
@@ -325,6 +354,9 @@ PointCloud readPcd(const std::string& path) {
         std::memcpy(&packed, where(frgb, i), 4);
         cloud.colors[i] = unpack(packed);
       }
+      if (perPointViewpoint)
+        viewpoints.add(i, scalar(where(fvp[0], i), *fvp[0]), scalar(where(fvp[1], i), *fvp[1]),
+                       scalar(where(fvp[2], i), *fvp[2]), path);
     }
   };
   if (data == "binary") {
@@ -347,6 +379,7 @@ PointCloud readPcd(const std::string& path) {
     // binary_compressed stores each field for all points in turn.
     fill(0, n, body.data(), pointSize, true);
   }
+  viewpoints.finish(cloud);
   return cloud;
 }
 
