@@ -4,6 +4,7 @@ add_subdirectory(edges)
 add_subdirectory(edit)
 add_subdirectory(seam)
 add_subdirectory(calib)
+add_subdirectory(registration)
 add_subdirectory(poses)
 add_subdirectory(capture)
 # The build's identity for --version: the capture folder has decided which optional

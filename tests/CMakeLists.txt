@@ -39,6 +39,8 @@ seamline_add_test(test_sim sim/test_simulator.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp
                   edges/test_world_frame.cpp edges/test_cylinders.cpp)
+seamline_add_test(test_registration registration/test_merge.cpp)
+target_link_libraries(test_registration PRIVATE seamline_registration)
 seamline_add_test(test_calib calib/test_horn.cpp calib/test_hand_eye.cpp calib/test_board_detection.cpp)
 seamline_add_test(test_edit edit/test_line_ops.cpp edit/test_path_ops.cpp edit/test_feature_snap.cpp)
 target_link_libraries(test_edit PRIVATE seamline_edit)

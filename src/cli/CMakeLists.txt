@@ -7,11 +7,12 @@ add_executable(seamline-cli
   cmd_extract_seam.cpp
   cmd_generate.cpp
   cmd_handeye.cpp
+  cmd_merge.cpp
   cmd_poses.cpp
   main.cpp
   options.cpp
   run_progress.cpp
 )
 target_link_libraries(seamline-cli PRIVATE
-  seamline_edges seamline_poses seamline_seam seamline_capture seamline_sim seamline_calib seamline_core seamline_warnings
+  seamline_edges seamline_poses seamline_seam seamline_capture seamline_sim seamline_calib seamline_registration seamline_core seamline_warnings
   CLI11::CLI11)

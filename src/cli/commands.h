@@ -14,5 +14,6 @@ Command addCapture(CLI::App& app);
 Command addGenerate(CLI::App& app);
 Command addPoses(CLI::App& app);
 Command addHandEye(CLI::App& app);
+Command addMerge(CLI::App& app);
 
 }  // namespace seamline::cli

@@ -34,6 +34,8 @@ const char* kSynopsis =
     "                       [--eye-to-hand] [--json F]\n"
     "  seamline-cli handeye --images DIR --flange-poses FLANGE.csv -o HANDEYE.yaml [--board WxH:SQUARE_M]\n"
     "                       [--intrinsics F] [--method ...] [--json F] [--write-pairs F]\n"
+    "  seamline-cli merge CLOUD CLOUD... --flange-poses FLANGE.csv --hand-eye HANDEYE.yaml -o MERGED.pcd\n"
+    "                     [--refine] [--json F] [--icp-distance M] [--scale S]\n"
     "Exit codes: 0 success, 1 an error in the input (the message says what), 2 a mistake in the command line.";
 
 }  // namespace
@@ -53,7 +55,7 @@ int main(int argc, char** argv) {
       {"detect-edges", seamline::cli::addDetectEdges(app)}, {"extract-seam", seamline::cli::addExtractSeam(app)},
       {"calibrate", seamline::cli::addCalibrate(app)},       {"capture", seamline::cli::addCapture(app)},
       {"generate", seamline::cli::addGenerate(app)},         {"poses", seamline::cli::addPoses(app)},
-      {"handeye", seamline::cli::addHandEye(app)}};
+      {"handeye", seamline::cli::addHandEye(app)},           {"merge", seamline::cli::addMerge(app)}};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

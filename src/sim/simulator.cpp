@@ -121,9 +121,13 @@ Camera makeCamera(const SimParams& p, const Scene& scene) {
 
 SimOutput simulate(const std::string& scene_name, const SimParams& params) {
   const Scene scene = makeScene(scene_name, params.table, params.marker, params.tilt_deg);
+  return simulate(scene, params, makeCamera(params, scene));
+}
+
+SimOutput simulate(const Scene& scene, const SimParams& params, const Camera& camera) {
   const SensorModel model = makeSensorModel(params.sensor);
   SimOutput out;
-  out.camera = makeCamera(params, scene);
+  out.camera = camera;
   const Camera& cam = out.camera;
   const int W = cam.width, H = cam.height;
   const std::size_t N = static_cast<std::size_t>(W) * H;

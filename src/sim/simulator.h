@@ -67,6 +67,8 @@ struct SimOutput {
 
 Camera makeCamera(const SimParams& params, const Scene& scene);
 SimOutput simulate(const std::string& scene_name, const SimParams& params);
+// The same from a given camera (its pose and intrinsics; the virtual robot's).
+SimOutput simulate(const Scene& scene, const SimParams& params, const Camera& camera);
 
 // The truth file: "# seamline truth v1", then rows
 // "edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction", "corner x y z visible"

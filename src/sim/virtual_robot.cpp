@@ -64,6 +64,11 @@ Camera VirtualRobot::cameraAt(const Eigen::Isometry3d& flange, const Camera& int
   return withPose(intrinsics, base_from_world.inverse() * flange * hand_eye);
 }
 
+SimOutput captureAtFlange(const VirtualRobot& robot, const Scene& scene, const SimParams& params,
+                          const Eigen::Isometry3d& flange) {
+  return simulate(scene, params, robot.cameraAt(flange, makeCamera(params, scene)));
+}
+
 VirtualRobot makeVirtualRobot() {
   VirtualRobot r;
   r.base_from_world.linear() = Eigen::AngleAxisd(30 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -41,6 +41,12 @@ struct VirtualRobot {
   Camera cameraAt(const Eigen::Isometry3d& flange, const Camera& intrinsics) const;
 };
 
+// A capture of `scene` by the camera on the flange at `flange` (the true pose),
+// with the intrinsics and noise of `params`: the cloud in the camera frame and
+// the truth in that frame, as simulate() gives them.
+SimOutput captureAtFlange(const VirtualRobot& robot, const Scene& scene, const SimParams& params,
+                          const Eigen::Isometry3d& flange);
+
 // A camera's pose in the world frame (camera to world), and back.
 Eigen::Isometry3d worldFromCamera(const Camera& camera);
 Camera withPose(const Camera& intrinsics, const Eigen::Isometry3d& world_from_camera);
