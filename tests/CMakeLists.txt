@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 # PCL only for the tests and benchmarks (the reference loop, PCD cross-checks): the
 # programs read and write clouds with their own readers.
-find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters kdtree search registration)
 # PCL's include dirs are added as SYSTEM so its warnings do not hide ours.
 add_library(seamline_pcl INTERFACE)
 target_include_directories(seamline_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
@@ -39,8 +39,13 @@ seamline_add_test(test_sim sim/test_simulator.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp
                   edges/test_world_frame.cpp edges/test_cylinders.cpp)
-seamline_add_test(test_registration registration/test_merge.cpp)
-target_link_libraries(test_registration PRIVATE seamline_registration)
+seamline_add_test(test_registration registration/test_merge.cpp registration/test_icp_vs_pcl.cpp)
+# PCL's ICP is the reference for ours (registration/pcl_icp.h). GCC 12 warns about
+# Eigen's SSE loads inlined from PCL's registration headers (-Warray-bounds, a false
+# positive in third-party code: not ours to fix).
+set_source_files_properties(registration/test_icp_vs_pcl.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+target_link_libraries(test_registration PRIVATE seamline_registration ${PCL_REGISTRATION_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+                      ${PCL_SEARCH_LIBRARIES})
 seamline_add_test(test_calib calib/test_horn.cpp calib/test_hand_eye.cpp calib/test_board_detection.cpp)
 seamline_add_test(test_edit edit/test_line_ops.cpp edit/test_path_ops.cpp edit/test_feature_snap.cpp)
 target_link_libraries(test_edit PRIVATE seamline_edit)

@@ -20,87 +20,15 @@
 #include "edges/edge_pipeline.h"
 #include "edges/intersection_lines.h"
 #include "edges/plane_merge.h"
+#include "alloc_count.h"
 #include "reference_pipeline.h"
 #include "sim/simulator.h"
 #include "support/seam_match.h"
 
-// Every allocation of the process goes through these: the counts per run.
-namespace {
-std::atomic<long long> gAllocations{0};
-std::atomic<long long> gAllocatedBytes{0};
-void* counted(std::size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  gAllocatedBytes.fetch_add(static_cast<long long>(n), std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* countedAligned(std::size_t n, std::size_t align) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  gAllocatedBytes.fetch_add(static_cast<long long>(n), std::memory_order_relaxed);
-  void* p = nullptr;
-  if (posix_memalign(&p, std::max(align, sizeof(void*)), n ? n : 1) != 0) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return counted(n); }
-void* operator new[](std::size_t n) { return counted(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  try {
-    return counted(n);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  try {
-    return counted(n);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t n, std::align_val_t a) { return countedAligned(n, static_cast<std::size_t>(a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return countedAligned(n, static_cast<std::size_t>(a)); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-long minorFaults() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_minflt;
-}
-
-struct Cost {
-  double ms = 0;
-  long faults = 0;
-  long long allocations = 0, bytes = 0;
-};
-
-template <class F> Cost measure(F&& f) {
-  const long f0 = minorFaults();
-  const long long a0 = gAllocations.load(), b0 = gAllocatedBytes.load();
-  const auto t0 = Clock::now();
-  f();
-  Cost c;
-  c.ms = msSince(t0);
-  c.faults = minorFaults() - f0;
-  c.allocations = gAllocations.load() - a0;
-  c.bytes = gAllocatedBytes.load() - b0;
-  return c;
-}
+using seamline::bench::Cost;
+using seamline::bench::measure;
 
 double medianOf(std::vector<double> v) {
   std::sort(v.begin(), v.end());
