@@ -53,6 +53,21 @@ std::string millimetreGrid() {
 const std::string kLinesHead = "# seamline lines v1\n# frame: sensor\n";
 const std::string kRecordingYaml =
     "depth: {width: 4, height: 3, fx: 5, fy: 5, cx: 2, cy: 1.5}\ndepth_scale: 0.001\n";
+// Hand-eye inputs (issue 25): pose pairs, flange poses, the hand-eye YAML.
+const std::string kPoseRow = "0.5,0.1,0.4,1,0,0,0,0,0,0.5,1,0,0,0\n";
+// Four flange poses turned about one axis (z) by 0, 20, 40, 60 deg.
+const std::string kOneAxisPairs =
+    "0.5,0.1,0.4,1,0,0,0,0,0,0.5,1,0,0,0\n0.5,0.1,0.4,0.984808,0,0,0.173648,0,0,0.5,1,0,0,0\n"
+    "0.5,0.1,0.4,0.939693,0,0,0.342020,0,0,0.5,1,0,0,0\n0.5,0.1,0.4,0.866025,0,0,0.500000,0,0,0.5,1,0,0,0\n";
+const std::string kFlange2 = "fx,fy,fz,fqw,fqx,fqy,fqz\n0.5,0.1,0.4,1,0,0,0\n0.6,0.1,0.4,1,0,0,0\n";
+const std::string kEyeInHand = "kind: eye_in_hand\nrotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ntranslation: [0, 0, 0.1]\n";
+const std::string kColour640 = "width: 640\nheight: 480\nfx: 525\nfy: 525\ncx: 319.5\ncy: 239.5\n";
+// A 4 x 4 grey PNG.
+const std::string kTinyPng(
+    "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52\x00\x00\x00\x04\x00\x00\x00\x04\x08\x00\x00"
+    "\x00\x00\x8c\x9a\xc1\xa2\x00\x00\x00\x0e\x49\x44\x41\x54\x78\x9c\x63\x68\x00\x02\x06\x54\x02\x00\x50\x14\x08"
+    "\x01\x70\x25\xae\x3f\x00\x00\x00\x00\x49\x45\x4e\x44\xae\x42\x60\x82",
+    71);
 
 // clang-format off
 const std::vector<Case> kCases = {
@@ -130,6 +145,49 @@ const std::vector<Case> kCases = {
   {"poses/nan", "poses {D}/l.txt -o {OUT}", {{"l.txt", kLinesHead + "0 0 0 nan 0 0 0 0 0 1 0 1 0 1 0.2\n"}}, 1, "not a number"},
   {"poses/unknown-format", "poses {D}/l.txt -o {OUT} --format kuka", {{"l.txt", kLinesHead}}, 2, "--format"},
   {"poses/step-zero", "poses {D}/l.txt -o {OUT} --step 0", {{"l.txt", kLinesHead}}, 2, "--step"},
+  // handeye: pose pairs
+  {"handeye/missing-pairs", "handeye --pairs {D}/none.csv -o {OUT}", {}, 1, "cannot open"},
+  {"handeye/two-pairs", "handeye --pairs {D}/p.csv -o {OUT}", {{"p.csv", kPoseRow + kPoseRow}}, 1, "at least 3 pose pairs"},
+  {"handeye/one-axis", "handeye --pairs {D}/p.csv -o {OUT}", {{"p.csv", kOneAxisPairs}}, 1, "two different axes"},
+  {"handeye/no-rotation", "handeye --pairs {D}/p.csv -o {OUT}", {{"p.csv", kPoseRow + kPoseRow + kPoseRow}}, 1, "needs the flange to rotate"},
+  {"handeye/non-unit-quaternion", "handeye --pairs {D}/p.csv -o {OUT}", {{"p.csv", "0.5,0.1,0.4,1.2,0,0,0,0,0,0.5,1,0,0,0\n"}}, 1, "quaternion has length 1.2"},
+  {"handeye/nan", "handeye --pairs {D}/p.csv -o {OUT}", {{"p.csv", kPoseRow + "0.5,nan,0.4,1,0,0,0,0,0,0.5,1,0,0,0\n"}}, 1, "line 2: not a finite number"},
+  {"handeye/wrong-columns", "handeye --pairs {D}/p.csv -o {OUT}", {{"p.csv", "0.5,0.1,0.4,1,0,0,0\n"}}, 1, "expected 14 columns"},
+  {"handeye/millimetres", "handeye --pairs {D}/p.csv -o {OUT}", {{"p.csv", "500,100,400,1,0,0,0,0,0,0.5,1,0,0,0\n" + kOneAxisPairs}}, 1, "in metres"},
+  {"handeye/output-is-input", "handeye --pairs {D}/p.csv -o {D}/p.csv", {{"p.csv", kOneAxisPairs}}, 1, "own input"},
+  {"handeye/json-folder-missing", "handeye --pairs {D}/p.csv -o {OUT} --json {D}/no/r.json", {{"p.csv", kOneAxisPairs}}, 1, "does not exist"},
+  // handeye: images
+  {"handeye/images-folder-missing", "handeye --images {D}/none --flange-poses {D}/f.csv --intrinsics {D}/k.yaml -o {OUT}", {{"f.csv", kFlange2}, {"k.yaml", kColour640}}, 1, "is not a folder"},
+  {"handeye/no-images", "handeye --images {D}/imgs --flange-poses {D}/f.csv --intrinsics {D}/k.yaml -o {OUT}", {{"imgs/notes.txt", "x\n"}, {"f.csv", kFlange2}, {"k.yaml", kColour640}}, 1, "has no images"},
+  {"handeye/image-count-mismatch", "handeye --images {D}/imgs --flange-poses {D}/f.csv --intrinsics {D}/k.yaml -o {OUT}", {{"imgs/1.png", kTinyPng}, {"f.csv", kFlange2}, {"k.yaml", kColour640}}, 1, "has 1 images but"},
+  {"handeye/no-intrinsics", "handeye --images {D}/imgs --flange-poses {D}/f.csv -o {OUT}", {{"imgs/1.png", kTinyPng}, {"f.csv", kFlange2}}, 1, "no intrinsics"},
+  {"handeye/bad-intrinsics", "handeye --images {D}/imgs --flange-poses {D}/f.csv --intrinsics {D}/k.yaml -o {OUT}", {{"imgs/1.png", kTinyPng}, {"f.csv", kFlange2}, {"k.yaml", "fx: 525\n"}}, 1, "need width, height, fx"},
+  {"handeye/image-not-an-image", "handeye --images {D}/imgs --flange-poses {D}/f.csv --intrinsics {D}/k.yaml -o {OUT}", {{"imgs/1.png", "garbage"}, {"imgs/2.png", kTinyPng}, {"f.csv", kFlange2}, {"k.yaml", kColour640}}, 1, "cannot read the image"},
+  {"handeye/image-wrong-size", "handeye --images {D}/imgs --flange-poses {D}/f.csv --intrinsics {D}/k.yaml -o {OUT}", {{"imgs/1.png", kTinyPng}, {"imgs/2.png", kTinyPng}, {"f.csv", kFlange2}, {"k.yaml", kColour640}}, 1, "but the intrinsics are for 640x480"},
+  {"handeye/board-in-too-few-images", "handeye --images {D}/imgs --flange-poses {D}/f.csv --intrinsics {D}/k.yaml -o {OUT}", {{"imgs/1.png", kTinyPng}, {"imgs/2.png", kTinyPng}, {"f.csv", kFlange2}, {"k.yaml", "{width: 4, height: 4, fx: 5, fy: 5, cx: 2, cy: 2}\n"}}, 1, "the board was found in 0 of 2 images"},
+  // handeye: the command line
+  {"handeye/no-input", "handeye -o {OUT}", {}, 2, "either --pairs"},
+  {"handeye/pairs-and-images", "handeye --pairs {D}/p.csv --images {D} -o {OUT}", {}, 2, "either --pairs"},
+  {"handeye/images-without-flange-poses", "handeye --images {D} -o {OUT}", {}, 2, "--images needs --flange-poses"},
+  {"handeye/flange-poses-with-pairs", "handeye --pairs {D}/p.csv --flange-poses {D}/f.csv -o {OUT}", {}, 2, "--flange-poses goes with --images"},
+  {"handeye/ambiguous-board", "handeye --images {D} --flange-poses {D}/f.csv --board 8x6:0.025 -o {OUT}", {}, 2, "180 deg"},
+  {"handeye/unknown-method", "handeye --pairs {D}/p.csv -o {OUT} --method zhang", {}, 2, "--method"},
+  {"handeye/no-output", "handeye --pairs {D}/p.csv", {}, 2, "-o"},
+  // merge
+  {"merge/missing-cloud", "merge {D}/a.pcd {D}/none.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"f.csv", kFlange2}, {"h.yaml", kEyeInHand}}, 1, "cannot open"},
+  {"merge/count-mismatch", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"f.csv", kFlange2}, {"h.yaml", kEyeInHand}}, 1, "1 clouds but"},
+  {"merge/flange-poses-missing", "merge {D}/a.pcd --flange-poses {D}/none.csv --hand-eye {D}/h.yaml -o {OUT}", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"h.yaml", kEyeInHand}}, 1, "cannot open"},
+  {"merge/flange-non-unit-quaternion", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"f.csv", "0.5,0.1,0.4,0.5,0,0,0\n"}, {"h.yaml", kEyeInHand}}, 1, "quaternion has length 0.5"},
+  {"merge/flange-nan", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"f.csv", "0.5,0.1,nan,1,0,0,0\n"}, {"h.yaml", kEyeInHand}}, 1, "line 1: not a finite number"},
+  {"merge/not-a-hand-eye-file", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"f.csv", "0.5,0.1,0.4,1,0,0,0\n"}, {"h.yaml", "rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ntranslation: [0, 0, 0]\n"}}, 1, "no hand-eye calibration"},
+  {"merge/eye-to-hand", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"f.csv", "0.5,0.1,0.4,1,0,0,0\n"}, {"h.yaml", "kind: eye_to_hand\nrotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ntranslation: [0, 0, 0]\n"}}, 1, "is an eye-to-hand calibration"},
+  {"merge/already-merged", "merge {D}/m.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"m.pcd", "VERSION 0.7\nFIELDS x y z vp_x vp_y vp_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\nCOUNT 1 1 1 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0 0 1 0 0 0\n0 1 1 1 0 0\n"}, {"f.csv", "0.5,0.1,0.4,1,0,0,0\n"}, {"h.yaml", kEyeInHand}}, 1, "holds several views already"},
+  {"merge/millimetres", "merge {D}/mm.xyz --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {{"mm.xyz", millimetreGrid()}, {"f.csv", "0.5,0.1,0.4,1,0,0,0\n"}, {"h.yaml", kEyeInHand}}, 1, "--scale 0.001"},
+  {"merge/output-is-input", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {D}/a.pcd", {{"a.pcd", kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"f.csv", "0.5,0.1,0.4,1,0,0,0\n"}, {"h.yaml", kEyeInHand}}, 1, "own input"},
+  {"merge/no-hand-eye", "merge {D}/a.pcd --flange-poses {D}/f.csv -o {OUT}", {}, 2, "--hand-eye"},
+  {"merge/no-clouds", "merge --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {}, 2, "CLOUD"},
+  {"merge/bad-icp-distance", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT} --refine --icp-distance 0", {}, 2, "--icp-distance"},
+  {"detect-edges/calibration-eye-in-hand", "detect-edges {S}/tjoint_kinect.pcd -o {OUT} --calibration {D}/h.yaml", {{"h.yaml", kEyeInHand}}, 1, "is an eye-in-hand calibration"},
   // no command at all
   {"cli/no-command", "", {}, 2, "subcommand"},
   {"cli/unknown-command", "detect-seams x -o {OUT}", {}, 2, "unknown command 'detect-seams'"},

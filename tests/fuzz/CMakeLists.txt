@@ -44,6 +44,7 @@ seamline_fuzz_target(paths LIBS seamline_seam)
 seamline_fuzz_target(poses LIBS seamline_poses)
 seamline_fuzz_target(pairs LIBS seamline_calib)
 seamline_fuzz_target(calibration LIBS seamline_calib)
+seamline_fuzz_target(handeye LIBS seamline_calib)
 seamline_fuzz_target(config LIBS seamline_core)
 # The session reader and the recording player: in the fuzz build only the sources
 # they use, not the edge, simulator and capture libraries behind seamline_edit and

@@ -92,9 +92,22 @@ put("pairs", "pairs.csv", "xs,ys,zs,xr,yr,zr\n# four control points\n0,0,1,0.5,0
     "0,0.1,1,0.5,0.1,0.2\n0.1,0.1,1.1,0.6,0.1,0.3\n")
 put("pairs", "weights.csv", "0,0,0,1,1,1,1\n1,0,0,2,1,1,2\n0,1,0,1,2,1,1\n0,0,1,1,1,2,0.5\n")
 
+# A merged cloud: each point's sensor position as fields vp_x vp_y vp_z (issue 25).
+put("pcd", "ascii-viewpoints.pcd", pcd_header("ascii", "x y z vp_x vp_y vp_z", "4 4 4 4 4 4", "F F F F F F",
+                                              "1 1 1 1 1 1", 3, 1).replace("# .PCD v0.7 - Point Cloud Data file format\n", "") +
+    "0 0 1 0 0 0\n0.1 0 1 0 0 0\n0 0.1 1 1 2 3\n")
+
 put("calibration", "calib.yaml",
     "# seamline calibration\nrotation:\n  - [1, 0, 0]\n  - [0, 0, -1]\n  - [0, 1, 0]\nquaternion: [0.7071068, 0.7071068, 0, 0]\n"
     "translation: [0.5, -0.2, 0.3]\nscale: 1\nrms: 0.0004\n")
+
+# The hand-eye readers (fuzz_handeye tries every one on each input).
+put("handeye", "flange.csv", "fx,fy,fz,fqw,fqx,fqy,fqz\n0.5,0.1,0.4,1,0,0,0\n# a comment\n0.6,0.1,0.4,0.7071068,0.7071068,0,0\n")
+put("handeye", "non-unit.csv", "0,0,0,1.2,0,0,0,0,0,1,1,0,0,0\n")
+put("handeye", "recording-intrinsics.yaml", "color: {width: 640, height: 480, fx: 525, fy: 525, cx: 319.5, cy: 239.5}\n")
+put("handeye", "intrinsics.yaml", "width: 640\nheight: 480\nfx: 525\nfy: 525\ncx: 319.5\ncy: 239.5\n"
+    "distortion: [0.1, -0.2, 0, 0, 0.05]\n")
+# pairs.csv (six simulated pose pairs) and handeye.yaml were written by seamline-cli and are kept as they are.
 
 put("config", "partial.yaml", "planes:\n  voxel_size: 0.004\n  hypotheses: 200\npassthrough:\n  x: [-0.5, 0.5]\n"
     "adjacency:\n  method: both\nseam:\n  hue: [30, 50]\n  colour_space: hsv\nsim:\n  sensor: d435\n")
