@@ -52,9 +52,11 @@ int run(const Options& o) {
     for (const auto& w : loaded.warnings) std::cerr << "seamline-cli: warning: " << w << "\n";
     return std::move(loaded.cloud);
   }();
+  const std::optional<SimilarityTransform> toRobot =
+      robotFrameMap(cloud, o.clouds.front(), calibration ? &calibration->transform : nullptr);
+  const SimilarityTransform* robot = toRobot ? &*toRobot : nullptr;
   const double loadMs = timer.lap("load");
   const edges::EdgeResult result = edges::runEdgePipeline(cloud, config.edges, run.progress());
-  const SimilarityTransform* robot = calibration ? &calibration->transform : nullptr;
   const LinesFile lines = edges::toLinesFile(result, robot);
   outputs.write(linesOut, formatLinesFile(lines));
   if (!o.json.empty()) outputs.write(jsonOut, edges::edgeReportJson(result, cloud, robot, {{"load", loadMs}}));

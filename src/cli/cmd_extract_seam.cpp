@@ -54,6 +54,9 @@ int run(const Options& o) {
     cloud = loadWithScaleOption({o.cloud}, o.scaleOption->count() ? o.scale : 0.0, run.progress()).cloud;
   }
   const double loadMs = timer.lap("load");
+  const std::optional<SimilarityTransform> toRobot =
+      robotFrameMap(cloud, o.cloud, calibration ? &calibration->transform : nullptr);
+  const SimilarityTransform* robot = toRobot ? &*toRobot : nullptr;
 
   seam::SeamResult r;
   try {
@@ -66,7 +69,6 @@ int run(const Options& o) {
     if (m.find("seam.hue") == std::string::npos) throw;
     throw Error(m + " (on the command line: --hue, --sat, --val, or --config F)");
   }
-  const SimilarityTransform* robot = calibration ? &calibration->transform : nullptr;
   outputs.write(pathOut, seam::formatPathFile(r.path, robot));
   if (!o.json.empty()) outputs.write(jsonOut, seam::seamReportJson(r, robot, {{"load", loadMs}}));
   run.checkCancelled();

@@ -168,6 +168,15 @@ Config loadConfigOption(const std::string& path) {
   return c;
 }
 
+std::optional<SimilarityTransform> robotFrameMap(const PointCloud& cloud, const std::string& cloud_name,
+                                                 const SimilarityTransform* calibration) {
+  if (cloud.robot_frame && calibration)
+    throw Error("'" + cloud_name + "' is in the robot base already (written by merge): leave --calibration out");
+  if (calibration) return *calibration;
+  if (cloud.robot_frame) return SimilarityTransform{};
+  return std::nullopt;
+}
+
 LoadedClouds loadWithScaleOption(const std::vector<std::string>& paths, double scale, Progress* progress) {
   try {
     return loadClouds(paths, CloudLoadOptions{scale}, progress);

@@ -2,6 +2,7 @@
 // What the subcommands share: CLI11 validators with the ranges of the flags, and
 // the mapping of the words the command line takes to config values.
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -56,6 +57,13 @@ std::string rangeText(const IntRange& r);
 // The config: built-in defaults (= config/default.yaml), then --config F.
 // Warnings (unknown keys) go to stderr.
 Config loadConfigOption(const std::string& path);
+
+// The map to the robot frame for a cloud: the calibration's when one is given,
+// the identity for a cloud in the robot base already (merge's output), none
+// for a cloud in a sensor's frame. A calibration for a cloud in the robot base
+// is an Error (it would be applied twice).
+std::optional<SimilarityTransform> robotFrameMap(const PointCloud& cloud, const std::string& cloud_name,
+                                                 const SimilarityTransform* calibration);
 
 // loadClouds (core/cloud_loading.h, the workbench's policy too) with --scale
 // (0: none given) and the command line's fix (--scale 0.001) in the units message.

@@ -108,7 +108,10 @@ PointCloud concatenateClouds(std::vector<PointCloud> clouds) {
   for (const auto& c : clouds) {
     total += c.size();
     allColour = allColour && c.hasColor();
+    if (c.robot_frame != clouds.front().robot_frame)
+      throw Error("the clouds mix the robot base (merged clouds) and sensor frames; give clouds of one frame");
   }
+  out.robot_frame = clouds.front().robot_frame;
   out.points.reserve(total);
   if (allColour) out.colors.reserve(total);
   for (const auto& c : clouds) {
@@ -147,7 +150,7 @@ void writePcd(const PointCloud& cloud, std::ostream& out) {
   const std::uint32_t width = cloud.isOrganized() ? cloud.width : static_cast<std::uint32_t>(cloud.size());
   const std::uint32_t height = cloud.isOrganized() ? cloud.height : 1;
   out << "# .PCD v0.7 - Point Cloud Data file format (written by Seamline)\n"
-      << "VERSION 0.7\n"
+      << (cloud.robot_frame ? "# frame: robot\n" : "") << "VERSION 0.7\n"
       << "FIELDS x y z" << (colour ? " rgb" : "") << (vp ? " vp_x vp_y vp_z" : "") << "\n"
       << "SIZE 4 4 4" << (colour ? " 4" : "") << (vp ? " 4 4 4" : "") << "\n"
       << "TYPE F F F" << (colour ? " U" : "") << (vp ? " F F F" : "") << "\n"

@@ -142,11 +142,13 @@ PointCloud readPcd(const std::string& path) {
   long long width = -1, height = -1, points = -1;
   std::string data;
   std::vector<double> viewpoint;
+  bool robotFrame = false;
   std::string line;
   int lines = 0;
   while (data.empty() && std::getline(in, line)) {
     if (++lines > 64) bad(path, "no DATA line in the header");
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.rfind("# frame: robot", 0) == 0) robotFrame = true;  // merge's mark
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
     std::string key;
@@ -271,6 +273,7 @@ PointCloud readPcd(const std::string& path) {
   PointCloud cloud;
   cloud.width = static_cast<std::uint32_t>(width);
   cloud.height = static_cast<std::uint32_t>(height);
+  cloud.robot_frame = robotFrame;
   if (viewpoint.size() >= 3) {
     // The sensor origin decides concave and convex: a position, finite.
     for (int k = 0; k < 3; ++k) {

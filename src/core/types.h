@@ -30,6 +30,9 @@ struct PointCloud {
     Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   };
   std::vector<View> views;
+  // The points are in the robot base, not a sensor's frame (merge's output,
+  // marked "# frame: robot" in its PCD): no calibration is to be applied.
+  bool robot_frame = false;
 
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }

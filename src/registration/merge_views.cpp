@@ -188,6 +188,7 @@ MergeResult mergeViews(const std::vector<PointCloud>& clouds, const std::vector<
     v.correction_translation = (corrections[k] * centroids[k] - centroids[k]).norm();
   }
   out.sensor_origin = out.views.front().origin;
+  out.robot_frame = true;
   out.width = static_cast<std::uint32_t>(out.points.size());
   out.height = 1;
   if (n == 1) out.views.clear();  // one sensor: its origin says it all

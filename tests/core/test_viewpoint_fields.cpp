@@ -68,6 +68,21 @@ TEST(ViewpointFields, PclOpensItAndItsOtherEncodingsReadBack) {
   expectSameViews(c, loadCloud(tmp("merged-a.pcd")));
 }
 
+TEST(ViewpointFields, ACloudInTheRobotBaseSaysSoAndDoesNotMixWithSensorFrames) {
+  PointCloud c = threeViews();
+  c.robot_frame = true;
+  saveCloudPcd(c, tmp("robot.pcd"));
+  const PointCloud back = loadCloud(tmp("robot.pcd"));
+  EXPECT_TRUE(back.robot_frame);
+  saveCloudPcd(threeViews(), tmp("sensor.pcd"));
+  EXPECT_FALSE(loadCloud(tmp("sensor.pcd")).robot_frame);
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  EXPECT_EQ(pcl::io::loadPCDFile(tmp("robot.pcd"), xyz), 0) << "the mark is a comment line";
+  EXPECT_TRUE(concatenateClouds({back, back}).robot_frame);
+  PointCloud sensor = threeViews();
+  EXPECT_THROW(concatenateClouds({back, sensor}), Error);
+}
+
 TEST(ViewpointFields, OneSensorForAllIsNoViewsAndABadOneIsAnError) {
   PointCloud c = threeViews();
   c.views = {{0, {0.f, 0.f, 0.f}}};

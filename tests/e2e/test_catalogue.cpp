@@ -187,6 +187,7 @@ const std::vector<Case> kCases = {
   {"merge/no-hand-eye", "merge {D}/a.pcd --flange-poses {D}/f.csv -o {OUT}", {}, 2, "--hand-eye"},
   {"merge/no-clouds", "merge --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT}", {}, 2, "CLOUD"},
   {"merge/bad-icp-distance", "merge {D}/a.pcd --flange-poses {D}/f.csv --hand-eye {D}/h.yaml -o {OUT} --refine --icp-distance 0", {}, 2, "--icp-distance"},
+  {"detect-edges/merged-with-calibration", "detect-edges {D}/m.pcd -o {OUT} --calibration {D}/c.yaml", {{"m.pcd", "# frame: robot\n" + kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"c.yaml", "rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ntranslation: [0, 0, 0]\n"}}, 1, "is in the robot base already"},
   {"detect-edges/calibration-eye-in-hand", "detect-edges {S}/tjoint_kinect.pcd -o {OUT} --calibration {D}/h.yaml", {{"h.yaml", kEyeInHand}}, 1, "is an eye-in-hand calibration"},
   // no command at all
   {"cli/no-command", "", {}, 2, "subcommand"},

@@ -67,6 +67,7 @@ TEST(CliMerge, TheTJointFromBothSidesGivesBothFilletsInTheRobotBase) {
   const CliRun e = cli("detect-edges " + dir() + "/merged.pcd -o " + dir() + "/lines.txt --json " + dir() + "/edges.json");
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_EQ(e.err.find("is a guess"), std::string::npos) << "every plane oriented by its own sensor: " << e.err;
+  EXPECT_NE(slurp(dir() + "/lines.txt").find("# frame: robot"), std::string::npos) << "merge's output is in the base";
   const auto lines = nlohmann::json::parse(slurp(dir() + "/edges.json"))["lines"];
   for (const auto& edge : t.scene.edges) {
     if (!edge.seam) continue;

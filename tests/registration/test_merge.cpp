@@ -152,6 +152,14 @@ TEST(Merge, RefineLeavesAlonePlacesItsOverlapDoesNotFix) {
       << r.merge.warnings[0];
 }
 
+TEST(Merge, OneCaptureIsMappedIntoTheBase) {
+  const TwoSided t = testing::twoSidedTJoint(5);
+  const registration::MergeResult m = registration::mergeViews({t.clouds[0]}, {t.true_flange[0]}, t.robot.hand_eye, {});
+  EXPECT_TRUE(m.cloud.views.empty()) << "one sensor: its position is the sensor origin";
+  EXPECT_LT((m.cloud.sensor_origin.cast<double>() - (t.true_flange[0] * t.robot.hand_eye).translation()).norm(), 1e-5);
+  EXPECT_EQ(m.cloud.size(), m.views[0].points);
+}
+
 TEST(Merge, BadInputsAreErrors) {
   const TwoSided t = testing::twoSidedTJoint(5);
   EXPECT_THROW(registration::mergeViews(t.clouds, {t.noisy_flange[0]}, t.robot.hand_eye, {}), Error);
