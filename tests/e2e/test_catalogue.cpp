@@ -112,6 +112,7 @@ const std::vector<Case> kCases = {
   {"extract-seam/inverted-sat", "extract-seam {S}/usweep_d435.pcd -o {OUT} --sat 200:100", {}, 2, "--sat"},
   {"extract-seam/hue-out-of-range", "extract-seam {S}/usweep_d435.pcd -o {OUT} --hue 0:400", {}, 2, "--hue"},
   {"extract-seam/json-folder-missing", "extract-seam {S}/usweep_d435.pcd -o {OUT} --json {D}/no/r.json --hue 30:50 --sat 80:255", {}, 1, "does not exist"},
+  {"extract-seam/merged-with-calibration", "extract-seam {D}/m.pcd -o {OUT} --calibration {D}/c.yaml", {{"m.pcd", "# frame: robot\n" + kPcdHead + "0 0 1\n0.01 0 1\n0 0.01 1\n"}, {"c.yaml", "rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ntranslation: [0, 0, 0]\n"}}, 1, "is in the robot base already"},
   // calibrate
   {"calibrate/missing-pairs", "calibrate {D}/none.csv -o {OUT}", {}, 1, "cannot open"},
   {"calibrate/two-pairs", "calibrate {D}/p.csv -o {OUT}", {{"p.csv", "0,0,1,1,2,3\n0.1,0,1,1.1,2,3\n"}}, 1, "at least 3 control points"},

@@ -55,6 +55,19 @@ void expectNear(const std::string& yaml, const Eigen::Isometry3d& truth, double 
   EXPECT_LT(d.translation * 1000, mm);
 }
 
+// Other tools are written against the design's synopsis: --help and the man page show it.
+TEST(CliHandEye, HelpAndManPageShowTheDesignsSpellings) {
+  const CliRun r = cli("--help");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* line : {"seamline-cli handeye --pairs POSES.csv -o HANDEYE.yaml [--method tsai|park|horaud|andreff|daniilidis|refined]",
+                           "seamline-cli handeye --images DIR --flange-poses FLANGE.csv -o HANDEYE.yaml [--board WxH:SQUARE_M]",
+                           "seamline-cli merge CLOUD CLOUD... --flange-poses FLANGE.csv --hand-eye HANDEYE.yaml -o MERGED.pcd"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line;
+  const std::string man = slurp(std::string(SEAMLINE_SOURCE_DIR) + "/docs/man/seamline-cli.1");
+  EXPECT_NE(man.find(".B seamline\\-cli handeye \\-\\-pairs"), std::string::npos);
+  EXPECT_NE(man.find(".B seamline\\-cli merge"), std::string::npos);
+}
+
 TEST(CliHandEye, PairsGiveTheCameraOnTheFlangeWithTheReport) {
   const sim::SimulatedPairs d = issuePairs(false, 2);
   write(dir() + "/pairs.csv", pairsCsv(d));

@@ -73,6 +73,7 @@ std::pair<double, double> placementError(const PointCloud& cloud, const Eigen::I
 TEST(Merge, TwoSidesOfATJointWithNoisyFlangePosesGiveBothFillets) {
   const TwoSided t = testing::twoSidedTJoint(3);
   const registration::MergeResult m = registration::mergeViews(t.clouds, t.noisy_flange, t.robot.hand_eye, {});
+  expectBothFillets(t, m.cloud, 1.0, 1.0);
   ASSERT_EQ(m.cloud.views.size(), 2u);
   EXPECT_EQ(m.cloud.views[1].begin, m.views[0].points);
   // Each view's sensor: the camera's position in the base.
@@ -80,7 +81,6 @@ TEST(Merge, TwoSidesOfATJointWithNoisyFlangePosesGiveBothFillets) {
     const Eigen::Vector3d truth = (t.true_flange[k] * t.robot.hand_eye).translation();
     EXPECT_LT((m.cloud.views[k].origin.cast<double>() - truth).norm(), 0.001);
   }
-  expectBothFillets(t, m.cloud, 1.0, 1.0);
 }
 
 struct Refined {
