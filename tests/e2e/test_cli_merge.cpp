@@ -134,3 +134,19 @@ TEST(CliMerge, RefineReportsTheCorrectionAndBringsTheViewBack) {
 }
 
 }  // namespace
+
+namespace {
+
+// A cloud in the robot base (merge's mark): the colour seam's path says frame: robot.
+TEST(CliMerge, AColourSeamOfACloudInTheBaseIsInTheRobotFrame) {
+  const CliRun g = cli("generate usweep --sensor d435 --distance 0.3 --elevation 70 --marker green -o " + dir() + "/u.pcd");
+  ASSERT_EQ(g.code, 0) << g.err;
+  seamline::PointCloud c = seamline::loadCloud(dir() + "/u.pcd");
+  c.robot_frame = true;
+  seamline::saveCloudPcd(c, dir() + "/u-base.pcd");
+  const CliRun e = cli("extract-seam " + dir() + "/u-base.pcd --hue 30:50 --sat 80:255 -o " + dir() + "/u-path.txt");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(slurp(dir() + "/u-path.txt").find("# frame: robot"), std::string::npos);
+}
+
+}  // namespace
