@@ -54,9 +54,7 @@ int run(const Options& o) {
   for (const auto& path : o.clouds) {
     run.stage("loading");
     RunProgress::Interruptible nothingWrittenYet;
-    clouds.push_back(loadCloud(path));
-    if (o.scaleOption->count()) scaleCloud(clouds.back(), o.scale);
-    else requireMetres(clouds.back(), path);
+    clouds.push_back(loadOneWithScaleOption(path, o.scaleOption->count() ? o.scale : 0.0));
   }
   const double loadMs = timer.lap("load");
   registration::MergeOptions options;

@@ -177,6 +177,14 @@ std::optional<SimilarityTransform> robotFrameMap(const PointCloud& cloud, const 
   return std::nullopt;
 }
 
+PointCloud loadOneWithScaleOption(const std::string& path, double scale) {
+  try {
+    return loadCloudInMetres(path, CloudLoadOptions{scale});
+  } catch (const NotInMetresError& e) {
+    throw Error(std::string(e.what()) + "; on the command line: --scale 0.001");
+  }
+}
+
 LoadedClouds loadWithScaleOption(const std::vector<std::string>& paths, double scale, Progress* progress) {
   try {
     return loadClouds(paths, CloudLoadOptions{scale}, progress);

@@ -68,5 +68,7 @@ std::optional<SimilarityTransform> robotFrameMap(const PointCloud& cloud, const 
 // loadClouds (core/cloud_loading.h, the workbench's policy too) with --scale
 // (0: none given) and the command line's fix (--scale 0.001) in the units message.
 LoadedClouds loadWithScaleOption(const std::vector<std::string>& paths, double scale, Progress* progress);
+// One cloud so, not joined with others (merge moves each into the robot base first).
+PointCloud loadOneWithScaleOption(const std::string& path, double scale);
 
 }  // namespace seamline::cli

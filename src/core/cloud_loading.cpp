@@ -6,21 +6,26 @@
 
 namespace seamline {
 
+PointCloud loadCloudInMetres(const std::string& path, const CloudLoadOptions& options) {
+  PointCloud cloud = loadCloud(path);
+  if (options.scale > 0) {
+    scaleCloud(cloud, options.scale);
+    return cloud;
+  }
+  try {
+    checkCloudIsInMetres(cloud, path);
+  } catch (const Error& e) {
+    throw NotInMetresError(e.what(), 0.001);
+  }
+  return cloud;
+}
+
 LoadedClouds loadClouds(const std::vector<std::string>& paths, const CloudLoadOptions& options, Progress* progress) {
   std::vector<PointCloud> clouds;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const double n = double(paths.size());
     Progress::Span span(progress, double(i) / n, double(i + 1) / n, "loading");
-    clouds.push_back(loadCloud(paths[i]));
-    if (options.scale > 0) {
-      scaleCloud(clouds.back(), options.scale);
-    } else {
-      try {
-        checkCloudIsInMetres(clouds.back(), paths[i]);
-      } catch (const Error& e) {
-        throw NotInMetresError(e.what(), 0.001);
-      }
-    }
+    clouds.push_back(loadCloudInMetres(paths[i], options));
     if (progress) progress->throwIfCancelled();
   }
   LoadedClouds out;

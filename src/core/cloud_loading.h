@@ -33,6 +33,10 @@ class NotInMetresError : public Error {
   double suggested_scale;
 };
 
+// One cloud by the policy (the scale applied, or checked to be in metres), not
+// joined with others: for views that are moved into one frame first (merge).
+PointCloud loadCloudInMetres(const std::string& path, const CloudLoadOptions& options);
+
 // Throws Error (NotInMetresError for the units) naming the file; reports
 // progress per file and throws CancelledError when `progress` is cancelled.
 LoadedClouds loadClouds(const std::vector<std::string>& paths, const CloudLoadOptions& options, Progress* progress);
