@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 # PCL only for the tests and benchmarks (the reference loop, PCD cross-checks): the
 # programs read and write clouds with their own readers.
-find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io sample_consensus segmentation filters kdtree search registration)
 # PCL's include dirs are added as SYSTEM so its warnings do not hide ours.
 add_library(seamline_pcl INTERFACE)
 target_include_directories(seamline_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
@@ -26,19 +26,33 @@ function(seamline_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
+# The layering of src/ from its include lines (docs/architecture.md): light, no
+# project library, so it runs in every build.
+add_executable(test_layering architecture/test_layering.cpp)
+target_link_libraries(test_layering PRIVATE seamline_warnings GTest::gtest_main)
+target_compile_definitions(test_layering PRIVATE SEAMLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_layering DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS test_layering)
+
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp core/test_heap_setup.cpp
-                  core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp)
+                  core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp core/test_viewpoint_fields.cpp)
 seamline_add_test(test_sim sim/test_simulator.cpp sim/test_real_parts.cpp sim/test_sensor_artefacts.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp
                   edges/test_world_frame.cpp edges/test_cylinders.cpp edges/test_real_parts.cpp)
-seamline_add_test(test_calib calib/test_horn.cpp)
+seamline_add_test(test_registration registration/test_merge.cpp registration/test_icp_vs_pcl.cpp)
+# PCL's ICP is the reference for ours (registration/pcl_icp.h). GCC 12 warns about
+# Eigen's SSE loads inlined from PCL's registration headers (-Warray-bounds, a false
+# positive in third-party code: not ours to fix).
+set_source_files_properties(registration/test_icp_vs_pcl.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+target_link_libraries(test_registration PRIVATE seamline_registration ${PCL_REGISTRATION_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+                      ${PCL_SEARCH_LIBRARIES})
+seamline_add_test(test_calib calib/test_horn.cpp calib/test_hand_eye.cpp calib/test_board_detection.cpp)
 seamline_add_test(test_edit edit/test_line_ops.cpp edit/test_path_ops.cpp edit/test_feature_snap.cpp)
 target_link_libraries(test_edit PRIVATE seamline_edit)
 seamline_add_test(test_seam seam/test_seam.cpp seam/test_seam_rerun.cpp seam/test_paths_file.cpp)
 target_link_libraries(test_seam PRIVATE seamline_seam)
 # OpenCV defines the HSV thresholds: the test compares our conversion with it.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_include_directories(test_seam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_seam PRIVATE ${OpenCV_LIBS})
 seamline_add_test(test_capture capture/test_capture.cpp capture/test_openni2.cpp)
@@ -66,10 +80,13 @@ endif()
 seamline_add_test(test_poses poses/test_torch_poses.cpp poses/test_rotations.cpp poses/test_programs.cpp)
 target_link_libraries(test_poses PRIVATE seamline_poses seamline_seam)
 seamline_add_test(test_e2e e2e/test_cli.cpp e2e/test_cli_parts.cpp e2e/test_cli_poses.cpp e2e/test_cli_capture.cpp
-                  e2e/test_catalogue.cpp e2e/test_interrupt.cpp)
+                  e2e/test_catalogue.cpp e2e/test_interrupt.cpp e2e/test_cli_handeye.cpp e2e/test_cli_merge.cpp)
 target_link_libraries(test_e2e PRIVATE seamline_poses nlohmann_json::nlohmann_json util)  # util: forkpty
 add_dependencies(test_e2e seamline-cli)
 target_link_libraries(test_e2e PRIVATE seamline_capture)  # --version against the backends built
+# The hand-eye tests write the simulated chessboard images as PNG files.
+target_include_directories(test_e2e SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(test_e2e PRIVATE ${OpenCV_LIBS})
 
 # The .deb: cpack, its contents and Depends, dpkg -x into a scratch root and the
 # installed programs run from there (tests/package/test_deb.sh). Off in the

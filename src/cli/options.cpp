@@ -168,12 +168,27 @@ Config loadConfigOption(const std::string& path) {
   return c;
 }
 
-void requireMetres(const PointCloud& cloud, const std::string& path) {
+std::optional<SimilarityTransform> robotFrameMap(const PointCloud& cloud, const std::string& cloud_name,
+                                                 const SimilarityTransform* calibration) {
+  if (cloud.robot_frame && calibration)
+    throw Error("'" + cloud_name + "' is in the robot base already (written by merge): leave --calibration out");
+  if (calibration) return *calibration;
+  if (cloud.robot_frame) return SimilarityTransform{};
+  return std::nullopt;
+}
+
+PointCloud loadOneWithScaleOption(const std::string& path, double scale) {
   try {
-    checkCloudIsInMetres(cloud, path);
-  } catch (const CancelledError&) {
-    throw;
-  } catch (const Error& e) {
+    return loadCloudInMetres(path, CloudLoadOptions{scale});
+  } catch (const NotInMetresError& e) {
+    throw Error(std::string(e.what()) + "; on the command line: --scale 0.001");
+  }
+}
+
+LoadedClouds loadWithScaleOption(const std::vector<std::string>& paths, double scale, Progress* progress) {
+  try {
+    return loadClouds(paths, CloudLoadOptions{scale}, progress);
+  } catch (const NotInMetresError& e) {
     throw Error(std::string(e.what()) + "; on the command line: --scale 0.001");
   }
 }

@@ -1,4 +1,5 @@
 add_library(seamline_sim
+  chessboard.cpp
   convex_solid.cpp
   multi_view.cpp
   part_scenes.cpp
@@ -9,6 +10,7 @@ add_library(seamline_sim
   sensor_model.cpp
   simulator.cpp
   weld_features.cpp
+  virtual_robot.cpp
 )
 target_link_libraries(seamline_sim
   PUBLIC seamline_core

@@ -281,8 +281,12 @@ Truth truthInCamera(Truth truth, const Camera& cam) {
 
 SimOutput simulate(const std::string& scene_name, const SimParams& params) {
   const Scene scene = makeScene(scene_name, params);
+  return simulate(scene, params, makeCamera(params, scene));
+}
+
+SimOutput simulate(const Scene& scene, const SimParams& params, const Camera& camera) {
   SimOutput out;
-  out.camera = makeCamera(params, scene);
+  out.camera = camera;
   out.cloud = renderCloud(scene, out.camera, params);
   out.truth = truthInCamera(truthFor(scene, {out.camera}), out.camera);
   return out;

@@ -71,6 +71,8 @@ struct SimOutput {
 
 Camera makeCamera(const SimParams& params, const Scene& scene);
 SimOutput simulate(const std::string& scene_name, const SimParams& params);
+// The same from a given camera (its pose and intrinsics; the virtual robot's).
+SimOutput simulate(const Scene& scene, const SimParams& params, const Camera& camera);
 
 // The pieces of simulate(), for captures from several poses (multi_view.h):
 // the organized cloud of one camera in its frame, the truth of what any of the
