@@ -38,6 +38,7 @@ add_library(seamline_app STATIC
   dialogs/help_dialogs.cpp
   dialogs/path_export_dialog.cpp
   panels/inspector_panel.cpp
+  panels/joint_text.cpp
   panels/lines_model.cpp
   panels/lines_panel.cpp
   panels/log_panel.cpp

@@ -10,7 +10,9 @@ bool EditableLine::operator==(const EditableLine& o) const {
   return uid == o.uid && source == o.source && p0 == o.p0 && p1 == o.p1 && detected_p0 == o.detected_p0 &&
          detected_p1 == o.detected_p1 && edited == o.edited && origin == o.origin && planes == o.planes &&
          normals[0] == o.normals[0] && normals[1] == o.normals[1] && angle_deg == o.angle_deg &&
-         concave == o.concave && kept == o.kept && name == o.name;
+         concave == o.concave && kept == o.kept && name == o.name && joint == o.joint &&
+         fitup.gap == o.fitup.gap && fitup.high_low == o.fitup.high_low && fitup.weld_metal == o.fitup.weld_metal &&
+         fitup.tacks == o.fitup.tacks && confidence == o.confidence;
 }
 
 bool LineSet::operator==(const LineSet& o) const {
@@ -46,6 +48,9 @@ EditableLine fromDetected(const edges::EdgeLine& d, const edges::EdgeResult& res
   l.angle_deg = d.angle_deg;
   l.concave = d.concave;
   l.kept = d.concave;
+  l.joint = d.joint;
+  l.fitup = d.fitup;
+  l.confidence = d.confidence;
   return l;
 }
 
@@ -84,6 +89,9 @@ LineSet LineSet::fromDetection(const edges::EdgeResult& result, const LineSet& p
         kept.normals = fresh.normals;
         kept.angle_deg = fresh.angle_deg;
         kept.concave = fresh.concave;
+        kept.joint = fresh.joint;
+        kept.fitup = fresh.fitup;
+        kept.confidence = fresh.confidence;
         fresh = kept;
       } else {
         fresh.kept = before->kept;

@@ -35,6 +35,12 @@ struct EditableLine {
   bool concave = false;
   bool kept = true;                     // exported with "kept lines"
   std::string name;
+  // What the detection says of the joint (edges::EdgeLine): its kind, fit-up
+  // (root gap, high-low, weld metal, tacks) and confidence in [0, 1]; a drawn
+  // line has none (confidence 0).
+  JointKind joint = JointKind::Fillet;
+  edges::FitUp fitup;
+  double confidence = 0;
 
   double length() const { return (p1 - p0).norm(); }
   // No planes: drawn by hand between two points (not split or merged from a seam).

@@ -27,6 +27,7 @@ endfunction()
 
 seamline_gui_test(test_workbench SOURCES test_workbench.cpp FUNCTIONS
   openDetectAndCheckTheTableAgainstTheTruth
+  tableShowsTheJointAndItsFitUp
   cancelMidwayKeepsTheOldState
   badFileShowsTheMessageAndKeepsTheSession
   exportWritesWhatTheReaderReadsBack

@@ -12,6 +12,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QTableView>
 #include <QTest>
@@ -30,6 +31,7 @@
 #include "app/panels/quantity_edit.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
+#include "core/cloud_io.h"
 #include "core/lines_file.h"
 #include "edges/edge_types.h"
 #include "gui/gui_support.h"
@@ -120,6 +122,30 @@ class WorkbenchTest : public QObject {
     QCOMPARE(matched, 1);
     QVERIFY(w().logPanel()->text().contains("planes"));
     QVERIFY(w().windowTitle().contains("*"));  // a detection is an unsaved change
+  }
+
+  // The welder's questions in the table: a butt joint with a 3 mm root gap is
+  // listed as "butt" with its gap, within 0.5 mm of the simulator's truth.
+  void tableShowsTheJointAndItsFitUp() {
+    SimParams p;
+    p.root_gap = 0.003;
+    const sim::SimOutput out = sim::simulate("buttjoint", p);
+    const QString path = tempPath("butt-gap-3mm.pcd");
+    saveCloudPcd(out.cloud, path.toStdString());
+    openThroughTheMenu(path);
+    detect();
+    QTableView* table = w().linesPanel()->table();
+    int butts = 0;
+    for (int row = 0; row < table->model()->rowCount(); ++row) {
+      if (table->model()->index(row, LinesModel::Joint).data().toString() != "butt") continue;
+      ++butts;
+      const QString fitup = table->model()->index(row, LinesModel::FitUp).data().toString();
+      const QRegularExpressionMatch gap = QRegularExpression("gap ([0-9.]+) mm").match(fitup);
+      QVERIFY2(gap.hasMatch(), qPrintable(fitup));
+      QVERIFY2(std::abs(gap.captured(1).toDouble() - 3.0) <= 0.5, qPrintable(fitup));
+      QVERIFY(table->model()->index(row, LinesModel::Joint).data(Qt::ToolTipRole).toString().contains("confidence"));
+    }
+    QCOMPARE(butts, 1);
   }
 
   // Cancel mid-run: the earlier result, lines and undo history stay as they were.

@@ -1,5 +1,7 @@
 #include "app/panels/inspector_panel.h"
 
+#include "app/panels/joint_text.h"
+
 #include <QAction>
 #include <QSignalBlocker>
 
@@ -74,7 +76,11 @@ void InspectorPanel::refresh() {
   summary += tr("line %1, %2, %3").arg(QString::fromStdString(edit::lineLabel(l->uid)), tr(edit::lineKind(*l).c_str()))
                  .arg(l->source == edit::LineSource::Hand ? tr("drawn or made by hand") : tr("detected"));
   if (l->edited) summary += tr(", edited");
+  if (!l->drawn())
+    summary += tr("\nJoint: %1 (confidence %2); fit-up: %3").arg(jointText(*l)).arg(l->confidence, 0, 'f', 2)
+                   .arg(fitUpText(*l));
   ui_->summary->setText(summary);
+  ui_->summary->setToolTip(jointToolTip(*l));
   const QSignalBlocker blockName(ui_->name);
   ui_->name->setText(QString::fromStdString(l->name));
   const std::pair<QDoubleSpinBox*, double> values[] = {

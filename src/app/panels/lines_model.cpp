@@ -2,6 +2,7 @@
 
 #include <QColor>
 
+#include "app/panels/joint_text.h"
 #include "app/view/lines_actor.h"
 
 namespace seamline::app {
@@ -45,11 +46,14 @@ QVariant LinesModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::ToolTipRole && c == Type)
     return l.drawn() ? tr("Drawn by hand between two points (no planes)")
                      : l.concave ? tr("Concave: an inside corner, a weld candidate") : tr("Convex: an outside edge");
+  if (role == Qt::ToolTipRole && (c == Joint || c == FitUp)) return jointToolTip(l);
   if (role == SortRole) {
     switch (c) {
       case Keep: return l.kept;
       case Id: return l.uid;
       case Type: return l.concave;
+      case Joint: return jointText(l);
+      case FitUp: return l.fitup.gap + l.fitup.high_low + l.fitup.weld_metal + 0.001 * l.fitup.tacks;
       case Length: return l.length();
       case Angle: return l.angle_deg;
       case Start: return l.p0.x();
@@ -61,6 +65,8 @@ QVariant LinesModel::data(const QModelIndex& index, int role) const {
   switch (c) {
     case Id: return QString::fromStdString(edit::lineLabel(l.uid));
     case Type: return tr(edit::lineKind(l).c_str());
+    case Joint: return jointText(l);
+    case FitUp: return fitUpText(l);
     case Length: return QString::number(l.length() * 1000, 'f', 1);
     case Angle: return QString::number(l.angle_deg, 'f', 1);
     case Start: return mm(l.p0);
@@ -75,6 +81,8 @@ QVariant LinesModel::headerData(int section, Qt::Orientation orientation, int ro
     switch (section) {
       case Keep: return tr("Only kept lines are exported with \"kept lines\"");
       case Id: return tr("The line's number; it stays when the seams are detected again (H1, H2...: made by hand)");
+      case Joint: return tr("The kind of joint the detection found: fillet (T), inside or outside corner, lap, butt, groove");
+      case FitUp: return tr("Root gap, high-low, weld metal already in the root, tacks (mm), as measured");
       case Angle: return tr("Angle between the two planes' free-space normals");
       case Start: return tr("First endpoint, mm, in the sensor frame");
       case End: return tr("Second endpoint, mm, in the sensor frame");
@@ -86,6 +94,8 @@ QVariant LinesModel::headerData(int section, Qt::Orientation orientation, int ro
     case Keep: return tr("Keep");
     case Id: return tr("Line");
     case Type: return tr("Type");
+    case Joint: return tr("Joint");
+    case FitUp: return tr("Fit-up");
     case Length: return tr("Length mm");
     case Angle: return tr("Angle \u00b0");
     case Start: return tr("Start (x, y, z mm)");

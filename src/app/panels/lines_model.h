@@ -1,6 +1,7 @@
 #pragma once
-// The session's lines as a table: keep, id, type, length (mm), angle between
-// the planes (deg), endpoints (mm). Checking "keep" asks for an undoable change;
+// The session's lines as a table: keep, id, type, joint and fit-up (what the
+// detection measured), length (mm), angle between the planes (deg), endpoints
+// (mm). Checking "keep" asks for an undoable change;
 // the model itself only reflects the session.
 #include <QAbstractTableModel>
 #include <QSortFilterProxyModel>
@@ -14,7 +15,7 @@ namespace seamline::app {
 class LinesModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Keep, Id, Type, Length, Angle, Start, End, ColumnCount };
+  enum Column { Keep, Id, Type, Joint, FitUp, Length, Angle, Start, End, ColumnCount };
   static constexpr int UidRole = Qt::UserRole + 1;
   static constexpr int SortRole = Qt::UserRole + 2;
 
