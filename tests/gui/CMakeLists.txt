@@ -75,6 +75,7 @@ seamline_gui_test(test_catalogue SOURCES test_catalogue.cpp FUNCTIONS
 
 seamline_gui_test(test_rendering SOURCES test_rendering.cpp FUNCTIONS
   cornerSeamsFromTheSensor
+  seamCheckFailsWithTheSeamsHidden
   cornerPlanesFromTheTop
   cornerPlanePatchesFromTheSide
   tjointHeightWithoutLines

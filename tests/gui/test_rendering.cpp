@@ -42,11 +42,17 @@ class RenderingTest : public QObject {
     session_->openDetection(d);
   }
 
-  void check(const QString& name) {
+  // `seams`: also the seam pixels on their own (the whole image's 1 % would
+  // not notice them gone).
+  void check(const QString& name, bool seams = false) {
     const QImage image = view_->grabView();
     QCOMPARE(image.size(), QSize(640, 480) * view_->devicePixelRatioF());
     const testing::ImageComparison c = testing::compareWithBaseline(image, name);
     QVERIFY2(c.ok, qPrintable(c.message));
+    if (!seams || qEnvironmentVariableIsSet("SEAMLINE_UPDATE_BASELINES")) return;
+    const testing::ImageComparison s = testing::compareSeamsWithBaseline(image, name);
+    qInfo("%s", qPrintable(s.message));
+    QVERIFY2(s.ok, qPrintable(s.message));
   }
 
  private slots:
@@ -59,7 +65,22 @@ class RenderingTest : public QObject {
     load("data/samples/corner_kinect.pcd");
     view_->setColorMode(ColorMode::Rgb);
     view_->applyPreset(ViewPreset::Sensor);
-    check("corner_rgb_sensor");
+    check("corner_rgb_sensor", true);
+  }
+
+  // The seam check sees what the whole-image one does not: the same view with
+  // the seams, ends and corners hidden passes the whole-image comparison's 1 %
+  // (they cover about 0.5 % of it) but not the seams' own.
+  void seamCheckFailsWithTheSeamsHidden() {
+    load("data/samples/corner_kinect.pcd");
+    view_->setColorMode(ColorMode::Rgb);
+    view_->applyPreset(ViewPreset::Sensor);
+    view_->setLayerVisible(Layer::Lines, false);
+    const QImage image = view_->grabView();
+    const testing::ImageComparison whole = testing::compareWithBaseline(image, "corner_rgb_sensor");
+    const testing::ImageComparison seams = testing::compareSeamsWithBaseline(image, "corner_rgb_sensor");
+    qInfo("whole image: %.2f %% differ; %s", 100 * whole.different_fraction, qPrintable(seams.message));
+    QVERIFY2(!seams.ok, qPrintable(seams.message));
   }
 
   void cornerPlanesFromTheTop() {
