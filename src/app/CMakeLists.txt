@@ -75,6 +75,7 @@ add_library(seamline_app STATIC
   view/passthrough_box.cpp
   view/path_actor.cpp
   view/picking.cpp
+  view/point_size.cpp
   view/planes_actor.cpp
   view/scale_bar.cpp
   view/scene_view.cpp

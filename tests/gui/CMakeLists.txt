@@ -79,7 +79,9 @@ seamline_gui_test(test_rendering SOURCES test_rendering.cpp FUNCTIONS
   cornerPlanesFromTheTop
   cornerPlanePatchesFromTheSide
   tjointHeightWithoutLines
-  cloudDrawnInPiecesIsTheSinglePicture)
+  cloudDrawnInPiecesIsTheSinglePicture
+  allBlackRgbIsDrawnByHeight
+  sparseScanGetsBiggerPoints)
 
 seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
   greenRangesThroughTheSlidersExtractThePath

@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "app/session.h"
@@ -137,6 +138,87 @@ class RenderingTest : public QObject {
     }
     QVERIFY2(lit > 20000, qPrintable(QString("only %1 pixels show points").arg(lit)));
     QVERIFY2(differ == 0, qPrintable(QString("%1 of %2 lit pixels differ").arg(differ).arg(lit)));
+  }
+
+  // Pixels where points show: those that differ from the view with the cloud
+  // hidden (the background is a gradient).
+  long covered() {
+    const QImage with = view_->grabView();
+    view_->setLayerVisible(Layer::Cloud, false);
+    const QImage without = view_->grabView();
+    view_->setLayerVisible(Layer::Cloud, true);
+    long n = 0;
+    for (int y = 0; y < with.height(); ++y)
+      for (int x = 0; x < with.width(); ++x) {
+        const QRgb a = with.pixel(x, y), b = without.pixel(x, y);
+        n += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))}) > 30;
+      }
+    return n;
+  }
+
+  void showCloud(std::shared_ptr<PointCloud> cloud) {
+    session_ = std::make_unique<Session>();
+    view_ = std::make_unique<SceneView>(session_.get());
+    view_->setFixedSize(640, 480);
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+    session_->setClouds({}, std::move(cloud));
+  }
+
+  // A scan whose RGB field is all zero (many LiDAR and converted scans) would be
+  // black points on the dark background: it is drawn by height.
+  void allBlackRgbIsDrawnByHeight() {
+    auto cloud = std::make_shared<PointCloud>(loadCloud(testing::sourcePath("data/samples/corner_kinect.pcd").toStdString()));
+    QVERIFY(cloud->hasColor());
+    for (Rgb& c : cloud->colors) c = Rgb{0, 0, 0};
+    showCloud(cloud);
+    view_->setColorMode(ColorMode::Rgb);
+    view_->applyPreset(ViewPreset::Sensor);
+    QVERIFY(!view_->cloudHasColor());
+    QCOMPARE(view_->colorMode(), ColorMode::Height);
+    const long shown = covered();
+    QVERIFY2(shown > 30000, qPrintable(QString("only %1 pixels show points").arg(shown)));
+  }
+
+  // The sensor's view, closer by `factor`.
+  void zoomIn(double factor) {
+    view_->applyPreset(ViewPreset::Sensor);
+    CameraState c = view_->cameraState();
+    for (int k = 0; k < 3; ++k) c.position[k] = c.focal_point[k] + factor * (c.position[k] - c.focal_point[k]);
+    view_->setCameraState(c);
+  }
+
+  // LiDAR-like rows about 14 mm apart (every 10th row of a Kinect capture): the
+  // automatic point size grows with the spacing (4-5 mm, the area a point stands
+  // for) so the parts read as surfaces,
+  // while a dense capture keeps the 2 px of the baselines.
+  void sparseScanGetsBiggerPoints() {
+    const PointCloud dense = loadCloud(testing::sourcePath("data/samples/tjoint_kinect.pcd").toStdString());
+    QVERIFY(dense.height > 1);
+    auto rows = std::make_shared<PointCloud>();
+    for (std::uint32_t v = 0; v < dense.height; v += 10)
+      for (std::uint32_t u = 0; u < dense.width; ++u) {
+        const std::size_t i = std::size_t(v) * dense.width + u;
+        if (!isFinite(dense.points[i])) continue;
+        rows->points.push_back(dense.points[i]);
+        rows->colors.push_back(dense.colors[i]);
+      }
+    rows->width = static_cast<std::uint32_t>(rows->points.size());
+    rows->height = 1;
+    showCloud(std::make_shared<PointCloud>(dense));
+    zoomIn(0.3);
+    view_->grabView();
+    QVERIFY(view_->automaticPointSize());
+    QCOMPARE(view_->pointSize(), 2.0);
+    showCloud(rows);
+    zoomIn(0.3);
+    const long automatic = covered();
+    const double size = view_->pointSize();
+    view_->setPointSize(2);
+    const long fixed = covered();
+    qInfo("automatic %.0f px: %ld pixels show points; 2 px: %ld", size, automatic, fixed);
+    QVERIFY2(size >= 3, qPrintable(QString("%1 px").arg(size)));
+    QVERIFY2(automatic > 1.5 * fixed, qPrintable(QString("%1 against %2 pixels").arg(automatic).arg(fixed)));
   }
 
   void tjointHeightWithoutLines() {

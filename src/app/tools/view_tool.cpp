@@ -106,10 +106,12 @@ void ViewTool::createSizes() {
   auto* sizeMenu = new QMenu(tr("&Point size"), window());
   sizeMenu->setObjectName("menuPointSize");
   auto* sizes = new QActionGroup(this);
-  for (int px : {1, 2, 3, 4}) {
-    QAction* a = sizeMenu->addAction(tr("%1 px").arg(px));
+  // 0: automatic, from the cloud's spacing and the zoom (a sparse scan is not dust).
+  for (int px : {0, 1, 2, 3, 4, 6}) {
+    QAction* a = sizeMenu->addAction(px == 0 ? tr("&Automatic (from the point spacing)") : tr("%1 px").arg(px));
+    a->setObjectName(QString("actionPointSize%1").arg(px));
     a->setCheckable(true);
-    a->setChecked(px == 2);
+    a->setChecked(px == 0);
     sizes->addAction(a);
     connect(a, &QAction::triggered, this, [this, px] { view()->setPointSize(px); });
   }

@@ -1,4 +1,5 @@
 #include "app/view/cloud_actor.h"
+#include "app/view/point_size.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -119,6 +120,18 @@ vtkSmartPointer<vtkActor> pointActor(vtkPolyData* data, vtkSmartPointer<vtkPolyD
   return actor;
 }
 
+// Whether the colours of the drawn points say anything: a scan with its RGB
+// field all zero (or all one colour) is drawn by height instead.
+bool variedColours(const PointCloud& cloud, const std::vector<std::uint32_t>& drawn) {
+  if (!cloud.hasColor() || drawn.empty()) return false;
+  const Rgb first = cloud.colors[drawn.front()];
+  for (std::uint32_t i : drawn) {
+    const Rgb& c = cloud.colors[i];
+    if (c.r != first.r || c.g != first.g || c.b != first.b) return true;
+  }
+  return false;
+}
+
 // A perceptually even ramp (viridis-like), t in [0, 1].
 Rgb ramp(double t) {
   static const double stops[][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
@@ -149,6 +162,7 @@ void CloudActor::clear() {
   height_.clear();
   cloud_size_ = 0;
   finite_count_ = 0;
+  spacing_ = 0;
   inside_.clear();
   marked_.clear();
 }
@@ -187,6 +201,7 @@ void CloudActor::setCloud(const PointCloud& cloud) {
     order_.shrink_to_fit();
   }
   const std::size_t n = order_.size();
+  spacing_ = arealSpacing(cloud, order_);
   auto coords = vtkSmartPointer<vtkFloatArray>::New();
   coords->SetNumberOfComponents(3);
   coords->SetNumberOfTuples(static_cast<vtkIdType>(n));
@@ -198,7 +213,7 @@ void CloudActor::setCloud(const PointCloud& cloud) {
     dst[3 * k + 2] = p.z();
   }
   coords_ = coords;
-  has_color_ = cloud.hasColor();
+  has_color_ = variedColours(cloud, order_);
   if (has_color_) {
     rgb_.resize(n);
     for (std::size_t k = 0; k < n; ++k) rgb_[k] = cloud.colors[order_[k]];

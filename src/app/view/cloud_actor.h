@@ -74,7 +74,12 @@ class CloudActor {
   int planeOf(std::size_t cloud_index) const;
   // The direction "up" in the scene (the largest plane's normal, or -y).
   Eigen::Vector3d upDirection() const { return up_; }
+  // False also when every point has the same colour (a scan whose RGB field
+  // is all zero): such a cloud is drawn by height.
   bool hasColor() const { return has_color_; }
+  // The spacing of the drawn points, m, as arealSpacing (point_size.h) measures
+  // it; 0 when there is no cloud.
+  double spacing() const { return spacing_; }
 
  private:
   void updateColors();
@@ -98,6 +103,7 @@ class CloudActor {
   Eigen::Vector3d up_ = -Eigen::Vector3d::UnitY();
   ColorMode mode_ = ColorMode::Rgb;
   bool has_color_ = false;
+  double spacing_ = 0;
   bool lod_ = false;
   bool visible_ = true;
   std::size_t lod_count_ = 0;

@@ -31,6 +31,7 @@
 #include "app/view/passthrough_box.h"
 #include "app/view/path_actor.h"
 #include "app/view/planes_actor.h"
+#include "app/view/point_size.h"
 #include "app/view/scale_bar.h"
 #include "core/errors.h"
 #include "edges/edge_types.h"
@@ -154,6 +155,7 @@ void SceneView::timeRenders() {
     if (event == vtkCommand::StartEvent) {
       view->vtk_->renderClock.start();
       view->vtk_->scale->update();
+      view->updatePointSize();
       double dop[3];
       view->vtk_->renderer->GetActiveCamera()->GetDirectionOfProjection(dop);
       view->handles_->orientRing(Eigen::Vector3d(dop[0], dop[1], dop[2]));
@@ -193,8 +195,18 @@ ColorMode SceneView::colorMode() const { return cloud_->colorMode(); }
 bool SceneView::cloudHasColor() const { return cloud_->hasColor(); }
 
 void SceneView::setPointSize(double pixels) {
-  cloud_->setPointSize(pixels);
+  fixed_point_px_ = pixels;
+  updatePointSize();
   requestRender();
+}
+
+void SceneView::updatePointSize() {
+  const double px = fixed_point_px_ > 0
+                        ? fixed_point_px_
+                        : pointSizeFor(cloud_->spacing(), metresPerPixel(vtk_->renderer));
+  if (px == point_px_) return;
+  point_px_ = px;
+  cloud_->setPointSize(px);
 }
 
 void SceneView::setLayerVisible(Layer layer, bool visible) {
@@ -283,7 +295,8 @@ void SceneView::rebuildCloud() {
   } else {
     cloud_->clear();
   }
-  cloud_->setPointSize(2);
+  point_px_ = 0;  // set again, for the new actors
+  updatePointSize();
   rebuildFrames();
   rebuildDetection();
 }

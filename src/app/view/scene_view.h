@@ -38,7 +38,11 @@ class SceneView : public QWidget {
   void setColorMode(ColorMode mode);
   ColorMode colorMode() const;
   bool cloudHasColor() const;
+  // A fixed point size, px; 0: automatic, from the cloud's spacing and the
+  // zoom (the default: app/view/point_size.h).
   void setPointSize(double pixels);
+  bool automaticPointSize() const { return fixed_point_px_ <= 0; }
+  double pointSize() const { return point_px_; }  // the size drawn now, px
   // The most points the view draws (an even subset of a bigger cloud); applies
   // to the cloud shown now and the next ones.
   void setDrawBudget(std::size_t points);
@@ -111,6 +115,7 @@ class SceneView : public QWidget {
 
  private:
   void rebuildCloud();
+  void updatePointSize();  // the fixed size, or the automatic one for the zoom now
   void rebuildDetection();
   void rebuildLines();
   void rebuildFrames();
@@ -151,6 +156,8 @@ class SceneView : public QWidget {
   bool had_lines_ = false;
   bool layers_[6] = {true, false, true, true, true, true};  // the planes' patches off at first
   double last_render_ms_ = 0;
+  double fixed_point_px_ = 0;  // 0: automatic
+  double point_px_ = 2;
   Eigen::AlignedBox3d bounds_;
 };
 
