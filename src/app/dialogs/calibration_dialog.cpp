@@ -75,6 +75,23 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWidget* parent)
     : QDialog(parent), ui_(std::make_unique<Ui::CalibrationDialog>()), workbench_(workbench), view_(view) {
   ui_->setupUi(this);
+  setUpTables();
+  connectPairs();
+  connectFiles();
+  connect(ui_->compute, &QPushButton::clicked, this, &CalibrationDialog::compute);
+  connect(ui_->apply, &QPushButton::clicked, this, &CalibrationDialog::applyToSession);
+  connect(ui_->close, &QPushButton::clicked, this, &QDialog::close);
+  connectJobs();
+  if (const auto& c = workbench_->session()->calibration()) {
+    result_ = *c;
+    result_path_ = workbench_->session()->calibrationPath();
+    setPairs(pairsOf(*c));
+    showResult();
+  }
+}
+
+// The pairs table (mm and weight editors) and the residuals' columns.
+void CalibrationDialog::setUpTables() {
   setModal(false);
   ui_->pairs->setItemDelegate(new MillimetreDelegate(ui_->pairs));
   ui_->pairs->setItemDelegateForColumn(kWeightColumn, new WeightDelegate(ui_->pairs));
@@ -89,7 +106,10 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
   ui_->residuals->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   ui_->saveYaml->setEnabled(false);
   ui_->apply->setEnabled(false);
+}
 
+// Adding, removing and picking pairs.
+void CalibrationDialog::connectPairs() {
   connect(ui_->addRow, &QPushButton::clicked, this, [this] {
     addRow(calib::PointPair{});
     ui_->pairs->selectRow(ui_->pairs->rowCount() - 1);
@@ -125,6 +145,10 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
       ui_->pickSensor->setChecked(false);
     }
   });
+}
+
+// Import and export of the pairs (CSV) and the calibration (YAML).
+void CalibrationDialog::connectFiles() {
   connect(ui_->importCsv, &QPushButton::clicked, this, [this] {
     const QString f = QFileDialog::getOpenFileName(this, tr("Import control points"), QString(),
                                                    tr("Pairs CSV (*.csv *.txt);;All files (*)"));
@@ -145,9 +169,10 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
                                                    tr("Calibration (*.yaml *.yml);;All files (*)"));
     if (!f.isEmpty()) saveYaml(f);
   });
-  connect(ui_->compute, &QPushButton::clicked, this, &CalibrationDialog::compute);
-  connect(ui_->apply, &QPushButton::clicked, this, &CalibrationDialog::applyToSession);
-  connect(ui_->close, &QPushButton::clicked, this, &QDialog::close);
+}
+
+// A computation's outcome, from the calibration job.
+void CalibrationDialog::connectJobs() {
   connect(workbench_->calibration(), &CalibrationJobs::computed, this, [this](bool ok, const QString& why) {
     ui_->compute->setEnabled(true);
     if (!ok) {
@@ -165,12 +190,6 @@ CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWid
              false);
     emit computed(true);
   });
-  if (const auto& c = workbench_->session()->calibration()) {
-    result_ = *c;
-    result_path_ = workbench_->session()->calibrationPath();
-    setPairs(pairsOf(*c));
-    showResult();
-  }
 }
 
 CalibrationDialog::~CalibrationDialog() {

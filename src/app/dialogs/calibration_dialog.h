@@ -52,6 +52,10 @@ class CalibrationDialog : public QDialog {
   void computed(bool ok);
 
  private:
+  void setUpTables();
+  void connectPairs();
+  void connectFiles();
+  void connectJobs();
   void addRow(const calib::PointPair& pair);
   void showResult();
   void showNote(const QString& text, bool error);
