@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/lines_file.h"
 #include "core/output_set.h"
+#include "poses/program_files.h"
 #include "poses/robot_programs.h"
 #include "poses/torch_poses.h"
 #include "seam/path_file.h"
@@ -71,6 +72,8 @@ poses::PoseSet computePoses(const std::string& file, const poses::PoseOptions& o
 
 struct Options {
   std::string input, out, format = "poses", calibration;
+  std::string source;
+  bool has_source = false;  // --source given (it may be empty: no source line)
   poses::PoseOptions pose;
 };
 
@@ -87,22 +90,16 @@ int run(const Options& o) {
   std::optional<calib::CalibrationFile> calibration;
   if (!o.calibration.empty()) calibration = calib::readCalibrationFile(o.calibration);
   poses::PoseSet set = computePoses(o.input, o.pose, calibration ? &calibration->transform : nullptr);
-  set.source = o.input;
+  set.source = o.has_source ? o.source : o.input;
   const poses::ProgramOptions program;
   outputs.write(programOut, poses::formatProgram(set, *format, program));
   outputs.commit();
 
   for (const auto& w : set.warnings) std::cerr << "seamline-cli: warning: " << w << "\n";
-  if (set.frame != "robot" && (*format == poses::ProgramFormat::rapid || *format == poses::ProgramFormat::urscript))
-    std::cerr << "seamline-cli: warning: the program is in the " << set.frame
-              << " frame, not the robot's; use --calibration CALIB.yaml\n";
-  std::size_t count = 0, welds = 0;
-  for (const auto& s : set.seams) {
-    count += s.poses.size();
-    welds += s.poses.size() - 2;
-  }
-  std::cout << "seamline-cli: " << set.seams.size() << " seam(s), " << count << " poses (" << welds
-            << " weld); wrote " << o.out << " (" << o.format << ", frame: " << set.frame << ")\n";
+  if (const std::string w = poses::frameWarning(set, *format); !w.empty())
+    std::cerr << "seamline-cli: warning: " << w << "; use --calibration CALIB.yaml\n";
+  std::cout << "seamline-cli: " << poses::poseCountSummary(set) << "; wrote " << o.out << " (" << o.format
+            << ", frame: " << set.frame << ")\n";
   return 0;
 }
 
@@ -136,6 +133,10 @@ Command addPoses(CLI::App& app) {
       ->check(numberAbove(0, 10, "m"))
       ->type_name("M")
       ->capture_default_str();
+  c->add_option("--source", o->source,
+                "where the seams came from, for the outputs' headers (default: the input file; \"\" for none)")
+      ->type_name("TEXT")
+      ->each([o](const std::string&) { o->has_source = true; });
   c->add_option("--calibration", o->calibration, "calibration YAML: poses in the robot frame")->type_name("F");
   return [o] { return run(*o); };
 }

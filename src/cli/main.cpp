@@ -30,6 +30,7 @@ const char* kSynopsis =
     "                        [--marker COLOUR]\n"
     "  seamline-cli poses LINES.txt|PATH.txt|PATHS.txt -o OUT [--format poses|rapid|urscript|csv]\n"
     "                     [--work-angle DEG] [--travel-angle DEG] [--step M] [--standoff M] [--calibration F]\n"
+    "                     [--source TEXT]\n"
     "  seamline-cli handeye --pairs POSES.csv -o HANDEYE.yaml [--method tsai|park|horaud|andreff|daniilidis|refined]\n"
     "                       [--eye-to-hand] [--json F]\n"
     "  seamline-cli handeye --images DIR --flange-poses FLANGE.csv -o HANDEYE.yaml [--board WxH:SQUARE_M]\n"

@@ -2,6 +2,7 @@
 # both link it without pulling in PCL or Qt.
 add_library(seamline_poses
   csv_poses.cpp
+  program_files.cpp
   poses_file.cpp
   program_text.cpp
   rapid_program.cpp

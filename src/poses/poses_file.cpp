@@ -16,6 +16,13 @@ namespace seamline::poses {
 namespace {
 const std::string kVersion = "# seamline poses v1";
 using detail::tidy;
+
+std::string optionsComment(const PoseOptions& o) {
+  std::string s = detail::format("work_angle_deg: %g travel_angle_deg: %g step: %g standoff: %g", o.work_angle_deg,
+                                 o.travel_angle_deg, o.step, o.standoff);
+  if (o.retreat_standoff > 0) s += detail::format(" retreat_standoff: %g", o.retreat_standoff);
+  return s;
+}
 }  // namespace
 
 std::string formatPosesFile(const PoseSet& set) {
@@ -23,9 +30,12 @@ std::string formatPosesFile(const PoseSet& set) {
   s << kVersion << "\n# frame: " << set.frame << "\n";
   if (!set.source.empty()) s << "# source: " << set.source << "\n";
   char buf[320];
-  std::snprintf(buf, sizeof buf, "# work_angle_deg: %g travel_angle_deg: %g step: %g standoff: %g\n",
-                set.options.work_angle_deg, set.options.travel_angle_deg, set.options.step, set.options.standoff);
-  s << buf << "# columns: seam x y z qw qx qy qz kind\n";
+  s << "# " << optionsComment(set.options) << "\n";
+  for (const SeamPoses& seam : set.seams)
+    if (seam.settings != SeamSettings{set.options, false})
+      s << "# seam " << seam.id << ": " << optionsComment(seam.settings.pose) << (seam.settings.reverse ? " reverse: true" : "")
+        << "\n";
+  s << "# columns: seam x y z qw qx qy qz kind\n";
   for (const SeamPoses& seam : set.seams) {
     for (const Pose& p : seam.poses) {
       const Eigen::Quaterniond& q = p.orientation;
@@ -76,7 +86,7 @@ PoseSet parsePosesFile(const std::string& text, const std::string& name) {
       if (!set.seams.empty()) finished.insert(set.seams.back().id);
       if (finished.count(id))
         throw Error(where + ": the rows of seam " + std::to_string(id) + " are not consecutive");
-      set.seams.push_back(SeamPoses{id, 0.0, {}});
+      set.seams.push_back(SeamPoses{id, 0.0, {}, {}});
     }
     SeamPoses& seam = set.seams.back();
     if (p.kind == PoseKind::weld && !seam.poses.empty() && seam.poses.back().kind == PoseKind::weld)

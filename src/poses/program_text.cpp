@@ -28,6 +28,13 @@ std::size_t poseCount(const PoseSet& poses) {
   return n;
 }
 
+std::string describeOptions(const PoseOptions& o, const char* head) {
+  std::string s = format("%s %g deg, travel angle %g deg, step %g mm, standoff %g mm", head, o.work_angle_deg,
+                         o.travel_angle_deg, o.step * 1000, o.standoff * 1000);
+  if (o.retreat_standoff > 0) s += format(" (retreat %g mm)", o.retreat_standoff * 1000);
+  return s;
+}
+
 std::string describePoses(const PoseSet& poses, const std::string& c, const std::string& what,
                           const std::string& frame_meaning) {
   std::string s = format("%s Seamline torch poses as %s: %zu seam(s), %zu poses.\n", c.c_str(), what.c_str(),
@@ -41,9 +48,11 @@ std::string describePoses(const PoseSet& poses, const std::string& c, const std:
     s += c + " Frame: " + poses.frame + ". WARNING: these are NOT robot coordinates unless the camera frame\n" + c +
          " is your work object; run seamline-cli poses with --calibration CALIB.yaml for the robot frame.\n";
   }
-  const PoseOptions& o = poses.options;
-  s += format("%s Work angle %g deg, travel angle %g deg, step %g mm, standoff %g mm.\n", c.c_str(), o.work_angle_deg,
-              o.travel_angle_deg, o.step * 1000, o.standoff * 1000);
+  s += c + " " + describeOptions(poses.options, "Work angle") + ".\n";
+  for (const SeamPoses& seam : poses.seams)
+    if (seam.settings != SeamSettings{poses.options, false})
+      s += format("%s Seam %d: %s%s.\n", c.c_str(), seam.id, describeOptions(seam.settings.pose, "work angle").c_str(),
+                  seam.settings.reverse ? ", reversed (from the line's end to its start)" : "");
   s += c + " Tool frame: z points from the torch into the joint, x along the travel direction, y = z x x.\n";
   return s;
 }

@@ -21,6 +21,14 @@ struct ProgramOptions {
   double joint_speed = 1.0;           // rad/s, URScript movej v= (a joint speed: movej is a joint move)
   double joint_acceleration = 1.4;    // rad/s^2, URScript movej a=
   double blend = 0.001;               // m, corner blending between weld poses (RAPID zone, URScript r=); 0 stops at each
+
+  bool operator==(const ProgramOptions& o) const {
+    return name == o.name && tool == o.tool && wobj == o.wobj && weld_speed == o.weld_speed &&
+           approach_speed == o.approach_speed && air_speed == o.air_speed &&
+           linear_acceleration == o.linear_acceleration && joint_speed == o.joint_speed &&
+           joint_acceleration == o.joint_acceleration && blend == o.blend;
+  }
+  bool operator!=(const ProgramOptions& o) const { return !(*this == o); }
 };
 
 // Throws Error for a name that is not an identifier of both languages, or a

@@ -50,13 +50,13 @@ int intervals(double length, double step, const std::string& who) {
   return std::max(1, static_cast<int>(n));
 }
 
-void addApproachAndRetreat(SeamPoses& seam, double standoff) {
+void addApproachAndRetreat(SeamPoses& seam, double standoff, double retreat_standoff) {
   const Pose first = seam.poses.front(), last = seam.poses.back();
   Pose approach = first, retreat = last;
   approach.kind = PoseKind::approach;
   retreat.kind = PoseKind::retreat;
   approach.position = first.position - standoff * first.frame().col(2);
-  retreat.position = last.position - standoff * last.frame().col(2);
+  retreat.position = last.position - retreat_standoff * last.frame().col(2);
   seam.poses.insert(seam.poses.begin(), approach);
   seam.poses.push_back(retreat);
 }
@@ -78,6 +78,9 @@ void validatePoseOptions(const PoseOptions& o) {
     throw Error("step must be a positive distance in metres (e.g. 0.01 for 10 mm), got " + number(o.step));
   if (!std::isfinite(o.standoff) || o.standoff <= 0)
     throw Error("standoff must be a positive distance in metres (e.g. 0.05 for 50 mm), got " + number(o.standoff));
+  if (!std::isfinite(o.retreat_standoff) || o.retreat_standoff < 0)
+    throw Error("retreat standoff must be 0 (the same as the standoff) or a positive distance in metres, got " +
+                number(o.retreat_standoff));
   if (!std::isfinite(o.work_angle_deg) || std::abs(o.work_angle_deg) >= 90)
     throw Error("work angle must be between -90 and 90 deg, got " + number(o.work_angle_deg));
   if (!std::isfinite(o.travel_angle_deg) || std::abs(o.travel_angle_deg) >= 90)
@@ -110,78 +113,107 @@ Eigen::Matrix3d torchFrame(const Eigen::Vector3d& travel, const Eigen::Vector3d&
          Eigen::AngleAxisd(travel_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
 }
 
-PoseSet posesForLines(const LinesFile& file, const PoseOptions& o, const SimilarityTransform* calibration) {
+namespace {
+
+struct CheckedLine {
+  Eigen::Vector3d p0, p1, n0, n1;  // in the output frame; normals of unit length
+};
+
+// The row's endpoints and normals in the output frame, after the checks that
+// make a torch frame from them meaningful.
+CheckedLine checkLine(const LineRecord& l, const std::string& who, const SimilarityTransform* calibration) {
+  if (!l.has_extra) throw Error(who + " has no plane normals (columns n0x n0y n0z n1x n1y n1z)");
+  if (!finite(l.p0) || !finite(l.p1) || !finite(l.normal0) || !finite(l.normal1))
+    throw Error(who + ": a coordinate or normal is not a number (NaN or infinite)");
+  CheckedLine c{l.p0, l.p1, l.normal0, l.normal1};
+  if (c.n0.norm() < 1e-6 || c.n1.norm() < 1e-6) throw Error(who + ": a plane normal is zero");
+  if (calibration) {
+    c.p0 = calibration->apply(c.p0);
+    c.p1 = calibration->apply(c.p1);
+    c.n0 = calibration->applyToDirection(c.n0);
+    c.n1 = calibration->applyToDirection(c.n1);
+  }
+  const Eigen::Vector3d d = c.p1 - c.p0;
+  if (d.norm() < kMinLength) throw Error(who + ": the line has zero length (p0 and p1 are the same point)");
+  const Eigen::Vector3d x = d.normalized();
+  c.n0.normalize();
+  c.n1.normalize();
+  for (const Eigen::Vector3d* n : {&c.n0, &c.n1}) {
+    const double tilt = std::abs(90.0 - angleDeg(*n, x));
+    if (tilt > kMaxNormalTiltDeg)
+      throw Error(who + ": plane normal " + (n == &c.n0 ? "n0" : "n1") + " is " + number(tilt) +
+                  " deg from perpendicular to the line, so it belongs to another line (was the line moved without "
+                  "its normals?)");
+  }
+  if ((c.n0 + c.n1).norm() < 1e-3)
+    throw Error(who + ": its two planes face opposite ways (normals 180 deg apart), there is no joint to aim into");
+  return c;
+}
+
+SeamPoses lineSeam(const LineRecord& l, const std::string& who, const SeamSettings& settings,
+                   const SimilarityTransform* calibration) {
+  const PoseOptions& o = settings.pose;
   validatePoseOptions(o);
+  CheckedLine c = checkLine(l, who, calibration);
+  if (settings.reverse) std::swap(c.p0, c.p1);
+  const Eigen::Vector3d d = c.p1 - c.p0, sum = c.n0 + c.n1;
+  const double between = angleDeg(c.n0, c.n1);
+  // The torch stays on the free side of both planes: its axis is between/2 from
+  // each normal at zero work angle and may turn until it is 90 deg from one.
+  const double limit = 90.0 - between / 2;
+  if (std::abs(o.work_angle_deg) >= limit)
+    throw Error(who + ": a work angle of " + number(o.work_angle_deg) + " deg tilts the torch past plane " +
+                (o.work_angle_deg > 0 ? "0" : "1") + "; its planes' normals are " + number(between) +
+                " deg apart, so the work angle must stay within +-" + number(limit) + " deg");
+  if (o.work_angle_deg != 0 && between < 0.5)
+    throw Error(who + ": its two planes are parallel, so a work angle has no plane to tilt toward");
+
+  const Eigen::Matrix3d base = torchFrame(d, -sum, 0, 0);
+  // Tilting toward plane 0 moves the torch body (-z) away from n0; a turn by
+  // +a about x moves it toward +y, so the sign depends on which side n0 is.
+  const double sign = base.col(1).dot(c.n0) > 0 ? -1.0 : 1.0;
+  const Eigen::Matrix3d frame = torchFrame(d, -sum, sign * o.work_angle_deg * kDeg, o.travel_angle_deg * kDeg);
+  const Eigen::Quaterniond q = quaternionFromFrame(frame);
+
+  SeamPoses seam;
+  seam.id = l.id;
+  seam.length = d.norm();
+  seam.settings = settings;
+  const int n = intervals(seam.length, o.step, who);
+  for (int k = 0; k <= n; ++k) {
+    Pose p;
+    p.position = k == n ? c.p1 : Eigen::Vector3d(c.p0 + d * (static_cast<double>(k) / n));
+    p.orientation = q;
+    seam.poses.push_back(p);
+  }
+  addApproachAndRetreat(seam, o.standoff, o.retreat());
+  return seam;
+}
+
+}  // namespace
+
+PoseSet posesForLines(const LinesFile& file, const PoseOptions& o, const SimilarityTransform* calibration) {
+  return posesForLines(file, std::vector<SeamSettings>(file.lines.size(), SeamSettings{o, false}), o, calibration);
+}
+
+PoseSet posesForLines(const LinesFile& file, const std::vector<SeamSettings>& per_line, const PoseOptions& defaults,
+                      const SimilarityTransform* calibration) {
+  validatePoseOptions(defaults);
+  if (per_line.size() != file.lines.size())
+    throw Error("weld settings for " + std::to_string(per_line.size()) + " seam(s) were given for " +
+                std::to_string(file.lines.size()) + " line(s)");
   PoseSet set;
-  set.options = o;
+  set.options = defaults;
   set.frame = outputFrame(file.frame, calibration);
   if (file.lines.empty()) throw Error("there are no lines in the file, so there is no seam to make poses for");
   const bool anyNormals = std::any_of(file.lines.begin(), file.lines.end(), [](const LineRecord& l) { return l.has_extra; });
   if (!anyNormals)
     throw Error("the lines file has only the endpoint columns, no plane normals (n0, n1); poses need the lines file "
                 "that detect-edges writes (x0 y0 z0 x1 y1 z1 id n0x n0y n0z n1x n1y n1z concave length)");
-  const double work = o.work_angle_deg * kDeg, travelAngle = o.travel_angle_deg * kDeg;
-
   for (std::size_t i = 0; i < file.lines.size(); ++i) {
     const LineRecord& l = file.lines[i];
     const std::string who = "row " + std::to_string(i + 1) + (l.has_extra ? " (id " + std::to_string(l.id) + ")" : "");
-    if (!l.has_extra) throw Error(who + " has no plane normals (columns n0x n0y n0z n1x n1y n1z)");
-    if (!finite(l.p0) || !finite(l.p1) || !finite(l.normal0) || !finite(l.normal1))
-      throw Error(who + ": a coordinate or normal is not a number (NaN or infinite)");
-    Eigen::Vector3d p0 = l.p0, p1 = l.p1, n0 = l.normal0, n1 = l.normal1;
-    if (n0.norm() < 1e-6 || n1.norm() < 1e-6) throw Error(who + ": a plane normal is zero");
-    if (calibration) {
-      p0 = calibration->apply(p0);
-      p1 = calibration->apply(p1);
-      n0 = calibration->applyToDirection(n0);
-      n1 = calibration->applyToDirection(n1);
-    }
-    const Eigen::Vector3d d = p1 - p0;
-    const double length = d.norm();
-    if (length < kMinLength) throw Error(who + ": the line has zero length (p0 and p1 are the same point)");
-    const Eigen::Vector3d x = d / length;
-    n0.normalize();
-    n1.normalize();
-    for (const Eigen::Vector3d* n : {&n0, &n1}) {
-      const double tilt = std::abs(90.0 - angleDeg(*n, x));
-      if (tilt > kMaxNormalTiltDeg)
-        throw Error(who + ": plane normal " + (n == &n0 ? "n0" : "n1") + " is " + number(tilt) +
-                    " deg from perpendicular to the line, so it belongs to another line (was the line moved without "
-                    "its normals?)");
-    }
-    const Eigen::Vector3d sum = n0 + n1;
-    if (sum.norm() < 1e-3)
-      throw Error(who + ": its two planes face opposite ways (normals 180 deg apart), there is no joint to aim into");
-    const double between = angleDeg(n0, n1);
-    // The torch stays on the free side of both planes: its axis is between/2 from
-    // each normal at zero work angle and may turn until it is 90 deg from one.
-    const double limit = 90.0 - between / 2;
-    if (std::abs(o.work_angle_deg) >= limit)
-      throw Error(who + ": a work angle of " + number(o.work_angle_deg) + " deg tilts the torch past plane " +
-                  (o.work_angle_deg > 0 ? "0" : "1") + "; its planes' normals are " + number(between) +
-                  " deg apart, so the work angle must stay within +-" + number(limit) + " deg");
-    if (o.work_angle_deg != 0 && between < 0.5)
-      throw Error(who + ": its two planes are parallel, so a work angle has no plane to tilt toward");
-
-    const Eigen::Matrix3d base = torchFrame(d, -sum, 0, 0);
-    // Tilting toward plane 0 moves the torch body (-z) away from n0; a turn by
-    // +a about x moves it toward +y, so the sign depends on which side n0 is.
-    const double sign = base.col(1).dot(n0) > 0 ? -1.0 : 1.0;
-    const Eigen::Matrix3d frame = torchFrame(d, -sum, sign * work, travelAngle);
-    const Eigen::Quaterniond q = quaternionFromFrame(frame);
-
-    SeamPoses seam;
-    seam.id = l.id;
-    seam.length = length;
-    const int n = intervals(length, o.step, who);
-    for (int k = 0; k <= n; ++k) {
-      Pose p;
-      p.position = k == n ? p1 : Eigen::Vector3d(p0 + d * (static_cast<double>(k) / n));
-      p.orientation = q;
-      seam.poses.push_back(p);
-    }
-    addApproachAndRetreat(seam, o.standoff);
-    set.seams.push_back(std::move(seam));
+    set.seams.push_back(lineSeam(l, who, per_line[i], calibration));
     if (!l.concave)
       set.warnings.push_back(who + " is a convex edge (an outside corner, not a fillet); its torch aims at the edge "
                              "from outside. Remove the row if it is not a weld");
@@ -258,7 +290,8 @@ PoseSet posesForPaths(const std::vector<OrientedPath>& paths, const std::string&
       p.orientation = quaternionFromFrame(torchFrame(tangent, -normal, work, travelAngle));
       seam.poses.push_back(p);
     }
-    addApproachAndRetreat(seam, o.standoff);
+    seam.settings.pose = o;
+    addApproachAndRetreat(seam, o.standoff, o.retreat());
     set.seams.push_back(std::move(seam));
   }
   requireUniqueIds(set.seams);

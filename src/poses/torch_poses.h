@@ -31,11 +31,29 @@ struct PoseOptions {
   double work_angle_deg = 0.0;    // deg from the bisector (lines) or the normal (paths), within (-90, 90)
   double travel_angle_deg = 0.0;  // deg about tool y, + = push, within (-90, 90)
   double step = 0.010;            // m between weld poses at most; the two ends are always poses
-  double standoff = 0.050;        // m from the first and last weld pose back along tool z (> 0)
+  double standoff = 0.050;        // m from the first weld pose back along tool z (> 0): the approach
+  double retreat_standoff = 0;    // m from the last weld pose back along tool z; 0: the same as standoff
+
+  bool operator==(const PoseOptions& o) const {
+    return work_angle_deg == o.work_angle_deg && travel_angle_deg == o.travel_angle_deg && step == o.step &&
+           standoff == o.standoff && retreat_standoff == o.retreat_standoff;
+  }
+  bool operator!=(const PoseOptions& o) const { return !(*this == o); }
+  double retreat() const { return retreat_standoff > 0 ? retreat_standoff : standoff; }  // m
 };
 
-// Throws Error for a step or standoff that is not a positive number, or an angle
-// outside (-90, 90) deg.
+// How one seam is welded: its torch options and its direction (reverse: from
+// the line's p1 to its p0). A seam without settings of its own takes the defaults.
+struct SeamSettings {
+  PoseOptions pose;
+  bool reverse = false;
+
+  bool operator==(const SeamSettings& o) const { return pose == o.pose && reverse == o.reverse; }
+  bool operator!=(const SeamSettings& o) const { return !(*this == o); }
+};
+
+// Throws Error for a step or standoff that is not a positive number, a retreat
+// standoff that is negative, or an angle outside (-90, 90) deg.
 void validatePoseOptions(const PoseOptions& options);
 
 enum class PoseKind { approach, weld, retreat };
@@ -53,6 +71,7 @@ struct SeamPoses {
   int id = 0;               // the line's id, the path's id (0 for a single path file)
   double length = 0;        // m along the seam, in the output frame
   std::vector<Pose> poses;  // approach, weld ..., retreat
+  SeamSettings settings;    // what made them (the set's options unless the seam has its own)
 };
 
 struct PoseSet {
@@ -81,6 +100,12 @@ Eigen::Matrix3d torchFrame(const Eigen::Vector3d& travel, const Eigen::Vector3d&
 // ways, normals that do not belong to the line, a work angle past a plane, an
 // input already in the robot frame together with a calibration.
 PoseSet posesForLines(const LinesFile& lines, const PoseOptions& options,
+                      const SimilarityTransform* calibration = nullptr);
+// The same with settings per line (`per_line[i]` for `lines.lines[i]`, as many as
+// lines); `defaults` are the set's options, which the outputs' headers describe
+// (a seam whose settings differ is listed there with them). Throws Error as
+// above, and for a count that does not match.
+PoseSet posesForLines(const LinesFile& lines, const std::vector<SeamSettings>& per_line, const PoseOptions& defaults,
                       const SimilarityTransform* calibration = nullptr);
 
 // Paths (extract-seam's path file, or the paths file of curved seams): the pose
