@@ -102,8 +102,9 @@ endif()
 
 # The workbench's session reader alone, as its fuzz target builds it (Qt Core, no display).
 find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
-seamline_add_test(test_session_file app/test_session_file.cpp ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp)
-target_link_libraries(test_session_file PRIVATE seamline_edit Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+seamline_add_test(test_session_file app/test_session_file.cpp ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp
+                  ${PROJECT_SOURCE_DIR}/src/app/weld_settings_json.cpp)
+target_link_libraries(test_session_file PRIVATE seamline_edit seamline_poses Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
 
 # Benchmarks are no tests: the sanitizer build leaves them out.
 option(SEAMLINE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench)" ON)

@@ -22,8 +22,10 @@ add_library(seamline_app STATIC
   jobs/notices.h
   line_edits.cpp
   main_window.cpp
+  program_export.cpp
   session.cpp
   session_file.cpp
+  weld_settings_json.cpp
   startup.cpp
   workbench.cpp
   commands/line_edit_command.cpp
@@ -31,12 +33,14 @@ add_library(seamline_app STATIC
   commands/replace_detection_command.cpp
   commands/set_calibration_command.cpp
   commands/set_kept_command.cpp
+  commands/set_weld_settings_command.cpp
   dialogs/calibration_dialog.cpp
   dialogs/capture_dialog.cpp
   dialogs/capture_dialog_grab.cpp
   dialogs/export_dialog.cpp
   dialogs/help_dialogs.cpp
   dialogs/path_export_dialog.cpp
+  dialogs/program_export_dialog.cpp
   panels/inspector_panel.cpp
   panels/lines_model.cpp
   panels/lines_panel.cpp
@@ -44,6 +48,7 @@ add_library(seamline_app STATIC
   panels/param_editor.cpp
   panels/colour_panel.cpp
   panels/passthrough_panel.cpp
+  panels/poses_panel.cpp
   panels/range_slider.cpp
   panels/parameters_panel.cpp
   panels/quantity_edit.cpp
@@ -59,6 +64,7 @@ add_library(seamline_app STATIC
   tools/lines_tool.cpp
   tools/log_tool.cpp
   tools/passthrough_tool.cpp
+  tools/poses_tool.cpp
   tools/view_tool.cpp
   tools/workbench_tool.cpp
   view/cloud_actor.cpp
@@ -85,7 +91,7 @@ target_include_directories(seamline_app SYSTEM PUBLIC ${VTK_INCLUDE_DIRS})
 # The forms' generated headers, for the tests that drive the window's actions.
 target_include_directories(seamline_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/seamline_app_autogen/include)
 target_link_libraries(seamline_app
-  PUBLIC seamline_edit seamline_edges seamline_calib seamline_capture seamline_core Qt5::Widgets ${VTK_LIBRARIES}
+  PUBLIC seamline_edit seamline_edges seamline_poses seamline_calib seamline_capture seamline_core Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE seamline_warnings nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS seamline_app MODULES ${VTK_LIBRARIES})
 # Help > User guide from a build folder: the source tree's guide (an installed

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 
 #include "core/build_info.h"
+#include "poses/program_files.h"
 
 namespace seamline::app {
 
@@ -23,7 +24,14 @@ ParsedOptions parseAppOptions(const QStringList& arguments) {
                                       "Load, run what was asked, render, save a grab of the main window to OUT.png "
                                       "and exit (0 on success, 1 when anything failed).",
                                       "OUT.png");
-  parser.addOptions({help, version, config, detect, seam, screenshot});
+  const QCommandLineOption program("export-program",
+                                   "Load, detect, write the robot program of the kept seams with the session's (or "
+                                   "the default) weld settings to OUT and exit (0 on success, 1 when anything failed). "
+                                   "The format is OUT's extension: .mod ABB RAPID, .script URScript, .csv CSV, .txt "
+                                   "the poses file. The robot frame when a session with a calibration is opened, the "
+                                   "sensor frame otherwise.",
+                                   "OUT");
+  parser.addOptions({help, version, config, detect, seam, screenshot, program});
   parser.addPositionalArgument("files", "Clouds (PCD, PLY, XYZ; several are concatenated) or one session (.seamline).",
                                "[CLOUD...|SESSION.seamline]");
   ParsedOptions out;
@@ -49,6 +57,7 @@ ParsedOptions parseAppOptions(const QStringList& arguments) {
   o.detect = parser.isSet(detect);
   o.seam = parser.isSet(seam);
   o.screenshot = parser.value(screenshot);
+  o.export_program = parser.value(program);
   auto usage = [&](const QString& m) {
     out.action = ParsedOptions::Action::Exit;
     out.exit_code = 2;
@@ -65,6 +74,17 @@ ParsedOptions parseAppOptions(const QStringList& arguments) {
     return usage("--detect needs a CLOUD to detect in");
   if (!o.screenshot.isEmpty() && !o.screenshot.endsWith(".png", Qt::CaseInsensitive))
     return usage("--screenshot writes a PNG: give OUT.png");
+  if (parser.isSet(program)) {
+    if (o.export_program.isEmpty()) return usage("--export-program needs a file name");
+    if (!o.detect && sessions == 0)
+      return usage("--export-program writes the detected seams: add --detect (a session detects on its own)");
+    if (!poses::programFormatFromExtension(o.export_program.toStdString())) {
+      usage("cannot tell the program's format from '" + o.export_program +
+            "': its extension must be .mod (ABB RAPID), .script (URScript), .csv or .txt (the poses file)");
+      out.exit_code = 1;
+      return out;
+    }
+  }
   return out;
 }
 

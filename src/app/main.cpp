@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("Seamline");
   QApplication::setApplicationVersion(QString::fromStdString(seamline::buildInfo().version));
   seamline::app::MainWindow window;
-  if (parsed.options.screenshot.isEmpty()) window.restoreWorkspace();
+  if (!parsed.options.headless()) window.restoreWorkspace();
   window.show();
   seamline::app::Startup startup(&window, parsed.options);
   startup.run();

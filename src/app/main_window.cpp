@@ -32,6 +32,7 @@
 #include "app/tools/lines_tool.h"
 #include "app/tools/log_tool.h"
 #include "app/tools/passthrough_tool.h"
+#include "app/tools/poses_tool.h"
 #include "app/tools/view_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
@@ -94,7 +95,7 @@ void MainWindow::createTools() {
   tools_ = {new DocumentTool(c),   new CaptureTool(c),     new LinesTool(c),       new CalibrationTool(c),
             new HistoryTool(c),    new LineEditTool(c),    new PassThroughTool(c), new ViewTool(c),
             new DetectionTool(c),  new JobsTool(c),        new ColourSeamTool(c),  new LogTool(c),
-            new HelpTool(c)};
+            new PosesTool(c),      new HelpTool(c)};
 }
 
 void MainWindow::placeActions() {

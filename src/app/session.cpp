@@ -21,12 +21,14 @@ void Session::setClouds(std::vector<CloudSource> sources, std::shared_ptr<const 
   detection_ = Detection{};
   detection_.config = config;
   selection_.clear();
+  weld_.seams.clear();  // they belong to the old cloud's lines; the defaults stay, as the parameters do
   undo_.clear();
   emit cloudChanged();
   emit detectionChanged();
   emit linesChanged();
   emit pathsChanged();
   emit selectionChanged();
+  emit weldChanged();
   setDirty(true);
 }
 
@@ -99,6 +101,16 @@ void Session::replaceCalibration(std::optional<calib::CalibrationFile> calibrati
   calibration_ = std::move(calibration);
   calibration_path_ = calibration_ ? path : QString();
   emit calibrationChanged();
+}
+
+void Session::openWeldSettings(WeldSettings weld) {
+  weld_ = std::move(weld);
+  emit weldChanged();
+}
+
+void Session::setWeldSettings(WeldSettings weld, UndoAccess) {
+  weld_ = std::move(weld);
+  emit weldChanged();
 }
 
 void Session::setFilePath(const QString& path) {

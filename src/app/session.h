@@ -19,6 +19,7 @@
 #include "edit/line_edit.h"
 #include "edit/line_set.h"
 #include "edit/path_ops.h"
+#include "app/weld_settings.h"
 
 namespace seamline::edges {
 struct EdgeResult;
@@ -61,6 +62,7 @@ class UndoAccess {
   friend class LineEditCommand;
   friend class PathEditCommand;
   friend class SetCalibrationCommand;
+  friend class SetWeldSettingsCommand;
 };
 
 class Session : public QObject {
@@ -114,6 +116,13 @@ class Session : public QObject {
   // Undo commands only: a calibration applied, loaded or cleared.
   void setCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path, UndoAccess);
 
+  // The torch and program settings (the Poses panel).
+  const WeldSettings& weld() const { return weld_; }
+  // The settings a document opens with (not an undo step).
+  void openWeldSettings(WeldSettings weld);
+  // Undo commands only.
+  void setWeldSettings(WeldSettings weld, UndoAccess);
+
   const CameraState& camera() const { return camera_; }
   void setCamera(const CameraState& camera) { camera_ = camera; }
 
@@ -137,6 +146,7 @@ class Session : public QObject {
   void pathsChanged();
   void selectionChanged();
   void calibrationChanged();
+  void weldChanged();
   void modifiedChanged(bool modified);
   void filePathChanged();
 
@@ -153,6 +163,7 @@ class Session : public QObject {
   std::optional<edit::LineSet> preview_;
   std::optional<calib::CalibrationFile> calibration_;
   QString calibration_path_;
+  WeldSettings weld_;
   CameraState camera_;
   QString file_path_;
   bool dirty_ = false;  // changed outside the undo stack since the last save

@@ -1,4 +1,5 @@
 #include "app/session_file.h"
+#include "app/weld_settings_json.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -225,6 +226,7 @@ std::string formatSessionJson(const SessionData& d, const QString& session_path)
   j["calibration"] = d.calibration ? calibrationToJson(*d.calibration) : json(nullptr);
   if (d.calibration && !d.calibration_path.isEmpty())
     j["calibration_path"] = base.relativeFilePath(d.calibration_path).toStdString();
+  j["weld"] = weldToJson(d.weld);
   if (!d.original_path.isEmpty()) j["original_path"] = d.original_path.toStdString();
   if (d.camera.valid)
     j["camera"] = {{"position", d.camera.position},
@@ -307,6 +309,8 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
       if (j.contains("calibration_path"))
         d.calibration_path = QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(j["calibration_path"].get<std::string>())));
     }
+    part = "weld";
+    if (j.contains("weld")) d.weld = weldFromJson(j["weld"]);
     part = "camera";
     if (j.contains("original_path")) d.original_path = QString::fromStdString(j["original_path"].get<std::string>());
     if (j.contains("camera") && !j["camera"].is_null()) {

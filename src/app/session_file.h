@@ -1,6 +1,6 @@
 #pragma once
 // The session file (.seamline): JSON with version, clouds, config, lines, paths,
-// calibration and camera (docs/file-formats.md). Reading validates everything
+// calibration, weld settings and camera (docs/file-formats.md). Reading validates everything
 // and throws Error with a plain message; nothing is half-applied.
 #include <QString>
 
@@ -22,6 +22,7 @@ struct SessionData {
   std::vector<OrientedPath> paths;        // colour-seam paths
   std::optional<calib::CalibrationFile> calibration;
   QString calibration_path;
+  WeldSettings weld;  // "weld": absent in sessions of older versions (the defaults then)
   CameraState camera;
   QString original_path;  // recovery files only: the session file it stands for ("original_path")
 };

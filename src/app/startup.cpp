@@ -7,11 +7,14 @@
 #include <cstdio>
 
 #include "app/main_window.h"
+#include "app/program_export.h"
 #include "app/view/scene_view.h"
 #include "app/panels/colour_panel.h"
 #include "app/tools/colour_seam_tool.h"
 #include "app/tools/document_tool.h"
 #include "app/workbench.h"
+#include "core/errors.h"
+#include "poses/program_files.h"
 
 namespace seamline::app {
 
@@ -20,7 +23,7 @@ Startup::Startup(MainWindow* window, AppOptions options, QObject* parent)
 
 void Startup::run() {
   Workbench* w = window_->workbench();
-  const bool shot = !options_.screenshot.isEmpty();
+  const bool shot = options_.headless();
   window_->setInteractiveErrors(!shot);
   // After a crash, the unsaved work comes first (not in the screenshot mode: no questions there).
   if (!shot && window_->documents()->offerRecovery()) return;
@@ -39,7 +42,7 @@ void Startup::run() {
 void Startup::afterOpen(bool ok) {
   disconnect(opened_);
   Workbench* w = window_->workbench();
-  const bool shot = !options_.screenshot.isEmpty();
+  const bool shot = options_.headless();
   if (!ok) {
     if (shot) finish(false, window_->lastError());
     return;
@@ -58,7 +61,7 @@ void Startup::afterOpen(bool ok) {
 }
 
 void Startup::afterDetect(bool ok) {
-  const bool shot = !options_.screenshot.isEmpty();
+  const bool shot = options_.headless();
   if (!ok) {
     if (shot) finish(false, window_->lastError());
     return;
@@ -81,19 +84,50 @@ void Startup::finish(bool ok, const QString& error) {
   if (finished_) return;
   finished_ = true;
   if (!ok) {
-    std::fprintf(stderr, "seamline: %s\n", qPrintable(error.isEmpty() ? tr("the run failed; no screenshot") : error));
+    const QString what = !options_.export_program.isEmpty() ? tr("the run failed; no program was written")
+                                                            : tr("the run failed; no screenshot");
+    std::fprintf(stderr, "seamline: %s\n", qPrintable(error.isEmpty() ? what : error));
     QApplication::exit(1);
     return;
   }
+  if (!options_.export_program.isEmpty() && !exportProgram()) {
+    QApplication::exit(1);
+    return;
+  }
+  if (!options_.screenshot.isEmpty() && !saveScreenshot()) {
+    QApplication::exit(1);
+    return;
+  }
+  QApplication::exit(0);
+}
+
+bool Startup::exportProgram() {
+  Session* s = window_->workbench()->session();
+  ProgramRequest r;
+  r.path = options_.export_program;
+  r.format = *poses::programFormatFromExtension(r.path.toStdString());  // checked by parseAppOptions
+  r.robot_frame = s->calibration().has_value();
+  try {
+    const ProgramWritten w = writeProgramFile(*s, r);
+    for (const auto& warning : w.warnings) std::fprintf(stderr, "seamline: warning: %s\n", warning.c_str());
+    std::printf("seamline: %s; wrote %s (%s, frame: %s)\n", w.summary.c_str(), qPrintable(r.path),
+                poses::programFormatName(r.format), w.frame.c_str());
+    return true;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "seamline: cannot write the program '%s': %s\n", qPrintable(r.path), e.what());
+    return false;
+  }
+}
+
+bool Startup::saveScreenshot() {
   window_->view()->renderFull();
   const QImage image = window_->grab().toImage();
   if (image.isNull() || !image.save(options_.screenshot)) {
     std::fprintf(stderr, "seamline: cannot write the screenshot '%s'\n", qPrintable(options_.screenshot));
-    QApplication::exit(1);
-    return;
+    return false;
   }
   std::printf("seamline: wrote %s (%dx%d)\n", qPrintable(options_.screenshot), image.width(), image.height());
-  QApplication::exit(0);
+  return true;
 }
 
 }  // namespace seamline::app

@@ -111,7 +111,7 @@ LineSet LineSet::fromDetection(const edges::EdgeResult& result, const LineSet& p
 
 LineSet LineSet::restore(const std::vector<EditableLine>& lines, const std::vector<EditableLine>& deleted,
                          int next_hand_uid, const edges::EdgeResult& fresh, std::vector<EditableLine>* unmatched,
-                         double tolerance) {
+                         double tolerance, std::map<int, int>* uids) {
   // The saved uid of each detected seam, found again by where it was detected.
   auto sameSeam = [tolerance](const EditableLine& s, const edges::EdgeLine& d) {
     return ((s.detected_p0 - d.p0).norm() < tolerance && (s.detected_p1 - d.p1).norm() < tolerance) ||
@@ -121,10 +121,14 @@ LineSet LineSet::restore(const std::vector<EditableLine>& lines, const std::vect
   previous.next_hand_uid_ = std::max(next_hand_uid, kHandUidBase);
   std::vector<char> taken(fresh.lines.size(), 0);
   auto remap = [&](EditableLine s) -> std::optional<EditableLine> {
-    if (s.source == LineSource::Hand) return s;
+    if (s.source == LineSource::Hand) {
+      if (uids) (*uids)[s.uid] = s.uid;
+      return s;
+    }
     for (std::size_t i = 0; i < fresh.lines.size(); ++i)
       if (!taken[i] && sameSeam(s, fresh.lines[i])) {
         taken[i] = 1;
+        if (uids) (*uids)[s.uid] = fresh.lines[i].uid;
         s.uid = fresh.lines[i].uid;
         return s;
       }

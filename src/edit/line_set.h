@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -68,9 +69,10 @@ class LineSet {
   // A saved set (a session file's lines and deleted lines) over a fresh detection
   // of the same cloud: the saved seams are found again by where they were detected
   // (within `tolerance`), whatever their uids were, then as fromDetection.
+  // `uids`, when given, receives saved uid -> uid in the result for the seams found again.
   static LineSet restore(const std::vector<EditableLine>& lines, const std::vector<EditableLine>& deleted,
                          int next_hand_uid, const edges::EdgeResult& fresh, std::vector<EditableLine>* unmatched,
-                         double tolerance = 0.001);
+                         double tolerance = 0.001, std::map<int, int>* uids = nullptr);
 
  private:
   friend class LineEdit;

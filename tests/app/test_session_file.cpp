@@ -93,5 +93,32 @@ TEST(SessionFile, AVersionBeyondIntIsNotVersionOne) {
   EXPECT_EQ(parseError(session("")), "(parsed)");
 }
 
+
+// The Poses panel's settings (issue 24): written and read back exactly; a session
+// of an older version (no "weld") opens with the defaults; a value the engine
+// refuses is an error that says where.
+TEST(SessionFile, WeldSettingsRoundTripAndOldSessionsOpen) {
+  SessionData d = parseSessionJson(session(""), kPath);
+  EXPECT_TRUE(d.weld == WeldSettings{});
+  d.weld.defaults.work_angle_deg = 12.5;
+  d.weld.defaults.retreat_standoff = 0.075;
+  d.weld.seams[7] = poses::SeamSettings{d.weld.defaults, true};
+  d.weld.seams[7].pose.step = 0.0125;
+  d.weld.seams[1000002].pose.travel_angle_deg = -3;
+  d.weld.program.tool = "tTorch2";
+  d.weld.program.wobj = "wobjTable";
+  d.weld.program.weld_speed = 0.0123;
+  d.weld.program.blend = 0;
+  const SessionData back = parseSessionJson(formatSessionJson(d, kPath), kPath);
+  EXPECT_TRUE(back.weld == d.weld);
+  EXPECT_EQ(back.weld.seams.at(7).reverse, true);
+
+  EXPECT_NE(parseError(session("", R"(, "weld": {"defaults": {"step": -1}})")).find("weld defaults: step must be"),
+            std::string::npos);
+  EXPECT_NE(parseError(session("", R"(, "weld": {"program": {"tool": "1 bad"}})")).find("not a RAPID identifier"),
+            std::string::npos);
+  EXPECT_NE(parseError(session("", R"(, "weld": {"seams": [{"step": 0.01}]})")).find("'line'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace seamline::app

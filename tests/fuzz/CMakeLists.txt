@@ -54,15 +54,16 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 set(src ${PROJECT_SOURCE_DIR}/src)
 if(SEAMLINE_FUZZ)
   seamline_fuzz_target(session
-    SOURCES ${src}/app/session_file.cpp ${src}/edit/line_set.cpp ${src}/edit/line_edit.cpp ${src}/edit/path_ops.cpp
-    LIBS seamline_seam seamline_calib Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+    SOURCES ${src}/app/session_file.cpp ${src}/app/weld_settings_json.cpp ${src}/edit/line_set.cpp
+            ${src}/edit/line_edit.cpp ${src}/edit/path_ops.cpp
+    LIBS seamline_seam seamline_calib seamline_poses Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
   seamline_fuzz_target(recording
     SOURCES ${src}/capture/playback/recording.cpp ${src}/capture/frame_processing.cpp ${src}/capture/capture_source.cpp
     LIBS seamline_core ${OpenCV_LIBS} yaml-cpp)
 else()
   # The session reader alone (not the workbench library): Qt Core, no display.
-  seamline_fuzz_target(session SOURCES ${src}/app/session_file.cpp
-                       LIBS seamline_edit seamline_calib Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+  seamline_fuzz_target(session SOURCES ${src}/app/session_file.cpp ${src}/app/weld_settings_json.cpp
+                       LIBS seamline_edit seamline_calib seamline_poses Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
   seamline_fuzz_target(recording LIBS seamline_capture ${OpenCV_LIBS})
 endif()
 target_include_directories(fuzz_recording SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -119,3 +119,13 @@ seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   clippingDistanceDropsTheBackground
   recordFolderFollowsTheGrabFolder)
 target_link_libraries(test_capture_dialog PRIVATE seamline_capture)
+
+# Torch poses and robot programs (issue 24): the headless --export-program, the
+# export dialog against seamline-cli poses, the Poses panel's undo, the session.
+seamline_gui_test(test_robot_program SOURCES test_robot_program.cpp FUNCTIONS
+  headlessExportForEachFormat
+  headlessExportErrorsKeepTheOldFile
+  guiExportEqualsTheCli
+  posesPanelEditsUndoAndRedo
+  weldSettingsKeptInTheSession)
+add_dependencies(test_robot_program seamline seamline-cli)

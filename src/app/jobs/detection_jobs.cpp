@@ -3,6 +3,7 @@
 #include <QFileInfo>
 
 #include <chrono>
+#include <map>
 
 #include "app/commands/replace_detection_command.h"
 #include "app/jobs/job_gate.h"
@@ -157,8 +158,15 @@ void DetectionJobs::redetectOpened(const Config& config, SavedLines saved) {
   start(config, tr("Detect seams"), EdgeStage::PassThrough, true, [this, kept](Detection& d, const edges::EdgeResult& r) {
     // The saved lines return onto the same seams, found by where they were detected.
     std::vector<edit::EditableLine> unmatched;
-    d.lines = edit::LineSet::restore(kept->lines, kept->deleted, kept->next_hand_uid, r, &unmatched);
+    std::map<int, int> uids;
+    d.lines = edit::LineSet::restore(kept->lines, kept->deleted, kept->next_hand_uid, r, &unmatched, 0.001, &uids);
     session_->openDetection(d);
+    // The seams' own weld settings follow their seams to the uids of this detection.
+    WeldSettings weld = session_->weld();
+    weld.seams.clear();
+    for (const auto& [saved, now] : uids)
+      if (const auto it = session_->weld().seams.find(saved); it != session_->weld().seams.end()) weld.seams[now] = it->second;
+    session_->openWeldSettings(weld);
     if (kept->recovery)
       session_->markModified();  // restored work is still unsaved
     else

@@ -104,6 +104,7 @@ SessionData DocumentJobs::sessionData() const {
   d.paths = session_->paths();
   d.calibration = session_->calibration();
   d.calibration_path = session_->calibrationPath();
+  d.weld = session_->weld();
   d.camera = session_->camera();
   d.original_path = session_->filePath();
   return d;
@@ -200,6 +201,7 @@ void DocumentJobs::sessionLoaded(const QString& absolute, const std::shared_ptr<
   det.paths = d.paths;
   session_->openDetection(det);
   session_->openCalibration(d.calibration, d.calibration_path);
+  session_->openWeldSettings(d.weld);  // after the clouds, which clear the seams' own settings
   session_->setFilePath(recovery ? d.original_path : absolute);
   session_->markSaved();
   opened_original_path_ = d.original_path;

@@ -1,0 +1,88 @@
+#include "app/program_export.h"
+
+#include <QFileInfo>
+
+#include <algorithm>
+
+#include "app/session.h"
+#include "core/errors.h"
+#include "edit/line_set.h"
+#include "poses/program_files.h"
+
+namespace seamline::app {
+
+namespace {
+
+// The kept lines in the request's order: those it names first, in its order,
+// then any other kept line in the session's.
+std::vector<const edit::EditableLine*> orderedKept(const edit::LineSet& lines, const std::vector<int>& order) {
+  std::vector<const edit::EditableLine*> out;
+  for (int uid : order) {
+    const edit::EditableLine* l = lines.find(uid);
+    if (l && l->kept && std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+  }
+  for (const auto& l : lines.lines())
+    if (l.kept && std::find(out.begin(), out.end(), &l) == out.end()) out.push_back(&l);
+  return out;
+}
+
+}  // namespace
+
+std::string programSource(const Session& session) {
+  if (!session.filePath().isEmpty()) return session.filePath().toStdString();
+  std::string s;
+  for (const auto& c : session.sources()) s += (s.empty() ? "" : " + ") + c.path.toStdString();
+  return s;
+}
+
+poses::PoseSet programPoses(const Session& session, const ProgramRequest& request) {
+  const std::vector<const edit::EditableLine*> kept = orderedKept(session.lines(), request.order);
+  if (kept.empty())
+    throw Error(session.lines().empty()
+                    ? "there are no seams to write a program for (none detected)"
+                    : "no seam is kept, so there is nothing to weld: the detection found only convex edges, or Keep "
+                      "is unchecked for every line in the lines table");
+  if (request.robot_frame && !session.calibration())
+    throw Error("the robot frame needs a calibration, and none is applied in this session (File > Load calibration, "
+                "or compute one with Tools > Calibration); export in the sensor frame or apply one first");
+  for (const edit::EditableLine* l : kept)
+    if (l->drawn())
+      throw Error("line " + edit::lineLabel(l->uid) +
+                  " was drawn by hand and has no planes, so there is no joint to aim the torch into; uncheck its "
+                  "Keep to leave it out of the program");
+  const SimilarityTransform* robot = request.robot_frame ? &session.calibration()->transform : nullptr;
+  // The lines file of exactly the kept lines (its ids are theirs: 0, 1, ... in
+  // the session's order, as File > Export lines numbers them), then put in the
+  // table's order.
+  const LinesFile all = edit::toLinesFile(session.lines(), edit::LineChoice::Kept, {}, robot);
+  std::vector<int> keptUids;
+  for (const auto& l : session.lines().lines())
+    if (l.kept) keptUids.push_back(l.uid);
+  LinesFile file;
+  file.frame = all.frame;
+  std::vector<poses::SeamSettings> settings;
+  for (const edit::EditableLine* l : kept) {
+    const auto at = std::find(keptUids.begin(), keptUids.end(), l->uid) - keptUids.begin();
+    file.lines.push_back(all.lines[static_cast<std::size_t>(at)]);
+    settings.push_back(session.weld().forSeam(l->uid));
+  }
+  poses::PoseSet set = poses::posesForLines(poses::asWrittenToLinesFile(file), settings, session.weld().defaults);
+  set.source = programSource(session);
+  return set;
+}
+
+ProgramWritten writeProgramFile(const Session& session, const ProgramRequest& request) {
+  if (request.path.trimmed().isEmpty()) throw Error("no file name was given for the program");
+  if (QFileInfo(request.path).isDir()) throw Error("'" + request.path.toStdString() + "' is a folder, not a file");
+  const poses::PoseSet set = programPoses(session, request);
+  poses::writeProgram(set, request.format, session.weld().program, request.path.toStdString());
+  ProgramWritten w;
+  w.summary = poses::poseCountSummary(set);
+  w.frame = set.frame;
+  w.warnings = set.warnings;
+  if (const std::string f = poses::frameWarning(set, request.format); !f.empty())
+    w.warnings.push_back(f + "; apply a calibration and export in the robot frame");
+  return w;
+}
+
+}  // namespace seamline::app
