@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "app/session.h"
@@ -42,11 +43,17 @@ class RenderingTest : public QObject {
     session_->openDetection(d);
   }
 
-  void check(const QString& name) {
+  // `seams`: also the seam pixels on their own (the whole image's 1 % would
+  // not notice them gone).
+  void check(const QString& name, bool seams = false) {
     const QImage image = view_->grabView();
     QCOMPARE(image.size(), QSize(640, 480) * view_->devicePixelRatioF());
     const testing::ImageComparison c = testing::compareWithBaseline(image, name);
     QVERIFY2(c.ok, qPrintable(c.message));
+    if (!seams || qEnvironmentVariableIsSet("SEAMLINE_UPDATE_BASELINES")) return;
+    const testing::ImageComparison s = testing::compareSeamsWithBaseline(image, name);
+    qInfo("%s", qPrintable(s.message));
+    QVERIFY2(s.ok, qPrintable(s.message));
   }
 
  private slots:
@@ -59,7 +66,22 @@ class RenderingTest : public QObject {
     load("data/samples/corner_kinect.pcd");
     view_->setColorMode(ColorMode::Rgb);
     view_->applyPreset(ViewPreset::Sensor);
-    check("corner_rgb_sensor");
+    check("corner_rgb_sensor", true);
+  }
+
+  // The seam check sees what the whole-image one does not: the same view with
+  // the seams, ends and corners hidden passes the whole-image comparison's 1 %
+  // (they cover about 0.5 % of it) but not the seams' own.
+  void seamCheckFailsWithTheSeamsHidden() {
+    load("data/samples/corner_kinect.pcd");
+    view_->setColorMode(ColorMode::Rgb);
+    view_->applyPreset(ViewPreset::Sensor);
+    view_->setLayerVisible(Layer::Lines, false);
+    const QImage image = view_->grabView();
+    const testing::ImageComparison whole = testing::compareWithBaseline(image, "corner_rgb_sensor");
+    const testing::ImageComparison seams = testing::compareSeamsWithBaseline(image, "corner_rgb_sensor");
+    qInfo("whole image: %.2f %% differ; %s", 100 * whole.different_fraction, qPrintable(seams.message));
+    QVERIFY2(!seams.ok, qPrintable(seams.message));
   }
 
   void cornerPlanesFromTheTop() {
@@ -116,6 +138,87 @@ class RenderingTest : public QObject {
     }
     QVERIFY2(lit > 20000, qPrintable(QString("only %1 pixels show points").arg(lit)));
     QVERIFY2(differ == 0, qPrintable(QString("%1 of %2 lit pixels differ").arg(differ).arg(lit)));
+  }
+
+  // Pixels where points show: those that differ from the view with the cloud
+  // hidden (the background is a gradient).
+  long covered() {
+    const QImage with = view_->grabView();
+    view_->setLayerVisible(Layer::Cloud, false);
+    const QImage without = view_->grabView();
+    view_->setLayerVisible(Layer::Cloud, true);
+    long n = 0;
+    for (int y = 0; y < with.height(); ++y)
+      for (int x = 0; x < with.width(); ++x) {
+        const QRgb a = with.pixel(x, y), b = without.pixel(x, y);
+        n += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))}) > 30;
+      }
+    return n;
+  }
+
+  void showCloud(std::shared_ptr<PointCloud> cloud) {
+    session_ = std::make_unique<Session>();
+    view_ = std::make_unique<SceneView>(session_.get());
+    view_->setFixedSize(640, 480);
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+    session_->setClouds({}, std::move(cloud));
+  }
+
+  // A scan whose RGB field is all zero (many LiDAR and converted scans) would be
+  // black points on the dark background: it is drawn by height.
+  void allBlackRgbIsDrawnByHeight() {
+    auto cloud = std::make_shared<PointCloud>(loadCloud(testing::sourcePath("data/samples/corner_kinect.pcd").toStdString()));
+    QVERIFY(cloud->hasColor());
+    for (Rgb& c : cloud->colors) c = Rgb{0, 0, 0};
+    showCloud(cloud);
+    view_->setColorMode(ColorMode::Rgb);
+    view_->applyPreset(ViewPreset::Sensor);
+    QVERIFY(!view_->cloudHasColor());
+    QCOMPARE(view_->colorMode(), ColorMode::Height);
+    const long shown = covered();
+    QVERIFY2(shown > 30000, qPrintable(QString("only %1 pixels show points").arg(shown)));
+  }
+
+  // The sensor's view, closer by `factor`.
+  void zoomIn(double factor) {
+    view_->applyPreset(ViewPreset::Sensor);
+    CameraState c = view_->cameraState();
+    for (int k = 0; k < 3; ++k) c.position[k] = c.focal_point[k] + factor * (c.position[k] - c.focal_point[k]);
+    view_->setCameraState(c);
+  }
+
+  // LiDAR-like rows about 14 mm apart (every 10th row of a Kinect capture): the
+  // automatic point size grows with the spacing (4-5 mm, the area a point stands
+  // for) so the parts read as surfaces,
+  // while a dense capture keeps the 2 px of the baselines.
+  void sparseScanGetsBiggerPoints() {
+    const PointCloud dense = loadCloud(testing::sourcePath("data/samples/tjoint_kinect.pcd").toStdString());
+    QVERIFY(dense.height > 1);
+    auto rows = std::make_shared<PointCloud>();
+    for (std::uint32_t v = 0; v < dense.height; v += 10)
+      for (std::uint32_t u = 0; u < dense.width; ++u) {
+        const std::size_t i = std::size_t(v) * dense.width + u;
+        if (!isFinite(dense.points[i])) continue;
+        rows->points.push_back(dense.points[i]);
+        rows->colors.push_back(dense.colors[i]);
+      }
+    rows->width = static_cast<std::uint32_t>(rows->points.size());
+    rows->height = 1;
+    showCloud(std::make_shared<PointCloud>(dense));
+    zoomIn(0.3);
+    view_->grabView();
+    QVERIFY(view_->automaticPointSize());
+    QCOMPARE(view_->pointSize(), 2.0);
+    showCloud(rows);
+    zoomIn(0.3);
+    const long automatic = covered();
+    const double size = view_->pointSize();
+    view_->setPointSize(2);
+    const long fixed = covered();
+    qInfo("automatic %.0f px: %ld pixels show points; 2 px: %ld", size, automatic, fixed);
+    QVERIFY2(size >= 3, qPrintable(QString("%1 px").arg(size)));
+    QVERIFY2(automatic > 1.5 * fixed, qPrintable(QString("%1 against %2 pixels").arg(automatic).arg(fixed)));
   }
 
   void tjointHeightWithoutLines() {
