@@ -77,7 +77,8 @@ if(TARGET PkgConfig::FREENECT AND FAKENECT_DIR)
 else()
   message(STATUS "libfreenect or its fakenect player not found: test_freenect is not built")
 endif()
-seamline_add_test(test_poses poses/test_torch_poses.cpp poses/test_rotations.cpp poses/test_programs.cpp)
+seamline_add_test(test_poses poses/test_torch_poses.cpp poses/test_rotations.cpp poses/test_programs.cpp
+                  poses/test_seam_settings.cpp)
 target_link_libraries(test_poses PRIVATE seamline_poses seamline_seam)
 seamline_add_test(test_e2e e2e/test_cli.cpp e2e/test_cli_parts.cpp e2e/test_cli_poses.cpp e2e/test_cli_capture.cpp
                   e2e/test_catalogue.cpp e2e/test_interrupt.cpp e2e/test_cli_handeye.cpp e2e/test_cli_merge.cpp)
@@ -101,8 +102,9 @@ endif()
 
 # The workbench's session reader alone, as its fuzz target builds it (Qt Core, no display).
 find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
-seamline_add_test(test_session_file app/test_session_file.cpp ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp)
-target_link_libraries(test_session_file PRIVATE seamline_edit Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+seamline_add_test(test_session_file app/test_session_file.cpp ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp
+                  ${PROJECT_SOURCE_DIR}/src/app/weld_settings_json.cpp)
+target_link_libraries(test_session_file PRIVATE seamline_edit seamline_poses Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
 
 # Benchmarks are no tests: the sanitizer build leaves them out.
 option(SEAMLINE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench)" ON)
