@@ -25,3 +25,7 @@ target_link_libraries(bench_icp PRIVATE seamline_registration seamline_sim seaml
                       ${PCL_REGISTRATION_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES})
 # GCC 12's -Warray-bounds on Eigen's SSE loads inlined from PCL's registration headers (third-party).
 set_source_files_properties(bench_icp.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+
+# Cancel latency per long stage on 4 M points; `bench_cancel build/bin/seamline-cli` adds Ctrl+C to the CLI.
+add_executable(bench_cancel bench_cancel.cpp)
+target_link_libraries(bench_cancel PRIVATE seamline_edges seamline_sim seamline_core seamline_warnings Threads::Threads)

@@ -165,7 +165,9 @@ TEST(Interrupt, CtrlCCancelsWithExit130AndLeavesEveryOutput) {
   EXPECT_NE(slurp(err).find("cancelled; no output was changed"), std::string::npos) << slurp(err);
   EXPECT_TRUE(slurp(dir() + "/i.out").empty()) << "no summary line for a cancelled run";
   std::printf("[ measure  ] Ctrl+C to exit: %.3f s\n", seconds);
-  EXPECT_LT(seconds, 5.0) << "the pipeline stops at its next report";
+  // A hang bound, not a timing: bench_cancel measures the latency (docs/benchmarks.md,
+  // "Cancel latency": at most 0.29 s from SIGINT to exit on 4 M points under load).
+  EXPECT_LT(seconds, 3.0) << "the pipeline stops at its next report";
   EXPECT_EQ(slurp(lines), "precious\n");
   EXPECT_EQ(slurp(json), "precious\n");
   EXPECT_EQ(mtimeNs(lines), m1);

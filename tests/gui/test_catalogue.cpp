@@ -215,7 +215,7 @@ class CatalogueTest : public QObject {
   }
 
   // Cancel on a big cloud (4 M points) in each long stage of the detection: the
-  // job ends within a second of the click, and the session keeps its result.
+  // job ends soon after the click (a hang bound), and the session keeps its result.
   void cancelOnABigCloudEndsTheJob() {
     const QString big = tempPath("big-4m.pcd");
     {
@@ -261,8 +261,10 @@ class CatalogueTest : public QObject {
       const qint64 latency = endedAt - cancelledAt;
       qInfo("cancel in %s: the job ended %lld ms after the click", qPrintable(stage), latency);
       // A hang check, not a timing: the machines are noisy. The latency is printed
-      // here and measured in docs/benchmarks.md (36-105 ms on 4 M points).
-      QVERIFY2(latency < 10000, qPrintable(QString("%1 ms in %2").arg(latency).arg(stage)));
+      // here and measured by bench_cancel (docs/benchmarks.md, "Cancel latency": at
+      // most 0.35 s in the engine on 4 M points at load 7.5 on 2 cores): 3 s is
+      // about ten times that, a bound against a cancel that is never seen.
+      QVERIFY2(latency < 3000, qPrintable(QString("%1 ms in %2").arg(latency).arg(stage)));
     }
   }
 
