@@ -15,19 +15,25 @@
 
 namespace {
 
-// The design's synopsis, word for word: other tools are written against it.
+// The design's synopsis (other tools are written against its spellings) with the
+// options added since: tests/e2e/test_cli_synopsis.cpp checks that it and the man
+// page's name every option of every command, and nothing the parser does not know.
 const char* kSynopsis =
     "Commands (seamline-cli COMMAND --help lists every option with its unit and default):\n"
-    "  seamline-cli detect-edges CLOUD [CLOUD...] -o LINES.txt [--config F] [--calibration F] [--json F] [--scale S]\n"
+    "  seamline-cli detect-edges CLOUD [CLOUD...] -o LINES.txt [--config F] [--calibration F] [--json F]\n"
+    "                            [--curves PATHS.txt] [--scale S]\n"
     "  seamline-cli extract-seam CLOUD -o PATH.txt [--hue LO:HI] [--sat LO:HI] [--val LO:HI] [--points N]\n"
     "                            [--config F] [--calibration F] [--json F] [--scale S]\n"
     "  seamline-cli calibrate PAIRS.csv -o CALIB.yaml [--scale] [--json F]\n"
-    "  seamline-cli capture --backend openni2|realsense|sim|playback [--device URI] [--input DIR] [--frames N]\n"
-    "                       [--merge median|concat] [--record DIR [--overwrite]] [--clip M] [--config F] -o CLOUD.pcd\n"
+    "  seamline-cli capture --backend openni2|freenect|realsense|sim|playback [--device URI] [--input DIR]\n"
+    "                       [--frames N] [--merge median|concat] [--record DIR [--overwrite]] [--clip M]\n"
+    "                       [--config F] -o CLOUD.pcd\n"
     "  seamline-cli capture --list\n"
-    "  seamline-cli generate SCENE -o CLOUD.pcd [--truth F] [--config F] [--seed N] [--sensor kinect|d435|ideal]\n"
-    "                        [--distance M] [--azimuth DEG] [--elevation DEG] [--resolution WxH] [--no-table]\n"
-    "                        [--marker COLOUR]\n"
+    "  seamline-cli generate SCENE -o CLOUD.pcd [--truth F] [--config F] [--seed N]\n"
+    "                        [--sensor kinect|d435|ideal|line_scanner] [--distance M] [--azimuth DEG]\n"
+    "                        [--elevation DEG] [--resolution WxH] [--tilt DEG] [--no-table] [--marker COLOUR]\n"
+    "                        [--thickness M] [--weld none|bead|tacks|fillet] [--weld-size M] [--radius M]\n"
+    "                        [--gap M] [--high-low M] [--bevel DEG] [--turn DEG] [--views N] [--view-step DEG]\n"
     "  seamline-cli poses LINES.txt|PATH.txt|PATHS.txt -o OUT [--format poses|rapid|urscript|csv]\n"
     "                     [--work-angle DEG] [--travel-angle DEG] [--step M] [--standoff M] [--calibration F]\n"
     "  seamline-cli handeye --pairs POSES.csv -o HANDEYE.yaml [--method tsai|park|horaud|andreff|daniilidis|refined]\n"
