@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "capture/capture_worker.h"
+#include "capture/frame_pacer.h"
 #include "capture/playback/recording.h"
 #include "core/cloud_io.h"
 #include "core/errors.h"
@@ -34,15 +35,16 @@ QRgb turbo(double t) {
 }
 
 // Sources that return a frame at once (the simulator, a recording) would run as
-// fast as a core allows: this wrapper paces them to the sensor's rate. A real
-// sensor's grab waits for its frame anyway, so the wait here is then zero. It
-// also tells the end of a recording from a failure, which the worker's error
-// callback does not.
+// fast as a core allows: this wrapper paces them, a recording at its recorded
+// pace and the rest at the mode's rate (capture::FramePacer). A real sensor's
+// grab waits for its frame anyway, so the wait here is then zero. It also tells
+// the end of a recording from a failure, which the worker's error callback does not.
 class PacedSource : public capture::CaptureSource {
  public:
   PacedSource(std::unique_ptr<capture::CaptureSource> inner, int fps, std::shared_ptr<std::atomic<bool>> ended)
       : inner_(std::move(inner)),
-        period_(fps > 0 ? std::chrono::microseconds(1000000 / fps) : std::chrono::microseconds(0)),
+        pacer_(fps > 0 ? std::chrono::microseconds(1000000 / fps) : std::chrono::microseconds(0),
+               inner_->replaysRecordedTime()),
         ended_(std::move(ended)) {}
   std::string backend() const override { return inner_->backend(); }
   std::vector<capture::DeviceInfo> listDevices() override { return inner_->listDevices(); }
@@ -51,21 +53,19 @@ class PacedSource : public capture::CaptureSource {
   void setVideoMode(const capture::VideoMode& mode) override { inner_->setVideoMode(mode); }
   void start() override {
     inner_->start();
-    next_ = std::chrono::steady_clock::now();
+    pacer_.restart();
   }
   capture::GrabResult grab(capture::RgbdFrame& frame) override {
-    std::this_thread::sleep_until(next_);
-    next_ = std::max(next_ + period_, std::chrono::steady_clock::now());
     capture::GrabResult r = inner_->grab(frame);
     if (!r.ok && r.end) *ended_ = true;
+    if (r.ok) std::this_thread::sleep_until(pacer_.due(frame.timestamp_us, std::chrono::steady_clock::now()));
     return r;
   }
   void stop() override { inner_->stop(); }
 
  private:
   std::unique_ptr<capture::CaptureSource> inner_;
-  std::chrono::microseconds period_;
-  std::chrono::steady_clock::time_point next_;
+  capture::FramePacer pacer_;
   std::shared_ptr<std::atomic<bool>> ended_;
 };
 

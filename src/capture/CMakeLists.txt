@@ -6,6 +6,7 @@ find_package(realsense2 QUIET)
 add_library(seamline_capture
   capture_source.cpp
   capture_worker.cpp
+  frame_pacer.cpp
   frame_processing.cpp
   openni2/openni2_source.cpp
   playback/recording.cpp

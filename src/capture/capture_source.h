@@ -47,6 +47,9 @@ class CaptureSource {
   virtual void start() = 0;
   virtual GrabResult grab(RgbdFrame& frame) = 0;
   virtual void stop() = 0;
+  // True when grab returns at once frames whose timestamps are the recorded
+  // times (a recording): a live view plays them at that pace (FramePacer).
+  virtual bool replaysRecordedTime() const { return false; }
 };
 
 struct CaptureOptions {

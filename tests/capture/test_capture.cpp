@@ -11,6 +11,7 @@
 
 #include "capture/capture_source.h"
 #include "capture/capture_worker.h"
+#include "capture/frame_pacer.h"
 #include "capture/frame_processing.h"
 #include "capture/openni2/openni2_source.h"
 #include "capture/playback/recording.h"
@@ -199,6 +200,57 @@ TEST(Playback, RecordThenPlayBackGivesTheSameFramesAndCloud) {
   const PointCloud cat = mergeFrames(original, MergeMode::Concat, CloudOptions{});
   EXPECT_EQ(cat.height, 1u);
   EXPECT_GT(cat.size(), a.size());
+}
+
+// A recording's mode is its recorded rate, not a fixed 30 fps.
+TEST(Playback, TheModeIsTheRecordedRate) {
+  SimParams p;
+  p.width = 64;
+  p.height = 48;
+  SimSource source(p);
+  source.open("box");
+  source.start();
+  const std::string dir = ::testing::TempDir() + "/seamline-recording-10fps";
+  {
+    Recorder rec(dir);
+    RgbdFrame f;
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_TRUE(source.grab(f).ok);
+      f.timestamp_us = 5000000 + i * 100000;  // 10 fps
+      rec.write(f);
+    }
+  }
+  PlaybackSource play(dir);
+  play.open("");
+  ASSERT_EQ(play.videoModes().size(), 1u);
+  EXPECT_EQ(play.videoModes()[0], (VideoMode{64, 48, 10}));
+  EXPECT_TRUE(play.replaysRecordedTime());
+  EXPECT_FALSE(source.replaysRecordedTime());
+}
+
+// The due times of a recording follow its timestamps; of anything else, the period.
+TEST(FramePacer, ARecordingPlaysAtItsTimestampsAndOthersAtThePeriod) {
+  using std::chrono::microseconds;
+  using std::chrono::milliseconds;
+  const auto t0 = FramePacer::Clock::now();
+  FramePacer recorded(microseconds(33333), true);
+  // Frames 100 ms, then 250 ms apart, each read at once: due at +0, +100, +350 ms.
+  EXPECT_EQ(recorded.due(7000000, t0), t0);
+  EXPECT_EQ(recorded.due(7100000, t0), t0 + milliseconds(100));
+  EXPECT_EQ(recorded.due(7350000, t0), t0 + milliseconds(350));
+  // A timestamp that does not increase takes the period; a pause is capped.
+  EXPECT_EQ(recorded.due(7350000, t0), t0 + milliseconds(350) + microseconds(33333));
+  EXPECT_EQ(recorded.due(99000000, t0), t0 + milliseconds(350) + microseconds(33333) + FramePacer::kMaxStep);
+  // Late (reading took longer than the step): due now, no rush to catch up.
+  const auto late = t0 + std::chrono::seconds(10);
+  EXPECT_EQ(recorded.due(99100000, late), late);
+  EXPECT_EQ(recorded.due(99200000, late), late + milliseconds(100));
+  recorded.restart();
+  EXPECT_EQ(recorded.due(1000, t0), t0);
+
+  FramePacer live(microseconds(33333), false);  // the simulator: its timestamps are ignored
+  EXPECT_EQ(live.due(0, t0), t0);
+  EXPECT_EQ(live.due(500000, t0), t0 + microseconds(33333));
 }
 
 TEST(Playback, MissingOrBrokenRecordingsAreErrors) {

@@ -117,5 +117,5 @@ seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   previewDropsFramesItCannotShow
   unpluggedDeviceIsReportedOnceByTheFeed
   clippingDistanceDropsTheBackground
-  recordFolderFollowsTheGrabFolder)
+  recordFolderFollowsTheGrabFolder aRecordingPlaysAtItsRecordedRate)
 target_link_libraries(test_capture_dialog PRIVATE seamline_capture)

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -440,6 +441,42 @@ class CaptureDialogTest : public QObject {
     QTest::qWait(100);
     QCOMPARE(failed.size(), 1);
     QCOMPARE(feed.sourceFrames(), std::uint64_t(4));
+  }
+
+  // A recording plays at its recorded rate (docs/user-guide.md, "at its frame
+  // rate"), not at a fixed 30 fps: 6 frames recorded 200 ms apart take at least
+  // 1 s from Start to the end. (Only a lower bound: a sleep is never shorter, and
+  // at 30 fps they took 0.17 s; a loaded machine can only make it longer.)
+  void aRecordingPlaysAtItsRecordedRate() {
+    const QString folder = tempPath("five-fps-recording");
+    {
+      SimParams p;
+      p.width = 160;
+      p.height = 120;
+      capture::SimSource s(p);
+      s.open("box");
+      s.start();
+      capture::Recorder rec(folder.toStdString());
+      capture::RgbdFrame f;
+      for (int i = 0; i < 6; ++i) {
+        QVERIFY(s.grab(f).ok);
+        f.timestamp_us = 1000000 + i * 200000;  // 5 fps
+        rec.write(f);
+      }
+    }
+    choose("playback", folder);
+    QVERIFY2(!d().messageIsError(), qPrintable(d().message()));
+    QVERIFY2(ui().resolution->currentText().contains("at 5 fps"), qPrintable(ui().resolution->currentText()));
+    QElapsedTimer clock;
+    clock.start();
+    QTest::mouseClick(ui().startButton, Qt::LeftButton);
+    QVERIFY2(d().feed(), qPrintable(d().message()));
+    QSignalSpy ended(d().feed(), &CaptureFeed::ended);
+    QVERIFY(ended.wait(20000));
+    const qint64 ms = clock.elapsed();
+    qInfo("6 frames at 5 fps played in %lld ms", ms);
+    QCOMPARE(d().feed()->sourceFrames(), std::uint64_t(6));
+    QVERIFY2(ms >= 1000, qPrintable(QString("%1 ms").arg(ms)));
   }
 
   // The clipping distance drops the far depths from the preview and the grab.

@@ -1,6 +1,8 @@
 #include "capture/playback/recording.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -152,7 +154,15 @@ void PlaybackSource::open(const std::string& uri) {
 }
 
 std::vector<VideoMode> PlaybackSource::videoModes() const {
-  return {{layout_.depth_intrinsics.width, layout_.depth_intrinsics.height, 30}};
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < entries_.size(); ++i)
+    if (entries_[i].timestamp > entries_[i - 1].timestamp) steps.push_back(entries_[i].timestamp - entries_[i - 1].timestamp);
+  int fps = 30;
+  if (!steps.empty()) {
+    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+    fps = static_cast<int>(std::clamp(std::lround(1.0 / steps[steps.size() / 2]), 1L, 1000L));
+  }
+  return {{layout_.depth_intrinsics.width, layout_.depth_intrinsics.height, fps}};
 }
 
 GrabResult PlaybackSource::grab(RgbdFrame& f) {

@@ -30,10 +30,13 @@ class PlaybackSource : public CaptureSource {
   std::string backend() const override { return "playback"; }
   std::vector<DeviceInfo> listDevices() override;
   void open(const std::string& uri) override;  // uri: the folder (or empty: the one given at construction)
+  // One mode: the frames' size at the recorded rate (the median step between the
+  // timestamps, rounded; 30 fps when fewer than two frames or no step is positive).
   std::vector<VideoMode> videoModes() const override;
   void start() override { running_ = true; }
   GrabResult grab(RgbdFrame& frame) override;  // !ok and end at the end; !ok naming the frame when one is broken
   void stop() override { running_ = false; }
+  bool replaysRecordedTime() const override { return true; }
 
  private:
   struct Entry {
