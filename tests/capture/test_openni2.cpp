@@ -138,15 +138,45 @@ TEST(OpenNI2, EveryListedDeviceOpensAndOnlyConnectedOnesAreListed) {
   ASSERT_NO_THROW(dummy.open("Dummy")) << "Debian's libopenni2 ships the Dummy driver; it opens by name";
   ASSERT_NO_THROW(recording.open(path));
   ASSERT_TRUE(enumerated("Dummy") && enumerated(path)) << "OpenNI2 lists both now: the backend must not";
+  // What OpenNI2 enumerates, the Dummy device and the recording among it; the
+  // list is exactly the rest (no sensor on a test machine: then it is empty, an
+  // expectation of its own, not a loop that runs zero times).
+  std::vector<std::string> expected;
+  {
+    openni::Array<openni::DeviceInfo> list;
+    openni::OpenNI::enumerateDevices(&list);
+    for (int i = 0; i < list.getSize(); ++i)
+      if (list[i].getUri() != std::string("Dummy") && list[i].getUri() != path) expected.push_back(list[i].getUri());
+  }
   OpenNI2Source lister;
   const auto devices = lister.listDevices();
+  std::vector<std::string> listed;
+  for (const auto& d : devices) listed.push_back(d.uri);
+  EXPECT_EQ(listed, expected) << "every enumerated sensor, and neither the test device nor a recording";
+  std::printf("[ listed   ] %zu connected OpenNI2 device(s)\n", listed.size());
   for (const auto& d : devices) {
-    EXPECT_NE(d.uri, "Dummy") << "the test device is not a connected sensor";
-    EXPECT_NE(d.uri, path) << "a recording is not a connected sensor";
     OpenNI2Source s;
     EXPECT_NO_THROW(s.open(d.uri)) << d.uri;
   }
   std::remove(path.c_str());
+}
+
+// The filter of the listing, on an enumeration with a sensor in it (none is
+// plugged into a test machine): the sensors stay, in order, with their names;
+// the test devices and recordings go.
+TEST(OpenNI2, TheListingKeepsSensorsAndDropsTestDevicesAndRecordings) {
+  const std::vector<DeviceInfo> enumerated = {{"Dummy", "OpenNI2 Dummy"},
+                                              {"1d27/0601@1/5", "PrimeSense PS1080"},
+                                              {"/tmp/a.oni", "OniFile"},
+                                              {"/tmp/B.ONI", "OniFile"},
+                                              {"PingPong", "Dummy"},
+                                              {"2bc5/0401@3/7", "Orbbec Astra"}};
+  const auto kept = connectedOpenNI2Devices(enumerated);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].uri, "1d27/0601@1/5");
+  EXPECT_EQ(kept[0].name, "PrimeSense PS1080");
+  EXPECT_EQ(kept[1].uri, "2bc5/0401@3/7");
+  EXPECT_TRUE(connectedOpenNI2Devices({}).empty());
 }
 
 // Depth and colour written as .oni play through Debian's OniFile driver frame by

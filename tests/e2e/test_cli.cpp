@@ -179,22 +179,6 @@ TEST_F(Cli, ValuesOutsideTheirRangeAreUsageErrors) {
   EXPECT_EQ(slurp(out), "precious\n");
 }
 
-TEST_F(Cli, EveryCommandHasItsOwnHelpWithUnitsAndDefaults) {
-  for (const char* command : {"detect-edges", "extract-seam", "calibrate", "capture", "generate"}) {
-    const CliRun r = cli(std::string(command) + " --help");
-    EXPECT_EQ(r.code, 0) << command << r.err;
-    EXPECT_NE(r.out.find(std::string("seamline-cli ") + command), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("-o"), std::string::npos) << r.out;
-  }
-  const CliRun g = cli("generate --help");
-  for (const char* scene : {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube", "loop"})
-    EXPECT_NE(g.out.find(scene), std::string::npos) << scene;
-  EXPECT_NE(g.out.find("=0.75"), std::string::npos) << "the default distance: " << g.out;
-  EXPECT_NE(g.out.find("[0.05, 20] m"), std::string::npos) << g.out;
-  EXPECT_NE(cli("extract-seam --help").out.find("=160:180"), std::string::npos);
-  EXPECT_NE(cli("capture --help").out.find("--frames N:1 to 10000=5"), std::string::npos) << cli("capture --help").out;
-}
-
 TEST_F(Cli, OptionsTakeTheirValueAfterAnEqualsSign) {
   const CliRun r = cli("capture --backend=sim --device=box --frames=3 -o " + dir() + "/eq.pcd");
   EXPECT_EQ(r.code, 0) << r.err;

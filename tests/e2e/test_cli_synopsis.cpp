@@ -177,6 +177,36 @@ TEST(CliSynopsis, FooterAndManPageMatchTheParser) {
   expectMatches("seamline-cli.1's SYNOPSIS", man, parser);
 }
 
+// Every command the top-level help lists has its own help (none left out),
+// with -o, the units and the defaults.
+TEST(CliHelp, EveryCommandHasItsOwnHelpWithUnitsAndDefaults) {
+  // Every command the top-level help lists, none left out.
+  const CliRun top = cli("--help");
+  ASSERT_EQ(top.code, 0) << top.err;
+  std::vector<std::string> commands;
+  const std::size_t from = top.out.find("\nSubcommands:\n"), to = top.out.find("\nCommands (");
+  ASSERT_TRUE(from != std::string::npos && to != std::string::npos) << top.out;
+  std::stringstream listing(top.out.substr(from + 14, to - from - 14));
+  for (std::string line; std::getline(listing, line);)
+    if (line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') commands.push_back(line.substr(2, line.find(' ', 2) - 2));
+  EXPECT_EQ(commands, (std::vector<std::string>{"detect-edges", "extract-seam", "calibrate", "capture", "generate", "poses",
+                                                "handeye", "merge"}));
+  for (const std::string& command : commands) {
+    const CliRun r = cli(command + " --help");
+    EXPECT_EQ(r.code, 0) << command << r.err;
+    EXPECT_NE(r.out.find("Usage: seamline-cli " + command + " "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\n  -o "), std::string::npos) << command << " has -o: " << r.out;
+  }
+  const CliRun g = cli("generate --help");
+  for (const char* scene : {"tjoint", "corner", "box", "vgroove", "butt", "usweep", "tube", "loop"})
+    EXPECT_NE(g.out.find(scene), std::string::npos) << scene;
+  EXPECT_NE(g.out.find("=0.75"), std::string::npos) << "the default distance: " << g.out;
+  EXPECT_NE(g.out.find("[0.05, 20] m"), std::string::npos) << g.out;
+  EXPECT_NE(cli("extract-seam --help").out.find("=160:180"), std::string::npos);
+  EXPECT_NE(cli("capture --help").out.find("--frames N:1 to 10000=5"), std::string::npos) << cli("capture --help").out;
+  EXPECT_NE(cli("poses --help").out.find("--step M:(0, 10] m=0.01"), std::string::npos) << cli("poses --help").out;
+}
+
 // The parsing of the synopses above finds what a synopsis misses or adds.
 TEST(CliSynopsis, TheCheckSeesAMissingOptionAndAnUnknownOne) {
   std::map<std::string, ParserView> parser;

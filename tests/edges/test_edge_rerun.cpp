@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <atomic>
+#include <optional>
 #include <thread>
 
+#include "core/cloud_io.h"
 #include "core/config_params.h"
 #include "core/errors.h"
 #include "edges/edge_pipeline.h"
@@ -68,6 +70,40 @@ void expectSameResult(const edges::EdgeResult& a, const edges::EdgeResult& b) {
   for (std::size_t i = 0; i < a.corners.size(); ++i) EXPECT_EQ(a.corners[i].point, b.corners[i].point);
 }
 
+// What a user of the result sees differ between two runs ("" when nothing):
+// the kept points, planes, lines, corners, cylinders and curves.
+std::string firstDifference(const edges::EdgeResult& a, const edges::EdgeResult& b) {
+  if (*a.kept != *b.kept) return "the kept points";
+  if (a.planes.size() != b.planes.size()) return "the number of planes";
+  for (std::size_t i = 0; i < a.planes.size(); ++i)
+    if (a.planes[i].model.normal != b.planes[i].model.normal || a.planes[i].model.d != b.planes[i].model.d ||
+        a.planes[i].inliers != b.planes[i].inliers)
+      return "plane " + std::to_string(i);
+  if (a.lines.size() != b.lines.size()) return "the number of lines";
+  for (std::size_t i = 0; i < a.lines.size(); ++i) {
+    const edges::EdgeLine &x = a.lines[i], &y = b.lines[i];
+    if (x.p0 != y.p0 || x.p1 != y.p1 || x.planes != y.planes || x.concave != y.concave || x.joint != y.joint ||
+        x.confidence != y.confidence || x.coverage != y.coverage || x.fitup.gap != y.fitup.gap ||
+        x.fitup.high_low != y.fitup.high_low || x.fitup.weld_metal != y.fitup.weld_metal || x.fitup.tacks != y.fitup.tacks)
+      return "line " + std::to_string(i);
+  }
+  if (a.corners.size() != b.corners.size()) return "the number of corners";
+  for (std::size_t i = 0; i < a.corners.size(); ++i)
+    if (a.corners[i].point != b.corners[i].point) return "corner " + std::to_string(i);
+  if (a.cylinders.size() != b.cylinders.size()) return "the number of cylinders";
+  for (std::size_t i = 0; i < a.cylinders.size(); ++i)
+    if (a.cylinders[i].model.point != b.cylinders[i].model.point || a.cylinders[i].model.radius != b.cylinders[i].model.radius ||
+        a.cylinders[i].inliers != b.cylinders[i].inliers)
+      return "cylinder " + std::to_string(i);
+  if (a.curves.size() != b.curves.size()) return "the number of curves";
+  for (std::size_t i = 0; i < a.curves.size(); ++i) {
+    if (a.curves[i].points.size() != b.curves[i].points.size()) return "curve " + std::to_string(i);
+    for (std::size_t k = 0; k < a.curves[i].points.size(); ++k)
+      if (a.curves[i].points[k].position != b.curves[i].points[k].position) return "curve " + std::to_string(i);
+  }
+  return "";
+}
+
 std::vector<const ParamInfo*> edgeParams() {
   std::vector<const ParamInfo*> out;
   for (const auto& p : configParams())
@@ -75,32 +111,165 @@ std::vector<const ParamInfo*> edgeParams() {
   return out;
 }
 
+// The clouds a key's perturbation is tried on: most keys change the T joint;
+// corners, cylinders, laps and the merge of noise slices need their own parts.
+// Each is simulated when first used (ctest runs every case in a process of its own).
+struct Scene {
+  const char* name;
+  const PointCloud& (*cloud)();
+};
+
+PointCloud simulated(const char* scene, double distance) {
+  SimParams sp;
+  sp.width = 320;
+  sp.height = 240;
+  sp.seed = 7;
+  if (distance > 0) {
+    sp.distance = distance;
+    sp.width = 640;
+    sp.height = 480;
+  }
+  return sim::simulate(scene, sp).cloud;
+}
+
+const PointCloud& pipeCloud() {
+  static const PointCloud c = simulated("pipe", 0);
+  return c;
+}
+
+const std::vector<Scene>& scenes() {
+  static const std::vector<Scene> all = {
+      {"tjoint", &sceneCloud},
+      {"corner", &cornerCloud},
+      {"pipe", &pipeCloud},
+      {"two pipes",  // the pipe's cloud and a copy 0.35 m to the side, as two views
+       [] () -> const PointCloud& {
+         static const PointCloud c = [] {
+           PointCloud other = pipeCloud();
+           for (auto& q : other.points) q.x() += 0.35f;
+           other.sensor_origin.x() += 0.35f;
+           return concatenateClouds({pipeCloud(), other});
+         }();
+         return c;
+       }},
+      {"lapjoint",
+       [] () -> const PointCloud& {
+         static const PointCloud c = simulated("lapjoint", 0);
+         return c;
+       }},
+      {"far T joint",  // the Kinect's noise at 1.6 m (3.9 mm) slices its planes
+       [] () -> const PointCloud& {
+         static const PointCloud c = simulated("tjoint", 1.6);
+         return c;
+       }}};
+  return all;
+}
+
+// The scenes in the order they are tried for a key: the one its section needs
+// first (only to keep the test quick; every scene is tried in the end).
+std::vector<Scene> scenesFor(const ParamInfo& p) {
+  const bool merge = p.section() == "merge" || p.key.rfind("lines.duplicate_", 0) == 0;
+  const bool lap = p.key.rfind("lines.lap_", 0) == 0 || p.key == "lines.max_root_opening";
+  const std::string first = p.key == "cylinders.max_cylinders" ? "two pipes"
+                            : p.section() == "cylinders"        ? "pipe"
+                            : merge                              ? "far T joint"
+                            : lap                                ? "lapjoint"
+                            : p.section() == "corners"           ? "corner"
+                                                                 : "tjoint";
+  std::vector<Scene> out;
+  for (const Scene& s : scenes())
+    if (s.name == first) out.push_back(s);
+  for (const Scene& s : scenes())
+    if (s.name != first) out.push_back(s);
+  return out;
+}
+
+// The defaults, except where a key is read only under another setting: the
+// pass-through's switch matters only with a box that cuts, the position only
+// when the viewpoint is not the file's, the file's switch only against a
+// position that differs from the sensor's (one behind the part flips the sides).
+Config baseFor(const ParamInfo& p) {
+  Config c;
+  if (p.key == "passthrough.enabled") findParam("passthrough.x")->set(c, Range{-0.1, 0.1});
+  if (p.key == "viewpoint.position") findParam("viewpoint.from_file")->set(c, false);
+  if (p.key == "viewpoint.from_file") findParam("viewpoint.position")->set(c, Eigen::Vector3d(0, 0, 3));
+  if (p.key == "adjacency.kf") findParam("adjacency.method")->set(c, std::string("kf"));
+  // Duplicate lines come from the slices of one surface that the merge would join.
+  if (p.key.rfind("lines.duplicate_", 0) == 0) findParam("merge.enabled")->set(c, false);
+  return c;
+}
+
+// A key's value and cloud where the full run differs from the unperturbed one.
+struct Perturbation {
+  const PointCloud* cloud = nullptr;
+  const char* scene = "";
+  Config changed;
+  edges::EdgeResult old, full;
+  bool failed = false;     // the changed run throws (then the re-runs must too)
+  std::string difference;  // what differs; empty: nothing found
+};
+
+// The first scene where a value makes a difference; there the first value whose
+// run gives another result, else the first whose run fails.
+Perturbation findPerturbation(const ParamInfo& p, const Config& before) {
+  Perturbation out;
+  for (const Scene& scene : scenesFor(p)) {
+    out.old = edges::runEdgePipeline(scene.cloud(), before.edges);
+    std::optional<Config> failing;
+    for (const ParamValue& value : testing::perturbationCandidates(p, p.get(before))) {
+      Config changed = before;
+      p.set(changed, value);
+      try {
+        out.full = edges::runEdgePipeline(scene.cloud(), changed.edges);
+        out.difference = firstDifference(out.old, out.full);
+      } catch (const Error&) {
+        if (!failing) failing = changed;
+        continue;
+      }
+      if (!out.difference.empty()) {
+        out.changed = changed;
+        break;
+      }
+    }
+    if (out.difference.empty() && failing) {
+      out.changed = *failing;
+      out.failed = true;
+      out.difference = "the run fails";
+    }
+    if (!out.difference.empty()) {
+      out.cloud = &scene.cloud();
+      out.scene = scene.name;
+      return out;
+    }
+  }
+  return out;
+}
+
 class RerunEqualsFullRun : public ::testing::TestWithParam<const ParamInfo*> {};
 
+// For every key: a cloud and a value where the perturbed full run differs from
+// the unperturbed one (else the re-runs would compare two equal results), and on
+// it every re-run from a stage up to the affected one equals the full run.
 TEST_P(RerunEqualsFullRun, FromEveryStageUpToTheAffectedOne) {
   const ParamInfo& p = *GetParam();
-  const EdgeConfig before;
-  Config changed;
-  p.set(changed, testing::perturbedValue(p, p.get(changed)));
-  const EdgeStage affected = firstAffectedStage(before, changed.edges);
+  const Config before = baseFor(p);
+  const Perturbation found = findPerturbation(p, before);
+  ASSERT_FALSE(found.difference.empty()) << p.key << ": no value tried changes a full run on any scene";
+  std::printf("[ changes  ] %s on the %s: %s\n", p.key.c_str(), found.scene, found.difference.c_str());
+  const Config& changed = found.changed;
+  const PointCloud* cloud = found.cloud;
+  const edges::EdgeResult &old = found.old, &full = found.full;
+  const bool fullFailed = found.failed;
+  const EdgeStage affected = firstAffectedStage(before.edges, changed.edges);
   ASSERT_EQ(static_cast<int>(affected), p.stage) << p.key;
-
-  const edges::EdgeResult old = edges::runEdgePipeline(sceneCloud(), before);
-  edges::EdgeResult full;
-  bool fullFailed = false;
-  try {
-    full = edges::runEdgePipeline(sceneCloud(), changed.edges);
-  } catch (const Error&) {
-    fullFailed = true;
-  }
   for (int s = 0; s <= static_cast<int>(affected); ++s) {
     SCOPED_TRACE(p.key + " re-run from stage " + std::to_string(s));
     edges::EdgeResult r = old;
     if (fullFailed) {
-      EXPECT_THROW(edges::rerunEdgePipeline(sceneCloud(), changed.edges, static_cast<EdgeStage>(s), r), Error);
+      EXPECT_THROW(edges::rerunEdgePipeline(*cloud, changed.edges, static_cast<EdgeStage>(s), r), Error);
       expectSameResult(r, old);  // the strong guarantee
     } else {
-      edges::rerunEdgePipeline(sceneCloud(), changed.edges, static_cast<EdgeStage>(s), r);
+      edges::rerunEdgePipeline(*cloud, changed.edges, static_cast<EdgeStage>(s), r);
       expectSameResult(r, full);
     }
   }

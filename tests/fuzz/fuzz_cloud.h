@@ -22,7 +22,9 @@ inline int loadCloudFile(const std::uint8_t* data, std::size_t size, const char*
     for (const auto& c : cloud.colors) sum += c.r + c.g + c.b;
     volatile double sink = sum;
     (void)sink;
+    accepted();
   } catch (const Error&) {
+    refused();
   }
   return 0;
 }

@@ -9,7 +9,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const seamline::Config c =
         seamline::parseConfigText(seamline::fuzz::text(data, size), "fuzz.yaml", seamline::Config{}, &warnings);
     seamline::validateConfig(c);
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   return 0;
 }

@@ -17,19 +17,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       options.leave_one_out = false;
       (void)seamline::calib::calibrateHandEye(pairs, options);
     }
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   try {
     (void)seamline::calib::parseFlangePosesCsv(text, "fuzz.csv");
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   try {
     (void)seamline::calib::parseHandEyeText(text, "fuzz.yaml");
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   try {
     (void)seamline::calib::parseIntrinsicsText(text, "fuzz.yaml");
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   return 0;
 }

@@ -9,7 +9,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const seamline::LinesFile lines = seamline::parseLinesFile(seamline::fuzz::text(data, size), "fuzz.txt");
     (void)seamline::formatLinesFile(lines);
     seamline::poses::posesForLines(lines, seamline::poses::PoseOptions{});
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   return 0;
 }

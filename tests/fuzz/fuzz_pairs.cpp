@@ -11,7 +11,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       seamline::calib::CalibrationOptions options;
       (void)seamline::calib::calibrate(pairs, options);
     }
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   return 0;
 }

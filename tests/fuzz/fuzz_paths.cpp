@@ -7,7 +7,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const seamline::seam::PathsFile file = seamline::seam::parsePathsFile(seamline::fuzz::text(data, size), "fuzz.txt");
     (void)seamline::seam::formatPathsFile(file);
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   return 0;
 }

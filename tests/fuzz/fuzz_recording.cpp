@@ -38,7 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     seamline::capture::RgbdFrame frame;
     for (int i = 0; i < 64; ++i)
       if (!source.grab(frame).ok) break;
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   return 0;
 }

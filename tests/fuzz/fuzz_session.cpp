@@ -9,7 +9,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const QString session = QString::fromStdString(seamline::fuzz::scratch().folder() + "/fuzz.seamline");
     const seamline::app::SessionData d = seamline::app::parseSessionJson(seamline::fuzz::text(data, size), session);
     (void)seamline::app::formatSessionJson(d, session);
+    seamline::fuzz::accepted();
   } catch (const seamline::Error&) {
+    seamline::fuzz::refused();
   }
   return 0;
 }

@@ -2,8 +2,9 @@
 // What the fuzz targets share. A reader's contract: whatever the bytes, it
 // returns a value or throws seamline::Error with a message; anything else (a
 // signal, a sanitizer report, another exception type, an allocation beyond
-// libFuzzer's limit) is a finding. So each target catches Error only and lets
-// every other exception escape, which libFuzzer reports as a crash.
+// libFuzzer's limit) is a finding. So each target catches Error only (counted as
+// refused; a value as accepted) and lets every other exception escape, which
+// libFuzzer reports as a crash and the replay (replay_main.cpp) as a failure.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -14,6 +15,19 @@
 #include <unistd.h>
 
 namespace seamline::fuzz {
+
+// What the readers did with the inputs so far: each read of a target ends in one
+// of the two (the replay checks that a corpus has both and nothing else).
+struct Outcomes {
+  std::size_t accepted = 0;  // a value
+  std::size_t refused = 0;   // seamline::Error, with a message
+};
+inline Outcomes& outcomes() {
+  static Outcomes o;
+  return o;
+}
+inline void accepted() { ++outcomes().accepted; }
+inline void refused() { ++outcomes().refused; }
 
 inline std::string text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);

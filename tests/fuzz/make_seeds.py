@@ -130,3 +130,12 @@ intr = ("# seamline recording v1 (TUM RGB-D style)\ndepth: {width: 4, height: 3,
 put("recording", "one-frame", intr + "\n----\n# timestamp rgb depth\n0.000000 rgb/000000.png depth/000000.png\n")
 put("recording", "depth-only", intr + "\n----\n0.0 - depth/000000.png\n0.033 - depth/000000.png\n")
 put("recording", "wrong-size", intr + "\n----\n0.0 rgb/000001.png depth/000001.png\n")
+
+# A refused input in each corpus that had only valid seeds: the replay checks that
+# every corpus gets both a value and a message (seamline::Error) from its reader.
+put("path", "refused-short-row.txt", "# seamline path v1\n0.1 0.2 0.3\n")
+put("paths", "refused-no-id.txt", "# seamline paths v1\nseam 0 0 1 1 0 0 0 0 1\n")
+put("poses", "refused-kind.poses", "# seamline poses v1\n0 0 0 0.5 1 0 0 0 sideways\n")
+put("pairs", "refused-two-columns.csv", "1,2\n3,4\n")
+put("calibration", "refused-rotation.yaml", "rotation: 5\ntranslation: [0, 0, 0]\n")
+put("config", "refused-section-as-value.yaml", "planes: 3\n")

@@ -30,6 +30,7 @@
 #include "app/panels/range_slider.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
+#include "core/cloud_io.h"
 #include "core/config_params.h"
 #include "gui/gui_support.h"
 #include "seam/color_mask.h"
@@ -41,6 +42,7 @@
 
 using namespace seamline;
 using namespace seamline::app;
+using seamline::testing::distanceToPolyline;
 using seamline::testing::sourcePath;
 using seamline::testing::tempPath;
 using seamline::testing::waitIdle;
@@ -272,8 +274,23 @@ class ColourToolTest : public QObject {
     QVERIFY((session().paths().front().points.front().position - original.points.back().position).norm() < 1e-9);
   }
 
+  // A hue range LO > HI takes the hues from LO up and from 0 to HI: on a
+  // red-marked U (the simulator's red, hue about 178), 170:10 selects the marker
+  // and nothing else, as the two plain ranges 170:180 and 0:10 together do.
   void hueRangeWrapsAroundRed() {
-    openMarkedSample();
+    SimParams sp;
+    sp.sensor = SensorKind::D435;
+    sp.distance = 0.3;
+    sp.elevation_deg = 70;
+    sp.marker = MarkerColour::Red;
+    const auto sim = sim::simulate("usweep", sp);
+    const QString red = tempPath("usweep-red.pcd");
+    saveCloudPcd(sim.cloud, red.toStdString());
+    w().workbench()->documents()->openClouds({red});
+    waitIdle(w());
+    QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
+    w().action("actionColourSeam")->setChecked(true);
+    QApplication::processEvents();
     panel().minBox(Channel::Hue)->setValue(170);
     panel().maxBox(Channel::Hue)->setValue(10);
     QVERIFY(panel().slider(Channel::Hue)->isWrapped());
@@ -281,7 +298,22 @@ class ColourToolTest : public QObject {
     const SeamParams p = panel().params();
     QCOMPARE(p.hue.min, 170);
     QCOMPARE(p.hue.max, 10);
-    QVERIFY(w().colourTool()->mask() == seam::colourMask(*session().cloud(), p));
+    const auto& mask = w().colourTool()->mask();
+    SeamParams upper = p, lower = p;
+    upper.hue = {170, 180};
+    lower.hue = {0, 10};
+    const auto a = seam::colourMask(*session().cloud(), upper), b = seam::colourMask(*session().cloud(), lower);
+    QCOMPARE(mask.size(), sim.cloud.size());
+    std::size_t selected = 0, onMarker = 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+      QCOMPARE(bool(mask[i]), bool(a[i] || b[i]));
+      if (!mask[i]) continue;
+      ++selected;
+      onMarker += distanceToPolyline(session().cloud()->points[i].cast<double>(), sim.truth.paths[0]) < 0.004;
+    }
+    qInfo("170:10 selects %zu points, %zu within 4 mm of the marker's centreline", selected, onMarker);
+    QVERIFY2(selected > 1000, qPrintable(QString::number(selected)));
+    QVERIFY2(onMarker >= selected * 95 / 100, qPrintable(QString("%1 of %2").arg(onMarker).arg(selected)));
     // A non-wrapping channel swaps crossed limits instead.
     panel().minBox(Channel::Sat)->setValue(250);
     panel().maxBox(Channel::Sat)->setValue(20);

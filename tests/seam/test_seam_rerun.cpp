@@ -24,6 +24,21 @@ const PointCloud& markedCloud() {
   return cloud;
 }
 
+// The straight butt: its gap splits the marker's stroke into two blobs, which
+// only the blob keys join or drop.
+const PointCloud& buttCloud() {
+  static const PointCloud cloud = [] {
+    SimParams sp;
+    sp.sensor = SensorKind::D435;
+    sp.distance = 0.3;
+    sp.elevation_deg = 70;
+    sp.seed = 3;
+    sp.marker = MarkerColour::Green;
+    return sim::simulate("butt", sp).cloud;
+  }();
+  return cloud;
+}
+
 void expectSameResult(const seam::SeamResult& a, const seam::SeamResult& b) {
   EXPECT_EQ(a.mask, b.mask);
   EXPECT_EQ(a.blob, b.blob);
@@ -37,6 +52,14 @@ void expectSameResult(const seam::SeamResult& a, const seam::SeamResult& b) {
   }
 }
 
+// Whether two runs differ in what a user sees: the mask, the blob, the path.
+bool differ(const seam::SeamResult& a, const seam::SeamResult& b) {
+  if (a.mask != b.mask || a.blob != b.blob || a.counts != b.counts || a.path.size() != b.path.size()) return true;
+  for (std::size_t i = 0; i < a.path.size(); ++i)
+    if (a.path[i].position != b.path[i].position || a.path[i].normal != b.path[i].normal) return true;
+  return false;
+}
+
 std::vector<const ParamInfo*> seamParams() {
   std::vector<const ParamInfo*> out;
   for (const auto& p : configParams())
@@ -46,32 +69,62 @@ std::vector<const ParamInfo*> seamParams() {
 
 class SeamRerunEqualsFullRun : public ::testing::TestWithParam<const ParamInfo*> {};
 
+// The green row, and where a key is read only under another setting: the RGB
+// limits in RGB mode (limits that take the shaded marker: (120, 190, 40) x 0.5-1);
+// the blob size against blobs there are.
+Config baseFor(const ParamInfo& p) {
+  Config c;
+  c.seam.hue = {30, 50};  // the usweep marker is drawn green here
+  c.seam.sat = {80, 255};
+  if (p.key == "seam.red" || p.key == "seam.green" || p.key == "seam.blue") {
+    c.seam.color_space = ColorSpace::Rgb;
+    c.seam.red = {40, 160};
+    c.seam.green = {80, 255};
+    c.seam.blue = {0, 70};
+  }
+  // Blobs to drop: the butt's stroke split in two by its gap.
+  if (p.key == "seam.min_blob_points") c.seam.blob_gap_px = 1;
+  return c;
+}
+
+// For every key a value whose full run differs from the unperturbed one (else
+// the re-runs below compare two equal results), and on it every re-run from a
+// stage up to the affected one equals the full run.
 TEST_P(SeamRerunEqualsFullRun, FromEveryStageUpToTheAffectedOne) {
   const ParamInfo& p = *GetParam();
-  Config base;
-  base.seam.hue = {30, 50};  // the usweep marker is drawn green here
-  base.seam.sat = {80, 255};
-  Config changed = base;
-  p.set(changed, testing::perturbedValue(p, p.get(changed)));
+  const Config base = baseFor(p);
+  const PointCloud& cloud = p.key == "seam.blob_gap_px" || p.key == "seam.min_blob_points" ? buttCloud() : markedCloud();
+  const seam::SeamResult old = seam::extractSeam(cloud, base.seam);
+  // A value whose run gives another result, else one whose run fails.
+  Config changed = base, failing;
+  seam::SeamResult full;
+  bool differs = false, fails = false;
+  for (const ParamValue& value : testing::perturbationCandidates(p, p.get(base))) {
+    changed = base;
+    p.set(changed, value);
+    try {
+      full = seam::extractSeam(cloud, changed.seam);
+      differs = differ(old, full);
+    } catch (const Error&) {
+      if (!fails) failing = changed;
+      fails = true;
+    }
+    if (differs) break;
+  }
+  ASSERT_TRUE(differs || fails) << p.key << ": no value tried changes a full run";
+  const bool fullFailed = !differs;
+  if (fullFailed) changed = failing;
+  std::printf("[ changes  ] %s%s\n", p.key.c_str(), fullFailed ? ": the run fails" : "");
   const SeamStage affected = firstAffectedSeamStage(base.seam, changed.seam);
   ASSERT_EQ(static_cast<int>(affected), p.stage) << p.key;
-
-  const seam::SeamResult old = seam::extractSeam(markedCloud(), base.seam);
-  seam::SeamResult full;
-  bool fullFailed = false;
-  try {
-    full = seam::extractSeam(markedCloud(), changed.seam);
-  } catch (const Error&) {
-    fullFailed = true;
-  }
   for (int s = 0; s <= static_cast<int>(affected); ++s) {
     SCOPED_TRACE(p.key + " re-run from stage " + std::to_string(s));
     seam::SeamResult r = old;
     if (fullFailed) {
-      EXPECT_THROW(seam::rerunSeamPipeline(markedCloud(), changed.seam, static_cast<SeamStage>(s), r), Error);
+      EXPECT_THROW(seam::rerunSeamPipeline(cloud, changed.seam, static_cast<SeamStage>(s), r), Error);
       expectSameResult(r, old);
     } else {
-      seam::rerunSeamPipeline(markedCloud(), changed.seam, static_cast<SeamStage>(s), r);
+      seam::rerunSeamPipeline(cloud, changed.seam, static_cast<SeamStage>(s), r);
       expectSameResult(r, full);
     }
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/errors.h"
+
 namespace seamline::testing {
 
 namespace {
@@ -45,5 +47,43 @@ ParamValue perturbedValue(const ParamInfo& p, const ParamValue& v) {
   }
   return v;
 }
+
+std::vector<ParamValue> perturbationCandidates(const ParamInfo& p, const ParamValue& v) {
+  std::vector<ParamValue> out{perturbedValue(p, v)};
+  if (p.kind == ParamKind::Real) {
+    const double x = std::get<double>(v);
+    if (std::isinf(x)) out.insert(out.end(), {0.8, 0.7});
+    else if (x != 0)
+      for (double f : {3.0, 1 / 3.0, 10.0, 0.1}) out.push_back(x * f);
+    if (std::isfinite(p.max)) out.push_back(p.max);
+    if (std::isfinite(p.min)) out.push_back(p.min_exclusive ? p.min + 1e-3 * (std::min(p.max, p.min + 1) - p.min) : p.min);
+  } else if (p.kind == ParamKind::Int) {
+    const long long i = std::get<long long>(v);
+    for (long long j : {i * 3, i / 3, i * 10, i / 10, 1LL, 2LL, 50LL, 500LL, 5000LL, 50000LL}) out.push_back(j);
+  } else if (p.kind == ParamKind::Range) {
+    out.insert(out.end(), {Range{0.0, 0.8}, Range{-0.1, 0.1}});
+  } else if (p.kind == ParamKind::Bool) {
+    out.push_back(!std::get<bool>(v));
+  } else if (p.kind == ParamKind::Vector3) {
+    out.push_back(Eigen::Vector3d(0, 0, 3));
+  } else if (p.kind == ParamKind::IntRange) {
+    const IntRange r = std::get<IntRange>(v);
+    const int top = static_cast<int>(p.max), mid = (r.min + r.max) / 2;
+    out.insert(out.end(), {IntRange{0, top}, IntRange{r.min, mid}, IntRange{mid, r.max}, IntRange{r.min + 1, r.max}});
+  } else if (p.kind == ParamKind::Choice) {
+    for (const auto& c : p.choices) out.push_back(c);
+  }
+  std::vector<ParamValue> valid;
+  for (const auto& c : out) {
+    if (c == v) continue;
+    try {
+      p.check(c);
+      valid.push_back(c);
+    } catch (const Error&) {
+    }
+  }
+  return valid;
+}
+
 
 }  // namespace seamline::testing

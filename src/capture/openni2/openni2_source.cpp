@@ -134,15 +134,16 @@ std::vector<DeviceInfo> OpenNI2Source::listDevices() {
   ensureRuntime();
   openni::Array<openni::DeviceInfo> list;
   openni::OpenNI::enumerateDevices(&list);
-  // Only connected devices. The Dummy test device and .oni recordings open by
-  // name (--device Dummy, --device FILE.oni) but are not sensors that are
-  // there; OpenNI2 enumerates them too once they were opened in this process.
+  std::vector<DeviceInfo> all;
+  for (int i = 0; i < list.getSize(); ++i)
+    all.push_back({list[i].getUri(), std::string(list[i].getVendor()) + " " + list[i].getName()});
+  return connectedOpenNI2Devices(all);
+}
+
+std::vector<DeviceInfo> connectedOpenNI2Devices(const std::vector<DeviceInfo>& enumerated) {
   std::vector<DeviceInfo> out;
-  for (int i = 0; i < list.getSize(); ++i) {
-    const std::string uri = list[i].getUri();
-    if (isTestDevice(uri) || isOniFile(uri)) continue;
-    out.push_back({uri, std::string(list[i].getVendor()) + " " + list[i].getName()});
-  }
+  for (const auto& d : enumerated)
+    if (!isTestDevice(d.uri) && !isOniFile(d.uri)) out.push_back(d);
   return out;
 }
 

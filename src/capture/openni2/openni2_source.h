@@ -34,4 +34,9 @@ class OpenNI2Source : public CaptureSource {
   std::unique_ptr<Impl> impl_;
 };
 
+// What listDevices() keeps of OpenNI2's enumeration, in its order: the connected
+// sensors. The Dummy test device and .oni recordings open by name but are not
+// sensors that are there; OpenNI2 enumerates them too once they were opened.
+std::vector<DeviceInfo> connectedOpenNI2Devices(const std::vector<DeviceInfo>& enumerated);
+
 }  // namespace seamline::capture

@@ -1,0 +1,2 @@
+rotation: 5
+translation: [0, 0, 0]
