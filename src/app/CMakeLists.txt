@@ -38,6 +38,7 @@ add_library(seamline_app STATIC
   dialogs/help_dialogs.cpp
   dialogs/path_export_dialog.cpp
   panels/inspector_panel.cpp
+  panels/joint_text.cpp
   panels/lines_model.cpp
   panels/lines_panel.cpp
   panels/log_panel.cpp
@@ -75,6 +76,7 @@ add_library(seamline_app STATIC
   view/passthrough_box.cpp
   view/path_actor.cpp
   view/picking.cpp
+  view/point_size.cpp
   view/planes_actor.cpp
   view/scale_bar.cpp
   view/scene_view.cpp

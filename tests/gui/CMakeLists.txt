@@ -27,6 +27,7 @@ endfunction()
 
 seamline_gui_test(test_workbench SOURCES test_workbench.cpp FUNCTIONS
   openDetectAndCheckTheTableAgainstTheTruth
+  tableShowsTheJointAndItsFitUp
   cancelMidwayKeepsTheOldState
   badFileShowsTheMessageAndKeepsTheSession
   exportWritesWhatTheReaderReadsBack
@@ -75,10 +76,13 @@ seamline_gui_test(test_catalogue SOURCES test_catalogue.cpp FUNCTIONS
 
 seamline_gui_test(test_rendering SOURCES test_rendering.cpp FUNCTIONS
   cornerSeamsFromTheSensor
+  seamCheckFailsWithTheSeamsHidden
   cornerPlanesFromTheTop
   cornerPlanePatchesFromTheSide
   tjointHeightWithoutLines
-  cloudDrawnInPiecesIsTheSinglePicture)
+  cloudDrawnInPiecesIsTheSinglePicture
+  allBlackRgbIsDrawnByHeight
+  sparseScanGetsBiggerPoints)
 
 seamline_gui_test(test_colour_tool SOURCES test_colour_tool.cpp FUNCTIONS
   greenRangesThroughTheSlidersExtractThePath
