@@ -121,7 +121,7 @@ seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   previewDropsFramesItCannotShow
   unpluggedDeviceIsReportedOnceByTheFeed
   clippingDistanceDropsTheBackground
-  recordFolderFollowsTheGrabFolder)
+  recordFolderFollowsTheGrabFolder aRecordingPlaysAtItsRecordedRate)
 target_link_libraries(test_capture_dialog PRIVATE seamline_capture)
 
 # Torch poses and robot programs (issue 24): the headless --export-program, the
