@@ -55,17 +55,45 @@ double binaryValue(const unsigned char* b, const Property& p) {
   }
 }
 
-}  // namespace
-
-PointCloud readPly(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "': " + std::strerror(errno));
-  std::string line;
-  if (!std::getline(in, line) || line.substr(0, 3) != "ply") bad(path, "no 'ply' magic line");
-  std::string format;
+// The header: the body's format and the vertex element's count and properties.
+struct PlyHeader {
+  std::string format;  // ascii or binary_little_endian once checked
   long long vertices = -1;
-  bool inVertex = false, sawOtherFirst = false;
   std::vector<Property> props;
+};
+
+// Which properties hold a vertex's position and colour (indices into props).
+struct VertexColumns {
+  int x = -1, y = -1, z = -1;
+  int red = -1, green = -1, blue = -1;
+  bool colour = false;
+};
+
+// One header line "element NAME COUNT"; inVertex says whether properties follow for the vertex.
+void readElement(std::istringstream& ls, PlyHeader& h, bool& inVertex, bool& sawOtherFirst, const std::string& path) {
+  std::string name, countText;
+  ls >> name >> countText;
+  char* end = nullptr;
+  errno = 0;
+  const long long count = std::strtoll(countText.c_str(), &end, 10);
+  if (name == "vertex") {
+    if (h.vertices >= 0) bad(path, "two vertex elements");
+    if (countText.empty() || *end != '\0' || errno != 0 || count < 0)
+      bad(path, "vertex count '" + countText + "' is not a whole number");
+    if (count > (1LL << 31)) bad(path, "more than 2^31 vertices");
+    h.vertices = count;
+    inVertex = true;
+  } else {
+    if (h.vertices < 0) sawOtherFirst = true;
+    inVertex = false;
+  }
+}
+
+// Reads the header after the magic line, up to end_header, and checks it.
+PlyHeader readHeader(std::istream& in, const std::string& path) {
+  PlyHeader h;
+  std::string line;
+  bool inVertex = false, sawOtherFirst = false;
   int lines = 0;
   while (std::getline(in, line)) {
     if (++lines > 200) bad(path, "no end_header");
@@ -74,25 +102,9 @@ PointCloud readPly(const std::string& path) {
     std::string key;
     ls >> key;
     if (key == "end_header") break;
-    if (key == "format") ls >> format;
-    else if (key == "element") {
-      std::string name, countText;
-      ls >> name >> countText;
-      char* end = nullptr;
-      errno = 0;
-      const long long count = std::strtoll(countText.c_str(), &end, 10);
-      if (name == "vertex") {
-        if (vertices >= 0) bad(path, "two vertex elements");
-        if (countText.empty() || *end != '\0' || errno != 0 || count < 0)
-          bad(path, "vertex count '" + countText + "' is not a whole number");
-        if (count > (1LL << 31)) bad(path, "more than 2^31 vertices");
-        vertices = count;
-        inVertex = true;
-      } else {
-        if (vertices < 0) sawOtherFirst = true;
-        inVertex = false;
-      }
-    } else if (key == "property" && inVertex) {
+    if (key == "format") ls >> h.format;
+    else if (key == "element") readElement(ls, h, inVertex, sawOtherFirst, path);
+    else if (key == "property" && inVertex) {
       std::string type, name;
       ls >> type;
       if (type == "list") bad(path, "list properties in the vertex element are not supported");
@@ -100,41 +112,93 @@ PointCloud readPly(const std::string& path) {
       Property p;
       p.name = name;
       if (!typeOf(type, p)) bad(path, "property type '" + type + "'");
-      props.push_back(p);
+      h.props.push_back(p);
     }
   }
   if (line.rfind("end_header", 0) != 0) bad(path, "no end_header");
-  if (vertices < 0) bad(path, "no vertex element");
+  if (h.vertices < 0) bad(path, "no vertex element");
   if (sawOtherFirst) bad(path, "the vertex element must come first");
-  if (format != "ascii" && format != "binary_little_endian")
-    throw Error("cannot read '" + path + "': PLY format '" + format + "' is not supported (use ascii or binary_little_endian)");
+  if (h.format != "ascii" && h.format != "binary_little_endian")
+    throw Error("cannot read '" + path + "': PLY format '" + h.format + "' is not supported (use ascii or binary_little_endian)");
+  return h;
+}
+
+VertexColumns findColumns(const std::vector<Property>& props, const std::string& path) {
   auto index = [&](const char* name) {
     for (std::size_t i = 0; i < props.size(); ++i)
       if (props[i].name == name) return static_cast<int>(i);
     return -1;
   };
-  const int ix = index("x"), iy = index("y"), iz = index("z");
-  if (ix < 0 || iy < 0 || iz < 0) throw Error("'" + path + "' has no x, y, z vertex properties");
-  const int ir = index("red"), ig = index("green"), ib = index("blue");
-  const bool colour = ir >= 0 && ig >= 0 && ib >= 0;
+  VertexColumns c;
+  c.x = index("x");
+  c.y = index("y");
+  c.z = index("z");
+  if (c.x < 0 || c.y < 0 || c.z < 0) throw Error("'" + path + "' has no x, y, z vertex properties");
+  c.red = index("red");
+  c.green = index("green");
+  c.blue = index("blue");
+  c.colour = c.red >= 0 && c.green >= 0 && c.blue >= 0;
+  return c;
+}
 
-  const auto n = static_cast<std::size_t>(vertices);
-  std::size_t record = 0;
-  for (const auto& p : props) record += static_cast<std::size_t>(p.size);
-  // Nothing is allocated for the points before the file is known to hold them.
+// Nothing is allocated for the points before the file is known to hold them.
+void checkBodySize(std::istream& in, const PlyHeader& h, std::size_t record, const std::string& path) {
+  const auto n = static_cast<std::size_t>(h.vertices);
   const auto bodyStart = static_cast<std::size_t>(in.tellg());
   in.seekg(0, std::ios::end);
   const auto fileSize = static_cast<std::size_t>(in.tellg());
   in.seekg(static_cast<std::streamoff>(bodyStart));
   const std::size_t bodyBytes = fileSize > bodyStart ? fileSize - bodyStart : 0;
-  const std::size_t least = format == "ascii" ? (n > 0 ? n * props.size() * 2 - 1 : 0) : n * record;
+  const std::size_t least = h.format == "ascii" ? (n > 0 ? n * h.props.size() * 2 - 1 : 0) : n * record;
   if (least > bodyBytes)
     bad(path, "the header claims " + std::to_string(n) + " vertices, which need at least " + std::to_string(least) +
                   " bytes, but the data has " + std::to_string(bodyBytes));
+}
+
+// Vertex k's values, one per property, from an ascii line or a binary record of buf's size.
+void readVertex(std::istream& in, const PlyHeader& h, std::size_t k, std::vector<unsigned char>& buf,
+                std::vector<double>& v, const std::string& path) {
+  const std::size_t n = static_cast<std::size_t>(h.vertices);
+  if (h.format == "ascii") {
+    std::string line;
+    if (!std::getline(in, line)) bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
+    const char* s = line.c_str();
+    for (auto& x : v) {
+      char* end = nullptr;
+      x = std::strtod(s, &end);
+      if (end == s) bad(path, "vertex " + std::to_string(k) + " has too few numbers");
+      s = end;
+    }
+  } else {
+    in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+    if (!in) bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
+    std::size_t off = 0;
+    for (std::size_t i = 0; i < h.props.size(); ++i) {
+      v[i] = binaryValue(buf.data() + off, h.props[i]);
+      off += static_cast<std::size_t>(h.props[i].size);
+    }
+  }
+}
+
+}  // namespace
+
+PointCloud readPly(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open '" + path + "': " + std::strerror(errno));
+  std::string magic;
+  if (!std::getline(in, magic) || magic.substr(0, 3) != "ply") bad(path, "no 'ply' magic line");
+  const PlyHeader h = readHeader(in, path);
+  const std::vector<Property>& props = h.props;
+  const VertexColumns col = findColumns(props, path);
+
+  const auto n = static_cast<std::size_t>(h.vertices);
+  std::size_t record = 0;
+  for (const auto& p : props) record += static_cast<std::size_t>(p.size);
+  checkBodySize(in, h, record, path);
 
   PointCloud cloud;
   cloud.points.resize(n);
-  if (colour) cloud.colors.resize(n);
+  if (col.colour) cloud.colors.resize(n);
   cloud.width = static_cast<std::uint32_t>(n);
   cloud.height = 1;
   std::vector<double> v(props.size());
@@ -155,26 +219,9 @@ PointCloud readPly(const std::string& path) {
   };
   std::vector<unsigned char> buf(record);
   for (std::size_t k = 0; k < n; ++k) {
-    if (format == "ascii") {
-      if (!std::getline(in, line)) bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
-      const char* s = line.c_str();
-      for (auto& x : v) {
-        char* end = nullptr;
-        x = std::strtod(s, &end);
-        if (end == s) bad(path, "vertex " + std::to_string(k) + " has too few numbers");
-        s = end;
-      }
-    } else {
-      in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(record));
-      if (!in) bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
-      std::size_t off = 0;
-      for (std::size_t i = 0; i < props.size(); ++i) {
-        v[i] = binaryValue(buf.data() + off, props[i]);
-        off += static_cast<std::size_t>(props[i].size);
-      }
-    }
-    cloud.points[k] = Eigen::Vector3f(coordinate(ix, k), coordinate(iy, k), coordinate(iz, k));
-    if (colour) cloud.colors[k] = Rgb{channel(ir), channel(ig), channel(ib)};
+    readVertex(in, h, k, buf, v, path);
+    cloud.points[k] = Eigen::Vector3f(coordinate(col.x, k), coordinate(col.y, k), coordinate(col.z, k));
+    if (col.colour) cloud.colors[k] = Rgb{channel(col.red), channel(col.green), channel(col.blue)};
   }
   return cloud;
 }
