@@ -180,6 +180,42 @@ bool folderIsEmpty(const std::string& path) {
   return empty;
 }
 
+// The renames commit has made so far, to undo them all when a later one fails
+// and to drop the old contents once every one has worked.
+struct Renames {
+  struct Done {
+    std::string target, backup;
+    bool folder, existed;
+    int lock;  // on the backup, until it is removed
+  };
+  std::vector<Done> done;
+
+  // Newest first: a file goes back before the folder it was renamed into.
+  void rollback() {
+    for (auto it = done.rbegin(); it != done.rend(); ++it) {
+      closeLock(it->lock);
+      if (it->folder) {
+        removeTree(it->target);
+        if (!it->backup.empty()) std::rename(it->backup.c_str(), it->target.c_str());
+      } else if (!it->backup.empty()) {
+        std::rename(it->backup.c_str(), it->target.c_str());
+      } else if (!it->existed) {
+        unlink(it->target.c_str());
+      }
+    }
+  }
+
+  void removeBackups() {
+    for (auto& d : done) {
+      if (!d.backup.empty()) {
+        if (d.folder) removeTree(d.backup);
+        else unlink(d.backup.c_str());
+      }
+      closeLock(d.lock);
+    }
+  }
+};
+
 }  // namespace
 
 OutputSet::~OutputSet() {
@@ -328,25 +364,7 @@ void OutputSet::commit() {
 
   // Folders first: their renames are the ones that can still fail (a folder
   // appearing meanwhile); files are plain renames in checked folders.
-  struct Done {
-    std::string target, backup;
-    bool folder, existed;
-    int lock;  // on the backup, until it is removed
-  };
-  std::vector<Done> done;
-  auto rollback = [&] {
-    for (auto it = done.rbegin(); it != done.rend(); ++it) {
-      closeLock(it->lock);
-      if (it->folder) {
-        removeTree(it->target);
-        if (!it->backup.empty()) std::rename(it->backup.c_str(), it->target.c_str());
-      } else if (!it->backup.empty()) {
-        std::rename(it->backup.c_str(), it->target.c_str());
-      } else if (!it->existed) {
-        unlink(it->target.c_str());
-      }
-    }
-  };
+  Renames renames;
   for (auto& d : folders_) {
     std::string backup;
     if (d.replaces) {
@@ -354,20 +372,20 @@ void OutputSet::commit() {
       if (backup.empty() || std::rename(d.target.c_str(), backup.c_str()) != 0) {
         const std::string why = errnoText();
         if (!backup.empty()) rmdir(backup.c_str());
-        rollback();
+        renames.rollback();
         throw Error("cannot replace " + d.label + " '" + d.given + "': " + why);
       }
     }
     if (std::rename(d.tmp.c_str(), d.target.c_str()) != 0) {
       const std::string why = errnoText();
       if (!backup.empty()) std::rename(backup.c_str(), d.target.c_str());
-      rollback();
+      renames.rollback();
       throw Error("cannot put " + d.label + " '" + d.given + "' in place: " + why);
     }
     d.tmp.clear();
     int lock = backup.empty() ? -1 : open(backup.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (lock >= 0) flock(lock, LOCK_EX);
-    done.push_back({d.target, backup, true, d.replaces, lock});
+    renames.done.push_back({d.target, backup, true, d.replaces, lock});
   }
   for (auto& f : files_) {
     std::string backup;
@@ -386,20 +404,14 @@ void OutputSet::commit() {
       const std::string why = errnoText();
       if (!backup.empty()) unlink(backup.c_str());
       closeLock(lock);
-      rollback();
+      renames.rollback();
       throw Error("cannot replace " + f.label + " '" + f.given + "': " + why);
     }
     f.tmp.clear();
-    done.push_back({f.target, backup, false, f.id.exists, lock});
+    renames.done.push_back({f.target, backup, false, f.id.exists, lock});
   }
   committed_ = true;
-  for (auto& d : done) {
-    if (!d.backup.empty()) {
-      if (d.folder) removeTree(d.backup);
-      else unlink(d.backup.c_str());
-    }
-    closeLock(d.lock);
-  }
+  renames.removeBackups();
 }
 
 }  // namespace seamline
