@@ -1,6 +1,7 @@
 add_library(seamline_edges
   corners.cpp
   cylinders.cpp
+  cylinder_curves.cpp
   cloud_scale.cpp
   edge_pipeline.cpp
   edge_report.cpp

@@ -200,6 +200,217 @@ bool planesExplainBetter(const VoxelGrid& grid, const std::vector<std::uint32_t>
   return std::sqrt(two / double(pts.size())) < cyl;
 }
 
+// The voxels a cylinder may take, each with its neighbourhood normal.
+struct Candidates {
+  std::vector<std::int32_t> slot;       // per voxel: its index into normal, -1 for none
+  std::vector<Eigen::Vector3f> normal;
+  std::vector<std::uint32_t> pool;      // the voxels still free to take
+  void add(std::uint32_t v, const Eigen::Vector3f& n) {
+    slot[v] = static_cast<std::int32_t>(normal.size());
+    normal.push_back(n);
+    pool.push_back(v);
+  }
+};
+
+// Whether a plane's local normals fan out (cosFanned: the cosine of their
+// largest rms spread): a plane hypothesis tangent to a pipe takes a strip of it.
+bool fansOut(const VoxelGrid& grid, const Plane& pl, double cosFanned) {
+  if (pl.voxels.size() > 20000) return false;  // a table, not a strip of a pipe
+  // Judged on at most 400 of its voxels (evenly), normals of all only when fanned.
+  const std::size_t stride = std::max<std::size_t>(1, pl.voxels.size() / 400);
+  double sum = 0;
+  std::size_t clear = 0, judged = 0;
+  for (std::size_t i = 0; i < pl.voxels.size(); i += stride) {
+    const Eigen::Vector3f n = grid.neighbourhoodNormal(pl.voxels[i]);
+    ++judged;
+    if (n.isZero()) continue;
+    sum += std::pow(n.cast<double>().dot(pl.model.normal), 2);
+    ++clear;
+  }
+  // Noise thicker than the neighbourhood leaves most normals unclear: no judgement then.
+  return !(clear * 2 < judged || sum >= cosFanned * cosFanned * double(clear));
+}
+
+// Candidates: voxels of no plane, with a clear local normal (a 30 mm pipe is
+// flat enough over a 3 x 3 x 3 neighbourhood of 5 mm voxels to have one), and
+// the voxels of planes whose local normals fan out: a plane hypothesis tangent
+// to a pipe takes a strip of it (+-30 deg of its surface at the normal test).
+// isFanned gets, per plane, whether it gave its voxels.
+Candidates gatherCandidates(const VoxelGrid& grid, const std::vector<Plane>& planes, std::vector<std::uint8_t>& isFanned) {
+  const std::size_t M = grid.size();
+  std::vector<std::uint8_t> taken(M, 0);
+  for (const auto& pl : planes)
+    for (std::uint32_t v : pl.voxels) taken[v] = 1;
+  Candidates cand;
+  cand.slot.assign(M, -1);
+  for (std::uint32_t v = 0; v < M; ++v)
+    if (!taken[v]) cand.add(v, grid.neighbourhoodNormal(v));
+  const double fanned = std::cos(10.0 * kDeg);  // rms spread of a flat face's normals: 2-4 deg
+  isFanned.assign(planes.size(), 0);
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    if (!fansOut(grid, planes[k], fanned)) continue;
+    isFanned[k] = 1;
+    for (std::uint32_t v : planes[k].voxels) cand.add(v, grid.neighbourhoodNormal(v));
+  }
+  auto& normal = cand.normal;
+  auto& slot = cand.slot;
+  cand.pool.erase(std::remove_if(cand.pool.begin(), cand.pool.end(),
+                                 [&](std::uint32_t v) { return normal[slot[v]].isZero(); }),
+                  cand.pool.end());
+  return cand;
+}
+
+// What a hypothesis is judged with; lengths in the cloud's units.
+struct CylinderSearch {
+  const VoxelGrid& grid;
+  const CylinderParams& p;
+  const Candidates& cand;
+  double thr;        // largest surface distance of an inlier voxel
+  double cosTol;     // cosine of the largest normal deviation
+  double minRadius;  // p.min_radius, at least two voxels
+  bool on(const CylinderModel& m, std::uint32_t v) const {
+    return onCylinder(m, grid.centroid(v), cand.normal[cand.slot[v]], thr, cosTol);
+  }
+};
+
+// The best of p.hypotheses cylinders through two oriented pool voxels, scored
+// by its inliers among a sample of the pool (bestScore: their number).
+CylinderModel bestHypothesis(const CylinderSearch& s, const std::vector<std::uint32_t>& pool, std::mt19937_64& rng,
+                             std::uniform_int_distribution<std::size_t>& any, std::vector<std::uint32_t>& sample,
+                             std::size_t& bestScore) {
+  const VoxelGrid& grid = s.grid;
+  const CylinderParams& p = s.p;
+  const double vs = grid.voxelSize();
+  const auto& normal = s.cand.normal;
+  const auto& slot = s.cand.slot;
+  sample.resize(std::min<std::size_t>(3000, pool.size()));
+  for (auto& v : sample) v = pool[any(rng)];
+  CylinderModel best;
+  bestScore = 0;
+  for (int h = 0; h < p.hypotheses; ++h) {
+    const std::uint32_t a = pool[any(rng)];
+    std::uint32_t b = a;
+    for (int tries = 0; tries < 20; ++tries) {
+      const std::uint32_t c = pool[any(rng)];
+      const double d = (grid.centroid(c) - grid.centroid(a)).norm();
+      if (d > 2 * vs && d < 2 * p.max_radius) {
+        b = c;
+        break;
+      }
+    }
+    if (b == a) continue;
+    CylinderModel m;
+    if (!cylinderThrough(grid.centroid(a), normal[slot[a]].cast<double>(), grid.centroid(b),
+                         normal[slot[b]].cast<double>(), m))
+      continue;
+    if (m.radius < s.minRadius || m.radius > p.max_radius) continue;
+    std::size_t score = 0;
+    for (std::uint32_t v : sample) score += s.on(m, v);
+    if (score > bestScore) {
+      bestScore = score;
+      best = m;
+    }
+  }
+  return best;
+}
+
+// Refit on the inliers a few times; inliers gets the pool voxels on the result.
+CylinderModel refitOnInliers(const CylinderSearch& s, CylinderModel model, const std::vector<std::uint32_t>& pool,
+                             std::vector<std::uint32_t>& inliers) {
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<double> w;
+  for (int it = 0; it < 4; ++it) {
+    inliers.clear();
+    for (std::uint32_t v : pool)
+      if (s.on(model, v)) inliers.push_back(v);
+    if (it == 3) break;
+    pts.clear();
+    w.clear();
+    for (std::uint32_t v : inliers) {
+      pts.push_back(s.grid.centroid(v));
+      w.push_back(s.grid.count(v));
+    }
+    CylinderModel refined = model;
+    if (!refineCylinder(pts, w, refined) || refined.radius < s.minRadius || refined.radius > s.p.max_radius) break;
+    model = refined;
+  }
+  return model;
+}
+
+// The largest connected patch of the inliers. stamp marks the voxels of a round
+// (round and round - 1); round moves on by two, so stamp needs no reset.
+std::vector<std::uint32_t> biggestPatch(const VoxelGrid& grid, const std::vector<std::uint32_t>& inliers,
+                                        std::vector<std::uint32_t>& stamp, std::uint32_t& round,
+                                        std::vector<std::uint32_t>& queue) {
+  ++round;
+  for (std::uint32_t v : inliers) stamp[v] = round;
+  std::vector<std::uint32_t> biggest;
+  for (std::uint32_t seed : inliers) {
+    if (stamp[seed] != round) continue;
+    stamp[seed] = round - 1;
+    queue.assign(1, seed);
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (auto it = grid.neighboursBegin(queue[q]); it != grid.neighboursEnd(queue[q]); ++it)
+        if (stamp[*it] == round) {
+          stamp[*it] = round - 1;
+          queue.push_back(*it);
+        }
+    if (queue.size() > biggest.size()) biggest = queue;
+  }
+  ++round;
+  return biggest;
+}
+
+// The angle (radians) the voxels cover around the axis: 2 pi less the widest gap.
+double turnAround(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels, const CylinderModel& model) {
+  if (voxels.empty()) return 0;
+  Eigen::Vector3d e1, e2;
+  basis(model.axis, e1, e2);
+  std::vector<double> ang;
+  for (std::uint32_t v : voxels) {
+    const Eigen::Vector3d r = model.radial(grid.centroid(v));
+    ang.push_back(std::atan2(r.dot(e2), r.dot(e1)));
+  }
+  std::sort(ang.begin(), ang.end());
+  double gap = ang.front() + 2 * M_PI - ang.back();
+  for (std::size_t i = 1; i < ang.size(); ++i) gap = std::max(gap, ang[i] - ang[i - 1]);
+  return 2 * M_PI - gap;
+}
+
+// Seen from outside: the surface's outward normal faces the sensor (no viewpoint: no judgement).
+bool seenFromOutside(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels, const CylinderModel& model,
+                     const Eigen::Vector3d* viewpoint) {
+  std::size_t facing = 0;
+  if (viewpoint)
+    for (std::uint32_t v : voxels) facing += model.radial(grid.centroid(v)).dot(*viewpoint - grid.centroid(v)) > 0;
+  return !viewpoint || facing * 10 >= voxels.size() * 7;
+}
+
+// Planes that are strips of a pipe (a hypothesis tangent to it, its normals
+// fanned out) belong to it: their voxels move to the cylinder.
+void absorbFannedStrips(const VoxelGrid& grid, std::vector<FoundCylinder>& found, std::vector<Plane>& planes,
+                        std::vector<std::uint8_t>& isFanned, double thr) {
+  for (auto& c : found) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      std::size_t on = 0;
+      for (std::uint32_t v : planes[i].voxels) on += std::abs(c.model.surfaceDistance(grid.centroid(v))) < thr;
+      if (isFanned[i] && !planes[i].voxels.empty() && on * 10 >= planes[i].voxels.size() * 7) {
+        c.voxels.insert(c.voxels.end(), planes[i].voxels.begin(), planes[i].voxels.end());
+        continue;
+      }
+      if (k != i) {
+        planes[k] = std::move(planes[i]);
+        isFanned[k] = isFanned[i];
+      }
+      ++k;
+    }
+    planes.resize(k);
+    isFanned.resize(k);
+    std::sort(c.voxels.begin(), c.voxels.end());
+  }
+}
+
 }  // namespace
 
 Eigen::Vector3d CylinderModel::radial(const Eigen::Vector3d& p) const {
@@ -209,63 +420,20 @@ Eigen::Vector3d CylinderModel::radial(const Eigen::Vector3d& p) const {
   return n > 1e-12 ? Eigen::Vector3d(r / n) : Eigen::Vector3d::UnitX();
 }
 
-double EdgeCurve::length() const {
-  double s = 0;
-  for (std::size_t i = 1; i < points.size(); ++i) s += (points[i].position - points[i - 1].position).norm();
-  return s;
-}
-
 std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
                                          const VoxelGrid& grid, std::vector<Plane>& planes, const CylinderParams& p,
                                          double thr, const Eigen::Vector3d* viewpoint, Progress* progress) {
   std::vector<FoundCylinder> found;
   if (!p.enabled) return found;
   const std::size_t M = grid.size();
-  std::vector<std::uint8_t> taken(M, 0);
-  for (const auto& pl : planes)
-    for (std::uint32_t v : pl.voxels) taken[v] = 1;
-  // Candidates: voxels of no plane, with a clear local normal (a 30 mm pipe is
-  // flat enough over a 3 x 3 x 3 neighbourhood of 5 mm voxels to have one), and
-  // the voxels of planes whose local normals fan out: a plane hypothesis tangent
-  // to a pipe takes a strip of it (+-30 deg of its surface at the normal test).
-  std::vector<std::int32_t> slot(M, -1);
-  std::vector<Eigen::Vector3f> normal;
-  std::vector<std::uint32_t> pool;
-  auto addCandidate = [&](std::uint32_t v, const Eigen::Vector3f& n) {
-    slot[v] = static_cast<std::int32_t>(normal.size());
-    normal.push_back(n);
-    pool.push_back(v);
-  };
-  for (std::uint32_t v = 0; v < M; ++v)
-    if (!taken[v]) addCandidate(v, grid.neighbourhoodNormal(v));
-  const double fanned = std::cos(10.0 * kDeg);  // rms spread of a flat face's normals: 2-4 deg
-  std::vector<std::uint8_t> isFanned(planes.size(), 0);
-  for (std::size_t k = 0; k < planes.size(); ++k) {
-    const Plane& pl = planes[k];
-    if (pl.voxels.size() > 20000) continue;  // a table, not a strip of a pipe
-    // Judged on at most 400 of its voxels (evenly), normals of all only when fanned.
-    const std::size_t stride = std::max<std::size_t>(1, pl.voxels.size() / 400);
-    double sum = 0;
-    std::size_t clear = 0, judged = 0;
-    for (std::size_t i = 0; i < pl.voxels.size(); i += stride) {
-      const Eigen::Vector3f n = grid.neighbourhoodNormal(pl.voxels[i]);
-      ++judged;
-      if (n.isZero()) continue;
-      sum += std::pow(n.cast<double>().dot(pl.model.normal), 2);
-      ++clear;
-    }
-    // Noise thicker than the neighbourhood leaves most normals unclear: no judgement then.
-    if (clear * 2 < judged || sum >= fanned * fanned * double(clear)) continue;
-    isFanned[k] = 1;
-    for (std::uint32_t v : pl.voxels) addCandidate(v, grid.neighbourhoodNormal(v));
-  }
-  pool.erase(std::remove_if(pool.begin(), pool.end(), [&](std::uint32_t v) { return normal[slot[v]].isZero(); }),
-             pool.end());
-  const double cosTol = std::cos(p.normal_tolerance_deg * kDeg);
+  std::vector<std::uint8_t> isFanned;
+  Candidates cand = gatherCandidates(grid, planes, isFanned);
+  std::vector<std::uint32_t>& pool = cand.pool;
   const double vs = grid.voxelSize();
   // Below two voxels a radius is not told from the rounded rim of a plate's
   // edge (a 10 mm wall's top fits a 5 mm bar at 5 mm voxels).
   const double minRadius = std::max(p.min_radius, 2 * vs);
+  const CylinderSearch search{grid, p, cand, thr, std::cos(p.normal_tolerance_deg * kDeg), minRadius};
   std::mt19937_64 rng(0x5eedULL);
   std::vector<std::uint32_t> sample, inliers, queue;
   std::vector<std::uint32_t> stamp(M, 0);
@@ -276,93 +444,18 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
          static_cast<double>(pool.size()) * vs * vs >= p.min_area) {
     checkCancelled(progress);
     std::uniform_int_distribution<std::size_t> any(0, pool.size() - 1);
-    sample.resize(std::min<std::size_t>(3000, pool.size()));
-    for (auto& s : sample) s = pool[any(rng)];
-    CylinderModel best;
     std::size_t bestScore = 0;
-    for (int h = 0; h < p.hypotheses; ++h) {
-      const std::uint32_t a = pool[any(rng)];
-      std::uint32_t b = a;
-      for (int tries = 0; tries < 20; ++tries) {
-        const std::uint32_t c = pool[any(rng)];
-        const double d = (grid.centroid(c) - grid.centroid(a)).norm();
-        if (d > 2 * vs && d < 2 * p.max_radius) {
-          b = c;
-          break;
-        }
-      }
-      if (b == a) continue;
-      CylinderModel m;
-      if (!cylinderThrough(grid.centroid(a), normal[slot[a]].cast<double>(), grid.centroid(b),
-                           normal[slot[b]].cast<double>(), m))
-        continue;
-      if (m.radius < minRadius || m.radius > p.max_radius) continue;
-      std::size_t score = 0;
-      for (std::uint32_t v : sample) score += onCylinder(m, grid.centroid(v), normal[slot[v]], thr, cosTol);
-      if (score > bestScore) {
-        bestScore = score;
-        best = m;
-      }
-    }
+    const CylinderModel best = bestHypothesis(search, pool, rng, any, sample, bestScore);
     if (bestScore < 10) break;
     // Refit on the inliers a few times, then keep the largest connected patch.
-    CylinderModel model = best;
-    std::vector<Eigen::Vector3d> pts;
-    std::vector<double> w;
-    for (int it = 0; it < 4; ++it) {
-      inliers.clear();
-      for (std::uint32_t v : pool)
-        if (onCylinder(model, grid.centroid(v), normal[slot[v]], thr, cosTol)) inliers.push_back(v);
-      if (it == 3) break;
-      pts.clear();
-      w.clear();
-      for (std::uint32_t v : inliers) {
-        pts.push_back(grid.centroid(v));
-        w.push_back(grid.count(v));
-      }
-      CylinderModel refined = model;
-      if (!refineCylinder(pts, w, refined) || refined.radius < minRadius || refined.radius > p.max_radius) break;
-      model = refined;
-    }
-    ++round;
-    for (std::uint32_t v : inliers) stamp[v] = round;
-    std::vector<std::uint32_t> biggest;
-    for (std::uint32_t seed : inliers) {
-      if (stamp[seed] != round) continue;
-      stamp[seed] = round - 1;
-      queue.assign(1, seed);
-      for (std::size_t q = 0; q < queue.size(); ++q)
-        for (auto it = grid.neighboursBegin(queue[q]); it != grid.neighboursEnd(queue[q]); ++it)
-          if (stamp[*it] == round) {
-            stamp[*it] = round - 1;
-            queue.push_back(*it);
-          }
-      if (queue.size() > biggest.size()) biggest = queue;
-    }
-    ++round;
-    const double area = areaOf(grid, biggest, normal, slot);
+    const CylinderModel model = refitOnInliers(search, best, pool, inliers);
+    const std::vector<std::uint32_t> biggest = biggestPatch(grid, inliers, stamp, round, queue);
+    const double area = areaOf(grid, biggest, cand.normal, cand.slot);
     // A cylinder is told from a plane by its curvature: the patch must turn by
     // at least 90 deg around the axis (a noisy plane strip, or a fillet and its
     // two faces, fit big radii over less; one view of a pipe shows 120-180 deg).
-    double turn = 0;
-    if (!biggest.empty()) {
-      Eigen::Vector3d e1, e2;
-      basis(model.axis, e1, e2);
-      std::vector<double> ang;
-      for (std::uint32_t v : biggest) {
-        const Eigen::Vector3d r = model.radial(grid.centroid(v));
-        ang.push_back(std::atan2(r.dot(e2), r.dot(e1)));
-      }
-      std::sort(ang.begin(), ang.end());
-      double gap = ang.front() + 2 * M_PI - ang.back();
-      for (std::size_t i = 1; i < ang.size(); ++i) gap = std::max(gap, ang[i] - ang[i - 1]);
-      turn = 2 * M_PI - gap;
-    }
-    // Seen from outside: the surface's outward normal faces the sensor.
-    std::size_t facing = 0;
-    if (viewpoint)
-      for (std::uint32_t v : biggest) facing += model.radial(grid.centroid(v)).dot(*viewpoint - grid.centroid(v)) > 0;
-    const bool outside = !viewpoint || facing * 10 >= biggest.size() * 7;
+    const double turn = turnAround(grid, biggest, model);
+    const bool outside = seenFromOutside(grid, biggest, model, viewpoint);
     if (area < p.min_area || turn < 90 * kDeg || !outside || planesExplainBetter(grid, biggest, model)) {
       ++failures;
       for (std::uint32_t v : (biggest.size() >= 3 ? biggest : inliers)) drop[v] = 1;
@@ -388,136 +481,9 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
                                return c.model.radius < minRadius || c.model.radius > p.max_radius || c.inliers.size() < 20;
                              }),
               found.end());
-  // Planes that are strips of a pipe (a hypothesis tangent to it, its normals
-  // fanned out) belong to it.
-  for (auto& c : found) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < planes.size(); ++i) {
-      std::size_t on = 0;
-      for (std::uint32_t v : planes[i].voxels) on += std::abs(c.model.surfaceDistance(grid.centroid(v))) < thr;
-      if (isFanned[i] && !planes[i].voxels.empty() && on * 10 >= planes[i].voxels.size() * 7) {
-        c.voxels.insert(c.voxels.end(), planes[i].voxels.begin(), planes[i].voxels.end());
-        continue;
-      }
-      if (k != i) {
-        planes[k] = std::move(planes[i]);
-        isFanned[k] = isFanned[i];
-      }
-      ++k;
-    }
-    planes.resize(k);
-    isFanned.resize(k);
-    std::sort(c.voxels.begin(), c.voxels.end());
-  }
+  absorbFannedStrips(grid, found, planes, isFanned, thr);
   for (std::size_t i = 0; i < found.size(); ++i) found[i].id = static_cast<int>(i);
   return found;
-}
-
-std::vector<EdgeCurve> findCurves(const VoxelGrid& grid, const std::vector<Plane>& planes,
-                                  const std::vector<FoundCylinder>& cylinders, double step, double near,
-                                  double max_gap, double min_length, double thr) {
-  std::vector<EdgeCurve> curves;
-  for (const auto& cyl : cylinders) {
-    const CylinderModel& m = cyl.model;
-    Eigen::Vector3d e1, e2;
-    basis(m.axis, e1, e2);
-    Eigen::Vector3d cylMean = Eigen::Vector3d::Zero();
-    for (std::uint32_t v : cyl.voxels) cylMean += grid.centroid(v);
-    if (!cyl.voxels.empty()) cylMean /= double(cyl.voxels.size());
-    for (const auto& pl : planes) {
-      const Eigen::Vector3d& n = pl.model.normal;
-      const double na = n.dot(m.axis);
-      if (std::abs(na) < std::cos(60 * kDeg)) continue;  // the pipe lies along the plane: no closed seam
-      // The axis meets the plane at `center`; a point of the cylinder's circle
-      // at angle phi goes along the axis onto the plane.
-      const Eigen::Vector3d center = m.point - (pl.model.signedDistance(m.point) / na) * m.axis;
-      const double perimeter = 2 * M_PI * m.radius / std::abs(na);
-      const int N = std::max(12, static_cast<int>(std::ceil(perimeter / step)));
-      auto at = [&](double phi, Eigen::Vector3d* tangent) {
-        const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
-        const Eigen::Vector3d q = center + m.radius * radial;
-        if (tangent) {
-          const Eigen::Vector3d dq = m.radius * (-std::sin(phi) * e1 + std::cos(phi) * e2);
-          *tangent = (dq - (n.dot(dq) / na) * m.axis).normalized();
-        }
-        return Eigen::Vector3d(q - (pl.model.signedDistance(q) / na) * m.axis);
-      };
-      auto binOf = [&](const Eigen::Vector3d& c) {
-        const Eigen::Vector3d r = c - m.point;
-        double phi = std::atan2(r.dot(e2), r.dot(e1));
-        if (phi < 0) phi += 2 * M_PI;
-        return std::min(N - 1, static_cast<int>(phi / (2 * M_PI) * N));
-      };
-      std::vector<int> planeHits(N, 0), cylHits(N, 0);
-      for (std::uint32_t v : pl.voxels) {
-        const Eigen::Vector3d c = grid.centroid(v);
-        if (m.surfaceDistance(c) < -thr || m.surfaceDistance(c) > near) continue;
-        const int b = binOf(c);
-        if ((at((b + 0.5) * 2 * M_PI / N, nullptr) - c).norm() < near) ++planeHits[b];
-      }
-      for (std::uint32_t v : cyl.voxels) {
-        const Eigen::Vector3d c = grid.centroid(v);
-        if (std::abs(pl.model.signedDistance(c)) > near) continue;
-        const int b = binOf(c);
-        if ((at((b + 0.5) * 2 * M_PI / N, nullptr) - c).norm() < near) ++cylHits[b];
-      }
-      std::vector<std::uint8_t> ok(N);
-      int supported = 0;
-      for (int b = 0; b < N; ++b) supported += ok[b] = planeHits[b] > 0 && cylHits[b] > 0;
-      if (supported == 0) continue;
-      // Runs of supported bins around the circle, bridging gaps up to max_gap.
-      const int bridge = static_cast<int>(std::floor(max_gap / (perimeter / N)));
-      std::vector<std::pair<int, int>> runs;  // [first, last] bins, last may pass N (wraps)
-      if (supported == N) {
-        runs.push_back({0, N - 1});
-      } else {
-        int start = 0;
-        while (ok[start]) start = (start + 1) % N;  // begin just after a gap
-        int b = start, first = -1, last = -1, gap = 0;
-        for (int k = 0; k < N; ++k, b = (b + 1) % N) {
-          const int u = start + k;
-          if (ok[b]) {
-            if (first < 0) first = u;
-            else if (gap > bridge) {
-              runs.push_back({first, last});
-              first = u;
-            }
-            last = u;
-            gap = 0;
-          } else if (first >= 0) {
-            ++gap;
-          }
-        }
-        if (first >= 0) runs.push_back({first, last});
-      }
-      const bool closed = supported == N;
-      for (const auto& [first, last] : runs) {
-        EdgeCurve curve;
-        curve.kind = std::abs(na) > std::cos(2 * kDeg) ? "circle" : "ellipse";
-        curve.center = center;
-        curve.axis = m.axis;
-        curve.radius = m.radius;
-        curve.plane = pl.id;
-        curve.cylinder = cyl.id;
-        curve.concave = pl.model.signedDistance(cylMean) > 0;
-        const int count = closed ? N + 1 : last - first + 2;  // bin edges from first to last + 1
-        for (int k = 0; k < count; ++k) {
-          const double phi = (first + k) * 2 * M_PI / N;
-          OrientedPoint cp;
-          cp.position = at(phi, &cp.tangent);
-          const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
-          cp.normal = (n + radial).normalized();
-          // Exactly orthogonal to the tangent (both lie across it up to rounding).
-          cp.normal = (cp.normal - cp.normal.dot(cp.tangent) * cp.tangent).normalized();
-          curve.points.push_back(cp);
-        }
-        if (curve.length() < min_length) continue;
-        curve.id = static_cast<int>(curves.size());
-        curves.push_back(std::move(curve));
-      }
-    }
-  }
-  return curves;
 }
 
 }  // namespace seamline::edges
