@@ -25,19 +25,14 @@ std::vector<std::uint8_t> blockVoxels(std::vector<Cand>& cand, const std::vector
   return isBlocked;
 }
 
-}  // namespace
-
-void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
-                  std::vector<Plane>& planes, double threshold, int refits, const Progress* progress,
-                  const std::vector<std::uint32_t>* blocked) {
+// Candidate planes per voxel: its own and its neighbours' (up to four), the
+// neighbours read backwards. Each voxel's list depends only on the labels.
+std::vector<Cand> candidatePlanes(const VoxelGrid& grid, const std::vector<Plane>& planes) {
   const std::size_t M = grid.size();
   const int P = static_cast<int>(planes.size());
-  if (P == 0) return;
   std::vector<std::int16_t> label(M, -1);
   for (int k = 0; k < P; ++k)
     for (std::uint32_t v : planes[k].voxels) label[v] = static_cast<std::int16_t>(k);
-  // Candidate planes per voxel: its own and its neighbours' (up to four), the
-  // neighbours read backwards. Each voxel's list depends only on the labels.
   std::vector<Cand> cand(M);
   const std::int64_t voxels = static_cast<std::int64_t>(M);
 #pragma omp parallel for schedule(static)
@@ -52,11 +47,14 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     for (const std::uint32_t* it = grid.neighboursEnd(vv); it != grid.neighboursBegin(vv) && n < 4;) take(label[*--it]);
     cand[vv] = c;
   }
+  return cand;
+}
 
-  const std::vector<std::uint8_t> isBlocked = blockVoxels(cand, blocked);
-  // Voxels on edges and corners often have no clear normal, so no plane took
-  // them or their neighbours; up to three more rings of neighbours give their
-  // points candidates, or a seam would stop short of a corner or a part's end.
+// Voxels on edges and corners often have no clear normal, so no plane took
+// them or their neighbours; up to three more rings of neighbours give their
+// points candidates, or a seam would stop short of a corner or a part's end.
+void growCandidates(const VoxelGrid& grid, std::vector<Cand>& cand, const std::vector<std::uint8_t>& isBlocked) {
+  const std::size_t M = grid.size();
   for (int ring = 0; ring < 3; ++ring) {
     const std::vector<Cand> previous = cand;
     bool grew = false;
@@ -72,11 +70,31 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     }
     if (!grew) break;
   }
+}
 
+// The nearest of the candidate planes within the threshold, or -1.
+std::int16_t nearestPlane(const Cand& c, const std::vector<Plane>& planes, const Eigen::Vector3d& p, double threshold) {
+  double best = threshold;
+  std::int16_t bestPlane = -1;
+  for (std::int16_t l : c) {
+    if (l < 0) break;
+    const double d = std::abs(planes[l].model.signedDistance(p));
+    if (d < best) {
+      best = d;
+      bestPlane = l;
+    }
+  }
+  return bestPlane;
+}
+
+// Each point to its nearest candidate plane (pointLabel), the planes refit on
+// their points `refits` times; the last pass only measures rms and centroid.
+void labelAndRefit(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+                   const std::vector<Cand>& cand, std::vector<Plane>& planes, double threshold, int refits,
+                   const Progress* progress, int threads, std::vector<std::int16_t>& pointLabel) {
+  const int P = static_cast<int>(planes.size());
   const auto& pointVoxel = grid.pointVoxel();
   const Eigen::Vector3d ref = grid.reference();
-  std::vector<std::int16_t> pointLabel(kept.size(), -1);
-  const int threads = omp_get_max_threads();
   for (int pass = 0; pass <= refits; ++pass) {
     // Per-thread sums, added in thread order so a run repeats exactly.
     std::vector<std::vector<Moments>> local(threads, std::vector<Moments>(P));
@@ -86,18 +104,8 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
 #pragma omp for schedule(static)
       for (std::size_t k = 0; k < kept.size(); ++k) {
         if (progress && progress->isCancelled()) continue;  // no break out of an omp for
-        const Cand& c = cand[pointVoxel[k]];
         const Eigen::Vector3d p = cloud.points[kept[k]].cast<double>();
-        double best = threshold;
-        std::int16_t bestPlane = -1;
-        for (std::int16_t l : c) {
-          if (l < 0) break;
-          const double d = std::abs(planes[l].model.signedDistance(p));
-          if (d < best) {
-            best = d;
-            bestPlane = l;
-          }
-        }
+        const std::int16_t bestPlane = nearestPlane(cand[pointVoxel[k]], planes, p, threshold);
         pointLabel[k] = bestPlane;
         if (bestPlane >= 0) mine[bestPlane].add(p - ref);
       }
@@ -118,10 +126,14 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
       planes[k].centroid = fit.centroid;
     }
   }
+}
 
-  // Each block of points is counted and bounded on its own (whichever thread
-  // takes it); the blocks are then written in order, so every plane's inliers
-  // stay in point order.
+// Each block of points is counted and bounded on its own (whichever thread
+// takes it); the blocks are then written in order, so every plane's inliers
+// stay in point order. Also sets each plane's bounding box.
+void writeInliers(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+                  const std::vector<std::int16_t>& pointLabel, std::vector<Plane>& planes, int threads) {
+  const int P = static_cast<int>(planes.size());
   const std::int64_t n = static_cast<std::int64_t>(kept.size());
   std::vector<std::vector<std::size_t>> count(threads, std::vector<std::size_t>(P, 0));
   std::vector<std::vector<Eigen::Vector3d>> lo(threads), hi(threads);
@@ -165,6 +177,22 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
       if (l >= 0) planes[l].inliers[at[l]++] = kept[k];
     }
   }
+}
+
+}  // namespace
+
+void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+                  std::vector<Plane>& planes, double threshold, int refits, const Progress* progress,
+                  const std::vector<std::uint32_t>* blocked) {
+  const int P = static_cast<int>(planes.size());
+  if (P == 0) return;
+  std::vector<Cand> cand = candidatePlanes(grid, planes);
+  const std::vector<std::uint8_t> isBlocked = blockVoxels(cand, blocked);
+  growCandidates(grid, cand, isBlocked);
+  std::vector<std::int16_t> pointLabel(kept.size(), -1);
+  const int threads = omp_get_max_threads();
+  labelAndRefit(cloud, kept, grid, cand, planes, threshold, refits, progress, threads, pointLabel);
+  writeInliers(cloud, kept, pointLabel, planes, threads);
   planes.erase(std::remove_if(planes.begin(), planes.end(), [](const Plane& p) { return p.inliers.size() < 10; }),
                planes.end());
 }
