@@ -135,12 +135,8 @@ class SampleNeighbourhoods {
   std::vector<Eigen::Vector3d> points_;
 };
 
-}  // namespace
-
-CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, std::uint64_t seed) {
-  CloudScale s;
-  if (kept.size() < 10) return s;
-  // A seeded sample of positions in `kept`: the same cloud gives the same numbers.
+// A seeded sample of positions in `kept`: the same cloud gives the same numbers.
+std::vector<std::uint32_t> samplePositions(const std::vector<std::uint32_t>& kept, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<std::uint32_t> pick;
   if (kept.size() <= kMaxSamples) {
@@ -151,96 +147,122 @@ CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_
     for (auto& p : pick) p = kept[any(rng)];
     std::sort(pick.begin(), pick.end());
   }
+  return pick;
+}
+
+// The samples' box without the outer 1 % on each axis (s.lo, s.hi).
+void robustBox(const std::vector<Eigen::Vector3d>& samples, CloudScale& s) {
+  std::vector<double> axis(samples.size());
+  for (int a = 0; a < 3; ++a) {
+    for (std::size_t i = 0; i < samples.size(); ++i) axis[i] = samples[i][a];
+    const std::size_t lo = axis.size() / 100, hi = axis.size() - 1 - axis.size() / 100;
+    std::nth_element(axis.begin(), axis.begin() + lo, axis.end());
+    s.lo[a] = axis[lo];
+    std::nth_element(axis.begin(), axis.begin() + hi, axis.end());
+    s.hi[a] = axis[hi];
+  }
+}
+
+// Every sample measured on its own (on all cores), the results kept in sample
+// order so that the medians do not depend on the number of cores.
+template <class Neighbours>
+std::vector<LocalMeasure> measureAll(const std::vector<Eigen::Vector3d>& samples, double radius,
+                                     const Neighbours& neighbours) {
+  const std::size_t count = samples.size();
+  std::vector<LocalMeasure> out(count);
+#pragma omp parallel
+  {
+    std::vector<Eigen::Vector3d> nb;
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
+      neighbours(static_cast<std::size_t>(k), nb);
+      out[k] = measure(samples[k], nb, radius);
+    }
+  }
+  return out;
+}
+
+// Spacing, line spacing and the local plane rms of an organized cloud (rms).
+void measureOrganized(const PointCloud& cloud, const std::vector<std::uint32_t>& pick,
+                      const std::vector<Eigen::Vector3d>& samples, CloudScale& s, std::vector<double>& rms) {
+  std::vector<double> nearest, across;
+  // Image neighbours: a 7 x 7 window holds the nearest samples of a depth
+  // image and, at the rows' spacing, those of the next scan lines.
+  const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
+  auto window = [&](std::uint32_t i, std::vector<Eigen::Vector3d>& out) {
+    out.clear();
+    const int u = static_cast<int>(i % cloud.width), v = static_cast<int>(i / cloud.width);
+    for (int dv = -3; dv <= 3; ++dv)
+      for (int du = -3; du <= 3; ++du) {
+        const int uu = u + du, vv = v + dv;
+        if ((du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= W || vv >= H) continue;
+        const Eigen::Vector3f& q = cloud.points[static_cast<std::size_t>(vv) * W + uu];
+        if (isFinite(q)) out.push_back(q.cast<double>());
+      }
+  };
+  const auto inWindow = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { window(pick[k], out); };
+  const auto m1 = measureAll(samples, 0, inWindow);
+  for (const LocalMeasure& m : m1) {
+    if (m.nearest > 0) nearest.push_back(m.nearest);
+    if (m.across > 0) across.push_back(m.across);
+  }
+  s.spacing = median(nearest);
+  s.line_spacing = across.empty() ? s.spacing : median(across);
+  const double radius = 3 * std::max(s.spacing, s.line_spacing);
+  const auto m2 = measureAll(samples, radius, inWindow);
+  for (const LocalMeasure& m : m2)
+    if (m.rms >= 0) rms.push_back(m.rms);
+}
+
+// The same for a cloud without an image: neighbours from a hash of cells.
+void measureUnorganized(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+                        const std::vector<Eigen::Vector3d>& samples, CloudScale& s, std::vector<double>& rms) {
+  std::vector<double> nearest, across;
+  // A first cell from the sample's box (a scan is a surface), then one from
+  // the measured spacing for the noise neighbourhoods.
+  Eigen::Vector3d side = s.hi - s.lo;
+  std::sort(side.data(), side.data() + 3);
+  const double guess = std::sqrt(side[2] * std::max(side[1], 1e-3 * side[2]) / double(kept.size()));
+  const Eigen::Vector3d ref = samples.front();
+  double cell = std::max(3 * guess, 1e-4);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const SampleNeighbourhoods hood(cloud, kept, samples, ref, cell);
+    nearest.clear();
+    across.clear();
+    const auto inCells = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { hood.around(samples[k], out); };
+    const auto m1 = measureAll(samples, 0, inCells);
+    for (const LocalMeasure& m : m1) {
+      if (m.nearest > 0) nearest.push_back(m.nearest);
+      if (m.across > 0 && m.across <= cell) across.push_back(m.across);
+    }
+    // Most samples must find their across-neighbour inside the cells searched.
+    if (across.size() * 2 >= samples.size() || attempt == 2) break;
+    cell *= 2.5;
+  }
+  s.spacing = median(nearest);
+  s.line_spacing = across.empty() ? s.spacing : median(across);
+  const double radius = 3 * std::max(s.spacing, s.line_spacing);
+  const SampleNeighbourhoods hood(cloud, kept, samples, ref, radius);
+  const auto inCells = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { hood.around(samples[k], out); };
+  const auto m2 = measureAll(samples, radius, inCells);
+  for (const LocalMeasure& m : m2)
+    if (m.rms >= 0) rms.push_back(m.rms);
+}
+
+}  // namespace
+
+CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, std::uint64_t seed) {
+  CloudScale s;
+  if (kept.size() < 10) return s;
+  const std::vector<std::uint32_t> pick = samplePositions(kept, seed);
   std::vector<Eigen::Vector3d> samples;
   samples.reserve(pick.size());
   for (std::uint32_t i : pick) samples.push_back(cloud.points[i].cast<double>());
   s.samples = static_cast<int>(samples.size());
-  {
-    std::vector<double> axis(samples.size());
-    for (int a = 0; a < 3; ++a) {
-      for (std::size_t i = 0; i < samples.size(); ++i) axis[i] = samples[i][a];
-      const std::size_t lo = axis.size() / 100, hi = axis.size() - 1 - axis.size() / 100;
-      std::nth_element(axis.begin(), axis.begin() + lo, axis.end());
-      s.lo[a] = axis[lo];
-      std::nth_element(axis.begin(), axis.begin() + hi, axis.end());
-      s.hi[a] = axis[hi];
-    }
-  }
-
-  std::vector<double> nearest, across, rms;
-  // Every sample measured on its own (on all cores), the results kept in sample
-  // order so that the medians do not depend on the number of cores.
-  const auto measureAll = [&samples](std::size_t count, double radius, const auto& neighbours) {
-    std::vector<LocalMeasure> out(count);
-#pragma omp parallel
-    {
-      std::vector<Eigen::Vector3d> nb;
-#pragma omp for schedule(static)
-      for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
-        neighbours(static_cast<std::size_t>(k), nb);
-        out[k] = measure(samples[k], nb, radius);
-      }
-    }
-    return out;
-  };
-  if (cloud.isOrganized()) {
-    // Image neighbours: a 7 x 7 window holds the nearest samples of a depth
-    // image and, at the rows' spacing, those of the next scan lines.
-    const int W = static_cast<int>(cloud.width), H = static_cast<int>(cloud.height);
-    auto window = [&](std::uint32_t i, std::vector<Eigen::Vector3d>& out) {
-      out.clear();
-      const int u = static_cast<int>(i % cloud.width), v = static_cast<int>(i / cloud.width);
-      for (int dv = -3; dv <= 3; ++dv)
-        for (int du = -3; du <= 3; ++du) {
-          const int uu = u + du, vv = v + dv;
-          if ((du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= W || vv >= H) continue;
-          const Eigen::Vector3f& q = cloud.points[static_cast<std::size_t>(vv) * W + uu];
-          if (isFinite(q)) out.push_back(q.cast<double>());
-        }
-    };
-    const auto inWindow = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { window(pick[k], out); };
-    const auto m1 = measureAll(samples.size(), 0, inWindow);
-    for (const LocalMeasure& m : m1) {
-      if (m.nearest > 0) nearest.push_back(m.nearest);
-      if (m.across > 0) across.push_back(m.across);
-    }
-    s.spacing = median(nearest);
-    s.line_spacing = across.empty() ? s.spacing : median(across);
-    const double radius = 3 * std::max(s.spacing, s.line_spacing);
-    const auto m2 = measureAll(samples.size(), radius, inWindow);
-    for (const LocalMeasure& m : m2)
-      if (m.rms >= 0) rms.push_back(m.rms);
-  } else {
-    // A first cell from the sample's box (a scan is a surface), then one from
-    // the measured spacing for the noise neighbourhoods.
-    Eigen::Vector3d side = s.hi - s.lo;
-    std::sort(side.data(), side.data() + 3);
-    const double guess = std::sqrt(side[2] * std::max(side[1], 1e-3 * side[2]) / double(kept.size()));
-    const Eigen::Vector3d ref = samples.front();
-    double cell = std::max(3 * guess, 1e-4);
-    for (int attempt = 0; attempt < 3; ++attempt) {
-      const SampleNeighbourhoods hood(cloud, kept, samples, ref, cell);
-      nearest.clear();
-      across.clear();
-      const auto inCells = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { hood.around(samples[k], out); };
-      const auto m1 = measureAll(samples.size(), 0, inCells);
-      for (const LocalMeasure& m : m1) {
-        if (m.nearest > 0) nearest.push_back(m.nearest);
-        if (m.across > 0 && m.across <= cell) across.push_back(m.across);
-      }
-      // Most samples must find their across-neighbour inside the cells searched.
-      if (across.size() * 2 >= samples.size() || attempt == 2) break;
-      cell *= 2.5;
-    }
-    s.spacing = median(nearest);
-    s.line_spacing = across.empty() ? s.spacing : median(across);
-    const double radius = 3 * std::max(s.spacing, s.line_spacing);
-    const SampleNeighbourhoods hood(cloud, kept, samples, ref, radius);
-    const auto inCells = [&](std::size_t k, std::vector<Eigen::Vector3d>& out) { hood.around(samples[k], out); };
-    const auto m2 = measureAll(samples.size(), radius, inCells);
-    for (const LocalMeasure& m : m2)
-      if (m.rms >= 0) rms.push_back(m.rms);
-  }
+  robustBox(samples, s);
+  std::vector<double> rms;
+  if (cloud.isOrganized()) measureOrganized(cloud, pick, samples, s, rms);
+  else measureUnorganized(cloud, kept, samples, s, rms);
   s.noise = median(rms);
   s.line_scanner = s.line_spacing > 2 * s.spacing;
   return s;
