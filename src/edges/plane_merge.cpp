@@ -46,6 +46,57 @@ void guessSide(const VoxelGrid& grid, std::vector<Plane>& planes, Plane& p, doub
   if (back > front) p.model.flip();
 }
 
+
+// Whether the face p standing on the oriented plane q shows p's side: q's
+// voxels next to their line lie in front of p (q is seen there) and not behind
+// it (the part hides q), voxels counting more the closer they are to the line.
+// margin (0..1]: how clearly; flip: p faces the wrong way. False: p does not
+// stand on q, or q has no voxels there.
+bool sideOnStandingPlane(const VoxelGrid& grid, const Plane& p, const Plane& q, double near, double threshold,
+                         double& margin, bool& flip) {
+  const double minSine = std::sin(20.0 * M_PI / 180.0);
+  const Eigen::Vector3d u = p.model.normal.cross(q.model.normal);
+  const double u2 = u.squaredNorm();
+  if (u2 < minSine * minSine) return false;
+  const Eigen::Vector3d dir = u / std::sqrt(u2);
+  const Eigen::Vector3d point = ((-p.model.d) * q.model.normal.cross(u) + (-q.model.d) * u.cross(p.model.normal)) / u2;
+  auto distToLine = [&](const Eigen::Vector3d& c) {
+    const Eigen::Vector3d r = c - point;
+    return (r - r.dot(dir) * dir).norm();
+  };
+  // p must stand on q: p's voxels next to the line lie in front of q.
+  int above = 0, below = 0;
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (std::uint32_t v : p.voxels) {
+    const Eigen::Vector3d c = grid.centroid(v);
+    if (distToLine(c) >= near) continue;
+    const double sd = q.model.signedDistance(c);
+    above += sd > threshold;
+    below += sd < -threshold;
+    const double t = (c - point).dot(dir);
+    t0 = std::min(t0, t);
+    t1 = std::max(t1, t);
+  }
+  if (above < 3 || above <= 2 * below) return false;
+  // Only along p's own stretch of the line: beyond its ends q lies on both sides.
+  t0 -= near;
+  t1 += near;
+  double front = 0, back = 0;
+  for (std::uint32_t v : q.voxels) {
+    const Eigen::Vector3d c = grid.centroid(v);
+    const double dl = distToLine(c);
+    const double t = (c - point).dot(dir);
+    if (dl >= near || t < t0 || t > t1) continue;
+    const double sd = p.model.signedDistance(c);
+    const double weight = near - dl;
+    if (sd > threshold) front += weight;
+    else if (sd < -threshold) back += weight;
+  }
+  margin = std::abs(front - back) / std::max(front + back, 1e-12);
+  flip = back > front;
+  return front + back > 0;
+}
+
 }  // namespace
 
 void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen::Vector3d& viewpoint,
@@ -123,10 +174,7 @@ void orientPlanesFromData(const VoxelGrid& grid, std::vector<Plane>& planes, dou
     planes[k].oriented_by_viewpoint = true;
     done[k] = 1;
   }
-  // A face standing on an oriented plane q: q's points next to their line lie
-  // in front of the face (q is seen there) and not behind it (the part hides q).
-  // Voxels count more the closer they are to the line.
-  const double minSine = std::sin(20.0 * M_PI / 180.0);
+  // A face standing on an oriented plane takes its side from it (sideOnStandingPlane).
   bool changed = true;
   while (changed) {
     changed = false;
@@ -136,49 +184,12 @@ void orientPlanesFromData(const VoxelGrid& grid, std::vector<Plane>& planes, dou
       double bestMargin = 0;
       bool bestFlip = false;
       for (std::size_t j = 0; j < P; ++j) {
-        if (!done[j]) continue;
-        const Plane& q = planes[j];
-        const Eigen::Vector3d u = p.model.normal.cross(q.model.normal);
-        const double u2 = u.squaredNorm();
-        if (u2 < minSine * minSine) continue;
-        const Eigen::Vector3d dir = u / std::sqrt(u2);
-        const Eigen::Vector3d point = ((-p.model.d) * q.model.normal.cross(u) + (-q.model.d) * u.cross(p.model.normal)) / u2;
-        auto distToLine = [&](const Eigen::Vector3d& c) {
-          const Eigen::Vector3d r = c - point;
-          return (r - r.dot(dir) * dir).norm();
-        };
-        // p must stand on q: p's voxels next to the line lie in front of q.
-        int above = 0, below = 0;
-        double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
-        for (std::uint32_t v : p.voxels) {
-          const Eigen::Vector3d c = grid.centroid(v);
-          if (distToLine(c) >= near) continue;
-          const double sd = q.model.signedDistance(c);
-          above += sd > threshold;
-          below += sd < -threshold;
-          const double t = (c - point).dot(dir);
-          t0 = std::min(t0, t);
-          t1 = std::max(t1, t);
-        }
-        if (above < 3 || above <= 2 * below) continue;
-        // Only along p's own stretch of the line: beyond its ends q lies on both sides.
-        t0 -= near;
-        t1 += near;
-        double front = 0, back = 0;
-        for (std::uint32_t v : q.voxels) {
-          const Eigen::Vector3d c = grid.centroid(v);
-          const double dl = distToLine(c);
-          const double t = (c - point).dot(dir);
-          if (dl >= near || t < t0 || t > t1) continue;
-          const double sd = p.model.signedDistance(c);
-          const double weight = near - dl;
-          if (sd > threshold) front += weight;
-          else if (sd < -threshold) back += weight;
-        }
-        const double margin = std::abs(front - back) / std::max(front + back, 1e-12);
-        if (front + back > 0 && margin > bestMargin) {
+        double margin = 0;
+        bool flip = false;
+        if (!done[j] || !sideOnStandingPlane(grid, p, planes[j], near, threshold, margin, flip)) continue;
+        if (margin > bestMargin) {
           bestMargin = margin;
-          bestFlip = back > front;
+          bestFlip = flip;
         }
       }
       if (bestMargin > 0.2) {
