@@ -42,16 +42,22 @@ int farthest(const std::vector<double>& dist) {
   return best;
 }
 
-}  // namespace
 
-OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, const SeamParams& p) {
-  // Nodes: voxel centroids.
-  std::unordered_map<std::uint64_t, int> voxelOf;
+using Graph = std::vector<std::vector<std::pair<int, double>>>;  // per node: (neighbour, distance)
+
+// The marked points binned into voxels of `voxel` (metres): the graph's nodes are their centroids.
+struct VoxelNodes {
+  std::unordered_map<std::uint64_t, int> voxelOf;  // cell key -> node
+  std::vector<Eigen::Vector3d> nodes;
+};
+
+VoxelNodes voxelNodes(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, double voxel) {
+  VoxelNodes vn;
   std::vector<Eigen::Vector3d> sum;
   std::vector<int> count;
   for (std::uint32_t i : indices) {
     const Eigen::Vector3d q = cloud.points[i].cast<double>();
-    const auto [it, fresh] = voxelOf.emplace(cellKey(q, p.voxel_size), static_cast<int>(sum.size()));
+    const auto [it, fresh] = vn.voxelOf.emplace(cellKey(q, voxel), static_cast<int>(sum.size()));
     if (fresh) {
       sum.emplace_back(Eigen::Vector3d::Zero());
       count.push_back(0);
@@ -62,94 +68,90 @@ OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uin
   const int N = static_cast<int>(sum.size());
   if (N < 3) throw Error("too few marked points for a path: " + std::to_string(indices.size()) + " points in " +
                          std::to_string(N) + " voxel(s)");
-  std::vector<Eigen::Vector3d> nodes(N);
-  for (int k = 0; k < N; ++k) nodes[k] = sum[k] / count[k];
-  // Edges between nodes within link_distance (a grid of that size finds them).
+  vn.nodes.resize(N);
+  for (int k = 0; k < N; ++k) vn.nodes[k] = sum[k] / count[k];
+  return vn;
+}
+
+// Edges between nodes within `link` (metres; a grid of that size finds them).
+Graph linkNodes(const std::vector<Eigen::Vector3d>& nodes, double link) {
+  const int N = static_cast<int>(nodes.size());
   std::unordered_map<std::uint64_t, std::vector<int>> grid;
-  for (int k = 0; k < N; ++k) grid[cellKey(nodes[k], p.link_distance)].push_back(k);
-  std::vector<std::vector<std::pair<int, double>>> graph(N);
+  for (int k = 0; k < N; ++k) grid[cellKey(nodes[k], link)].push_back(k);
+  Graph graph(N);
   for (int k = 0; k < N; ++k)
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = grid.find(cellKey(nodes[k], p.link_distance, dx, dy, dz));
+          const auto it = grid.find(cellKey(nodes[k], link, dx, dy, dz));
           if (it == grid.end()) continue;
           for (int j : it->second) {
             const double d = (nodes[j] - nodes[k]).norm();
-            if (j != k && d <= p.link_distance) graph[k].push_back({j, d});
+            if (j != k && d <= link) graph[k].push_back({j, d});
           }
         }
-  // Two sweeps: the farthest node from anywhere is one end, the farthest from it the other.
-  std::vector<double> dist;
-  std::vector<int> prev;
-  dijkstra(graph, 0, dist, prev);
-  const int a = farthest(dist);
-  dijkstra(graph, a, dist, prev);
-  const int b = farthest(dist);
-  OrderedPoints out;
-  std::vector<int> chain;
-  for (int v = b; v >= 0; v = prev[v]) chain.push_back(v);
-  std::reverse(chain.begin(), chain.end());
-  // A closed loop: its longest shortest path is half of it, and the other half
-  // lies away from that path. Then the way back from b to a through the nodes
-  // off the first half closes the ring.
-  {
-    std::vector<char> near(N, 0);
-    const double cover2 = 4.0 * p.link_distance * p.link_distance;
-    for (int k = 0; k < N; ++k)
-      for (int c : chain)
-        if ((nodes[k] - nodes[c]).squaredNorm() <= cover2) {
-          near[k] = 1;
-          break;
-        }
-    int off = 0;
-    for (int k = 0; k < N; ++k) off += !near[k];
-    if (off * 4 > N) {
-      // The graph without the first half's interior (its ends stay, to join at).
-      std::vector<std::vector<std::pair<int, double>>> rest(N);
-      const auto ends = [&](int k) {
-        return (nodes[k] - nodes[a]).squaredNorm() <= cover2 || (nodes[k] - nodes[b]).squaredNorm() <= cover2;
-      };
-      for (int k = 0; k < N; ++k) {
-        if (near[k] && !ends(k)) continue;
-        for (const auto& [j, w] : graph[k])
-          if (!near[j] || ends(j)) rest[k].push_back({j, w});
+  return graph;
+}
+
+// A closed loop: its longest shortest path (chain, from a to b) is half of it,
+// and the other half lies away from that path. Then the way back from b to a
+// through the nodes off the first half closes the ring: chain gets it, true.
+bool closeLoop(const std::vector<Eigen::Vector3d>& nodes, const Graph& graph, int a, int b, double link,
+               std::vector<int>& chain) {
+  const int N = static_cast<int>(nodes.size());
+  std::vector<char> near(N, 0);
+  const double cover2 = 4.0 * link * link;
+  for (int k = 0; k < N; ++k)
+    for (int c : chain)
+      if ((nodes[k] - nodes[c]).squaredNorm() <= cover2) {
+        near[k] = 1;
+        break;
       }
-      std::vector<double> d2;
-      std::vector<int> p2;
-      dijkstra(rest, b, d2, p2);
-      if (std::isfinite(d2[a])) {
-        std::vector<int> back;
-        for (int v = p2[a]; v >= 0 && v != b; v = p2[v]) back.push_back(v);
-        std::reverse(back.begin(), back.end());  // from b's side to a's
-        chain.insert(chain.end(), back.begin(), back.end());
-        chain.push_back(a);
-        out.closed = true;
-      }
+  int off = 0;
+  for (int k = 0; k < N; ++k) off += !near[k];
+  if (off * 4 > N) {
+    // The graph without the first half's interior (its ends stay, to join at).
+    Graph rest(N);
+    const auto ends = [&](int k) {
+      return (nodes[k] - nodes[a]).squaredNorm() <= cover2 || (nodes[k] - nodes[b]).squaredNorm() <= cover2;
+    };
+    for (int k = 0; k < N; ++k) {
+      if (near[k] && !ends(k)) continue;
+      for (const auto& [j, w] : graph[k])
+        if (!near[j] || ends(j)) rest[k].push_back({j, w});
+    }
+    std::vector<double> d2;
+    std::vector<int> p2;
+    dijkstra(rest, b, d2, p2);
+    if (std::isfinite(d2[a])) {
+      std::vector<int> back;
+      for (int v = p2[a]; v >= 0 && v != b; v = p2[v]) back.push_back(v);
+      std::reverse(back.begin(), back.end());  // from b's side to a's
+      chain.insert(chain.end(), back.begin(), back.end());
+      chain.push_back(a);
+      return true;
     }
   }
-  for (int v : chain) out.backbone.push_back(nodes[v]);
-  if (out.backbone.size() < 3) throw Error("the marked points do not form a path (its longest stretch has " +
-                                           std::to_string(out.backbone.size()) + " nodes)");
-  std::vector<double> cum(out.backbone.size(), 0);
-  for (std::size_t k = 1; k < out.backbone.size(); ++k)
-    cum[k] = cum[k - 1] + (out.backbone[k] - out.backbone[k - 1]).norm();
-  out.length = cum.back();
+  return false;
+}
 
-  // Each voxel's centroid onto its nearest backbone segment (a grid over the
-  // segments' ends), then each point onto the segments next to its voxel's.
+// The arc length along the backbone of q's nearest point on segment k, and its squared distance.
+void onSegment(const std::vector<Eigen::Vector3d>& backbone, const std::vector<double>& cum, const Eigen::Vector3d& q,
+               int k, double& d2, double& arc) {
+  const Eigen::Vector3d& s0 = backbone[k];
+  const Eigen::Vector3d seg = backbone[k + 1] - s0;
+  const double t = std::clamp((q - s0).dot(seg) / std::max(1e-18, seg.squaredNorm()), 0.0, 1.0);
+  d2 = (s0 + t * seg - q).squaredNorm();
+  arc = cum[k] + t * seg.norm();
+}
+
+// Each voxel's centroid onto its nearest backbone segment (a grid of `cell` over
+// the segments' ends): -1 for a voxel with no segment's end in its 27 cells.
+std::vector<int> nearestSegments(const std::vector<Eigen::Vector3d>& nodes, const std::vector<Eigen::Vector3d>& backbone,
+                                 const std::vector<double>& cum, double cell) {
+  const int N = static_cast<int>(nodes.size());
   std::unordered_map<std::uint64_t, std::vector<int>> segGrid;
-  const double cell = std::max(p.link_distance, 2 * p.voxel_size);
-  for (std::size_t k = 0; k + 1 < out.backbone.size(); ++k)
-    segGrid[cellKey(out.backbone[k], cell)].push_back(static_cast<int>(k));
-  const int segments = static_cast<int>(out.backbone.size()) - 1;
-  auto onSegment = [&](const Eigen::Vector3d& q, int k, double& d2, double& arc) {
-    const Eigen::Vector3d& s0 = out.backbone[k];
-    const Eigen::Vector3d seg = out.backbone[k + 1] - s0;
-    const double t = std::clamp((q - s0).dot(seg) / std::max(1e-18, seg.squaredNorm()), 0.0, 1.0);
-    d2 = (s0 + t * seg - q).squaredNorm();
-    arc = cum[k] + t * seg.norm();
-  };
+  for (std::size_t k = 0; k + 1 < backbone.size(); ++k) segGrid[cellKey(backbone[k], cell)].push_back(static_cast<int>(k));
   std::vector<int> nearestSegment(N, -1);
   for (int v = 0; v < N; ++v) {
     double best = std::numeric_limits<double>::infinity();
@@ -160,7 +162,7 @@ OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uin
           if (it == segGrid.end()) continue;
           for (int k : it->second) {
             double d2, arc;
-            onSegment(nodes[v], k, d2, arc);
+            onSegment(backbone, cum, nodes[v], k, d2, arc);
             if (d2 < best) {
               best = d2;
               nearestSegment[v] = k;
@@ -168,18 +170,28 @@ OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uin
           }
         }
   }
+  return nearestSegment;
+}
+
+// Each point onto the segments next to its voxel's: out.arc and out.points in
+// arc order, points far from the backbone left out.
+void projectPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, const VoxelNodes& vn,
+                   const std::vector<double>& cum, const SeamParams& p, OrderedPoints& out) {
+  const double cell = std::max(p.link_distance, 2 * p.voxel_size);
+  const int segments = static_cast<int>(out.backbone.size()) - 1;
+  const std::vector<int> nearestSegment = nearestSegments(vn.nodes, out.backbone, cum, cell);
   std::vector<std::pair<double, Eigen::Vector3d>> projected;
   projected.reserve(indices.size());
   // The window of segments around a voxel's covers a voxel's extent on the backbone.
   const int window = 2 + static_cast<int>(std::ceil(p.voxel_size / std::max(1e-6, out.length / segments)));
   for (std::uint32_t i : indices) {
     const Eigen::Vector3d q = cloud.points[i].cast<double>();
-    const int k0 = nearestSegment[voxelOf.at(cellKey(q, p.voxel_size))];
+    const int k0 = nearestSegment[vn.voxelOf.at(cellKey(q, p.voxel_size))];
     if (k0 < 0) continue;  // a voxel away from the backbone (a branch, another stroke)
     double best = std::numeric_limits<double>::infinity(), bestArc = 0;
     for (int k = std::max(0, k0 - window); k <= std::min(segments - 1, k0 + window); ++k) {
       double d2, arc;
-      onSegment(q, k, d2, arc);
+      onSegment(out.backbone, cum, q, k, d2, arc);
       if (d2 < best) {
         best = d2;
         bestArc = arc;
@@ -193,6 +205,34 @@ OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uin
     out.arc.push_back(s);
     out.points.push_back(q);
   }
+}
+
+}  // namespace
+
+OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, const SeamParams& p) {
+  const VoxelNodes vn = voxelNodes(cloud, indices, p.voxel_size);
+  const std::vector<Eigen::Vector3d>& nodes = vn.nodes;
+  const Graph graph = linkNodes(nodes, p.link_distance);
+  // Two sweeps: the farthest node from anywhere is one end, the farthest from it the other.
+  std::vector<double> dist;
+  std::vector<int> prev;
+  dijkstra(graph, 0, dist, prev);
+  const int a = farthest(dist);
+  dijkstra(graph, a, dist, prev);
+  const int b = farthest(dist);
+  OrderedPoints out;
+  std::vector<int> chain;
+  for (int v = b; v >= 0; v = prev[v]) chain.push_back(v);
+  std::reverse(chain.begin(), chain.end());
+  out.closed = closeLoop(nodes, graph, a, b, p.link_distance, chain);
+  for (int v : chain) out.backbone.push_back(nodes[v]);
+  if (out.backbone.size() < 3) throw Error("the marked points do not form a path (its longest stretch has " +
+                                           std::to_string(out.backbone.size()) + " nodes)");
+  std::vector<double> cum(out.backbone.size(), 0);
+  for (std::size_t k = 1; k < out.backbone.size(); ++k)
+    cum[k] = cum[k - 1] + (out.backbone[k] - out.backbone[k - 1]).norm();
+  out.length = cum.back();
+  projectPoints(cloud, indices, vn, cum, p, out);
   return out;
 }
 
