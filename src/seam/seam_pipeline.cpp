@@ -182,92 +182,132 @@ std::vector<OrientedPoint> pathFrames(const PointCloud& cloud, const SeamParams&
 // Overall progress per stage.
 constexpr double kMaskEnd = 0.15, kBlobsEnd = 0.35, kOrderingEnd = 0.6, kSplineEnd = 0.85;
 
-}  // namespace
+// A run's times and counts per stage; a stage that is not re-run keeps the
+// previous run's time and count.
+struct StageLog {
+  StageTimer timer;
+  std::map<std::string, double> previousMs;
+  std::map<std::string, std::size_t> previousCounts;
+  std::vector<std::pair<std::string, double>> timings;
+  std::vector<std::pair<std::string, std::size_t>> counts;
 
+  explicit StageLog(const SeamResult& r)
+      : previousMs(r.timings_ms.begin(), r.timings_ms.end()), previousCounts(r.counts.begin(), r.counts.end()) {}
+  void lap(const char* name) { timings.emplace_back(name, timer.lap(name)); }
+  void reuse(const char* stage, const char* count) {
+    timings.emplace_back(stage, previousMs[stage]);
+    counts.emplace_back(count, previousCounts[count]);
+  }
+};
+
+// What the re-run stages make; moved into the result only when every stage worked.
+struct SeamStages {
+  std::vector<std::uint8_t> mask;
+  std::vector<std::uint32_t> blob;
+  std::size_t blobs_found = 0;
+  OrderedPoints ordered;
+  SmoothingSpline spline;
+};
+
+// The marker's colour mask; no marked point at all is an error that says the limits.
+std::vector<std::uint8_t> markerMask(const PointCloud& cloud, const SeamParams& p, StageLog& log) {
+  std::vector<std::uint8_t> mask = colourMask(cloud, p);
+  std::size_t masked = 0;
+  for (auto m : mask) masked += m;
+  log.counts.emplace_back("colour", masked);
+  if (masked == 0)
+    throw Error("no point has the marker's colour (" + std::string(enumName(p.color_space)) + " limits hue " +
+                std::to_string(p.hue.min) + ":" + std::to_string(p.hue.max) + ", sat " + std::to_string(p.sat.min) +
+                ":" + std::to_string(p.sat.max) + ", val " + std::to_string(p.val.min) + ":" +
+                std::to_string(p.val.max) + ")");
+  return mask;
+}
+
+// The hash grids of the later stages key cells by absolute coordinates, 21
+// bits per axis: the marked points (and the surface around them) must fit.
+void checkMarkedRange(const PointCloud& cloud, const std::vector<std::uint8_t>& mask, const SeamParams& p) {
+  std::vector<std::uint32_t> marked;
+  for (std::uint32_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) marked.push_back(i);
+  const double cell = std::min({p.voxel_size, p.link_distance, p.normal_radius});
+  checkCellRange(cloud, &marked, Eigen::Vector3d::Zero(), cell,
+                 cell == p.voxel_size ? "seam.voxel_size"
+                                      : (cell == p.link_distance ? "seam.link_distance" : "seam.normal_radius"));
+}
+
+// Commit: moves only, of the stages from `from` on, the path and the log.
+void commitStages(SeamStage from, SeamStages& s, std::vector<OrientedPoint>& path, double width, StageLog& log,
+                  SeamResult& r) {
+  if (from <= SeamStage::Mask) r.mask = std::move(s.mask);
+  if (from <= SeamStage::Blobs) {
+    r.blob = std::move(s.blob);
+    r.blobs_found = s.blobs_found;
+  }
+  if (from <= SeamStage::Ordering) r.ordered = std::move(s.ordered);
+  if (from <= SeamStage::Spline) r.spline = std::move(s.spline);
+  r.path = std::move(path);
+  r.marker_width = width;
+  r.closed = r.ordered.closed;
+  r.counts = std::move(log.counts);
+  r.timings_ms = std::move(log.timings);
+  r.total_ms = 0;
+  for (const auto& t : r.timings_ms) r.total_ms += t.second;
+  r.complete = true;
+}
+
+}  // namespace
 void rerunSeamPipeline(const PointCloud& cloud, const SeamParams& p, SeamStage from, SeamResult& r,
                        Progress* progress) {
   if (from == SeamStage::None && r.complete) return;
   if (!r.complete) from = SeamStage::Mask;
   validateSeamParams(p);
-  StageTimer timer;
-  std::map<std::string, double> previousMs(r.timings_ms.begin(), r.timings_ms.end());
-  std::map<std::string, std::size_t> previousCounts(r.counts.begin(), r.counts.end());
-  std::vector<std::pair<std::string, double>> timings;
-  std::vector<std::pair<std::string, std::size_t>> counts;
-  auto lap = [&](const char* name) { timings.emplace_back(name, timer.lap(name)); };
-  // A stage that is not re-run keeps its time and its count.
-  auto reuse = [&](const char* stage, const char* count) {
-    timings.emplace_back(stage, previousMs[stage]);
-    counts.emplace_back(count, previousCounts[count]);
-  };
-  counts.emplace_back("input", cloud.size());
+  StageLog log(r);
+  log.counts.emplace_back("input", cloud.size());
 
   // Stages write into locals and read from them or from `r`; `r` changes only at the end.
-  std::vector<std::uint8_t> mask;
+  SeamStages s;
+  s.blobs_found = r.blobs_found;
   const std::vector<std::uint8_t>* maskIn = &r.mask;
   if (from <= SeamStage::Mask) {
     Progress::Span span(progress, 0.0, kMaskEnd, "colour mask");
-    mask = colourMask(cloud, p);
-    std::size_t masked = 0;
-    for (auto m : mask) masked += m;
-    counts.emplace_back("colour", masked);
-    if (masked == 0)
-      throw Error("no point has the marker's colour (" + std::string(enumName(p.color_space)) + " limits hue " +
-                  std::to_string(p.hue.min) + ":" + std::to_string(p.hue.max) + ", sat " + std::to_string(p.sat.min) +
-                  ":" + std::to_string(p.sat.max) + ", val " + std::to_string(p.val.min) + ":" +
-                  std::to_string(p.val.max) + ")");
-    maskIn = &mask;
-    lap("mask");
+    s.mask = markerMask(cloud, p, log);
+    maskIn = &s.mask;
+    log.lap("mask");
   } else {
-    reuse("mask", "colour");
+    log.reuse("mask", "colour");
   }
+  checkMarkedRange(cloud, *maskIn, p);
 
-  {
-    // The hash grids of the later stages key cells by absolute coordinates, 21
-    // bits per axis: the marked points (and the surface around them) must fit.
-    std::vector<std::uint32_t> marked;
-    for (std::uint32_t i = 0; i < maskIn->size(); ++i)
-      if ((*maskIn)[i]) marked.push_back(i);
-    const double cell = std::min({p.voxel_size, p.link_distance, p.normal_radius});
-    checkCellRange(cloud, &marked, Eigen::Vector3d::Zero(), cell,
-                   cell == p.voxel_size ? "seam.voxel_size"
-                                        : (cell == p.link_distance ? "seam.link_distance" : "seam.normal_radius"));
-  }
-
-  std::vector<std::uint32_t> blob;
-  std::size_t blobsFound = r.blobs_found;
   const std::vector<std::uint32_t>* blobIn = &r.blob;
   if (from <= SeamStage::Blobs) {
     Progress::Span span(progress, kMaskEnd, kBlobsEnd, "blobs");
-    blob = keepBlob(cloud, *maskIn, p, &blobsFound);
-    counts.emplace_back("blob", blob.size());
-    blobIn = &blob;
-    lap("blobs");
+    s.blob = keepBlob(cloud, *maskIn, p, &s.blobs_found);
+    log.counts.emplace_back("blob", s.blob.size());
+    blobIn = &s.blob;
+    log.lap("blobs");
   } else {
-    reuse("blobs", "blob");
+    log.reuse("blobs", "blob");
   }
 
-  OrderedPoints ordered;
   const OrderedPoints* orderedIn = &r.ordered;
   if (from <= SeamStage::Ordering) {
     Progress::Span span(progress, kBlobsEnd, kOrderingEnd, "ordering");
-    ordered = orderAlongPath(cloud, *blobIn, p);
-    counts.emplace_back("ordered", ordered.points.size());
-    orderedIn = &ordered;
-    lap("ordering");
+    s.ordered = orderAlongPath(cloud, *blobIn, p);
+    log.counts.emplace_back("ordered", s.ordered.points.size());
+    orderedIn = &s.ordered;
+    log.lap("ordering");
   } else {
-    reuse("ordering", "ordered");
+    log.reuse("ordering", "ordered");
   }
 
-  SmoothingSpline spline;
   const SmoothingSpline* splineIn = &r.spline;
   if (from <= SeamStage::Spline) {
     Progress::Span span(progress, kOrderingEnd, kSplineEnd, "spline");
-    spline = fitSmoothingSpline(orderedIn->arc, orderedIn->points, p.knot_spacing, p.smoothing);
-    splineIn = &spline;
-    lap("spline");
+    s.spline = fitSmoothingSpline(orderedIn->arc, orderedIn->points, p.knot_spacing, p.smoothing);
+    splineIn = &s.spline;
+    log.lap("spline");
   } else {
-    timings.emplace_back("spline", previousMs["spline"]);
+    log.timings.emplace_back("spline", log.previousMs["spline"]);
   }
 
   Progress::Span span(progress, kSplineEnd, 1.0, "frames");
@@ -276,26 +316,10 @@ void rerunSeamPipeline(const PointCloud& cloud, const SeamParams& p, SeamStage f
   // uniform band of width w has w / sqrt(12) of it.
   const double width = std::sqrt(12.0) * splineIn->residual_rms;
   std::vector<OrientedPoint> path = pathFrames(cloud, p, *maskIn, *orderedIn, *splineIn, width);
-  counts.emplace_back("path", path.size());
-  lap("frames");
+  log.counts.emplace_back("path", path.size());
+  log.lap("frames");
   reportProgress(progress, 1.0, "done");
-
-  // Commit: moves only.
-  if (from <= SeamStage::Mask) r.mask = std::move(mask);
-  if (from <= SeamStage::Blobs) {
-    r.blob = std::move(blob);
-    r.blobs_found = blobsFound;
-  }
-  if (from <= SeamStage::Ordering) r.ordered = std::move(ordered);
-  if (from <= SeamStage::Spline) r.spline = std::move(spline);
-  r.path = std::move(path);
-  r.marker_width = width;
-  r.closed = r.ordered.closed;
-  r.counts = std::move(counts);
-  r.timings_ms = std::move(timings);
-  r.total_ms = 0;
-  for (const auto& t : r.timings_ms) r.total_ms += t.second;
-  r.complete = true;
+  commitStages(from, s, path, width, log, r);
 }
 
 SeamResult extractSeam(const PointCloud& cloud, const SeamParams& params, Progress* progress) {
