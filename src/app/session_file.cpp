@@ -238,6 +238,55 @@ std::string formatSessionJson(const SessionData& d, const QString& session_path)
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// The config keys a session keeps, over the defaults; keys of another version
+// are left at their defaults.
+Config configFromJson(const json& sections) {
+  Config config;
+  for (const auto& [section, keys] : sections.items()) {
+    if (!keys.is_object()) throw Error("config section '" + section + "' must be an object");
+    for (const auto& [key, value] : keys.items()) {
+      const ParamInfo* p = findParam(section + "." + key);
+      if (!p) continue;
+      const ParamValue v = paramFromJson(*p, value);
+      p->check(v);
+      p->set(config, v);
+    }
+  }
+  validateConfig(config);
+  return config;
+}
+
+OrientedPath pathFromJson(const json& p) {
+  OrientedPath path;
+  path.id = toWhole<int>(p.at("id"), "path id");
+  path.name = p.value("name", std::string());
+  for (const auto& q : p.at("points")) {
+    if (!q.is_array() || q.size() != 9) throw Error("a path sample must be 9 numbers (x y z tx ty tz nx ny nz)");
+    OrientedPoint s;
+    s.position = {toNumber(q[0], "path"), toNumber(q[1], "path"), toNumber(q[2], "path")};
+    s.tangent = {toNumber(q[3], "path"), toNumber(q[4], "path"), toNumber(q[5], "path")};
+    s.normal = {toNumber(q[6], "path"), toNumber(q[7], "path"), toNumber(q[8], "path")};
+    if (!s.position.allFinite() || !s.tangent.allFinite() || !s.normal.allFinite())
+      throw Error("a path sample has values that are not numbers");
+    path.points.push_back(s);
+  }
+  return path;
+}
+
+CameraState cameraFromJson(const json& c) {
+  CameraState camera;
+  camera.valid = true;
+  camera.position = c.at("position").get<std::array<double, 3>>();
+  camera.focal_point = c.at("focal_point").get<std::array<double, 3>>();
+  camera.view_up = c.at("view_up").get<std::array<double, 3>>();
+  camera.view_angle = c.at("view_angle").get<double>();
+  return camera;
+}
+
+}  // namespace
+
 SessionData parseSessionJson(const std::string& text, const QString& session_path) {
   const std::string name = session_path.toStdString();
   json j;
@@ -265,19 +314,7 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
       d.clouds.push_back(s);
     }
     part = "config";
-    if (j.contains("config")) {
-      for (const auto& [section, keys] : j["config"].items()) {
-        if (!keys.is_object()) throw Error("config section '" + section + "' must be an object");
-        for (const auto& [key, value] : keys.items()) {
-          const ParamInfo* p = findParam(section + "." + key);
-          if (!p) continue;  // a key of another version: the default stays
-          const ParamValue v = paramFromJson(*p, value);
-          p->check(v);
-          p->set(d.config, v);
-        }
-      }
-      validateConfig(d.config);
-    }
+    if (j.contains("config")) d.config = configFromJson(j["config"]);
     part = "lines";
     d.detected = j.value("detected", false);
     for (const auto& l : j.at("lines")) d.lines.push_back(lineFromJson(l));
@@ -287,22 +324,7 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
         j.contains("next_hand_uid") ? toWhole<int>(j["next_hand_uid"], "next_hand_uid") : edit::kHandUidBase;
     part = "paths";
     if (j.contains("paths"))
-      for (const auto& p : j["paths"]) {
-        OrientedPath path;
-        path.id = toWhole<int>(p.at("id"), "path id");
-        path.name = p.value("name", std::string());
-        for (const auto& q : p.at("points")) {
-          if (!q.is_array() || q.size() != 9) throw Error("a path sample must be 9 numbers (x y z tx ty tz nx ny nz)");
-          OrientedPoint s;
-          s.position = {toNumber(q[0], "path"), toNumber(q[1], "path"), toNumber(q[2], "path")};
-          s.tangent = {toNumber(q[3], "path"), toNumber(q[4], "path"), toNumber(q[5], "path")};
-          s.normal = {toNumber(q[6], "path"), toNumber(q[7], "path"), toNumber(q[8], "path")};
-          if (!s.position.allFinite() || !s.tangent.allFinite() || !s.normal.allFinite())
-            throw Error("a path sample has values that are not numbers");
-          path.points.push_back(s);
-        }
-        d.paths.push_back(std::move(path));
-      }
+      for (const auto& p : j["paths"]) d.paths.push_back(pathFromJson(p));
     part = "calibration";
     if (j.contains("calibration") && !j["calibration"].is_null()) {
       d.calibration = calibrationFromJson(j["calibration"]);
@@ -313,14 +335,7 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
     if (j.contains("weld")) d.weld = weldFromJson(j["weld"]);
     part = "camera";
     if (j.contains("original_path")) d.original_path = QString::fromStdString(j["original_path"].get<std::string>());
-    if (j.contains("camera") && !j["camera"].is_null()) {
-      const json& c = j["camera"];
-      d.camera.valid = true;
-      d.camera.position = c.at("position").get<std::array<double, 3>>();
-      d.camera.focal_point = c.at("focal_point").get<std::array<double, 3>>();
-      d.camera.view_up = c.at("view_up").get<std::array<double, 3>>();
-      d.camera.view_angle = c.at("view_angle").get<double>();
-    }
+    if (j.contains("camera") && !j["camera"].is_null()) d.camera = cameraFromJson(j["camera"]);
   } catch (const json::exception& e) {
     throw Error("'" + name + "' is not a valid Seamline session: in '" + part + "', " + plainJsonError(e));
   } catch (const Error& e) {
