@@ -144,7 +144,7 @@ void MainWindow::placeDocks() {
     if (d.hidden) d.dock->hide();
   }
   // The panels an operator starts with in front, at sizes that fit the window.
-  for (const char* front : {"parametersDock", "logDock"})
+  for (const char* front : {"parametersDock", "linesDock", "logDock"})
     if (auto* d = dock(front)) d->raise();
   resizeDocks({dock("logDock")}, {130}, Qt::Vertical);
   resizeDocks({dock("parametersDock"), dock("linesDock")}, {350, 400}, Qt::Horizontal);

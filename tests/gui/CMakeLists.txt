@@ -28,6 +28,7 @@ endfunction()
 seamline_gui_test(test_workbench SOURCES test_workbench.cpp FUNCTIONS
   openDetectAndCheckTheTableAgainstTheTruth
   tableShowsTheJointAndItsFitUp
+  linesTableInFrontAtTheStart
   cancelMidwayKeepsTheOldState
   badFileShowsTheMessageAndKeepsTheSession
   exportWritesWhatTheReaderReadsBack

@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QItemSelectionModel>
 #include <QLineEdit>
@@ -122,6 +123,14 @@ class WorkbenchTest : public QObject {
     QCOMPARE(matched, 1);
     QVERIFY(w().logPanel()->text().contains("planes"));
     QVERIFY(w().windowTitle().contains("*"));  // a detection is an unsaved change
+  }
+
+  // The lines table, the result an operator looks for, is the tab in front of
+  // its dock group at the first start (the Poses panel shares its place).
+  void linesTableInFrontAtTheStart() {
+    auto* lines = w().findChild<QDockWidget*>("linesDock");
+    QVERIFY(lines);
+    QVERIFY2(!lines->visibleRegion().isEmpty(), "the lines dock is hidden behind another tab");
   }
 
   // The welder's questions in the table: a butt joint with a 3 mm root gap is
