@@ -27,6 +27,9 @@ InspectorPanel::InspectorPanel(Workbench* workbench, QWidget* parent)
   // Narrow enough for the dock: a spin box sizes itself for its range's widest number.
   for (QDoubleSpinBox* s : findChildren<QDoubleSpinBox*>()) s->setMinimumWidth(60);
   for (QDoubleSpinBox* s : findChildren<QDoubleSpinBox*>()) s->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  // Room for the line and its joint, two lines: a wrapped label in a scroll
+  // area is otherwise squeezed to one and both are cut.
+  ui_->summary->setMinimumHeight(2 * ui_->summary->fontMetrics().lineSpacing() + 4);
   connect(session_, &Session::selectionChanged, this, &InspectorPanel::refresh);
   connect(session_, &Session::linesChanged, this, &InspectorPanel::refresh);
   connect(session_, &Session::detectionChanged, this, &InspectorPanel::refresh);
