@@ -11,59 +11,20 @@
 #include <vector>
 
 #include "alloc_count.h"
-#include "core/cloud_checks.h"
 #include "core/heap_setup.h"
 #include "registration/icp.h"
-#include "registration/merge_scene.h"
+#include "registration/icp_case.h"
 #include "registration/pcl_icp.h"
-#include "registration/surface_samples.h"
 
 namespace {
 
 using namespace seamline;
 
-struct Case {
-  std::string name;
-  testing::TwoSided views;
-  std::vector<Eigen::Isometry3d> flange;
-  registration::SurfaceSamples source, target;
-  double voxel = 0;
-  Eigen::Isometry3d belongs;
-};
+using testing::IcpCase;
 
-Case makeCase(const std::string& scene, double a0, double a1, const Eigen::Vector3d& direction, const Eigen::Vector3d& axis,
-              const Eigen::Vector3d& pivot) {
-  Case c;
-  c.name = scene;
-  c.views = testing::twoViews(scene, a0, a1, 6);
-  const auto& t = c.views;
-  const Eigen::Isometry3d& W = t.robot.base_from_world;
-  const Eigen::Isometry3d X = t.robot.hand_eye;
-  c.flange = t.noisy_flange;
-  c.flange[1] = testing::misplacement(W * pivot, 5.0, 1.0, W.linear() * axis, W.linear() * direction) * c.flange[1];
-  c.voxel = std::max(0.002, 3 * measureExtent(t.clouds[0]).spacing);
-  for (int k : {0, 1}) {
-    const Eigen::Isometry3d pose = c.flange[k] * X;
-    (k == 0 ? c.target : c.source) =
-        registration::sampleSurface(t.clouds[k], 0, t.clouds[k].size(), pose, c.voxel, pose.translation());
-  }
-  c.belongs = (t.noisy_flange[0] * X) * (t.true_flange[0] * X).inverse() * t.true_flange[1] * X;
-  return c;
-}
+double partErrorMm(const IcpCase& c, const Eigen::Isometry3d& correction) { return testing::partError(c, correction) * 1000; }
 
-double partErrorMm(const Case& c, const Eigen::Isometry3d& correction) {
-  const Eigen::Isometry3d placed = correction * c.flange[1] * c.views.robot.hand_eye;
-  const Eigen::Vector3d part = c.views.robot.base_from_world * Eigen::Vector3d(0, 0, 0.03);
-  double worst = 0;
-  for (const auto& p : c.views.clouds[1].points) {
-    if (!isFinite(p)) continue;
-    const Eigen::Vector3d q = c.belongs * p.cast<double>();
-    if ((q - part).norm() < 0.25) worst = std::max(worst, (placed * p.cast<double>() - q).norm());
-  }
-  return worst * 1000;
-}
-
-void run(const Case& c, int runs) {
+void run(const IcpCase& c, int runs) {
   const registration::IcpOptions o;
   std::vector<double> oursMs, pclMs;
   bench::Cost oursCost, pclCost;
@@ -95,7 +56,7 @@ void run(const Case& c, int runs) {
 int main(int argc, char** argv) {
   seamline::setUpHeap();
   const int runs = argc > 1 && std::strcmp(argv[1], "--quick") == 0 ? 1 : 5;
-  run(makeCase("corner", -30, 30, {1, 1, -0.5}, {0.3, -0.5, 0.8}, {0, 0, 0.03}), runs);
-  run(makeCase("tjoint", 45, 135, {0, 0, 1}, {1, 1, 0}, {0, 0, 0}), runs);
+  run(testing::makeIcpCase("corner", -30, 30, {1, 1, -0.5}, {0.3, -0.5, 0.8}, {0, 0, 0.03}), runs);
+  run(testing::makeIcpCase("tjoint", 45, 135, {0, 0, 1}, {1, 1, 0}, {0, 0, 0}), runs);
   return 0;
 }
