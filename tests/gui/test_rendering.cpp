@@ -28,15 +28,20 @@ class RenderingTest : public QObject {
   std::unique_ptr<Session> session_;
   std::unique_ptr<SceneView> view_;
 
-  // The sample and its detection put straight into a session (no jobs: only the view is under test).
-  void load(const QString& relative) {
+  // A fresh session and a 640 x 480 view showing `cloud`.
+  void showCloud(std::shared_ptr<PointCloud> cloud) {
     session_ = std::make_unique<Session>();
     view_ = std::make_unique<SceneView>(session_.get());
     view_->setFixedSize(640, 480);
     view_->show();
     QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+    session_->setClouds({}, std::move(cloud));
+  }
+
+  // The sample and its detection put straight into a session (no jobs: only the view is under test).
+  void load(const QString& relative) {
     auto cloud = std::make_shared<PointCloud>(loadCloud(testing::sourcePath(relative).toStdString()));
-    session_->setClouds({}, cloud);
+    showCloud(cloud);
     Detection d;
     d.result = std::make_shared<edges::EdgeResult>(edges::runEdgePipeline(*cloud, d.config.edges));
     d.lines = edit::LineSet::fromDetection(*d.result, {});
@@ -156,14 +161,6 @@ class RenderingTest : public QObject {
     return n;
   }
 
-  void showCloud(std::shared_ptr<PointCloud> cloud) {
-    session_ = std::make_unique<Session>();
-    view_ = std::make_unique<SceneView>(session_.get());
-    view_->setFixedSize(640, 480);
-    view_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
-    session_->setClouds({}, std::move(cloud));
-  }
 
   // A scan whose RGB field is all zero (many LiDAR and converted scans) would be
   // black points on the dark background: it is drawn by height.
