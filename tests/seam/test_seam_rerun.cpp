@@ -11,31 +11,26 @@
 namespace seamline {
 namespace {
 
+// A green-marked scene seen by a D435 from 0.3 m, 70 deg above.
+PointCloud greenMarked(const std::string& scene) {
+  SimParams sp;
+  sp.sensor = SensorKind::D435;
+  sp.distance = 0.3;
+  sp.elevation_deg = 70;
+  sp.seed = 3;
+  sp.marker = MarkerColour::Green;
+  return sim::simulate(scene, sp).cloud;
+}
+
 const PointCloud& markedCloud() {
-  static const PointCloud cloud = [] {
-    SimParams sp;
-    sp.sensor = SensorKind::D435;
-    sp.distance = 0.3;
-    sp.elevation_deg = 70;
-    sp.seed = 3;
-    sp.marker = MarkerColour::Green;
-    return sim::simulate("usweep", sp).cloud;
-  }();
+  static const PointCloud cloud = greenMarked("usweep");
   return cloud;
 }
 
 // The straight butt: its gap splits the marker's stroke into two blobs, which
 // only the blob keys join or drop.
 const PointCloud& buttCloud() {
-  static const PointCloud cloud = [] {
-    SimParams sp;
-    sp.sensor = SensorKind::D435;
-    sp.distance = 0.3;
-    sp.elevation_deg = 70;
-    sp.seed = 3;
-    sp.marker = MarkerColour::Green;
-    return sim::simulate("butt", sp).cloud;
-  }();
+  static const PointCloud cloud = greenMarked("butt");
   return cloud;
 }
 
