@@ -107,6 +107,12 @@ add_test(NAME gui.seamline.screenshot
           -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_smoke.cmake)
 set_tests_properties(gui.seamline.screenshot PROPERTIES LABELS gui RESOURCE_LOCK xvfb COST 1000 TIMEOUT 300)
 
+# docs/man/seamline.1's synopsis against the program's own --help.
+add_test(NAME gui.seamline.man_synopsis
+         COMMAND ${CMAKE_COMMAND} -DSEAMLINE=$<TARGET_FILE:seamline> -DMAN=${PROJECT_SOURCE_DIR}/docs/man/seamline.1
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/man_synopsis.cmake)
+set_tests_properties(gui.seamline.man_synopsis PROPERTIES LABELS gui TIMEOUT 120)
+
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
 seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots colourToolScreenshots
   calibrationScreenshot captureScreenshot)

@@ -1,0 +1,33 @@
+# The workbench's man page (docs/man/seamline.1) names in its SYNOPSIS the
+# options of `seamline --help`, no more and no fewer: the workbench's twin of
+# tests/e2e/test_cli_synopsis.cpp.
+# Run with -DSEAMLINE=<the program> -DMAN=<seamline.1>.
+execute_process(COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen ${SEAMLINE} --help
+                OUTPUT_VARIABLE help RESULT_VARIABLE rc TIMEOUT 60)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "seamline --help exited with ${rc}")
+endif()
+string(REGEX MATCHALL "\n  (-[a-z], )?--[a-z][a-z-]*" found "${help}")
+set(parser "")
+foreach(f ${found})
+  string(REGEX MATCH "--[a-z][a-z-]*" o "${f}")
+  list(APPEND parser ${o})
+endforeach()
+file(READ ${MAN} page)
+string(FIND "${page}" ".SH SYNOPSIS" a)
+string(FIND "${page}" ".SH DESCRIPTION" b)
+math(EXPR n "${b} - ${a}")
+string(SUBSTRING "${page}" ${a} ${n} synopsis)
+string(REPLACE "\\-" "-" synopsis "${synopsis}")
+string(REGEX MATCHALL "--[a-z][a-z-]*" man "${synopsis}")
+list(REMOVE_DUPLICATES parser)
+list(REMOVE_DUPLICATES man)
+list(SORT parser)
+list(SORT man)
+if(NOT parser)
+  message(FATAL_ERROR "no option read from seamline --help:\n${help}")
+endif()
+if(NOT parser STREQUAL man)
+  message(FATAL_ERROR "seamline.1's SYNOPSIS names [${man}], seamline --help [${parser}]")
+endif()
+message(STATUS "seamline.1's SYNOPSIS names the parser's options: ${man}")
