@@ -40,7 +40,8 @@ TEST(SeamSettings, RetreatStandoffIsItsOwnDistanceAndZeroMeansTheApproach) {
   EXPECT_NEAR((p.front().position - p[1].position).norm(), 0.04, 1e-12);
   EXPECT_NEAR((p.back().position - p[p.size() - 2].position).norm(), 0.09, 1e-12);
   o.retreat_standoff = 0;
-  const auto& q = poses::posesForLines(tjoint(), o).seams[0].poses;
+  const poses::PoseSet set2 = poses::posesForLines(tjoint(), o);
+  const auto& q = set2.seams[0].poses;
   EXPECT_NEAR((q.back().position - q[q.size() - 2].position).norm(), 0.04, 1e-12);
   o.retreat_standoff = -0.01;
   EXPECT_THROW(poses::validatePoseOptions(o), Error);
