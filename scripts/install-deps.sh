@@ -17,8 +17,9 @@ packages=(
   # the tests: GoogleTest, PCL (the reference loop and PCD cross-checks), Xvfb and
   # Mesa for the GUI tests, GNU time for scripts/bench-10m.sh's peak memory
   libgtest-dev libpcl-dev xvfb xauth libgl1-mesa-dri time
-  # CI's fuzz and sanitizer phases (clang, libFuzzer, OpenMP for clang)
-  clang libclang-rt-14-dev libomp-14-dev
+  # CI's fuzz and sanitizer phases (clang, libFuzzer, OpenMP for clang); the style
+  # test (style.clang_format, .clang-format)
+  clang libclang-rt-14-dev libomp-14-dev clang-format
 )
 
 missing=()

@@ -32,6 +32,16 @@ add_executable(test_layering architecture/test_layering.cpp)
 target_link_libraries(test_layering PRIVATE seamline_warnings GTest::gtest_main)
 target_compile_definitions(test_layering PRIVATE SEAMLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_layering DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS test_layering)
+# The code as .clang-format formats it (clang-format 14, from install-deps.sh).
+find_program(SEAMLINE_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(SEAMLINE_CLANG_FORMAT)
+  add_test(NAME style.clang_format
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${SEAMLINE_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_format.cmake)
+  set_tests_properties(style.clang_format PROPERTIES TIMEOUT 120 LABELS test_layering)
+else()
+  message(STATUS "clang-format not found: style.clang_format is not registered (scripts/install-deps.sh installs it)")
+endif()
 
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp core/test_heap_setup.cpp
                   core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp core/test_viewpoint_fields.cpp)

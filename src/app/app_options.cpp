@@ -12,8 +12,7 @@ QString versionText() { return QString::fromStdString(seamline::versionText("sea
 
 ParsedOptions parseAppOptions(const QStringList& arguments) {
   QCommandLineParser parser;
-  parser.setApplicationDescription(
-      "Seamline: find weld seams in a 3D capture, edit them, export them for the robot.");
+  parser.setApplicationDescription("Seamline: find weld seams in a 3D capture, edit them, export them for the robot.");
   parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
   const QCommandLineOption help({"h", "help"}, "Show this help and exit.");
   const QCommandLineOption version("version", "Show the version and the optional features built in, and exit.");
@@ -68,10 +67,8 @@ ParsedOptions parseAppOptions(const QStringList& arguments) {
   for (const auto& f : o.files) sessions += f.endsWith(".seamline");
   if (sessions > 1 || (sessions == 1 && o.files.size() > 1))
     return usage("a session (.seamline) is opened on its own, not with other files");
-  if (o.seam && o.files.isEmpty())
-    return usage("--seam needs a CLOUD (with colour) to extract the seam from");
-  if (o.detect && o.files.isEmpty())
-    return usage("--detect needs a CLOUD to detect in");
+  if (o.seam && o.files.isEmpty()) return usage("--seam needs a CLOUD (with colour) to extract the seam from");
+  if (o.detect && o.files.isEmpty()) return usage("--detect needs a CLOUD to detect in");
   if (!o.screenshot.isEmpty() && !o.screenshot.endsWith(".png", Qt::CaseInsensitive))
     return usage("--screenshot writes a PNG: give OUT.png");
   if (parser.isSet(program)) {

@@ -9,11 +9,11 @@
 namespace seamline::app {
 
 struct AppOptions {
-  QStringList files;     // clouds, or one session
-  QString config;        // --config F
-  bool detect = false;   // --detect: find the seams once the clouds are loaded
-  bool seam = false;     // --seam: extract the colour-marked seam (after --detect, if both)
-  QString screenshot;    // --screenshot OUT.png: load, run, render, save a grab of the window, exit
+  QStringList files;       // clouds, or one session
+  QString config;          // --config F
+  bool detect = false;     // --detect: find the seams once the clouds are loaded
+  bool seam = false;       // --seam: extract the colour-marked seam (after --detect, if both)
+  QString screenshot;      // --screenshot OUT.png: load, run, render, save a grab of the window, exit
   QString export_program;  // --export-program OUT: load, detect, write the kept seams' program, exit
 
   // Runs without questions and exits at the end of the sequence.

@@ -6,9 +6,9 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 
+#include <unistd.h>
 #include <cerrno>
 #include <csignal>
-#include <unistd.h>
 
 #include "app/session_file.h"
 #include "app/workbench.h"
@@ -42,7 +42,8 @@ QStringList Autosave::orphans() {
 }
 
 Autosave::Autosave(Workbench* workbench, QObject* parent)
-    : QObject(parent), workbench_(workbench),
+    : QObject(parent),
+      workbench_(workbench),
       path_(QDir(folder()).filePath(QString("recovery-%1.seamline").arg(QCoreApplication::applicationPid()))) {
   periodic_.setInterval(kPeriodicMs);
   burst_.setInterval(kBurstMs);

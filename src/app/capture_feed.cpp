@@ -27,9 +27,12 @@ namespace {
 // evenly bright in the middle, so depth steps read in both directions.
 QRgb turbo(double t) {
   t = std::clamp(t, 0.0, 1.0);
-  const double r = 0.13572138 + t * (4.61539260 + t * (-42.66032258 + t * (132.13108234 + t * (-152.94239396 + t * 59.28637943))));
-  const double g = 0.09140261 + t * (2.19418839 + t * (4.84296658 + t * (-14.18503333 + t * (4.27729857 + t * 2.82956604))));
-  const double b = 0.10667330 + t * (12.64194608 + t * (-60.58204836 + t * (110.36276771 + t * (-89.90310912 + t * 27.34824973))));
+  const double r =
+      0.13572138 + t * (4.61539260 + t * (-42.66032258 + t * (132.13108234 + t * (-152.94239396 + t * 59.28637943))));
+  const double g =
+      0.09140261 + t * (2.19418839 + t * (4.84296658 + t * (-14.18503333 + t * (4.27729857 + t * 2.82956604))));
+  const double b =
+      0.10667330 + t * (12.64194608 + t * (-60.58204836 + t * (110.36276771 + t * (-89.90310912 + t * 27.34824973))));
   auto c = [](double v) { return static_cast<int>(std::lround(255 * std::clamp(v, 0.0, 1.0))); };
   return qRgb(c(r), c(g), c(b));
 }
@@ -117,8 +120,8 @@ CapturePreview makeCapturePreview(const capture::RgbdFrame& f, const capture::Cl
   // ten thousand points at the sensor's rate, not a whole VGA frame.
   p.valid_points = countFinite(full);
   auto cloud = std::make_shared<PointCloud>();
-  const std::size_t step =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(double(full.size()) / std::max<std::size_t>(points, 1)))));
+  const std::size_t step = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::ceil(std::sqrt(double(full.size()) / std::max<std::size_t>(points, 1)))));
   const std::size_t w = std::max<std::size_t>(full.width, 1), h = full.height;
   const bool color = full.hasColor();
   for (std::size_t v = 0; v < h; v += step)
@@ -194,7 +197,9 @@ CaptureFeed::CaptureFeed(std::unique_ptr<capture::CaptureSource> source, int fps
       options = shared->cloud;
       points = shared->preview_points;
     }
-    if (grabDone) QMetaObject::invokeMethod(this, [this] { emit grabbed(); }, Qt::QueuedConnection);
+    if (grabDone)
+      QMetaObject::invokeMethod(
+          this, [this] { emit grabbed(); }, Qt::QueuedConnection);
     if (pending) {
       ++shared->dropped;  // the UI has not shown the last one yet
       return;
@@ -207,12 +212,14 @@ CaptureFeed::CaptureFeed(std::unique_ptr<capture::CaptureSource> source, int fps
     }
     // One queued call per preview: the slot is emptied (by that call) before
     // the next preview can be put in it.
-    QMetaObject::invokeMethod(this, [this] { deliverPreview(); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this] { deliverPreview(); }, Qt::QueuedConnection);
   };
   // Once, after the worker's loop ended (also from the worker thread).
   auto onError = [this](const std::string& message) {
     const QString text = QString::fromStdString(message);
-    QMetaObject::invokeMethod(this, [this, text] { workerEnded(text); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, text] { workerEnded(text); }, Qt::QueuedConnection);
   };
   worker_ = std::make_unique<capture::CaptureWorker>(std::move(paced), onFrame, onError);
 }

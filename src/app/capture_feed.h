@@ -24,9 +24,9 @@ class CaptureWorker;
 namespace seamline::app {
 
 struct CapturePreview {
-  QImage color;                // RGB888 at the colour camera's size; null without a colour stream
-  QImage depth;                // false colour, near red to far blue; black: no return, grey: clipped
-  double near_m = 0, far_m = 0;  // the depths of the two ends of the colour scale
+  QImage color;                             // RGB888 at the colour camera's size; null without a colour stream
+  QImage depth;                             // false colour, near red to far blue; black: no return, grey: clipped
+  double near_m = 0, far_m = 0;             // the depths of the two ends of the colour scale
   std::shared_ptr<const PointCloud> cloud;  // the frame's cloud, decimated (organized)
   std::size_t valid_points = 0;             // of the whole frame's cloud, after the clipping distance
 };

@@ -52,7 +52,8 @@ bool LineEdits::exportLines(const ExportRequest& request) {
   const SimilarityTransform* robot = request.robot_frame ? &session_->calibration()->transform : nullptr;
   const LinesFile file = edit::toLinesFile(session_->lines(), request.choice, session_->selection(), robot);
   if (file.lines.empty()) {
-    emit notices_->error(tr("Nothing to export"), tr("No line matches the choice (for example no line is kept or selected)."));
+    emit notices_->error(tr("Nothing to export"),
+                         tr("No line matches the choice (for example no line is kept or selected)."));
     return false;
   }
   try {

@@ -1,7 +1,7 @@
 // seamline: the workbench (see docs/user-guide.md).
+#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
 

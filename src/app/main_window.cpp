@@ -92,10 +92,9 @@ MainWindow::~MainWindow() {
 // The tools, in the order their actions and docks are placed.
 void MainWindow::createTools() {
   const ToolContext c{workbench_.get(), view_, this};
-  tools_ = {new DocumentTool(c),   new CaptureTool(c),     new LinesTool(c),       new CalibrationTool(c),
-            new HistoryTool(c),    new LineEditTool(c),    new PassThroughTool(c), new ViewTool(c),
-            new DetectionTool(c),  new JobsTool(c),        new ColourSeamTool(c),  new LogTool(c),
-            new PosesTool(c),      new HelpTool(c)};
+  tools_ = {new DocumentTool(c),   new CaptureTool(c),     new LinesTool(c), new CalibrationTool(c), new HistoryTool(c),
+            new LineEditTool(c),   new PassThroughTool(c), new ViewTool(c),  new DetectionTool(c),   new JobsTool(c),
+            new ColourSeamTool(c), new LogTool(c),         new PosesTool(c), new HelpTool(c)};
 }
 
 void MainWindow::placeActions() {
@@ -118,7 +117,8 @@ void MainWindow::placeActions() {
   }
   ui_->menuView->addSeparator();
   ui_->menuView->addAction(panels);  // the frame's own: the docks' toggles, below
-  std::stable_sort(all.begin(), all.end(), [](const ToolAction& a, const ToolAction& b) { return a.toolbar < b.toolbar; });
+  std::stable_sort(all.begin(), all.end(),
+                   [](const ToolAction& a, const ToolAction& b) { return a.toolbar < b.toolbar; });
   int previous = -1;
   for (const ToolAction& a : all) {
     if (a.toolbar < 0) continue;

@@ -43,8 +43,9 @@ poses::PoseSet programPoses(const Session& session, const ProgramRequest& reques
                     : "no seam is kept, so there is nothing to weld: the detection found only convex edges, or Keep "
                       "is unchecked for every line in the lines table");
   if (request.robot_frame && !session.calibration())
-    throw Error("the robot frame needs a calibration, and none is applied in this session (File > Load calibration, "
-                "or compute one with Tools > Calibration); export in the sensor frame or apply one first");
+    throw Error(
+        "the robot frame needs a calibration, and none is applied in this session (File > Load calibration, "
+        "or compute one with Tools > Calibration); export in the sensor frame or apply one first");
   for (const edit::EditableLine* l : kept)
     if (l->drawn())
       throw Error("line " + edit::lineLabel(l->uid) +

@@ -13,13 +13,13 @@
 #include <optional>
 #include <vector>
 
+#include "app/weld_settings.h"
 #include "calib/calibration_file.h"
 #include "core/config.h"
 #include "core/types.h"
 #include "edit/line_edit.h"
 #include "edit/line_set.h"
 #include "edit/path_ops.h"
-#include "app/weld_settings.h"
 
 namespace seamline::edges {
 struct EdgeResult;
@@ -48,8 +48,8 @@ struct Detection {
   Config config;
   std::shared_ptr<const edges::EdgeResult> result;  // null: nothing detected yet
   edit::LineSet lines;
-  std::shared_ptr<const seam::SeamResult> seam;     // null: no colour seam extracted
-  std::vector<OrientedPath> paths;                // the colour-seam paths, editable
+  std::shared_ptr<const seam::SeamResult> seam;  // null: no colour seam extracted
+  std::vector<OrientedPath> paths;               // the colour-seam paths, editable
 };
 
 // The key to the session's undoable mutators: only the undo commands

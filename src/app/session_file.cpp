@@ -77,7 +77,8 @@ std::string plainJsonError(const json::exception& e) {
   std::string m = e.what();
   const auto close = m.find("] ");
   if (m.rfind("[json.exception.", 0) == 0 && close != std::string::npos) m = m.substr(close + 2);
-  const auto rephrase = [&](const std::string& head, const std::string& mid, const std::string& to, const std::string& to_mid) {
+  const auto rephrase = [&](const std::string& head, const std::string& mid, const std::string& to,
+                            const std::string& to_mid) {
     if (m.rfind(head, 0) != 0) return false;
     const auto at = m.find(mid, head.size());
     if (mid.empty() || at == std::string::npos) return false;
@@ -295,8 +296,7 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
   } catch (const json::exception&) {
     throw Error("'" + name + "' is not a Seamline session (not JSON)");
   }
-  if (!j.is_object() || !j.contains("version"))
-    throw Error("'" + name + "' is not a Seamline session (no version)");
+  if (!j.is_object() || !j.contains("version")) throw Error("'" + name + "' is not a Seamline session (no version)");
   // Compared as JSON numbers: get<int> would read 4294967297 as 1.
   if (!j["version"].is_number_integer() || j["version"] != kVersion)
     throw Error("'" + name + "' is a session of version " + j["version"].dump() + "; this Seamline reads version " +
@@ -329,7 +329,8 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
     if (j.contains("calibration") && !j["calibration"].is_null()) {
       d.calibration = calibrationFromJson(j["calibration"]);
       if (j.contains("calibration_path"))
-        d.calibration_path = QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(j["calibration_path"].get<std::string>())));
+        d.calibration_path =
+            QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(j["calibration_path"].get<std::string>())));
     }
     part = "weld";
     if (j.contains("weld")) d.weld = weldFromJson(j["weld"]);
@@ -356,7 +357,8 @@ SessionData readSessionFile(const QString& path) {
 
 QByteArray fileSha256(const QString& path) {
   QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) throw Error("cannot read '" + path.toStdString() + "': " + f.errorString().toStdString());
+  if (!f.open(QIODevice::ReadOnly))
+    throw Error("cannot read '" + path.toStdString() + "': " + f.errorString().toStdString());
   QCryptographicHash hash(QCryptographicHash::Sha256);
   if (!hash.addData(&f)) throw Error("cannot read '" + path.toStdString() + "'");
   return hash.result().toHex();

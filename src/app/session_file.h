@@ -15,11 +15,11 @@ namespace seamline::app {
 struct SessionData {
   std::vector<CloudSource> clouds;  // absolute paths
   Config config;
-  bool detected = false;            // the lines come from a detection (re-run on open)
+  bool detected = false;  // the lines come from a detection (re-run on open)
   std::vector<edit::EditableLine> lines;
   std::vector<edit::EditableLine> deleted;  // detected lines the operator deleted
   int next_hand_uid = edit::kHandUidBase;
-  std::vector<OrientedPath> paths;        // colour-seam paths
+  std::vector<OrientedPath> paths;  // colour-seam paths
   std::optional<calib::CalibrationFile> calibration;
   QString calibration_path;
   WeldSettings weld;  // "weld": absent in sessions of older versions (the defaults then)

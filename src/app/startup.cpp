@@ -7,11 +7,11 @@
 #include <cstdio>
 
 #include "app/main_window.h"
-#include "app/program_export.h"
-#include "app/view/scene_view.h"
 #include "app/panels/colour_panel.h"
+#include "app/program_export.h"
 #include "app/tools/colour_seam_tool.h"
 #include "app/tools/document_tool.h"
+#include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "core/errors.h"
 #include "poses/program_files.h"

@@ -11,9 +11,9 @@
 namespace seamline::app {
 
 struct WeldSettings {
-  poses::PoseOptions defaults;                // every seam without settings of its own
-  std::map<int, poses::SeamSettings> seams;   // line uid -> its own settings
-  poses::ProgramOptions program;              // tool, work object, speeds, zone (blend)
+  poses::PoseOptions defaults;               // every seam without settings of its own
+  std::map<int, poses::SeamSettings> seams;  // line uid -> its own settings
+  poses::ProgramOptions program;             // tool, work object, speeds, zone (blend)
 
   // The seam's own settings, or the defaults (forward).
   poses::SeamSettings forSeam(int uid) const {

@@ -1,10 +1,10 @@
 #include "calib/board_detection.h"
 
+#include <yaml-cpp/yaml.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -145,7 +145,8 @@ CameraIntrinsics parseIntrinsicsText(const std::string& text, const std::string&
     k.cy = n["cy"].as<double>();
     if (n["distortion"]) k.distortion = n["distortion"].as<std::vector<double>>();
   } catch (const YAML::Exception&) {
-    throw Error("intrinsics '" + name + "' need width, height, fx, fy, cx, cy (px) and optionally distortion "
+    throw Error("intrinsics '" + name +
+                "' need width, height, fx, fy, cx, cy (px) and optionally distortion "
                 "[k1, k2, p1, p2, k3], or a recording's color: entry");
   }
   const bool finite = std::isfinite(k.fx) && std::isfinite(k.fy) && std::isfinite(k.cx) && std::isfinite(k.cy) &&
@@ -178,15 +179,15 @@ std::vector<std::string> listImages(const std::string& folder) {
 BoardView detectBoard(const std::vector<Rgb>& pixels, int width, int height, const Board& board,
                       const CameraIntrinsics& k) {
   if (width != k.width || height != k.height)
-    throw Error("the image is " + std::to_string(width) + "x" + std::to_string(height) + " px but the intrinsics are for " +
-                std::to_string(k.width) + "x" + std::to_string(k.height) + " px");
+    throw Error("the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                " px but the intrinsics are for " + std::to_string(k.width) + "x" + std::to_string(k.height) + " px");
   BoardView view;
   cv::Mat rgb(height, width, CV_8UC3, const_cast<Rgb*>(pixels.data()));
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   std::vector<cv::Point2f> corners;
-  const bool found = cv::findChessboardCornersSB(grey, cv::Size(board.cols, board.rows), corners,
-                                                 cv::CALIB_CB_NORMALIZE_IMAGE);
+  const bool found =
+      cv::findChessboardCornersSB(grey, cv::Size(board.cols, board.rows), corners, cv::CALIB_CB_NORMALIZE_IMAGE);
   if (!found || corners.size() != static_cast<std::size_t>(board.cols * board.rows)) {
     view.reason = "no " + std::to_string(board.cols) + "x" + std::to_string(board.rows) + " chessboard found";
     return view;
@@ -234,7 +235,8 @@ BoardView detectBoardInFile(const std::string& path, const Board& board, const C
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   std::vector<Rgb> pixels(static_cast<std::size_t>(rgb.cols) * rgb.rows);
-  for (int y = 0; y < rgb.rows; ++y) std::memcpy(&pixels[std::size_t(y) * rgb.cols], rgb.ptr(y), std::size_t(rgb.cols) * 3);
+  for (int y = 0; y < rgb.rows; ++y)
+    std::memcpy(&pixels[std::size_t(y) * rgb.cols], rgb.ptr(y), std::size_t(rgb.cols) * 3);
   try {
     BoardView v = detectBoard(pixels, rgb.cols, rgb.rows, board, k);
     v.image = path;
@@ -255,7 +257,8 @@ std::vector<BoardView> detectBoards(const std::vector<std::string>& images, cons
   return views;
 }
 
-std::vector<PosePair> pairsFromViews(const std::vector<BoardView>& views, const std::vector<Eigen::Isometry3d>& flange) {
+std::vector<PosePair> pairsFromViews(const std::vector<BoardView>& views,
+                                     const std::vector<Eigen::Isometry3d>& flange) {
   if (views.size() != flange.size())
     throw Error("there are " + std::to_string(views.size()) + " images but " + std::to_string(flange.size()) +
                 " flange poses; give one flange pose per image, in the images' order");

@@ -27,7 +27,7 @@ Board parseBoard(const std::string& text);
 // The colour camera: pinhole, with OpenCV's distortion coefficients (k1 k2 p1
 // p2 [k3 ...]) when known.
 struct CameraIntrinsics {
-  int width = 0, height = 0;  // px
+  int width = 0, height = 0;              // px
   double fx = 0, fy = 0, cx = 0, cy = 0;  // px
   std::vector<double> distortion;
 };

@@ -48,7 +48,8 @@ std::string fmt(const Eigen::Vector3d& v) { return "[" + fmt(v.x()) + ", " + fmt
 CalibrationFile parseCalibrationText(const std::string& text, const std::string& name) {
   CalibrationFile c = parseCalibrationTextAnyKind(text, name);
   if (c.kind == "eye_in_hand")
-    throw Error("calibration '" + name + "' is an eye-in-hand calibration (the camera in the flange frame, from "
+    throw Error("calibration '" + name +
+                "' is an eye-in-hand calibration (the camera in the flange frame, from "
                 "seamline-cli handeye): it does not map a capture into the robot base; use it with seamline-cli "
                 "merge --hand-eye and the flange poses");
   return c;
@@ -72,7 +73,8 @@ CalibrationFile parseCalibrationTextAnyKind(const std::string& text, const std::
   }
   if (root["rotation"]) {
     const YAML::Node r = root["rotation"];
-    if (!r.IsSequence() || r.size() != 3) throw Error("calibration '" + name + "': rotation must be 3 rows of 3 numbers");
+    if (!r.IsSequence() || r.size() != 3)
+      throw Error("calibration '" + name + "': rotation must be 3 rows of 3 numbers");
     for (int i = 0; i < 3; ++i) c.transform.rotation.row(i) = vector3(r[i], "rotation row", name).transpose();
   } else if (root["quaternion"]) {
     const YAML::Node q = root["quaternion"];
@@ -103,7 +105,8 @@ CalibrationFile parseCalibrationTextAnyKind(const std::string& text, const std::
       if (p["percent_error"] && p["percent_error"].IsSequence() && p["percent_error"].size() == 3)
         for (int k = 0; k < 3; ++k) r.percent_error[k] = p["percent_error"][k].as<double>(std::nan(""));
       if (p["percent_of_span"]) r.percent_of_span = number(p["percent_of_span"], "pairs.percent_of_span", name);
-      if (p["leave_one_out_error"]) r.leave_one_out_error = number(p["leave_one_out_error"], "pairs.leave_one_out_error", name);
+      if (p["leave_one_out_error"])
+        r.leave_one_out_error = number(p["leave_one_out_error"], "pairs.leave_one_out_error", name);
       if (p["weight"]) r.weight = number(p["weight"], "pairs.weight", name);
       if (!(r.weight >= 0)) throw Error("calibration '" + name + "': a pair's weight must not be negative");
       c.pairs.push_back(r);
@@ -123,7 +126,8 @@ std::string formatCalibrationYaml(const CalibrationFile& c) {
   s << "# seamline calibration v1: robot = scale * rotation * sensor + translation (metres)\n";
   s << "rotation:\n";
   for (int i = 0; i < 3; ++i) s << "  - " << fmt(Eigen::Vector3d(t.rotation.row(i).transpose())) << "\n";
-  s << "quaternion: [" << fmt(q.w()) << ", " << fmt(q.x()) << ", " << fmt(q.y()) << ", " << fmt(q.z()) << "]  # w x y z\n";
+  s << "quaternion: [" << fmt(q.w()) << ", " << fmt(q.x()) << ", " << fmt(q.y()) << ", " << fmt(q.z())
+    << "]  # w x y z\n";
   s << "axis_angle: {axis: " << fmt(aa.axis()) << ", angle_deg: " << fmt(aa.angle() * 180.0 / M_PI) << "}\n";
   s << "translation: " << fmt(t.translation) << "\n";
   s << "scale: " << fmt(t.scale) << "\n";
@@ -137,8 +141,7 @@ std::string formatCalibrationYaml(const CalibrationFile& c) {
   for (const auto& p : c.pairs) {
     s << "  - {sensor: " << fmt(p.sensor) << ", robot: " << fmt(p.robot) << ", transformed: " << fmt(p.transformed)
       << ", error: " << fmt(p.error) << ", percent_error: " << fmt(p.percent_error)
-      << ", percent_of_span: " << fmt(p.percent_of_span)
-      << ", leave_one_out_error: " << fmt(p.leave_one_out_error);
+      << ", percent_of_span: " << fmt(p.percent_of_span) << ", leave_one_out_error: " << fmt(p.leave_one_out_error);
     if (p.weight != 1.0) s << ", weight: " << fmt(p.weight);
     s << "}\n";
   }

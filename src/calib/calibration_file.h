@@ -14,13 +14,13 @@ struct PairResidual {
   Eigen::Vector3d sensor = Eigen::Vector3d::Zero();
   Eigen::Vector3d robot = Eigen::Vector3d::Zero();
   Eigen::Vector3d transformed = Eigen::Vector3d::Zero();
-  double error = 0;                                              // m, |transformed - robot|
-  Eigen::Vector3d percent_error = Eigen::Vector3d::Zero();       // |(C_t - C_r) / C_r| x 100 per axis (the paper's)
+  double error = 0;                                         // m, |transformed - robot|
+  Eigen::Vector3d percent_error = Eigen::Vector3d::Zero();  // |(C_t - C_r) / C_r| x 100 per axis (the paper's)
   // error / span x 100: the paper's per-axis figure explodes where a robot
   // coordinate is near 0 (0.47 mm read as 86 %); this one does not.
   double percent_of_span = 0;
-  double leave_one_out_error = 0;                                // m, predicted from the other pairs
-  bool suspicious = false;                                       // residual far above the rest
+  double leave_one_out_error = 0;  // m, predicted from the other pairs
+  bool suspicious = false;         // residual far above the rest
   // The pair's weight in the fit; 0: left out by the operator (shown, not used:
   // neither in the fit nor in rms, span, the leave-one-out flags or warnings).
   double weight = 1.0;

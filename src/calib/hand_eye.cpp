@@ -79,9 +79,10 @@ void checkMotions(const MotionSpread& s, std::vector<std::string>& warnings) {
     throw Error("hand-eye calibration needs the flange to rotate between the poses; the largest rotation is " +
                 fmt("%.2f deg", s.largest_deg) + ": turn it by 30 deg or more about at least two different axes");
   if (s.second_axis_deg < kMinSecondAxisDeg)
-    throw Error("hand-eye calibration needs rotations about at least two different axes; the flange's rotations "
-                "between the poses are all about one axis (at most " + fmt("%.2f deg", s.second_axis_deg) +
-                " about any other): tilt the flange about a second axis for some poses");
+    throw Error(
+        "hand-eye calibration needs rotations about at least two different axes; the flange's rotations "
+        "between the poses are all about one axis (at most " +
+        fmt("%.2f deg", s.second_axis_deg) + " about any other): tilt the flange about a second axis for some poses");
   if (s.second_axis_deg < kWeakSecondAxisDeg)
     warnings.push_back("the flange turns by at most " + fmt("%.1f deg", s.second_axis_deg) +
                        " about a second axis: the rotation about the main one is poorly determined; add poses "
@@ -204,10 +205,11 @@ void flagSuspicious(const HandEyeOptions& options, HandEyeResult& r) {
                       p.leave_one_out_rotation_deg > options.suspicious_min_rotation_deg;
     if (!badT && !badR) continue;
     p.suspicious = true;
-    r.warnings.push_back("pose pair " + std::to_string(i + 1) + " is off by " +
-                         fmt("%.2f mm and %.3f deg", p.leave_one_out_translation * 1000, p.leave_one_out_rotation_deg) +
-                         " when predicted from the others (their median: " + fmt("%.2f mm and %.3f deg", mt * 1000, mr) +
-                         "): check the robot's reading and the target's image, or leave it out");
+    r.warnings.push_back(
+        "pose pair " + std::to_string(i + 1) + " is off by " +
+        fmt("%.2f mm and %.3f deg", p.leave_one_out_translation * 1000, p.leave_one_out_rotation_deg) +
+        " when predicted from the others (their median: " + fmt("%.2f mm and %.3f deg", mt * 1000, mr) +
+        "): check the robot's reading and the target's image, or leave it out");
   }
 }
 
@@ -250,7 +252,8 @@ HandEyeMethod parseMethod(const std::string& name) {
   for (HandEyeMethod m : {HandEyeMethod::Tsai, HandEyeMethod::Park, HandEyeMethod::Horaud, HandEyeMethod::Andreff,
                           HandEyeMethod::Daniilidis, HandEyeMethod::Refined})
     if (name == methodName(m)) return m;
-  throw Error("unknown hand-eye method '" + name + "'; the methods are tsai, park, horaud, andreff, daniilidis, refined");
+  throw Error("unknown hand-eye method '" + name +
+              "'; the methods are tsai, park, horaud, andreff, daniilidis, refined");
 }
 
 const char* setupName(HandEyeSetup s) { return s == HandEyeSetup::EyeInHand ? "eye_in_hand" : "eye_to_hand"; }
@@ -267,8 +270,10 @@ PoseResidual poseResidual(const PosePair& pair, const Eigen::Isometry3d& hand_ey
 
 HandEyeSolution solveHandEye(const std::vector<PosePair>& pairs, const HandEyeOptions& options) {
   if (pairs.size() < 3)
-    throw Error("hand-eye calibration needs at least 3 pose pairs (better 10 to 20) with rotations about two "
-                "different axes; got " + std::to_string(pairs.size()));
+    throw Error(
+        "hand-eye calibration needs at least 3 pose pairs (better 10 to 20) with rotations about two "
+        "different axes; got " +
+        std::to_string(pairs.size()));
   checkFinite(pairs);
   const detail::PoseEquations eq = detail::equationsOf(pairs, options.setup);
   HandEyeSolution s;
@@ -299,8 +304,10 @@ HandEyeSolution solveHandEye(const std::vector<PosePair>& pairs, const HandEyeOp
 
 HandEyeResult calibrateHandEye(const std::vector<PosePair>& pairs, const HandEyeOptions& options, Progress* progress) {
   if (pairs.size() < 3)
-    throw Error("hand-eye calibration needs at least 3 pose pairs (better 10 to 20) with rotations about two "
-                "different axes; got " + std::to_string(pairs.size()));
+    throw Error(
+        "hand-eye calibration needs at least 3 pose pairs (better 10 to 20) with rotations about two "
+        "different axes; got " +
+        std::to_string(pairs.size()));
   checkFinite(pairs);
   HandEyeResult r;
   r.setup = options.setup;
@@ -333,8 +340,9 @@ HandEyeResult calibrateHandEye(const std::vector<PosePair>& pairs, const HandEye
   }
   warnIfWorseThanAnother(r);
   if (r.rms_translation > 0.01 || r.rms_rotation_deg > 1.0)
-    r.warnings.push_back("the pose pairs do not agree (rms " + fmt("%.1f mm, %.2f deg", r.rms_translation * 1000,
-                         r.rms_rotation_deg) + "): check that each row is the flange in the base, then the target in "
+    r.warnings.push_back("the pose pairs do not agree (rms " +
+                         fmt("%.1f mm, %.2f deg", r.rms_translation * 1000, r.rms_rotation_deg) +
+                         "): check that each row is the flange in the base, then the target in "
                          "the camera, in metres, with quaternions w x y z, and the setup (--eye-to-hand)");
   reportProgress(progress, 1.0, "hand-eye");
   return r;

@@ -48,8 +48,8 @@ struct HandEyeOptions {
   double suspicious_factor = 3.0;
   double suspicious_min_translation = 0.001;  // m
   double suspicious_min_rotation_deg = 0.3;   // deg
-  bool leave_one_out = true;  // each pose predicted from the others (re-solves once per pose)
-  int max_iterations = 100;   // of the refinement
+  bool leave_one_out = true;                  // each pose predicted from the others (re-solves once per pose)
+  int max_iterations = 100;                   // of the refinement
 };
 
 struct PoseResidual {
@@ -64,10 +64,10 @@ struct PoseResidual {
 
 // How well one closed form explains the pairs (refined: the candidates for its start).
 struct MethodScore {
-  std::string method;       // "tsai", ..., "shah", "li"
+  std::string method;  // "tsai", ..., "shah", "li"
   double rms_rotation_deg = 0;
   double rms_translation = 0;  // m
-  bool failed = false;          // OpenCV threw or returned no rotation
+  bool failed = false;         // OpenCV threw or returned no rotation
 };
 
 struct HandEyeResult {

@@ -86,8 +86,9 @@ bool robotWorld(int which, const PoseEquations& eq, Eigen::Isometry3d& P, Eigen:
   }
   cv::Mat Rbw, tbw, Rgc, tgc;
   try {
-    cv::calibrateRobotWorldHandEye(Rw, tw, Rb, tb, Rbw, tbw, Rgc, tgc,
-                                   which == 0 ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI);
+    cv::calibrateRobotWorldHandEye(
+        Rw, tw, Rb, tb, Rbw, tbw, Rgc, tgc,
+        which == 0 ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI);
   } catch (const cv::Exception&) {
     return false;
   }

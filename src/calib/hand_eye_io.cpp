@@ -47,9 +47,8 @@ bool numbersOf(const std::vector<std::string>& cells, std::vector<double>& v) {
 
 // Rows of exactly `columns` finite numbers; `header` names them for messages.
 // Each row is given to `row` with its location ("'f.csv' line 3").
-template <class Row>
-void parseRows(const std::string& text, const std::string& name, std::size_t columns, const std::string& header,
-               Row row) {
+template <class Row> void parseRows(const std::string& text, const std::string& name, std::size_t columns,
+                                    const std::string& header, Row row) {
   std::istringstream in(text);
   std::string line;
   std::size_t lineNo = 0;
@@ -174,12 +173,14 @@ std::string formatHandEyeYaml(const HandEyeResult& r) {
   if (r.method == HandEyeMethod::Refined) s << "start: " << r.start << "  # the closed form it started from\n";
   s << "rotation:\n";
   for (int i = 0; i < 3; ++i) s << "  - " << fmt(Eigen::Vector3d(t.linear().row(i).transpose())) << "\n";
-  s << "quaternion: [" << fmt(q.w()) << ", " << fmt(q.x()) << ", " << fmt(q.y()) << ", " << fmt(q.z()) << "]  # w x y z\n";
+  s << "quaternion: [" << fmt(q.w()) << ", " << fmt(q.x()) << ", " << fmt(q.y()) << ", " << fmt(q.z())
+    << "]  # w x y z\n";
   s << "axis_angle: {axis: " << fmt(aa.axis()) << ", angle_deg: " << fmt(aa.angle() * 180.0 / M_PI) << "}\n";
   s << "translation: " << fmt(t.translation()) << "\nscale: 1\n";
   s << "rms: " << fmt(r.rms_translation) << "  # m, the target's translation residuals\n";
   s << "rms_rotation_deg: " << fmt(r.rms_rotation_deg) << "\n";
-  s << "target:  # " << (inHand ? "the target in the robot base" : "the target in the flange frame") << "\n  rotation:\n";
+  s << "target:  # " << (inHand ? "the target in the robot base" : "the target in the flange frame")
+    << "\n  rotation:\n";
   for (int i = 0; i < 3; ++i) s << "    - " << fmt(Eigen::Vector3d(r.target.linear().row(i).transpose())) << "\n";
   s << "  translation: " << fmt(r.target.translation()) << "\n";
   s << "motions: {largest_rotation_deg: " << fmt(r.largest_rotation_deg)
@@ -187,8 +188,8 @@ std::string formatHandEyeYaml(const HandEyeResult& r) {
   s << "closed_forms:\n";
   for (const auto& c : r.closed_forms)
     s << "  - {method: " << c.method << ", rms_rotation_deg: " << fmt(c.failed ? NAN : c.rms_rotation_deg)
-      << ", rms_translation: " << fmt(c.failed ? NAN : c.rms_translation) << ", failed: " << (c.failed ? "true" : "false")
-      << "}\n";
+      << ", rms_translation: " << fmt(c.failed ? NAN : c.rms_translation)
+      << ", failed: " << (c.failed ? "true" : "false") << "}\n";
   s << "pose_pairs:\n";
   if (r.poses.empty()) s << "  []\n";
   for (const auto& p : r.poses)
@@ -231,28 +232,36 @@ std::string handEyeJson(const HandEyeResult& r, const std::vector<PosePair>& pai
   j["rms_rotation_deg"] = r.rms_rotation_deg;
   j["iterations"] = r.iterations;
   j["target"] = pose(r.target);
-  j["motions"] = {{"largest_rotation_deg", r.largest_rotation_deg}, {"second_axis_rotation_deg", r.second_axis_rotation_deg}};
+  j["motions"] = {{"largest_rotation_deg", r.largest_rotation_deg},
+                  {"second_axis_rotation_deg", r.second_axis_rotation_deg}};
   j["closed_forms"] = json::array();
   for (const auto& c : r.closed_forms)
-    j["closed_forms"].push_back({{"method", c.method}, {"failed", c.failed},
+    j["closed_forms"].push_back({{"method", c.method},
+                                 {"failed", c.failed},
                                  {"rms_rotation_deg", c.failed ? json(nullptr) : json(c.rms_rotation_deg)},
                                  {"rms_translation", c.failed ? json(nullptr) : json(c.rms_translation)}});
   j["pose_pairs"] = json::array();
   for (std::size_t i = 0; i < r.poses.size(); ++i) {
     const auto& p = r.poses[i];
-    json e = {{"rotation_deg", p.rotation_deg}, {"translation", p.translation},
+    json e = {{"rotation_deg", p.rotation_deg},
+              {"translation", p.translation},
               {"leave_one_out_rotation_deg", maybe(p.leave_one_out_rotation_deg)},
-              {"leave_one_out_translation", maybe(p.leave_one_out_translation)}, {"suspicious", p.suspicious}};
+              {"leave_one_out_translation", maybe(p.leave_one_out_translation)},
+              {"suspicious", p.suspicious}};
     if (i < pairs.size()) {
-      e["flange"] = {{"translation", vec(pairs[i].flange.translation())}, {"quaternion", quat(pairs[i].flange.linear())}};
-      e["target"] = {{"translation", vec(pairs[i].target.translation())}, {"quaternion", quat(pairs[i].target.linear())}};
+      e["flange"] = {{"translation", vec(pairs[i].flange.translation())},
+                     {"quaternion", quat(pairs[i].flange.linear())}};
+      e["target"] = {{"translation", vec(pairs[i].target.translation())},
+                     {"quaternion", quat(pairs[i].target.linear())}};
     }
     j["pose_pairs"].push_back(e);
   }
   if (!views.empty()) {
     j["images"] = json::array();
     for (const auto& v : views)
-      j["images"].push_back({{"image", v.image}, {"found", v.found}, {"reason", v.reason},
+      j["images"].push_back({{"image", v.image},
+                             {"found", v.found},
+                             {"reason", v.reason},
                              {"reprojection_px", v.found ? json(v.reprojection_px) : json(nullptr)}});
   }
   j["warnings"] = r.warnings;
@@ -282,16 +291,19 @@ std::string handEyeTable(const HandEyeResult& r) {
   if (q.w() < 0) q.coeffs() *= -1;
   const Eigen::AngleAxisd aa(r.hand_eye.linear());
   const Eigen::Vector3d& t = r.hand_eye.translation();
-  std::snprintf(buf, sizeof buf,
-                "the camera in the %s: rotation %.4f deg about (%.4f %.4f %.4f); quaternion w x y z %.6f %.6f %.6f %.6f; "
-                "translation %.5f %.5f %.5f m\n",
-                inHand ? "flange" : "robot base", aa.angle() * 180 / M_PI, aa.axis().x(), aa.axis().y(), aa.axis().z(),
-                q.w(), q.x(), q.y(), q.z(), t.x(), t.y(), t.z());
+  std::snprintf(
+      buf, sizeof buf,
+      "the camera in the %s: rotation %.4f deg about (%.4f %.4f %.4f); quaternion w x y z %.6f %.6f %.6f %.6f; "
+      "translation %.5f %.5f %.5f m\n",
+      inHand ? "flange" : "robot base", aa.angle() * 180 / M_PI, aa.axis().x(), aa.axis().y(), aa.axis().z(), q.w(),
+      q.x(), q.y(), q.z(), t.x(), t.y(), t.z());
   s << buf;
   s << "closed forms (rms mm, deg):";
   for (const auto& c : r.closed_forms) {
-    if (c.failed) std::snprintf(buf, sizeof buf, " %s failed;", c.method.c_str());
-    else std::snprintf(buf, sizeof buf, " %s %.3f, %.4f;", c.method.c_str(), c.rms_translation * 1000, c.rms_rotation_deg);
+    if (c.failed)
+      std::snprintf(buf, sizeof buf, " %s failed;", c.method.c_str());
+    else
+      std::snprintf(buf, sizeof buf, " %s %.3f, %.4f;", c.method.c_str(), c.rms_translation * 1000, c.rms_rotation_deg);
     s << buf;
   }
   std::snprintf(buf, sizeof buf,
@@ -305,7 +317,8 @@ std::string handEyeTable(const HandEyeResult& r) {
 HandEyeFile parseHandEyeText(const std::string& text, const std::string& name) {
   const CalibrationFile c = parseCalibrationTextAnyKind(text, name);
   if (c.kind.empty())
-    throw Error("'" + name + "' is no hand-eye calibration (it has no kind: eye_in_hand); make one with "
+    throw Error("'" + name +
+                "' is no hand-eye calibration (it has no kind: eye_in_hand); make one with "
                 "seamline-cli handeye");
   if (c.transform.scale != 1.0) throw Error("hand-eye calibration '" + name + "': scale must be 1");
   HandEyeFile f;

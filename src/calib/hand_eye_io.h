@@ -27,11 +27,11 @@ std::string formatFlangePosesCsv(const std::vector<Eigen::Isometry3d>& poses);
 
 // One image of `handeye --images`: whether the board was found, and its pose.
 struct BoardView {
-  std::string image;       // the file
+  std::string image;  // the file
   bool found = false;
-  std::string reason;      // why not, for the report
+  std::string reason;                                        // why not, for the report
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();  // the board in the camera
-  double reprojection_px = 0;  // rms of the corners' reprojection
+  double reprojection_px = 0;                                // rms of the corners' reprojection
 };
 
 // The hand-eye YAML: the calibration YAML's keys (rotation, quaternion,

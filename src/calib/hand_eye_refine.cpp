@@ -85,8 +85,9 @@ int minimise(const PoseEquations& eq, Estimate& e, double sigma_r, double sigma_
       Eigen::Matrix<double, 12, 1> d = Eigen::Matrix<double, 12, 1>::Zero();
       const double h = 1e-7;  // rad or m: far below any noise, far above rounding
       d(k) = h;
-      J.col(k) = (weightedResiduals(eq, e.moved(d), sigma_r, sigma_t) -
-                  weightedResiduals(eq, e.moved(-d), sigma_r, sigma_t)) / (2 * h);
+      J.col(k) =
+          (weightedResiduals(eq, e.moved(d), sigma_r, sigma_t) - weightedResiduals(eq, e.moved(-d), sigma_r, sigma_t)) /
+          (2 * h);
     }
     const Eigen::Matrix<double, 12, 12> H = J.transpose() * J;
     const Eigen::Matrix<double, 12, 1> g = J.transpose() * r;

@@ -128,13 +128,11 @@ SimilarityTransform solveHorn(const std::vector<PointPair>& pairs, bool estimate
     M += p.weight * a * b.transpose();
     ss += p.weight * a.squaredNorm();
   }
-  const double Sxx = M(0, 0), Sxy = M(0, 1), Sxz = M(0, 2), Syx = M(1, 0), Syy = M(1, 1), Syz = M(1, 2),
-               Szx = M(2, 0), Szy = M(2, 1), Szz = M(2, 2);
+  const double Sxx = M(0, 0), Sxy = M(0, 1), Sxz = M(0, 2), Syx = M(1, 0), Syy = M(1, 1), Syz = M(1, 2), Szx = M(2, 0),
+               Szy = M(2, 1), Szz = M(2, 2);
   Eigen::Matrix4d N;
-  N << Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx,
-       Syz - Szy, Sxx - Syy - Szz, Sxy + Syx, Szx + Sxz,
-       Szx - Sxz, Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy,
-       Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz;
+  N << Sxx + Syy + Szz, Syz - Szy, Szx - Sxz, Sxy - Syx, Syz - Szy, Sxx - Syy - Szz, Sxy + Syx, Szx + Sxz, Szx - Sxz,
+      Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy, Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(N);
   if (es.info() != Eigen::Success) throw Error("calibration failed: the eigen decomposition did not converge");
   // The eigenvector of the largest eigenvalue is the rotation as (w, x, y, z).
@@ -150,7 +148,8 @@ SimilarityTransform solveHorn(const std::vector<PointPair>& pairs, bool estimate
     double num = 0;
     for (const auto& p : pairs) num += p.weight * (p.robot - cr).dot(t.rotation * (p.sensor - cs));
     t.scale = num / ss;
-    if (!(t.scale > 0)) throw Error("calibration failed: the estimated scale is not positive (are the pairs mirrored?)");
+    if (!(t.scale > 0))
+      throw Error("calibration failed: the estimated scale is not positive (are the pairs mirrored?)");
   }
   t.translation = cr - t.scale * (t.rotation * cs);
   return t;
@@ -173,7 +172,7 @@ CalibrationFile calibrate(const std::vector<PointPair>& pairs, const Calibration
     r.error = (r.transformed - p.robot).norm();
     for (int k = 0; k < 3; ++k)
       r.percent_error[k] = std::abs(p.robot[k]) > 1e-12 ? std::abs((r.transformed[k] - p.robot[k]) / p.robot[k]) * 100
-                                                         : std::numeric_limits<double>::quiet_NaN();
+                                                        : std::numeric_limits<double>::quiet_NaN();
     sum2 += p.weight * r.error * r.error;
     wsum += p.weight;
     if (r.used()) used.push_back(i);
@@ -262,8 +261,8 @@ std::string formatPairsCsv(const std::vector<PointPair>& pairs) {
   out.setf(std::ios::fixed);
   out.precision(9);
   for (const auto& p : pairs) {
-    out << p.sensor.x() << "," << p.sensor.y() << "," << p.sensor.z() << "," << p.robot.x() << "," << p.robot.y()
-        << "," << p.robot.z();
+    out << p.sensor.x() << "," << p.sensor.y() << "," << p.sensor.z() << "," << p.robot.x() << "," << p.robot.y() << ","
+        << p.robot.z();
     if (weights) out << "," << p.weight;
     out << "\n";
   }
@@ -317,20 +316,26 @@ std::string residualTable(const CalibrationFile& c) {
       const double v = p.percent_error[k];
       const bool star = std::abs(p.robot[k]) < nearZero;
       starred = starred || star;
-      if (std::isfinite(v)) std::snprintf(b, sizeof b, "%7.3f%s", v, star ? "*" : " ");
-      else std::snprintf(b, sizeof b, "%7s%s", "-", star ? "*" : " ");
+      if (std::isfinite(v))
+        std::snprintf(b, sizeof b, "%7.3f%s", v, star ? "*" : " ");
+      else
+        std::snprintf(b, sizeof b, "%7s%s", "-", star ? "*" : " ");
       return std::string(b);
     };
-    std::snprintf(buf, sizeof buf,
-                  " %4zu | %8.4f %8.4f %8.4f | %8.4f %8.4f %8.4f | %8.4f %8.4f %8.4f | %8.3f | %9.4f | %s%s%s | %8.3f%s\n",
-                  i + 1, p.sensor.x(), p.sensor.y(), p.sensor.z(), p.robot.x(), p.robot.y(), p.robot.z(),
-                  p.transformed.x(), p.transformed.y(), p.transformed.z(), p.error * 1000, p.percent_of_span,
-                  pct(0).c_str(), pct(1).c_str(), pct(2).c_str(), p.leave_one_out_error * 1000,
-                  p.suspicious ? "  <- check" : p.used() ? "" : "  (weight 0: left out)");
+    std::snprintf(
+        buf, sizeof buf,
+        " %4zu | %8.4f %8.4f %8.4f | %8.4f %8.4f %8.4f | %8.4f %8.4f %8.4f | %8.3f | %9.4f | %s%s%s | %8.3f%s\n", i + 1,
+        p.sensor.x(), p.sensor.y(), p.sensor.z(), p.robot.x(), p.robot.y(), p.robot.z(), p.transformed.x(),
+        p.transformed.y(), p.transformed.z(), p.error * 1000, p.percent_of_span, pct(0).c_str(), pct(1).c_str(),
+        pct(2).c_str(), p.leave_one_out_error * 1000,
+        p.suspicious ? "  <- check"
+        : p.used()   ? ""
+                     : "  (weight 0: left out)");
     s << buf;
   }
   std::snprintf(buf, sizeof buf,
-                "%% of span: the error as a percentage of the %.1f mm between the two farthest robot points.\n", c.span * 1000);
+                "%% of span: the error as a percentage of the %.1f mm between the two farthest robot points.\n",
+                c.span * 1000);
   s << buf;
   if (starred)
     s << "*: the robot coordinate is within 5 % of the span of 0, so the per-axis percentage (the paper's "

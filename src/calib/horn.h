@@ -19,7 +19,7 @@ struct PointPair {
 };
 
 struct CalibrationOptions {
-  bool estimate_scale = false;   // rigid (s = 1) by default
+  bool estimate_scale = false;  // rigid (s = 1) by default
   // A pair is flagged when its leave-one-out error exceeds this many times the
   // median of the others and suspicious_min_error.
   double suspicious_factor = 3.0;

@@ -15,7 +15,8 @@ void checkFrameLayout(const RgbdFrame& f) {
   if (d.width <= 0 || d.height <= 0 || f.depth.size() != static_cast<std::size_t>(d.width) * d.height)
     throw Error("a frame's depth image has " + std::to_string(f.depth.size()) + " pixels, its intrinsics say " +
                 std::to_string(d.width) + "x" + std::to_string(d.height));
-  if (!f.color.empty() && (c.width <= 0 || c.height <= 0 || f.color.size() != static_cast<std::size_t>(c.width) * c.height))
+  if (!f.color.empty() &&
+      (c.width <= 0 || c.height <= 0 || f.color.size() != static_cast<std::size_t>(c.width) * c.height))
     throw Error("a frame's colour image has " + std::to_string(f.color.size()) + " pixels, its intrinsics say " +
                 std::to_string(c.width) + "x" + std::to_string(c.height));
 }

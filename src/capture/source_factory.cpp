@@ -45,8 +45,9 @@ std::unique_ptr<CaptureSource> makeCaptureSource(const std::string& backend, con
 #ifdef SEAMLINE_HAVE_REALSENSE
     return std::make_unique<RealSenseSource>();
 #else
-    throw Error("this build has no RealSense support: librealsense2 is not packaged in Debian. Install Intel's "
-                "librealsense2-dev (see docs/capture.md), then run cmake again; it is found and built automatically");
+    throw Error(
+        "this build has no RealSense support: librealsense2 is not packaged in Debian. Install Intel's "
+        "librealsense2-dev (see docs/capture.md), then run cmake again; it is found and built automatically");
 #endif
   }
   throw Error("unknown capture backend '" + backend + "'; use openni2, freenect, realsense, sim or playback");

@@ -65,7 +65,8 @@ int run(const Options& o) {
     options.sim = loadConfigOption(o.config).sim;
     return list(options);
   }
-  if (o.backend.empty()) throw UsageError("capture needs --backend openni2|freenect|realsense|sim|playback (or --list)");
+  if (o.backend.empty())
+    throw UsageError("capture needs --backend openni2|freenect|realsense|sim|playback (or --list)");
   if (o.out.empty()) throw UsageError("capture needs -o CLOUD.pcd");
   if (o.backend == "playback" && o.input.empty() && !o.deviceOption->count())
     throw UsageError("--backend playback needs --input DIR");
@@ -113,13 +114,13 @@ int run(const Options& o) {
   }
   source->stop();
   const PointCloud cloud = capture::mergeFrames(grabbed, merge, cloudOptions);
-  outputs.write(cloudOut, [&](std::ostream& f) { writePcd(cloud, f); }, true);
+  outputs.write(
+      cloudOut, [&](std::ostream& f) { writePcd(cloud, f); }, true);
   run.checkCancelled();
   outputs.commit();
   run.finish();
-  std::cout << "seamline-cli: " << grabbed.size() << " frame(s) from " << o.backend << ", merged by " << o.merge
-            << ": " << countFinite(cloud) << " valid points (" << cloud.width << "x" << cloud.height << "); wrote "
-            << o.out;
+  std::cout << "seamline-cli: " << grabbed.size() << " frame(s) from " << o.backend << ", merged by " << o.merge << ": "
+            << countFinite(cloud) << " valid points (" << cloud.width << "x" << cloud.height << "); wrote " << o.out;
   if (recorder) std::cout << "; recorded " << recorder->frames() << " frame(s) in " << o.record;
   std::cout << "\n";
   return 0;
@@ -129,14 +130,19 @@ int run(const Options& o) {
 
 Command addCapture(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  CLI::App* c = app.add_subcommand("capture", "Grab RGB-D frames from a sensor or a recording, merge them, write a cloud.");
-  c->add_option("--backend", o->backend, "openni2 (Kinect through OpenNI2, Xtion, .oni files), freenect (Kinect v1 through libfreenect), realsense (D400, when built with the SDK), sim, playback")
+  CLI::App* c =
+      app.add_subcommand("capture", "Grab RGB-D frames from a sensor or a recording, merge them, write a cloud.");
+  c->add_option("--backend", o->backend,
+                "openni2 (Kinect through OpenNI2, Xtion, .oni files), freenect (Kinect v1 through libfreenect), "
+                "realsense (D400, when built with the SDK), sim, playback")
       ->check(CLI::IsMember({"openni2", "freenect", "realsense", "sim", "playback"}));
-  o->deviceOption = c->add_option("--device", o->device,
-                                  "openni2: a URI from --list, Dummy for the test device, FILE.oni for a recording (default: the first); "
-                                  "freenect: the Kinect's number from --list (default 0); realsense: a serial number; sim: a scene; "
-                                  "playback: the folder")
-                        ->type_name("URI");
+  o->deviceOption =
+      c->add_option(
+           "--device", o->device,
+           "openni2: a URI from --list, Dummy for the test device, FILE.oni for a recording (default: the first); "
+           "freenect: the Kinect's number from --list (default 0); realsense: a serial number; sim: a scene; "
+           "playback: the folder")
+          ->type_name("URI");
   c->add_option("--input", o->input, "playback: the recording folder")->type_name("DIR");
   c->add_option("--frames", o->frames, "frames to grab and merge")
       ->check(wholeNumber(1, 10000))

@@ -104,8 +104,7 @@ Command addDetectEdges(CLI::App& app) {
       ->required()
       ->type_name("CLOUD...");
   c->add_option("-o", o->out, "the lines file to write")->required()->type_name("LINES.txt");
-  c->add_option("--config", o->config, "YAML over config/default.yaml; needs only the keys it changes")
-      ->type_name("F");
+  c->add_option("--config", o->config, "YAML over config/default.yaml; needs only the keys it changes")->type_name("F");
   c->add_option("--calibration", o->calibration, "calibration YAML: lines in the robot frame")->type_name("F");
   c->add_option("--json", o->json, "the edge report (planes, lines, corners, cylinders, curves, scale, timings_ms)")
       ->type_name("F");

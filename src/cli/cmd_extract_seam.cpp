@@ -111,7 +111,8 @@ Command addExtractSeam(CLI::App& app) {
                         ->capture_default_str();
   c->add_option("--config", o->config, "YAML over config/default.yaml (the seam: section)")->type_name("F");
   c->add_option("--calibration", o->calibration, "calibration YAML: the path in the robot frame")->type_name("F");
-  c->add_option("--json", o->json, "the seam report (counts, spline, residual_rms, points, timings_ms)")->type_name("F");
+  c->add_option("--json", o->json, "the seam report (counts, spline, residual_rms, points, timings_ms)")
+      ->type_name("F");
   o->scaleOption = c->add_option("--scale", o->scale,
                                  "multiply the coordinates by S first, e.g. 0.001 for a cloud in millimetres "
                                  "(default: none; the cloud is checked to be in metres)")

@@ -64,7 +64,8 @@ int runViews(const Options& o, const SimParams& s, OutputSet& outputs) {
   run.stage("writing");
   std::size_t points = 0;
   for (std::size_t k = 0; k < out.clouds.size(); ++k) {
-    outputs.write(cloudOut[k], [&](std::ostream& f) { writePcd(out.clouds[k], f); }, true);
+    outputs.write(
+        cloudOut[k], [&](std::ostream& f) { writePcd(out.clouds[k], f); }, true);
     points += countFinite(out.clouds[k]);
   }
   if (!o.truth.empty()) outputs.write(truthOut, sim::formatTruthFile(out.truth));
@@ -105,7 +106,8 @@ int run(const Options& o) {
     out = sim::simulate(o.scene, s);
   }
   run.stage("writing");
-  outputs.write(cloudOut, [&](std::ostream& f) { writePcd(out.cloud, f); }, true);
+  outputs.write(
+      cloudOut, [&](std::ostream& f) { writePcd(out.cloud, f); }, true);
   if (!o.truth.empty()) outputs.write(truthOut, sim::formatTruthFile(out.truth));
   run.checkCancelled();
   outputs.commit();
@@ -130,7 +132,7 @@ void addPartOptions(CLI::App* c, Options& o) {
                        "the plates' (tjoint: the web's) thickness; 0 = the scene's own", 0, 0.05);
   o.weldOption = c->add_option("--weld", o.weld, "weld metal at the fillet and lap roots: none, bead, tacks, fillet")
                      ->check(CLI::IsMember(std::vector<std::string>(EnumNames<WeldKind>::names.begin(),
-                                                                   EnumNames<WeldKind>::names.end())))
+                                                                    EnumNames<WeldKind>::names.end())))
                      ->capture_default_str();
   o.weldSize = metres("--weld-size", o.sim.weld_size, "the weld metal's leg along each face", 0.001, 0.04);
   o.radius = metres("--radius", o.sim.root_radius, "tjoint: a rolled section's root radius", 0, 0.03);
@@ -149,10 +151,11 @@ void addPartOptions(CLI::App* c, Options& o) {
                 ->check(wholeNumber(1, 4))
                 ->type_name("N")
                 ->capture_default_str();
-  o.viewStep = c->add_option("--view-step", o.sim.view_step_deg, "azimuth between the poses, degrees; 0 = evenly around")
-                   ->check(number(0, 180, "deg"))
-                   ->type_name("DEG")
-                   ->capture_default_str();
+  o.viewStep =
+      c->add_option("--view-step", o.sim.view_step_deg, "azimuth between the poses, degrees; 0 = evenly around")
+          ->check(number(0, 180, "deg"))
+          ->type_name("DEG")
+          ->capture_default_str();
 }
 
 }  // namespace
@@ -173,7 +176,8 @@ Command addGenerate(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember(sim::sceneNames()));
   c->add_option("-o", o->out, "the cloud to write")->required()->type_name("CLOUD.pcd");
-  c->add_option("--truth", o->truth, "also write the true edges, corners, marker paths and curved seams")->type_name("F");
+  c->add_option("--truth", o->truth, "also write the true edges, corners, marker paths and curved seams")
+      ->type_name("F");
   c->add_option("--config", o->config, "YAML over config/default.yaml (the sim: section)")->type_name("F");
   o->seed = c->add_option("--seed", o->sim.seed, "noise seed; the same seed gives the same cloud")
                 ->check(wholeNumber(0, std::numeric_limits<long long>::max()))
@@ -204,10 +208,11 @@ Command addGenerate(CLI::App& app) {
                 ->capture_default_str();
   c->add_flag("--no-table", o->noTable, "no table under the part");
   addPartOptions(c, *o);
-  o->markerOption = c->add_option("--marker", o->marker, "marker colour of the marked scenes: " + joined(markerWords(), ", "))
-                        ->check(CLI::IsMember(markerWords()))
-                        ->type_name("COLOUR")
-                        ->capture_default_str();
+  o->markerOption =
+      c->add_option("--marker", o->marker, "marker colour of the marked scenes: " + joined(markerWords(), ", "))
+          ->check(CLI::IsMember(markerWords()))
+          ->type_name("COLOUR")
+          ->capture_default_str();
   return [o] { return run(*o); };
 }
 

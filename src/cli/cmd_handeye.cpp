@@ -27,7 +27,8 @@ void checkUsage(const Options& o) {
   if (o.pairs.empty() == o.images.empty())
     throw UsageError("handeye needs either --pairs POSES.csv or --images DIR with --flange-poses FLANGE.csv");
   if (!o.images.empty() && o.flange.empty())
-    throw UsageError("--images needs --flange-poses FLANGE.csv: the flange's pose for each image, in the images' order");
+    throw UsageError(
+        "--images needs --flange-poses FLANGE.csv: the flange's pose for each image, in the images' order");
   if (!o.pairs.empty()) {
     if (!o.flange.empty()) throw UsageError("--flange-poses goes with --images (--pairs has the flange poses in it)");
     if (o.boardOption->count() || o.intrinsicsOption->count() || !o.writePairs.empty())
@@ -41,14 +42,15 @@ bool exists(const std::string& path) {
 }
 
 // The images' pose pairs; each image without a board is reported and left out.
-std::vector<calib::PosePair> pairsFromImages(const Options& o, const std::vector<std::string>& images,
-                                             RunProgress& run, std::vector<calib::BoardView>& views) {
+std::vector<calib::PosePair> pairsFromImages(const Options& o, const std::vector<std::string>& images, RunProgress& run,
+                                             std::vector<calib::BoardView>& views) {
   const calib::Board board = calib::parseBoard(o.board);
   std::string intrinsics = o.intrinsics;
   if (intrinsics.empty()) {
     if (!exists(o.images + "/intrinsics.yaml"))
-      throw Error("no intrinsics for the colour camera: give --intrinsics F (fx, fy, cx, cy, width, height in px), "
-                  "or use a recording folder (capture --record), whose intrinsics.yaml is read");
+      throw Error(
+          "no intrinsics for the colour camera: give --intrinsics F (fx, fy, cx, cy, width, height in px), "
+          "or use a recording folder (capture --record), whose intrinsics.yaml is read");
     intrinsics = o.images + "/intrinsics.yaml";
   }
   const calib::CameraIntrinsics k = calib::readIntrinsicsFile(intrinsics);
@@ -110,9 +112,10 @@ Command addHandEye(CLI::App& app) {
       "handeye",
       "Hand-eye calibration: the camera's pose on the flange (eye-in-hand) or in the robot base (eye-to-hand), from "
       "pose pairs or chessboard images, with the residual table.");
-  c->add_option("--pairs", o->pairs,
-                "CSV rows fx,fy,fz,fqw,fqx,fqy,fqz,tx,ty,tz,tqw,tqx,tqy,tqz: the flange in the base, then the target in "
-                "the camera (m, unit quaternions w x y z)")
+  c->add_option(
+       "--pairs", o->pairs,
+       "CSV rows fx,fy,fz,fqw,fqx,fqy,fqz,tx,ty,tz,tqw,tqx,tqy,tqz: the flange in the base, then the target in "
+       "the camera (m, unit quaternions w x y z)")
       ->type_name("POSES.csv");
   c->add_option("--images", o->images,
                 "a folder of the colour images of a chessboard, one per flange pose (natural order of the names; a "
@@ -120,20 +123,20 @@ Command addHandEye(CLI::App& app) {
       ->type_name("DIR");
   c->add_option("--flange-poses", o->flange, "with --images: CSV rows fx,fy,fz,fqw,fqx,fqy,fqz, one per image (m)")
       ->type_name("FLANGE.csv");
-  o->boardOption = c->add_option("--board", o->board,
-                                 "with --images: inner corners W x H and the square's side in m (W + H odd)")
-                       ->type_name("WxH:SQUARE_M")
-                       ->check(CLI::Validator(
-                           [](std::string& t) -> std::string {
-                             try {
-                               calib::parseBoard(t);
-                             } catch (const Error& e) {
-                               return e.what();
-                             }
-                             return "";
-                           },
-                           ""))
-                       ->capture_default_str();
+  o->boardOption =
+      c->add_option("--board", o->board, "with --images: inner corners W x H and the square's side in m (W + H odd)")
+          ->type_name("WxH:SQUARE_M")
+          ->check(CLI::Validator(
+              [](std::string& t) -> std::string {
+                try {
+                  calib::parseBoard(t);
+                } catch (const Error& e) {
+                  return e.what();
+                }
+                return "";
+              },
+              ""))
+          ->capture_default_str();
   o->intrinsicsOption = c->add_option("--intrinsics", o->intrinsics,
                                       "with --images: the colour camera's YAML (width, height, fx, fy, cx, cy px, "
                                       "optional distortion); default DIR/intrinsics.yaml of a recording")

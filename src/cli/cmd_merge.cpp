@@ -28,7 +28,8 @@ struct Options {
 calib::HandEyeFile readEyeInHand(const std::string& path) {
   const calib::HandEyeFile f = calib::readHandEyeFile(path);
   if (f.setup != calib::HandEyeSetup::EyeInHand)
-    throw Error("'" + path + "' is an eye-to-hand calibration (a fixed camera in the base): merge needs the camera on "
+    throw Error("'" + path +
+                "' is an eye-to-hand calibration (a fixed camera in the base): merge needs the camera on "
                 "the flange (eye-in-hand); a fixed camera's captures share one frame already (detect-edges "
                 "--calibration)");
   return f;
@@ -65,15 +66,16 @@ int run(const Options& o) {
   clouds.clear();
   const double mergeMs = timer.lap("merge");
   run.stage("writing");
-  outputs.write(cloudOut, [&](std::ostream& f) { writePcd(result.cloud, f); }, true);
+  outputs.write(
+      cloudOut, [&](std::ostream& f) { writePcd(result.cloud, f); }, true);
   if (!o.json.empty())
     outputs.write(jsonOut, registration::mergeJson(result, o.clouds, flange, o.refine,
                                                    {{"load", loadMs}, {"merge", mergeMs}, {"total", mergeMs}}));
   run.checkCancelled();
   outputs.commit();
   run.finish();
-  std::cout << registration::mergeTable(result, o.clouds, o.refine) << "seamline-cli: " << o.clouds.size()
-            << " views, " << result.cloud.size() << " points in the robot base; wrote " << o.out << "\n";
+  std::cout << registration::mergeTable(result, o.clouds, o.refine) << "seamline-cli: " << o.clouds.size() << " views, "
+            << result.cloud.size() << " points in the robot base; wrote " << o.out << "\n";
   return 0;
 }
 
@@ -88,8 +90,9 @@ Command addMerge(CLI::App& app) {
   c->add_option("CLOUD", o->clouds, "the captures, each in its camera frame (.pcd, .ply, .xyz...)")
       ->required()
       ->type_name("CLOUD...");
-  c->add_option("--flange-poses", o->flange, "CSV rows fx,fy,fz,fqw,fqx,fqy,fqz: the flange in the base at each capture "
-                                             "(m, unit quaternions w x y z), in the clouds' order")
+  c->add_option("--flange-poses", o->flange,
+                "CSV rows fx,fy,fz,fqw,fqx,fqy,fqz: the flange in the base at each capture "
+                "(m, unit quaternions w x y z), in the clouds' order")
       ->required()
       ->type_name("FLANGE.csv");
   c->add_option("--hand-eye", o->handEye, "the eye-in-hand YAML of seamline-cli handeye (the camera in the flange)")
@@ -106,7 +109,8 @@ Command addMerge(CLI::App& app) {
       ->check(numberAbove(0, 1, "m"))
       ->type_name("M")
       ->capture_default_str();
-  c->add_option("--json", o->json, "the report (views, sensor poses, corrections, overlap, timings_ms)")->type_name("F");
+  c->add_option("--json", o->json, "the report (views, sensor poses, corrections, overlap, timings_ms)")
+      ->type_name("F");
   o->scaleOption = c->add_option("--scale", o->scale,
                                  "multiply the clouds' coordinates by S first, e.g. 0.001 for clouds in millimetres "
                                  "(default: none; each cloud is checked to be in metres)")

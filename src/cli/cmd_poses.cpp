@@ -47,7 +47,8 @@ poses::PoseSet computePoses(const std::string& file, const poses::PoseOptions& o
   const std::string first = firstLine(text);
   if (first.empty()) throw Error("'" + file + "' is empty, not a seamline lines, path or paths file");
   try {
-    if (isVersion(first, "# seamline lines v1")) return poses::posesForLines(parseLinesFile(text, file), options, robot);
+    if (isVersion(first, "# seamline lines v1"))
+      return poses::posesForLines(parseLinesFile(text, file), options, robot);
     if (isVersion(first, "# seamline path v1")) {
       const seam::PathFile path = seam::parsePathFile(text, file);
       return poses::posesForPaths({{0, samples(path.points)}}, path.frame, options, robot);
@@ -109,15 +110,17 @@ Command addPoses(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand(
       "poses", "Torch poses along the seams of a lines, path or paths file, and robot programs from them.");
-  c->add_option("LINES.txt|PATH.txt|PATHS.txt", o->input,
-                "the seams: a lines file with its normals columns, a path file or a paths file (told by the version line)")
+  c->add_option(
+       "LINES.txt|PATH.txt|PATHS.txt", o->input,
+       "the seams: a lines file with its normals columns, a path file or a paths file (told by the version line)")
       ->required();
   c->add_option("-o", o->out, "the poses file or program to write")->required()->type_name("OUT");
   c->add_option("--format", o->format, "poses (the poses file), rapid (ABB RAPID), urscript (Universal Robots), csv")
       ->check(CLI::IsMember({"poses", "rapid", "urscript", "csv"}))
       ->capture_default_str();
-  c->add_option("--work-angle", o->pose.work_angle_deg,
-                "tilt from the bisector of the two planes (lines, + toward plane 0) or from the normal (paths), degrees")
+  c->add_option(
+       "--work-angle", o->pose.work_angle_deg,
+       "tilt from the bisector of the two planes (lines, + toward plane 0) or from the normal (paths), degrees")
       ->check(numberBetween(-90, 90, "deg"))
       ->type_name("DEG")
       ->capture_default_str();

@@ -56,13 +56,14 @@ int main(int argc, char** argv) {
   app.footer(kSynopsis);
   app.require_subcommand(1);
   app.fallthrough(false);
-  app.set_version_flag("--version", [] { return seamline::versionText("seamline-cli"); },
-                       "Print the version and the optional features built in, and exit");
+  app.set_version_flag(
+      "--version", [] { return seamline::versionText("seamline-cli"); },
+      "Print the version and the optional features built in, and exit");
   const std::vector<std::pair<std::string, seamline::cli::Command>> commands = {
       {"detect-edges", seamline::cli::addDetectEdges(app)}, {"extract-seam", seamline::cli::addExtractSeam(app)},
-      {"calibrate", seamline::cli::addCalibrate(app)},       {"capture", seamline::cli::addCapture(app)},
-      {"generate", seamline::cli::addGenerate(app)},         {"poses", seamline::cli::addPoses(app)},
-      {"handeye", seamline::cli::addHandEye(app)},           {"merge", seamline::cli::addMerge(app)}};
+      {"calibrate", seamline::cli::addCalibrate(app)},      {"capture", seamline::cli::addCapture(app)},
+      {"generate", seamline::cli::addGenerate(app)},        {"poses", seamline::cli::addPoses(app)},
+      {"handeye", seamline::cli::addHandEye(app)},          {"merge", seamline::cli::addMerge(app)}};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -97,7 +97,8 @@ IntRange parseIntRange(const std::string& text) {
 }
 
 CLI::Validator intRange(int max, bool wraps) {
-  const std::string desc = "LO:HI, each 0-" + std::to_string(max) + (wraps ? ", LO > HI wraps around red" : ", LO <= HI");
+  const std::string desc =
+      "LO:HI, each 0-" + std::to_string(max) + (wraps ? ", LO > HI wraps around red" : ", LO <= HI");
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         const auto colon = text.find(':');
@@ -128,19 +129,18 @@ CLI::Validator resolution() {
         long long w = 0, h = 0;
         if (x == std::string::npos || !parseWhole(text.substr(0, x), w) || !parseWhole(text.substr(x + 1), h))
           return "'" + text + "' is not WxH, e.g. 640x480";
-        if (w < 16 || h < 16 || w > 8192 || h > 8192) return "'" + text + "': width and height must be 16 to 8192 pixels";
+        if (w < 16 || h < 16 || w > 8192 || h > 8192)
+          return "'" + text + "': width and height must be 16 to 8192 pixels";
         return "";
       },
       "WxH, 16-8192 px each");
 }
 
 namespace {
-template <class E>
-std::vector<std::string> wordsOf() {
+template <class E> std::vector<std::string> wordsOf() {
   return std::vector<std::string>(EnumNames<E>::names.begin(), EnumNames<E>::names.end());
 }
-template <class E>
-E valueOf(const std::string& word, const char* option) {
+template <class E> E valueOf(const std::string& word, const char* option) {
   const auto v = parseEnum<E>(word);
   if (!v) throw UsageError(std::string(option) + " must be " + enumChoices<E>() + ", got '" + word + "'");
   return *v;

@@ -15,8 +15,7 @@
 
 namespace seamline {
 
-void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                         bool binary) {
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   OutputSet out;
   const std::size_t file = out.addFile(path, "output");
   out.write(file, write, binary);

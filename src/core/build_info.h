@@ -8,7 +8,7 @@
 namespace seamline {
 
 struct BuildInfo {
-  std::string version;  // "0.1.0"
+  std::string version;     // "0.1.0"
   bool realsense = false;  // the RealSense backend (Intel's SDK was found)
   bool freenect = false;   // the Kinect v1 backend through libfreenect
 };

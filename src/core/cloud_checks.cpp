@@ -53,9 +53,10 @@ void checkCloudIsInMetres(const PointCloud& cloud, const std::string& name) {
   // millimetres apart; in millimetres both numbers are a thousand times larger.
   // No depth scan in metres has 20 cm between neighbouring points.
   if (side.maxCoeff() > 20 && e.spacing > 0.2)
-    throw Error("'" + name + "' looks like it is in millimetres, not metres: it spans " + fmt(side.x(), "%.0f") + " x " +
-                fmt(side.y(), "%.0f") + " x " + fmt(side.z(), "%.0f") + " units with about " + fmt(e.spacing) +
-                " between neighbouring points. Seamline works in metres: scale it by 0.001 (or another factor to metres)");
+    throw Error(
+        "'" + name + "' looks like it is in millimetres, not metres: it spans " + fmt(side.x(), "%.0f") + " x " +
+        fmt(side.y(), "%.0f") + " x " + fmt(side.z(), "%.0f") + " units with about " + fmt(e.spacing) +
+        " between neighbouring points. Seamline works in metres: scale it by 0.001 (or another factor to metres)");
 }
 
 std::vector<std::string> overlapWarnings(const std::vector<PointCloud>& clouds, const std::vector<std::string>& names) {
@@ -97,7 +98,8 @@ std::vector<std::string> overlapWarnings(const std::vector<PointCloud>& clouds, 
     const double share = double(shared) / double(cells[k].size());
     if (share < 0.10)
       out.push_back("'" + (k < names.size() ? names[k] : "cloud " + std::to_string(k + 1)) +
-                    "' overlaps the other clouds in only " + fmt(100 * share, "%.0f") + " % of its " + fmt(cell * 1000, "%.0f") +
+                    "' overlaps the other clouds in only " + fmt(100 * share, "%.0f") + " % of its " +
+                    fmt(cell * 1000, "%.0f") +
                     " mm cells: are the clouds registered into one frame? Unrelated surfaces give false seams");
   }
   return out;
@@ -130,8 +132,9 @@ void checkCellRange(const PointCloud& cloud, const std::vector<std::uint32_t>* i
     for (const auto& p : cloud.points) visit(p);
   }
   if (!any) return;
-  const double worst = std::max((lo.cast<double>() - origin).cwiseAbs().maxCoeff(),
-                                (hi.cast<double>() - origin).cwiseAbs().maxCoeff()) / cell;
+  const double worst =
+      std::max((lo.cast<double>() - origin).cwiseAbs().maxCoeff(), (hi.cast<double>() - origin).cwiseAbs().maxCoeff()) /
+      cell;
   if (worst > limit)
     throw Error("the cloud reaches " + fmt(worst * cell, "%.4g") + " from " +
                 (origin.isZero() ? std::string("the origin") : std::string("its first point")) + ", more than the " +

@@ -1,5 +1,6 @@
 #include "core/cloud_io.h"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -7,7 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <sys/stat.h>
 
 #include "core/atomic_file.h"
 #include "core/cloud_readers.h"
@@ -47,16 +47,18 @@ PointCloud loadText(const std::string& path) {
       char* end = nullptr;
       const double d = std::strtod(tok.c_str(), &end);
       if (end == tok.c_str() || *end != '\0') {
-        if (cloud.points.empty() && v.empty()) { v.clear(); break; }  // a header row
-        throw Error("'" + path + "' line " + std::to_string(lineNo) + ": '" + tok +
-                    "' is not a number");
+        if (cloud.points.empty() && v.empty()) {
+          v.clear();
+          break;
+        }  // a header row
+        throw Error("'" + path + "' line " + std::to_string(lineNo) + ": '" + tok + "' is not a number");
       }
       v.push_back(d);
     }
     if (v.empty()) continue;
     if (v.size() != 3 && v.size() != 6)
-      throw Error("'" + path + "' line " + std::to_string(lineNo) + ": expected 3 (x y z) or 6 (x y z r g b) numbers, got " +
-                  std::to_string(v.size()));
+      throw Error("'" + path + "' line " + std::to_string(lineNo) +
+                  ": expected 3 (x y z) or 6 (x y z r g b) numbers, got " + std::to_string(v.size()));
     if (columns < 0) columns = static_cast<int>(v.size());
     if (static_cast<int>(v.size()) != columns)
       throw Error("'" + path + "' line " + std::to_string(lineNo) + ": mixes 3- and 6-column rows");
@@ -156,8 +158,8 @@ void writePcd(const PointCloud& cloud, std::ostream& out) {
       << "TYPE F F F" << (colour ? " U" : "") << (vp ? " F F F" : "") << "\n"
       << "COUNT 1 1 1" << (colour ? " 1" : "") << (vp ? " 1 1 1" : "") << "\n"
       << "WIDTH " << width << "\nHEIGHT " << height << "\n"
-      << "VIEWPOINT " << cloud.sensor_origin.x() << ' ' << cloud.sensor_origin.y() << ' '
-      << cloud.sensor_origin.z() << ' ' << cloud.sensor_orientation.w() << ' ' << cloud.sensor_orientation.x() << ' '
+      << "VIEWPOINT " << cloud.sensor_origin.x() << ' ' << cloud.sensor_origin.y() << ' ' << cloud.sensor_origin.z()
+      << ' ' << cloud.sensor_orientation.w() << ' ' << cloud.sensor_orientation.x() << ' '
       << cloud.sensor_orientation.y() << ' ' << cloud.sensor_orientation.z() << "\n"
       << "POINTS " << cloud.size() << "\nDATA binary\n";
   const std::size_t stride = 12 + (colour ? 4 : 0) + (vp ? 12 : 0);
@@ -183,12 +185,13 @@ void writePcd(const PointCloud& cloud, std::ostream& out) {
 }
 
 void saveCloudPcd(const PointCloud& cloud, const std::string& path) {
-  writeFileAtomically(path, [&](std::ostream& out) { writePcd(cloud, out); }, true);
+  writeFileAtomically(
+      path, [&](std::ostream& out) { writePcd(cloud, out); }, true);
 }
 
 std::size_t countFinite(const PointCloud& cloud) {
-  return static_cast<std::size_t>(std::count_if(cloud.points.begin(), cloud.points.end(),
-                                                [](const Eigen::Vector3f& p) { return isFinite(p); }));
+  return static_cast<std::size_t>(
+      std::count_if(cloud.points.begin(), cloud.points.end(), [](const Eigen::Vector3f& p) { return isFinite(p); }));
 }
 
 }  // namespace seamline

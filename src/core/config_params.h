@@ -15,12 +15,12 @@ namespace seamline {
 
 enum class ParamKind {
   Bool,
-  Int,       // whole number (also seeds)
+  Int,  // whole number (also seeds)
   Real,
   Range,     // [min, max] of reals
   IntRange,  // [min, max] of whole numbers (colour limits)
   Vector3,
-  Choice,    // one of `choices`
+  Choice,  // one of `choices`
 };
 
 // A key's value. Whole numbers are long long, choices their name.
@@ -29,18 +29,18 @@ using ParamValue = std::variant<bool, long long, double, Range, IntRange, Eigen:
 enum class Pipeline { Edges, Seam, Sim };
 
 struct ParamInfo {
-  std::string key;      // "planes.voxel_size"
+  std::string key;  // "planes.voxel_size"
   ParamKind kind = ParamKind::Real;
-  std::string unit;     // "m", "deg", "m^2", "px" or "" (a count, a fraction, a choice)
+  std::string unit;  // "m", "deg", "m^2", "px" or "" (a count, a fraction, a choice)
   // Allowed values: of the number, of each end of a range, of each component.
   double min = 0, max = 0;
-  bool min_exclusive = false;  // the value must be greater than min
-  bool zero_means_off = false; // 0 is allowed too (a switch: "0 = off" or "0 = automatic")
-  bool wraps = false;          // an IntRange whose min may exceed max (hue around red)
-  std::string help;            // one line, for the YAML comment and the tooltip
+  bool min_exclusive = false;   // the value must be greater than min
+  bool zero_means_off = false;  // 0 is allowed too (a switch: "0 = off" or "0 = automatic")
+  bool wraps = false;           // an IntRange whose min may exceed max (hue around red)
+  std::string help;             // one line, for the YAML comment and the tooltip
   std::vector<std::string> choices;
   Pipeline pipeline = Pipeline::Edges;
-  int stage = 0;               // the first EdgeStage / SeamStage that reads the key
+  int stage = 0;  // the first EdgeStage / SeamStage that reads the key
   ParamValue (*get)(const Config&) = nullptr;
   void (*set)(Config&, const ParamValue&) = nullptr;
 

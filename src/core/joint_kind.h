@@ -14,7 +14,8 @@ namespace seamline {
 enum class JointKind { Fillet, InsideCorner, OutsideCorner, Lap, Butt, Groove };
 
 template <> struct EnumNames<JointKind> {
-  static constexpr std::array<const char*, 6> names{"fillet", "inside_corner", "outside_corner", "lap", "butt", "groove"};
+  static constexpr std::array<const char*, 6> names{"fillet", "inside_corner", "outside_corner",
+                                                    "lap",    "butt",          "groove"};
 };
 
 }  // namespace seamline

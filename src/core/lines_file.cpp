@@ -12,8 +12,7 @@ namespace seamline {
 
 namespace {
 const std::string kVersion = "# seamline lines v1";
-const char* kColumns =
-    "# columns: x0 y0 z0 x1 y1 z1 id n0x n0y n0z n1x n1y n1z concave length";
+const char* kColumns = "# columns: x0 y0 z0 x1 y1 z1 id n0x n0y n0z n1x n1y n1z concave length";
 const std::string kNameKey = "# name:";
 
 // A name on one comment line: line breaks become spaces.
@@ -31,10 +30,9 @@ std::string formatLinesFile(const LinesFile& file) {
   for (const auto& l : file.lines) {
     if (!l.comment.empty()) out << "# " << oneLine(l.comment) << "\n";
     if (!l.name.empty()) out << kNameKey << " " << oneLine(l.name) << "\n";
-    std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.6f %d %.6f %.6f %.6f %.6f %.6f %.6f %d %.6f\n",
-                  l.p0.x(), l.p0.y(), l.p0.z(), l.p1.x(), l.p1.y(), l.p1.z(), l.id, l.normal0.x(),
-                  l.normal0.y(), l.normal0.z(), l.normal1.x(), l.normal1.y(), l.normal1.z(),
-                  l.concave ? 1 : 0, l.length());
+    std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.6f %d %.6f %.6f %.6f %.6f %.6f %.6f %d %.6f\n", l.p0.x(),
+                  l.p0.y(), l.p0.z(), l.p1.x(), l.p1.y(), l.p1.z(), l.id, l.normal0.x(), l.normal0.y(), l.normal0.z(),
+                  l.normal1.x(), l.normal1.y(), l.normal1.z(), l.concave ? 1 : 0, l.length());
     out << buf;
   }
   return out.str();
@@ -60,7 +58,8 @@ LinesFile parseLinesFile(const std::string& text, const std::string& name) {
       r.has_extra = true;
       const std::optional<int> id = wholeOf<int>(v[6]);
       if (!id)
-        throw Error(row.where(name) + ": the id '" + row.tokens[6] + "' is not a whole number within the range of an int");
+        throw Error(row.where(name) + ": the id '" + row.tokens[6] +
+                    "' is not a whole number within the range of an int");
       r.id = *id;
       r.normal0 = {v[7], v[8], v[9]};
       r.normal1 = {v[10], v[11], v[12]};

@@ -7,8 +7,8 @@
 #include <cstring>
 #include <fstream>
 
-#include <csignal>
 #include <signal.h>
+#include <csignal>
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -129,8 +129,10 @@ void removeStale(const std::string& folder, const std::string& name) {
     const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | (S_ISDIR(st.st_mode) ? O_DIRECTORY : 0));
     if (fd < 0) continue;
     if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      if (S_ISDIR(st.st_mode)) removeTree(path);
-      else unlink(path.c_str());
+      if (S_ISDIR(st.st_mode))
+        removeTree(path);
+      else
+        unlink(path.c_str());
     }
     close(fd);
   }
@@ -155,8 +157,7 @@ void checkFolderWritable(const std::string& given, const std::string& label, con
   struct stat st {};
   if (stat(folder.c_str(), &st) != 0)
     throw Error("cannot write " + label + " '" + given + "': the folder '" + folder + "' does not exist");
-  if (!S_ISDIR(st.st_mode))
-    throw Error("cannot write " + label + " '" + given + "': '" + folder + "' is not a folder");
+  if (!S_ISDIR(st.st_mode)) throw Error("cannot write " + label + " '" + given + "': '" + folder + "' is not a folder");
   // access() says yes to root on a read-only mount: create a file to be sure.
   int lock = -1;
   const std::string probe = reserveName(folder + "/.seamline-probe-", false, &lock);
@@ -208,8 +209,10 @@ struct Renames {
   void removeBackups() {
     for (auto& d : done) {
       if (!d.backup.empty()) {
-        if (d.folder) removeTree(d.backup);
-        else unlink(d.backup.c_str());
+        if (d.folder)
+          removeTree(d.backup);
+        else
+          unlink(d.backup.c_str());
       }
       closeLock(d.lock);
     }
@@ -245,7 +248,8 @@ void OutputSet::checkNotTaken(const std::string& given, const std::string& label
                   "' (the same file): a run never replaces its own input; choose another output name");
   for (const auto& f : files_)
     if (f.canonical == canonical || (id.exists && f.id.exists && f.id.dev == id.dev && f.id.ino == id.ino))
-      throw Error(f.label + " '" + f.given + "' and " + label + " '" + given + "' are the same file; give each output its own name");
+      throw Error(f.label + " '" + f.given + "' and " + label + " '" + given +
+                  "' are the same file; give each output its own name");
   for (const auto& d : folders_)
     if (d.canonical == canonical)
       throw Error(d.label + " '" + d.given + "' and " + label + " '" + given + "' are the same path");
@@ -298,7 +302,8 @@ std::string OutputSet::addFolder(const std::string& path, const std::string& lab
     id = Identity{true, st.st_dev, st.st_ino};
     if (!folderIsEmpty(d.target)) {
       if (!replace)
-        throw Error(label + " '" + path + "' is not empty; choose a new folder, or add --overwrite to replace the recording in it");
+        throw Error(label + " '" + path +
+                    "' is not empty; choose a new folder, or add --overwrite to replace the recording in it");
       struct stat m {};
       if (stat((d.target + "/" + marker).c_str(), &m) != 0)
         throw Error(label + " '" + path + "' is not empty and holds no recording (no " + marker +

@@ -71,9 +71,9 @@ class OutputSet {
     std::string target;     // after following symbolic links
     std::string canonical;  // the target's folder resolved, for comparing names
     Identity id;
-    std::string tmp;        // written content, empty until write()
-    int lock = -1;          // the open, flock'ed tmp: a live run's, not stale
-    unsigned mode = 0;      // the old file's permissions, or 0666 & ~umask
+    std::string tmp;    // written content, empty until write()
+    int lock = -1;      // the open, flock'ed tmp: a live run's, not stale
+    unsigned mode = 0;  // the old file's permissions, or 0666 & ~umask
   };
   struct Folder {
     std::string given, label, target, canonical, tmp;

@@ -31,6 +31,8 @@ struct Field {
   throw Error("cannot read '" + path + "': not a valid PCD file (" + why + ")");
 }
 
+// Tables, one row a line:
+// clang-format off
 double scalar(const unsigned char* p, const Field& f) {
   switch (f.type) {
     case 'F':
@@ -52,6 +54,7 @@ double scalar(const unsigned char* p, const Field& f) {
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
+// clang-format on
 
 // A whole number of a header line (SIZE, COUNT): strtol, not atoi, whose result
 // is undefined for a number beyond int.
@@ -83,7 +86,8 @@ void setViewpoint(PointCloud& cloud, const std::vector<double>& viewpoint, const
     // The sensor origin decides concave and convex: a position, finite.
     for (int k = 0; k < 3; ++k) {
       const std::optional<float> v = floatOf(viewpoint[k]);
-      if (!v || !std::isfinite(*v)) bad(path, "VIEWPOINT " + shortNumber(viewpoint[k]) + " is not a finite position within the float range");
+      if (!v || !std::isfinite(*v))
+        bad(path, "VIEWPOINT " + shortNumber(viewpoint[k]) + " is not a finite position within the float range");
       cloud.sensor_origin[k] = *v;
     }
   }
@@ -173,8 +177,8 @@ struct PcdBody {
   const std::string& path;
   const std::vector<Field>& fields;
   const KeyFields& key;
-  std::size_t n = 0;            // points
-  std::size_t point_size = 0;   // bytes of one point record
+  std::size_t n = 0;           // points
+  std::size_t point_size = 0;  // bytes of one point record
   PointCloud& cloud;
   ViewpointRuns& viewpoints;
 };
@@ -203,21 +207,30 @@ PcdHeader readHeader(std::istream& in, const std::string& path) {
     std::vector<std::string> rest;
     for (std::string w; ls >> w;) rest.push_back(w);
     if (key == "VERSION") continue;
-    if (key == "FIELDS") h.names = rest;
-    else if (key == "SIZE") h.sizes = rest;
-    else if (key == "TYPE") h.types = rest;
-    else if (key == "COUNT") h.counts = rest;
-    else if (key == "WIDTH") h.width = headerCount(rest, "WIDTH", path);
-    else if (key == "HEIGHT") h.height = headerCount(rest, "HEIGHT", path);
-    else if (key == "POINTS") h.points = headerCount(rest, "POINTS", path);
+    if (key == "FIELDS")
+      h.names = rest;
+    else if (key == "SIZE")
+      h.sizes = rest;
+    else if (key == "TYPE")
+      h.types = rest;
+    else if (key == "COUNT")
+      h.counts = rest;
+    else if (key == "WIDTH")
+      h.width = headerCount(rest, "WIDTH", path);
+    else if (key == "HEIGHT")
+      h.height = headerCount(rest, "HEIGHT", path);
+    else if (key == "POINTS")
+      h.points = headerCount(rest, "POINTS", path);
     else if (key == "VIEWPOINT") {
       for (const auto& w : rest) {
         char* end = nullptr;
         h.viewpoint.push_back(std::strtod(w.c_str(), &end));
         if (end == w.c_str() || *end != '\0') bad(path, "VIEWPOINT '" + w.substr(0, 40) + "' is not a number");
       }
-    } else if (key == "DATA") h.data = rest.empty() ? "?" : rest[0];
-    else bad(path, "unexpected header line '" + line.substr(0, 40) + "'");
+    } else if (key == "DATA")
+      h.data = rest.empty() ? "?" : rest[0];
+    else
+      bad(path, "unexpected header line '" + line.substr(0, 40) + "'");
   }
   return h;
 }
@@ -286,7 +299,9 @@ KeyFields findKeyFields(const std::vector<Field>& fields, const std::string& pat
 // A coordinate as the float the cloud stores (NaN stays NaN: a missing point).
 float coordinate(double v, const Field* f, std::size_t i, const std::string& path) {
   const std::optional<float> c = floatOf(v);
-  if (!c) bad(path, "point " + std::to_string(i + 1) + ": " + f->name + " = " + shortNumber(v) + " is beyond the range of a float");
+  if (!c)
+    bad(path,
+        "point " + std::to_string(i + 1) + ": " + f->name + " = " + shortNumber(v) + " is beyond the range of a float");
   return *c;
 }
 
@@ -310,7 +325,7 @@ void checkBodySize(std::istream& in, const std::string& data, const std::vector<
   // the product is formed only once it is known to fit in the file.
   auto needs = [&](std::size_t perPoint, std::size_t less = 0) {
     return n > std::numeric_limits<std::size_t>::max() / perPoint ? std::string("more than 2^64")
-                                                                   : std::to_string(n * perPoint - less);
+                                                                  : std::to_string(n * perPoint - less);
   };
   if (data == "ascii") {
     const std::size_t values = valuesPerPoint(fields);
@@ -327,8 +342,8 @@ void checkBodySize(std::istream& in, const std::string& data, const std::vector<
     // LZF turns 3 input bytes into at most 264 output bytes (a back reference of
     // the longest length): a larger declared size cannot be true.
     if (sz[1] > (std::size_t(sz[0]) + 2) / 3 * 264)
-      bad(path, "the compressed body of " + std::to_string(sz[0]) + " bytes cannot unpack to " +
-                    std::to_string(sz[1]) + " bytes");
+      bad(path, "the compressed body of " + std::to_string(sz[0]) + " bytes cannot unpack to " + std::to_string(sz[1]) +
+                    " bytes");
   } else {
     bad(path, "DATA " + data);
   }
@@ -340,7 +355,8 @@ std::uint32_t asciiPackedColour(double c, const Field& frgb, std::size_t i, cons
   if (frgb.type == 'F') {
     // The colour's bits packed into a float, as PCL writes rgb.
     const std::optional<float> cf = floatOf(c);
-    if (!cf) bad(path, "point " + std::to_string(i + 1) + ": rgb " + shortNumber(c) + " is beyond the range of a float");
+    if (!cf)
+      bad(path, "point " + std::to_string(i + 1) + ": rgb " + shortNumber(c) + " is beyond the range of a float");
     std::memcpy(&packed, &*cf, 4);
   } else if (std::isnan(c)) {
     packed = 0;  // as a NaN colour channel elsewhere: black
@@ -349,7 +365,8 @@ std::uint32_t asciiPackedColour(double c, const Field& frgb, std::size_t i, cons
     const std::optional<std::uint32_t> u = frgb.type == 'U' ? wholeOf<std::uint32_t>(c) : std::nullopt;
     const std::optional<std::int32_t> s = frgb.type == 'I' ? wholeOf<std::int32_t>(c) : std::nullopt;
     if (!u && !s)
-      bad(path, "point " + std::to_string(i + 1) + ": rgb " + shortNumber(c) + " is not a packed colour (a whole number of 32 bits)");
+      bad(path, "point " + std::to_string(i + 1) + ": rgb " + shortNumber(c) +
+                    " is not a packed colour (a whole number of 32 bits)");
     packed = u ? *u : static_cast<std::uint32_t>(*s);
   }
   return packed;
@@ -404,9 +421,9 @@ void fillPoints(PcdBody& b, std::size_t first, std::size_t count, const unsigned
   };
   auto value = [&](const Field* f, std::size_t i) { return scalar(where(f, i), *f); };
   for (std::size_t i = first; i < first + count; ++i) {
-    b.cloud.points[i] = Eigen::Vector3f(coordinate(value(key.x, i), key.x, i, b.path),
-                                        coordinate(value(key.y, i), key.y, i, b.path),
-                                        coordinate(value(key.z, i), key.z, i, b.path));
+    b.cloud.points[i] =
+        Eigen::Vector3f(coordinate(value(key.x, i), key.x, i, b.path), coordinate(value(key.y, i), key.y, i, b.path),
+                        coordinate(value(key.z, i), key.z, i, b.path));
     if (key.rgb) {
       std::uint32_t packed;
       std::memcpy(&packed, where(key.rgb, i), 4);
@@ -471,9 +488,12 @@ PointCloud readPcd(const std::string& path) {
   if (key.rgb) cloud.colors.resize(n);
   ViewpointRuns viewpoints;
   PcdBody body{path, fields, key, n, pointSize, cloud, viewpoints};
-  if (header.data == "ascii") readAsciiBody(in, body);
-  else if (header.data == "binary") readBinaryBody(in, body);
-  else readCompressedBody(in, body, sz);
+  if (header.data == "ascii")
+    readAsciiBody(in, body);
+  else if (header.data == "binary")
+    readBinaryBody(in, body);
+  else
+    readCompressedBody(in, body, sz);
   viewpoints.finish(cloud);
   return cloud;
 }

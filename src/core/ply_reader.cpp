@@ -26,10 +26,10 @@ struct Property {
 
 bool typeOf(const std::string& t, Property& p) {
   static const std::pair<const char*, std::pair<int, char>> table[] = {
-      {"char", {1, 'i'}},   {"int8", {1, 'i'}},   {"uchar", {1, 'u'}},   {"uint8", {1, 'u'}},
-      {"short", {2, 'i'}},  {"int16", {2, 'i'}},  {"ushort", {2, 'u'}},  {"uint16", {2, 'u'}},
-      {"int", {4, 'i'}},    {"int32", {4, 'i'}},  {"uint", {4, 'u'}},    {"uint32", {4, 'u'}},
-      {"float", {4, 'f'}},  {"float32", {4, 'f'}}, {"double", {8, 'f'}}, {"float64", {8, 'f'}}};
+      {"char", {1, 'i'}},  {"int8", {1, 'i'}},    {"uchar", {1, 'u'}},  {"uint8", {1, 'u'}},
+      {"short", {2, 'i'}}, {"int16", {2, 'i'}},   {"ushort", {2, 'u'}}, {"uint16", {2, 'u'}},
+      {"int", {4, 'i'}},   {"int32", {4, 'i'}},   {"uint", {4, 'u'}},   {"uint32", {4, 'u'}},
+      {"float", {4, 'f'}}, {"float32", {4, 'f'}}, {"double", {8, 'f'}}, {"float64", {8, 'f'}}};
   for (const auto& [name, sk] : table)
     if (t == name) {
       p.size = sk.first;
@@ -43,15 +43,35 @@ double binaryValue(const unsigned char* b, const Property& p) {
   switch (p.size) {
     case 1: return p.kind == 'i' ? double(static_cast<std::int8_t>(*b)) : double(*b);
     case 2: {
-      if (p.kind == 'i') { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      std::uint16_t v; std::memcpy(&v, b, 2); return v;
+      if (p.kind == 'i') {
+        std::int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      std::uint16_t v;
+      std::memcpy(&v, b, 2);
+      return v;
     }
     case 4: {
-      if (p.kind == 'f') { float v; std::memcpy(&v, b, 4); return v; }
-      if (p.kind == 'i') { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      std::uint32_t v; std::memcpy(&v, b, 4); return v;
+      if (p.kind == 'f') {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      if (p.kind == 'i') {
+        std::int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      std::uint32_t v;
+      std::memcpy(&v, b, 4);
+      return v;
     }
-    default: { double v; std::memcpy(&v, b, 8); return v; }
+    default: {
+      double v;
+      std::memcpy(&v, b, 8);
+      return v;
+    }
   }
 }
 
@@ -102,8 +122,10 @@ PlyHeader readHeader(std::istream& in, const std::string& path) {
     std::string key;
     ls >> key;
     if (key == "end_header") break;
-    if (key == "format") ls >> h.format;
-    else if (key == "element") readElement(ls, h, inVertex, sawOtherFirst, path);
+    if (key == "format")
+      ls >> h.format;
+    else if (key == "element")
+      readElement(ls, h, inVertex, sawOtherFirst, path);
     else if (key == "property" && inVertex) {
       std::string type, name;
       ls >> type;
@@ -119,7 +141,8 @@ PlyHeader readHeader(std::istream& in, const std::string& path) {
   if (h.vertices < 0) bad(path, "no vertex element");
   if (sawOtherFirst) bad(path, "the vertex element must come first");
   if (h.format != "ascii" && h.format != "binary_little_endian")
-    throw Error("cannot read '" + path + "': PLY format '" + h.format + "' is not supported (use ascii or binary_little_endian)");
+    throw Error("cannot read '" + path + "': PLY format '" + h.format +
+                "' is not supported (use ascii or binary_little_endian)");
   return h;
 }
 
@@ -161,7 +184,8 @@ void readVertex(std::istream& in, const PlyHeader& h, std::size_t k, std::vector
   const std::size_t n = static_cast<std::size_t>(h.vertices);
   if (h.format == "ascii") {
     std::string line;
-    if (!std::getline(in, line)) bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
+    if (!std::getline(in, line))
+      bad(path, "truncated: " + std::to_string(k) + " of " + std::to_string(n) + " vertices");
     const char* s = line.c_str();
     for (auto& x : v) {
       char* end = nullptr;
@@ -213,7 +237,8 @@ PointCloud readPly(const std::string& path) {
     if (!c) {
       char value[32];
       std::snprintf(value, sizeof value, "%g", v[i]);
-      bad(path, "vertex " + std::to_string(k) + ": " + props[i].name + " = " + value + " is beyond the range of a float");
+      bad(path,
+          "vertex " + std::to_string(k) + ": " + props[i].name + " = " + value + " is beyond the range of a float");
     }
     return *c;
   };

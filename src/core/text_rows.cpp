@@ -35,7 +35,8 @@ TextRows parseTextRows(const std::string& text, const std::string& name, const T
       // "# seamline path v1" is a prefix of neither "# seamline paths v1" nor the
       // reverse, but "v1" is of "v10": insist on the end of the word.
       const std::string& v = format.version;
-      const bool match = line.rfind(v, 0) == 0 && (line.size() == v.size() || line[v.size()] == ' ' || line[v.size()] == '\t');
+      const bool match =
+          line.rfind(v, 0) == 0 && (line.size() == v.size() || line[v.size()] == ' ' || line[v.size()] == '\t');
       if (!match)
         throw Error("'" + name + "' is not a seamline " + format.kind + " v1 file (first line must be '" + v + "')");
       sawVersion = true;

@@ -10,10 +10,10 @@
 namespace seamline {
 
 struct TextRow {
-  std::size_t line = 0;              // 1-based line number in the file, for messages
-  std::vector<std::string> tokens;   // the fields as written
-  std::vector<double> values;        // the numeric fields (TextFormat::numeric), parsed
-  std::vector<std::string> comments; // the comment lines since the previous row, as written
+  std::size_t line = 0;               // 1-based line number in the file, for messages
+  std::vector<std::string> tokens;    // the fields as written
+  std::vector<double> values;         // the numeric fields (TextFormat::numeric), parsed
+  std::vector<std::string> comments;  // the comment lines since the previous row, as written
   // "'NAME' line N", the start of a message about this row.
   std::string where(const std::string& name) const { return "'" + name + "' line " + std::to_string(line); }
 };

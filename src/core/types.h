@@ -53,9 +53,7 @@ struct SimilarityTransform {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 
-  Eigen::Vector3d apply(const Eigen::Vector3d& p) const {
-    return scale * (rotation * p) + translation;
-  }
+  Eigen::Vector3d apply(const Eigen::Vector3d& p) const { return scale * (rotation * p) + translation; }
   Eigen::Vector3d applyToDirection(const Eigen::Vector3d& v) const { return rotation * v; }
   SimilarityTransform inverse() const {
     SimilarityTransform inv;

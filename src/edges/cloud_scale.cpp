@@ -165,9 +165,8 @@ void robustBox(const std::vector<Eigen::Vector3d>& samples, CloudScale& s) {
 
 // Every sample measured on its own (on all cores), the results kept in sample
 // order so that the medians do not depend on the number of cores.
-template <class Neighbours>
-std::vector<LocalMeasure> measureAll(const std::vector<Eigen::Vector3d>& samples, double radius,
-                                     const Neighbours& neighbours) {
+template <class Neighbours> std::vector<LocalMeasure> measureAll(const std::vector<Eigen::Vector3d>& samples,
+                                                                 double radius, const Neighbours& neighbours) {
   const std::size_t count = samples.size();
   std::vector<LocalMeasure> out(count);
 #pragma omp parallel
@@ -261,8 +260,10 @@ CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_
   s.samples = static_cast<int>(samples.size());
   robustBox(samples, s);
   std::vector<double> rms;
-  if (cloud.isOrganized()) measureOrganized(cloud, pick, samples, s, rms);
-  else measureUnorganized(cloud, kept, samples, s, rms);
+  if (cloud.isOrganized())
+    measureOrganized(cloud, pick, samples, s, rms);
+  else
+    measureUnorganized(cloud, kept, samples, s, rms);
   s.noise = median(rms);
   s.line_scanner = s.line_spacing > 2 * s.spacing;
   return s;

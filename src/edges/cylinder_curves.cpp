@@ -27,9 +27,9 @@ struct Meeting {
   const PlaneModel& plane;
   Eigen::Vector3d e1, e2;  // across the axis (basis)
   Eigen::Vector3d center;
-  double na = 1;           // the plane's normal . the axis
-  double perimeter = 0;    // of the curve on the plane
-  int N = 12;              // bins around the axis
+  double na = 1;         // the plane's normal . the axis
+  double perimeter = 0;  // of the curve on the plane
+  int N = 12;            // bins around the axis
 
   Eigen::Vector3d at(double phi, Eigen::Vector3d* tangent) const {
     const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
@@ -87,7 +87,8 @@ std::vector<std::pair<int, int>> supportedRuns(const std::vector<std::uint8_t>& 
   for (int k = 0; k < N; ++k, b = (b + 1) % N) {
     const int u = start + k;
     if (ok[b]) {
-      if (first < 0) first = u;
+      if (first < 0)
+        first = u;
       else if (gap > bridge) {
         runs.push_back({first, last});
         first = u;
@@ -137,8 +138,8 @@ double EdgeCurve::length() const {
 }
 
 std::vector<EdgeCurve> findCurves(const VoxelGrid& grid, const std::vector<Plane>& planes,
-                                  const std::vector<FoundCylinder>& cylinders, double step, double near,
-                                  double max_gap, double min_length, double thr) {
+                                  const std::vector<FoundCylinder>& cylinders, double step, double near, double max_gap,
+                                  double min_length, double thr) {
   std::vector<EdgeCurve> curves;
   for (const auto& cyl : cylinders) {
     const CylinderModel& m = cyl.model;

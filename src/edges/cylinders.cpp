@@ -96,15 +96,14 @@ bool refineCylinder(const std::vector<Eigen::Vector3d>& pts, const std::vector<d
 }
 
 // Voxels within the threshold of the surface whose local normal agrees.
-bool onCylinder(const CylinderModel& m, const Eigen::Vector3d& c, const Eigen::Vector3f& n, double thr,
-                double cosTol) {
+bool onCylinder(const CylinderModel& m, const Eigen::Vector3d& c, const Eigen::Vector3f& n, double thr, double cosTol) {
   if (std::abs(m.surfaceDistance(c)) >= thr) return false;
   if (n.isZero()) return true;
   return std::abs(n.cast<double>().dot(m.radial(c))) >= cosTol;
 }
 
-double areaOf(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels, const std::vector<Eigen::Vector3f>& normal,
-              const std::vector<std::int32_t>& slot) {
+double areaOf(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels,
+              const std::vector<Eigen::Vector3f>& normal, const std::vector<std::int32_t>& slot) {
   double a = 0;
   for (std::uint32_t v : voxels) {
     const Eigen::Vector3f& n = normal[slot[v]];
@@ -202,9 +201,9 @@ bool planesExplainBetter(const VoxelGrid& grid, const std::vector<std::uint32_t>
 
 // The voxels a cylinder may take, each with its neighbourhood normal.
 struct Candidates {
-  std::vector<std::int32_t> slot;       // per voxel: its index into normal, -1 for none
+  std::vector<std::int32_t> slot;  // per voxel: its index into normal, -1 for none
   std::vector<Eigen::Vector3f> normal;
-  std::vector<std::uint32_t> pool;      // the voxels still free to take
+  std::vector<std::uint32_t> pool;  // the voxels still free to take
   void add(std::uint32_t v, const Eigen::Vector3f& n) {
     slot[v] = static_cast<std::int32_t>(normal.size());
     normal.push_back(n);
@@ -236,7 +235,8 @@ bool fansOut(const VoxelGrid& grid, const Plane& pl, double cosFanned) {
 // the voxels of planes whose local normals fan out: a plane hypothesis tangent
 // to a pipe takes a strip of it (+-30 deg of its surface at the normal test).
 // isFanned gets, per plane, whether it gave its voxels.
-Candidates gatherCandidates(const VoxelGrid& grid, const std::vector<Plane>& planes, std::vector<std::uint8_t>& isFanned) {
+Candidates gatherCandidates(const VoxelGrid& grid, const std::vector<Plane>& planes,
+                            std::vector<std::uint8_t>& isFanned) {
   const std::size_t M = grid.size();
   std::vector<std::uint8_t> taken(M, 0);
   for (const auto& pl : planes)
@@ -254,9 +254,9 @@ Candidates gatherCandidates(const VoxelGrid& grid, const std::vector<Plane>& pla
   }
   auto& normal = cand.normal;
   auto& slot = cand.slot;
-  cand.pool.erase(std::remove_if(cand.pool.begin(), cand.pool.end(),
-                                 [&](std::uint32_t v) { return normal[slot[v]].isZero(); }),
-                  cand.pool.end());
+  cand.pool.erase(
+      std::remove_if(cand.pool.begin(), cand.pool.end(), [&](std::uint32_t v) { return normal[slot[v]].isZero(); }),
+      cand.pool.end());
   return cand;
 }
 
@@ -478,7 +478,8 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
   assignCylinderPoints(cloud, kept, grid, found, thr);
   found.erase(std::remove_if(found.begin(), found.end(),
                              [&](const FoundCylinder& c) {
-                               return c.model.radius < minRadius || c.model.radius > p.max_radius || c.inliers.size() < 20;
+                               return c.model.radius < minRadius || c.model.radius > p.max_radius ||
+                                      c.inliers.size() < 20;
                              }),
               found.end());
   absorbFannedStrips(grid, found, planes, isFanned, thr);

@@ -33,7 +33,7 @@ std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vec
 // outside the cylinder and the cylinder's voxels both lie within `near` of it;
 // runs split at gaps over `max_gap` and shorter than `min_length` are dropped.
 std::vector<EdgeCurve> findCurves(const VoxelGrid& grid, const std::vector<Plane>& planes,
-                                  const std::vector<FoundCylinder>& cylinders, double step, double near,
-                                  double max_gap, double min_length, double threshold);
+                                  const std::vector<FoundCylinder>& cylinders, double step, double near, double max_gap,
+                                  double min_length, double threshold);
 
 }  // namespace seamline::edges

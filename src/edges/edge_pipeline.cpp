@@ -61,8 +61,10 @@ bool sidesFromData(const std::vector<PointCloud::View>& views, const ViewpointPa
     if (&p == support) continue;
     for (std::uint32_t v : p.voxels) {
       const double d = support->model.signedDistance(grid.centroid(v));
-      if (d > on_plane_distance) front += grid.count(v);
-      else if (d < -on_plane_distance) back += grid.count(v);
+      if (d > on_plane_distance)
+        front += grid.count(v);
+      else if (d < -on_plane_distance)
+        back += grid.count(v);
     }
   }
   const double side = support->model.signedDistance(o);
@@ -153,8 +155,8 @@ LineContext lineContext(const EdgeConfig& rc, const CloudScale& scale, const std
 }
 
 // Overall progress per stage (measured shares of a 307 k-point run, rounded).
-constexpr double kPassThroughEnd = 0.02, kGridEnd = 0.15, kPlanesEnd = 0.70, kMergeEnd = 0.75,
-                 kPointsEnd = 0.90, kLinesEnd = 0.98;
+constexpr double kPassThroughEnd = 0.02, kGridEnd = 0.15, kPlanesEnd = 0.70, kMergeEnd = 0.75, kPointsEnd = 0.90,
+                 kLinesEnd = 0.98;
 
 // The stage timings of one (re-)run: a stage that runs gets its lap, one that
 // is not re-run keeps the time it took before.
@@ -185,11 +187,10 @@ class StageLog {
 void dropPlanesThroughSensors(std::vector<Plane>& raw, const VoxelGrid& grid, const ViewSensors& sensors,
                               double threshold) {
   if (sensors.size() == 1)
-    raw.erase(std::remove_if(raw.begin(), raw.end(),
-                             [&](const Plane& p) {
-                               return std::abs(p.model.signedDistance(sensors.front())) < threshold;
-                             }),
-              raw.end());
+    raw.erase(
+        std::remove_if(raw.begin(), raw.end(),
+                       [&](const Plane& p) { return std::abs(p.model.signedDistance(sensors.front())) < threshold; }),
+        raw.end());
   else if (grid.splitByView())
     raw.erase(std::remove_if(raw.begin(), raw.end(),
                              [&](const Plane& p) { return throughOwnSensor(grid, p, sensors, threshold); }),
@@ -202,15 +203,13 @@ struct PlanesOut {
   bool sides_from_data = false;
 };
 
-PlanesOut planesStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc,
-                      const CloudScale& scale, const std::vector<std::uint32_t>& kept, StageLog& log,
-                      Progress* progress) {
+PlanesOut planesStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc, const CloudScale& scale,
+                      const std::vector<std::uint32_t>& kept, StageLog& log, Progress* progress) {
   PlanesOut out;
   {
     Progress::Span span(progress, kPassThroughEnd, kGridEnd, "voxel grid");
     // The grid keys its cells relative to the first kept point, 21 bits per axis.
-    checkCellRange(cloud, &kept, cloud.points[kept.front()].cast<double>(), rc.planes.voxel_size,
-                   "planes.voxel_size");
+    checkCellRange(cloud, &kept, cloud.points[kept.front()].cast<double>(), rc.planes.voxel_size, "planes.voxel_size");
     const std::vector<std::uint32_t> begins = captureBegins(cloud, config.viewpoint);
     out.grid = std::make_shared<const VoxelGrid>(cloud, kept, rc.planes.voxel_size, progress,
                                                  begins.empty() ? nullptr : &begins);
@@ -243,9 +242,9 @@ struct PointsOut {
   std::vector<EdgeCurve> curves;
 };
 
-PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc,
-                      const CloudScale& scale, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
-                      const std::vector<Plane>& merged, bool sidesData, StageLog& log, Progress* progress) {
+PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc, const CloudScale& scale,
+                      const std::vector<std::uint32_t>& kept, const VoxelGrid& grid, const std::vector<Plane>& merged,
+                      bool sidesData, StageLog& log, Progress* progress) {
   PointsOut out;
   out.planes = merged;
   std::vector<Plane>& planes = out.planes;
@@ -289,8 +288,8 @@ PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const E
 // Intersection lines of adjacent planes, and butt and lap seams between
 // parallel plates side by side, without duplicates.
 std::vector<EdgeLine> linesStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc,
-                                 const CloudScale& scale, const std::vector<std::uint32_t>& kept,
-                                 const VoxelGrid& grid, const std::vector<Plane>& planes, Progress* progress) {
+                                 const CloudScale& scale, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+                                 const std::vector<Plane>& planes, Progress* progress) {
   const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
   const ViewSensors sensors = sensorsOf(views);
   const LineContext context = lineContext(rc, scale, planes, &kept, &sensors);
@@ -318,9 +317,9 @@ void cornersStage(const EdgeConfig& rc, const std::vector<Plane>& planes, const 
   snapLinesToCorners(lines, corners, rc.adjacency.near_distance);
   // Both ends of a short line can snap to one corner (sparse scans, big voxels):
   // what is left is no seam.
-  lines.erase(std::remove_if(lines.begin(), lines.end(),
-                             [&](const EdgeLine& l) { return l.length() < rc.lines.min_length; }),
-              lines.end());
+  lines.erase(
+      std::remove_if(lines.begin(), lines.end(), [&](const EdgeLine& l) { return l.length() < rc.lines.min_length; }),
+      lines.end());
   for (std::size_t i = 0; i < lines.size(); ++i) lines[i].id = static_cast<int>(i);
   ClassifyParams cp;
   cp.lap_min_step = rc.lines.lap_min_step;
@@ -349,8 +348,8 @@ void passThroughStage(const PointCloud& cloud, const EdgeConfig& config, RunOutp
                       Progress* progress) {
   Progress::Span span(progress, 0.0, kPassThroughEnd, "pass-through");
   o.viewpoint = viewpointFor(cloud, config.viewpoint);
-  o.kept = std::make_shared<const std::vector<std::uint32_t>>(
-      passThrough(cloud, config.passthrough, o.viewpoint, progress));
+  o.kept =
+      std::make_shared<const std::vector<std::uint32_t>>(passThrough(cloud, config.passthrough, o.viewpoint, progress));
   log.lap("passthrough");
   // A fixed seed: the scale is a measurement of the cloud, not a choice of
   // planes.seed (which a re-run from the planes stage may change).
@@ -403,8 +402,10 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   o.planes.grid = r.grid;
   o.planes.sides_from_data = r.sides_from_data;
   o.next_uid = r.next_line_uid;
-  if (from <= EdgeStage::PassThrough) passThroughStage(cloud, config, o, log, progress);
-  else log.reuse({"passthrough", "scale"});
+  if (from <= EdgeStage::PassThrough)
+    passThroughStage(cloud, config, o, log, progress);
+  else
+    log.reuse({"passthrough", "scale"});
   // Every stage reads the parameters with the derived values filled in; they
   // depend on the config and on `scale` (a pass-through output) only.
   const EdgeConfig rc = resolvedConfig(config, o.scale);

@@ -65,8 +65,9 @@ std::string describeScale(const EdgeResult& r) {
 
 std::string describeFitUp(const EdgeLine& l, double scale) {
   char buf[240];
-  std::snprintf(buf, sizeof buf, "seam %d: %s, gap %.1f mm, high-low %.1f mm, weld metal %.1f mm, %d tacks, confidence %.2f",
-                l.id, enumName(l.joint), 1e3 * scale * l.fitup.gap, 1e3 * scale * l.fitup.high_low,
+  std::snprintf(buf, sizeof buf,
+                "seam %d: %s, gap %.1f mm, high-low %.1f mm, weld metal %.1f mm, %d tacks, confidence %.2f", l.id,
+                enumName(l.joint), 1e3 * scale * l.fitup.gap, 1e3 * scale * l.fitup.high_low,
                 1e3 * scale * l.fitup.weld_metal, l.fitup.tacks, l.confidence);
   return buf;
 }
@@ -107,16 +108,8 @@ json planeJson(const Plane& p, const PointCloud& cloud, const SimilarityTransfor
       hi = hi.cwiseMax(q);
     }
   }
-  return {{"id", p.id},
-          {"kind", "plane"},
-          {"normal", vec(n)},
-          {"d", -n.dot(c)},
-          {"inliers", p.inliers.size()},
-          {"centroid", vec(c)},
-          {"min", vec(lo)},
-          {"max", vec(hi)},
-          {"area", p.area},
-          {"rms", p.rms}};
+  return {{"id", p.id},         {"kind", "plane"}, {"normal", vec(n)}, {"d", -n.dot(c)}, {"inliers", p.inliers.size()},
+          {"centroid", vec(c)}, {"min", vec(lo)},  {"max", vec(hi)},   {"area", p.area}, {"rms", p.rms}};
 }
 
 // One seam: its ends and planes, its joint kind, fit-up (m) and confidence.
@@ -153,8 +146,8 @@ std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, co
   j["lines"] = lines;
   json corners = json::array();
   for (const auto& c : result.corners)
-    corners.push_back({{"point", vec(mapPoint(robot, c.point))},
-                       {"planes", json::array({c.planes[0], c.planes[1], c.planes[2]})}});
+    corners.push_back(
+        {{"point", vec(mapPoint(robot, c.point))}, {"planes", json::array({c.planes[0], c.planes[1], c.planes[2]})}});
   j["corners"] = corners;
   json cylinders = json::array();
   for (const auto& c : result.cylinders)
@@ -200,7 +193,9 @@ std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, co
                   {"min_points", result.derived.min_points},
                   {"max_gap", result.derived.max_gap},
                   {"min_length", result.derived.min_length}}}};
-  j["points"] = {{"input", cloud.size()}, {"kept", result.kept ? result.kept->size() : 0}, {"voxels", result.grid ? result.grid->size() : 0}};
+  j["points"] = {{"input", cloud.size()},
+                 {"kept", result.kept ? result.kept->size() : 0},
+                 {"voxels", result.grid ? result.grid->size() : 0}};
   return j.dump(2) + "\n";
 }
 

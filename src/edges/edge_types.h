@@ -22,16 +22,16 @@ using ViewSensors = std::vector<Eigen::Vector3d>;
 
 struct Plane {
   int id = 0;
-  PlaneModel model;                       // normal points to free space (the sensor's side)
+  PlaneModel model;  // normal points to free space (the sensor's side)
   // False when the free-space side is a guess: the viewpoint lay on the plane,
   // or (clouds without a viewpoint) the data gave no support to judge it by.
   bool oriented_by_viewpoint = true;
-  std::vector<std::uint32_t> voxels;      // indices into the voxel grid
-  std::vector<std::uint32_t> inliers;     // indices into the input cloud, full resolution
+  std::vector<std::uint32_t> voxels;   // indices into the voxel grid
+  std::vector<std::uint32_t> inliers;  // indices into the input cloud, full resolution
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
-  double area = 0;                        // m^2, estimated from the voxels
-  double rms = 0;                         // m, inlier distance to the plane
+  double area = 0;  // m^2, estimated from the voxels
+  double rms = 0;   // m, inlier distance to the plane
 };
 
 // The fit-up of a seam, m: the root opening (a butt joint's gap), the high-low
@@ -43,19 +43,19 @@ struct FitUp {
 };
 
 struct EdgeLine {
-  int id = 0;                             // position in the result: concave first, then by length
-  int uid = -1;                           // identity that survives re-detection (line_identity.h)
+  int id = 0;    // position in the result: concave first, then by length
+  int uid = -1;  // identity that survives re-detection (line_identity.h)
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p1 = Eigen::Vector3d::Zero();
-  std::array<int, 2> planes{0, 0};        // plane ids
-  double angle_deg = 0;                   // between the two oriented normals
-  bool concave = false;                   // an inside corner: a weld candidate (butt and lap seams too)
-  int support = 0;                        // points of the weaker plane near the line
+  std::array<int, 2> planes{0, 0};  // plane ids
+  double angle_deg = 0;             // between the two oriented normals
+  bool concave = false;             // an inside corner: a weld candidate (butt and lap seams too)
+  int support = 0;                  // points of the weaker plane near the line
   // What a welder is told (joint_classify.h): the kind of joint, its fit-up and
   // how sure the engine is of the seam (0-1).
   JointKind joint = JointKind::Fillet;
   FitUp fitup;
   double confidence = 0;
-  double coverage = 1;                    // share of the seam where both planes (or weld metal between them) are seen
+  double coverage = 1;  // share of the seam where both planes (or weld metal between them) are seen
   double length() const { return (p1 - p0).norm(); }
 };
 
@@ -76,25 +76,24 @@ struct CylinderModel {
 
 struct FoundCylinder {
   int id = 0;
-  CylinderModel model;                    // `point` is the axis point nearest the inliers' centroid
-  std::vector<std::uint32_t> voxels;      // indices into the voxel grid
-  std::vector<std::uint32_t> inliers;     // indices into the cloud, full resolution
-  double rms = 0;                         // m, of the inliers' surface distances
-  double area = 0;                        // m^2, of the inlier voxels
+  CylinderModel model;                 // `point` is the axis point nearest the inliers' centroid
+  std::vector<std::uint32_t> voxels;   // indices into the voxel grid
+  std::vector<std::uint32_t> inliers;  // indices into the cloud, full resolution
+  double rms = 0;                      // m, of the inliers' surface distances
+  double area = 0;                     // m^2, of the inlier voxels
 };
-
 
 // The seam of a cylinder and a plane, trimmed to where both have points.
 struct EdgeCurve {
   int id = 0;
-  std::string kind = "circle";            // "circle" or "ellipse"
+  std::string kind = "circle";                       // "circle" or "ellipse"
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // where the axis meets the plane
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // the cylinder's
-  double radius = 0;                      // the cylinder's
-  int plane = 0;                          // plane id
-  int cylinder = 0;                       // cylinder id
-  bool concave = true;                    // the pipe stands on the plane's free side (a fillet)
-  std::vector<OrientedPoint> points;         // every cylinders.curve_step along the curve
+  double radius = 0;                                 // the cylinder's
+  int plane = 0;                                     // plane id
+  int cylinder = 0;                                  // cylinder id
+  bool concave = true;                               // the pipe stands on the plane's free side (a fillet)
+  std::vector<OrientedPoint> points;                 // every cylinders.curve_step along the curve
   double length() const;
 };
 
@@ -103,11 +102,11 @@ struct EdgeCurve {
 // copies of a result (the workbench's undo history, a re-run on a copy) share
 // them until a re-run replaces them.
 struct EdgeResult {
-  bool complete = false;                  // every stage has run (rerunEdgePipeline needs it)
+  bool complete = false;                                   // every stage has run (rerunEdgePipeline needs it)
   std::shared_ptr<const std::vector<std::uint32_t>> kept;  // indices left by the pass-through, finite
   std::shared_ptr<const VoxelGrid> grid;
-  CloudScale scale;                       // measured on the kept points (pass-through stage)
-  DerivedParams derived;                  // the values used: the config's, or derived from `scale`
+  CloudScale scale;       // measured on the kept points (pass-through stage)
+  DerivedParams derived;  // the values used: the config's, or derived from `scale`
   // No usable viewpoint (a world-frame cloud): free-space sides from the data.
   bool sides_from_data = false;
   std::vector<Plane> raw_planes;          // before merging (for re-running the merge)
@@ -118,7 +117,7 @@ struct EdgeResult {
   std::vector<EdgeLine> candidate_lines;  // after duplicate suppression, before the corner snap
   std::vector<EdgeLine> lines;
   std::vector<Corner> corners;
-  int next_line_uid = 0;                  // the uid the next new line gets
+  int next_line_uid = 0;  // the uid the next new line gets
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
   std::vector<std::pair<std::string, double>> timings_ms;  // per stage, in order
   double total_ms = 0;

@@ -92,8 +92,7 @@ std::vector<Interval> denseRunsOf(std::vector<double> t, double max_gap, double 
     const std::size_t last = first + static_cast<std::size_t>(r.count);
     const int bins = std::max(1, static_cast<int>(std::ceil((r.t1 - r.t0) / bin)));
     std::vector<int> hist(bins, 0);
-    for (std::size_t k = first; k < last; ++k)
-      ++hist[std::min(bins - 1, static_cast<int>((t[k] - r.t0) / bin))];
+    for (std::size_t k = first; k < last; ++k) ++hist[std::min(bins - 1, static_cast<int>((t[k] - r.t0) / bin))];
     std::nth_element(hist.begin(), hist.begin() + bins / 2, hist.end());
     // Drop, at each end, as many values as the run's typical density puts in
     // 0.6 bin: a few stragglers (flying pixels come in small clusters) go, and a
@@ -145,8 +144,7 @@ class PairLines {
  private:
   // The seam candidates of the pair along `line`: where both planes have voxels
   // near it (or joined to it through fill), refined by the full-resolution points.
-  std::vector<Interval> pointSegments(const Plane& a, const Plane& b, int ia, int ib, const Line3& line,
-                                      bool& bridged);
+  std::vector<Interval> pointSegments(const Plane& a, const Plane& b, int ia, int ib, const Line3& line, bool& bridged);
   Interval refine(const Plane& a, const Plane& b, const Line3& line, const Interval& coarse, double radius);
   // Concave when each plane's voxels near the line lie in front of the other plane
   // (with captures, only those whose sensor sees the other plane's free side).
@@ -173,8 +171,8 @@ Interval PairLines::refine(const Plane& a, const Plane& b, const Line3& line, co
   Interval bestFine = coarse;
   double bestCover = 0;
   const double bin = 0.002;
-  for (const Interval& f : overlapRuns(denseRunsOf(ta_, lp_.max_gap, bin), denseRunsOf(tb_, lp_.max_gap, bin),
-                                       lp_.min_length)) {
+  for (const Interval& f :
+       overlapRuns(denseRunsOf(ta_, lp_.max_gap, bin), denseRunsOf(tb_, lp_.max_gap, bin), lp_.min_length)) {
     const double cover = std::min(f.t1, coarse.t1) - std::max(f.t0, coarse.t0);
     if (cover > bestCover) {
       bestCover = cover;
@@ -211,7 +209,8 @@ std::vector<Interval> PairLines::pointSegments(const Plane& a, const Plane& b, i
     };
     const std::size_t na = ta_.size(), nb = tb_.size();
     if (!ja_.empty() && !jb_.empty())
-      radius = std::min(reach_, std::max({near, start(a, ja_) + 2 * grid_.voxelSize(), start(b, jb_) + 2 * grid_.voxelSize()}));
+      radius = std::min(reach_,
+                        std::max({near, start(a, ja_) + 2 * grid_.voxelSize(), start(b, jb_) + 2 * grid_.voxelSize()}));
     ta_.insert(ta_.end(), ja_.begin(), ja_.end());
     tb_.insert(tb_.end(), jb_.begin(), jb_.end());
     bridged = radius > near || static_cast<int>(na) < adj_.min_points || static_cast<int>(nb) < adj_.min_points;
@@ -226,8 +225,8 @@ std::vector<Interval> PairLines::pointSegments(const Plane& a, const Plane& b, i
   return segments;
 }
 
-Eigen::Vector3d PairLines::nearMeanSeen(const Plane& p, const Plane& other, const Line3& line, double radius,
-                                        double t0, double t1, int& count) const {
+Eigen::Vector3d PairLines::nearMeanSeen(const Plane& p, const Plane& other, const Line3& line, double radius, double t0,
+                                        double t1, int& count) const {
   const bool byView = ctx_ && ctx_->sensors && grid_.splitByView();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   count = 0;
@@ -288,8 +287,8 @@ void PairLines::add(std::size_t i, std::size_t j, std::vector<EdgeLine>& lines) 
     e.concave = na > 0 && nb > 0 && a.model.signedDistance(mb) > 0 && b.model.signedDistance(ma) > 0;
     e.support = std::min(na, nb);
     if (reach_ > 0 && e.concave) {
-      const RootMeasure m = measureRoot(cloud_, *ctx_->kept, grid_, label_, a, b, line, s.t0, s.t1, reach_,
-                                        ctx_->floor, ctx_->bin, minCount_);
+      const RootMeasure m = measureRoot(cloud_, *ctx_->kept, grid_, label_, a, b, line, s.t0, s.t1, reach_, ctx_->floor,
+                                        ctx_->bin, minCount_);
       e.fitup = m.fitup;
       e.coverage = m.coverage;
     }

@@ -52,8 +52,8 @@ struct LineContext {
 // All lines between adjacent planes, trimmed, with angle, concavity and (with
 // a context) the weld metal at their root; ids unset.
 std::vector<EdgeLine> findLines(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes,
-                                const AdjacencyParams& adjacency, const LineParams& lines,
-                                Progress* progress = nullptr, const LineContext* context = nullptr);
+                                const AdjacencyParams& adjacency, const LineParams& lines, Progress* progress = nullptr,
+                                const LineContext* context = nullptr);
 
 // The paper's future work: of nearly collinear, overlapping lines keep the best
 // supported. With `planes` (ids as in the lines), two lines are duplicates only

@@ -22,8 +22,10 @@ std::vector<const Plane*> convexNeighbours(const Context& c, int id) {
   std::vector<const Plane*> out;
   for (const auto& l : c.lines) {
     if (l.concave || l.joint == JointKind::Butt || l.joint == JointKind::Lap) continue;
-    if (l.planes[0] == id) out.push_back(c.byId.at(l.planes[1]));
-    else if (l.planes[1] == id) out.push_back(c.byId.at(l.planes[0]));
+    if (l.planes[0] == id)
+      out.push_back(c.byId.at(l.planes[1]));
+    else if (l.planes[1] == id)
+      out.push_back(c.byId.at(l.planes[0]));
   }
   return out;
 }
@@ -91,11 +93,16 @@ void classifyJoints(std::vector<EdgeLine>& lines, const std::vector<Plane>& plan
     const Plane& b = *c.byId.at(l.planes[1]);
     JointKind k = l.joint;
     if (k != JointKind::Butt && k != JointKind::Lap) {
-      if (!l.concave) k = JointKind::OutsideCorner;
-      else if (isGroove(c, a, b)) k = JointKind::Groove;
-      else if (isLapEdge(c, a, b) || isLapEdge(c, b, a)) k = JointKind::Lap;
-      else if (inInsideCorner(c, l, corners)) k = JointKind::InsideCorner;
-      else k = JointKind::Fillet;
+      if (!l.concave)
+        k = JointKind::OutsideCorner;
+      else if (isGroove(c, a, b))
+        k = JointKind::Groove;
+      else if (isLapEdge(c, a, b) || isLapEdge(c, b, a))
+        k = JointKind::Lap;
+      else if (inInsideCorner(c, l, corners))
+        k = JointKind::InsideCorner;
+      else
+        k = JointKind::Fillet;
     }
     kinds.push_back(k);
   }

@@ -8,10 +8,10 @@
 namespace seamline::edges {
 
 struct ClassifyParams {
-  double lap_min_step = 0.003;     // m: lines.lap_min_step
-  double lap_max_step = 0.025;     // m: lines.lap_max_step
-  double threshold = 0.005;        // m: planes.distance_threshold
-  int min_points = 8;              // adjacency.min_points
+  double lap_min_step = 0.003;  // m: lines.lap_min_step
+  double lap_max_step = 0.025;  // m: lines.lap_max_step
+  double threshold = 0.005;     // m: planes.distance_threshold
+  int min_points = 8;           // adjacency.min_points
 };
 
 // Butt and lap seams found between plates keep their kind. Of the intersection

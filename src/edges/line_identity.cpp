@@ -70,8 +70,8 @@ std::vector<int> matchLines(const std::vector<EdgeLine>& before, const std::vect
 }
 
 void carryLineUids(const std::vector<EdgeLine>& before, const std::vector<Plane>& before_planes,
-                   std::vector<EdgeLine>& after, const std::vector<Plane>& after_planes,
-                   const LineMatchParams& params, int& next_uid) {
+                   std::vector<EdgeLine>& after, const std::vector<Plane>& after_planes, const LineMatchParams& params,
+                   int& next_uid) {
   const std::vector<int> match = matchLines(before, before_planes, after, after_planes, params);
   for (std::size_t j = 0; j < after.size(); ++j)
     after[j].uid = match[j] >= 0 && before[match[j]].uid >= 0 ? before[match[j]].uid : next_uid++;

@@ -24,7 +24,7 @@ std::vector<int> matchLines(const std::vector<EdgeLine>& before, const std::vect
 // Gives each line of `after` the uid of its match in `before`, and the new ones
 // next_uid, next_uid + 1, ...
 void carryLineUids(const std::vector<EdgeLine>& before, const std::vector<Plane>& before_planes,
-                   std::vector<EdgeLine>& after, const std::vector<Plane>& after_planes,
-                   const LineMatchParams& params, int& next_uid);
+                   std::vector<EdgeLine>& after, const std::vector<Plane>& after_planes, const LineMatchParams& params,
+                   int& next_uid);
 
 }  // namespace seamline::edges

@@ -12,7 +12,6 @@ namespace seamline::edges {
 // max_range of `viewpoint`. Throws Error when nothing is left, saying why;
 // CancelledError when `progress` (may be null) is cancelled.
 std::vector<std::uint32_t> passThrough(const PointCloud& cloud, const PassThroughParams& params,
-                                       const Eigen::Vector3d& viewpoint,
-                                       const Progress* progress = nullptr);
+                                       const Eigen::Vector3d& viewpoint, const Progress* progress = nullptr);
 
 }  // namespace seamline::edges

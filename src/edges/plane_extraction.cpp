@@ -15,8 +15,8 @@ namespace {
 // a hypothesis come from one neighbourhood (far more often on one surface).
 // The order is sorted once; each round only drops the voxels already used.
 struct CoarseCells {
-  std::vector<std::uint32_t> order;        // pooled voxel indices, grouped by coarse cell
-  std::vector<std::uint32_t> begin, end;   // per position in `order`: its cell's range
+  std::vector<std::uint32_t> order;       // pooled voxel indices, grouped by coarse cell
+  std::vector<std::uint32_t> begin, end;  // per position in `order`: its cell's range
 };
 
 std::vector<std::pair<std::uint64_t, std::uint32_t>> sortByCoarseCell(const VoxelGrid& grid, double radius) {
@@ -109,7 +109,13 @@ namespace {
 class PlaneSearch {
  public:
   PlaneSearch(const VoxelGrid& grid, const PlaneParams& p, const OutlierParams& o, const ViewSensors* sensors)
-      : grid_(grid), p_(p), o_(o), rng_(p.seed), used_(grid.size(), 0), pool_(grid.size()), stamp_(grid.size(), 0),
+      : grid_(grid),
+        p_(p),
+        o_(o),
+        rng_(p.seed),
+        used_(grid.size(), 0),
+        pool_(grid.size()),
+        stamp_(grid.size(), 0),
         normals_(grid.neighbourhoodNormals()),
         cosTol_(static_cast<float>(std::cos(p.normal_tolerance_deg * M_PI / 180.0))),
         coarse_(sortByCoarseCell(grid, p.sample_radius)) {
@@ -376,7 +382,8 @@ std::vector<Plane> PlaneSearch::run(Progress* progress) {
       for (std::uint32_t v : plane.voxels) used_[v] = 1;
       planes.push_back(std::move(plane));
     }
-    pool_.erase(std::remove_if(pool_.begin(), pool_.end(), [&](std::uint32_t v) { return used_[v] != 0; }), pool_.end());
+    pool_.erase(std::remove_if(pool_.begin(), pool_.end(), [&](std::uint32_t v) { return used_[v] != 0; }),
+                pool_.end());
     reportProgress(progress, 1.0 - double(pool_.size()) / double(M), "planes");
   }
   return planes;

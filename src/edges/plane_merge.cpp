@@ -39,13 +39,14 @@ void guessSide(const VoxelGrid& grid, std::vector<Plane>& planes, Plane& p, doub
     if (&q == &p) continue;
     for (std::uint32_t v : q.voxels) {
       const double d = p.model.signedDistance(grid.centroid(v));
-      if (d > on_plane_distance) front += grid.count(v);
-      else if (d < -on_plane_distance) back += grid.count(v);
+      if (d > on_plane_distance)
+        front += grid.count(v);
+      else if (d < -on_plane_distance)
+        back += grid.count(v);
     }
   }
   if (back > front) p.model.flip();
 }
-
 
 // Whether the face p standing on the oriented plane q shows p's side: q's
 // voxels next to their line lie in front of p (q is seen there) and not behind
@@ -89,8 +90,10 @@ bool sideOnStandingPlane(const VoxelGrid& grid, const Plane& p, const Plane& q, 
     if (dl >= near || t < t0 || t > t1) continue;
     const double sd = p.model.signedDistance(c);
     const double weight = near - dl;
-    if (sd > threshold) front += weight;
-    else if (sd < -threshold) back += weight;
+    if (sd > threshold)
+      front += weight;
+    else if (sd < -threshold)
+      back += weight;
   }
   margin = std::abs(front - back) / std::max(front + back, 1e-12);
   flip = back > front;
@@ -116,7 +119,8 @@ void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen
 void orientPlanesByViews(const VoxelGrid& grid, const std::vector<std::uint32_t>& kept, std::vector<Plane>& planes,
                          const std::vector<PointCloud::View>& views, double on_plane_distance) {
   if (views.size() <= 1) {
-    orientPlanes(grid, planes, views.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(views.front().origin.cast<double>()),
+    orientPlanes(grid, planes,
+                 views.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(views.front().origin.cast<double>()),
                  on_plane_distance);
     return;
   }

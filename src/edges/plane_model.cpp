@@ -10,8 +10,10 @@ PlaneFit fitPlane(const Moments& m, const Eigen::Vector3d& reference, bool fast)
   const Eigen::Vector3d mean = m.sum / m.n;
   const Eigen::Matrix3d cov = m.outer / m.n - mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  if (fast) es.computeDirect(cov);
-  else es.compute(cov);
+  if (fast)
+    es.computeDirect(cov);
+  else
+    es.compute(cov);
   if (es.info() != Eigen::Success) return f;
   // Eigenvalues ascend: the first eigenvector is the plane normal.
   f.plane.normal = es.eigenvectors().col(0).normalized();

@@ -39,7 +39,7 @@ struct PlaneModel {
 struct PlaneFit {
   PlaneModel plane;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  double rms = 0;  // root mean square distance of the points to the plane
+  double rms = 0;        // root mean square distance of the points to the plane
   double variation = 1;  // lambda_min / (sum of eigenvalues): 0 flat, 1/3 isotropic
   bool ok = false;
 };

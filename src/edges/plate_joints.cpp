@@ -73,7 +73,8 @@ std::vector<Side> boundarySides(const VoxelGrid& grid, const Plane& a, const Pla
     return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
   };
   auto key = [&](const Eigen::Vector2d& q) {
-    return cellKey(static_cast<long long>(std::floor(q.x() / reach)), static_cast<long long>(std::floor(q.y() / reach)));
+    return cellKey(static_cast<long long>(std::floor(q.x() / reach)),
+                   static_cast<long long>(std::floor(q.y() / reach)));
   };
   // Only the voxels within reach of the other plate's box can be boundary voxels.
   auto box = [&](const Plane& p) {
@@ -92,7 +93,8 @@ std::vector<Side> boundarySides(const VoxelGrid& grid, const Plane& a, const Pla
   for (std::uint32_t v : b.voxels) {
     const Eigen::Vector2d q = f.at(grid.centroid(v));
     if (!boxA.contains(q) || std::abs(a.model.signedDistance(grid.centroid(v))) > max_step) continue;
-    const long long cx = static_cast<long long>(std::floor(q.x() / reach)), cy = static_cast<long long>(std::floor(q.y() / reach));
+    const long long cx = static_cast<long long>(std::floor(q.x() / reach)),
+                    cy = static_cast<long long>(std::floor(q.y() / reach));
     double best = reach;
     Eigen::Vector2d nearest;
     for (long long dx = -1; dx <= 1; ++dx)
@@ -151,7 +153,7 @@ namespace {
 
 // One side where two plates meet, measured: its frame, the two edges' u and the s-range.
 struct Boundary {
-  Eigen::Vector2d origin, d, u;  // 2D frame in plane a: s along d, u across from a to b
+  Eigen::Vector2d origin, d, u;   // 2D frame in plane a: s along d, u across from a to b
   double edgeA = 0, edgeB = 0;    // from the plates' top points (butt joints)
   double edgeAs = 0, edgeBs = 0;  // from the points on either side of each plane (laps)
   double s0 = 0, s1 = 0;
@@ -188,9 +190,18 @@ class PlatePair {
  public:
   PlatePair(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t ia,
             std::size_t ib, const PointIndex& index, const PlateJointParams& p)
-      : cloud_(cloud), grid_(grid), a_(planes[ia]), b_(planes[ib]), ia_(static_cast<int>(ia)),
-        ib_(static_cast<int>(ib)), index_(index), p_(p), v_(grid.voxelSize()) {
-    f_.e1 = (std::abs(a_.model.normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(a_.model.normal).normalized();
+      : cloud_(cloud),
+        grid_(grid),
+        a_(planes[ia]),
+        b_(planes[ib]),
+        ia_(static_cast<int>(ia)),
+        ib_(static_cast<int>(ib)),
+        index_(index),
+        p_(p),
+        v_(grid.voxelSize()) {
+    f_.e1 = (std::abs(a_.model.normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
+                .cross(a_.model.normal)
+                .normalized();
     f_.e2 = a_.model.normal.cross(f_.e1);
     f_.origin = a_.centroid;
   }
@@ -356,7 +367,8 @@ void PlatePair::add(std::vector<EdgeLine>& out) {
     along(a_, bd.edgeA, 1, sa);
     along(b_, bd.edgeB, -1, sb);
     Interval best;
-    for (const Interval& r : overlapRuns(denseRunsOf(sa, p_.max_gap, 0.002), denseRunsOf(sb, p_.max_gap, 0.002), p_.min_length))
+    for (const Interval& r :
+         overlapRuns(denseRunsOf(sa, p_.max_gap, 0.002), denseRunsOf(sb, p_.max_gap, 0.002), p_.min_length))
       if (r.length() > best.length()) best = r;
     if (best.length() < p_.min_length) continue;
     const double sm = 0.5 * (best.t0 + best.t1);
@@ -403,7 +415,8 @@ std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector
   std::size_t support = planes.size();
   for (std::size_t i = 0; i < planes.size(); ++i) {
     bool dominates = true;
-    for (std::size_t j = 0; j < planes.size(); ++j) dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
+    for (std::size_t j = 0; j < planes.size(); ++j)
+      dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
     if (dominates) support = i;
   }
   for (std::size_t i = 0; i < planes.size(); ++i)

@@ -10,13 +10,13 @@
 namespace seamline::edges {
 
 struct PlateJointParams {
-  double max_opening = 0.01;   // m: boundaries at most this far apart (lines.max_root_opening)
-  double lap_min_step = 0.003; // m: a step beyond this is a lap, within it a butt joint's high-low
-  double max_step = 0.025;     // m: a lap's upper plate at most this thick (a block on a plate is a T)
-  double max_angle_deg = 10;   // the two plates' normals
-  double min_length = 0.02;    // m
-  double max_gap = 0.015;      // m: along the seam
-  int min_points = 8;          // boundary voxels of each plate
+  double max_opening = 0.01;    // m: boundaries at most this far apart (lines.max_root_opening)
+  double lap_min_step = 0.003;  // m: a step beyond this is a lap, within it a butt joint's high-low
+  double max_step = 0.025;      // m: a lap's upper plate at most this thick (a block on a plate is a T)
+  double max_angle_deg = 10;    // the two plates' normals
+  double min_length = 0.02;     // m
+  double max_gap = 0.015;       // m: along the seam
+  int min_points = 8;           // boundary voxels of each plate
 };
 
 // For every pair of parallel planes facing the same way whose boundaries run

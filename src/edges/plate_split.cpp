@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cmath>
 #include <cstdint>
+#include <map>
 
 #include "edges/plane_extraction.h"
 
@@ -26,7 +26,9 @@ struct Footprint {
 
 bool makeFootprint(const PointCloud& cloud, const Plane& p, double cell, int margin, std::size_t max_cells,
                    Footprint& f) {
-  f.e1 = (std::abs(p.model.normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(p.model.normal).normalized();
+  f.e1 = (std::abs(p.model.normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
+             .cross(p.model.normal)
+             .normalized();
   f.e2 = p.model.normal.cross(f.e1);
   f.cell = cell;
   Eigen::Vector2d lo(1e18, 1e18), hi(-1e18, -1e18);
@@ -111,7 +113,8 @@ std::vector<std::pair<double, double>> houghLines(const std::vector<std::uint8_t
   for (int y = 0; y < f.H; ++y)
     for (int x = 0; x < f.W; ++x) {
       if (!empty[std::size_t(y) * f.W + x]) continue;
-      for (int t = 0; t < T; ++t) ++acc[std::size_t(t) * R + static_cast<int>((x + 0.5) * c[t] + (y + 0.5) * s[t] + diag)];
+      for (int t = 0; t < T; ++t)
+        ++acc[std::size_t(t) * R + static_cast<int>((x + 0.5) * c[t] + (y + 0.5) * s[t] + diag)];
     }
   std::vector<std::pair<double, double>> lines;
   for (int n = 0; n < count; ++n) {
@@ -121,7 +124,8 @@ std::vector<std::pair<double, double>> houghLines(const std::vector<std::uint8_t
     lines.emplace_back(double(t0) * M_PI / T, (double(r0) - diag + 0.5) * f.cell);
     for (int t = t0 - 5; t <= t0 + 5; ++t)
       for (int r = r0 - 5; r <= r0 + 5; ++r) {
-        const int tt = (t + T) % T, rr = t < 0 || t >= T ? static_cast<int>(2 * diag) - r : r;  // theta wraps with rho negated
+        const int tt = (t + T) % T,
+                  rr = t < 0 || t >= T ? static_cast<int>(2 * diag) - r : r;  // theta wraps with rho negated
         if (rr >= 0 && rr < R) acc[std::size_t(tt) * R + rr] = 0;
       }
   }
@@ -189,11 +193,16 @@ bool refineGap(const std::vector<Eigen::Vector2d>& pts, double theta, double rho
   for (const auto& q : pts) {
     const double u = q.dot(n) - uc, t = q.dot(out.dir);
     auto& c = pieces[static_cast<long>(std::floor(t / 0.03))];
-    if (std::abs(u) < w) ++c[0];
-    else if (u <= -w && u > -w - 0.003) ++c[1];
-    else if (u >= w && u < w + 0.003) ++c[2];
-    else if (u <= -w - 0.012 && u > -w - 0.015) ++c[3];
-    else if (u >= w + 0.012 && u < w + 0.015) ++c[4];
+    if (std::abs(u) < w)
+      ++c[0];
+    else if (u <= -w && u > -w - 0.003)
+      ++c[1];
+    else if (u >= w && u < w + 0.003)
+      ++c[2];
+    else if (u <= -w - 0.012 && u > -w - 0.015)
+      ++c[3];
+    else if (u >= w + 0.012 && u < w + 0.015)
+      ++c[4];
   }
   int with = 0, failed = 0;
   for (const auto& [key, c] : pieces) {
@@ -252,7 +261,8 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
   std::size_t background = planes.size();
   for (std::size_t i = 0; i < planes.size() && planes.size() > 1; ++i) {
     bool dominates = true;
-    for (std::size_t j = 0; j < planes.size(); ++j) dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
+    for (std::size_t j = 0; j < planes.size(); ++j)
+      dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
     if (dominates) background = i;
   }
   for (std::size_t k = 0; k < planes.size() && static_cast<std::size_t>(cuts) < limit; ++k) {

@@ -10,11 +10,11 @@
 namespace seamline::edges {
 
 struct PlateSplitParams {
-  double max_opening = 0.01;  // m: the widest gap looked for (lines.max_root_opening)
-  double threshold = 0.005;   // m: planes.distance_threshold
-  double min_area = 0.002;    // m^2: each plate at least planes.min_area
-  double min_length = 0.02;   // m: the gap runs at least lines.min_length
-  double cell = 0.0015;       // m: the raster of the footprint (the sampling, at least 1 mm)
+  double max_opening = 0.01;        // m: the widest gap looked for (lines.max_root_opening)
+  double threshold = 0.005;         // m: planes.distance_threshold
+  double min_area = 0.002;          // m^2: each plate at least planes.min_area
+  double min_length = 0.02;         // m: the gap runs at least lines.min_length
+  double cell = 0.0015;             // m: the raster of the footprint (the sampling, at least 1 mm)
   std::size_t max_cells = 4000000;  // larger footprints (a whole cell's floor) are not searched
 };
 

@@ -53,7 +53,8 @@ bool inCorner(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels, c
     t1 = std::max(t1, t);
   }
   if (far * 20 > voxels.size() || behind * 10 > voxels.size() || sa <= 0 || sb <= 0) return false;
-  return voxelsNear(grid, a, line, reach, t0, t1) >= min_points && voxelsNear(grid, b, line, reach, t0, t1) >= min_points;
+  return voxelsNear(grid, a, line, reach, t0, t1) >= min_points &&
+         voxelsNear(grid, b, line, reach, t0, t1) >= min_points;
 }
 
 template <class Piece>
@@ -131,7 +132,8 @@ std::vector<std::uint32_t> removeRootFillPlanes(const VoxelGrid& grid, std::vect
       // The fill is the smaller piece, lies along the line and faces neither plane's way.
       if (S.voxels.size() >= std::min(a.voxels.size(), b.voxels.size())) return false;
       if (std::abs(S.model.normal.dot(line.dir)) > std::sin(10 * kDeg)) return false;
-      if (!nonParallel(S.model, a.model, p.min_plane_angle_deg) || !nonParallel(S.model, b.model, p.min_plane_angle_deg))
+      if (!nonParallel(S.model, a.model, p.min_plane_angle_deg) ||
+          !nonParallel(S.model, b.model, p.min_plane_angle_deg))
         return false;
       return inCorner(grid, S.voxels, a, b, line, reach, p.threshold, p.min_points);
     };
@@ -181,7 +183,8 @@ double fillMinCount(const VoxelGrid& grid, const std::vector<Plane>& planes) {
   std::vector<float> counts;
   for (const auto& p : planes) {
     const std::size_t stride = std::max<std::size_t>(1, p.voxels.size() / 500);
-    for (std::size_t i = 0; i < p.voxels.size(); i += stride) counts.push_back(static_cast<float>(grid.count(p.voxels[i])));
+    for (std::size_t i = 0; i < p.voxels.size(); i += stride)
+      counts.push_back(static_cast<float>(grid.count(p.voxels[i])));
   }
   if (counts.empty()) return 1;
   std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());

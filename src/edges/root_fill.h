@@ -14,10 +14,10 @@
 namespace seamline::edges {
 
 struct FillParams {
-  double max_fill = 0.03;         // m: the widest fill bridged (adjacency.max_fill)
-  double threshold = 0.005;       // m: planes.distance_threshold
+  double max_fill = 0.03;           // m: the widest fill bridged (adjacency.max_fill)
+  double threshold = 0.005;         // m: planes.distance_threshold
   double min_plane_angle_deg = 20;  // lines.min_plane_angle_deg
-  int min_points = 8;             // adjacency.min_points
+  int min_points = 8;               // adjacency.min_points
 };
 
 // The plane index of each voxel (-1: none), planes in their order.

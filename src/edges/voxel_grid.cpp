@@ -170,9 +170,15 @@ void VoxelGrid::sumMoments(const PointCloud& cloud, const std::vector<std::uint3
       const float z = static_cast<float>(rel.z() - c[2] * voxel_size_);
       LocalMoments& m = moments_[v];
       m.n += 1;
-      m.sx += x; m.sy += y; m.sz += z;
-      m.xx += x * x; m.xy += x * y; m.xz += x * z;
-      m.yy += y * y; m.yz += y * z; m.zz += z * z;
+      m.sx += x;
+      m.sy += y;
+      m.sz += z;
+      m.xx += x * x;
+      m.xy += x * y;
+      m.xz += x * z;
+      m.yy += y * y;
+      m.yz += y * z;
+      m.zz += z * z;
     }
   }
   checkCancelled(progress);
@@ -180,8 +186,8 @@ void VoxelGrid::sumMoments(const PointCloud& cloud, const std::vector<std::uint3
   for (std::size_t v = 0; v < centroids_.size(); ++v) {
     const auto& m = moments_[v];
     const auto& c = cells_[v];
-    centroids_[v] = reference_ + voxel_size_ * Eigen::Vector3d(c[0], c[1], c[2]) +
-                    Eigen::Vector3d(m.sx, m.sy, m.sz) / m.n;
+    centroids_[v] =
+        reference_ + voxel_size_ * Eigen::Vector3d(c[0], c[1], c[2]) + Eigen::Vector3d(m.sx, m.sy, m.sz) / m.n;
   }
 }
 
@@ -259,7 +265,6 @@ void VoxelGrid::buildAdjacency() {
 
 std::int64_t VoxelGrid::find(int ix, int iy, int iz, std::uint32_t view) const { return lookup(key(ix, iy, iz), view); }
 
-
 void VoxelGrid::computeNormals() {
   // 0.10: a patch whose noise is well under a third of its extent. The Kinect
   // at 0.9 m gives about 0.07 on a flat face; edges, corners and flying pixels
@@ -285,7 +290,8 @@ void VoxelGrid::computeNormals() {
 #pragma omp parallel for schedule(static)
   for (std::int64_t v = 0; v < M; ++v) {
     Shifted s = shifted[v];
-    for (auto it = neighboursBegin(static_cast<std::uint32_t>(v)); it != neighboursEnd(static_cast<std::uint32_t>(v)); ++it) {
+    for (auto it = neighboursBegin(static_cast<std::uint32_t>(v)); it != neighboursEnd(static_cast<std::uint32_t>(v));
+         ++it) {
       const Shifted& t = shifted[*it];
       s.n += t.n;
       s.sx += t.sx, s.sy += t.sy, s.sz += t.sz;
@@ -296,8 +302,8 @@ void VoxelGrid::computeNormals() {
     m.sum = Eigen::Vector3d(s.sx, s.sy, s.sz);
     m.outer << s.xx, s.yx, s.zx, s.yx, s.yy, s.zy, s.zx, s.zy, s.zz;
     const PlaneFit fit = fitPlane(m, reference_, /*fast=*/true);
-    normals_[v] = fit.ok && fit.variation <= kFlat ? Eigen::Vector3f(fit.plane.normal.cast<float>())
-                                                   : Eigen::Vector3f::Zero();
+    normals_[v] =
+        fit.ok && fit.variation <= kFlat ? Eigen::Vector3f(fit.plane.normal.cast<float>()) : Eigen::Vector3f::Zero();
   }
 }
 

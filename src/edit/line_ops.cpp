@@ -97,12 +97,13 @@ LineEdit rotate(const LineSet& set, const std::vector<int>& uids_in, const Eigen
   const std::vector<int> uids = unique(uids_in);
   if (!(axis.norm() > 1e-12) || !std::isfinite(angle)) throw Error("rotate needs an axis and an angle");
   const Eigen::AngleAxisd r(angle, axis.normalized());
-  LineEdit e("Rotate " + (uids.size() == 1 ? "line " + std::to_string(uids[0]) : std::to_string(uids.size()) + " lines") +
-             " by " + std::to_string(static_cast<int>(std::lround(angle * 180 / M_PI))) + " deg");
+  LineEdit e("Rotate " +
+             (uids.size() == 1 ? "line " + std::to_string(uids[0]) : std::to_string(uids.size()) + " lines") + " by " +
+             std::to_string(static_cast<int>(std::lround(angle * 180 / M_PI))) + " deg");
   for (int uid : uids) {
     const EditableLine& l = line(set, uid);
-    const Eigen::Vector3d c = pivot.kind == Pivot::Kind::Start ? l.p0
-                              : pivot.kind == Pivot::Kind::End ? l.p1
+    const Eigen::Vector3d c = pivot.kind == Pivot::Kind::Start    ? l.p0
+                              : pivot.kind == Pivot::Kind::End    ? l.p1
                               : pivot.kind == Pivot::Kind::Middle ? Eigen::Vector3d(0.5 * (l.p0 + l.p1))
                                                                   : pivot.point;
     e.change(l, moved(l, c + r * (l.p0 - c), c + r * (l.p1 - c)));
@@ -141,7 +142,8 @@ LineEdit moveEndpoint(const LineSet& set, int uid, End end, const Eigen::Vector3
 
 LineEdit remove(const LineSet& set, const std::vector<int>& uids_in) {
   const std::vector<int> uids = unique(uids_in);
-  LineEdit e(uids.size() == 1 ? "Delete line " + std::to_string(uids[0]) : "Delete " + std::to_string(uids.size()) + " lines");
+  LineEdit e(uids.size() == 1 ? "Delete line " + std::to_string(uids[0])
+                              : "Delete " + std::to_string(uids.size()) + " lines");
   for (int uid : uids) {
     line(set, uid);
     e.remove(set, uid);
@@ -240,16 +242,16 @@ LineEdit merge(const LineSet& set, int a, int b, const MergeLimits& limits) {
     return (r - r.dot(da) * da).norm();
   };
   if (offLine(lb.p0) > limits.max_distance || offLine(lb.p1) > limits.max_distance)
-    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are more than " +
-                mm(limits.max_distance) + " apart: not one seam");
+    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are more than " + mm(limits.max_distance) +
+                " apart: not one seam");
   // The gap between the two spans along the first line's direction.
   auto along = [&](const Eigen::Vector3d& q) { return (q - la.p0).dot(da); };
   const double a0 = std::min(along(la.p0), along(la.p1)), a1 = std::max(along(la.p0), along(la.p1));
   const double b0 = std::min(along(lb.p0), along(lb.p1)), b1 = std::max(along(lb.p0), along(lb.p1));
   const double gap = std::max({0.0, b0 - a1, a0 - b1});
   if (gap > limits.max_gap)
-    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are " + mm(gap) + " apart along the seam (more than " +
-                mm(limits.max_gap) + "): not one seam");
+    throw Error("lines " + lineLabel(a) + " and " + lineLabel(b) + " are " + mm(gap) +
+                " apart along the seam (more than " + mm(limits.max_gap) + "): not one seam");
   // The farthest pair of the four endpoints spans the merged line.
   const Eigen::Vector3d ends[4] = {la.p0, la.p1, lb.p0, lb.p1};
   double best = -1;
@@ -316,8 +318,7 @@ LineEdit snapEndpoint(const LineSet& set, int uid, End end, const std::vector<Ei
   double distance = 0;
   const Eigen::Vector3d* best =
       nearestTarget(set, uid, end == End::First ? l.p0 : l.p1, targets, max_distance, distance);
-  if (!best)
-    throw Error("no corner or line end within " + mm(max_distance) + " of that end of line " + lineLabel(uid));
+  if (!best) throw Error("no corner or line end within " + mm(max_distance) + " of that end of line " + lineLabel(uid));
   LineEdit e = moveEndpoint(set, uid, end, *best);
   e.setText("Snap an end of line " + lineLabel(uid) + " (" + mm(distance) + ")");
   return e;

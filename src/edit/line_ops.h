@@ -13,8 +13,8 @@
 
 namespace seamline::edit {
 
-enum class End { First, Second };             // p0, p1
-enum class Anchor { Start, End, Middle };     // what a length change keeps in place
+enum class End { First, Second };                 // p0, p1
+enum class Anchor { Start, End, Middle };         // what a length change keeps in place
 enum class Axis { Direction, Normal0, Normal1 };  // the line's own axes
 
 // By a vector (each line the same).
@@ -48,8 +48,8 @@ LineEdit trimToPlane(const LineSet& set, int uid, const edges::PlaneModel& plane
 LineEdit split(const LineSet& set, int uid, const Eigen::Vector3d& at);
 
 struct MergeLimits {
-  double max_angle_deg = 5.0;  // between the two directions
-  double max_distance = 0.005; // m, of the second line's endpoints from the first's line
+  double max_angle_deg = 5.0;   // between the two directions
+  double max_distance = 0.005;  // m, of the second line's endpoints from the first's line
   // m, along the direction between the two lines' spans: pieces of one seam cut by
   // a tack weld (10-30 mm) or a short occlusion merge; two seams in a row do not.
   double max_gap = 0.05;

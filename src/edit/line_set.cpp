@@ -9,10 +9,10 @@ namespace seamline::edit {
 bool EditableLine::operator==(const EditableLine& o) const {
   return uid == o.uid && source == o.source && p0 == o.p0 && p1 == o.p1 && detected_p0 == o.detected_p0 &&
          detected_p1 == o.detected_p1 && edited == o.edited && origin == o.origin && planes == o.planes &&
-         normals[0] == o.normals[0] && normals[1] == o.normals[1] && angle_deg == o.angle_deg &&
-         concave == o.concave && kept == o.kept && name == o.name && joint == o.joint &&
-         fitup.gap == o.fitup.gap && fitup.high_low == o.fitup.high_low && fitup.weld_metal == o.fitup.weld_metal &&
-         fitup.tacks == o.fitup.tacks && confidence == o.confidence;
+         normals[0] == o.normals[0] && normals[1] == o.normals[1] && angle_deg == o.angle_deg && concave == o.concave &&
+         kept == o.kept && name == o.name && joint == o.joint && fitup.gap == o.fitup.gap &&
+         fitup.high_low == o.fitup.high_low && fitup.weld_metal == o.fitup.weld_metal && fitup.tacks == o.fitup.tacks &&
+         confidence == o.confidence;
 }
 
 bool LineSet::operator==(const LineSet& o) const {
@@ -174,10 +174,10 @@ LinesFile toLinesFile(const LineSet& set, LineChoice choice, const std::vector<i
   f.frame = robot ? "robot" : "sensor";
   int id = 0;
   for (const auto& l : set.lines()) {
-    const bool chosen = choice == LineChoice::All || (choice == LineChoice::Kept && l.kept) ||
-                        (choice == LineChoice::Concave && l.concave) ||
-                        (choice == LineChoice::Selected &&
-                         std::find(selected.begin(), selected.end(), l.uid) != selected.end());
+    const bool chosen =
+        choice == LineChoice::All || (choice == LineChoice::Kept && l.kept) ||
+        (choice == LineChoice::Concave && l.concave) ||
+        (choice == LineChoice::Selected && std::find(selected.begin(), selected.end(), l.uid) != selected.end());
     if (!chosen) continue;
     LineRecord r;
     r.p0 = robot ? robot->apply(l.p0) : l.p0;

@@ -22,19 +22,19 @@ enum class LineSource { Detected, Hand };
 constexpr int kHandUidBase = 1000000;
 
 struct EditableLine {
-  int uid = -1;                         // detected: the detection's uid; hand: kHandUidBase + n
+  int uid = -1;  // detected: the detection's uid; hand: kHandUidBase + n
   LineSource source = LineSource::Detected;
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p1 = Eigen::Vector3d::Zero();
   // Where the detection put the line (for a hand line made from a detected one,
   // where that one was): re-detection and session restore match on it.
   Eigen::Vector3d detected_p0 = Eigen::Vector3d::Zero(), detected_p1 = Eigen::Vector3d::Zero();
-  bool edited = false;                  // the operator moved it: p0, p1 differ from the detection's
-  int origin = -1;                      // a hand line made from a detected line (split, merge): its uid
-  std::array<int, 2> planes{-1, -1};    // plane ids of the detection (-1: none)
+  bool edited = false;                // the operator moved it: p0, p1 differ from the detection's
+  int origin = -1;                    // a hand line made from a detected line (split, merge): its uid
+  std::array<int, 2> planes{-1, -1};  // plane ids of the detection (-1: none)
   std::array<Eigen::Vector3d, 2> normals{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // free-space side
-  double angle_deg = 0;                 // between the two planes' normals
+  double angle_deg = 0;  // between the two planes' normals
   bool concave = false;
-  bool kept = true;                     // exported with "kept lines"
+  bool kept = true;  // exported with "kept lines"
   std::string name;
   // What the detection says of the joint (edges::EdgeLine): its kind, fit-up
   // (root gap, high-low, weld metal, tacks) and confidence in [0, 1]; a drawn

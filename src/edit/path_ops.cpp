@@ -40,8 +40,9 @@ OrientedPath trimPath(const OrientedPath& path, PathEnd end, double length) {
   if (!(length > 0) || !std::isfinite(length)) throw Error("trim a path by a length greater than 0");
   const double total = pathLength(path.points);
   if (total - length < 0.001)
-    throw Error("trimming " + std::to_string(static_cast<int>(std::lround(length * 1000))) + " mm would leave less than 1 mm of the " +
-                std::to_string(static_cast<int>(std::lround(total * 1000))) + " mm path");
+    throw Error("trimming " + std::to_string(static_cast<int>(std::lround(length * 1000))) +
+                " mm would leave less than 1 mm of the " + std::to_string(static_cast<int>(std::lround(total * 1000))) +
+                " mm path");
   OrientedPath out = path;
   if (end == PathEnd::Start) {
     out.points = dropFront(path.points, length);

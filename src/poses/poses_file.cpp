@@ -33,8 +33,8 @@ std::string formatPosesFile(const PoseSet& set) {
   s << "# " << optionsComment(set.options) << "\n";
   for (const SeamPoses& seam : set.seams)
     if (seam.settings != SeamSettings{set.options, false})
-      s << "# seam " << seam.id << ": " << optionsComment(seam.settings.pose) << (seam.settings.reverse ? " reverse: true" : "")
-        << "\n";
+      s << "# seam " << seam.id << ": " << optionsComment(seam.settings.pose)
+        << (seam.settings.reverse ? " reverse: true" : "") << "\n";
   s << "# columns: seam x y z qw qx qy qz kind\n";
   for (const SeamPoses& seam : set.seams) {
     for (const Pose& p : seam.poses) {
@@ -65,17 +65,22 @@ PoseSet parsePosesFile(const std::string& text, const std::string& name) {
   for (const TextRow& row : rows.rows) {
     const std::string where = row.where(name);
     const auto& tok = row.tokens;
-    if (tok.size() != 9) throw Error(where + ": a poses row needs 9 fields (seam x y z qw qx qy qz kind), got " +
-                                     std::to_string(tok.size()));
+    if (tok.size() != 9)
+      throw Error(where + ": a poses row needs 9 fields (seam x y z qw qx qy qz kind), got " +
+                  std::to_string(tok.size()));
     const std::vector<double>& v = row.values;
     for (int i = 0; i < 8; ++i)
       if (!std::isfinite(v[i])) throw Error(where + ": '" + tok[i] + "' is not a number");
     if (v[0] != std::floor(v[0]) || std::abs(v[0]) > 2e9) throw Error(where + ": the seam must be a whole number");
     Pose p;
-    if (tok[8] == "approach") p.kind = PoseKind::approach;
-    else if (tok[8] == "weld") p.kind = PoseKind::weld;
-    else if (tok[8] == "retreat") p.kind = PoseKind::retreat;
-    else throw Error(where + ": kind must be approach, weld or retreat, got '" + tok[8] + "'");
+    if (tok[8] == "approach")
+      p.kind = PoseKind::approach;
+    else if (tok[8] == "weld")
+      p.kind = PoseKind::weld;
+    else if (tok[8] == "retreat")
+      p.kind = PoseKind::retreat;
+    else
+      throw Error(where + ": kind must be approach, weld or retreat, got '" + tok[8] + "'");
     p.position = {v[1], v[2], v[3]};
     Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
     if (std::abs(q.norm() - 1) > 1e-4)
@@ -84,8 +89,7 @@ PoseSet parsePosesFile(const std::string& text, const std::string& name) {
     const int id = static_cast<int>(v[0]);
     if (set.seams.empty() || set.seams.back().id != id) {
       if (!set.seams.empty()) finished.insert(set.seams.back().id);
-      if (finished.count(id))
-        throw Error(where + ": the rows of seam " + std::to_string(id) + " are not consecutive");
+      if (finished.count(id)) throw Error(where + ": the rows of seam " + std::to_string(id) + " are not consecutive");
       set.seams.push_back(SeamPoses{id, 0.0, {}, {}});
     }
     SeamPoses& seam = set.seams.back();

@@ -50,7 +50,9 @@ std::string formatRapidModule(const PoseSet& poses, const ProgramOptions& o) {
        "  !   and ends: replace the MoveL onto the seam by ArcLStart, the weld MoveL by ArcL and the\n"
        "  !   last one by ArcLEnd (seamdata, welddata, and weavedata for weaving), or set the\n"
        "  !   welding signals there.\n"
-       "  ! - TCP: the tool " + tool + " must exist, its TCP at the wire tip, its z along the torch.\n"
+       "  ! - TCP: the tool " +
+       tool +
+       " must exist, its TCP at the wire tip, its z along the torch.\n"
        "  ! - Configuration: every target has confdata [0,0,0,0], a placeholder. main switches\n"
        "  !   configuration monitoring off (ConfJ\\Off, ConfL\\Off) so that the robot takes the\n"
        "  !   configuration nearest its current one. Teach the first target of each seam, copy its\n"
@@ -98,8 +100,10 @@ std::string formatRapidModule(const PoseSet& poses, const ProgramOptions& o) {
         s += "    ! ARC ON: the arc starts here (ArcLStart instead of the MoveL above, or the welding signals)\n";
       } else {
         const bool last = index + 1 == welds;
-        s += "    MoveL " + name + ", vSeamlineWeld, " + (last ? std::string("fine") : zone) + ", " + tool + wobj + ";\n";
-        if (last) s += "    ! ARC OFF: the arc ends here (ArcLEnd instead of the MoveL above, or the welding signals)\n";
+        s += "    MoveL " + name + ", vSeamlineWeld, " + (last ? std::string("fine") : zone) + ", " + tool + wobj +
+             ";\n";
+        if (last)
+          s += "    ! ARC OFF: the arc ends here (ArcLEnd instead of the MoveL above, or the welding signals)\n";
       }
     }
     s += "  ENDPROC\n";

@@ -20,7 +20,7 @@ struct ProgramOptions {
   double linear_acceleration = 0.5;   // m/s^2, URScript movel a=
   double joint_speed = 1.0;           // rad/s, URScript movej v= (a joint speed: movej is a joint move)
   double joint_acceleration = 1.4;    // rad/s^2, URScript movej a=
-  double blend = 0.001;               // m, corner blending between weld poses (RAPID zone, URScript r=); 0 stops at each
+  double blend = 0.001;  // m, corner blending between weld poses (RAPID zone, URScript r=); 0 stops at each
 
   bool operator==(const ProgramOptions& o) const {
     return name == o.name && tool == o.tool && wobj == o.wobj && weld_speed == o.weld_speed &&

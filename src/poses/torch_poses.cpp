@@ -65,7 +65,8 @@ void requireUniqueIds(const std::vector<SeamPoses>& seams) {
   std::set<int> ids;
   for (const SeamPoses& s : seams) {
     if (s.id < 0)
-      throw Error("seam id " + std::to_string(s.id) + " is negative; robot programs name procedures by id, use ids >= 0");
+      throw Error("seam id " + std::to_string(s.id) +
+                  " is negative; robot programs name procedures by id, use ids >= 0");
     if (!ids.insert(s.id).second)
       throw Error("two seams have the id " + std::to_string(s.id) + "; robot programs name procedures by id");
   }
@@ -206,16 +207,19 @@ PoseSet posesForLines(const LinesFile& file, const std::vector<SeamSettings>& pe
   set.options = defaults;
   set.frame = outputFrame(file.frame, calibration);
   if (file.lines.empty()) throw Error("there are no lines in the file, so there is no seam to make poses for");
-  const bool anyNormals = std::any_of(file.lines.begin(), file.lines.end(), [](const LineRecord& l) { return l.has_extra; });
+  const bool anyNormals =
+      std::any_of(file.lines.begin(), file.lines.end(), [](const LineRecord& l) { return l.has_extra; });
   if (!anyNormals)
-    throw Error("the lines file has only the endpoint columns, no plane normals (n0, n1); poses need the lines file "
-                "that detect-edges writes (x0 y0 z0 x1 y1 z1 id n0x n0y n0z n1x n1y n1z concave length)");
+    throw Error(
+        "the lines file has only the endpoint columns, no plane normals (n0, n1); poses need the lines file "
+        "that detect-edges writes (x0 y0 z0 x1 y1 z1 id n0x n0y n0z n1x n1y n1z concave length)");
   for (std::size_t i = 0; i < file.lines.size(); ++i) {
     const LineRecord& l = file.lines[i];
     const std::string who = "row " + std::to_string(i + 1) + (l.has_extra ? " (id " + std::to_string(l.id) + ")" : "");
     set.seams.push_back(lineSeam(l, who, per_line[i], calibration));
     if (!l.concave)
-      set.warnings.push_back(who + " is a convex edge (an outside corner, not a fillet); its torch aims at the edge "
+      set.warnings.push_back(who +
+                             " is a convex edge (an outside corner, not a fillet); its torch aims at the edge "
                              "from outside. Remove the row if it is not a weld");
   }
   requireUniqueIds(set.seams);

@@ -61,8 +61,8 @@ const char* poseKindName(PoseKind kind);  // "approach", "weld", "retreat"
 
 struct Pose {
   PoseKind kind = PoseKind::weld;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();                // m, the tool centre point
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   // tool frame in the output frame, w >= 0
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               // m, the tool centre point
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // tool frame in the output frame, w >= 0
 
   Eigen::Matrix3d frame() const { return orientation.toRotationMatrix(); }  // columns: tool x, y, z
 };

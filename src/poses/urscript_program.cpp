@@ -64,8 +64,8 @@ std::string formatUrScript(const PoseSet& poses, const ProgramOptions& o) {
         const double before = (p.position - seam.poses[i - 1].position).norm();
         const double after = (seam.poses[i + 1].position - p.position).norm();
         const double r = std::min(o.blend, 0.4 * std::min(before, after));
-        s += "  movel(" + urPose(p) + ", a=linear_a, v=weld_v" + (r > 0 ? format(", r=%.6f", r) : std::string()) +
-             ")\n";
+        s +=
+            "  movel(" + urPose(p) + ", a=linear_a, v=weld_v" + (r > 0 ? format(", r=%.6f", r) : std::string()) + ")\n";
       }
     }
   }

@@ -3,8 +3,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 
 namespace seamline::registration {
 
@@ -23,8 +23,8 @@ std::vector<std::uint32_t> sourceSubset(const SurfaceSamples& s, std::size_t max
     const Eigen::Vector3d& n = s.normals[i];
     if (n.isZero()) continue;
     // About 20 deg wide buckets on the sphere.
-    const int key = static_cast<int>(std::lround(n.x() * 3) + 3) * 49 + static_cast<int>(std::lround(n.y() * 3) + 3) * 7 +
-                    static_cast<int>(std::lround(n.z() * 3) + 3);
+    const int key = static_cast<int>(std::lround(n.x() * 3) + 3) * 49 +
+                    static_cast<int>(std::lround(n.y() * 3) + 3) * 7 + static_cast<int>(std::lround(n.z() * 3) + 3);
     buckets[key].push_back(static_cast<std::uint32_t>(i));
   }
   // Equal quotas, a small bucket's unused share going to the others (water filling).

@@ -29,12 +29,12 @@ struct IcpOptions {
 struct IcpResult {
   Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  // target = correction * source
   int iterations = 0;
-  std::size_t correspondences = 0;      // at the end, within final_distance
+  std::size_t correspondences = 0;       // at the end, within final_distance
   double rms_before = 0, rms_after = 0;  // m, point-to-plane, within final_distance
   int constrained = 0;                   // directions (of 6) the overlap constrains
   // The others (unit vectors in the samples' frame): moving along, turning about.
   std::vector<Eigen::Vector3d> free_translations, free_rotations;
-  bool enough_overlap = false;           // false: correction left at the identity
+  bool enough_overlap = false;  // false: correction left at the identity
 };
 
 // `voxel` is the samples' voxel size (for the default final distance).

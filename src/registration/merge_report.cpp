@@ -15,7 +15,8 @@ std::string mergeJson(const MergeResult& r, const std::vector<std::string>& name
   auto pose = [&](const Eigen::Isometry3d& p) {
     Eigen::Quaterniond q(p.linear());
     if (q.w() < 0) q.coeffs() *= -1;
-    return json{{"translation", vec(p.translation())}, {"quaternion", {{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}};
+    return json{{"translation", vec(p.translation())},
+                {"quaternion", {{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}};
   };
   json j;
   j["frame"] = "robot";

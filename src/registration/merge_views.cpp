@@ -24,7 +24,8 @@ void checkInputs(const std::vector<PointCloud>& clouds, const std::vector<Eigen:
     const auto& views = clouds[k].views;
     for (std::size_t v = 1; v < views.size(); ++v)
       if (views[v].origin != views[0].origin)
-        throw Error("cloud " + std::to_string(k + 1) + " holds several views already (a merged cloud?); merge takes "
+        throw Error("cloud " + std::to_string(k + 1) +
+                    " holds several views already (a merged cloud?); merge takes "
                     "single captures, each in its camera frame");
     if (countFinite(clouds[k]) == 0) throw Error("cloud " + std::to_string(k + 1) + " has no valid points");
     if (!flange[k].matrix().allFinite()) throw Error("flange pose " + std::to_string(k + 1) + " is not finite");
@@ -95,8 +96,8 @@ std::string freeDirections(const ViewReport& v) {
   };
   std::string s = "it was not moved";
   if (!v.free_translations.empty()) s += " along " + list(v.free_translations);
-  if (!v.free_rotations.empty()) s += std::string(v.free_translations.empty() ? "" : " nor") + " turned about " +
-                                      list(v.free_rotations);
+  if (!v.free_rotations.empty())
+    s += std::string(v.free_translations.empty() ? "" : " nor") + " turned about " + list(v.free_rotations);
   return s;
 }
 
@@ -125,8 +126,7 @@ std::vector<Eigen::Isometry3d> refineViews(const std::vector<SurfaceSamples>& sa
                            "its flange pose put it");
     else if (r.views[k].constrained < 6)
       r.warnings.push_back("the overlap of view " + std::to_string(k + 1) + " with the others fixes only " +
-                           std::to_string(r.views[k].constrained) + " of 6 directions: " +
-                           freeDirections(r.views[k]) +
+                           std::to_string(r.views[k].constrained) + " of 6 directions: " + freeDirections(r.views[k]) +
                            " (every surface both see lies along them; the flange pose decides there)");
   }
   r.views[0].refined = true;

@@ -22,9 +22,9 @@
 namespace seamline::registration {
 
 struct MergeOptions {
-  bool refine = false;     // align the views by ICP over their overlap
-  double voxel_size = 0;   // m: the ICP's surface samples; 0 = 3 x the views' point spacing, at least 2 mm
-  int rounds = 2;          // passes over the views, each moving every view but the first onto the others
+  bool refine = false;    // align the views by ICP over their overlap
+  double voxel_size = 0;  // m: the ICP's surface samples; 0 = 3 x the views' point spacing, at least 2 mm
+  int rounds = 2;         // passes over the views, each moving every view but the first onto the others
   IcpOptions icp;
 };
 
@@ -32,15 +32,15 @@ struct ViewReport {
   Eigen::Isometry3d sensor_pose = Eigen::Isometry3d::Identity();  // the camera in the base, corrected
   // The refinement's correction, in the base: corrected = correction * uncorrected.
   Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();
-  double correction_translation = 0;    // m: how far it moves the view's centroid
+  double correction_translation = 0;  // m: how far it moves the view's centroid
   double correction_rotation_deg = 0;
-  std::size_t points = 0;               // finite points of the capture
-  std::size_t overlap = 0;              // surface samples matched to the other views (after)
+  std::size_t points = 0;                                // finite points of the capture
+  std::size_t overlap = 0;                               // surface samples matched to the other views (after)
   double overlap_rms_before = 0, overlap_rms_after = 0;  // m, point-to-plane over the overlap
-  int constrained = 0;                  // directions (of 6) the overlap constrains
+  int constrained = 0;                                   // directions (of 6) the overlap constrains
   // The others, in the base: the view was not moved along / turned about them.
   std::vector<Eigen::Vector3d> free_translations, free_rotations;
-  bool refined = false;                 // false: left where its flange pose put it
+  bool refined = false;  // false: left where its flange pose put it
 };
 
 struct MergeResult {

@@ -31,9 +31,12 @@ void rgbToHsv(const Rgb& c, int& h, int& s, int& v) {
   v = mx;
   s = (diff * t.sdiv[mx] + (1 << (kShift - 1))) >> kShift;
   int hh;
-  if (mx == r) hh = g - b;
-  else if (mx == g) hh = b - r + 2 * diff;
-  else hh = r - g + 4 * diff;
+  if (mx == r)
+    hh = g - b;
+  else if (mx == g)
+    hh = b - r + 2 * diff;
+  else
+    hh = r - g + 4 * diff;
   hh = (hh * t.hdiv[diff] + (1 << (kShift - 1))) >> kShift;
   if (hh < 0) hh += 180;
   h = hh;
@@ -125,15 +128,17 @@ Rgb colourAround(const PointCloud& cloud, std::size_t index, int radius_px) {
   return Rgb{median(r), median(g), median(b)};
 }
 
-std::vector<std::uint32_t> keepBlob(const PointCloud& cloud, const std::vector<std::uint8_t>& mask,
-                                    const SeamParams& p, std::size_t* blobs_found) {
+std::vector<std::uint32_t> keepBlob(const PointCloud& cloud, const std::vector<std::uint8_t>& mask, const SeamParams& p,
+                                    std::size_t* blobs_found) {
   const std::size_t n = cloud.size();
   std::vector<std::int32_t> label(n, -1);
   std::vector<std::vector<std::uint32_t>> blobs;
   std::vector<std::uint32_t> stack;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
   const double cell = p.link_distance;
-  auto key = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) { return cellKey(q.cast<double>(), cell, dx, dy, dz); };
+  auto key = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
+    return cellKey(q.cast<double>(), cell, dx, dy, dz);
+  };
   if (!cloud.isOrganized())
     for (std::uint32_t i = 0; i < n; ++i)
       if (mask[i]) cells[key(cloud.points[i], 0, 0, 0)].push_back(i);

@@ -29,7 +29,8 @@ std::string formatPathFile(const std::vector<OrientedPoint>& path, const Similar
   for (const auto& p0 : path) {
     const OrientedPoint p = mapped(p0, robot);
     std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", p.position.x(), p.position.y(),
-                  p.position.z(), p.tangent.x(), p.tangent.y(), p.tangent.z(), p.normal.x(), p.normal.y(), p.normal.z());
+                  p.position.z(), p.tangent.x(), p.tangent.y(), p.tangent.z(), p.normal.x(), p.normal.y(),
+                  p.normal.z());
     s << buf;
   }
   return s.str();
@@ -47,8 +48,8 @@ PathFile parsePathFile(const std::string& text, const std::string& name) {
   for (const TextRow& r : rows.rows) {
     const auto& v = r.values;
     if (v.size() < 9)
-      throw Error("'" + name + "' line " + std::to_string(r.line) + ": a path row needs 9 numbers (x y z tx ty tz nx ny nz), got " +
-                  std::to_string(v.size()));
+      throw Error("'" + name + "' line " + std::to_string(r.line) +
+                  ": a path row needs 9 numbers (x y z tx ty tz nx ny nz), got " + std::to_string(v.size()));
     OrientedPoint p;
     p.position = {v[0], v[1], v[2]};
     p.tangent = {v[3], v[4], v[5]};
@@ -58,7 +59,9 @@ PathFile parsePathFile(const std::string& text, const std::string& name) {
   return out;
 }
 
-std::vector<OrientedPoint> readPathFile(const std::string& file) { return parsePathFile(readTextFile(file), file).points; }
+std::vector<OrientedPoint> readPathFile(const std::string& file) {
+  return parsePathFile(readTextFile(file), file).points;
+}
 
 std::string seamReportJson(const SeamResult& r, const SimilarityTransform* robot,
                            const std::vector<std::pair<std::string, double>>& extra_timings) {

@@ -42,7 +42,6 @@ int farthest(const std::vector<double>& dist) {
   return best;
 }
 
-
 using Graph = std::vector<std::vector<std::pair<int, double>>>;  // per node: (neighbour, distance)
 
 // The marked points binned into voxels of `voxel` (metres): the graph's nodes are their centroids.
@@ -66,8 +65,9 @@ VoxelNodes voxelNodes(const PointCloud& cloud, const std::vector<std::uint32_t>&
     ++count[it->second];
   }
   const int N = static_cast<int>(sum.size());
-  if (N < 3) throw Error("too few marked points for a path: " + std::to_string(indices.size()) + " points in " +
-                         std::to_string(N) + " voxel(s)");
+  if (N < 3)
+    throw Error("too few marked points for a path: " + std::to_string(indices.size()) + " points in " +
+                std::to_string(N) + " voxel(s)");
   vn.nodes.resize(N);
   for (int k = 0; k < N; ++k) vn.nodes[k] = sum[k] / count[k];
   return vn;
@@ -147,11 +147,13 @@ void onSegment(const std::vector<Eigen::Vector3d>& backbone, const std::vector<d
 
 // Each voxel's centroid onto its nearest backbone segment (a grid of `cell` over
 // the segments' ends): -1 for a voxel with no segment's end in its 27 cells.
-std::vector<int> nearestSegments(const std::vector<Eigen::Vector3d>& nodes, const std::vector<Eigen::Vector3d>& backbone,
-                                 const std::vector<double>& cum, double cell) {
+std::vector<int> nearestSegments(const std::vector<Eigen::Vector3d>& nodes,
+                                 const std::vector<Eigen::Vector3d>& backbone, const std::vector<double>& cum,
+                                 double cell) {
   const int N = static_cast<int>(nodes.size());
   std::unordered_map<std::uint64_t, std::vector<int>> segGrid;
-  for (std::size_t k = 0; k + 1 < backbone.size(); ++k) segGrid[cellKey(backbone[k], cell)].push_back(static_cast<int>(k));
+  for (std::size_t k = 0; k + 1 < backbone.size(); ++k)
+    segGrid[cellKey(backbone[k], cell)].push_back(static_cast<int>(k));
   std::vector<int> nearestSegment(N, -1);
   for (int v = 0; v < N; ++v) {
     double best = std::numeric_limits<double>::infinity();
@@ -226,8 +228,9 @@ OrderedPoints orderAlongPath(const PointCloud& cloud, const std::vector<std::uin
   std::reverse(chain.begin(), chain.end());
   out.closed = closeLoop(nodes, graph, a, b, p.link_distance, chain);
   for (int v : chain) out.backbone.push_back(nodes[v]);
-  if (out.backbone.size() < 3) throw Error("the marked points do not form a path (its longest stretch has " +
-                                           std::to_string(out.backbone.size()) + " nodes)");
+  if (out.backbone.size() < 3)
+    throw Error("the marked points do not form a path (its longest stretch has " + std::to_string(out.backbone.size()) +
+                " nodes)");
   std::vector<double> cum(out.backbone.size(), 0);
   for (std::size_t k = 1; k < out.backbone.size(); ++k)
     cum[k] = cum[k - 1] + (out.backbone[k] - out.backbone[k - 1]).norm();

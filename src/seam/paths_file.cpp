@@ -40,7 +40,8 @@ PathsFile parsePathsFile(const std::string& text, const std::string& name) {
     const auto& v = r.values;
     const std::string where = "'" + name + "' line " + std::to_string(r.line);
     if (v.size() < 10)
-      throw Error(where + ": a paths row needs 10 numbers (id x y z tx ty tz nx ny nz), got " + std::to_string(v.size()));
+      throw Error(where + ": a paths row needs 10 numbers (id x y z tx ty tz nx ny nz), got " +
+                  std::to_string(v.size()));
     if (!(std::abs(v[0]) < 2e9) || v[0] != std::floor(v[0]))
       throw Error(where + ": the seam id must be a whole number, got " + std::to_string(v[0]));
     const int id = static_cast<int>(v[0]);

@@ -9,10 +9,9 @@
 
 namespace seamline::seam {
 
-
 struct PathsFile {
-  std::string frame = "sensor";  // "sensor" or "robot"
-  std::vector<OrientedPath> seams;   // in file order
+  std::string frame = "sensor";     // "sensor" or "robot"
+  std::vector<OrientedPath> seams;  // in file order
 };
 
 std::string formatPathsFile(const PathsFile& file);

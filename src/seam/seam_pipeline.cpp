@@ -118,8 +118,9 @@ namespace {
 
 // The path samples with their frames: the spline sampled, each point's normal
 // from the unmarked surface around it, and the groove/ridge vertex shift.
-std::vector<OrientedPoint> pathFrames(const PointCloud& cloud, const SeamParams& p, const std::vector<std::uint8_t>& mask,
-                                  const OrderedPoints& ordered, const SmoothingSpline& spline, double width) {
+std::vector<OrientedPoint> pathFrames(const PointCloud& cloud, const SeamParams& p,
+                                      const std::vector<std::uint8_t>& mask, const OrderedPoints& ordered,
+                                      const SmoothingSpline& spline, double width) {
   double t0 = spline.t0, t1 = spline.t1;
   if (!ordered.closed && t1 - t0 > 4 * width) {  // a loop has no ends
     t0 += 0.5 * width;
@@ -144,8 +145,8 @@ std::vector<OrientedPoint> pathFrames(const PointCloud& cloud, const SeamParams&
   const Eigen::Vector3f lof = lo.cast<float>(), hif = hi.cast<float>();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f& q = cloud.points[i];
-    if (mask[i] || !(q.x() >= lof.x() && q.x() <= hif.x() && q.y() >= lof.y() && q.y() <= hif.y() &&
-                     q.z() >= lof.z() && q.z() <= hif.z()))
+    if (mask[i] || !(q.x() >= lof.x() && q.x() <= hif.x() && q.y() >= lof.y() && q.y() <= hif.y() && q.z() >= lof.z() &&
+                     q.z() <= hif.z()))
       continue;  // NaN fails every comparison
     surface.add(q.cast<double>());
   }
@@ -164,7 +165,8 @@ std::vector<OrientedPoint> pathFrames(const PointCloud& cloud, const SeamParams&
   }
   // The groove's depth under the stroke varies slowly: smooth the shifts over
   // about 1 cm of path before moving the points.
-  const int half = std::max(1, static_cast<int>(std::lround(0.005 / std::max(1e-6, (t1 - t0) / std::max<std::size_t>(1, ts.size() - 1)))));
+  const int half = std::max(
+      1, static_cast<int>(std::lround(0.005 / std::max(1e-6, (t1 - t0) / std::max<std::size_t>(1, ts.size() - 1)))));
   for (std::size_t i = 0; i < path.size(); ++i) {
     double sum = 0;
     int n = 0;

@@ -16,20 +16,19 @@
 
 namespace seamline::seam {
 
-
 using SeamStage = seamline::SeamStage;
 
 // Every stage's output is kept, for display and for re-running from any stage.
 struct SeamResult {
-  bool complete = false;                 // every stage has run (rerunSeamPipeline needs it)
-  std::vector<std::uint8_t> mask;        // Mask: 1 for each point of the marker's colour
-  std::vector<std::uint32_t> blob;       // Blobs: the chosen blob's point indices
+  bool complete = false;            // every stage has run (rerunSeamPipeline needs it)
+  std::vector<std::uint8_t> mask;   // Mask: 1 for each point of the marker's colour
+  std::vector<std::uint32_t> blob;  // Blobs: the chosen blob's point indices
   std::size_t blobs_found = 0;
-  OrderedPoints ordered;                 // Ordering: the backbone and the points along it
-  SmoothingSpline spline;                // Spline
-  std::vector<OrientedPoint> path;           // Frames
-  double marker_width = 0;  // m, estimated from the spread across the stroke
-  bool closed = false;      // a closed loop: the path ends where it starts
+  OrderedPoints ordered;                                    // Ordering: the backbone and the points along it
+  SmoothingSpline spline;                                   // Spline
+  std::vector<OrientedPoint> path;                          // Frames
+  double marker_width = 0;                                  // m, estimated from the spread across the stroke
+  bool closed = false;                                      // a closed loop: the path ends where it starts
   std::vector<std::pair<std::string, std::size_t>> counts;  // points after each stage
   std::vector<std::pair<std::string, double>> timings_ms;
   double total_ms = 0;

@@ -10,7 +10,7 @@
 namespace seamline::seam {
 
 struct SmoothingSpline {
-  double t0 = 0, t1 = 1;                 // parameter range (arc length, m)
+  double t0 = 0, t1 = 1;  // parameter range (arc length, m)
   double knot_step = 0.01;
   std::vector<Eigen::Vector3d> control;  // B-spline coefficients
   double smoothing = 0;                  // the penalty weight used

@@ -50,7 +50,7 @@ Rgb shadeOfRay(const Scene* scene, const ChessboardTarget& board, const BoardPla
   if (solid) {
     const std::size_t ns = scene->solids.size();
     const Rgb a = static_cast<std::size_t>(hit.solid) < ns ? scene->solids[hit.solid].albedo
-                                                            : scene->cylinders[hit.solid - ns].albedo;
+                                                           : scene->cylinders[hit.solid - ns].albedo;
     const double shade = 0.3 + 0.7 * std::abs(hit.normal.dot(dir.normalized()));
     return Rgb{static_cast<std::uint8_t>(a.r * shade), static_cast<std::uint8_t>(a.g * shade),
                static_cast<std::uint8_t>(a.b * shade)};
@@ -92,7 +92,8 @@ ColourImage renderChessboard(const Scene* scene, const ChessboardTarget& board, 
         for (int su = 0; su < S; ++su) {
           // Sub-pixel centres: pixel (u, v) covers u - 0.5 .. u + 0.5.
           const double pu = u - 0.5 + (su + 0.5) / S, pv = v - 0.5 + (sv + 0.5) / S;
-          const Eigen::Vector3d dir = cam.world_from_camera * Eigen::Vector3d((pu - cam.cx) / cam.fx, (pv - cam.cy) / cam.fy, 1);
+          const Eigen::Vector3d dir =
+              cam.world_from_camera * Eigen::Vector3d((pu - cam.cx) / cam.fx, (pv - cam.cy) / cam.fy, 1);
           bool any = false;
           const Rgb c = shadeOfRay(scene, board, plane, cam.eye, dir, any);
           if (!any) continue;

@@ -21,8 +21,8 @@ ConvexSolid makeAlignedBox(const std::string& name, const Eigen::Vector3d& lo, c
 }
 
 // Cyrus-Beck clipping of the ray against every face.
-bool intersect(const ConvexSolid& solid, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-               double t_min, RayHit& hit) {
+bool intersect(const ConvexSolid& solid, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
+               RayHit& hit) {
   double t_enter = -std::numeric_limits<double>::infinity();
   double t_exit = std::numeric_limits<double>::infinity();
   Eigen::Vector3d n_enter = Eigen::Vector3d::Zero();
@@ -50,8 +50,8 @@ bool intersect(const ConvexSolid& solid, const Eigen::Vector3d& origin, const Ei
   return true;
 }
 
-bool intersectAll(const std::vector<ConvexSolid>& solids, const Eigen::Vector3d& origin,
-                  const Eigen::Vector3d& dir, RayHit& hit) {
+bool intersectAll(const std::vector<ConvexSolid>& solids, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                  RayHit& hit) {
   bool any = false;
   RayHit h;
   for (std::size_t i = 0; i < solids.size(); ++i) {

@@ -31,7 +31,7 @@ struct Cylinder {
 };
 
 struct RayHit {
-  double t = 0;                       // along the ray direction (not normalised)
+  double t = 0;  // along the ray direction (not normalised)
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   int solid = -1;
 };
@@ -43,12 +43,11 @@ ConvexSolid makeBox(const std::string& name, const Eigen::Vector3d& center, cons
 ConvexSolid makeAlignedBox(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
 // Nearest hit with t > t_min of the ray origin + t dir; false when it misses.
-bool intersect(const ConvexSolid& solid, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-               double t_min, RayHit& hit);
-bool intersect(const Cylinder& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
+bool intersect(const ConvexSolid& solid, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
                RayHit& hit);
-bool intersectAll(const std::vector<ConvexSolid>& solids, const Eigen::Vector3d& origin,
-                  const Eigen::Vector3d& dir, RayHit& hit);
+bool intersect(const Cylinder& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min, RayHit& hit);
+bool intersectAll(const std::vector<ConvexSolid>& solids, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                  RayHit& hit);
 // Solids first (hit.solid = index), then cylinders (hit.solid = solids.size() + index).
 bool intersectAll(const std::vector<ConvexSolid>& solids, const std::vector<Cylinder>& cylinders,
                   const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, RayHit& hit);

@@ -15,7 +15,7 @@ namespace seamline::sim {
 struct MultiViewOutput {
   std::vector<PointCloud> clouds;  // world frame, organized; sensor_origin / orientation: the camera's pose
   std::vector<Camera> cameras;
-  Truth truth;                     // world frame
+  Truth truth;  // world frame
 };
 
 // View k looks from azimuth_deg + k * step (step = view_step_deg, or 360 / views

@@ -39,8 +39,8 @@ Scene buttJointScene(const SimParams& p) {
   s.solids.push_back(makeAlignedBox("right plate", {g / 2, -half, 0}, {0.15, half, t + h}));
   for (auto& so : s.solids) so.albedo = kSteel;
   const V up(0, 0, 1);
-  TrueEdge e = makeEdge({0, -half, t + h / 2}, {0, half, t + h / 2}, up, {-1, 0, 0}, up, {1, 0, 0}, true,
-                        JointKind::Butt);
+  TrueEdge e =
+      makeEdge({0, -half, t + h / 2}, {0, half, t + h / 2}, up, {-1, 0, 0}, up, {1, 0, 0}, true, JointKind::Butt);
   e.gap = g;
   e.high_low = h;
   e.o0 = V(0, 0, -h / 2);
@@ -145,7 +145,8 @@ Scene tubePipeScene(const SimParams& p) {
   for (int k = 0; k < 4; ++k) {
     const Eigen::Matrix3d q = turn * Eigen::AngleAxisd(k * M_PI / 2, V::UnitZ()).toRotationMatrix();
     const V out = q * V(1, 0, 0), along = q * V(0, 1, 0);
-    s.edges.push_back(makeEdge(centre + half * out - a * along, centre + half * out + a * along, up, out, out, up, true));
+    s.edges.push_back(
+        makeEdge(centre + half * out - a * along, centre + half * out + a * along, up, out, out, up, true));
   }
   TrueCurve curve;
   curve.center = pipeAt;

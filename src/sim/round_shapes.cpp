@@ -68,8 +68,7 @@ bool insideInterval(const RoundCut& c, const Eigen::Vector3d& origin, const Eige
   return true;
 }
 
-bool intersect(const Capsule& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
-               RayHit& hit) {
+bool intersect(const Capsule& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min, RayHit& hit) {
   bool any = false;
   auto take = [&](double t, const Eigen::Vector3d& n) {
     if (t < t_min || (any && t >= hit.t)) return;

@@ -34,8 +34,7 @@ struct CarvedSolid {
 };
 
 // Nearest hit with t > t_min of origin + t dir (the ray starts outside); false on a miss.
-bool intersect(const Capsule& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
-               RayHit& hit);
+bool intersect(const Capsule& c, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min, RayHit& hit);
 bool intersect(const CarvedSolid& s, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_min,
                RayHit& hit);
 

@@ -14,7 +14,8 @@ bool castRay(const Scene& scene, const Eigen::Vector3d& origin, const Eigen::Vec
   };
   const double tMin = 1e-9;
   for (std::size_t i = 0; i < scene.solids.size(); ++i)
-    if (intersect(scene.solids[i], origin, dir, tMin, h)) take(scene.solids[i].albedo, static_cast<int>(i) != scene.table_solid);
+    if (intersect(scene.solids[i], origin, dir, tMin, h))
+      take(scene.solids[i].albedo, static_cast<int>(i) != scene.table_solid);
   for (const auto& c : scene.cylinders)
     if (intersect(c, origin, dir, tMin, h)) take(c.albedo, true);
   for (const auto& c : scene.capsules)

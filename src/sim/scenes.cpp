@@ -14,7 +14,6 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-
 // The web is `web_t` thick (the base plate stays 10 mm) and stands `gap` above
 // the base (a root opening; beyond 5 mm, which the codes accept, it is no joint
 // and has no seam in the truth).
@@ -29,8 +28,8 @@ Scene tJoint(bool table, double web_t, double gap) {
   const V up(0, 0, 1);
   if (gap <= 0.005)
     for (double side : {1.0, -1.0}) {
-      TrueEdge e = makeEdge({-0.12, side * web_t / 2, t}, {0.12, side * web_t / 2, t}, up, {0, side, 0},
-                            {0, side, 0}, up, true);
+      TrueEdge e =
+          makeEdge({-0.12, side * web_t / 2, t}, {0.12, side * web_t / 2, t}, up, {0, side, 0}, {0, side, 0}, up, true);
       e.gap = gap;
       e.o1 = V(0, 0, gap);
       s.edges.push_back(e);
@@ -55,8 +54,7 @@ Scene insideCorner(bool table) {
   const JointKind corner = JointKind::InsideCorner;
   s.edges.push_back(makeEdge({xw, yw, t}, {0.15, yw, t}, up, {0, -1, 0}, {0, -1, 0}, up, true, corner));
   s.edges.push_back(makeEdge({xw, -0.15, t}, {xw, yw, t}, up, {1, 0, 0}, {1, 0, 0}, up, true, corner));
-  s.edges.push_back(
-      makeEdge({xw, yw, t}, {xw, yw, t + h}, {0, -1, 0}, {1, 0, 0}, {1, 0, 0}, {0, -1, 0}, true, corner));
+  s.edges.push_back(makeEdge({xw, yw, t}, {xw, yw, t + h}, {0, -1, 0}, {1, 0, 0}, {1, 0, 0}, {0, -1, 0}, true, corner));
   s.corners.push_back({xw, yw, t});
   if (table) addContactEdges(s, floorLo, floorHi);
   s.target = V(0, 0, 0.06);
@@ -88,8 +86,8 @@ Scene vGroove(bool table, const Rgb& marker) {
   left.albedo = right.albedo = kSteel;
   s.solids.push_back(left);
   s.solids.push_back(right);
-  s.edges.push_back(makeEdge({0, -half, 0}, {0, half, 0}, {1, 0, tanb}, {-tanb, 0, 1}, {-1, 0, tanb},
-                             {tanb, 0, 1}, true, JointKind::Groove));
+  s.edges.push_back(makeEdge({0, -half, 0}, {0, half, 0}, {1, 0, tanb}, {-tanb, 0, 1}, {-1, 0, tanb}, {tanb, 0, 1},
+                             true, JointKind::Groove));
   // The seam drawn into the groove: the pen inks both bevels near the root.
   Marker m;
   m.albedo = marker;
@@ -110,7 +108,6 @@ Scene vGroove(bool table, const Rgb& marker) {
   return s;
 }
 
-
 // A 200 mm straight butt joint of two 8 mm plates, tilted 3 deg about the seam's
 // normal direction, the marker drawn along the joint.
 Scene buttJoint(bool table, const Rgb& marker) {
@@ -120,8 +117,8 @@ Scene buttJoint(bool table, const Rgb& marker) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(tilt, V::UnitX()).toRotationMatrix();
   const double t = 0.008;
   for (double side : {-1.0, 1.0}) {
-    ConvexSolid plate = makeBox(side < 0 ? "left plate" : "right plate", R * V(side * 0.0505, 0, t / 2),
-                                V(0.05, 0.13, t / 2), R);
+    ConvexSolid plate =
+        makeBox(side < 0 ? "left plate" : "right plate", R * V(side * 0.0505, 0, t / 2), V(0.05, 0.13, t / 2), R);
     plate.albedo = kDarkSteel;
     s.solids.push_back(plate);
   }
@@ -149,7 +146,8 @@ Scene uSweep(bool table, const Rgb& marker) {
   m.albedo = marker;
   const double r = 0.03, leg = 0.12, y0 = -0.06;
   for (double y = y0 + leg; y >= y0; y -= 0.0005) m.centreline.push_back(V(-r, y, t));
-  for (double a = M_PI; a <= 2 * M_PI + 1e-9; a += 0.0005 / r) m.centreline.push_back(V(r * std::cos(a), y0 + r * std::sin(a), t));
+  for (double a = M_PI; a <= 2 * M_PI + 1e-9; a += 0.0005 / r)
+    m.centreline.push_back(V(r * std::cos(a), y0 + r * std::sin(a), t));
   for (double y = y0; y <= y0 + leg + 1e-9; y += 0.0005) m.centreline.push_back(V(r, y, t));
   s.markers.push_back(m);
   (void)table;
@@ -168,7 +166,8 @@ Scene loopSeam(bool table, const Rgb& marker) {
   s.solids.push_back(plate);
   Marker m;
   m.albedo = marker;
-  for (double a = 0; a <= 2 * M_PI + 1e-9; a += 0.0005 / r) m.centreline.push_back(V(r * std::cos(a), r * std::sin(a), t));
+  for (double a = 0; a <= 2 * M_PI + 1e-9; a += 0.0005 / r)
+    m.centreline.push_back(V(r * std::cos(a), r * std::sin(a), t));
   s.markers.push_back(m);
   (void)table;
   s.target = V(0, 0, t);
@@ -300,8 +299,8 @@ Rgb markerAlbedo(MarkerColour colour) {
 }
 
 std::vector<std::string> sceneNames() {
-  return {"tjoint", "corner",    "box",       "vgroove", "butt",  "usweep",  "tube",
-          "loop",   "pipe",      "squaretube", "buttjoint", "lapjoint", "bevel", "tubepipe"};
+  return {"tjoint", "corner", "box",        "vgroove",   "butt",     "usweep", "tube",
+          "loop",   "pipe",   "squaretube", "buttjoint", "lapjoint", "bevel",  "tubepipe"};
 }
 
 namespace {

@@ -57,15 +57,15 @@ struct Scene {
   std::string name;
   std::vector<ConvexSolid> solids;
   std::vector<Cylinder> cylinders;
-  std::vector<Capsule> capsules;     // weld beads and tacks
-  std::vector<CarvedSolid> carved;   // concave root radii and fillet welds
-  int table_solid = -1;              // index of the table among `solids` (not bright metal), -1 without one
+  std::vector<Capsule> capsules;    // weld beads and tacks
+  std::vector<CarvedSolid> carved;  // concave root radii and fillet welds
+  int table_solid = -1;             // index of the table among `solids` (not bright metal), -1 without one
   std::vector<Marker> markers;
   std::vector<TrueEdge> edges;
   std::vector<TrueCurve> curves;
-  std::vector<Eigen::Vector3d> corners;  // where three faces meet in an inside corner
+  std::vector<Eigen::Vector3d> corners;              // where three faces meet in an inside corner
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // where the camera looks
-  double base_azimuth_deg = 0;  // the azimuth from which the seams are best seen
+  double base_azimuth_deg = 0;                       // the azimuth from which the seams are best seen
 };
 
 // Names accepted by makeScene and `seamline-cli generate`.

@@ -42,7 +42,8 @@ void smearDepthByWindow(std::vector<double>& depth, int W, int H, int window) {
     for (int u = 0; u < W; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
       if (!std::isfinite(depth[i])) continue;
-      const int u0 = std::max(0, u - r), v0 = std::max(0, v - r), u1 = std::min(W, u + r + 1), v1 = std::min(H, v + r + 1);
+      const int u0 = std::max(0, u - r), v0 = std::max(0, v - r), u1 = std::min(W, u + r + 1),
+                v1 = std::min(H, v + r + 1);
       const double n = box(cnt, u0, v0, u1, v1);
       // A window cut by the image border is not symmetric: a plane's mean disparity
       // there is not the centre's; keep the centre (the border is background anyway).
@@ -59,8 +60,8 @@ double dropoutChance(const SimParams& p, double cosi, bool metal) {
   if (p.grazing_holes_deg > 0) {
     const double incidence = std::acos(std::clamp(cosi, 0.0, 1.0)) * 180.0 / M_PI;
     if (incidence > p.grazing_holes_deg)
-      chance = std::max(chance, std::min(1.0, (incidence - p.grazing_holes_deg) /
-                                                  std::max(1e-9, kCutoffDeg - p.grazing_holes_deg)));
+      chance = std::max(
+          chance, std::min(1.0, (incidence - p.grazing_holes_deg) / std::max(1e-9, kCutoffDeg - p.grazing_holes_deg)));
   }
   return chance;
 }

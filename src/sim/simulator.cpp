@@ -295,7 +295,8 @@ SimOutput simulate(const Scene& scene, const SimParams& params, const Camera& ca
 std::string formatTruthFile(const Truth& truth) {
   std::ostringstream s;
   s << "# seamline truth v1\n# scene: " << truth.scene << "\n# frame: " << truth.frame << "\n"
-    << "# edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction joint gap high_low weld_metal tacks   (the visible part)\n"
+    << "# edge x0 y0 z0 x1 y1 z1 concave seam visible_fraction joint gap high_low weld_metal tacks   (the visible "
+       "part)\n"
     << "# corner x y z visible\n";
   char buf[256];
   for (const auto& e : truth.edges) {

@@ -18,9 +18,7 @@ struct Camera {
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();
   Eigen::Matrix3d world_from_camera = Eigen::Matrix3d::Identity();  // columns: camera x, y, z
 
-  Eigen::Vector3d toCamera(const Eigen::Vector3d& world) const {
-    return world_from_camera.transpose() * (world - eye);
-  }
+  Eigen::Vector3d toCamera(const Eigen::Vector3d& world) const { return world_from_camera.transpose() * (world - eye); }
 };
 
 // A true edge in the sensor frame; p0-p1 is the part the camera sees (the

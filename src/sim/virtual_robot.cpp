@@ -75,10 +75,10 @@ VirtualRobot makeVirtualRobot() {
   r.base_from_world.translation() = Eigen::Vector3d(0.8, 0.1, -0.2);
   // The camera 10 cm in front of the flange and to one side, turned about all
   // three axes, as a bracket on a real flange places it.
-  r.hand_eye.linear() = (Eigen::AngleAxisd(88 * kDeg, Eigen::Vector3d::UnitZ()) *
-                         Eigen::AngleAxisd(6 * kDeg, Eigen::Vector3d::UnitX()) *
-                         Eigen::AngleAxisd(-4 * kDeg, Eigen::Vector3d::UnitY()))
-                            .toRotationMatrix();
+  r.hand_eye.linear() =
+      (Eigen::AngleAxisd(88 * kDeg, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(6 * kDeg, Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(-4 * kDeg, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   r.hand_eye.translation() = Eigen::Vector3d(0.035, -0.06, 0.105);
   return r;
 }
@@ -95,8 +95,8 @@ std::vector<Eigen::Isometry3d> spreadViews(const Eigen::Vector3d& target, const 
     const double d = s.min_distance + uni(rng) * (s.max_distance - s.min_distance);
     const double roll = (2 * uni(rng) - 1) * s.max_roll_deg * kDeg;
     const Eigen::Vector3d at = target + s.max_offset * Eigen::Vector3d(2 * uni(rng) - 1, 2 * uni(rng) - 1, 0);
-    const Eigen::Vector3d eye = at + d * Eigen::Vector3d(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el),
-                                                         std::sin(el));
+    const Eigen::Vector3d eye =
+        at + d * Eigen::Vector3d(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
     Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
     p.linear() = lookAt(eye, at, roll);
     p.translation() = eye;

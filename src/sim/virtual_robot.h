@@ -64,8 +64,8 @@ struct ViewSpread {
   double min_azimuth_deg = -90, max_azimuth_deg = 90;
   double min_distance = 0.45, max_distance = 0.7;  // m
   double min_elevation_deg = 35, max_elevation_deg = 80;
-  double max_roll_deg = 40;    // about the view axis
-  double max_offset = 0.05;    // m: where the camera looks, around the target
+  double max_roll_deg = 40;  // about the view axis
+  double max_offset = 0.05;  // m: where the camera looks, around the target
   std::uint64_t seed = 1;
 };
 std::vector<Eigen::Isometry3d> spreadViews(const Eigen::Vector3d& target, const ViewSpread& spread);
@@ -73,16 +73,16 @@ std::vector<Eigen::Isometry3d> spreadViews(const Eigen::Vector3d& target, const 
 // Simulated pose pairs of `handeye --pairs`: a target (a board) fixed in the
 // world at `world_from_target`, seen from the views of `spread`.
 struct PosePairSim {
-  bool eye_to_hand = false;  // eye-to-hand: the camera fixed at `fixed_camera`, the target on the flange
+  bool eye_to_hand = false;             // eye-to-hand: the camera fixed at `fixed_camera`, the target on the flange
   PoseNoise target_noise{0.0003, 0.1};  // the target's pose from its image: 0.3 mm, 0.1 deg
   ViewSpread spread;
   Eigen::Isometry3d world_from_target = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_from_fixed_camera = Eigen::Isometry3d::Identity();  // eye-to-hand
 };
 struct SimulatedPairs {
-  std::vector<Eigen::Isometry3d> flange;         // as the robot reports them (noisy)
+  std::vector<Eigen::Isometry3d> flange;  // as the robot reports them (noisy)
   std::vector<Eigen::Isometry3d> true_flange;
-  std::vector<Eigen::Isometry3d> target;         // the target in the camera (noisy)
+  std::vector<Eigen::Isometry3d> target;  // the target in the camera (noisy)
   // The truth: eye-in-hand the camera in the flange, eye-to-hand the camera in the base.
   Eigen::Isometry3d hand_eye = Eigen::Isometry3d::Identity();
   // Eye-in-hand the target in the base, eye-to-hand the target in the flange.

@@ -55,7 +55,8 @@ TEST(SessionFile, NumbersBeyondTheirTypeAreErrorsNamingTheKey) {
       {session("", R"(, "paths": [{"id": -2147483649, "points": []}])"), "path id must be a whole number"},
       {R"({"version": 1, "clouds": [{"path": "c.pcd", "bytes": 1e300, "sha256": "ab"}], "lines": []})",
        "a cloud's bytes must be a whole number"},
-      {session("", R"(, "config": {"seam": {"hue": [4294967326, 50]}})"), "config key 'seam.hue' must be a whole number"},
+      {session("", R"(, "config": {"seam": {"hue": [4294967326, 50]}})"),
+       "config key 'seam.hue' must be a whole number"},
       {session("", R"(, "config": {"planes": {"hypotheses": 18446744073709551615}})"),
        "config key 'planes.hypotheses' must be a whole number"},
   };
@@ -72,8 +73,10 @@ TEST(SessionFile, AWronglyTypedFieldSaysWhatWasExpectedAndWhere) {
   const std::pair<std::string, std::string> cases[] = {
       {R"({"version": 1, "clouds": [{"path": 3, "bytes": 1, "sha256": "ab"}], "lines": []})",
        "in 'clouds', expected a string, got a number"},
-      {R"({"version": 1, "clouds": [3], "lines": []})", "in 'clouds', expected an object with named fields, got a number"},
-      {R"({"version": 1, "clouds": [{"bytes": 1, "sha256": "ab"}], "lines": []})", "in 'clouds', the field 'path' is missing"},
+      {R"({"version": 1, "clouds": [3], "lines": []})",
+       "in 'clouds', expected an object with named fields, got a number"},
+      {R"({"version": 1, "clouds": [{"bytes": 1, "sha256": "ab"}], "lines": []})",
+       "in 'clouds', the field 'path' is missing"},
       {R"({"version": 1, "clouds": 3, "lines": []})", "'clouds' must be a list of clouds"},
       {session("", R"(, "camera": {"position": "here"})"), "in 'camera', expected an array, got a string"},
   };
@@ -92,7 +95,6 @@ TEST(SessionFile, AVersionBeyondIntIsNotVersionOne) {
             std::string::npos);
   EXPECT_EQ(parseError(session("")), "(parsed)");
 }
-
 
 // The Poses panel's settings (issue 24): written and read back exactly; a session
 // of an older version (no "weld") opens with the defaults; a value the engine

@@ -29,6 +29,8 @@ struct PartScene {
 // seam within 1 mm and 1 deg, ends within 10 mm, its kind right, gap within
 // 0.5 mm, no extra lines). Sensor artefacts last.
 void realParts() {
+  // Tables, one row a line:
+  // clang-format off
   const std::vector<PartScene> scenes = {
       {"bead 8 mm", "tjoint", [](SimParams& p) { p.weld = WeldKind::Bead; p.weld_size = 0.008; p.distance = 0.7; }},
       {"bead 12 mm", "tjoint", [](SimParams& p) { p.weld = WeldKind::Bead; p.weld_size = 0.012; p.distance = 0.7; }},
@@ -48,6 +50,7 @@ void realParts() {
       {"T joint, bright metal (10 deg cone)", "tjoint", [](SimParams& p) { p.specular_cone_deg = 10; p.distance = 0.7; }},
       {"T joint, D435 grazing holes from 65 deg", "tjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.grazing_holes_deg = 65; p.distance = 0.5; }},
   };
+  // clang-format on
   for (const auto& sc : scenes) {
     int seams = 0, found = 0, typeRight = 0, extra = 0, within = 0;
     double worstAngle = 0, worstPos = 0, worstEnd = 0, worstGap = 0;
@@ -73,13 +76,14 @@ void realParts() {
         worstPos = std::max(worstPos, m.geometry.position_mm);
         worstEnd = std::max(worstEnd, m.geometry.endpoint_mm);
         worstGap = std::max(worstGap, m.gap_error_mm);
-        within += m.geometry.angle_deg < 1 && m.geometry.position_mm < 1 && m.geometry.endpoint_mm < 10 && m.type_right &&
-                  m.gap_error_mm < 0.5 && m.lines_on_it == 1;
+        within += m.geometry.angle_deg < 1 && m.geometry.position_mm < 1 && m.geometry.endpoint_mm < 10 &&
+                  m.type_right && m.gap_error_mm < 0.5 && m.lines_on_it == 1;
       }
     }
-    std::printf("%-40s %d seams, %d found, %d within all tolerances; worst %.2f deg, %.2f mm, ends %.1f mm, gap error "
-                "%.2f mm; kind right %d; extra lines %d\n",
-                sc.name.c_str(), seams, found, within, worstAngle, worstPos, worstEnd, worstGap, typeRight, extra);
+    std::printf(
+        "%-40s %d seams, %d found, %d within all tolerances; worst %.2f deg, %.2f mm, ends %.1f mm, gap error "
+        "%.2f mm; kind right %d; extra lines %d\n",
+        sc.name.c_str(), seams, found, within, worstAngle, worstPos, worstEnd, worstGap, typeRight, extra);
   }
 }
 
@@ -118,19 +122,21 @@ int main(int argc, char** argv) {
                 continue;
               }
               if (m.angle_deg > 0.5 || m.position_mm > 1.0 || m.endpoint_mm > 5.0)
-                std::printf("  outside tolerance: %s table=%d distance %.1f azimuth %.0f elevation %.0f seed %llu: %s\n",
-                            scene, table, distance, azimuth, sp.elevation_deg,
-                            static_cast<unsigned long long>(sp.seed), score.describe().c_str());
+                std::printf(
+                    "  outside tolerance: %s table=%d distance %.1f azimuth %.0f elevation %.0f seed %llu: %s\n", scene,
+                    table, distance, azimuth, sp.elevation_deg, static_cast<unsigned long long>(sp.seed),
+                    score.describe().c_str());
               worstAngle = std::max(worstAngle, m.angle_deg);
               worstPos = std::max(worstPos, m.position_mm);
               worstEnd = std::max(worstEnd, m.endpoint_mm);
               sumPos += m.position_mm;
             }
           }
-    std::printf("%-7s %d scenes, %d visible seams, %d missed; worst direction %.3f deg, position %.2f mm "
-                "(mean %.2f), endpoints %.2f mm; extra concave lines %d in all, at most %d per scene\n",
-                scene, runs, seams, missed, worstAngle, worstPos, sumPos / std::max(1, seams - missed), worstEnd,
-                extra, maxExtra);
+    std::printf(
+        "%-7s %d scenes, %d visible seams, %d missed; worst direction %.3f deg, position %.2f mm "
+        "(mean %.2f), endpoints %.2f mm; extra concave lines %d in all, at most %d per scene\n",
+        scene, runs, seams, missed, worstAngle, worstPos, sumPos / std::max(1, seams - missed), worstEnd, extra,
+        maxExtra);
   }
   return 0;
 }

@@ -190,8 +190,10 @@ void cliRuns(const std::string& cli, const seamline::PointCloud& cloud) {
     int other = 0;
     for (int i = 0; i < 5; ++i) {
       const double v = ctrlC(cli, path, stage, folder);
-      if (v < 0) ++other;
-      else t.push_back(v);
+      if (v < 0)
+        ++other;
+      else
+        t.push_back(v);
     }
     const double worst = t.empty() ? 0 : *std::max_element(t.begin(), t.end());
     std::printf("  %-13s median %6.1f ms, max %6.1f ms", stage.c_str(), medianOf(t), worst);

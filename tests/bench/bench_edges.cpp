@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "alloc_count.h"
 #include "core/config.h"
 #include "core/heap_setup.h"
 #include "edges/edge_pipeline.h"
 #include "edges/intersection_lines.h"
 #include "edges/plane_merge.h"
-#include "alloc_count.h"
 #include "reference_pipeline.h"
 #include "sim/simulator.h"
 #include "support/seam_match.h"
@@ -39,7 +39,8 @@ void printScore(const char* who, const seamline::testing::SceneScore& s) {
   std::printf("    %-9s %s\n", who, s.describe().c_str());
 }
 
-std::vector<seamline::edges::EdgeLine> linesOf(const seamline::PointCloud& cloud, const seamline::edges::EdgeResult& ours,
+std::vector<seamline::edges::EdgeLine> linesOf(const seamline::PointCloud& cloud,
+                                               const seamline::edges::EdgeResult& ours,
                                                std::vector<seamline::edges::Plane> planes,
                                                const seamline::EdgeConfig& cfg) {
   // The same line stage as ours, with the derived values ours used.
@@ -104,9 +105,11 @@ void run(int width, int height, int repeats, bool withReference) {
 
   seamline::bench::ReferenceParams rp;
   std::vector<seamline::edges::Plane> refPlanes;
-  const Cost ref = measure([&] { refPlanes = seamline::bench::referencePlanes(sim.cloud, rp, *ours.grid, *ours.kept); });
-  std::printf("  literal PCL loop: %.1f ms for %zu planes (SACSegmentation 1000 it + SOR k=50 per plane), %ld page faults\n",
-              ref.ms, refPlanes.size(), ref.faults);
+  const Cost ref =
+      measure([&] { refPlanes = seamline::bench::referencePlanes(sim.cloud, rp, *ours.grid, *ours.kept); });
+  std::printf(
+      "  literal PCL loop: %.1f ms for %zu planes (SACSegmentation 1000 it + SOR k=50 per plane), %ld page faults\n",
+      ref.ms, refPlanes.size(), ref.faults);
   printScore("literal", seamline::testing::scoreEdges(sim.truth, linesOf(sim.cloud, ours, refPlanes, cfg)));
 
   double userMs = 0;
@@ -115,9 +118,10 @@ void run(int width, int height, int repeats, bool withReference) {
   std::printf("  PCL user:  %.1f ms for %zu planes (pcl::VoxelGrid %.0f mm, then the same loop)\n", userMs,
               userPlanes.size(), leaf * 1000);
   printScore("PCL user", seamline::testing::scoreEdges(sim.truth, linesOf(sim.cloud, ours, userPlanes, cfg)));
-  std::printf("  ratio literal / ours: %.1fx   PCL user / ours: %.1fx   (planes only for the references; ours is the whole "
-              "pipeline)\n",
-              ref.ms / median, userMs / median);
+  std::printf(
+      "  ratio literal / ours: %.1fx   PCL user / ours: %.1fx   (planes only for the references; ours is the whole "
+      "pipeline)\n",
+      ref.ms / median, userMs / median);
 }
 
 }  // namespace

@@ -22,7 +22,9 @@ using namespace seamline;
 
 using testing::IcpCase;
 
-double partErrorMm(const IcpCase& c, const Eigen::Isometry3d& correction) { return testing::partError(c, correction) * 1000; }
+double partErrorMm(const IcpCase& c, const Eigen::Isometry3d& correction) {
+  return testing::partError(c, correction) * 1000;
+}
 
 void run(const IcpCase& c, int runs) {
   const registration::IcpOptions o;
@@ -42,10 +44,11 @@ void run(const IcpCase& c, int runs) {
   std::printf("%s: %zu source and %zu target samples (voxel %.1f mm), misplaced by up to %.2f mm on the part\n",
               c.name.c_str(), c.source.points.size(), c.target.points.size(), c.voxel * 1000,
               partErrorMm(c, Eigen::Isometry3d::Identity()));
-  std::printf("  ours: %8.1f ms (median of %d), %6ld page faults, %7lld allocations (%.1f MiB); error %.3f mm; "
-              "%d directions fixed\n",
-              om, runs, oursCost.faults, oursCost.allocations, oursCost.bytes / 1048576.0, partErrorMm(c, ours.correction),
-              ours.constrained);
+  std::printf(
+      "  ours: %8.1f ms (median of %d), %6ld page faults, %7lld allocations (%.1f MiB); error %.3f mm; "
+      "%d directions fixed\n",
+      om, runs, oursCost.faults, oursCost.allocations, oursCost.bytes / 1048576.0, partErrorMm(c, ours.correction),
+      ours.constrained);
   std::printf("  PCL:  %8.1f ms (median of %d), %6ld page faults, %7lld allocations (%.1f MiB); error %.3f mm\n", pm,
               runs, pclCost.faults, pclCost.allocations, pclCost.bytes / 1048576.0, partErrorMm(c, pcl));
   std::printf("  PCL / ours: %.1fx\n", pm / om);

@@ -46,7 +46,8 @@ int main() {
       const auto s = seamline::testing::thesisSortedSpline(sim.cloud, p);
       times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       double s2 = 0;
-      for (int k = 0; k < 100; ++k) s2 += std::pow(distanceToPolyline(s.position(s.t0 + (s.t1 - s.t0) * k / 99.0), sim.truth.paths[0]), 2);
+      for (int k = 0; k < 100; ++k)
+        s2 += std::pow(distanceToPolyline(s.position(s.t0 + (s.t1 - s.t0) * k / 99.0), sim.truth.paths[0]), 2);
       refRmse = std::sqrt(s2 / 100) * 1000;
     }
     std::sort(times.begin(), times.end());

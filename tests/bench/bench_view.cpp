@@ -9,13 +9,13 @@
 //    on 307 k points, with page faults and allocations.
 // Run: xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/bench_view [render|colour|ui|WxH]
 // (one part only; WxH: only the orbit, on a cloud of that size, without the plain VTK reference)
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QApplication>
-#include <QMouseEvent>
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <sys/resource.h>
 #include <vtkActor.h>
@@ -38,11 +38,11 @@
 #include <string>
 #include <vector>
 
-#include "app/tools/colour_seam_tool.h"
 #include "app/main_window.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/range_slider.h"
 #include "app/session.h"
+#include "app/tools/colour_seam_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "edges/edge_pipeline.h"
@@ -76,7 +76,8 @@ struct Counters {
   long faults = minorFaults();
   long long allocations = g_allocations.load();
   void print() const {
-    std::printf("(%ld minor page faults, %lld allocations)", minorFaults() - faults, g_allocations.load() - allocations);
+    std::printf("(%ld minor page faults, %lld allocations)", minorFaults() - faults,
+                g_allocations.load() - allocations);
   }
 };
 
@@ -175,17 +176,19 @@ void renderingSpeed(int width, int height, bool reference = true) {
   const std::size_t lodPoints = view.cloudActor()->lodCount();
   const double fullFps = orbit(view, false, 4.0);
   if (!reference) {
-    std::printf("  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
-                "at rest %.2f frames/s with every point (%.0f ms a frame)\n",
-                view.cloudActor()->pointCount(), lodFps, lodPoints, fullFps, 1000.0 / fullFps);
+    std::printf(
+        "  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
+        "at rest %.2f frames/s with every point (%.0f ms a frame)\n",
+        view.cloudActor()->pointCount(), lodFps, lodPoints, fullFps, 1000.0 / fullFps);
     return;
   }
   const double plainFps = plainVtkFps(*cloud, 3.0);
-  std::printf("  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
-              "at rest %.2f frames/s with every point (%.0f ms a frame); plain VTK with its defaults %.2f frames/s: "
-              "moving %.1fx, at rest %.1fx that\n",
-              view.cloudActor()->pointCount(), lodFps, lodPoints, fullFps, 1000.0 / fullFps, plainFps,
-              lodFps / plainFps, fullFps / plainFps);
+  std::printf(
+      "  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "
+      "at rest %.2f frames/s with every point (%.0f ms a frame); plain VTK with its defaults %.2f frames/s: "
+      "moving %.1fx, at rest %.1fx that\n",
+      view.cloudActor()->pointCount(), lodFps, lodPoints, fullFps, 1000.0 / fullFps, plainFps, lodFps / plainFps,
+      fullFps / plainFps);
 }
 
 void uiDuringDetection() {
@@ -211,7 +214,11 @@ void uiDuringDetection() {
     ++ticks;
   });
   double jobMs = 0;
-  QObject::connect(window.workbench()->jobs(), &JobGate::started, [&] { running = true; last = clock.elapsed(); ticks = 0; });
+  QObject::connect(window.workbench()->jobs(), &JobGate::started, [&] {
+    running = true;
+    last = clock.elapsed();
+    ticks = 0;
+  });
   QObject::connect(window.workbench()->jobs(), &JobGate::finished, [&](JobKind, const QString&, const JobOutcome& o) {
     running = false;
     jobMs = o.ms;
@@ -226,9 +233,10 @@ void uiDuringDetection() {
   QElapsedTimer render;
   render.start();
   window.view()->renderFull();
-  std::printf("  detection on %zu points: %.0f ms off the UI thread; longest gap between 10 ms UI ticks meanwhile "
-              "%lld ms over %d ticks ",
-              s->cloud()->size(), jobMs, static_cast<long long>(worst), runTicks);
+  std::printf(
+      "  detection on %zu points: %.0f ms off the UI thread; longest gap between 10 ms UI ticks meanwhile "
+      "%lld ms over %d ticks ",
+      s->cloud()->size(), jobMs, static_cast<long long>(worst), runTicks);
   c.print();
   std::printf("; then one full render of the result %lld ms\n", static_cast<long long>(render.elapsed()));
 }
@@ -320,11 +328,12 @@ void maskUpdates() {
   QMouseEvent release(QEvent::MouseButtonRelease, QPoint(hue->positionOf(30), y), Qt::LeftButton, Qt::NoButton,
                       Qt::NoModifier);
   QApplication::sendEvent(hue, &release);
-  std::printf("  colour mask on %zu points (640x480) while the hue handle moves: %.1f updates/s (mask, colours and "
-              "image %.1f ms, the rest the subset's render); one update the plain way (every point drawn) %.0f ms = "
-              "%.1f updates/s: %.1fx that ",
-              cloud->size(), updates / seconds, previewMs / updates, plainMs, 1000.0 / plainMs,
-              (updates / seconds) / (1000.0 / plainMs));
+  std::printf(
+      "  colour mask on %zu points (640x480) while the hue handle moves: %.1f updates/s (mask, colours and "
+      "image %.1f ms, the rest the subset's render); one update the plain way (every point drawn) %.0f ms = "
+      "%.1f updates/s: %.1fx that ",
+      cloud->size(), updates / seconds, previewMs / updates, plainMs, 1000.0 / plainMs,
+      (updates / seconds) / (1000.0 / plainMs));
   counters.print();
   std::printf(" for %d updates\n", updates);
   window.workbench()->session()->markSaved();

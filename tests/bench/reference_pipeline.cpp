@@ -118,8 +118,9 @@ void assignVoxels(const PointCloud& cloud, std::vector<edges::Plane>& planes, co
 
 std::vector<edges::Plane> referencePlanes(const PointCloud& cloud, const ReferenceParams& p,
                                           const edges::VoxelGrid& grid, const std::vector<std::uint32_t>& kept) {
-  std::vector<edges::Plane> planes =
-      literalLoop(keptPoints(cloud, kept), kept, p, [&](std::uint32_t i) { return Eigen::Vector3d(cloud.points[i].cast<double>()); });
+  std::vector<edges::Plane> planes = literalLoop(keptPoints(cloud, kept), kept, p, [&](std::uint32_t i) {
+    return Eigen::Vector3d(cloud.points[i].cast<double>());
+  });
   assignVoxels(cloud, planes, grid, kept);
   return planes;
 }

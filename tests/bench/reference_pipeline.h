@@ -12,8 +12,8 @@ namespace seamline::bench {
 struct ReferenceParams {
   double distance_threshold = 0.005;  // m, as ours
   int max_iterations = 1000;
-  int min_plane_points = 500;         // method D's minimum
-  double stop_fraction = 0.01;        // stop when less than this of the cloud is left
+  int min_plane_points = 500;   // method D's minimum
+  double stop_fraction = 0.01;  // stop when less than this of the cloud is left
   int sor_mean_k = 50;
   double sor_stddev = 1.0;
 };

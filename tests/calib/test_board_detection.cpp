@@ -102,7 +102,8 @@ TEST(BoardDetection, BoardAndIntrinsicsArguments) {
   EXPECT_THROW(calib::parseBoard("8x6:0.025"), Error);  // looks the same turned by 180 deg
   EXPECT_THROW(calib::parseBoard("9x6"), Error);
   EXPECT_THROW(calib::parseBoard("9x6:-1"), Error);
-  const auto k = calib::parseIntrinsicsText("color: {width: 640, height: 480, fx: 525, fy: 525, cx: 319.5, cy: 239.5}\n", "i");
+  const auto k =
+      calib::parseIntrinsicsText("color: {width: 640, height: 480, fx: 525, fy: 525, cx: 319.5, cy: 239.5}\n", "i");
   EXPECT_EQ(k.width, 640);
   EXPECT_DOUBLE_EQ(k.cy, 239.5);
   EXPECT_THROW(calib::parseIntrinsicsText("fx: 525\n", "i"), Error);

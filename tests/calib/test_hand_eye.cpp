@@ -28,7 +28,8 @@ sim::PosePairSim issueSim(std::uint64_t seed, bool eye_to_hand = false) {
   s.eye_to_hand = eye_to_hand;
   s.world_from_target.translation() = Eigen::Vector3d(0.02, -0.03, 0.0);
   s.world_from_fixed_camera.linear() =
-      (Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitX())).toRotationMatrix();
+      (Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   s.world_from_fixed_camera.translation() = Eigen::Vector3d(0.3, 0.4, 0.9);
   return s;  // robot noise 0.05 mm / 0.01 deg (the robot's), target 0.3 mm / 0.1 deg: the issue's
 }
@@ -102,7 +103,8 @@ void checkAccuracy(bool eye_to_hand) {
       closedMm[k] += c.mm / seeds;
     }
   }
-  const double bestDeg = *std::min_element(closedDeg, closedDeg + 5), bestMm = *std::min_element(closedMm, closedMm + 5);
+  const double bestDeg = *std::min_element(closedDeg, closedDeg + 5),
+               bestMm = *std::min_element(closedMm, closedMm + 5);
   std::printf("%s, mean of %d seeds: refined %.4f deg %.3f mm; best closed form %.4f deg %.3f mm\n",
               eye_to_hand ? "eye-to-hand" : "eye-in-hand", seeds, refinedDeg, refinedMm, bestDeg, bestMm);
   for (int k = 0; k < 5; ++k)
@@ -148,7 +150,8 @@ TEST(HandEye, DegeneratePosesGiveAMessage) {
   std::vector<PosePair> oneAxis;
   for (int k = 0; k < 8; ++k) {
     Eigen::Isometry3d f = data.true_flange[0];
-    f.linear() = f.linear() * Eigen::AngleAxisd(k * 0.3, Eigen::Vector3d(0.2, 0.3, 0.9).normalized()).toRotationMatrix();
+    f.linear() =
+        f.linear() * Eigen::AngleAxisd(k * 0.3, Eigen::Vector3d(0.2, 0.3, 0.9).normalized()).toRotationMatrix();
     const Eigen::Isometry3d target = (f * robot.hand_eye).inverse() * data.target_truth;
     oneAxis.push_back({f, target});
   }
@@ -184,7 +187,8 @@ TEST(HandEyeFiles, PosePairsCsvRoundTripAndBadRows) {
   EXPECT_NE(error("0,0,0,1.2,0,0,0,0,0,1,1,0,0,0\n").find("length 1.2"), std::string::npos);
   EXPECT_NE(error("0,0,0,1,0,0,0,0,0,1,1,0,0\n").find("14 columns"), std::string::npos);
   EXPECT_NE(error("0,0,0,1,0,0,0,0,0,1,1,0,0,0\n0,0,nan,1,0,0,0,0,0,1,1,0,0,0\n").find("line 2"), std::string::npos);
-  EXPECT_NE(error("0,0,0,1,0,0,0,0,zero,1,1,0,0,0\n").find("line 1"), std::string::npos) << error("0,0,0,1,0,0,0,0,zero,1,1,0,0,0\n");
+  EXPECT_NE(error("0,0,0,1,0,0,0,0,zero,1,1,0,0,0\n").find("line 1"), std::string::npos)
+      << error("0,0,0,1,0,0,0,0,zero,1,1,0,0,0\n");
   const auto flange = calib::parseFlangePosesCsv(calib::formatFlangePosesCsv(data.flange), "f.csv");
   ASSERT_EQ(flange.size(), data.flange.size());
   EXPECT_THROW(calib::parseFlangePosesCsv("1,2,3,0,0,0,0\n", "f.csv"), Error);

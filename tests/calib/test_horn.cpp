@@ -22,7 +22,7 @@ SimilarityTransform known(double scale = 1.0) {
 
 // Seven points spread through a working volume, as the paper's calibration used.
 std::vector<Eigen::Vector3d> layout() {
-  return {{0.1, -0.2, 0.7}, {-0.15, 0.1, 0.8}, {0.2, 0.15, 0.65}, {-0.1, -0.1, 0.9},
+  return {{0.1, -0.2, 0.7},  {-0.15, 0.1, 0.8},   {0.2, 0.15, 0.65}, {-0.1, -0.1, 0.9},
           {0.05, 0.2, 0.95}, {0.25, -0.05, 0.85}, {-0.2, 0.0, 0.72}};
 }
 
@@ -114,7 +114,8 @@ TEST(Horn, PercentOfTheSpanStaysSmallWhereARobotCoordinateIsNearZero) {
   // Robot points 0.6 m apart, one with y = 0.5 mm: a 0.47 mm error in y is 94 %
   // of that coordinate (the paper's figure) but 0.08 % of the span.
   std::vector<calib::PointPair> pairs;
-  const Eigen::Vector3d robot[5] = {{0.2, 0.0005, 0.1}, {0.5, 0.3, 0.1}, {-0.1, 0.25, 0.3}, {0.3, -0.2, 0.4}, {0.1, 0.1, 0.0}};
+  const Eigen::Vector3d robot[5] = {
+      {0.2, 0.0005, 0.1}, {0.5, 0.3, 0.1}, {-0.1, 0.25, 0.3}, {0.3, -0.2, 0.4}, {0.1, 0.1, 0.0}};
   for (const auto& r : robot) pairs.push_back({r - Eigen::Vector3d(0.1, 0.2, -0.5), r, 1.0});
   pairs[0].robot.y() += 0.00047;
   const auto c = calib::calibrate(pairs, calib::CalibrationOptions{});
@@ -159,7 +160,8 @@ TEST(Horn, DegenerateInputIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("at least 3 control points that are not collinear; got 2"), std::string::npos);
   }
   std::vector<PointPair> line;
-  for (int i = 0; i < 5; ++i) line.push_back({Eigen::Vector3d(0.1 * i, 0.2 * i, 0.7), t.apply({0.1 * i, 0.2 * i, 0.7}), 1});
+  for (int i = 0; i < 5; ++i)
+    line.push_back({Eigen::Vector3d(0.1 * i, 0.2 * i, 0.7), t.apply({0.1 * i, 0.2 * i, 0.7}), 1});
   EXPECT_THROW(calib::solveHorn(line, false), Error);
   std::vector<PointPair> same(4, PointPair{Eigen::Vector3d(0.1, 0.1, 0.7), Eigen::Vector3d(1, 1, 1), 1});
   EXPECT_THROW(calib::solveHorn(same, false), Error);

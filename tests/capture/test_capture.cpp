@@ -270,7 +270,8 @@ TEST(Playback, AnIntrinsicsFileOfTheWrongShapeIsAnError) {
   const std::pair<std::string, std::string> cases[] = {
       {"color:seamline re:# se/", "not a YAML mapping"},  // the fuzzer's input: one scalar
       {"- depth\n- color\n", "not a YAML mapping"},
-      {"depth: " + k + "\ndepth_scale: 0.001\ndepth_to_color: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, x]]\n",
+      {"depth: " + k +
+           "\ndepth_scale: 0.001\ndepth_to_color: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, x]]\n",
        "depth_to_color must be 4 rows of 4 numbers"},
       {"depth: " + k + "\ndepth_scale: 0.001\ndepth_to_color: [a, b, c, d]\n", "depth_to_color must be 4 rows"},
   };
@@ -328,8 +329,9 @@ TEST(CaptureWorker, LivePreviewStartsStopsAndRestarts) {
   auto source = std::make_unique<OpenNI2Source>();
   source->open("Dummy");
   std::atomic<int> frames{0}, errors{0};
-  CaptureWorker w(std::move(source), [&](const RgbdFrame& f) { frames += f.depth.empty() ? 0 : 1; },
-                  [&](const std::string&) { ++errors; });
+  CaptureWorker w(
+      std::move(source), [&](const RgbdFrame& f) { frames += f.depth.empty() ? 0 : 1; },
+      [&](const std::string&) { ++errors; });
   w.start();
   for (int i = 0; i < 200 && frames < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   w.stop();
@@ -363,10 +365,12 @@ TEST(CaptureWorker, AFailingSourceIsReportedOnce) {
   play->open("");
   std::atomic<int> frames{0}, errors{0};
   std::string message;
-  CaptureWorker w(std::move(play), [&](const RgbdFrame&) { ++frames; }, [&](const std::string& e) {
-    message = e;
-    ++errors;
-  });
+  CaptureWorker w(
+      std::move(play), [&](const RgbdFrame&) { ++frames; },
+      [&](const std::string& e) {
+        message = e;
+        ++errors;
+      });
   w.start();
   for (int i = 0; i < 300 && w.running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   w.stop();

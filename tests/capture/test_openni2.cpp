@@ -165,12 +165,9 @@ TEST(OpenNI2, EveryListedDeviceOpensAndOnlyConnectedOnesAreListed) {
 // plugged into a test machine): the sensors stay, in order, with their names;
 // the test devices and recordings go.
 TEST(OpenNI2, TheListingKeepsSensorsAndDropsTestDevicesAndRecordings) {
-  const std::vector<DeviceInfo> enumerated = {{"Dummy", "OpenNI2 Dummy"},
-                                              {"1d27/0601@1/5", "PrimeSense PS1080"},
-                                              {"/tmp/a.oni", "OniFile"},
-                                              {"/tmp/B.ONI", "OniFile"},
-                                              {"PingPong", "Dummy"},
-                                              {"2bc5/0401@3/7", "Orbbec Astra"}};
+  const std::vector<DeviceInfo> enumerated = {{"Dummy", "OpenNI2 Dummy"}, {"1d27/0601@1/5", "PrimeSense PS1080"},
+                                              {"/tmp/a.oni", "OniFile"},  {"/tmp/B.ONI", "OniFile"},
+                                              {"PingPong", "Dummy"},      {"2bc5/0401@3/7", "Orbbec Astra"}};
   const auto kept = connectedOpenNI2Devices(enumerated);
   ASSERT_EQ(kept.size(), 2u);
   EXPECT_EQ(kept[0].uri, "1d27/0601@1/5");
@@ -323,8 +320,9 @@ TEST(OpenNI2, DummyRecordingIsRefusedNamingTheMissingCroppingProperty) {
   while ((r = replay.grab(f)).ok && played < recorded.depthFrames.size()) {
     // The recorder's first frame is the first one read (it started before the
     // stream); the one after the last read may be in the file too, or the last not.
-    if (played == 0) first = std::find(recorded.depthFrames.begin(), recorded.depthFrames.end(), f.depth) -
-                             recorded.depthFrames.begin();
+    if (played == 0)
+      first =
+          std::find(recorded.depthFrames.begin(), recorded.depthFrames.end(), f.depth) - recorded.depthFrames.begin();
     ASSERT_LT(first + played, recorded.depthFrames.size()) << "frame " << played + 1 << " is none the Dummy sent";
     EXPECT_TRUE(f.depth == recorded.depthFrames[first + played]) << "frame " << played + 1 << " out of order";
     EXPECT_TRUE(f.color.empty());

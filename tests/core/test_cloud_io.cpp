@@ -164,8 +164,8 @@ std::string pcdWith(const std::string& fields, const std::string& types, const s
     counts += i ? " 1" : "1";
   }
   const std::size_t points = std::count(rows.begin(), rows.end(), '\n');
-  return "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types + "\nCOUNT " + counts +
-         "\nWIDTH " + std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT " + viewpoint + "\nDATA ascii\n" + rows;
+  return "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types + "\nCOUNT " + counts + "\nWIDTH " +
+         std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT " + viewpoint + "\nDATA ascii\n" + rows;
 }
 
 std::string loadError(const std::string& name, const std::string& bytes) {
@@ -180,12 +180,14 @@ std::string loadError(const std::string& name, const std::string& bytes) {
 
 TEST(CloudIo, ValuesBeyondTheFloatRangeAreErrors) {
   const std::string beyond = "is beyond the range of a float";
-  EXPECT_NE(loadError("big-ascii.pcd", pcdWith("x y z", "F F F", "0 0 1\n1e39 0 1\n")).find("point 2: x = 1e+39 " + beyond),
-            std::string::npos);
+  EXPECT_NE(
+      loadError("big-ascii.pcd", pcdWith("x y z", "F F F", "0 0 1\n1e39 0 1\n")).find("point 2: x = 1e+39 " + beyond),
+      std::string::npos);
   EXPECT_NE(loadError("big-neg.pcd", pcdWith("x y z", "F F F", "0 -1e300 1\n")).find("y = -1e+300 " + beyond),
             std::string::npos);
   // A double field in a binary body.
-  std::string binary = "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nDATA binary\n";
+  std::string binary =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nDATA binary\n";
   const double xyz[3] = {0, 0, 1e300};
   binary.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
   EXPECT_NE(loadError("big-binary.pcd", binary).find("z = 1e+300 " + beyond), std::string::npos);
@@ -193,11 +195,13 @@ TEST(CloudIo, ValuesBeyondTheFloatRangeAreErrors) {
   std::ofstream(tmp("inf.pcd")) << pcdWith("x y z", "F F F", "inf 0 1\nnan nan nan\n0 0 1\n");
   EXPECT_EQ(countFinite(loadCloud(tmp("inf.pcd"))), 1u);
 
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
-                          "property double z\nend_header\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+      "property double z\nend_header\n";
   EXPECT_NE(loadError("big.ply", ply + "0 4e38 1\n").find("vertex 0: y = 4e+38 " + beyond), std::string::npos);
-  std::string plyBinary = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\n"
-                          "property double y\nproperty double z\nend_header\n";
+  std::string plyBinary =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\n"
+      "property double y\nproperty double z\nend_header\n";
   const double big[3] = {-1e200, 0, 1};
   plyBinary.append(reinterpret_cast<const char*>(big), sizeof big);
   EXPECT_NE(loadError("big-binary.ply", plyBinary).find("x = -1e+200 " + beyond), std::string::npos);
@@ -233,8 +237,9 @@ TEST(CloudIo, APackedRgbWrittenAsANumberMustBeOne) {
                   .find("is not a packed colour"),
               std::string::npos);
   }
-  EXPECT_NE(loadError("rgb-i-bad.pcd", pcdWith("x y z rgb", "F F F I", "0 0 1 2147483648\n")).find("not a packed colour"),
-            std::string::npos);
+  EXPECT_NE(
+      loadError("rgb-i-bad.pcd", pcdWith("x y z rgb", "F F F I", "0 0 1 2147483648\n")).find("not a packed colour"),
+      std::string::npos);
   // A float-packed rgb (PCL's) that no float can hold.
   EXPECT_NE(loadError("rgb-f-bad.pcd", pcdWith("x y z rgb", "F F F F", "0 0 1 1e39\n")).find("rgb 1e+39 is beyond"),
             std::string::npos);
@@ -272,8 +277,9 @@ TEST(CloudIo, HeaderNumbersBeyondIntAreErrors) {
   EXPECT_NE(loadError("count-wrap.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 4294967297\n" + tail)
                 .find("COUNT 4294967297 of field z"),
             std::string::npos);
-  EXPECT_NE(loadError("size-word.pcd", "FIELDS x y z\nSIZE 4 4 4x\nTYPE F F F\nCOUNT 1 1 1\n" + tail).find("field size 4x"),
-            std::string::npos);
+  EXPECT_NE(
+      loadError("size-word.pcd", "FIELDS x y z\nSIZE 4 4 4x\nTYPE F F F\nCOUNT 1 1 1\n" + tail).find("field size 4x"),
+      std::string::npos);
 }
 
 TEST(CloudIo, ConcatenationBecomesUnorganized) {
@@ -311,11 +317,10 @@ TEST(CloudIo, BadFilesGiveClearErrors) {
   EXPECT_THROW(loadCloud(tmp("trunc.pcd")), Error);
 }
 
-
 // A tiny file whose header claims billions of points, loaded in a child process:
 // the child's peak memory and time, and what it said.
 struct ChildLoad {
-  bool error = false;     // loadCloud threw seamline::Error
+  bool error = false;  // loadCloud threw seamline::Error
   std::string message;
   double peak_mib = 0;
   double seconds = 0;
@@ -370,25 +375,30 @@ std::string wideHeader(const std::string& data) {
     types += " F";
     counts += " 4096";
   }
-  return "VERSION 0.7\n" + fields + "\n" + sizes + "\n" + types + "\n" + counts + "\nWIDTH 2147483648\nHEIGHT 1\nDATA " +
-         data + "\n";
+  return "VERSION 0.7\n" + fields + "\n" + sizes + "\n" + types + "\n" + counts +
+         "\nWIDTH 2147483648\nHEIGHT 1\nDATA " + data + "\n";
 }
 
 TEST(CloudIo, HeadersClaimingHugeCloudsFailFastWithLittleMemory) {
   std::string compressed = pcdHeader("100000000", "1", "binary_compressed");
   const std::uint32_t sizes[2] = {4, 1200000000u};  // 4 bytes said to unpack to 1.2 GB
   compressed.append(reinterpret_cast<const char*>(sizes), 8);
-  compressed.append("\x03" "abc", 4);
-  const std::string plyHeader = "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\n"
-                                "property float x\nproperty float y\nproperty float z\nend_header\n";
+  compressed.append(
+      "\x03"
+      "abc",
+      4);
+  const std::string plyHeader =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\n"
+      "property float x\nproperty float y\nproperty float z\nend_header\n";
   const std::pair<std::string, std::string> files[] = {
       {"claim-compressed.pcd", compressed},
       {"claim-ascii.pcd", pcdHeader("2000000000", "1", "ascii") + "0 0 0\n"},
       {"claim-binary.pcd", pcdHeader("1000000000", "1", "binary") + std::string(24, '\0')},
       {"claim-overflow.pcd", pcdHeader("4294967296", "4294967296", "binary")},
       {"claim-binary.ply", plyHeader},
-      {"claim-ascii.ply", "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
-                          "property float z\nend_header\n0 0 0\n"},
+      {"claim-ascii.ply",
+       "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n0 0 0\n"},
   };
   for (const auto& [name, bytes] : files) {
     std::ofstream(tmp(name), std::ios::binary) << bytes;
@@ -422,8 +432,9 @@ TEST(CloudIo, AClaimTheDataCanHoldStillLoads) {
   // The bound is a lower limit on the bytes: a file at that limit is valid.
   writeText(tmp("tight.pcd"), pcdHeader("3", "1", "ascii") + "1 2 3\n4 5 6\n7 8 9");
   EXPECT_EQ(loadCloud(tmp("tight.pcd")).size(), 3u);
-  writeText(tmp("tight.ply"), "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-                              "property float z\nend_header\n1 2 3\n4 5 6\n");
+  writeText(tmp("tight.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+            "property float z\nend_header\n1 2 3\n4 5 6\n");
   EXPECT_EQ(loadCloud(tmp("tight.ply")).size(), 2u);
 }
 

@@ -91,7 +91,8 @@ TEST(Config, TableHasUniqueKeysInKnownSectionsWithAccessors) {
 
 TEST(Config, OverridesAndWarnsOnUnknownKeys) {
   std::vector<std::string> warnings;
-  const Config c = parseConfigText("planes:\n  voxel_size: 0.008\n  colour: red\nbogus: 1\n", "t.yaml", Config{}, &warnings);
+  const Config c =
+      parseConfigText("planes:\n  voxel_size: 0.008\n  colour: red\nbogus: 1\n", "t.yaml", Config{}, &warnings);
   EXPECT_DOUBLE_EQ(c.edges.planes.voxel_size, 0.008);
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_NE(warnings[0].find("planes.colour"), std::string::npos);

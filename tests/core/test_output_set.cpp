@@ -1,12 +1,12 @@
 // Several outputs of one run: all replaced, or none (issue 13, defect 1).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <dirent.h>
-#include <filesystem>
-#include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
@@ -39,8 +39,7 @@ std::vector<std::string> listing(const std::string& dir) {
   return names;
 }
 
-template <class F>
-std::string errorOf(F f) {
+template <class F> std::string errorOf(F f) {
   try {
     f();
   } catch (const Error& e) {
@@ -69,10 +68,12 @@ TEST(OutputSet, AFailureWhileWritingTheSecondLeavesBothOldFilesAndNoTemporaries)
     const auto a = out.addFile(d + "/a.txt", "-o");
     const auto b = out.addFile(d + "/b.txt", "--json");
     out.write(a, "new a");
-    EXPECT_THROW(out.write(b, [](std::ostream& o) {
-      o << "half";
-      throw Error("formatting failed");
-    }), Error);
+    EXPECT_THROW(out.write(b,
+                           [](std::ostream& o) {
+                             o << "half";
+                             throw Error("formatting failed");
+                           }),
+                 Error);
   }
   EXPECT_EQ(readTextFile(d + "/a.txt"), "old a");
   EXPECT_EQ(readTextFile(d + "/b.txt"), "old b");

@@ -98,9 +98,10 @@ TEST(ViewpointFields, OneSensorForAllIsNoViewsAndABadOneIsAnError) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("point 2: vp_x vp_y vp_z"), std::string::npos) << e.what();
   }
-  std::ofstream(tmp("vp-one.pcd")) << "VERSION 0.7\nFIELDS x y z vp_x vp_y vp_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\n"
-                                      "COUNT 1 1 1 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 9 9 9 1 0 0 0\nPOINTS 2\nDATA ascii\n"
-                                      "0 0 1 1 2 3\n0 1 1 1 2 3\n";
+  std::ofstream(tmp("vp-one.pcd"))
+      << "VERSION 0.7\nFIELDS x y z vp_x vp_y vp_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\n"
+         "COUNT 1 1 1 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 9 9 9 1 0 0 0\nPOINTS 2\nDATA ascii\n"
+         "0 0 1 1 2 3\n0 1 1 1 2 3\n";
   const PointCloud one = loadCloud(tmp("vp-one.pcd"));
   EXPECT_TRUE(one.views.empty());
   EXPECT_EQ(one.sensor_origin, Eigen::Vector3f(1, 2, 3)) << "the points' own sensor position wins over VIEWPOINT";

@@ -25,8 +25,8 @@ using seamline::e2e::slurp;
 using seamline::e2e::write;
 
 struct Case {
-  std::string id;     // the row of docs/failure-catalogue.md
-  std::string args;   // {D}: the case's folder, {S}: data/samples, {OUT}/{JSON}: guarded outputs
+  std::string id;                            // the row of docs/failure-catalogue.md
+  std::string args;                          // {D}: the case's folder, {S}: data/samples, {OUT}/{JSON}: guarded outputs
   std::map<std::string, std::string> files;  // made in {D} first; "@half:" + sample: its first half
   int exit;
   std::string message;  // a part of the message on stderr
@@ -51,8 +51,7 @@ std::string millimetreGrid() {
   return s;
 }
 const std::string kLinesHead = "# seamline lines v1\n# frame: sensor\n";
-const std::string kRecordingYaml =
-    "depth: {width: 4, height: 3, fx: 5, fy: 5, cx: 2, cy: 1.5}\ndepth_scale: 0.001\n";
+const std::string kRecordingYaml = "depth: {width: 4, height: 3, fx: 5, fy: 5, cx: 2, cy: 1.5}\ndepth_scale: 0.001\n";
 // Hand-eye inputs (issue 25): pose pairs, flange poses, the hand-eye YAML.
 const std::string kPoseRow = "0.5,0.1,0.4,1,0,0,0,0,0,0.5,1,0,0,0\n";
 // Four flange poses turned about one axis (z) by 0, 20, 40, 60 deg.
@@ -60,7 +59,8 @@ const std::string kOneAxisPairs =
     "0.5,0.1,0.4,1,0,0,0,0,0,0.5,1,0,0,0\n0.5,0.1,0.4,0.984808,0,0,0.173648,0,0,0.5,1,0,0,0\n"
     "0.5,0.1,0.4,0.939693,0,0,0.342020,0,0,0.5,1,0,0,0\n0.5,0.1,0.4,0.866025,0,0,0.500000,0,0,0.5,1,0,0,0\n";
 const std::string kFlange2 = "fx,fy,fz,fqw,fqx,fqy,fqz\n0.5,0.1,0.4,1,0,0,0\n0.6,0.1,0.4,1,0,0,0\n";
-const std::string kEyeInHand = "kind: eye_in_hand\nrotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ntranslation: [0, 0, 0.1]\n";
+const std::string kEyeInHand =
+    "kind: eye_in_hand\nrotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ntranslation: [0, 0, 0.1]\n";
 const std::string kColour640 = "width: 640\nheight: 480\nfx: 525\nfy: 525\ncx: 319.5\ncy: 239.5\n";
 // A 4 x 4 grey PNG.
 const std::string kTinyPng(
@@ -197,7 +197,8 @@ const std::vector<Case> kCases = {
 // clang-format on
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -248,7 +249,7 @@ TEST_P(Catalogue, ClearMessageNoSignalOutputsUntouched) {
   const std::string out = folder + "/out.txt", json = folder + "/out.json";
   for (const auto& p : {out, json}) {
     write(p, "precious " + p + "\n");
-    const struct utimbuf old {1000000000, 1000000000};
+    const struct utimbuf old { 1000000000, 1000000000 };
     utime(p.c_str(), &old);
   }
   const Snapshot outBefore = snapshot(out), jsonBefore = snapshot(json);

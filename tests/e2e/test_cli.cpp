@@ -1,11 +1,11 @@
 // seamline-cli run as a process: exit codes, messages, files (issue 2, bad input).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
@@ -52,9 +52,9 @@ TEST(CliVersion, NamesTheVersionAndTheBackendsBuilt) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto backends = seamline::capture::availableBackends();
   auto has = [&](const char* b) { return std::find(backends.begin(), backends.end(), b) != backends.end(); };
-  const std::string first = "seamline-cli " + seamline::buildInfo().version + " (RealSense: " +
-                            (has("realsense") ? "yes" : "no") + ", Kinect via libfreenect: " +
-                            (has("freenect") ? "yes" : "no") + ")\n";
+  const std::string first = "seamline-cli " + seamline::buildInfo().version +
+                            " (RealSense: " + (has("realsense") ? "yes" : "no") +
+                            ", Kinect via libfreenect: " + (has("freenect") ? "yes" : "no") + ")\n";
   EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1), first) << r.out;
   EXPECT_NE(r.out.find("configuration and samples: not installed"), std::string::npos) << r.out;
   EXPECT_EQ(seamline::installedDataDir(), "");
@@ -70,7 +70,8 @@ TEST_F(Cli, DetectEdgesWritesLinesAndJsonReport) {
   const auto j = nlohmann::json::parse(slurp(dir() + "/tj.json"));
   for (const char* key : {"planes", "lines", "corners", "frame", "timings_ms"}) EXPECT_TRUE(j.contains(key)) << key;
   const auto& p = j["planes"][0];
-  for (const char* key : {"id", "normal", "d", "inliers", "centroid", "min", "max"}) EXPECT_TRUE(p.contains(key)) << key;
+  for (const char* key : {"id", "normal", "d", "inliers", "centroid", "min", "max"})
+    EXPECT_TRUE(p.contains(key)) << key;
   const auto& l = j["lines"][0];
   for (const char* key : {"id", "p0", "p1", "planes", "angle_deg", "concave", "length"})
     EXPECT_TRUE(l.contains(key)) << key;
@@ -89,7 +90,8 @@ TEST_F(Cli, DetectEdgesWritesCurvesOfAPipe) {
   EXPECT_NE(r.out.find("1 cylinders"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(slurp(dir() + "/pipe.json"));
   ASSERT_EQ(j["cylinders"].size(), 1u);
-  for (const char* key : {"id", "axis_point", "axis", "radius", "inliers"}) EXPECT_TRUE(j["cylinders"][0].contains(key)) << key;
+  for (const char* key : {"id", "axis_point", "axis", "radius", "inliers"})
+    EXPECT_TRUE(j["cylinders"][0].contains(key)) << key;
   EXPECT_NEAR(j["cylinders"][0]["radius"].get<double>(), 0.0603 / 2, 0.001);
   ASSERT_FALSE(j["curves"].empty());
   for (const char* key : {"id", "kind", "center", "axis", "radius", "planes", "points"})
@@ -118,7 +120,8 @@ TEST_F(Cli, CalibrationMapsToTheRobotFrame) {
   write(dir() + "/calib.yaml",
         "rotation:\n  - [0, -1, 0]\n  - [1, 0, 0]\n  - [0, 0, 1]\ntranslation: [0.5, -0.2, 0.1]\nscale: 1\n");
   const CliRun s = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/s.lines");
-  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/r.lines --calibration " + dir() + "/calib.yaml");
+  const CliRun r =
+      cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/r.lines --calibration " + dir() + "/calib.yaml");
   ASSERT_EQ(s.code, 0) << s.err;
   ASSERT_EQ(r.code, 0) << r.err;
   const auto a = seamline::readLinesFile(dir() + "/s.lines");
@@ -137,7 +140,7 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(cli("").code, 2);
   EXPECT_EQ(cli("frobnicate").code, 2);
   EXPECT_EQ(cli("detect-edges " + dir() + "/tj.pcd").code, 2);  // no -o
-  EXPECT_EQ(cli("detect-edges -o x.txt").code, 2);                // no cloud
+  EXPECT_EQ(cli("detect-edges -o x.txt").code, 2);              // no cloud
   EXPECT_EQ(cli("detect-edges " + dir() + "/tj.pcd -o x.txt --bogus").code, 2);
   EXPECT_EQ(cli("generate tjoint -o x.pcd --seed many").code, 2);
   EXPECT_EQ(cli("--help").code, 0);
@@ -187,10 +190,10 @@ TEST_F(Cli, OptionsTakeTheirValueAfterAnEqualsSign) {
 
 struct BadInput {
   std::string name;
-  std::string file;      // written to the input path
+  std::string file;  // written to the input path
   std::string contents;
-  std::string config;    // optional config contents
-  std::string expect;    // a word the message must contain
+  std::string config;  // optional config contents
+  std::string expect;  // a word the message must contain
 };
 
 void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
@@ -223,22 +226,23 @@ const std::string kHeader =
 
 INSTANTIATE_TEST_SUITE_P(
     Inputs, CliBadInput,
-    ::testing::Values(BadInput{"missing", "missing.pcd", "", "", "cannot open"},
-                      BadInput{"empty", "empty.pcd", "", "", "empty"},
-                      BadInput{"garbage", "garbage.pcd", "\x7f" "ELF garbage bytes\n\x01\x02", "", "cannot read"},
-                      BadInput{"truncated", "truncated.pcd", "", "", "cannot read"},
-                      BadInput{"all_nan", "nan.pcd", kHeader + "nan nan nan\nnan nan nan\nnan nan nan\n", "",
-                               "no valid points"},
-                      BadInput{"too_small", "small.pcd", kHeader + "0 0 1\n0.01 0 1\n0 0.01 1\n", "", "no plane"},
-                      BadInput{"inverted_passthrough", "", "", "passthrough:\n  x: [0.5, -0.5]\n", "passthrough.x"},
-                      BadInput{"wrong_type", "", "", "planes:\n  distance_threshold: thin\n",
-                               "planes.distance_threshold"}),
+    ::testing::Values(
+        BadInput{"missing", "missing.pcd", "", "", "cannot open"}, BadInput{"empty", "empty.pcd", "", "", "empty"},
+        BadInput{"garbage", "garbage.pcd",
+                 "\x7f"
+                 "ELF garbage bytes\n\x01\x02",
+                 "", "cannot read"},
+        BadInput{"truncated", "truncated.pcd", "", "", "cannot read"},
+        BadInput{"all_nan", "nan.pcd", kHeader + "nan nan nan\nnan nan nan\nnan nan nan\n", "", "no valid points"},
+        BadInput{"too_small", "small.pcd", kHeader + "0 0 1\n0.01 0 1\n0 0.01 1\n", "", "no plane"},
+        BadInput{"inverted_passthrough", "", "", "passthrough:\n  x: [0.5, -0.5]\n", "passthrough.x"},
+        BadInput{"wrong_type", "", "", "planes:\n  distance_threshold: thin\n", "planes.distance_threshold"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 TEST_F(Cli, BadCalibrationFileIsAnErrorBeforeAnyOutput) {
   write(dir() + "/badcal.yaml", "rotation:\n  - [1, 1, 0]\n  - [0, 1, 0]\n  - [0, 0, 1]\ntranslation: [0, 0, 0]\n");
-  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + guardedOutput() + " --calibration " + dir() +
-                    "/badcal.yaml");
+  const CliRun r =
+      cli("detect-edges " + dir() + "/tj.pcd -o " + guardedOutput() + " --calibration " + dir() + "/badcal.yaml");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("not a rotation"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(dir() + "/keep-lines.txt"), "precious\n");
@@ -247,7 +251,7 @@ TEST_F(Cli, BadCalibrationFileIsAnErrorBeforeAnyOutput) {
 // Seven marks under a known transform (90 deg about z, a shift), 0.3 mm noise.
 std::string pairsCsv(bool withBadPair) {
   std::string s = "# calibration marks\nxs,ys,zs,xr,yr,zr\n";
-  const double pts[7][3] = {{0.1, -0.2, 0.7}, {-0.15, 0.1, 0.8}, {0.2, 0.15, 0.65}, {-0.1, -0.1, 0.9},
+  const double pts[7][3] = {{0.1, -0.2, 0.7},  {-0.15, 0.1, 0.8},   {0.2, 0.15, 0.65}, {-0.1, -0.1, 0.9},
                             {0.05, 0.2, 0.95}, {0.25, -0.05, 0.85}, {-0.2, 0.0, 0.72}};
   const double noise[7] = {0.0003, -0.0002, 0.0001, -0.0003, 0.0002, 0.0, -0.0001};
   for (int i = 0; i < 7; ++i) {
@@ -275,7 +279,8 @@ TEST_F(Cli, CalibrateThenDetectEdgesInTheRobotFrame) {
   EXPECT_EQ(j["pairs"].size(), 7u);
   // The calibration, used by detect-edges, maps the lines as the known transform does.
   const CliRun s = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/cs.lines");
-  const CliRun r = cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/cr.lines --calibration " + dir() + "/cal.yaml");
+  const CliRun r =
+      cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/cr.lines --calibration " + dir() + "/cal.yaml");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto a = seamline::readLinesFile(dir() + "/cs.lines");
   const auto b = seamline::readLinesFile(dir() + "/cr.lines");
@@ -321,7 +326,8 @@ TEST_F(Cli, CaptureSimRecordAndPlayBack) {
   ASSERT_EQ(r.code, 0) << r.err;
   r = cli("capture --backend playback --input " + rec + " -o " + dir() + "/play.pcd");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(slurp(dir() + "/cap.pcd"), slurp(dir() + "/play.pcd")) << "recording then playing back gives the same cloud";
+  EXPECT_EQ(slurp(dir() + "/cap.pcd"), slurp(dir() + "/play.pcd"))
+      << "recording then playing back gives the same cloud";
   EXPECT_NE(slurp(dir() + "/cap.pcd").find("WIDTH 640\nHEIGHT 480"), std::string::npos) << "organized";
   r = cli("capture --backend openni2 --device Dummy --frames 2 -o " + dir() + "/dummy.pcd");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -386,7 +392,8 @@ TEST_F(Cli, ExtractSeamWritesThePathAndReport) {
   for (std::size_t at = path.find('\n'); at != std::string::npos; at = path.find('\n', at + 1)) ++rows;
   EXPECT_EQ(rows, 3 + 50);
   const auto j = nlohmann::json::parse(slurp(dir() + "/butt.json"));
-  for (const char* key : {"counts", "spline", "residual_rms", "points", "timings_ms"}) EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"counts", "spline", "residual_rms", "points", "timings_ms"})
+    EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j["timings_ms"].contains("total"));
   write(dir() + "/shift.yaml", "rotation:\n  - [1, 0, 0]\n  - [0, 1, 0]\n  - [0, 0, 1]\ntranslation: [1, 2, 3]\n");
   r = cli("extract-seam " + dir() + "/butt.pcd --hue 110:120 --sat 110:255 -o " + dir() + "/robot.path --calibration " +
@@ -422,7 +429,6 @@ TEST_F(Cli, UnknownConfigKeyWarnsButRuns) {
   EXPECT_NE(r.err.find("planes.flavour"), std::string::npos);
 }
 
-
 // Defect 1: a run that fails on one output replaces none.
 TEST_F(Cli, AFailingSecondOutputLeavesTheFirstAlone) {
   const std::string keep = guardedOutput();
@@ -437,7 +443,9 @@ TEST_F(Cli, AFailingSecondOutputLeavesTheFirstAlone) {
       "capture --backend sim --device box --frames 1 -o " + keep + " --record " + dir() + "/missing/rec",
       "detect-edges " + tj + " -o " + keep + " --json " + keep,
   };
-  ASSERT_EQ(cli("generate butt --sensor d435 --distance 0.3 --elevation 70 --marker blue -o " + dir() + "/butt-e.pcd").code, 0);
+  ASSERT_EQ(
+      cli("generate butt --sensor d435 --distance 0.3 --elevation 70 --marker blue -o " + dir() + "/butt-e.pcd").code,
+      0);
   for (const auto& args : runs) {
     const CliRun r = cli(args);
     EXPECT_EQ(r.code, 1) << args << "\n" << r.err;
@@ -447,8 +455,8 @@ TEST_F(Cli, AFailingSecondOutputLeavesTheFirstAlone) {
   // message is about the output.
   const std::string noInput = dir() + "/no-such-cloud.pcd";
   for (const std::string& args : {"detect-edges " + noInput + " -o " + keep + " --json " + missing,
-                                 "extract-seam " + noInput + " -o " + keep + " --json " + missing,
-                                 "calibrate " + dir() + "/no-such.csv -o " + keep + " --json " + missing}) {
+                                  "extract-seam " + noInput + " -o " + keep + " --json " + missing,
+                                  "calibrate " + dir() + "/no-such.csv -o " + keep + " --json " + missing}) {
     const CliRun r = cli(args);
     EXPECT_EQ(r.code, 1) << args;
     EXPECT_NE(r.err.find("cannot write --json"), std::string::npos) << args << "\n" << r.err;
@@ -521,7 +529,8 @@ TEST_F(Cli, ARecordingIsReplacedOnlyWithOverwriteAndOnlyWhenTheRunSucceeds) {
   // A folder of other files is never replaced.
   mkdir((dir() + "/notes").c_str(), 0755);
   write(dir() + "/notes/todo.txt", "keep me\n");
-  r = cli("capture --backend sim --device box --frames 1 --record " + dir() + "/notes --overwrite -o " + dir() + "/k6.pcd");
+  r = cli("capture --backend sim --device box --frames 1 --record " + dir() + "/notes --overwrite -o " + dir() +
+          "/k6.pcd");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(slurp(dir() + "/notes/todo.txt"), "keep me\n");
 }
@@ -567,7 +576,8 @@ TEST_F(Cli, ACloudBeyondTheVoxelKeysIsAClearError) {
   EXPECT_NE(r.err.find("planes.voxel_size"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(keep), "precious\n");
   write(dir() + "/far.yaml", "passthrough:\n  x: [-5, 5]\n");
-  EXPECT_EQ(cli("detect-edges " + dir() + "/far.xyz -o " + dir() + "/far.lines --config " + dir() + "/far.yaml").code, 0)
+  EXPECT_EQ(cli("detect-edges " + dir() + "/far.xyz -o " + dir() + "/far.lines --config " + dir() + "/far.yaml").code,
+            0)
       << "the passthrough limits cut the far point off";
 }
 

@@ -37,7 +37,8 @@ sim::SimulatedPairs issuePairs(bool eyeToHand, std::uint64_t seed) {
   s.spread.seed = seed;
   s.eye_to_hand = eyeToHand;
   s.world_from_fixed_camera.linear() =
-      (Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitX())).toRotationMatrix();
+      (Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   s.world_from_fixed_camera.translation() = Eigen::Vector3d(0.3, 0.4, 0.9);
   return sim::simulatePosePairs(sim::makeVirtualRobot(), s);
 }
@@ -59,9 +60,10 @@ void expectNear(const std::string& yaml, const Eigen::Isometry3d& truth, double 
 TEST(CliHandEye, HelpAndManPageShowTheDesignsSpellings) {
   const CliRun r = cli("--help");
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* line : {"seamline-cli handeye --pairs POSES.csv -o HANDEYE.yaml [--method tsai|park|horaud|andreff|daniilidis|refined]",
-                           "seamline-cli handeye --images DIR --flange-poses FLANGE.csv -o HANDEYE.yaml [--board WxH:SQUARE_M]",
-                           "seamline-cli merge CLOUD CLOUD... --flange-poses FLANGE.csv --hand-eye HANDEYE.yaml -o MERGED.pcd"})
+  for (const char* line :
+       {"seamline-cli handeye --pairs POSES.csv -o HANDEYE.yaml [--method tsai|park|horaud|andreff|daniilidis|refined]",
+        "seamline-cli handeye --images DIR --flange-poses FLANGE.csv -o HANDEYE.yaml [--board WxH:SQUARE_M]",
+        "seamline-cli merge CLOUD CLOUD... --flange-poses FLANGE.csv --hand-eye HANDEYE.yaml -o MERGED.pcd"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line;
   const std::string man = slurp(std::string(SEAMLINE_SOURCE_DIR) + "/docs/man/seamline-cli.1");
   EXPECT_NE(man.find(".B seamline\\-cli handeye \\-\\-pairs"), std::string::npos);
@@ -81,8 +83,8 @@ TEST(CliHandEye, PairsGiveTheCameraOnTheFlangeWithTheReport) {
   EXPECT_EQ(j["method"], "refined");
   EXPECT_EQ(j["pose_pairs"].size(), 15u);
   EXPECT_EQ(j["closed_forms"].size(), 7u);
-  for (const char* k : {"rotation", "translation", "quaternion", "scale", "rms", "rms_rotation_deg", "target", "motions",
-                        "warnings", "timings_ms"})
+  for (const char* k : {"rotation", "translation", "quaternion", "scale", "rms", "rms_rotation_deg", "target",
+                        "motions", "warnings", "timings_ms"})
     EXPECT_TRUE(j.contains(k)) << k;
   // The file is no sensor-to-robot calibration: detect-edges refuses it.
   const CliRun e = cli("detect-edges " + std::string(SEAMLINE_SOURCE_DIR) + "/data/samples/tjoint_kinect.pcd -o " +
@@ -102,7 +104,8 @@ TEST(CliHandEye, EyeToHandAndAClosedForm) {
   const CliRun e = cli("detect-edges " + std::string(SEAMLINE_SOURCE_DIR) + "/data/samples/tjoint_kinect.pcd -o " +
                        dir() + "/l.txt --calibration " + dir() + "/fixed.yaml");
   EXPECT_EQ(e.code, 0) << e.err;
-  const CliRun p = cli("handeye --pairs " + dir() + "/pairs.csv -o " + dir() + "/park.yaml --eye-to-hand --method park");
+  const CliRun p =
+      cli("handeye --pairs " + dir() + "/pairs.csv -o " + dir() + "/park.yaml --eye-to-hand --method park");
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_NE(slurp(dir() + "/park.yaml").find("method: park"), std::string::npos);
   expectNear(dir() + "/park.yaml", d.hand_eye, 0.3, 3.0);
@@ -120,7 +123,8 @@ TEST(CliHandEye, ChessboardImagesGiveTheCameraOnTheFlange) {
   spread.seed = 31;
   std::vector<Eigen::Isometry3d> views = sim::spreadViews(centre, spread);
   Eigen::Isometry3d away = views[4];
-  away.linear() = away.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // at the ceiling
+  away.linear() =
+      away.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // at the ceiling
   views.insert(views.begin() + 5, away);
   const std::string images = dir() + "/images";
   mkdir(images.c_str(), 0755);
@@ -138,9 +142,9 @@ TEST(CliHandEye, ChessboardImagesGiveTheCameraOnTheFlange) {
   }
   write(dir() + "/flange.csv", calib::formatFlangePosesCsv(flange));
   write(dir() + "/colour.yaml", "width: 640\nheight: 480\nfx: 525\nfy: 525\ncx: 319.5\ncy: 239.5\n");
-  const CliRun r = cli("handeye --images " + images + " --flange-poses " + dir() + "/flange.csv --intrinsics " + dir() +
-                       "/colour.yaml -o " + dir() + "/he.yaml --json " + dir() + "/he.json --write-pairs " + dir() +
-                       "/found.csv");
+  const CliRun r =
+      cli("handeye --images " + images + " --flange-poses " + dir() + "/flange.csv --intrinsics " + dir() +
+          "/colour.yaml -o " + dir() + "/he.yaml --json " + dir() + "/he.json --write-pairs " + dir() + "/found.csv");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("pose6.png' left out: no 9x6 chessboard found"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("12 pose pairs from 13 images"), std::string::npos) << r.out;

@@ -59,12 +59,14 @@ TEST(CliMerge, TheTJointFromBothSidesGivesBothFilletsInTheRobotBase) {
   const seamline::PointCloud merged = seamline::loadCloud(dir() + "/merged.pcd");
   ASSERT_EQ(merged.views.size(), 2u) << "each point keeps its capture's sensor position";
   for (int k = 0; k < 2; ++k)
-    EXPECT_LT((merged.views[k].origin.cast<double>() - (t.true_flange[k] * t.robot.hand_eye).translation()).norm(), 0.002);
+    EXPECT_LT((merged.views[k].origin.cast<double>() - (t.true_flange[k] * t.robot.hand_eye).translation()).norm(),
+              0.002);
   const auto report = nlohmann::json::parse(slurp(dir() + "/merge.json"));
   EXPECT_EQ(report["frame"], "robot");
   EXPECT_EQ(report["views"].size(), 2u);
 
-  const CliRun e = cli("detect-edges " + dir() + "/merged.pcd -o " + dir() + "/lines.txt --json " + dir() + "/edges.json");
+  const CliRun e =
+      cli("detect-edges " + dir() + "/merged.pcd -o " + dir() + "/lines.txt --json " + dir() + "/edges.json");
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_EQ(e.err.find("is a guess"), std::string::npos) << "every plane oriented by its own sensor: " << e.err;
   EXPECT_NE(slurp(dir() + "/lines.txt").find("# frame: robot"), std::string::npos) << "merge's output is in the base";
@@ -94,22 +96,24 @@ TEST(CliMerge, TheTJointFromBothSidesGivesBothFilletsInTheRobotBase) {
 // comes back; the report gives its correction and the overlap residual.
 TEST(CliMerge, RefineReportsTheCorrectionAndBringsTheViewBack) {
   const seamline::testing::TwoSided t = seamline::testing::twoViews("corner", -30, 30, 6);
-  write(dir() + "/truth.yaml", "kind: eye_in_hand\nrotation:\n" + [&] {
-    std::string rows;
-    for (int r = 0; r < 3; ++r) {
-      char buf[128];
-      const Eigen::Matrix3d& R = t.robot.hand_eye.linear();
-      std::snprintf(buf, sizeof buf, "  - [%.12f, %.12f, %.12f]\n", R(r, 0), R(r, 1), R(r, 2));
-      rows += buf;
-    }
-    const Eigen::Vector3d& v = t.robot.hand_eye.translation();
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "translation: [%.12f, %.12f, %.12f]\n", v.x(), v.y(), v.z());
-    return rows + buf;
-  }());
+  write(
+      dir() + "/truth.yaml", "kind: eye_in_hand\nrotation:\n" + [&] {
+        std::string rows;
+        for (int r = 0; r < 3; ++r) {
+          char buf[128];
+          const Eigen::Matrix3d& R = t.robot.hand_eye.linear();
+          std::snprintf(buf, sizeof buf, "  - [%.12f, %.12f, %.12f]\n", R(r, 0), R(r, 1), R(r, 2));
+          rows += buf;
+        }
+        const Eigen::Vector3d& v = t.robot.hand_eye.translation();
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "translation: [%.12f, %.12f, %.12f]\n", v.x(), v.y(), v.z());
+        return rows + buf;
+      }());
   std::vector<Eigen::Isometry3d> flange = t.noisy_flange;
   const Eigen::Isometry3d& W = t.robot.base_from_world;
-  flange[1] = seamline::testing::misplacement(W * Eigen::Vector3d(0, 0, 0.03), 5.0, 1.0, W.linear() * Eigen::Vector3d(0.3, -0.5, 0.8),
+  flange[1] = seamline::testing::misplacement(W * Eigen::Vector3d(0, 0, 0.03), 5.0, 1.0,
+                                              W.linear() * Eigen::Vector3d(0.3, -0.5, 0.8),
                                               W.linear() * Eigen::Vector3d(1, 1, -0.5)) *
               flange[1];
   const std::string clouds = writeCaptures(t, flange);
@@ -128,7 +132,8 @@ TEST(CliMerge, RefineReportsTheCorrectionAndBringsTheViewBack) {
   // the camera, 0.75 m away, more than the part).
   const seamline::PointCloud merged = seamline::loadCloud(dir() + "/merged.pcd");
   ASSERT_EQ(merged.views.size(), 2u);
-  const Eigen::Isometry3d view1Error = (t.noisy_flange[0] * t.robot.hand_eye) * (t.true_flange[0] * t.robot.hand_eye).inverse();
+  const Eigen::Isometry3d view1Error =
+      (t.noisy_flange[0] * t.robot.hand_eye) * (t.true_flange[0] * t.robot.hand_eye).inverse();
   const Eigen::Vector3d belongs = (view1Error * t.true_flange[1] * t.robot.hand_eye).translation();
   EXPECT_LT((merged.views[1].origin.cast<double>() - belongs).norm(), 0.002);
 }
@@ -139,7 +144,8 @@ namespace {
 
 // A cloud in the robot base (merge's mark): the colour seam's path says frame: robot.
 TEST(CliMerge, AColourSeamOfACloudInTheBaseIsInTheRobotFrame) {
-  const CliRun g = cli("generate usweep --sensor d435 --distance 0.3 --elevation 70 --marker green -o " + dir() + "/u.pcd");
+  const CliRun g =
+      cli("generate usweep --sensor d435 --distance 0.3 --elevation 70 --marker green -o " + dir() + "/u.pcd");
   ASSERT_EQ(g.code, 0) << g.err;
   seamline::PointCloud c = seamline::loadCloud(dir() + "/u.pcd");
   c.robot_frame = true;

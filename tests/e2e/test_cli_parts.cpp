@@ -26,8 +26,8 @@ TEST(CliParts, TwoViewsOfAThinWebGiveBothFillets) {
   const CliRun g = cli("generate tjoint --thickness 0.006 --views 2 --seed 46 -o " + dir() + "/web.pcd");
   ASSERT_EQ(g.code, 0) << g.err;
   EXPECT_NE(g.out.find("2 views"), std::string::npos) << g.out;
-  const CliRun r = cli("detect-edges " + dir() + "/web-1.pcd " + dir() + "/web-2.pcd -o " + dir() + "/web.lines --json " +
-                       dir() + "/web.json");
+  const CliRun r = cli("detect-edges " + dir() + "/web-1.pcd " + dir() + "/web-2.pcd -o " + dir() +
+                       "/web.lines --json " + dir() + "/web.json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir() + "/web.json"));
   int fillets = 0;
@@ -49,10 +49,11 @@ TEST(CliParts, TwoViewsOfAThinWebGiveBothFillets) {
 
 // A butt joint with a 3 mm root gap: one butt seam, its gap measured.
 TEST(CliParts, ButtJointReportsItsGap) {
-  const CliRun g = cli("generate buttjoint --gap 0.003 --distance 0.6 --azimuth -20 --no-table --seed 48 -o " + dir() +
-                       "/butt.pcd");
+  const CliRun g =
+      cli("generate buttjoint --gap 0.003 --distance 0.6 --azimuth -20 --no-table --seed 48 -o " + dir() + "/butt.pcd");
   ASSERT_EQ(g.code, 0) << g.err;
-  const CliRun r = cli("detect-edges " + dir() + "/butt.pcd -o " + dir() + "/butt.lines --json " + dir() + "/butt.json");
+  const CliRun r =
+      cli("detect-edges " + dir() + "/butt.pcd -o " + dir() + "/butt.lines --json " + dir() + "/butt.json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir() + "/butt.json"));
   int butts = 0;

@@ -41,8 +41,8 @@ std::vector<TrueSeam> trueSeams() {
   std::vector<TrueSeam> out;
   for (const sim::TrueEdge& e : scene.edges)
     if (e.seam)
-      out.push_back({cam.toCamera(e.p0), cam.toCamera(e.p1), toSensor * e.n0, toSensor * e.n1, toSensor * e.u0,
-                     toSensor * e.u1});
+      out.push_back(
+          {cam.toCamera(e.p0), cam.toCamera(e.p1), toSensor * e.n0, toSensor * e.n1, toSensor * e.u0, toSensor * e.u1});
   return out;
 }
 
@@ -192,7 +192,7 @@ TEST_F(CliPoses, ProgramsAgreeWithThePosesFile) {
 // Marks under a known transform (90 deg about z, a shift), exact.
 std::string pairsCsv() {
   std::string s = "xs,ys,zs,xr,yr,zr\n";
-  const double pts[6][3] = {{0.1, -0.2, 0.7}, {-0.15, 0.1, 0.8}, {0.2, 0.15, 0.65},
+  const double pts[6][3] = {{0.1, -0.2, 0.7},  {-0.15, 0.1, 0.8}, {0.2, 0.15, 0.65},
                             {-0.1, -0.1, 0.9}, {0.05, 0.2, 0.95}, {0.25, -0.05, 0.85}};
   for (const auto& p : pts) {
     char buf[200];
@@ -224,12 +224,11 @@ TEST_F(CliPoses, CalibrationTransformsPosesAsCalibrateSays) {
     }
   }
   // Lines already in the robot frame are not mapped a second time.
-  ASSERT_EQ(cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/robot.lines --calibration " + dir() + "/cal.yaml")
-                .code,
-            0);
+  ASSERT_EQ(
+      cli("detect-edges " + dir() + "/tj.pcd -o " + dir() + "/robot.lines --calibration " + dir() + "/cal.yaml").code,
+      0);
   const std::string out = guardedOutput();
-  const e2e::CliRun twice =
-      cli("poses " + dir() + "/robot.lines -o " + out + " --calibration " + dir() + "/cal.yaml");
+  const e2e::CliRun twice = cli("poses " + dir() + "/robot.lines -o " + out + " --calibration " + dir() + "/cal.yaml");
   EXPECT_EQ(twice.code, 1);
   EXPECT_NE(twice.err.find("already in the robot frame"), std::string::npos) << twice.err;
   const e2e::CliRun once = cli("poses " + dir() + "/robot.lines -o " + dir() + "/r2.poses --format rapid");
@@ -239,8 +238,8 @@ TEST_F(CliPoses, CalibrationTransformsPosesAsCalibrateSays) {
 }
 
 TEST_F(CliPoses, PathAndPathsFiles) {
-  ASSERT_EQ(cli("generate butt --sensor d435 --distance 0.3 --elevation 70 --marker blue -o " + dir() + "/butt.pcd").code,
-            0);
+  ASSERT_EQ(
+      cli("generate butt --sensor d435 --distance 0.3 --elevation 70 --marker blue -o " + dir() + "/butt.pcd").code, 0);
   const e2e::CliRun x =
       cli("extract-seam " + dir() + "/butt.pcd --hue 110:120 --sat 110:255 --points 60 -o " + dir() + "/butt.path");
   ASSERT_EQ(x.code, 0) << x.err;
@@ -324,8 +323,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadPoses{"no_lines", kLinesHead, "", "no lines"},
         BadPoses{"short_path", "# seamline path v1\n0 0 0 1 0 0 0 0 1\n", "", "at least 2"},
         BadPoses{"path_nan", "# seamline path v1\n0 0 0 1 0 0 0 0 1\nnan 0 0 1 0 0 0 0 1\n", "", "not a number"},
-        BadPoses{"split_paths", "# seamline paths v1\n1 0 0 0 1 0 0 0 0 1\n2 0 0 0 1 0 0 0 0 1\n1 0.1 0 0 1 0 0 0 0 1\n",
-                 "", "not consecutive"},
+        BadPoses{"split_paths",
+                 "# seamline paths v1\n1 0 0 0 1 0 0 0 0 1\n2 0 0 0 1 0 0 0 0 1\n1 0.1 0 0 1 0 0 0 0 1\n", "",
+                 "not consecutive"},
         BadPoses{"work_angle_past_plane", kLinesHead + kGoodLine, "--work-angle 50", "past plane 0"},
         BadPoses{"bad_calibration", kLinesHead + kGoodLine, "--calibration /no/such/calib.yaml", "cannot open"}),
     [](const ::testing::TestParamInfo<BadPoses>& i) { return i.param.name; });

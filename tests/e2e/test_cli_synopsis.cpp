@@ -103,8 +103,10 @@ std::vector<std::string> footerForms(const std::string& topHelp) {
   std::stringstream s(topHelp.substr(from + 1, to - from));
   std::vector<std::string> forms;
   for (std::string l; std::getline(s, l);) {
-    if (l.rfind("  seamline-cli ", 0) == 0) forms.push_back(l.substr(2));
-    else if (!forms.empty() && l.rfind("    ", 0) == 0) forms.back() += " " + l.substr(l.find_first_not_of(' '));
+    if (l.rfind("  seamline-cli ", 0) == 0)
+      forms.push_back(l.substr(2));
+    else if (!forms.empty() && l.rfind("    ", 0) == 0)
+      forms.back() += " " + l.substr(l.find_first_not_of(' '));
   }
   return forms;
 }
@@ -188,9 +190,10 @@ TEST(CliHelp, EveryCommandHasItsOwnHelpWithUnitsAndDefaults) {
   ASSERT_TRUE(from != std::string::npos && to != std::string::npos) << top.out;
   std::stringstream listing(top.out.substr(from + 14, to - from - 14));
   for (std::string line; std::getline(listing, line);)
-    if (line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') commands.push_back(line.substr(2, line.find(' ', 2) - 2));
-  EXPECT_EQ(commands, (std::vector<std::string>{"detect-edges", "extract-seam", "calibrate", "capture", "generate", "poses",
-                                                "handeye", "merge"}));
+    if (line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ')
+      commands.push_back(line.substr(2, line.find(' ', 2) - 2));
+  EXPECT_EQ(commands, (std::vector<std::string>{"detect-edges", "extract-seam", "calibrate", "capture", "generate",
+                                                "poses", "handeye", "merge"}));
   for (const std::string& command : commands) {
     const CliRun r = cli(command + " --help");
     EXPECT_EQ(r.code, 0) << command << r.err;
@@ -217,8 +220,8 @@ TEST(CliSynopsis, TheCheckSeesAMissingOptionAndAnUnknownOne) {
   EXPECT_EQ(synopsis.at("capture").options, (Words{"--backend", "--bogus", "-o"}));
   ::testing::TestPartResultArray failures;
   {
-    ::testing::ScopedFakeTestPartResultReporter reporter(::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD,
-                                                        &failures);
+    ::testing::ScopedFakeTestPartResultReporter reporter(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &failures);
     expectMatches("test", synopsis, parser);
   }
   std::string all;

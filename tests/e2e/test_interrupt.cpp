@@ -86,7 +86,7 @@ long long mtimeNs(const std::string& path) {
 
 void oldFile(const std::string& path) {
   write(path, "precious\n");
-  const struct utimbuf old {1000000000, 1000000000};
+  const struct utimbuf old { 1000000000, 1000000000 };
   utime(path.c_str(), &old);
 }
 
@@ -111,13 +111,15 @@ TEST(Interrupt, AWriterKilledMidwayLeavesTheOldFileAndTheNextRunCleansUp) {
   oldFile(out);
   const long long mtime = mtimeNs(out);
   // 3000x3000 pixels: a 144 MB cloud, written for long enough to be caught.
-  const pid_t pid = spawn({"generate", "tjoint", "--resolution", "3000x3000", "-o", out}, dir() + "/k.out", dir() + "/k.err");
+  const pid_t pid =
+      spawn({"generate", "tjoint", "--resolution", "3000x3000", "-o", out}, dir() + "/k.out", dir() + "/k.err");
   bool caught = false;
   const auto give_up = Clock::now() + std::chrono::minutes(5);
   while (!caught && Clock::now() < give_up) {
     for (const auto& t : temporaries(folder)) {
       struct stat st {};
-      if (t.rfind("big.pcd.tmp-", 0) == 0 && stat((folder + "/" + t).c_str(), &st) == 0 && st.st_size > 0) caught = true;
+      if (t.rfind("big.pcd.tmp-", 0) == 0 && stat((folder + "/" + t).c_str(), &st) == 0 && st.st_size > 0)
+        caught = true;
     }
     if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

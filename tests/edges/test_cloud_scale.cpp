@@ -8,8 +8,8 @@
 #include "edges/cloud_scale.h"
 #include "edges/edge_pipeline.h"
 #include "edges/edge_report.h"
-#include "sim/simulator.h"
 #include "sim/sensor_model.h"
+#include "sim/simulator.h"
 
 namespace seamline {
 namespace {

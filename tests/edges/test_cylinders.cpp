@@ -126,18 +126,16 @@ TEST_P(SquareTube, TheFilletsOfTheSeenFacesAreConcaveSeams) {
   EXPECT_LE(score.extra_concave, 2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sensors, SquareTube,
-                         ::testing::Values(TubeCase{SensorKind::Kinect, 0.7, 0, 31},
-                                           TubeCase{SensorKind::Kinect, 0.8, 20, 32},
-                                           TubeCase{SensorKind::D435, 0.5, -15, 33},
-                                           TubeCase{SensorKind::LineScanner, 0.75, 10, 34}),
-                         [](const ::testing::TestParamInfo<TubeCase>& i) {
-                           std::string s = std::string(enumName(i.param.sensor)) + "_az" +
-                                           std::to_string(static_cast<int>(i.param.azimuth));
-                           for (char& ch : s)
-                             if (ch == '-') ch = 'm';
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Sensors, SquareTube,
+    ::testing::Values(TubeCase{SensorKind::Kinect, 0.7, 0, 31}, TubeCase{SensorKind::Kinect, 0.8, 20, 32},
+                      TubeCase{SensorKind::D435, 0.5, -15, 33}, TubeCase{SensorKind::LineScanner, 0.75, 10, 34}),
+    [](const ::testing::TestParamInfo<TubeCase>& i) {
+      std::string s = std::string(enumName(i.param.sensor)) + "_az" + std::to_string(static_cast<int>(i.param.azimuth));
+      for (char& ch : s)
+        if (ch == '-') ch = 'm';
+      return s;
+    });
 
 }  // namespace
 }  // namespace seamline

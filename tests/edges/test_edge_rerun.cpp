@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <optional>
 #include <thread>
 
@@ -84,7 +84,8 @@ std::string firstDifference(const edges::EdgeResult& a, const edges::EdgeResult&
     const edges::EdgeLine &x = a.lines[i], &y = b.lines[i];
     if (x.p0 != y.p0 || x.p1 != y.p1 || x.planes != y.planes || x.concave != y.concave || x.joint != y.joint ||
         x.confidence != y.confidence || x.coverage != y.coverage || x.fitup.gap != y.fitup.gap ||
-        x.fitup.high_low != y.fitup.high_low || x.fitup.weld_metal != y.fitup.weld_metal || x.fitup.tacks != y.fitup.tacks)
+        x.fitup.high_low != y.fitup.high_low || x.fitup.weld_metal != y.fitup.weld_metal ||
+        x.fitup.tacks != y.fitup.tacks)
       return "line " + std::to_string(i);
   }
   if (a.corners.size() != b.corners.size()) return "the number of corners";
@@ -92,8 +93,8 @@ std::string firstDifference(const edges::EdgeResult& a, const edges::EdgeResult&
     if (a.corners[i].point != b.corners[i].point) return "corner " + std::to_string(i);
   if (a.cylinders.size() != b.cylinders.size()) return "the number of cylinders";
   for (std::size_t i = 0; i < a.cylinders.size(); ++i)
-    if (a.cylinders[i].model.point != b.cylinders[i].model.point || a.cylinders[i].model.radius != b.cylinders[i].model.radius ||
-        a.cylinders[i].inliers != b.cylinders[i].inliers)
+    if (a.cylinders[i].model.point != b.cylinders[i].model.point ||
+        a.cylinders[i].model.radius != b.cylinders[i].model.radius || a.cylinders[i].inliers != b.cylinders[i].inliers)
       return "cylinder " + std::to_string(i);
   if (a.curves.size() != b.curves.size()) return "the number of curves";
   for (std::size_t i = 0; i < a.curves.size(); ++i) {
@@ -138,30 +139,29 @@ const PointCloud& pipeCloud() {
 }
 
 const std::vector<Scene>& scenes() {
-  static const std::vector<Scene> all = {
-      {"tjoint", &sceneCloud},
-      {"corner", &cornerCloud},
-      {"pipe", &pipeCloud},
-      {"two pipes",  // the pipe's cloud and a copy 0.35 m to the side, as two views
-       [] () -> const PointCloud& {
-         static const PointCloud c = [] {
-           PointCloud other = pipeCloud();
-           for (auto& q : other.points) q.x() += 0.35f;
-           other.sensor_origin.x() += 0.35f;
-           return concatenateClouds({pipeCloud(), other});
-         }();
-         return c;
-       }},
-      {"lapjoint",
-       [] () -> const PointCloud& {
-         static const PointCloud c = simulated("lapjoint", 0);
-         return c;
-       }},
-      {"far T joint",  // the Kinect's noise at 1.6 m (3.9 mm) slices its planes
-       [] () -> const PointCloud& {
-         static const PointCloud c = simulated("tjoint", 1.6);
-         return c;
-       }}};
+  static const std::vector<Scene> all = {{"tjoint", &sceneCloud},
+                                         {"corner", &cornerCloud},
+                                         {"pipe", &pipeCloud},
+                                         {"two pipes",  // the pipe's cloud and a copy 0.35 m to the side, as two views
+                                          []() -> const PointCloud& {
+                                            static const PointCloud c = [] {
+                                              PointCloud other = pipeCloud();
+                                              for (auto& q : other.points) q.x() += 0.35f;
+                                              other.sensor_origin.x() += 0.35f;
+                                              return concatenateClouds({pipeCloud(), other});
+                                            }();
+                                            return c;
+                                          }},
+                                         {"lapjoint",
+                                          []() -> const PointCloud& {
+                                            static const PointCloud c = simulated("lapjoint", 0);
+                                            return c;
+                                          }},
+                                         {"far T joint",  // the Kinect's noise at 1.6 m (3.9 mm) slices its planes
+                                          []() -> const PointCloud& {
+                                            static const PointCloud c = simulated("tjoint", 1.6);
+                                            return c;
+                                          }}};
   return all;
 }
 
@@ -171,11 +171,11 @@ std::vector<Scene> scenesFor(const ParamInfo& p) {
   const bool merge = p.section() == "merge" || p.key.rfind("lines.duplicate_", 0) == 0;
   const bool lap = p.key.rfind("lines.lap_", 0) == 0 || p.key == "lines.max_root_opening";
   const std::string first = p.key == "cylinders.max_cylinders" ? "two pipes"
-                            : p.section() == "cylinders"        ? "pipe"
-                            : merge                              ? "far T joint"
-                            : lap                                ? "lapjoint"
-                            : p.section() == "corners"           ? "corner"
-                                                                 : "tjoint";
+                            : p.section() == "cylinders"       ? "pipe"
+                            : merge                            ? "far T joint"
+                            : lap                              ? "lapjoint"
+                            : p.section() == "corners"         ? "corner"
+                                                               : "tjoint";
   std::vector<Scene> out;
   for (const Scene& s : scenes())
     if (s.name == first) out.push_back(s);
@@ -346,7 +346,8 @@ TEST(LineIdentity, UidsSurviveARerunAndNewLinesGetNewOnes) {
   ASSERT_EQ(again.lines.size(), r.lines.size());
   EXPECT_EQ(again.next_line_uid, r.next_line_uid);
   for (const auto& l : again.lines) {
-    const auto same = std::find_if(r.lines.begin(), r.lines.end(), [&](const edges::EdgeLine& o) { return o.uid == l.uid; });
+    const auto same =
+        std::find_if(r.lines.begin(), r.lines.end(), [&](const edges::EdgeLine& o) { return o.uid == l.uid; });
     ASSERT_NE(same, r.lines.end()) << "line " << l.id << " got a new uid " << l.uid;
     expectSameSeam(*same, l);
   }
@@ -360,7 +361,8 @@ TEST(LineIdentity, UidsSurviveARerunAndNewLinesGetNewOnes) {
   edges::rerunEdgePipeline(cornerCloud(), longer, EdgeStage::Lines, fewer);
   ASSERT_LT(fewer.lines.size(), r.lines.size());
   for (const auto& l : fewer.lines) {
-    const auto same = std::find_if(r.lines.begin(), r.lines.end(), [&](const edges::EdgeLine& o) { return o.uid == l.uid; });
+    const auto same =
+        std::find_if(r.lines.begin(), r.lines.end(), [&](const edges::EdgeLine& o) { return o.uid == l.uid; });
     ASSERT_NE(same, r.lines.end());
     expectSameSeam(*same, l);
   }

@@ -27,7 +27,7 @@ void addPatch(PointCloud& c, const Eigen::Vector3d& origin, const Eigen::Vector3
 PointCloud twoPlanes(double sigma) {
   PointCloud c;
   std::mt19937 rng(3);
-  addPatch(c, {0, 0, 0}, {0.3, 0, 0}, {0, 0.3, 0}, 0.002, sigma, rng);       // floor z = 0
+  addPatch(c, {0, 0, 0}, {0.3, 0, 0}, {0, 0.3, 0}, 0.002, sigma, rng);      // floor z = 0
   addPatch(c, {0, 0.15, 0}, {0.3, 0, 0}, {0, 0, 0.15}, 0.002, sigma, rng);  // wall y = 0.15
   c.width = static_cast<std::uint32_t>(c.size());
   c.sensor_origin = Eigen::Vector3f(0.15f, -0.5f, 0.6f);
@@ -76,7 +76,8 @@ TEST(PlaneExtraction, ProgressIsReportedInOrder) {
   EXPECT_EQ(seen.front().first, 0.0);
   EXPECT_EQ(seen.back(), std::make_pair(1.0, std::string("done")));
   // The stages come in the pipeline's order, each once as a run.
-  const std::vector<std::string> order{"pass-through", "voxel grid", "planes", "merge", "inliers", "lines", "corners", "done"};
+  const std::vector<std::string> order{"pass-through", "voxel grid", "planes",  "merge",
+                                       "inliers",      "lines",      "corners", "done"};
   std::size_t at = 0;
   for (const auto& [f, stage] : seen) {
     const auto it = std::find(order.begin(), order.end(), stage);

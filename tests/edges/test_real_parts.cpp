@@ -73,6 +73,8 @@ auto onePipe() {
   };
 }
 
+// Tables, one row a line:
+// clang-format off
 std::vector<PartCase> cases() {
   std::vector<PartCase> out;
   for (double az : {0.0, 15.0}) {
@@ -106,6 +108,7 @@ std::vector<PartCase> cases() {
                    [=](SimParams& p) { p.turn_deg = turn; p.distance = 0.75; p.seed = 54 + static_cast<int>(turn); }, onePipe()});
   return out;
 }
+// clang-format on
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RealParts, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<PartCase>& i) { return i.param.name; });
@@ -121,7 +124,8 @@ TEST(RealParts, FreeSpaceBelowAWebIsNoJoint) {
   const edges::EdgeResult r = edges::runEdgePipeline(out.clouds[0], EdgeConfig{});
   for (const auto& l : r.lines) {
     const double z = 0.5 * (l.p0.z() + l.p1.z());
-    EXPECT_FALSE(l.concave && std::abs(z - 0.010) < 0.004 && std::abs(std::abs(0.5 * (l.p0.y() + l.p1.y())) - 0.005) < 0.004)
+    EXPECT_FALSE(l.concave && std::abs(z - 0.010) < 0.004 &&
+                 std::abs(std::abs(0.5 * (l.p0.y() + l.p1.y())) - 0.005) < 0.004)
         << "line " << l.id << " joins the web to the base across 20 mm of air";
   }
 }

@@ -39,9 +39,9 @@ edges::EdgeResult detection() {
     l.concave = concave;
     r.lines.push_back(l);
   };
-  seam(0, {0, 0, 0}, {0.3, 0, 0}, 0, 2, true);      // along x
-  seam(1, {0, 0, 0}, {0, 0.2, 0}, 0, 1, true);      // along y
-  seam(2, {0, 0, 0}, {0, 0, 0.25}, 1, 2, true);     // up the corner
+  seam(0, {0, 0, 0}, {0.3, 0, 0}, 0, 2, true);          // along x
+  seam(1, {0, 0, 0}, {0, 0.2, 0}, 0, 1, true);          // along y
+  seam(2, {0, 0, 0}, {0, 0, 0.25}, 1, 2, true);         // up the corner
   seam(3, {0.1, -0.1, 0}, {0.1, 0.1, 0}, 0, 1, false);  // crosses seam 0 at x = 0.1
   r.next_line_uid = 4;
   r.complete = true;
@@ -55,8 +55,7 @@ void expectNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tol =
 }
 
 // Applies, checks with `check`, reverts and compares with the original bit for bit.
-template <class Check>
-void roundTrip(const LineEdit& e, Check check) {
+template <class Check> void roundTrip(const LineEdit& e, Check check) {
   LineSet s = base();
   const LineSet original = s;
   e.apply(s);
@@ -172,7 +171,7 @@ TEST(LineOps, SplitAndMergeAreInverseInGeometry) {
   join.revert(s);
   cut.revert(s);
   EXPECT_TRUE(s == original);
-  EXPECT_THROW(merge(base(), 0, 1), Error);  // 90 deg apart
+  EXPECT_THROW(merge(base(), 0, 1), Error);            // 90 deg apart
   EXPECT_THROW(split(base(), 0, {0.5, 0, 0}), Error);  // beyond the end
 }
 
@@ -241,7 +240,9 @@ TEST(LineOps, RandomSequencesUndoBitForBit) {
       try {
         switch (rng() % 9) {
           case 0: edits.push_back(translate(s, {a}, {u(rng), u(rng), u(rng)})); break;
-          case 1: edits.push_back(rotate(s, {a, b}, {u(rng), u(rng), 1}, u(rng) * 20, {Pivot::Kind::Middle, {}})); break;
+          case 1:
+            edits.push_back(rotate(s, {a, b}, {u(rng), u(rng), 1}, u(rng) * 20, {Pivot::Kind::Middle, {}}));
+            break;
           case 2: edits.push_back(setLength(s, a, 0.05 + std::abs(u(rng)), Anchor::Middle)); break;
           case 3: edits.push_back(moveEndpoint(s, a, End::Second, la.p1 + Eigen::Vector3d(u(rng), u(rng), 0))); break;
           case 4: edits.push_back(split(s, a, 0.5 * (la.p0 + la.p1))); break;
@@ -271,7 +272,7 @@ TEST(LineOps, RandomSequencesUndoBitForBit) {
 
 TEST(LineSet, EditsSurviveReDetection) {
   LineSet s = base();
-  translate(s, {1}, {0, 0, 0.002}).apply(s);      // edited
+  translate(s, {1}, {0, 0, 0.002}).apply(s);        // edited
   remove(s, {2}).apply(s);                          // deleted
   addLine(s, {0.5, 0, 0}, {0.5, 0.1, 0}).apply(s);  // by hand
   s.setKept(3, true);
@@ -284,14 +285,14 @@ TEST(LineSet, EditsSurviveReDetection) {
   translate(s, {0}, {0.001, 0, 0}).apply(s);
   std::vector<EditableLine> unmatched;
   const LineSet next = LineSet::fromDetection(again, s, &unmatched);
-  expectNear(next.find(1)->p0, {0, 0, 0.002});       // the edit stays
+  expectNear(next.find(1)->p0, {0, 0, 0.002});  // the edit stays
   EXPECT_TRUE(next.find(1)->edited);
   expectNear(next.find(1)->detected_p1, {0, 0.2, 1e-4});
-  EXPECT_EQ(next.find(2), nullptr);                  // still deleted
+  EXPECT_EQ(next.find(2), nullptr);  // still deleted
   EXPECT_EQ(next.deleted().size(), 1u);
-  EXPECT_TRUE(next.find(3)->kept);                   // the operator's choice
-  EXPECT_TRUE(next.find(kHandUidBase));              // the hand line
-  ASSERT_EQ(unmatched.size(), 1u);                   // edited seam 0, gone from the detection
+  EXPECT_TRUE(next.find(3)->kept);       // the operator's choice
+  EXPECT_TRUE(next.find(kHandUidBase));  // the hand line
+  ASSERT_EQ(unmatched.size(), 1u);       // edited seam 0, gone from the detection
   EXPECT_EQ(unmatched.front().origin, 0);
   EXPECT_TRUE(next.find(unmatched.front().uid));
 }

@@ -77,16 +77,19 @@ void report(const std::string& name, const EdgeConfig& cfg) {
     }
     if (std::string(method) != "points") continue;
     for (const auto& p : r.planes)
-      std::printf("    plane %2d  n (%6.3f %6.3f %6.3f)  d %7.3f  %6zu points  rms %.1f mm  centroid (%.3f %.3f %.3f)\n",
-                  p.id, p.model.normal.x(), p.model.normal.y(), p.model.normal.z(), p.model.d, p.inliers.size(),
-                  p.rms * 1000, p.centroid.x(), p.centroid.y(), p.centroid.z());
+      std::printf(
+          "    plane %2d  n (%6.3f %6.3f %6.3f)  d %7.3f  %6zu points  rms %.1f mm  centroid (%.3f %.3f %.3f)\n", p.id,
+          p.model.normal.x(), p.model.normal.y(), p.model.normal.z(), p.model.d, p.inliers.size(), p.rms * 1000,
+          p.centroid.x(), p.centroid.y(), p.centroid.z());
     for (const auto& l : r.lines)
       std::printf("    line %2d  planes %d-%d  %5.1f deg  %-7s  %.3f m\n", l.id, l.planes[0], l.planes[1], l.angle_deg,
                   l.concave ? "concave" : "convex", l.length());
   }
   for (const auto& pr : pairs["all"]) {
-    EXPECT_TRUE(pairs["points"].count(pr)) << "'all' joined planes " << pr.first << "-" << pr.second << " that 'points' did not";
-    EXPECT_TRUE(pairs["kf"].count(pr)) << "'all' joined planes " << pr.first << "-" << pr.second << " that 'kf' did not";
+    EXPECT_TRUE(pairs["points"].count(pr))
+        << "'all' joined planes " << pr.first << "-" << pr.second << " that 'points' did not";
+    EXPECT_TRUE(pairs["kf"].count(pr)) << "'all' joined planes " << pr.first << "-" << pr.second
+                                       << " that 'kf' did not";
   }
   EXPECT_FALSE(pairs["points"].empty()) << "no seam at all";
 }
@@ -165,8 +168,8 @@ TEST(RealScans, SquareTubeFilletsAreConcave) {
   auto vertical = [&](int id) { return angleTo(r.planes[id].model.normal, {0, 0, 1}) > 80; };
   int fillets = 0;
   for (const auto& l : r.lines) {
-    const bool plateFace = (horizontal(l.planes[0]) && vertical(l.planes[1])) ||
-                           (vertical(l.planes[0]) && horizontal(l.planes[1]));
+    const bool plateFace =
+        (horizontal(l.planes[0]) && vertical(l.planes[1])) || (vertical(l.planes[0]) && horizontal(l.planes[1]));
     if (!plateFace) continue;
     // Where a face meets a plate below it: the bottom of the tube.
     const int face = vertical(l.planes[0]) ? l.planes[0] : l.planes[1];
@@ -188,8 +191,8 @@ TEST(RealScans, SquareTubeFilletsAreConcave) {
 // scan's profiles); a seam is the intersection of two such planes, from `a0` to
 // `a1` along it (the face's points nearest the root, 5th to 95th percentile).
 struct Region {
-  Eigen::Vector3d lo, hi;       // the box
-  Eigen::Vector3d rough_n;      // the rough plane n . x + d = 0, and the band around it
+  Eigen::Vector3d lo, hi;   // the box
+  Eigen::Vector3d rough_n;  // the rough plane n . x + d = 0, and the band around it
   double rough_d = 0, band = 1;
 };
 
@@ -247,7 +250,8 @@ void checkHandSeams(const std::string& file, const std::vector<HandSeam>& seams)
     }
     ASSERT_GT(t.size(), 20u) << h.name;
     std::sort(t.begin(), t.end());
-    const Eigen::Vector3d p0 = line.point + t[t.size() / 20] * line.dir, p1 = line.point + t[t.size() * 19 / 20] * line.dir;
+    const Eigen::Vector3d p0 = line.point + t[t.size() / 20] * line.dir,
+                          p1 = line.point + t[t.size() * 19 / 20] * line.dir;
     // The engine's best concave line for it.
     double bestPos = 1e9, bestAngle = 0, bestEnd = 0;
     const edges::EdgeLine* best = nullptr;
@@ -260,7 +264,8 @@ void checkHandSeams(const std::string& file, const std::vector<HandSeam>& seams)
       if (angle > 5 || pos >= bestPos) continue;
       bestPos = pos;
       bestAngle = angle;
-      bestEnd = std::max(std::min((p0 - l.p0).norm(), (p0 - l.p1).norm()), std::min((p1 - l.p0).norm(), (p1 - l.p1).norm()));
+      bestEnd =
+          std::max(std::min((p0 - l.p0).norm(), (p0 - l.p1).norm()), std::min((p1 - l.p0).norm(), (p1 - l.p1).norm()));
       best = &l;
     }
     std::printf("%-34s %-22s truth (%.4f %.4f %.4f)-(%.4f %.4f %.4f), %.3f m, planes of %zu and %zu points; ",
@@ -270,8 +275,8 @@ void checkHandSeams(const std::string& file, const std::vector<HandSeam>& seams)
       ADD_FAILURE() << h.name << " not found";
       continue;
     }
-    std::printf("line %d (%s): %.2f mm, %.2f deg, ends within %.1f mm\n", best->id, enumName(best->joint), bestPos * 1000,
-                bestAngle, bestEnd * 1000);
+    std::printf("line %d (%s): %.2f mm, %.2f deg, ends within %.1f mm\n", best->id, enumName(best->joint),
+                bestPos * 1000, bestAngle, bestEnd * 1000);
     EXPECT_LT(bestPos, 0.0025) << h.name;
     EXPECT_LT(bestAngle, 2.0) << h.name;
     EXPECT_EQ(best->joint, JointKind::Fillet) << h.name;
@@ -283,23 +288,21 @@ TEST(RealScans, HandMeasuredFilletsAreFound) {
   const V up(0, 0, 1), faceA(-0.714, 0.700, 0), faceB(0.718, 0.696, 0.005);
   // The T joint: face A (the bar's side) on the table, face B (the upright's
   // front) on the bar's top, 45 mm above the table (docs: what the scan holds).
-  checkHandSeams("table_tee_45deg_long_clamps.pcd",
-                 {{"face A on the table",
-                   {V(0.07, -0.62, 0.012), V(0.23, -0.45, 0.04), faceA, 0.48, 0.006},
-                   {V(0.18, -0.40, -0.02), V(0.34, -0.20, 0.012), up, 0.002, 0.01},
-                   {V(0.0, -0.7, -0.01), V(0.4, -0.4, 0.012), up, 0, 0.004}},
-                  {"face B on the bar's top",
-                   {V(0.11, -0.62, 0.06), V(0.16, -0.56, 0.20), faceB, 0.317, 0.006},
-                   {V(0.13, -0.61, 0.035), V(0.20, -0.55, 0.055), up, -0.045, 0.006},
-                   {V(0.10, -0.63, 0.04), V(0.17, -0.55, 0.06), up, 0, 0.004}}});
+  checkHandSeams("table_tee_45deg_long_clamps.pcd", {{"face A on the table",
+                                                      {V(0.07, -0.62, 0.012), V(0.23, -0.45, 0.04), faceA, 0.48, 0.006},
+                                                      {V(0.18, -0.40, -0.02), V(0.34, -0.20, 0.012), up, 0.002, 0.01},
+                                                      {V(0.0, -0.7, -0.01), V(0.4, -0.4, 0.012), up, 0, 0.004}},
+                                                     {"face B on the bar's top",
+                                                      {V(0.11, -0.62, 0.06), V(0.16, -0.56, 0.20), faceB, 0.317, 0.006},
+                                                      {V(0.13, -0.61, 0.035), V(0.20, -0.55, 0.055), up, -0.045, 0.006},
+                                                      {V(0.10, -0.63, 0.04), V(0.17, -0.55, 0.06), up, 0, 0.004}}});
   // The square tube: its front face, the one face seen by more than 150 points
   // that meets the plate in view (962 points; the others: 94, 89, and 260 on the
   // back wall's inside above the rim), on the plate in front of it.
-  checkHandSeams("plate_square_tube.pcd",
-                 {{"front face on the plate",
-                   {V(-0.145, -0.10, 0.175), V(-0.075, -0.08, 0.25), V(0, 1, 0), 0.09, 0.012},
-                   {V(-0.16, -0.16, 0.14), V(-0.06, -0.11, 0.19), up, -0.16, 0.015},
-                   {V(-0.145, -0.10, 0.16), V(-0.075, -0.08, 0.185), up, 0, 0.004}}});
+  checkHandSeams("plate_square_tube.pcd", {{"front face on the plate",
+                                            {V(-0.145, -0.10, 0.175), V(-0.075, -0.08, 0.25), V(0, 1, 0), 0.09, 0.012},
+                                            {V(-0.16, -0.16, 0.14), V(-0.06, -0.11, 0.19), up, -0.16, 0.015},
+                                            {V(-0.145, -0.10, 0.16), V(-0.075, -0.08, 0.185), up, 0, 0.004}}});
 }
 
 }  // namespace

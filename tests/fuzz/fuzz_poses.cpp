@@ -5,7 +5,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const seamline::poses::PoseSet poses = seamline::poses::parsePosesFile(seamline::fuzz::text(data, size), "fuzz.poses");
+    const seamline::poses::PoseSet poses =
+        seamline::poses::parsePosesFile(seamline::fuzz::text(data, size), "fuzz.poses");
     (void)seamline::poses::formatPosesFile(poses);
     seamline::fuzz::accepted();
   } catch (const seamline::Error&) {

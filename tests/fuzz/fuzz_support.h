@@ -53,7 +53,8 @@ class Scratch {
   // `name` in the folder, holding `bytes`.
   std::string file(const std::string& name, const std::string& bytes) const {
     const std::string path = folder_ + "/" + name;
-    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return path;
   }
 

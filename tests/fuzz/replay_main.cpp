@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
               files.size(), o.accepted, o.refused, broken);
   if (broken > 0) return 1;
   if (o.accepted == 0 || o.refused == 0) {
-    std::fprintf(stderr, "the corpus got %s from the readers: valid seeds must give a value and broken inputs a message\n",
+    std::fprintf(stderr,
+                 "the corpus got %s from the readers: valid seeds must give a value and broken inputs a message\n",
                  o.accepted == 0 ? "no value" : "no message");
     return 1;
   }

@@ -1,5 +1,6 @@
 #include "gui/gui_support.h"
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAbstractButton>
 #include <QDir>
 #include <QElapsedTimer>
@@ -10,7 +11,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <memory>
 
@@ -116,7 +116,8 @@ int runGuiTest(int argc, char** argv, const std::function<int(int, char**)>& run
   // The tests' settings (recent files, last folders, recovery files) stay out of
   // the user's; a test that starts itself as a child passes its folder on.
   QTemporaryDir config;
-  if (!qEnvironmentVariableIsSet("SEAMLINE_TEST_CONFIG_HOME")) qputenv("SEAMLINE_TEST_CONFIG_HOME", config.path().toUtf8());
+  if (!qEnvironmentVariableIsSet("SEAMLINE_TEST_CONFIG_HOME"))
+    qputenv("SEAMLINE_TEST_CONFIG_HOME", config.path().toUtf8());
   qputenv("XDG_CONFIG_HOME", qgetenv("SEAMLINE_TEST_CONFIG_HOME"));
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);

@@ -2,8 +2,8 @@
 // Helpers for the QtTest GUI tests: a test main that sets up VTK's OpenGL
 // format and private settings, waiting for jobs, answering modal dialogs.
 #include <QApplication>
-#include <QSurfaceFormat>
 #include <QString>
+#include <QSurfaceFormat>
 
 #include <functional>
 #include <memory>
@@ -41,10 +41,10 @@ int runGuiTest(int argc, char** argv, const std::function<int(int, char**)>& run
 
 }  // namespace seamline::testing
 
-#define SEAMLINE_GUI_TEST_MAIN(TestClass)                                                             \
-  int main(int argc, char** argv) {                                                                   \
-    return seamline::testing::runGuiTest(argc, argv, [](int c, char** v) {                            \
-      TestClass test;                                                                                 \
-      return QTest::qExec(&test, c, v);                                                               \
-    });                                                                                               \
+#define SEAMLINE_GUI_TEST_MAIN(TestClass)                                  \
+  int main(int argc, char** argv) {                                        \
+    return seamline::testing::runGuiTest(argc, argv, [](int c, char** v) { \
+      TestClass test;                                                      \
+      return QTest::qExec(&test, c, v);                                    \
+    });                                                                    \
   }

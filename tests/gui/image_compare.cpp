@@ -32,7 +32,11 @@ ImageComparison compareWithBaseline(const QImage& image_in, const QString& name,
   if (expected.size() != image.size()) {
     image.save(actualPath);
     r.message = QString("size %1x%2, baseline %3x%4 (actual in %5)")
-                    .arg(image.width()).arg(image.height()).arg(expected.width()).arg(expected.height()).arg(actualPath);
+                    .arg(image.width())
+                    .arg(image.height())
+                    .arg(expected.width())
+                    .arg(expected.height())
+                    .arg(actualPath);
     return r;
   }
   QImage diff(image.size(), QImage::Format_RGB32);
@@ -60,7 +64,9 @@ ImageComparison compareWithBaseline(const QImage& image_in, const QString& name,
     image.save(actualPath);
     diff.save(diffPath);
     r.message = QString("%1 % of the pixels differ from %2 (allowed %3 %); actual: %4, diff: %5")
-                    .arg(100 * r.different_fraction, 0, 'f', 2).arg(baseline).arg(100 * max_fraction, 0, 'f', 2)
+                    .arg(100 * r.different_fraction, 0, 'f', 2)
+                    .arg(baseline)
+                    .arg(100 * max_fraction, 0, 'f', 2)
                     .arg(actualPath, diffPath);
   }
   return r;
@@ -108,8 +114,7 @@ QImage seamMask(const QImage& image) {
   return mask;
 }
 
-ImageComparison compareSeamsWithBaseline(const QImage& image, const QString& name, int min_pixels,
-                                         double max_missing) {
+ImageComparison compareSeamsWithBaseline(const QImage& image, const QString& name, int min_pixels, double max_missing) {
   ImageComparison r;
   const QString baseline = QDir(SEAMLINE_SOURCE_DIR).filePath("tests/gui/baselines/" + name + ".png");
   const QImage expected = QImage(baseline).convertToFormat(QImage::Format_RGB32);
@@ -124,10 +129,17 @@ ImageComparison compareSeamsWithBaseline(const QImage& image, const QString& nam
   r.different_fraction = wanted > 0 ? double(lost) / double(wanted) : 1.0;
   const double extra_fraction = drawn > 0 ? double(extra) / double(drawn) : 0.0;
   r.ok = wanted >= min_pixels && r.different_fraction <= max_missing && extra_fraction <= max_missing;
-  r.message = QString("seam pixels: %1 in the baseline %2, %3 of them missing (%4 %), %5 drawn, %6 of them "
-                      "not in the baseline (allowed %7 % each way, at least %8 in the baseline)")
-                  .arg(wanted).arg(baseline).arg(lost).arg(100 * r.different_fraction, 0, 'f', 1).arg(drawn)
-                  .arg(extra).arg(100 * max_missing, 0, 'f', 0).arg(min_pixels);
+  r.message = QString(
+                  "seam pixels: %1 in the baseline %2, %3 of them missing (%4 %), %5 drawn, %6 of them "
+                  "not in the baseline (allowed %7 % each way, at least %8 in the baseline)")
+                  .arg(wanted)
+                  .arg(baseline)
+                  .arg(lost)
+                  .arg(100 * r.different_fraction, 0, 'f', 1)
+                  .arg(drawn)
+                  .arg(extra)
+                  .arg(100 * max_missing, 0, 'f', 0)
+                  .arg(min_pixels);
   if (!r.ok) {
     const QString outDir = QDir(SEAMLINE_BINARY_DIR).filePath("rendering-diff");
     QDir().mkpath(outDir);

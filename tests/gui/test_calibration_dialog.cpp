@@ -3,6 +3,7 @@
 // calibrate() and recover the true transform; a mismeasured pair is flagged;
 // a sensor point picked in the view snaps to the detected corner; the YAML
 // saved and loaded again, applied to the session and kept by the session file.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QLabel>
@@ -10,9 +11,8 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
-#include <QUndoStack>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QUndoStack>
 
 #include <Eigen/Geometry>
 
@@ -154,8 +154,7 @@ class CalibrationDialogTest : public QObject {
     const QString csv = tempPath("weighted-pairs.csv");
     calib::writePairsCsv(pairs, csv.toStdString());
     const QString yaml = tempPath("weighted-cli.yaml");
-    QCOMPARE(QProcess::execute(QStringLiteral(SEAMLINE_BINARY_DIR "/bin/seamline-cli"),
-                               {"calibrate", csv, "-o", yaml}),
+    QCOMPARE(QProcess::execute(QStringLiteral(SEAMLINE_BINARY_DIR "/bin/seamline-cli"), {"calibrate", csv, "-o", yaml}),
              0);
     const calib::CalibrationFile cli = calib::readCalibrationFile(yaml.toStdString());
 
@@ -253,8 +252,9 @@ class CalibrationDialogTest : public QObject {
       }
     QTest::mouseClick(w().view()->vtkWidget(), Qt::LeftButton, Qt::NoModifier, w().view()->screenPosition(far));
     QApplication::processEvents();
-    QVERIFY2(dialog().note().contains("no corner or line end within 15 mm") || dialog().note().contains("snapped to line"),
-             qPrintable(dialog().note()));
+    QVERIFY2(
+        dialog().note().contains("no corner or line end within 15 mm") || dialog().note().contains("snapped to line"),
+        qPrintable(dialog().note()));
   }
 
   void savedLoadedAppliedAndKeptBySession() {

@@ -47,7 +47,8 @@ struct LogLines {
   std::vector<std::pair<LogLevel, QString>> lines;
   // The Error lines: what the operator is told, once each.
   int errors() const {
-    return static_cast<int>(std::count_if(lines.begin(), lines.end(), [](const auto& l) { return l.first == LogLevel::Error; }));
+    return static_cast<int>(
+        std::count_if(lines.begin(), lines.end(), [](const auto& l) { return l.first == LogLevel::Error; }));
   }
 };
 
@@ -368,7 +369,7 @@ class CaptureDialogTest : public QObject {
     QVERIFY(!d().messageIsError());
     ui().merge->setCurrentIndex(ui().merge->findData("concat"));
     QVERIFY2(grabAndWait(3), qPrintable(d().message()));  // plays again from the start
-    QCOMPARE(int(session().cloud()->height), 1);  // concatenated: unorganized
+    QCOMPARE(int(session().cloud()->height), 1);          // concatenated: unorganized
     QVERIFY(session().cloud()->size() > 3 * 320 * 240 / 2);
   }
 

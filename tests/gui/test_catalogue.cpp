@@ -129,7 +129,8 @@ class CatalogueTest : public QObject {
     const QString calib = tempPath("good-calib.yaml");
     {
       std::ofstream out(calib.toStdString());
-      out << "rotation:\n  - [1, 0, 0]\n  - [0, 0, -1]\n  - [0, 1, 0]\ntranslation: [0.5, -0.2, 0.3]\nscale: 1\nrms: 0.0004\n";
+      out << "rotation:\n  - [1, 0, 0]\n  - [0, 0, -1]\n  - [0, 1, 0]\ntranslation: [0.5, -0.2, 0.3]\nscale: 1\nrms: "
+             "0.0004\n";
     }
     QVERIFY(w().workbench()->calibration()->load(calib));
   }
@@ -153,7 +154,7 @@ class CatalogueTest : public QObject {
         contents = whole.substr(0, whole.size() / 2);
       }
       std::ofstream(file.toStdString(), std::ios::binary) << contents;
-      const struct utimbuf old {1000000000, 1000000000};
+      const struct utimbuf old { 1000000000, 1000000000 };
       utime(file.toStdString().c_str(), &old);
     }
     const std::string bytesBefore = exists ? slurp(file) : std::string();
@@ -237,18 +238,17 @@ class CatalogueTest : public QObject {
       QElapsedTimer clock;
       qint64 cancelledAt = -1, endedAt = -1;
       JobOutcome outcome;
-      auto progress = connect(w().workbench()->jobs(), &JobGate::progressChanged, this,
-                              [&](double, const QString& s) {
-                                if (s == stage && cancelledAt < 0) {
-                                  cancelledAt = clock.elapsed();
-                                  w().action("actionCancel")->trigger();
-                                }
-                              });
-      auto finished = connect(w().workbench()->jobs(), &JobGate::finished, this,
-                              [&](JobKind, const QString&, const JobOutcome& o) {
-                                endedAt = clock.elapsed();
-                                outcome = o;
-                              });
+      auto progress = connect(w().workbench()->jobs(), &JobGate::progressChanged, this, [&](double, const QString& s) {
+        if (s == stage && cancelledAt < 0) {
+          cancelledAt = clock.elapsed();
+          w().action("actionCancel")->trigger();
+        }
+      });
+      auto finished =
+          connect(w().workbench()->jobs(), &JobGate::finished, this, [&](JobKind, const QString&, const JobOutcome& o) {
+            endedAt = clock.elapsed();
+            outcome = o;
+          });
       const auto before = session().result();
       clock.start();
       w().action("actionDetect")->trigger();
@@ -272,8 +272,7 @@ class CatalogueTest : public QObject {
   void everyCaseIsInTheCatalogue() {
     const std::string page = slurp(sourcePath("docs/failure-catalogue.md"));
     QVERIFY(!page.empty());
-    for (const auto& c : kCases)
-      QVERIFY2(page.find(std::string("`") + c.id + "`") != std::string::npos, c.id);
+    for (const auto& c : kCases) QVERIFY2(page.find(std::string("`") + c.id + "`") != std::string::npos, c.id);
   }
 };
 

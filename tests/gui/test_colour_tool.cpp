@@ -3,31 +3,31 @@
 // mask against the engine's, Extract and the path against the simulator's true
 // marker centreline, "pick colour" in the view and in the image, the path's
 // tools (undoable) and its export read back, a hue range wrapping around red.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDockWidget>
-#include <QLabel>
-#include <QLineEdit>
-#include <QPushButton>
-#include <QRadioButton>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
 #include <QProcess>
+#include <QPushButton>
+#include <QRadioButton>
 #include <QSpinBox>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <cmath>
 #include <memory>
 
-#include "app/tools/colour_seam_tool.h"
 #include "app/dialogs/path_export_dialog.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/log_panel.h"
 #include "app/panels/range_slider.h"
+#include "app/tools/colour_seam_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "core/cloud_io.h"
@@ -71,7 +71,8 @@ class ColourToolTest : public QObject {
     const int y = s->height() / 2 + 6;
     QTest::mousePress(s, Qt::LeftButton, Qt::NoModifier, QPoint(from, y));
     QVERIFY(s->dragging());
-    QMouseEvent move(QEvent::MouseMove, QPoint(s->positionOf(value), y), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, QPoint(s->positionOf(value), y), Qt::LeftButton, Qt::LeftButton,
+                     Qt::NoModifier);
     QApplication::sendEvent(s, &move);
     QTest::mouseRelease(s, Qt::LeftButton, Qt::NoModifier, QPoint(s->positionOf(value), y));
     for (int guard = 0; guard < 200 && (low ? s->low() : s->high()) != value; ++guard)
@@ -167,7 +168,8 @@ class ColourToolTest : public QObject {
     QFile report(json);
     QVERIFY(report.open(QIODevice::ReadOnly));
     const double cliLength = QJsonDocument::fromJson(report.readAll())["spline"]["length"].toDouble();
-    QVERIFY2(std::abs(cliLength - pathLength(path)) < 1e-9, qPrintable(QString("%1 vs %2").arg(cliLength).arg(pathLength(path))));
+    QVERIFY2(std::abs(cliLength - pathLength(path)) < 1e-9,
+             qPrintable(QString("%1 vs %2").arg(cliLength).arg(pathLength(path))));
     QVERIFY2(panel().ui()->pathInfo->text().startsWith(QString::number(cliLength * 1000, 'f', 1) + " mm"),
              qPrintable(panel().ui()->pathInfo->text()));
     QCOMPARE(session().undoStack()->undoText(), QString("Extract the colour seam"));

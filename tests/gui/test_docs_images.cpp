@@ -2,31 +2,31 @@
 // selected line with its handles and ring and the inspector, a drag in progress,
 // the pass-through box. The states are checked every run; the images are
 // written to docs/images only with SEAMLINE_DOCS_IMAGES=1.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QComboBox>
-#include <QLineEdit>
-#include <QSpinBox>
 #include <QDir>
-#include <QPushButton>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include "app/capture_feed.h"
 #include "app/dialogs/calibration_dialog.h"
 #include "app/dialogs/capture_dialog.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
-#include "calib/horn.h"
-#include "ui_calibration_dialog.h"
-#include "ui_capture_dialog.h"
-#include "ui_colour_panel.h"
 #include "app/panels/passthrough_panel.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
+#include "calib/horn.h"
 #include "edit/line_ops.h"
 #include "gui/gui_support.h"
+#include "ui_calibration_dialog.h"
+#include "ui_capture_dialog.h"
+#include "ui_colour_panel.h"
 #include "ui_inspector_panel.h"
 #include "ui_passthrough_panel.h"
 
@@ -62,14 +62,16 @@ class DocsImagesTest : public QObject {
 
     // A seam selected by a click: end handles, the ring, the inspector.
     const edit::EditableLine line = s->lines().lines()[0];
-    QTest::mouseClick(w.view()->vtkWidget(), Qt::LeftButton, {}, w.view()->screenPosition(line.p0 + (line.p1 - line.p0) / 3.0));
+    QTest::mouseClick(w.view()->vtkWidget(), Qt::LeftButton, {},
+                      w.view()->screenPosition(line.p0 + (line.p1 - line.p0) / 3.0));
     QApplication::processEvents();
     QCOMPARE(s->selection(), std::vector<int>{line.uid});
     QVERIFY(w.inspector()->ui()->moveBox->isEnabled());
     shoot(w, "edit-selected");
 
     // The same seam moved 15 mm up its plane, then its length set: the History lists both.
-    wb->edits()->apply([&](const edit::LineSet& l) { return edit::translateAlong(l, line.uid, edit::Axis::Normal1, 0.015); });
+    wb->edits()->apply(
+        [&](const edit::LineSet& l) { return edit::translateAlong(l, line.uid, edit::Axis::Normal1, 0.015); });
     wb->edits()->apply([&](const edit::LineSet& l) { return edit::setLength(l, line.uid, 0.2, edit::Anchor::Middle); });
     QCOMPARE(s->undoStack()->count(), 3);  // the detection, the move, the length
     shoot(w, "edit-moved");
@@ -115,10 +117,10 @@ class DocsImagesTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     std::vector<calib::PointPair> pairs;
-    const double noise[][3] = {{0.2, -0.1, 0.3}, {-0.3, 0.2, 0.1}, {0.1, 0.3, -0.2}, {-0.2, -0.3, 0.2},
-                               {0.3, 0.1, -0.1}, {-0.1, 0.2, 0.3}};
-    const double at[][3] = {{-0.2, -0.15, 0.7}, {0.2, -0.15, 0.72}, {0.2, 0.15, 0.8}, {-0.2, 0.15, 0.78},
-                            {0.0, 0.0, 0.9}, {0.1, -0.05, 0.65}};
+    const double noise[][3] = {{0.2, -0.1, 0.3},  {-0.3, 0.2, 0.1}, {0.1, 0.3, -0.2},
+                               {-0.2, -0.3, 0.2}, {0.3, 0.1, -0.1}, {-0.1, 0.2, 0.3}};
+    const double at[][3] = {{-0.2, -0.15, 0.7}, {0.2, -0.15, 0.72}, {0.2, 0.15, 0.8},
+                            {-0.2, 0.15, 0.78}, {0.0, 0.0, 0.9},    {0.1, -0.05, 0.65}};
     for (int i = 0; i < 6; ++i) {
       calib::PointPair p;
       p.sensor = {at[i][0], at[i][1], at[i][2]};
@@ -175,9 +177,10 @@ class DocsImagesTest : public QObject {
     QVERIFY(shown.contains("opened in the session"));
     ui.grabButton->setFocus();
     ui.captureFolder->setText("/home/operator/Documents/Seamline captures");
-    ui.message->setText(shown.left(shown.indexOf(", saved as ")) +
-                        ", saved as /home/operator/Documents/Seamline captures/sim-tjoint-20261214-221500.pcd, and opened "
-                        "in the session.");
+    ui.message->setText(
+        shown.left(shown.indexOf(", saved as ")) +
+        ", saved as /home/operator/Documents/Seamline captures/sim-tjoint-20261214-221500.pcd, and opened "
+        "in the session.");
     ui.recordFolder->setText("/home/operator/Documents/Seamline captures/recording-20261214-221500");
     ui.captureFolder->setCursorPosition(0);
     ui.recordFolder->setCursorPosition(0);

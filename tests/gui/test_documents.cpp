@@ -140,8 +140,7 @@ class DocumentsTest : public QObject {
     waitIdle(w());
     QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
     for (std::size_t i = 0; i < metres.size(); i += 997)
-      if (isFinite(metres.points[i]))
-        QVERIFY((session().cloud()->points[i] - metres.points[i]).norm() < 1e-6f);
+      if (isFinite(metres.points[i])) QVERIFY((session().cloud()->points[i] - metres.points[i]).norm() < 1e-6f);
     QVERIFY(w().logPanel()->text().contains("scaled by 0.001"));
     // Without questions (--screenshot), refused as on the command line.
     w().setInteractiveErrors(false);

@@ -1,13 +1,13 @@
 // The line tools through the real widgets (QtTest, under xvfb-run): typed values
 // in the inspector, drags in the view (one undo step each), trim, length, delete,
 // add by two picks, box selection, the pass-through box, edits through a re-run.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableView>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
@@ -99,7 +99,8 @@ class EditingTest : public QObject {
 
   Eigen::Vector3d viewDirection() {
     double d[3];
-    view().vtkWidget()->renderWindow()->GetRenderers()->GetFirstRenderer()->GetActiveCamera()->GetDirectionOfProjection(d);
+    view().vtkWidget()->renderWindow()->GetRenderers()->GetFirstRenderer()->GetActiveCamera()->GetDirectionOfProjection(
+        d);
     return Eigen::Vector3d(d[0], d[1], d[2]).normalized();
   }
 
@@ -150,8 +151,8 @@ class EditingTest : public QObject {
     QCOMPARE(session().undoStack()->count(), steps + 1);  // one step for the whole drag
     const edit::EditableLine moved = *session().lines().find(uid);
     const Eigen::Vector3d d0 = moved.p0 - original.p0, d1 = moved.p1 - original.p1;
-    QVERIFY((d0 - d1).norm() < 1e-9);                       // a translation
-    QVERIFY(std::abs(d0.dot(viewDirection())) < 1e-6);     // in the view plane
+    QVERIFY((d0 - d1).norm() < 1e-9);                   // a translation
+    QVERIFY(std::abs(d0.dot(viewDirection())) < 1e-6);  // in the view plane
     QVERIFY(d0.norm() > 0.005);
     // Where the grabbed point went: under the mouse, on the view plane through it.
     const Eigen::Vector3d grabbed = moved.p0 + (moved.p1 - moved.p0) / 3.0;
@@ -176,7 +177,10 @@ class EditingTest : public QObject {
     QVERIFY(shift.norm() > 1e-4);
     QVERIFY2((shift - shift.dot(dir) * dir).norm() < 1e-6,
              qPrintable(QString("moved %1 %2 %3 m, %4 m off the line's direction; drag steps now %5")
-                            .arg(shift.x()).arg(shift.y()).arg(shift.z()).arg((shift - shift.dot(dir) * dir).norm())
+                            .arg(shift.x())
+                            .arg(shift.y())
+                            .arg(shift.z())
+                            .arg((shift - shift.dot(dir) * dir).norm())
                             .arg(session().undoStack()->undoText())));
   }
 
@@ -203,7 +207,8 @@ class EditingTest : public QObject {
     const edit::EditableLine turned = *session().lines().find(uid);
     QVERIFY(std::abs(turned.length() - original.length()) < 1e-9);
     QVERIFY((0.5 * (turned.p0 + turned.p1) - mid).norm() < 1e-9);
-    const double angle = std::acos(std::clamp((turned.p1 - turned.p0).normalized().dot((original.p1 - original.p0).normalized()), -1.0, 1.0));
+    const double angle = std::acos(
+        std::clamp((turned.p1 - turned.p0).normalized().dot((original.p1 - original.p0).normalized()), -1.0, 1.0));
     QVERIFY2(angle > 0.05, qPrintable(QString("turned by %1 rad").arg(angle)));
   }
 

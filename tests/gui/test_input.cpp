@@ -2,20 +2,20 @@
 // the wheel over a panel scrolls it and edits nothing unless a field has the
 // focus; Ctrl+Z and Ctrl+Shift+Z reach the history from a field whose edit is
 // committed; a typed parameter applies on Enter, then re-runs after the pause.
+#include <QtTest/qtestspontaneevent.h>
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QFile>
 #include <QMenu>
 #include <QScreen>
-#include <QTableWidget>
-#include <QTextBrowser>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QTableWidget>
 #include <QTest>
+#include <QTextBrowser>
 #include <QUndoStack>
 #include <QWheelEvent>
-#include <QtTest/qtestspontaneevent.h>
 
 #include <memory>
 
@@ -94,8 +94,10 @@ class InputTest : public QObject {
     QCOMPARE(session().undoStack()->count(), steps);
     QVERIFY(!inspector().startX->hasFocus());
     QVERIFY2(scroll->verticalScrollBar()->value() > top,
-             qPrintable(QString("the inspector scrolled instead: %1 -> %2 of %3").arg(top)
-                            .arg(scroll->verticalScrollBar()->value()).arg(scroll->verticalScrollBar()->maximum())));
+             qPrintable(QString("the inspector scrolled instead: %1 -> %2 of %3")
+                            .arg(top)
+                            .arg(scroll->verticalScrollBar()->value())
+                            .arg(scroll->verticalScrollBar()->maximum())));
     // The parameters: no change waits, the config is the session's.
     auto* spin = w().parametersPanel()->editor("lines.min_length")->findChild<QuantityEdit*>();
     QVERIFY(spin);
@@ -126,8 +128,11 @@ class InputTest : public QObject {
     QVERIFY(field->hasFocus());
     QTest::keyClick(field, Qt::Key_Z, Qt::ControlModifier);
     const auto state = [&] {
-      return QString("field '%1', focus %2, undo index %3 of %4").arg(inspector().startX->text())
-          .arg(field->hasFocus()).arg(session().undoStack()->index()).arg(session().undoStack()->count());
+      return QString("field '%1', focus %2, undo index %3 of %4")
+          .arg(inspector().startX->text())
+          .arg(field->hasFocus())
+          .arg(session().undoStack()->index())
+          .arg(session().undoStack()->count());
     };
     QVERIFY2(session().lines() == before, qPrintable("Ctrl+Z in the committed field undoes the move: " + state()));
     QTest::keyClick(field, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
@@ -166,7 +171,8 @@ class InputTest : public QObject {
     QFile file(sourcePath("docs/user-guide.md"));
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(file.readAll());
-    const QString table = text.mid(text.indexOf("## Keyboard"), text.indexOf("## Not in this version") - text.indexOf("## Keyboard"));
+    const QString table =
+        text.mid(text.indexOf("## Keyboard"), text.indexOf("## Not in this version") - text.indexOf("## Keyboard"));
     QStringList documented;
     for (const QString& line : table.split('\n'))
       if (line.startsWith("| ") && !line.startsWith("| keys") && line.contains(" | "))
@@ -181,8 +187,8 @@ class InputTest : public QObject {
       QVERIFY2(listed.contains(k), k);
     // Every line tool is in the Edit menu.
     QMenu* edit = w().findChild<QMenu*>("menuEdit");
-    for (const char* name : {"actionSplit", "actionMerge", "actionTrimTo", "actionTrimBoth", "actionTrimToPlane",
-                             "actionSnapEnds"})
+    for (const char* name :
+         {"actionSplit", "actionMerge", "actionTrimTo", "actionTrimBoth", "actionTrimToPlane", "actionSnapEnds"})
       QVERIFY2(edit->actions().contains(w().findChild<QAction*>(name)), name);
   }
 

@@ -2,17 +2,17 @@
 // which opens the sample, edits lines through the real widgets and waits for the
 // autosave; the test kills it (SIGKILL, as a crash would), then a fresh window
 // offers the recovery file, restores it, and has the child's lines exactly.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QCoreApplication>
 #include <QDir>
-#include <QFileInfo>
 #include <QElapsedTimer>
-#include <QMessageBox>
 #include <QFile>
+#include <QFileInfo>
+#include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <csignal>
 #include <cstdio>
@@ -21,10 +21,10 @@
 
 #include "app/autosave.h"
 #include "app/panels/inspector_panel.h"
+#include "app/tools/document_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "edit/line_ops.h"
-#include "app/tools/document_tool.h"
 #include "gui/gui_support.h"
 #include "ui_inspector_panel.h"
 
@@ -117,12 +117,14 @@ class RecoveryTest : public QObject {
         if (line.startsWith("READY ")) recoveryFile = line.mid(6);
       }
     }
-    QVERIFY2(!recoveryFile.isEmpty(), qPrintable("the child did not get ready: exit " + QString::number(child.exitCode()) +
-                                                 " " + child.readAllStandardError()));
+    QVERIFY2(!recoveryFile.isEmpty(),
+             qPrintable("the child did not get ready: exit " + QString::number(child.exitCode()) + " " +
+                        child.readAllStandardError()));
     QVERIFY(QFile::exists(recoveryFile));
     // Where the user guide says: beside the settings, in the configuration folder's recovery/.
-    QCOMPARE(QFileInfo(recoveryFile).absolutePath(),
-             QDir(qEnvironmentVariable("XDG_CONFIG_HOME")).filePath(QCoreApplication::organizationName() + "/recovery"));
+    QCOMPARE(
+        QFileInfo(recoveryFile).absolutePath(),
+        QDir(qEnvironmentVariable("XDG_CONFIG_HOME")).filePath(QCoreApplication::organizationName() + "/recovery"));
     // A crash: no destructor runs, the recovery file stays.
     ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
     QVERIFY(child.waitForFinished(10000));

@@ -1,11 +1,11 @@
 // The 3D view rendered and compared with committed baselines within a
 // tolerance: the corner sample with its seams in RGB from the sensor, and by
 // plane from the top. A fixed view size and camera; Mesa renders under Xvfb.
-#include <QTest>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
+#include <QTest>
 
 #include <algorithm>
 #include <memory>
@@ -156,16 +156,17 @@ class RenderingTest : public QObject {
     for (int y = 0; y < with.height(); ++y)
       for (int x = 0; x < with.width(); ++x) {
         const QRgb a = with.pixel(x, y), b = without.pixel(x, y);
-        n += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))}) > 30;
+        n += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))}) >
+             30;
       }
     return n;
   }
 
-
   // A scan whose RGB field is all zero (many LiDAR and converted scans) would be
   // black points on the dark background: it is drawn by height.
   void allBlackRgbIsDrawnByHeight() {
-    auto cloud = std::make_shared<PointCloud>(loadCloud(testing::sourcePath("data/samples/corner_kinect.pcd").toStdString()));
+    auto cloud =
+        std::make_shared<PointCloud>(loadCloud(testing::sourcePath("data/samples/corner_kinect.pcd").toStdString()));
     QVERIFY(cloud->hasColor());
     for (Rgb& c : cloud->colors) c = Rgb{0, 0, 0};
     showCloud(cloud);

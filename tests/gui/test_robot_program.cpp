@@ -179,7 +179,8 @@ class PosesTest : public QObject {
     QVERIFY2(detect.code == 0, qPrintable(detect.err));
     const QString kept = keptLinesOf(all, tempPath("headless-kept-lines.txt"));
     for (const Format& f : kFormats) {
-      const QString out = tempPath(QString("headless") + f.extension), ref = tempPath(QString("headless-cli") + f.extension);
+      const QString out = tempPath(QString("headless") + f.extension),
+                    ref = tempPath(QString("headless-cli") + f.extension);
       const Run r = workbench({cloud, "--detect", "--export-program", out});
       QVERIFY2(r.code == 0, qPrintable(r.err));
       QVERIFY2(r.out.contains("seam(s)") && r.out.contains(out), qPrintable(r.out));

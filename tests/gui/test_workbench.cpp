@@ -1,6 +1,7 @@
 // The workbench driven through its real actions and widgets (QtTest, under
 // xvfb-run): open, detect, cancel, bad files, export, sessions, the unsaved
 // guard, the parameter re-run, and the selection between table and view.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QDialogButtonBox>
@@ -9,15 +10,14 @@
 #include <QItemSelectionModel>
 #include <QLineEdit>
 #include <QMenu>
-#include <QMimeData>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QTableView>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <cmath>
 #include <fstream>
@@ -168,13 +168,13 @@ class WorkbenchTest : public QObject {
     const std::size_t lines = session().lines().size();
     const int steps = session().undoStack()->count();
     bool cancelled = false;
-    auto connection = connect(w().workbench()->jobs(), &JobGate::progressChanged, this,
-                              [&](double, const QString& stage) {
-                                if (stage == "planes" && !cancelled) {
-                                  cancelled = true;
-                                  w().action("actionCancel")->trigger();
-                                }
-                              });
+    auto connection =
+        connect(w().workbench()->jobs(), &JobGate::progressChanged, this, [&](double, const QString& stage) {
+          if (stage == "planes" && !cancelled) {
+            cancelled = true;
+            w().action("actionCancel")->trigger();
+          }
+        });
     JobOutcome outcome;
     auto finished = connect(w().workbench()->jobs(), &JobGate::finished, this,
                             [&](JobKind, const QString&, const JobOutcome& o) { outcome = o; });
@@ -200,7 +200,8 @@ class WorkbenchTest : public QObject {
     const QString bad = tempPath("broken.pcd");
     {
       std::ofstream out(bad.toStdString());
-      out << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\nHEIGHT 1\nPOINTS 100\nDATA binary\nxx";
+      out << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\nHEIGHT 1\nPOINTS 100\nDATA "
+             "binary\nxx";
     }
     openThroughTheMenu(bad);
     QMessageBox* box = seamline::testing::visibleMessageBox("errorBox");
@@ -381,8 +382,9 @@ class WorkbenchTest : public QObject {
     QCOMPARE(session().selection(), std::vector<int>{other.uid});
     const QImage lit = view->grabView();
     const QColor c = lit.pixelColor(at * lit.devicePixelRatio());
-    QVERIFY2(c.red() > 200 && c.green() > 180 && c.blue() < 140,
-             qPrintable(QString("highlight at the line, got %1 (before %2)").arg(c.name(), plain.pixelColor(at).name())));
+    QVERIFY2(
+        c.red() > 200 && c.green() > 180 && c.blue() < 140,
+        qPrintable(QString("highlight at the line, got %1 (before %2)").arg(c.name(), plain.pixelColor(at).name())));
     // A click on empty space clears the selection.
     QTest::mouseClick(view->vtkWidget(), Qt::LeftButton, {}, QPoint(5, 5));
     QApplication::processEvents();
@@ -472,8 +474,9 @@ class WorkbenchTest : public QObject {
       for (std::uint32_t i : drawn) in += cloud->planeOf(i) == plane.id;
       const double all = double(plane.inliers.size()) / double(cloud->finiteCount());
       const double shown = double(in) / double(drawn.size());
-      QVERIFY2(std::abs(shown - all) < 0.01, qPrintable(QString("plane %1: %2 of the drawn points, %3 of the cloud")
-                                                          .arg(plane.id).arg(shown).arg(all)));
+      QVERIFY2(
+          std::abs(shown - all) < 0.01,
+          qPrintable(QString("plane %1: %2 of the drawn points, %3 of the cloud").arg(plane.id).arg(shown).arg(all)));
     }
     QMenu* menu = w().findChild<QMenu*>("menuDrawnPoints");
     QVERIFY(menu);

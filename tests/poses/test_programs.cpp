@@ -3,10 +3,10 @@
 // the poses file: numbers, units (RAPID mm, URScript m), order of moves.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/errors.h"
 #include "poses/poses_file.h"
@@ -151,7 +151,7 @@ TEST(RobotPrograms, RapidTargetsInMillimetresInPoseOrder) {
       const seamline::testing::RapidMove& mv = moves[i];
       const bool firstWeld = i == 1, lastWeld = i + 2 == moves.size();
       EXPECT_EQ(mv.instruction, i == 0 ? "MoveJ" : "MoveL") << proc << " " << i;
-      EXPECT_EQ(mv.speed, i == 0 ? "vSeamlineAir"
+      EXPECT_EQ(mv.speed, i == 0                                              ? "vSeamlineAir"
                           : (firstWeld || p.kind == poses::PoseKind::retreat) ? "vSeamlineApproach"
                                                                               : "vSeamlineWeld")
           << proc << " " << i;
@@ -184,7 +184,8 @@ TEST(RobotPrograms, RapidOptions) {
   o.wobj = "wPart";
   o.weld_speed = 0.008;
   o.blend = 0;
-  const seamline::testing::RapidModule m = seamline::testing::parseRapidModule(poses::formatRapidModule(samplePoses(), o));
+  const seamline::testing::RapidModule m =
+      seamline::testing::parseRapidModule(poses::formatRapidModule(samplePoses(), o));
   EXPECT_EQ(m.name, "Cell3");
   EXPECT_EQ(m.constants.at("vSeamlineWeld"), "[8,500,5000,1000]");
   EXPECT_FALSE(m.constants.count("zSeamline")) << "no blending: every target is fine";

@@ -66,8 +66,7 @@ V bodyInSection(const Eigen::Matrix3d& frame, const V& seam) {
   return body.normalized();
 }
 
-template <typename F>
-void expectError(F&& f, const std::string& words) {
+template <typename F> void expectError(F&& f, const std::string& words) {
   try {
     f();
     ADD_FAILURE() << "no error; expected one containing '" << words << "'";
@@ -121,8 +120,7 @@ TEST(TorchPoses, WorkAngleTiltsTheTorchTowardPlaneZero) {
         const V a(-0.1, 0, 0), b(0.1, 0, 0);
         poses::PoseOptions o;
         o.work_angle_deg = w;
-        const auto set = poses::posesForLines(
-            linesOf({reversed ? line(b, a, j.n0, j.n1) : line(a, b, j.n0, j.n1)}), o);
+        const auto set = poses::posesForLines(linesOf({reversed ? line(b, a, j.n0, j.n1) : line(a, b, j.n0, j.n1)}), o);
         const Eigen::Matrix3d R = firstWeld(set.seams[0]).frame();
         const V body = bodyInSection(R, V::UnitX());
         // Analytic: the body sits opening/2 - w from face 0 and opening/2 + w from face 1.
@@ -228,15 +226,19 @@ TEST(TorchPoses, BadLinesAreErrorsThatSayWhy) {
   expectError([&] { poses::posesForLines(linesOf({bare}), {}); }, "no plane normals");
   expectError([&] { poses::posesForLines(linesOf({line(a, b, j.n0, j.n1), bare}), {}); }, "row 2 has no plane normals");
   expectError([&] { poses::posesForLines(linesOf({}), {}); }, "no lines");
-  expectError([&] { poses::posesForLines(linesOf({line(a, a, j.n0, j.n1, 4)}), {}); }, "row 1 (id 4): the line has zero length");
+  expectError([&] { poses::posesForLines(linesOf({line(a, a, j.n0, j.n1, 4)}), {}); },
+              "row 1 (id 4): the line has zero length");
   expectError([&] { poses::posesForLines(linesOf({line(a, V(NAN, 0, 0), j.n0, j.n1)}), {}); }, "not a number");
   expectError([&] { poses::posesForLines(linesOf({line(a, b, V(0, NAN, 1), j.n1)}), {}); }, "not a number");
   expectError([&] { poses::posesForLines(linesOf({line(a, b, V::Zero(), j.n1)}), {}); }, "normal is zero");
   expectError([&] { poses::posesForLines(linesOf({line(a, b, j.n0, -j.n0)}), {}); }, "opposite ways");
   expectError([&] { poses::posesForLines(linesOf({line(a, V(0.2, 0, 0.05), j.n0, j.n1)}), {}); },
               "belongs to another line");
-  expectError([&] { poses::posesForLines(linesOf({line(a, b, j.n0, j.n1, 2), line(a, b, j.n0, j.n1, 2)}), {}); },
-              "two seams have the id 2");
+  expectError(
+      [&] {
+        poses::posesForLines(linesOf({line(a, b, j.n0, j.n1, 2), line(a, b, j.n0, j.n1, 2)}), {});
+      },
+      "two seams have the id 2");
   poses::PoseOptions o;
   o.work_angle_deg = 45;  // the T joint allows up to 45 deg either way, exclusive
   expectError([&] { poses::posesForLines(linesOf({line(a, b, j.n0, j.n1)}), o); }, "past plane 0");
@@ -273,8 +275,9 @@ TEST(TorchPoses, OptionsAreChecked) {
 
 TEST(TorchPoses, ConvexEdgesGiveAWarning) {
   const Joint j = joint(90);
-  const auto set = poses::posesForLines(
-      linesOf({line(V(0, 0, 0), V(0.2, 0, 0), j.n0, j.n1, 0, true), line(V(0, 0, 0), V(0, 0.2, 0), V(0, 0, 1), V(-1, 0, 0), 1, false)}), {});
+  const auto set = poses::posesForLines(linesOf({line(V(0, 0, 0), V(0.2, 0, 0), j.n0, j.n1, 0, true),
+                                                 line(V(0, 0, 0), V(0, 0.2, 0), V(0, 0, 1), V(-1, 0, 0), 1, false)}),
+                                        {});
   ASSERT_EQ(set.warnings.size(), 1u);
   EXPECT_NE(set.warnings[0].find("row 2 (id 1) is a convex edge"), std::string::npos) << set.warnings[0];
 }

@@ -7,8 +7,8 @@
 
 #include "core/errors.h"
 #include "edges/edge_pipeline.h"
-#include "registration/merge_views.h"
 #include "registration/merge_scene.h"
+#include "registration/merge_views.h"
 
 namespace seamline {
 namespace {
@@ -55,8 +55,8 @@ void expectBothFillets(const TwoSided& t, const PointCloud& merged, double mm, d
 
 // The largest distance of a capture's points near the part (within 0.25 m of
 // `centre`, base frame) between two placements, and the rms over all its points.
-std::pair<double, double> placementError(const PointCloud& cloud, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
-                                         const Eigen::Vector3d& centre) {
+std::pair<double, double> placementError(const PointCloud& cloud, const Eigen::Isometry3d& a,
+                                         const Eigen::Isometry3d& b, const Eigen::Vector3d& centre) {
   double worst = 0, sum = 0;
   std::size_t n = 0;
   for (const auto& p : cloud.points) {
@@ -105,12 +105,14 @@ Refined refineMisplaced(const TwoSided& t, double mm, const Eigen::Vector3d& dir
   const Eigen::Vector3d part = W * Eigen::Vector3d(0, 0, 0.03);
   r.before = placementError(t.clouds[1], flange[1] * X, belongs, part);
   r.after = placementError(t.clouds[1], r.merge.views[1].sensor_pose, belongs, part);
-  std::printf("view 2 misplaced by up to %.2f mm on the part (rms %.2f); after ICP up to %.3f mm (rms %.3f); correction %.2f mm "
-              "%.3f deg; overlap rms %.3f -> %.3f mm over %zu samples; %d directions fixed\n",
-              r.before.first * 1000, r.before.second * 1000, r.after.first * 1000, r.after.second * 1000,
-              r.merge.views[1].correction_translation * 1000, r.merge.views[1].correction_rotation_deg,
-              r.merge.overlap_rms_before * 1000, r.merge.overlap_rms_after * 1000, r.merge.views[1].overlap,
-              r.merge.views[1].constrained);
+  std::printf(
+      "view 2 misplaced by up to %.2f mm on the part (rms %.2f); after ICP up to %.3f mm (rms %.3f); correction %.2f "
+      "mm "
+      "%.3f deg; overlap rms %.3f -> %.3f mm over %zu samples; %d directions fixed\n",
+      r.before.first * 1000, r.before.second * 1000, r.after.first * 1000, r.after.second * 1000,
+      r.merge.views[1].correction_translation * 1000, r.merge.views[1].correction_rotation_deg,
+      r.merge.overlap_rms_before * 1000, r.merge.overlap_rms_after * 1000, r.merge.views[1].overlap,
+      r.merge.views[1].constrained);
   return r;
 }
 

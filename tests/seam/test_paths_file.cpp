@@ -9,8 +9,7 @@ namespace {
 
 using namespace seamline;
 
-template <typename F>
-void expectError(F&& f, const std::string& words) {
+template <typename F> void expectError(F&& f, const std::string& words) {
   try {
     f();
     ADD_FAILURE() << "no error; expected one containing '" << words << "'";
@@ -51,7 +50,8 @@ TEST(PathsFile, ReaderErrors) {
   expectError([&] { seam::parsePathsFile("", "p.txt"); }, "empty");
   expectError([&] { seam::parsePathsFile("# seamline path v1\n0 0 0 1 0 0 0 0 1\n", "p.txt"); },
               "not a seamline paths v1 file");
-  expectError([&] { seam::parsePathsFile(head + "0 0 0 1 0 0 0 0 1\n", "p.txt"); }, "line 3: a paths row needs 10 numbers");
+  expectError([&] { seam::parsePathsFile(head + "0 0 0 1 0 0 0 0 1\n", "p.txt"); },
+              "line 3: a paths row needs 10 numbers");
   expectError([&] { seam::parsePathsFile(head + "0.5 0 0 0 1 0 0 0 0 1\n", "p.txt"); }, "whole number");
   expectError([&] { seam::parsePathsFile(head + "0 0 0 zero 1 0 0 0 0 1\n", "p.txt"); }, "'zero' is not a number");
   expectError([&] { seam::parsePathsFile(head + row0 + row1 + row0, "p.txt"); },
@@ -62,10 +62,10 @@ TEST(PathsFile, ReaderErrors) {
 }
 
 TEST(PathFile, ParseKeepsTheFrameAndNamesBadRows) {
-  const seam::PathFile f =
-      seam::parsePathFile("# seamline path v1\n# frame: robot\n# columns: x y z tx ty tz nx ny nz\n"
-                          "0 0 0 1 0 0 0 0 1\n\n0.01 0 0 1 0 0 0 0 1\r\n",
-                          "p.txt");
+  const seam::PathFile f = seam::parsePathFile(
+      "# seamline path v1\n# frame: robot\n# columns: x y z tx ty tz nx ny nz\n"
+      "0 0 0 1 0 0 0 0 1\n\n0.01 0 0 1 0 0 0 0 1\r\n",
+      "p.txt");
   EXPECT_EQ(f.frame, "robot");
   ASSERT_EQ(f.points.size(), 2u);
   EXPECT_NEAR(f.points[1].position.x(), 0.01, 1e-12);

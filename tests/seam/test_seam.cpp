@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <future>
-#include <thread>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <thread>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -25,9 +25,18 @@ namespace {
 
 SeamParams row(const std::string& colour) {
   SeamParams p;
-  if (colour == "red") { p.hue = {160, 180}; p.sat = {100, 255}; }
-  if (colour == "green") { p.hue = {30, 50}; p.sat = {80, 255}; }
-  if (colour == "blue") { p.hue = {110, 120}; p.sat = {110, 255}; }
+  if (colour == "red") {
+    p.hue = {160, 180};
+    p.sat = {100, 255};
+  }
+  if (colour == "green") {
+    p.hue = {30, 50};
+    p.sat = {80, 255};
+  }
+  if (colour == "blue") {
+    p.hue = {110, 120};
+    p.sat = {110, 255};
+  }
   return p;
 }
 
@@ -46,8 +55,10 @@ PathScore score(const std::vector<OrientedPoint>& path, const std::vector<Eigen:
   // Ends in either direction.
   const double a = (path.front().position - truth.front()).norm() + (path.back().position - truth.back()).norm();
   const double b = (path.front().position - truth.back()).norm() + (path.back().position - truth.front()).norm();
-  s.start_mm = 1000 * (a < b ? (path.front().position - truth.front()).norm() : (path.front().position - truth.back()).norm());
-  s.end_mm = 1000 * (a < b ? (path.back().position - truth.back()).norm() : (path.back().position - truth.front()).norm());
+  s.start_mm =
+      1000 * (a < b ? (path.front().position - truth.front()).norm() : (path.front().position - truth.back()).norm());
+  s.end_mm =
+      1000 * (a < b ? (path.back().position - truth.back()).norm() : (path.back().position - truth.front()).norm());
   for (std::size_t i = 1; i < path.size(); ++i) {
     if (path[i].tangent.dot(path[i - 1].tangent) < 0.5) s.folds = true;
     if ((path[i].position - path[i - 1].position).dot(path[i - 1].tangent) <= 0) s.folds = true;
@@ -120,8 +131,9 @@ TEST(ColourMask, MatchesLikeOpenCvThresholdsForEveryColour) {
       const cv::Vec3b ref = hsv.at<cv::Vec3b>(i >> 12, i & 4095);
       const int h = ref[0], s = ref[1], v = ref[2];
       // The hue rule of docs/colour-seams.md: 180 is 0 again, LO > HI wraps.
-      const bool hueIn = p.hue.min <= p.hue.max ? (h >= p.hue.min && h <= p.hue.max) || (p.hue.max >= 180 && h <= p.hue.max - 180)
-                                                : (h >= p.hue.min || h <= p.hue.max);
+      const bool hueIn = p.hue.min <= p.hue.max
+                             ? (h >= p.hue.min && h <= p.hue.max) || (p.hue.max >= 180 && h <= p.hue.max - 180)
+                             : (h >= p.hue.min || h <= p.hue.max);
       const bool expected = hueIn && s >= p.sat.min && s <= p.sat.max && v >= p.val.min && v <= p.val.max;
       wrong += seam::colourMatches(Rgb{std::uint8_t(i >> 16), std::uint8_t(i >> 8), std::uint8_t(i)}, p) != expected;
     }
@@ -170,8 +182,8 @@ TEST(ColourMask, HueWrapsAroundRed) {
   SeamParams p;
   p.hue = {170, 10};
   p.sat = {50, 255};
-  EXPECT_TRUE(seam::colourMatches(Rgb{220, 40, 30}, p));   // hue ~ 2
-  EXPECT_TRUE(seam::colourMatches(Rgb{220, 30, 60}, p));   // hue ~ 175
+  EXPECT_TRUE(seam::colourMatches(Rgb{220, 40, 30}, p));  // hue ~ 2
+  EXPECT_TRUE(seam::colourMatches(Rgb{220, 30, 60}, p));  // hue ~ 175
   EXPECT_FALSE(seam::colourMatches(Rgb{40, 200, 40}, p));
 }
 
@@ -371,7 +383,6 @@ TEST(SeamPipeline, BadInputIsAClearError) {
   small.min_blob_points = 1;
   EXPECT_THROW(seam::extractSeam(few, small), Error);
 }
-
 
 TEST(SeamPipeline, ProgressInOrderAndACancelFromAnotherThreadStopsIt) {
   const sim::SimOutput s = marked("butt", "red", 2);

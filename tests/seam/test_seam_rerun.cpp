@@ -88,7 +88,8 @@ Config baseFor(const ParamInfo& p) {
 TEST_P(SeamRerunEqualsFullRun, FromEveryStageUpToTheAffectedOne) {
   const ParamInfo& p = *GetParam();
   const Config base = baseFor(p);
-  const PointCloud& cloud = p.key == "seam.blob_gap_px" || p.key == "seam.min_blob_points" ? buttCloud() : markedCloud();
+  const PointCloud& cloud =
+      p.key == "seam.blob_gap_px" || p.key == "seam.min_blob_points" ? buttCloud() : markedCloud();
   const seam::SeamResult old = seam::extractSeam(cloud, base.seam);
   // A value whose run gives another result, else one whose run fails.
   Config changed = base, failing;

@@ -26,7 +26,8 @@ SimParams small(SensorKind sensor) {
 }
 
 std::size_t finite(const PointCloud& c) {
-  return static_cast<std::size_t>(std::count_if(c.points.begin(), c.points.end(), [](const auto& q) { return isFinite(q); }));
+  return static_cast<std::size_t>(
+      std::count_if(c.points.begin(), c.points.end(), [](const auto& q) { return isFinite(q); }));
 }
 
 TEST(SensorArtefacts, KinectDisparityStepsGrowWithTheSquareOfDepth) {
@@ -99,7 +100,8 @@ TEST(SensorArtefacts, FlyingPixelsLieBetweenForegroundAndBackground) {
   auto offSurface = [&](const PointCloud& c) {
     int k = 0;
     for (std::size_t i = 0; i < c.size(); ++i)
-      if (isFinite(c.points[i]) && isFinite(clean.cloud.points[i]) && std::abs(c.points[i].z() - clean.cloud.points[i].z()) > 0.02)
+      if (isFinite(c.points[i]) && isFinite(clean.cloud.points[i]) &&
+          std::abs(c.points[i].z() - clean.cloud.points[i].z()) > 0.02)
         ++k;
     return k;
   };
@@ -149,7 +151,8 @@ TEST(MultiView, EachCloudInTheWorldFrameWithItsPose) {
   for (std::size_t k = 0; k < 2; ++k) {
     const auto& cam = out.cameras[k];
     EXPECT_TRUE(out.clouds[k].sensor_origin.isApprox(cam.eye.cast<float>()));
-    EXPECT_TRUE(out.clouds[k].sensor_orientation.toRotationMatrix().isApprox(cam.world_from_camera.cast<float>(), 1e-5f));
+    EXPECT_TRUE(
+        out.clouds[k].sensor_orientation.toRotationMatrix().isApprox(cam.world_from_camera.cast<float>(), 1e-5f));
     // World frame: the table is at z = 0.
     int onTable = 0;
     for (const auto& q : out.clouds[k].points) onTable += isFinite(q) && std::abs(q.z()) < 0.006;

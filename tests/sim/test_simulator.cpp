@@ -105,9 +105,7 @@ TEST(Simulator, TruthKnowsWhatTheCameraSees) {
   EXPECT_TRUE(back.edges[0].p0.isApprox(out.truth.edges[0].p0, 1e-5));
 }
 
-TEST(Simulator, UnknownSceneIsAnError) {
-  EXPECT_THROW(sim::simulate("teapot", SimParams{}), Error);
-}
+TEST(Simulator, UnknownSceneIsAnError) { EXPECT_THROW(sim::simulate("teapot", SimParams{}), Error); }
 
 }  // namespace
 }  // namespace seamline

@@ -26,13 +26,12 @@ enum RecordType : std::uint32_t {
 };
 constexpr std::uint32_t kNodeTypeDepth = 2, kNodeTypeImage = 3;  // OpenNI's XnProductionNodeType
 constexpr std::uint32_t kXnGray16 = 4, kXnRgb24 = 1;             // XnPixelFormat
-constexpr std::uint32_t kOniDepth1mm = 100, kOniRgb888 = 200;     // OniPixelFormat
+constexpr std::uint32_t kOniDepth1mm = 100, kOniRgb888 = 200;    // OniPixelFormat
 constexpr std::uint32_t kCodecUncompressed = 'N' | 'O' << 8 | 'N' << 16 | 'E' << 24;
 
 class Bytes {
  public:
-  template <typename T>
-  Bytes& put(T v) {
+  template <typename T> Bytes& put(T v) {
     std::uint64_t u = 0;
     std::memcpy(&u, &v, sizeof(T));
     for (std::size_t i = 0; i < sizeof(T); ++i) b_.push_back(static_cast<std::uint8_t>(u >> (8 * i)));

@@ -11,7 +11,8 @@ namespace {
 
 double movedReal(const ParamInfo& p, double x) {
   if (std::isinf(x)) return x > 0 ? 10.0 : -10.0;
-  if (x == 0) return std::isinf(p.max) ? std::max(p.min, 0.0) + 0.5 : std::max(p.min, 0.0) + 0.1 * (p.max - std::max(p.min, 0.0));
+  if (x == 0)
+    return std::isinf(p.max) ? std::max(p.min, 0.0) + 0.5 : std::max(p.min, 0.0) + 0.1 * (p.max - std::max(p.min, 0.0));
   const double up = x * 1.25;
   return up <= p.max ? up : x * 0.8;
 }
@@ -33,8 +34,10 @@ ParamValue perturbedValue(const ParamInfo& p, const ParamValue& v) {
     }
     case ParamKind::IntRange: {
       IntRange r = std::get<IntRange>(v);
-      if (r.min + 1 <= r.max || p.wraps) r.min = r.min + 1 <= p.max ? r.min + 1 : r.min - 1;
-      else r.max = std::min<int>(static_cast<int>(p.max), r.max + 1);
+      if (r.min + 1 <= r.max || p.wraps)
+        r.min = r.min + 1 <= p.max ? r.min + 1 : r.min - 1;
+      else
+        r.max = std::min<int>(static_cast<int>(p.max), r.max + 1);
       return r;
     }
     case ParamKind::Vector3: return Eigen::Vector3d(std::get<Eigen::Vector3d>(v) + Eigen::Vector3d(0.01, -0.02, 0.03));
@@ -52,11 +55,13 @@ std::vector<ParamValue> perturbationCandidates(const ParamInfo& p, const ParamVa
   std::vector<ParamValue> out{perturbedValue(p, v)};
   if (p.kind == ParamKind::Real) {
     const double x = std::get<double>(v);
-    if (std::isinf(x)) out.insert(out.end(), {0.8, 0.7});
+    if (std::isinf(x))
+      out.insert(out.end(), {0.8, 0.7});
     else if (x != 0)
       for (double f : {3.0, 1 / 3.0, 10.0, 0.1}) out.push_back(x * f);
     if (std::isfinite(p.max)) out.push_back(p.max);
-    if (std::isfinite(p.min)) out.push_back(p.min_exclusive ? p.min + 1e-3 * (std::min(p.max, p.min + 1) - p.min) : p.min);
+    if (std::isfinite(p.min))
+      out.push_back(p.min_exclusive ? p.min + 1e-3 * (std::min(p.max, p.min + 1) - p.min) : p.min);
   } else if (p.kind == ParamKind::Int) {
     const long long i = std::get<long long>(v);
     for (long long j : {i * 3, i / 3, i * 10, i / 10, 1LL, 2LL, 50LL, 500LL, 5000LL, 50000LL}) out.push_back(j);
@@ -84,6 +89,5 @@ std::vector<ParamValue> perturbationCandidates(const ParamInfo& p, const ParamVa
   }
   return valid;
 }
-
 
 }  // namespace seamline::testing

@@ -11,7 +11,7 @@
 namespace seamline::testing {
 
 struct RapidTarget {
-  Eigen::Vector3d trans_mm = Eigen::Vector3d::Zero();  // as written: millimetres
+  Eigen::Vector3d trans_mm = Eigen::Vector3d::Zero();    // as written: millimetres
   Eigen::Vector4d quaternion = Eigen::Vector4d::Zero();  // q1..q4 as written
   std::string confdata, extax;                           // the raw bracketed text
 };
@@ -36,12 +36,12 @@ struct RapidModule {
 RapidModule parseRapidModule(const std::string& text);
 
 struct UrMove {
-  std::string instruction;  // movej or movel
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();          // as written: metres
-  Eigen::Vector3d rotation_vector = Eigen::Vector3d::Zero();   // rad
-  std::string a, v;                                            // the argument text
-  double r = 0;                                                // blend radius, 0 when absent
-  int seam = -1;                                               // from the "# seam K:" comment before it
+  std::string instruction;                                    // movej or movel
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();         // as written: metres
+  Eigen::Vector3d rotation_vector = Eigen::Vector3d::Zero();  // rad
+  std::string a, v;                                           // the argument text
+  double r = 0;                                               // blend radius, 0 when absent
+  int seam = -1;                                              // from the "# seam K:" comment before it
   bool arc_on_after = false, arc_off_after = false;
 };
 

@@ -154,8 +154,8 @@ std::string StrictScore::describe() const {
     }
     s << "[angle " << m.geometry.angle_deg << " deg, position " << m.geometry.position_mm << " mm, ends "
       << m.geometry.endpoint_mm << " mm, type " << (m.type_right ? "right" : "WRONG") << ", gap error "
-      << m.gap_error_mm << " mm, weld metal " << m.weld_metal_mm << " mm, tacks " << m.tacks << ", "
-      << m.lines_on_it << " line(s)] ";
+      << m.gap_error_mm << " mm, weld metal " << m.weld_metal_mm << " mm, tacks " << m.tacks << ", " << m.lines_on_it
+      << " line(s)] ";
   }
   s << "extra lines: " << extra;
   return s.str();

@@ -12,9 +12,9 @@ namespace seamline::testing {
 
 struct SeamMatch {
   bool found = false;
-  double angle_deg = 0;        // between the true and the detected direction
-  double position_mm = 0;      // true seam's midpoint to the detected line
-  double endpoint_mm = 0;      // worse of the two true endpoints to the detected ones
+  double angle_deg = 0;    // between the true and the detected direction
+  double position_mm = 0;  // true seam's midpoint to the detected line
+  double endpoint_mm = 0;  // worse of the two true endpoints to the detected ones
   int line = -1;
 };
 

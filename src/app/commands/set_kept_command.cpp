@@ -8,7 +8,8 @@ SetKeptCommand::SetKeptCommand(Session* session, std::vector<int> uids, bool kep
     const edit::EditableLine* l = session_->lines().find(uid);
     before_.push_back(l ? l->kept : kept);
   }
-  setText(uids_.size() == 1 ? (kept ? QObject::tr("Keep line %1") : QObject::tr("Drop line %1")).arg(QString::fromStdString(edit::lineLabel(uids_[0])))
+  setText(uids_.size() == 1 ? (kept ? QObject::tr("Keep line %1") : QObject::tr("Drop line %1"))
+                                  .arg(QString::fromStdString(edit::lineLabel(uids_[0])))
                             : (kept ? QObject::tr("Keep %1 lines") : QObject::tr("Drop %1 lines")).arg(uids_.size()));
 }
 

@@ -98,9 +98,10 @@ void CalibrationDialog::setUpTables() {
   ui_->pairs->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   ui_->pairs->setSelectionBehavior(QAbstractItemView::SelectRows);
   ui_->transform->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-  const QStringList residualColumns = {tr("transformed x"), tr("y"), tr("z mm"), tr("error x"), tr("y"), tr("z mm"),
-                                       tr("|error| mm"), tr("% x"), tr("% y"), tr("% z"), tr("% of span"),
-                                       tr("leave-one-out mm"), tr("flag")};
+  const QStringList residualColumns = {
+      tr("transformed x"), tr("y"),   tr("z mm"), tr("error x"), tr("y"),         tr("z mm"),
+      tr("|error| mm"),    tr("% x"), tr("% y"),  tr("% z"),     tr("% of span"), tr("leave-one-out mm"),
+      tr("flag")};
   ui_->residuals->setColumnCount(residualColumns.size());
   ui_->residuals->setHorizontalHeaderLabels(residualColumns);
   ui_->residuals->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -136,9 +137,10 @@ void CalibrationDialog::connectPairs() {
     view_->startPick(PickPurpose::SensorPoint, tr("Calibration: click the control point in the cloud"));
     showNote(tr("Click the control point in the 3D view (Esc cancels)."), false);
   });
-  connect(view_, &SceneView::toolPointPicked, this, [this](PickPurpose purpose, qint64 index, const Eigen::Vector3d& p, const QPoint& pixel) {
-    if (purpose == PickPurpose::SensorPoint) picked(index, p, pixel);
-  });
+  connect(view_, &SceneView::toolPointPicked, this,
+          [this](PickPurpose purpose, qint64 index, const Eigen::Vector3d& p, const QPoint& pixel) {
+            if (purpose == PickPurpose::SensorPoint) picked(index, p, pixel);
+          });
   connect(view_, &SceneView::statusMessage, this, [this](const QString&) {
     if (view_->pickPurpose() != PickPurpose::SensorPoint) {
       QSignalBlocker block(ui_->pickSensor);
@@ -219,8 +221,8 @@ std::vector<calib::PointPair> CalibrationDialog::pairs() const {
       bool ok = false;
       const double v = item ? item->data(Qt::EditRole).toDouble(&ok) : 0.0;
       if (!ok || !std::isfinite(v))
-        throw Error("pair " + std::to_string(r + 1) + ", " +
-                    ui_->pairs->horizontalHeaderItem(c)->text().toStdString() + ": not a number");
+        throw Error("pair " + std::to_string(r + 1) + ", " + ui_->pairs->horizontalHeaderItem(c)->text().toStdString() +
+                    ": not a number");
       (c < 3 ? p.sensor[c] : p.robot[c - 3]) = v / 1000.0;
     }
     // A row without a weight cell (none typed yet) weighs 1, as a CSV row without the column.
@@ -351,8 +353,9 @@ void CalibrationDialog::picked(qint64 index, const Eigen::Vector3d& point, const
   if (snap)
     showNote(tr("Pair %1: snapped to %2.").arg(row + 1).arg(qs(snap->what)), false);
   else
-    showNote(tr("Pair %1: the picked point (no corner or line end within %2 mm).").arg(row + 1).arg(kSnapDistance * 1000),
-             false);
+    showNote(
+        tr("Pair %1: the picked point (no corner or line end within %2 mm).").arg(row + 1).arg(kSnapDistance * 1000),
+        false);
 }
 
 void CalibrationDialog::showResult() {
@@ -373,13 +376,21 @@ void CalibrationDialog::showResult() {
                 .arg(t.rotation(r, 0), 10, 'f', 6)
                 .arg(t.rotation(r, 1), 10, 'f', 6)
                 .arg(t.rotation(r, 2), 10, 'f', 6);
-  text += tr("quaternion w x y z: %1 %2 %3 %4\n").arg(q.w(), 0, 'f', 6).arg(q.x(), 0, 'f', 6).arg(q.y(), 0, 'f', 6).arg(q.z(), 0, 'f', 6);
+  text += tr("quaternion w x y z: %1 %2 %3 %4\n")
+              .arg(q.w(), 0, 'f', 6)
+              .arg(q.x(), 0, 'f', 6)
+              .arg(q.y(), 0, 'f', 6)
+              .arg(q.z(), 0, 'f', 6);
   text += tr("axis-angle: axis (%1, %2, %3), %4 deg\n")
               .arg(aa.axis().x(), 0, 'f', 4)
               .arg(aa.axis().y(), 0, 'f', 4)
               .arg(aa.axis().z(), 0, 'f', 4)
               .arg(aa.angle() * 180 / M_PI, 0, 'f', 3);
-  text += tr("T = (%1, %2, %3) mm   scale %4\n").arg(mm(t.translation.x())).arg(mm(t.translation.y())).arg(mm(t.translation.z())).arg(t.scale, 0, 'g', 9);
+  text += tr("T = (%1, %2, %3) mm   scale %4\n")
+              .arg(mm(t.translation.x()))
+              .arg(mm(t.translation.y()))
+              .arg(mm(t.translation.z()))
+              .arg(t.scale, 0, 'g', 9);
   const int used = usedPairs(*result_);
   text += tr("RMS %1 mm over %2 pairs%3; span of the robot points %4 mm")
               .arg(mm(result_->rms))
@@ -393,12 +404,21 @@ void CalibrationDialog::showResult() {
     const int row = ui_->residuals->rowCount();
     ui_->residuals->insertRow(row);
     const Eigen::Vector3d e = p.transformed - p.robot;
-    const QStringList cells = {mm(p.transformed.x()), mm(p.transformed.y()), mm(p.transformed.z()), mm(e.x()),
-                               mm(e.y()), mm(e.z()), mm(p.error), QString::number(p.percent_error.x(), 'f', 3),
-                               QString::number(p.percent_error.y(), 'f', 3), QString::number(p.percent_error.z(), 'f', 3),
+    const QStringList cells = {mm(p.transformed.x()),
+                               mm(p.transformed.y()),
+                               mm(p.transformed.z()),
+                               mm(e.x()),
+                               mm(e.y()),
+                               mm(e.z()),
+                               mm(p.error),
+                               QString::number(p.percent_error.x(), 'f', 3),
+                               QString::number(p.percent_error.y(), 'f', 3),
+                               QString::number(p.percent_error.z(), 'f', 3),
                                QString::number(p.percent_of_span, 'f', 3),
                                std::isfinite(p.leave_one_out_error) ? mm(p.leave_one_out_error) : QString("-"),
-                               p.suspicious ? tr("check this pair") : p.used() ? QString() : tr("left out (weight 0)")};
+                               p.suspicious ? tr("check this pair")
+                               : p.used()   ? QString()
+                                            : tr("left out (weight 0)")};
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

@@ -13,12 +13,12 @@
 #include <QStandardPaths>
 #include <QVBoxLayout>
 
+#include "app/dialogs/capture_text.h"
 #include "app/view/scene_view.h"
 #include "capture/frame_processing.h"
 #include "core/cloud_io.h"
 #include "core/errors.h"
 #include "core/progress.h"
-#include "app/dialogs/capture_text.h"
 #include "ui_capture_dialog.h"
 
 namespace seamline::app {
@@ -41,7 +41,6 @@ QString backendLabel(const QString& backend) {
   return backend;  // a backend this dialog does not know by name yet works all the same
 }
 
-
 void putImage(QLabel* label, const QImage& image, const QString& none) {
   if (image.isNull()) {
     label->setPixmap(QPixmap());
@@ -59,9 +58,7 @@ void putImage(QLabel* label, const QImage& image, const QString& none) {
 }  // namespace
 
 CaptureDialog::CaptureDialog(Workbench* workbench, QWidget* parent)
-    : QDialog(parent),
-      ui_(std::make_unique<Ui::CaptureDialog>()),
-      workbench_(workbench) {
+    : QDialog(parent), ui_(std::make_unique<Ui::CaptureDialog>()), workbench_(workbench) {
   ui_->setupUi(this);
   setObjectName("captureDialog");
   setModal(false);
@@ -91,7 +88,8 @@ CaptureDialog::CaptureDialog(Workbench* workbench, QWidget* parent)
     const QString folder = QFileDialog::getExistingDirectory(this, tr("Recording to play back"), device());
     if (!folder.isEmpty()) setDevice(folder);
   });
-  connect(ui_->resolution, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &CaptureDialog::resolutionChanged);
+  connect(ui_->resolution, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          &CaptureDialog::resolutionChanged);
   connect(ui_->clip, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double clip) {
     QSettings().setValue("capture/clip", clip);
     if (feed_) feed_->setCloudOptions(cloudOptions());
@@ -175,8 +173,9 @@ void CaptureDialog::backendChanged() {
   const bool playback = b == "playback";
   ui_->browsePlayback->setVisible(playback);
   ui_->deviceLabel->setText(playback ? tr("Folder") : b == "sim" ? tr("Scene") : tr("Device"));
-  ui_->device->lineEdit()->setPlaceholderText(playback         ? tr("a recording folder")
-                                              : b == "openni2"  ? tr("empty: the first; Dummy: the test device; or an .oni file")
+  ui_->device->lineEdit()->setPlaceholderText(playback ? tr("a recording folder")
+                                              : b == "openni2"
+                                                  ? tr("empty: the first; Dummy: the test device; or an .oni file")
                                               : b == "freenect" ? tr("empty: the first Kinect")
                                                                 : QString());
   refreshDevices();
@@ -235,8 +234,9 @@ void CaptureDialog::prepareSource() {
   ui_->resolution->clear();
   ui_->resolution->setEnabled(false);
   if (b == "openni2" && d.isEmpty() && ui_->device->count() == 0) {
-    reportError(tr("No OpenNI2 device is connected: plug one in and press Refresh, or type Dummy for OpenNI2's "
-                   "test device."));
+    reportError(
+        tr("No OpenNI2 device is connected: plug one in and press Refresh, or type Dummy for OpenNI2's "
+           "test device."));
     updateButtons();
     return;
   }
@@ -357,7 +357,6 @@ void CaptureDialog::stop() {
   updateButtons();
 }
 
-
 void CaptureDialog::feedFailed(const QString& message) {
   rate_timer_.stop();
   preview_fps_ = source_fps_ = 0;
@@ -374,7 +373,8 @@ void CaptureDialog::feedEnded() {
   preview_fps_ = source_fps_ = 0;
   ui_->rate->setText(tr("Stopped"));
   finishRecording(tr("the recording ended"));
-  showMessage(tr("End of the recording: %1 played. Start plays it again.").arg(framesText(feed_->sourceFrames())), false);
+  showMessage(tr("End of the recording: %1 played. Start plays it again.").arg(framesText(feed_->sourceFrames())),
+              false);
   updateButtons();
 }
 
@@ -422,7 +422,8 @@ void CaptureDialog::updateRate() {
                          .arg(feed_->droppedFrames()));
   if (feed_->recording())
     ui_->recordStatus->setText(tr("Recording into %1: %2").arg(record_folder_, framesText(feed_->recordedFrames())));
-  if (grab_frames_ > 0) showMessage(tr("Grabbing: %1 of %2").arg(feed_->grabProgress()).arg(framesText(grab_frames_)), false);
+  if (grab_frames_ > 0)
+    showMessage(tr("Grabbing: %1 of %2").arg(feed_->grabProgress()).arg(framesText(grab_frames_)), false);
 }
 
 void CaptureDialog::updateButtons() {

@@ -124,9 +124,9 @@ class CaptureDialog : public QDialog {
   double preview_fps_ = 0, source_fps_ = 0;
   QImage color_image_, depth_image_;
   bool message_is_error_ = false;
-  QString record_folder_;  // the folder being recorded into
+  QString record_folder_;            // the folder being recorded into
   QString suggested_record_folder_;  // what the Record folder field was last set to by the dialog
-  int grab_frames_ = 0;    // frames asked for by the grab in progress (0: none)
+  int grab_frames_ = 0;              // frames asked for by the grab in progress (0: none)
 };
 
 }  // namespace seamline::app

@@ -97,7 +97,8 @@ void CaptureDialog::openInSession(const QString& path, const QString& summary) {
     if (ok)
       showMessage(tr("%1, and opened in the session.").arg(summary), false);
     else if (*kept)
-      showMessage(tr("%1. Not opened: the session was kept (File > Open cloud opens the file later).").arg(summary), false);
+      showMessage(tr("%1. Not opened: the session was kept (File > Open cloud opens the file later).").arg(summary),
+                  false);
     else
       showMessage(tr("%1, but opening it failed (see the log).").arg(summary), true);
     emit grabFinished(ok, path);
@@ -120,7 +121,8 @@ QString CaptureDialog::nextCapturePath(QString* error) const {
   name.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "_");
   name = name.left(32);
   if (name.isEmpty()) name = "device";
-  const QString base = QString("%1-%2-%3").arg(backend(), name, QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
+  const QString base =
+      QString("%1-%2-%3").arg(backend(), name, QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
   QString path = QDir(folder).filePath(base + ".pcd");
   for (int i = 2; QFileInfo::exists(path); ++i) path = QDir(folder).filePath(QString("%1-%2.pcd").arg(base).arg(i));
   return path;
@@ -134,8 +136,8 @@ void CaptureDialog::followGrabFolder() {
 }
 
 QString CaptureDialog::suggestRecordingFolder() const {
-  const QString parent = ui_->captureFolder->text().trimmed().isEmpty() ? defaultCaptureFolder()
-                                                                       : ui_->captureFolder->text().trimmed();
+  const QString parent =
+      ui_->captureFolder->text().trimmed().isEmpty() ? defaultCaptureFolder() : ui_->captureFolder->text().trimmed();
   const QString base = QDir(parent).filePath("recording-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
   QString path = base;
   for (int i = 2; QFileInfo::exists(path); ++i) path = QString("%1-%2").arg(base).arg(i);

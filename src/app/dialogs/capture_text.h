@@ -12,9 +12,7 @@ namespace seamline::app::capture_text {
 
 inline QString qs(const std::string& s) { return QString::fromStdString(s); }
 
-inline QString framesText(std::uint64_t n) {
-  return n == 1 ? QObject::tr("1 frame") : QObject::tr("%1 frames").arg(n);
-}
+inline QString framesText(std::uint64_t n) { return n == 1 ? QObject::tr("1 frame") : QObject::tr("%1 frames").arg(n); }
 
 inline QString defaultCaptureFolder() {
   QString base = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);

@@ -36,7 +36,8 @@ ExportDialog::ExportDialog(const Session& session, QWidget* parent)
   if (calibrated) ui_->robotFrame->setChecked(true);
   const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
   const QString base = session.filePath().isEmpty()
-                           ? (session.sources().empty() ? QString("lines") : QFileInfo(session.sources().front().path).completeBaseName())
+                           ? (session.sources().empty() ? QString("lines")
+                                                        : QFileInfo(session.sources().front().path).completeBaseName())
                            : QFileInfo(session.filePath()).completeBaseName();
   ui_->path->setText(QDir(folder).filePath(base + "-lines.txt"));
   connect(ui_->browse, &QPushButton::clicked, this, [this] {

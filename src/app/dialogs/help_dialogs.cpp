@@ -38,8 +38,9 @@ UserGuideDialog::UserGuideDialog(QWidget* parent) : QDialog(parent), browser_(ne
   browser_->setOpenExternalLinks(true);
   const QString path = userGuidePath();
   if (path.isEmpty())
-    browser_->setPlainText(tr("The user guide is not installed (docs/user-guide.md of the source, or "
-                              "share/doc/seamline/docs/user-guide.md of the package)."));
+    browser_->setPlainText(
+        tr("The user guide is not installed (docs/user-guide.md of the source, or "
+           "share/doc/seamline/docs/user-guide.md of the package)."));
   else
     browser_->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);  // pictures beside it
   resize(900, 700);

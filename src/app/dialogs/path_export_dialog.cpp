@@ -20,9 +20,8 @@ PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
   ui_->setupUi(this);
   if (!session.paths().empty()) {
     const auto& p = session.paths().front();
-    ui_->summary->setText(tr("The path: %1 mm in %2 samples.")
-                              .arg(pathLength(p.points) * 1000, 0, 'f', 1)
-                              .arg(p.points.size()));
+    ui_->summary->setText(
+        tr("The path: %1 mm in %2 samples.").arg(pathLength(p.points) * 1000, 0, 'f', 1).arg(p.points.size()));
   }
   const bool calibrated = session.calibration().has_value();
   ui_->robotFrame->setEnabled(calibrated);
@@ -31,9 +30,10 @@ PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
                                                 "calibration): the robot frame is not available."));
   if (calibrated) ui_->robotFrame->setChecked(true);
   const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
-  const QString base = session.filePath().isEmpty()
-                           ? (session.sources().empty() ? QString("seam") : QFileInfo(session.sources().front().path).completeBaseName())
-                           : QFileInfo(session.filePath()).completeBaseName();
+  const QString base =
+      session.filePath().isEmpty()
+          ? (session.sources().empty() ? QString("seam") : QFileInfo(session.sources().front().path).completeBaseName())
+          : QFileInfo(session.filePath()).completeBaseName();
   ui_->path->setText(QDir(folder).filePath(base + "-path.txt"));
   connect(ui_->browse, &QPushButton::clicked, this, [this] {
     const QString file = QFileDialog::getSaveFileName(this, tr("Export the path"), ui_->path->text(),

@@ -47,11 +47,12 @@ ProgramExportDialog::ProgramExportDialog(const Session& session, QWidget* parent
   for (const auto& l : session.lines().lines()) kept += l.kept;
   ui_->summary->setText(tr("%n kept seam(s), in the lines table's order.", nullptr, kept));
   calibrated_ = session.calibration().has_value();
-  ui_->calibrationNote->setText(calibrated_ ? tr("Calibration: %1").arg(session.calibrationPath().isEmpty()
-                                                                            ? tr("computed in this session")
-                                                                            : session.calibrationPath())
-                                            : tr("No calibration is applied in this session: the robot frame is not "
-                                                 "available (File > Load calibration)."));
+  ui_->calibrationNote->setText(
+      calibrated_
+          ? tr("Calibration: %1")
+                .arg(session.calibrationPath().isEmpty() ? tr("computed in this session") : session.calibrationPath())
+          : tr("No calibration is applied in this session: the robot frame is not "
+               "available (File > Load calibration)."));
   if (calibrated_) ui_->robotFrame->setChecked(true);
   const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
   const QString base = session.filePath().isEmpty()
@@ -59,9 +60,8 @@ ProgramExportDialog::ProgramExportDialog(const Session& session, QWidget* parent
                                                         : QFileInfo(session.sources().front().path).completeBaseName())
                            : QFileInfo(session.filePath()).completeBaseName();
   ui_->path->setText(QDir(folder).filePath(base + "-program.mod"));
-  connect(ui_->format, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
-    ui_->path->setText(withExtension(ui_->path->text().trimmed(), entryOf(format()).extension));
-  });
+  connect(ui_->format, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this] { ui_->path->setText(withExtension(ui_->path->text().trimmed(), entryOf(format()).extension)); });
   connect(ui_->browse, &QPushButton::clicked, this, [this] {
     const FormatEntry& e = entryOf(format());
     const QString file = QFileDialog::getSaveFileName(this, tr("Export robot program"), ui_->path->text(),
@@ -104,8 +104,9 @@ void ProgramExportDialog::accept() {
     return;
   }
   if (ui_->robotFrame->isChecked() && !calibrated_) {
-    ui_->refusal->setText(tr("The robot frame needs a calibration, and none is applied in this session. Load or "
-                             "compute one first (File > Load calibration), or export in the sensor frame."));
+    ui_->refusal->setText(
+        tr("The robot frame needs a calibration, and none is applied in this session. Load or "
+           "compute one first (File > Load calibration), or export in the sensor frame."));
     return;
   }
   QSettings().setValue(kLastFolder, QFileInfo(ui_->path->text().trimmed()).absolutePath());

@@ -73,7 +73,8 @@ void CalibrationJobs::apply(const calib::CalibrationFile& calibration, const QSt
 
 void CalibrationJobs::clear() {
   if (!session_->calibration()) return;
-  session_->undoStack()->push(new SetCalibrationCommand(session_, std::nullopt, QString(), tr("Clear the calibration")));
+  session_->undoStack()->push(
+      new SetCalibrationCommand(session_, std::nullopt, QString(), tr("Clear the calibration")));
 }
 
 }  // namespace seamline::app

@@ -68,7 +68,8 @@ void DetectionJobs::detect() {
   rerun_timer_.stop();
   if (gate_->busy()) {
     if (!isEdgeJob(gate_->kind())) {
-      emit notices_->error(tr("Busy"), tr("Wait for \"%1\" to finish, or cancel it, before detecting.").arg(gate_->title()));
+      emit notices_->error(tr("Busy"),
+                           tr("Wait for \"%1\" to finish, or cancel it, before detecting.").arg(gate_->title()));
       emit finished(false);
       return;
     }
@@ -155,24 +156,26 @@ void DetectionJobs::startRerun() {
 
 void DetectionJobs::redetectOpened(const Config& config, SavedLines saved) {
   auto kept = std::make_shared<SavedLines>(std::move(saved));
-  start(config, tr("Detect seams"), EdgeStage::PassThrough, true, [this, kept](Detection& d, const edges::EdgeResult& r) {
-    // The saved lines return onto the same seams, found by where they were detected.
-    std::vector<edit::EditableLine> unmatched;
-    std::map<int, int> uids;
-    d.lines = edit::LineSet::restore(kept->lines, kept->deleted, kept->next_hand_uid, r, &unmatched, 0.001, &uids);
-    session_->openDetection(d);
-    // The seams' own weld settings follow their seams to the uids of this detection.
-    WeldSettings weld = session_->weld();
-    weld.seams.clear();
-    for (const auto& [saved, now] : uids)
-      if (const auto it = session_->weld().seams.find(saved); it != session_->weld().seams.end()) weld.seams[now] = it->second;
-    session_->openWeldSettings(weld);
-    if (kept->recovery)
-      session_->markModified();  // restored work is still unsaved
-    else
-      session_->markSaved();
-    reportUnmatched(unmatched);
-  });
+  start(
+      config, tr("Detect seams"), EdgeStage::PassThrough, true, [this, kept](Detection& d, const edges::EdgeResult& r) {
+        // The saved lines return onto the same seams, found by where they were detected.
+        std::vector<edit::EditableLine> unmatched;
+        std::map<int, int> uids;
+        d.lines = edit::LineSet::restore(kept->lines, kept->deleted, kept->next_hand_uid, r, &unmatched, 0.001, &uids);
+        session_->openDetection(d);
+        // The seams' own weld settings follow their seams to the uids of this detection.
+        WeldSettings weld = session_->weld();
+        weld.seams.clear();
+        for (const auto& [saved, now] : uids)
+          if (const auto it = session_->weld().seams.find(saved); it != session_->weld().seams.end())
+            weld.seams[now] = it->second;
+        session_->openWeldSettings(weld);
+        if (kept->recovery)
+          session_->markModified();  // restored work is still unsaved
+        else
+          session_->markSaved();
+        reportUnmatched(unmatched);
+      });
 }
 
 void DetectionJobs::landAsUndoStep(Detection& d, const edges::EdgeResult& result, const QString& title) {
@@ -185,9 +188,12 @@ void DetectionJobs::landAsUndoStep(Detection& d, const edges::EdgeResult& result
 void DetectionJobs::reportUnmatched(const std::vector<edit::EditableLine>& unmatched) {
   for (const auto& u : unmatched)
     notices_->warning(u.edited ? tr("Line %1 (edited) matches no detected seam any more: it stays, as a line drawn by "
-                                    "hand (now line %2)").arg(u.origin).arg(qs(edit::lineLabel(u.uid)))
+                                    "hand (now line %2)")
+                                     .arg(u.origin)
+                                     .arg(qs(edit::lineLabel(u.uid)))
                                : tr("A saved line matches no detected seam any more (the cloud or the engine "
-                                    "changed): %1 mm long, it is not shown").arg(u.length() * 1000, 0, 'f', 1));
+                                    "changed): %1 mm long, it is not shown")
+                                     .arg(u.length() * 1000, 0, 'f', 1));
 }
 
 void DetectionJobs::start(const Config& config, const QString& title, EdgeStage from, bool full, Land land) {
@@ -256,7 +262,8 @@ void DetectionJobs::logRun(const QString& title, EdgeStage from, const edges::Ed
   for (const auto& p : r.planes)
     if (!p.oriented_by_viewpoint)
       notices_->warning(tr("Plane %1 passes through the viewpoint: its free-space side is a guess "
-                           "(set viewpoint.position for clouds in a world frame)").arg(p.id));
+                           "(set viewpoint.position for clouds in a world frame)")
+                            .arg(p.id));
 }
 
 void DetectionJobs::cancel() {

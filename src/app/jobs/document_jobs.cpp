@@ -32,7 +32,8 @@ DocumentJobs::DocumentJobs(Session* session, JobGate* gate, Notices* notices, De
 void DocumentJobs::openClouds(const QStringList& paths, double scale) {
   if (paths.isEmpty()) return;
   if (gate_->busy()) {
-    emit notices_->error(tr("Busy"), tr("Wait for \"%1\" to finish, or cancel it, before opening clouds.").arg(gate_->title()));
+    emit notices_->error(tr("Busy"),
+                         tr("Wait for \"%1\" to finish, or cancel it, before opening clouds.").arg(gate_->title()));
     emit opened(false);
     return;
   }
@@ -139,7 +140,8 @@ bool DocumentJobs::locateMissing(SessionData& data) {
 
 void DocumentJobs::openSession(const QString& path, bool recovery) {
   if (gate_->busy()) {
-    emit notices_->error(tr("Busy"), tr("Wait for \"%1\" to finish, or cancel it, before opening a session.").arg(gate_->title()));
+    emit notices_->error(tr("Busy"),
+                         tr("Wait for \"%1\" to finish, or cancel it, before opening a session.").arg(gate_->title()));
     emit opened(false);
     return;
   }
@@ -152,7 +154,8 @@ void DocumentJobs::openSession(const QString& path, bool recovery) {
     emit opened(false);
     return;
   }
-  const bool before = std::all_of(data->clouds.begin(), data->clouds.end(), [](const auto& c) { return QFileInfo(c.path).isFile(); });
+  const bool before =
+      std::all_of(data->clouds.begin(), data->clouds.end(), [](const auto& c) { return QFileInfo(c.path).isFile(); });
   const bool relocated = !before && locateMissing(*data);
   QStringList paths;
   for (const auto& c : data->clouds) paths << c.path;
@@ -179,7 +182,8 @@ void DocumentJobs::sessionLoaded(const QString& absolute, const std::shared_ptr<
   if (!loaded->units.isEmpty()) {
     // A session's clouds are in metres (the workbench opened them so): a file
     // changed behind it, in another unit.
-    emit notices_->error(tr("Cannot open the session"), tr("%1: %2").arg(QFileInfo(absolute).fileName(), loaded->units));
+    emit notices_->error(tr("Cannot open the session"),
+                         tr("%1: %2").arg(QFileInfo(absolute).fileName(), loaded->units));
     emit opened(false);
     return;
   }
@@ -193,7 +197,8 @@ void DocumentJobs::sessionLoaded(const QString& absolute, const std::shared_ptr<
   for (std::size_t i = 0; i < d.clouds.size(); ++i)
     if (loaded->sources[i].sha256 != d.clouds[i].sha256)
       notices_->warning(tr("%1 changed since the session was saved (its SHA-256 differs): the seams may differ from "
-                           "the saved ones").arg(d.clouds[i].path));
+                           "the saved ones")
+                            .arg(d.clouds[i].path));
   session_->setCamera(d.camera);  // before the clouds: the view takes it when it shows them
   session_->setClouds(loaded->sources, d.clouds.empty() ? nullptr : loaded->cloud);
   Detection det;

@@ -69,7 +69,8 @@ class DocumentJobs : public QObject {
  private:
   struct Loaded;
   // The job's work: the clouds by the loading policy, and their hashes.
-  static std::function<void(Progress&)> loadWork(const QStringList& paths, double scale, const std::shared_ptr<Loaded>& out);
+  static std::function<void(Progress&)> loadWork(const QStringList& paths, double scale,
+                                                 const std::shared_ptr<Loaded>& out);
   void cloudsLoaded(const QStringList& paths, const std::shared_ptr<Loaded>& loaded, double ms);
   void sessionLoaded(const QString& absolute, const std::shared_ptr<SessionData>& data,
                      const std::shared_ptr<Loaded>& loaded, bool recovery, bool relocated);

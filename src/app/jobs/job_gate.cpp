@@ -51,7 +51,8 @@ bool JobGate::start(JobKind kind, const QString& title, Work work, Done done) {
     *lastStage = stage;
     const QString s = QString::fromStdString(stage);
     QMetaObject::invokeMethod(
-        this, [this, f, s] {
+        this,
+        [this, f, s] {
           if (busy_) emit progressChanged(f, s);
         },
         Qt::QueuedConnection);
@@ -74,7 +75,8 @@ bool JobGate::start(JobKind kind, const QString& title, Work work, Done done) {
       outcome.error = QString::fromStdString(e.what());
     }
     outcome.ms = static_cast<double>(clock->nsecsElapsed()) / 1e6;
-    QMetaObject::invokeMethod(this, [this, outcome] { finish(outcome); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, outcome] { finish(outcome); }, Qt::QueuedConnection);
   });
   return true;
 }

@@ -52,7 +52,8 @@ ColourPanel::ColourPanel(QWidget* parent) : QWidget(parent), ui_(std::make_uniqu
   connect(ui_->presetBlue, &QPushButton::clicked, this, [this] { applyPreset(MarkerPreset::Blue); });
   connect(ui_->pickColour, &QPushButton::toggled, this, &ColourPanel::pickRequested);
   connect(ui_->extract, &QPushButton::clicked, this, &ColourPanel::extractRequested);
-  connect(ui_->trimStart, &QPushButton::clicked, this, [this] { emit trimRequested(edit::PathEnd::Start, trimLength()); });
+  connect(ui_->trimStart, &QPushButton::clicked, this,
+          [this] { emit trimRequested(edit::PathEnd::Start, trimLength()); });
   connect(ui_->trimEnd, &QPushButton::clicked, this, [this] { emit trimRequested(edit::PathEnd::End, trimLength()); });
   connect(ui_->reverse, &QPushButton::clicked, this, &ColourPanel::reverseRequested);
   connect(ui_->deletePath, &QPushButton::clicked, this, &ColourPanel::deleteRequested);
@@ -67,7 +68,7 @@ void ColourPanel::addChannel(Channel channel, const QString& name, int row) {
   const bool hsv = channel == Channel::Hue || channel == Channel::Sat || channel == Channel::Val;
   auto* grid = hsv ? ui_->hsvGrid : ui_->rgbGrid;
   auto* page = hsv ? ui_->hsvPage : ui_->rgbPage;
-  static const RangeSlider::Groove grooves[] = {RangeSlider::Groove::Hue, RangeSlider::Groove::Saturation,
+  static const RangeSlider::Groove grooves[] = {RangeSlider::Groove::Hue,   RangeSlider::Groove::Saturation,
                                                 RangeSlider::Groove::Value, RangeSlider::Groove::Red,
                                                 RangeSlider::Groove::Green, RangeSlider::Groove::Blue};
   static const char* names[] = {"hue", "sat", "val", "red", "green", "blue"};
@@ -176,7 +177,7 @@ Rgb ColourPanel::maskColour() const {
   QColor centre;
   if (p.color_space == ColorSpace::Hsv) {
     int lo = static_cast<int>(p.hue.min), hi = static_cast<int>(p.hue.max);
-    if (lo > hi) hi += 180;  // wrapped around red
+    if (lo > hi) hi += 180;                                    // wrapped around red
     const double h = std::fmod((lo + hi) / 2.0, 180.0) * 2.0;  // degrees
     centre = QColor::fromHsvF(std::fmod(h + 180.0, 360.0) / 360.0, 1.0, 1.0);
   } else {
@@ -191,11 +192,9 @@ Rgb ColourPanel::maskColour() const {
 }
 
 void ColourPanel::setMarked(std::size_t marked, std::size_t total) {
-  ui_->markedCount->setText(total ? tr("%1 of %2 points (%3 %)")
-                                        .arg(marked)
-                                        .arg(total)
-                                        .arg(100.0 * double(marked) / double(total), 0, 'f', 2)
-                                  : tr("-"));
+  ui_->markedCount->setText(
+      total ? tr("%1 of %2 points (%3 %)").arg(marked).arg(total).arg(100.0 * double(marked) / double(total), 0, 'f', 2)
+            : tr("-"));
 }
 
 void ColourPanel::setImage(const QImage& image) {
@@ -215,10 +214,11 @@ void ColourPanel::setPaths(const std::vector<OrientedPath>& paths, bool has_cali
     return;
   }
   const auto& p = paths.front();
-  ui_->pathInfo->setText(tr("%1 mm, %2 samples%3")
-                             .arg(pathLength(p.points) * 1000, 0, 'f', 1)
-                             .arg(p.points.size())
-                             .arg(has_calibration ? tr("; a calibration is loaded (robot frame available)") : QString()));
+  ui_->pathInfo->setText(
+      tr("%1 mm, %2 samples%3")
+          .arg(pathLength(p.points) * 1000, 0, 'f', 1)
+          .arg(p.points.size())
+          .arg(has_calibration ? tr("; a calibration is loaded (robot frame available)") : QString()));
 }
 
 void ColourPanel::setPicking(bool on) {

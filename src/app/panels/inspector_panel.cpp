@@ -21,7 +21,9 @@ constexpr double kDeg = M_PI / 180.0;
 }  // namespace
 
 InspectorPanel::InspectorPanel(Workbench* workbench, QWidget* parent)
-    : QWidget(parent), ui_(std::make_unique<Ui::InspectorPanel>()), workbench_(workbench),
+    : QWidget(parent),
+      ui_(std::make_unique<Ui::InspectorPanel>()),
+      workbench_(workbench),
       session_(workbench->session()) {
   ui_->setupUi(this);
   // Narrow enough for the dock: a spin box sizes itself for its range's widest number.
@@ -49,15 +51,16 @@ int InspectorPanel::current() const {
 
 void InspectorPanel::setPickedPoint(const Eigen::Vector3d& p) {
   picked_ = p;
-  ui_->picked->setText(tr("Picked: %1, %2, %3 mm").arg(p.x() * kMm, 0, 'f', 1).arg(p.y() * kMm, 0, 'f', 1)
-                           .arg(p.z() * kMm, 0, 'f', 1));
+  ui_->picked->setText(
+      tr("Picked: %1, %2, %3 mm").arg(p.x() * kMm, 0, 'f', 1).arg(p.y() * kMm, 0, 'f', 1).arg(p.z() * kMm, 0, 'f', 1));
 }
 
 void InspectorPanel::refresh() {
   refreshing_ = true;
   const edit::EditableLine* l = current() >= 0 ? session_->lines().find(current()) : nullptr;
   const std::size_t count = session_->selection().size();
-  for (QWidget* w : {static_cast<QWidget*>(ui_->geometryBox), static_cast<QWidget*>(ui_->name)}) w->setEnabled(l && count == 1);
+  for (QWidget* w : {static_cast<QWidget*>(ui_->geometryBox), static_cast<QWidget*>(ui_->name)})
+    w->setEnabled(l && count == 1);
   ui_->moveBox->setEnabled(l);
   ui_->rotateBox->setEnabled(l);
   ui_->deleteLines->setEnabled(l);
@@ -69,25 +72,29 @@ void InspectorPanel::refresh() {
   ui_->trimBoth->setEnabled(count == 2);
   ui_->addLine->setEnabled(session_->hasCloud());
   ui_->moveAlong->setEnabled(l && count == 1);
-  for (QAction* a : tool_actions_) a->setEnabled(qobject_cast<QAbstractButton*>(a->property("button").value<QObject*>())->isEnabled());
+  for (QAction* a : tool_actions_)
+    a->setEnabled(qobject_cast<QAbstractButton*>(a->property("button").value<QObject*>())->isEnabled());
   if (!l) {
     ui_->summary->setText(tr("Select a line in the view or the table (Ctrl+click for several)"));
     refreshing_ = false;
     return;
   }
   QString summary = count > 1 ? tr("%1 lines selected; the first: ").arg(count) : QString();
-  summary += tr("line %1, %2, %3").arg(QString::fromStdString(edit::lineLabel(l->uid)), tr(edit::lineKind(*l).c_str()))
+  summary += tr("line %1, %2, %3")
+                 .arg(QString::fromStdString(edit::lineLabel(l->uid)), tr(edit::lineKind(*l).c_str()))
                  .arg(l->source == edit::LineSource::Hand ? tr("drawn or made by hand") : tr("detected"));
   if (l->edited) summary += tr(", edited");
   if (!l->drawn())
-    summary += tr("\nJoint: %1 (confidence %2); fit-up: %3").arg(jointText(*l)).arg(l->confidence, 0, 'f', 2)
+    summary += tr("\nJoint: %1 (confidence %2); fit-up: %3")
+                   .arg(jointText(*l))
+                   .arg(l->confidence, 0, 'f', 2)
                    .arg(fitUpText(*l));
   ui_->summary->setText(summary);
   ui_->summary->setToolTip(jointToolTip(*l));
   const QSignalBlocker blockName(ui_->name);
   ui_->name->setText(QString::fromStdString(l->name));
   const std::pair<QDoubleSpinBox*, double> values[] = {
-      {ui_->startX, l->p0.x()}, {ui_->startY, l->p0.y()}, {ui_->startZ, l->p0.z()}, {ui_->endX, l->p1.x()},
+      {ui_->startX, l->p0.x()}, {ui_->startY, l->p0.y()}, {ui_->startZ, l->p0.z()},  {ui_->endX, l->p1.x()},
       {ui_->endY, l->p1.y()},   {ui_->endZ, l->p1.z()},   {ui_->length, l->length()}};
   for (const auto& [spin, v] : values) {
     const QSignalBlocker block(spin);
@@ -97,8 +104,11 @@ void InspectorPanel::refresh() {
   // Azimuth in the sensor's x-z plane from +z, elevation towards -y (the sensor's up).
   const double azimuth = std::atan2(d.x(), d.z()) / kDeg, elevation = std::asin(std::clamp(-d.y(), -1.0, 1.0)) / kDeg;
   ui_->direction->setText(tr("(%1, %2, %3); azimuth %4 deg, elevation %5 deg")
-                              .arg(d.x(), 0, 'f', 3).arg(d.y(), 0, 'f', 3).arg(d.z(), 0, 'f', 3)
-                              .arg(azimuth, 0, 'f', 1).arg(elevation, 0, 'f', 1));
+                              .arg(d.x(), 0, 'f', 3)
+                              .arg(d.y(), 0, 'f', 3)
+                              .arg(d.z(), 0, 'f', 3)
+                              .arg(azimuth, 0, 'f', 1)
+                              .arg(elevation, 0, 'f', 1));
   const bool planes = l->normals[0].norm() > 0.5;
   ui_->alongAxis->setItemData(1, planes ? QVariant() : QVariant(0), Qt::UserRole - 1);  // disable the normals
   ui_->alongAxis->setItemData(2, planes ? QVariant() : QVariant(0), Qt::UserRole - 1);
@@ -121,8 +131,12 @@ void InspectorPanel::editEndpoint() {
   const int uid = l->uid;
   // Only the end whose fields changed moves (a spin box rounds to 0.01 mm).
   const bool first = (p0 / kMm - l->p0).norm() > 5e-6, second = (p1 / kMm - l->p1).norm() > 5e-6;
-  if (first) workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::First, p0 / kMm); });
-  if (second) workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::Second, p1 / kMm); });
+  if (first)
+    workbench_->edits()->apply(
+        [&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::First, p0 / kMm); });
+  if (second)
+    workbench_->edits()->apply(
+        [&](const edit::LineSet& s) { return edit::moveEndpoint(s, uid, edit::End::Second, p1 / kMm); });
   refresh();
 }
 
@@ -245,7 +259,8 @@ void InspectorPanel::createToolActions() {
     const int id = ui_->plane->currentData().toInt();
     const int uid = current();
     for (const auto& p : result->planes)
-      if (p.id == id) workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::trimToPlane(s, uid, p.model); });
+      if (p.id == id)
+        workbench_->edits()->apply([&](const edit::LineSet& s) { return edit::trimToPlane(s, uid, p.model); });
   });
   toolAction(ui_->snap, "actionSnapEnds", tr("S&nap ends"), "Ctrl+Shift+N", [this] {
     const int uid = current();

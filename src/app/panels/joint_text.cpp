@@ -36,8 +36,9 @@ QString fitUpText(const edit::EditableLine& line) {
 
 QString jointToolTip(const edit::EditableLine& line) {
   if (line.drawn()) return QObject::tr("Drawn by hand: no joint was measured");
-  return QObject::tr("Classified as %1, confidence %2 (0 to 1). Fit-up: the root gap, the high-low of "
-                     "the plates, the weld metal already in the root (its leg or bead size) and the tacks.")
+  return QObject::tr(
+             "Classified as %1, confidence %2 (0 to 1). Fit-up: the root gap, the high-low of "
+             "the plates, the weld metal already in the root (its leg or bead size) and the tacks.")
       .arg(jointText(line))
       .arg(line.confidence, 0, 'f', 2);
 }

@@ -44,8 +44,9 @@ QVariant LinesModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::TextAlignmentRole && (c == Id || c == Length || c == Angle))
     return int(Qt::AlignRight | Qt::AlignVCenter);
   if (role == Qt::ToolTipRole && c == Type)
-    return l.drawn() ? tr("Drawn by hand between two points (no planes)")
-                     : l.concave ? tr("Concave: an inside corner, a weld candidate") : tr("Convex: an outside edge");
+    return l.drawn()   ? tr("Drawn by hand between two points (no planes)")
+           : l.concave ? tr("Concave: an inside corner, a weld candidate")
+                       : tr("Convex: an outside edge");
   if (role == Qt::ToolTipRole && (c == Joint || c == FitUp)) return jointToolTip(l);
   if (role == SortRole) {
     switch (c) {
@@ -81,7 +82,8 @@ QVariant LinesModel::headerData(int section, Qt::Orientation orientation, int ro
     switch (section) {
       case Keep: return tr("Only kept lines are exported with \"kept lines\"");
       case Id: return tr("The line's number; it stays when the seams are detected again (H1, H2...: made by hand)");
-      case Joint: return tr("The kind of joint the detection found: fillet (T), inside or outside corner, lap, butt, groove");
+      case Joint:
+        return tr("The kind of joint the detection found: fillet (T), inside or outside corner, lap, butt, groove");
       case FitUp: return tr("Root gap, high-low, weld metal already in the root, tacks (mm), as measured");
       case Angle: return tr("Angle between the two planes' free-space normals");
       case Start: return tr("First endpoint, mm, in the sensor frame");

@@ -28,7 +28,8 @@ QString LogPanel::text() const { return view_->toPlainText(); }
 void LogPanel::append(LogLevel level, const QString& text) {
   const QString time = QDateTime::currentDateTime().toString("HH:mm:ss");
   const char* colour = level == LogLevel::Error ? "#c0392b" : (level == LogLevel::Warning ? "#b7950b" : "");
-  const QString prefix = level == LogLevel::Error ? tr("error: ") : (level == LogLevel::Warning ? tr("warning: ") : QString());
+  const QString prefix =
+      level == LogLevel::Error ? tr("error: ") : (level == LogLevel::Warning ? tr("warning: ") : QString());
   const QString body = (time + "  " + prefix + text).toHtmlEscaped();
   view_->appendHtml(*colour ? QString("<span style=\"color:%1\">%2</span>").arg(colour, body) : body);
 }

@@ -131,9 +131,7 @@ void ParamEditor::setValue(const ParamValue& v) {
     case ParamKind::Vector3:
       for (int i = 0; i < 3; ++i) quantity(i, std::get<Eigen::Vector3d>(v)[i]);
       break;
-    case ParamKind::Choice:
-      static_cast<QComboBox*>(parts_[0])->setCurrentText(qs(std::get<std::string>(v)));
-      break;
+    case ParamKind::Choice: static_cast<QComboBox*>(parts_[0])->setCurrentText(qs(std::get<std::string>(v))); break;
   }
   updating_ = false;
 }

@@ -43,10 +43,10 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
       }
       auto* editor = new ParamEditor(p, group);
       editor->setObjectName(qs(p.key));
-      const QString tip = QString("<b>%1</b>%2<br>%3<br>Allowed: %4%5<br>Default: %6")
-                              .arg(qs(p.key), p.unit.empty() ? QString() : " [" + qs(p.unit) + "]", qs(p.help),
-                                   qs(p.describeLimits()), p.unit.empty() ? QString() : " " + qs(p.unit),
-                                   qs(describeParamValue(p.get(Config{}))));
+      const QString tip =
+          QString("<b>%1</b>%2<br>%3<br>Allowed: %4%5<br>Default: %6")
+              .arg(qs(p.key), p.unit.empty() ? QString() : " [" + qs(p.unit) + "]", qs(p.help), qs(p.describeLimits()),
+                   p.unit.empty() ? QString() : " " + qs(p.unit), qs(describeParamValue(p.get(Config{}))));
       editor->setToolTip(tip);
       auto* row = new QWidget(group);
       auto* rowLayout = new QHBoxLayout(row);

@@ -141,10 +141,11 @@ void PosesPanel::refresh() {
   uid_ = line ? line->uid : -1;
   const bool own = line && w.hasOwn(uid_);
   const poses::SeamSettings s = line ? w.forSeam(uid_) : poses::SeamSettings{w.defaults, false};
-  seamLabel_->setText(line ? tr("Line %1: %2, %3 mm").arg(QString::fromStdString(edit::lineLabel(uid_)),
-                                                         QString::fromStdString(edit::lineKind(*line)))
-                                 .arg(line->length() * 1000, 0, 'f', 1)
-                           : tr("Select a seam in the lines table or the view to give it settings of its own."));
+  seamLabel_->setText(
+      line ? tr("Line %1: %2, %3 mm")
+                 .arg(QString::fromStdString(edit::lineLabel(uid_)), QString::fromStdString(edit::lineKind(*line)))
+                 .arg(line->length() * 1000, 0, 'f', 1)
+           : tr("Select a seam in the lines table or the view to give it settings of its own."));
   own_->setEnabled(line != nullptr);
   own_->setChecked(own);
   for (int f = 0; f < FieldCount; ++f) {
@@ -179,8 +180,8 @@ void PosesPanel::request(WeldSettings after, const QString& text) {
 void PosesPanel::defaultEdited(Field f) {
   WeldSettings w = session_->weld();
   w.defaults.*kFields[f].member = defaults_[f]->value() / kFields[f].scale;
-  request(w, tr("Set the default %1 to %2%3").arg(tr(kFields[f].label).toLower(), number(defaults_[f]->value()),
-                                                  kFields[f].unit));
+  request(w, tr("Set the default %1 to %2%3")
+                 .arg(tr(kFields[f].label).toLower(), number(defaults_[f]->value()), kFields[f].unit));
 }
 
 void PosesPanel::seamEdited(Field f) {
@@ -209,7 +210,8 @@ void PosesPanel::reverseToggled(bool on) {
   if (syncing_ || uid_ < 0 || !session_->weld().hasOwn(uid_)) return;
   WeldSettings w = session_->weld();
   w.seams[uid_].reverse = on;
-  request(w, (on ? tr("Reverse line %1") : tr("Line %1 forward again")).arg(QString::fromStdString(edit::lineLabel(uid_))));
+  request(
+      w, (on ? tr("Reverse line %1") : tr("Line %1 forward again")).arg(QString::fromStdString(edit::lineLabel(uid_))));
 }
 
 void PosesPanel::programEdited(QWidget* field) {
@@ -221,11 +223,12 @@ void PosesPanel::programEdited(QWidget* field) {
   if (field == wobj_) p.wobj = wobj_->text().trimmed().toStdString();
   if (field == speed_) p.weld_speed = speed_->value() / 1000;
   if (field == zone_) p.blend = zone_->value() / 1000;
-  request(w, tr("Change the program's %1").arg(field == name_   ? tr("name")
-                                               : field == tool_ ? tr("tool")
-                                               : field == wobj_ ? tr("work object")
-                                               : field == speed_ ? tr("weld speed")
-                                                                 : tr("zone")));
+  request(w, tr("Change the program's %1")
+                 .arg(field == name_    ? tr("name")
+                      : field == tool_  ? tr("tool")
+                      : field == wobj_  ? tr("work object")
+                      : field == speed_ ? tr("weld speed")
+                                        : tr("zone")));
 }
 
 }  // namespace seamline::app

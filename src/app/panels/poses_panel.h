@@ -37,8 +37,8 @@ class PosesPanel : public QWidget {
   QLineEdit* programName() const { return name_; }
   QDoubleSpinBox* weldSpeed() const { return speed_; }  // mm/s
   QDoubleSpinBox* zone() const { return zone_; }        // mm
-  QString message() const;  // why the last edit was refused ("" when it was not)
-  int shownSeam() const { return uid_; }  // the seam the lower group shows; -1: none
+  QString message() const;                              // why the last edit was refused ("" when it was not)
+  int shownSeam() const { return uid_; }                // the seam the lower group shows; -1: none
 
  signals:
   // One undo step: the settings after the edit, and its name for the history.

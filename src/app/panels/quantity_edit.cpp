@@ -45,7 +45,8 @@ QValidator::State QuantityEdit::validate(QString& text, int&) const {
   if (t.isEmpty() || t == "-" || t == "+" || t == "." || t == "-." || t.endsWith('e') || t.endsWith("e-") ||
       QString("-inf").startsWith(t) || QString("inf").startsWith(t) || QString(".inf").startsWith(t) ||
       QString("-.inf").startsWith(t))
-    return (t == "inf" || t == "-inf" || t == ".inf" || t == "-.inf") ? QValidator::Acceptable : QValidator::Intermediate;
+    return (t == "inf" || t == "-inf" || t == ".inf" || t == "-.inf") ? QValidator::Acceptable
+                                                                      : QValidator::Intermediate;
   bool ok = false;
   const double v = t.toDouble(&ok);
   if (!ok) return QValidator::Invalid;

@@ -26,7 +26,8 @@ ColourSeamTool::ColourSeamTool(const ToolContext& context) : WorkbenchTool(conte
   toggle_->setCheckable(true);
   extract_ = makeAction("actionExtractSeam", tr("E&xtract colour seam"), {}, {},
                         tr("Extract the colour-marked seam with the colour tool's ranges"));
-  export_ = makeAction("actionExportPath", tr("Export &path..."), {}, {}, tr("Write the colour-seam path file for the path planner"));
+  export_ = makeAction("actionExportPath", tr("Export &path..."), {}, {},
+                       tr("Write the colour-seam path file for the path planner"));
   connect(toggle_, &QAction::toggled, this, [this](bool on) { on ? activate() : deactivate(); });
   connect(extract_, &QAction::triggered, this, [this] { workbench()->colourSeam()->extract(panel_->params()); });
   connect(export_, &QAction::triggered, this, &ColourSeamTool::exportPath);
@@ -78,8 +79,8 @@ void ColourSeamTool::connectPanel() {
         tr("Reverse the path"));
   });
   connect(panel_, &ColourPanel::deleteRequested, this, [this] {
-    workbench()->colourSeam()->applyPathEdit([](const std::vector<OrientedPath>&) { return std::vector<OrientedPath>{}; },
-                                             tr("Delete the path"));
+    workbench()->colourSeam()->applyPathEdit(
+        [](const std::vector<OrientedPath>&) { return std::vector<OrientedPath>{}; }, tr("Delete the path"));
   });
   connect(panel_, &ColourPanel::exportRequested, this, &ColourSeamTool::exportPath);
 }
@@ -170,14 +171,27 @@ void ColourSeamTool::pickAt(qint64 index) {
   panel_->setParams(p);
   int h, s, v;
   seam::rgbToHsv(c, h, s, v);
-  workbench()->notices()->info(
-      tr("Picked colour RGB %1 %2 %3 (HSV %4 %5 %6): ranges %7")
-                          .arg(c.r).arg(c.g).arg(c.b).arg(h).arg(s).arg(v)
-                          .arg(p.color_space == ColorSpace::Hsv
-                                   ? tr("H %1-%2, S %3-%4, V %5-%6").arg(p.hue.min).arg(p.hue.max).arg(p.sat.min)
-                                         .arg(p.sat.max).arg(p.val.min).arg(p.val.max)
-                                   : tr("R %1-%2, G %3-%4, B %5-%6").arg(p.red.min).arg(p.red.max).arg(p.green.min)
-                                         .arg(p.green.max).arg(p.blue.min).arg(p.blue.max)));
+  workbench()->notices()->info(tr("Picked colour RGB %1 %2 %3 (HSV %4 %5 %6): ranges %7")
+                                   .arg(c.r)
+                                   .arg(c.g)
+                                   .arg(c.b)
+                                   .arg(h)
+                                   .arg(s)
+                                   .arg(v)
+                                   .arg(p.color_space == ColorSpace::Hsv ? tr("H %1-%2, S %3-%4, V %5-%6")
+                                                                               .arg(p.hue.min)
+                                                                               .arg(p.hue.max)
+                                                                               .arg(p.sat.min)
+                                                                               .arg(p.sat.max)
+                                                                               .arg(p.val.min)
+                                                                               .arg(p.val.max)
+                                                                         : tr("R %1-%2, G %3-%4, B %5-%6")
+                                                                               .arg(p.red.min)
+                                                                               .arg(p.red.max)
+                                                                               .arg(p.green.min)
+                                                                               .arg(p.green.max)
+                                                                               .arg(p.blue.min)
+                                                                               .arg(p.blue.max)));
   preview();
 }
 
@@ -189,7 +203,8 @@ void ColourSeamTool::trim(int end, double metres) {
         for (const auto& p : paths) out.push_back(edit::trimPath(p, which, metres));
         return out;
       },
-      (end == 0 ? tr("Trim the path's start by %1 mm") : tr("Trim the path's end by %1 mm")).arg(metres * 1000, 0, 'f', 1));
+      (end == 0 ? tr("Trim the path's start by %1 mm") : tr("Trim the path's end by %1 mm"))
+          .arg(metres * 1000, 0, 'f', 1));
 }
 
 void ColourSeamTool::exportPath() {
@@ -199,7 +214,8 @@ void ColourSeamTool::exportPath() {
   }
   auto* dialog = new PathExportDialog(*workbench()->session(), window());
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog, &QDialog::accepted, this, [this, dialog] { workbench()->colourSeam()->exportPath(dialog->path(), dialog->robotFrame()); });
+  connect(dialog, &QDialog::accepted, this,
+          [this, dialog] { workbench()->colourSeam()->exportPath(dialog->path(), dialog->robotFrame()); });
   dialog->open();
 }
 

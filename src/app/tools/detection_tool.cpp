@@ -18,7 +18,8 @@ DetectionTool::DetectionTool(const ToolContext& context) : WorkbenchTool(context
   panel_ = new ParametersPanel(window());
   dock_ = makeDock("parametersDock", tr("Parameters"), panel_);
   dock_->setMinimumWidth(280);
-  connect(jobs, &DetectionJobs::displayedConfigChanged, this, [this, jobs] { panel_->setConfig(jobs->displayedConfig()); });
+  connect(jobs, &DetectionJobs::displayedConfigChanged, this,
+          [this, jobs] { panel_->setConfig(jobs->displayedConfig()); });
   connect(jobs, &DetectionJobs::configRejected, this, [this] {
     emit workbench()->notices()->status(tr("The change was not applied: see the log. The previous result stays."));
   });

@@ -48,8 +48,8 @@ void DocumentTool::createActions() {
     QSettings().setValue("open/lastFolder", QFileInfo(files.front()).absolutePath());
     workbench()->documents()->openClouds(files);
   });
-  QAction* openSession = makeAction("actionOpenSession", tr("Open &session..."), "Ctrl+Shift+O", {},
-                                    tr("Open a .seamline session"));
+  QAction* openSession =
+      makeAction("actionOpenSession", tr("Open &session..."), "Ctrl+Shift+O", {}, tr("Open a .seamline session"));
   connect(openSession, &QAction::triggered, this, [this] {
     const QString file = QFileDialog::getOpenFileName(window(), tr("Open session"),
                                                       QSettings().value("open/lastFolder").toString(), sessionFilter());
@@ -73,9 +73,8 @@ void DocumentTool::createActions() {
   connect(save_as_, &QAction::triggered, this, &DocumentTool::saveSessionAs);
   QAction* quit = makeAction("actionQuit", tr("&Quit"), "Ctrl+Q");
   connect(quit, &QAction::triggered, window(), &QWidget::close);
-  actions_ = {{open, MenuId::File, 10, 10},        {openSession, MenuId::File, 11},
-              {recent_->menuAction(), MenuId::File, 13}, {save_, MenuId::File, 20, 12},
-              {save_as_, MenuId::File, 21},         {quit, MenuId::File, 90}};
+  actions_ = {{open, MenuId::File, 10, 10},  {openSession, MenuId::File, 11}, {recent_->menuAction(), MenuId::File, 13},
+              {save_, MenuId::File, 20, 12}, {save_as_, MenuId::File, 21},    {quit, MenuId::File, 90}};
 }
 
 void DocumentTool::updateActions() {

@@ -25,11 +25,12 @@ HelpTool::HelpTool(const ToolContext& context) : WorkbenchTool(context) {
   });
   QAction* about = makeAction("actionAbout", tr("&About Seamline"));
   connect(about, &QAction::triggered, this, [this] {
-    QMessageBox::about(window(), tr("About Seamline"),
-                       tr("<b>Seamline %1</b><p>Finds weld seams in 3D captures of a workpiece and exports them for the "
-                          "robot's path planner.</p><p>Mouse: left drag rotates, middle drag (or Shift+left) pans, "
-                          "wheel or right drag zooms; a click selects a line or shows a point.</p>")
-                           .arg(QCoreApplication::applicationVersion()));
+    QMessageBox::about(
+        window(), tr("About Seamline"),
+        tr("<b>Seamline %1</b><p>Finds weld seams in 3D captures of a workpiece and exports them for the "
+           "robot's path planner.</p><p>Mouse: left drag rotates, middle drag (or Shift+left) pans, "
+           "wheel or right drag zooms; a click selects a line or shows a point.</p>")
+            .arg(QCoreApplication::applicationVersion()));
   });
   actions_ = {{guide, MenuId::Help, 10}, {keys, MenuId::Help, 11}, {about, MenuId::Help, 20}};
 }

@@ -45,7 +45,9 @@ JobsTool::JobsTool(const ToolContext& context) : WorkbenchTool(context) {
     button_->hide();
     cancel_->setEnabled(false);
     switch (outcome.status) {
-      case JobOutcome::Status::Done: emit notices->status(tr("%1: done in %2 ms").arg(title).arg(outcome.ms, 0, 'f', 0)); break;
+      case JobOutcome::Status::Done:
+        emit notices->status(tr("%1: done in %2 ms").arg(title).arg(outcome.ms, 0, 'f', 0));
+        break;
       case JobOutcome::Status::Cancelled: emit notices->status(tr("%1: cancelled").arg(title)); break;
       case JobOutcome::Status::Failed: emit notices->status(tr("%1: failed (see the log)").arg(title)); break;
     }

@@ -18,7 +18,8 @@ LineEditTool::LineEditTool(const ToolContext& context) : WorkbenchTool(context) 
   dock_ = makeDock("inspectorDock", tr("Inspector"), panel_, true);
   int order = 20;
   for (QAction* a : panel_->toolActions()) actions_ << ToolAction{a, MenuId::Edit, order++};
-  QAction* remove = makeAction("actionDeleteLines", tr("&Delete lines"), {}, {}, tr("Delete the selected lines (undoable)"));
+  QAction* remove =
+      makeAction("actionDeleteLines", tr("&Delete lines"), {}, {}, tr("Delete the selected lines (undoable)"));
   remove->setShortcut(QKeySequence::Delete);
   connect(remove, &QAction::triggered, this, [edits, s] {
     const auto uids = s->selection();
@@ -33,7 +34,8 @@ LineEditTool::LineEditTool(const ToolContext& context) : WorkbenchTool(context) 
     for (const auto& l : s->lines().lines()) uids.push_back(l.uid);
     s->setSelection(uids);
   });
-  actions_ << ToolAction{remove, MenuId::Edit, 30} << ToolAction{add, MenuId::Edit, 31} << ToolAction{all, MenuId::Edit, 32};
+  actions_ << ToolAction{remove, MenuId::Edit, 30} << ToolAction{add, MenuId::Edit, 31}
+           << ToolAction{all, MenuId::Edit, 32};
   // What the hand does in the view.
   connect(view(), &SceneView::pointPicked, panel_, &InspectorPanel::setPickedPoint);
   connect(view(), &SceneView::editFinished, this,

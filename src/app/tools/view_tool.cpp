@@ -35,14 +35,14 @@ void ViewTool::createPresets() {
     QString text, keys, icon, tip;
     ViewPreset preset;
   };
-  const Preset presets[] = {
-      {"actionViewSensor", tr("&Sensor view"), "Ctrl+1", ":/icons/view-sensor.svg",
-       tr("Reset the view: as the sensor saw the part"), ViewPreset::Sensor},
-      {"actionViewTop", tr("&Top view"), "Ctrl+2", ":/icons/view-top.svg", tr("Look down on the part"), ViewPreset::Top},
-      {"actionViewFront", tr("&Front view"), "Ctrl+3", ":/icons/view-front.svg", tr("Level, from the sensor's side"),
-       ViewPreset::Front},
-      {"actionViewSide", tr("Si&de view"), "Ctrl+4", ":/icons/view-side.svg", tr("Level, a quarter turn around the part"),
-       ViewPreset::Side}};
+  const Preset presets[] = {{"actionViewSensor", tr("&Sensor view"), "Ctrl+1", ":/icons/view-sensor.svg",
+                             tr("Reset the view: as the sensor saw the part"), ViewPreset::Sensor},
+                            {"actionViewTop", tr("&Top view"), "Ctrl+2", ":/icons/view-top.svg",
+                             tr("Look down on the part"), ViewPreset::Top},
+                            {"actionViewFront", tr("&Front view"), "Ctrl+3", ":/icons/view-front.svg",
+                             tr("Level, from the sensor's side"), ViewPreset::Front},
+                            {"actionViewSide", tr("Si&de view"), "Ctrl+4", ":/icons/view-side.svg",
+                             tr("Level, a quarter turn around the part"), ViewPreset::Side}};
   int order = 10;
   for (const Preset& p : presets) {
     QAction* a = makeAction(p.name, p.text, p.keys, p.icon, p.tip);
@@ -62,8 +62,10 @@ void ViewTool::createPresets() {
 
 void ViewTool::createColouring() {
   rgb_ = makeAction("actionColorRgb", tr("Colour by &RGB"), {}, {}, tr("The cloud's own colours"));
-  height_ = makeAction("actionColorHeight", tr("Colour by &height"), {}, {}, tr("Height above the largest plane (the table)"));
-  plane_ = makeAction("actionColorPlane", tr("Colour by &plane"), {}, {}, tr("Each plane its colour, unassigned points grey"));
+  height_ = makeAction("actionColorHeight", tr("Colour by &height"), {}, {},
+                       tr("Height above the largest plane (the table)"));
+  plane_ = makeAction("actionColorPlane", tr("Colour by &plane"), {}, {},
+                      tr("Each plane its colour, unassigned points grey"));
   auto* group = new QActionGroup(this);
   int order = 20;
   for (QAction* a : {rgb_, height_, plane_}) {

@@ -37,7 +37,7 @@ struct ToolAction {
 // Where a dock goes: an area, and beside (tabbed) or below another dock.
 struct ToolDock {
   QDockWidget* dock = nullptr;
-  int area = 0;  // Qt::DockWidgetArea
+  int area = 0;             // Qt::DockWidgetArea
   QString tab_with, below;  // object names of docks placed before it
   bool hidden = false;      // put away until its tool is used
 };

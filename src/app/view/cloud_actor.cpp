@@ -29,7 +29,7 @@ namespace seamline::app {
 
 Rgb planeColor(int id) {
   // Distinct, saturated enough to read on grey, none of them the seams' orange or blue.
-  static const Rgb palette[] = {{102, 194, 165}, {231, 138, 195}, {166, 216, 84}, {229, 196, 148},
+  static const Rgb palette[] = {{102, 194, 165}, {231, 138, 195}, {166, 216, 84},  {229, 196, 148},
                                 {141, 160, 203}, {255, 217, 47},  {179, 179, 179}, {190, 130, 90},
                                 {120, 200, 230}, {200, 120, 240}, {150, 230, 170}, {240, 160, 120}};
   if (id < 0) return Rgb{95, 95, 100};
@@ -293,7 +293,8 @@ void CloudActor::updateColors() {
     height_.resize(n);
     const Eigen::Vector3f up = up_.cast<float>();
     const float* xyz = coords_->GetPointer(0);
-    for (std::size_t k = 0; k < n; ++k) height_[k] = up.x() * xyz[3 * k] + up.y() * xyz[3 * k + 1] + up.z() * xyz[3 * k + 2];
+    for (std::size_t k = 0; k < n; ++k)
+      height_[k] = up.x() * xyz[3 * k] + up.y() * xyz[3 * k + 1] + up.z() * xyz[3 * k + 2];
     std::vector<float> sorted(height_.begin(), height_.begin() + std::min<std::size_t>(n, 20000));
     std::sort(sorted.begin(), sorted.end());
     const float lo = sorted.empty() ? 0 : sorted[sorted.size() / 100];

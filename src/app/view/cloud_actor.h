@@ -93,12 +93,12 @@ class CloudActor {
   vtkSmartPointer<vtkActor> subset_actor_;
   vtkSmartPointer<vtkUnsignedCharArray> colors_;
   vtkSmartPointer<vtkFloatArray> coords_;  // the drawn points' x y z, in vtk order
-  std::vector<std::uint32_t> order_;        // vtk point k = cloud point order_[k] (the drawn ones)
-  std::vector<std::int16_t> labels_;        // plane id per cloud point (-1: none)
-  std::vector<Rgb> rgb_;                    // cloud colours in vtk order (empty: none)
-  std::vector<float> height_;               // height along up_ per vtk point
-  std::vector<std::uint8_t> inside_;        // per cloud point; empty: no greying
-  std::vector<std::uint8_t> marked_;        // per cloud point; empty: no colour mask
+  std::vector<std::uint32_t> order_;       // vtk point k = cloud point order_[k] (the drawn ones)
+  std::vector<std::int16_t> labels_;       // plane id per cloud point (-1: none)
+  std::vector<Rgb> rgb_;                   // cloud colours in vtk order (empty: none)
+  std::vector<float> height_;              // height along up_ per vtk point
+  std::vector<std::uint8_t> inside_;       // per cloud point; empty: no greying
+  std::vector<std::uint8_t> marked_;       // per cloud point; empty: no colour mask
   Rgb mark_colour_{255, 0, 255};
   Eigen::Vector3d up_ = -Eigen::Vector3d::UnitY();
   ColorMode mode_ = ColorMode::Rgb;

@@ -2,9 +2,9 @@
 
 #include <vtkAxesActor.h>
 #include <vtkCaptionActor2D.h>
-#include <vtkTextActor.h>
 #include <vtkMatrix4x4.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 namespace seamline::app {
@@ -15,8 +15,8 @@ FrameAxes::FrameAxes(vtkRenderer* renderer, const std::string& name) : renderer_
   axes_->SetXAxisLabelText((name + " x").c_str());
   axes_->SetYAxisLabelText((name + " y").c_str());
   axes_->SetZAxisLabelText((name + " z").c_str());
-  for (vtkCaptionActor2D* c : {axes_->GetXAxisCaptionActor2D(), axes_->GetYAxisCaptionActor2D(),
-                               axes_->GetZAxisCaptionActor2D()}) {
+  for (vtkCaptionActor2D* c :
+       {axes_->GetXAxisCaptionActor2D(), axes_->GetYAxisCaptionActor2D(), axes_->GetZAxisCaptionActor2D()}) {
     c->GetTextActor()->SetTextScaleModeToNone();
     c->GetCaptionTextProperty()->SetFontSize(13);
     c->GetCaptionTextProperty()->ItalicOff();

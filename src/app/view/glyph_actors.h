@@ -14,11 +14,11 @@ class vtkActor;
 namespace seamline::app {
 
 struct SphereGlyphStyle {
-  double radius = 0.002;                  // m
-  std::array<double, 3> rgb{1, 1, 1};     // 0..1
-  double ambient = 0.3;                   // VTK lighting coefficients
+  double radius = 0.002;               // m
+  std::array<double, 3> rgb{1, 1, 1};  // 0..1
+  double ambient = 0.3;                // VTK lighting coefficients
   double diffuse = 1.0;
-  int theta_resolution = 14;              // the sphere's facets around and along
+  int theta_resolution = 14;  // the sphere's facets around and along
   int phi_resolution = 10;
 };
 

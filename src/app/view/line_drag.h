@@ -17,11 +17,11 @@ enum class DragConstraint { ViewPlane, AlongLine, OnPlane };
 
 struct LineDrag {
   DragKind kind = DragKind::Line;
-  edit::EditableLine line;     // as it was when the drag began
+  edit::EditableLine line;  // as it was when the drag began
   edit::End end = edit::End::First;
-  Eigen::Vector3d grab = Eigen::Vector3d::Zero();      // the world point under the mouse at the start
-  Eigen::Vector3d view_dir = Eigen::Vector3d::UnitZ(); // the camera's direction of projection, unit
-  edges::PlaneModel plane;     // for DragConstraint::OnPlane: the line's plane facing the camera most
+  Eigen::Vector3d grab = Eigen::Vector3d::Zero();       // the world point under the mouse at the start
+  Eigen::Vector3d view_dir = Eigen::Vector3d::UnitZ();  // the camera's direction of projection, unit
+  edges::PlaneModel plane;  // for DragConstraint::OnPlane: the line's plane facing the camera most
   bool has_plane = false;
 
   // Where the mouse ray puts the grabbed point under `constraint` (the grab

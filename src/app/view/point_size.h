@@ -13,9 +13,9 @@ class vtkRenderer;
 namespace seamline::app {
 
 struct PointSizeRule {
-  double min_px = 2;    // a dense cloud's points: no bigger than the fixed default
-  double max_px = 8;    // beyond this a point hides the seams it should show
-  double cover = 1.0;   // of the on-screen spacing: the points touch, the surface closes
+  double min_px = 2;   // a dense cloud's points: no bigger than the fixed default
+  double max_px = 8;   // beyond this a point hides the seams it should show
+  double cover = 1.0;  // of the on-screen spacing: the points touch, the surface closes
 };
 
 // The spacing of the points `drawn` (indices into `cloud`) as surfaces see it,

@@ -1,10 +1,10 @@
 #include "app/view/scene_view.h"
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QRubberBand>
 #include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkAxesActor.h>
 #include <vtkCallbackCommand.h>
@@ -201,9 +201,8 @@ void SceneView::setPointSize(double pixels) {
 }
 
 void SceneView::updatePointSize() {
-  const double px = fixed_point_px_ > 0
-                        ? fixed_point_px_
-                        : pointSizeFor(cloud_->spacing(), metresPerPixel(vtk_->renderer));
+  const double px =
+      fixed_point_px_ > 0 ? fixed_point_px_ : pointSizeFor(cloud_->spacing(), metresPerPixel(vtk_->renderer));
   if (px == point_px_) return;
   point_px_ = px;
   cloud_->setPointSize(px);
@@ -523,7 +522,8 @@ class SceneView::Host : public ModeHost {
   void pointPicked(const Eigen::Vector3d& p, int plane) override { emit v_->pointPicked(p, plane); }
   void editFinished(const edit::LineEdit& e) override { emit v_->editFinished(e); }
   void lineDrawn(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) override { emit v_->lineDrawn(p0, p1); }
-  void toolPointPicked(PickPurpose purpose, std::int64_t index, const Eigen::Vector3d& p, const QPoint& pixel) override {
+  void toolPointPicked(PickPurpose purpose, std::int64_t index, const Eigen::Vector3d& p,
+                       const QPoint& pixel) override {
     emit v_->toolPointPicked(purpose, index, p, pixel);
   }
   void switchTo(std::unique_ptr<InteractionMode> next) override { v_->setMode(std::move(next), true); }

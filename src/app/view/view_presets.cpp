@@ -27,7 +27,8 @@ CameraPose presetPose(ViewPreset preset, const Eigen::AlignedBox3d& bounds, cons
   const double half = 0.5 * view_angle_deg * M_PI / 180.0;
   const double horizontal = 2 * std::atan(std::tan(half) * std::max(aspect, 1e-3)) * 180.0 / M_PI;
   view_angle_deg = std::min(view_angle_deg, horizontal);
-  const Eigen::Vector3d up = up_in.norm() > 1e-9 ? Eigen::Vector3d(up_in.normalized()) : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
+  const Eigen::Vector3d up =
+      up_in.norm() > 1e-9 ? Eigen::Vector3d(up_in.normalized()) : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
   const Eigen::Vector3d centre = bounds.isEmpty() ? Eigen::Vector3d(0, 0, 1) : bounds.center();
   const double radius = bounds.isEmpty() ? 0.5 : 0.5 * bounds.diagonal().norm();
   const double distance = fitDistance(radius, view_angle_deg);

@@ -48,7 +48,8 @@ std::string checkFakenectDump() {
       throw Error("fakenect dump '" + dir + "', INDEX.txt line " + std::to_string(row) + ": '" + line +
                   "' is not TYPE-TIME-TIMESTAMP-NAME");
     if (!fileExists(dir + "/" + line))
-      throw Error("fakenect dump '" + dir + "': '" + line + "' (INDEX.txt line " + std::to_string(row) + ") is missing");
+      throw Error("fakenect dump '" + dir + "': '" + line + "' (INDEX.txt line " + std::to_string(row) +
+                  ") is missing");
     frames += line[0] == 'd';
   }
   if (frames == 0) throw Error("fakenect dump '" + dir + "' has no depth frame");
@@ -185,9 +186,9 @@ std::vector<DeviceInfo> FreenectSource::listDevices() {
     }
   }
   for (int i = 0; i < n; ++i)
-    out.push_back({std::to_string(i), "Kinect v1" + (i < static_cast<int>(serials.size()) && !serials[i].empty()
-                                                         ? " serial " + serials[i]
-                                                         : std::string())});
+    out.push_back({std::to_string(i),
+                   "Kinect v1" + (i < static_cast<int>(serials.size()) && !serials[i].empty() ? " serial " + serials[i]
+                                                                                              : std::string())});
   return out;
 }
 
@@ -206,7 +207,8 @@ void FreenectSource::open(const std::string& uri) {
                 " (connected, and the udev rule of libfreenect0.5 lets you use it?)");
   if (freenect_open_device(impl_->ctx, &impl_->dev, index) < 0 || !impl_->dev) {
     impl_->dev = nullptr;
-    throw Error("cannot open Kinect v1 number " + std::to_string(index) + " (in use, or no permission on its USB device)");
+    throw Error("cannot open Kinect v1 number " + std::to_string(index) +
+                " (in use, or no permission on its USB device)");
   }
   freenect_set_user(impl_->dev, impl_.get());
   impl_->opened = std::chrono::steady_clock::now();
@@ -224,7 +226,8 @@ void FreenectSource::open(const std::string& uri) {
     }
   }
   if (!video) throw Error("libfreenect offers no 640 x 480 RGB video");
-  if (freenect_set_depth_mode(impl_->dev, impl_->depthMode) < 0 || freenect_set_video_mode(impl_->dev, impl_->videoMode) < 0)
+  if (freenect_set_depth_mode(impl_->dev, impl_->depthMode) < 0 ||
+      freenect_set_video_mode(impl_->dev, impl_->videoMode) < 0)
     throw Error("the Kinect refused the depth or video mode");
   freenect_set_depth_callback(impl_->dev, onDepth);
   freenect_set_video_callback(impl_->dev, onVideo);

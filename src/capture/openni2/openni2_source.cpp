@@ -1,8 +1,8 @@
 #include "capture/openni2/openni2_source.h"
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <thread>
 
@@ -213,8 +213,9 @@ std::vector<VideoMode> OpenNI2Source::videoModes() const {
 void OpenNI2Source::setVideoMode(const VideoMode& mode) {
   if (!impl_->open) throw Error("open an OpenNI2 device before choosing its video mode");
   if (impl_->streaming)
-    throw Error("the OpenNI2 streams already run: the video mode is chosen before the first start "
-                "(restarting a stream crashes Debian's OpenNI2)");
+    throw Error(
+        "the OpenNI2 streams already run: the video mode is chosen before the first start "
+        "(restarting a stream crashes Debian's OpenNI2)");
   const auto& modes = impl_->depth.getSensorInfo().getSupportedVideoModes();
   int pick = -1;
   for (int i = 0; i < modes.getSize(); ++i) {
@@ -275,8 +276,7 @@ GrabResult OpenNI2Source::grab(RgbdFrame& f) {
   if (!waitForFrame(impl_->depth)) {
     // A recording whose frame count the driver did not tell ends this way.
     if (impl_->file && impl_->framesRead > 0) return endOfRecording();
-    if (impl_->file)
-      return {false, "the OpenNI2 recording delivered no frame in 2 s (its player could not read it)"};
+    if (impl_->file) return {false, "the OpenNI2 recording delivered no frame in 2 s (its player could not read it)"};
     return {false, "the OpenNI2 device sent no depth frame for 2 s (unplugged?): " +
                        std::string(openni::OpenNI::getExtendedError())};
   }
@@ -296,15 +296,16 @@ GrabResult OpenNI2Source::grab(RgbdFrame& f) {
   f.depth_to_color = Eigen::Isometry3d::Identity();  // registered by the device, or unknown
   openni::VideoFrameRef c;
   // Waited for like depth: a recording plays its colour frame only when asked.
-  if (impl_->hasColor && waitForFrame(impl_->color) && impl_->color.readFrame(&c) == openni::STATUS_OK &&
-      c.isValid() && c.getVideoMode().getPixelFormat() == openni::PIXEL_FORMAT_RGB888) {
+  if (impl_->hasColor && waitForFrame(impl_->color) && impl_->color.readFrame(&c) == openni::STATUS_OK && c.isValid() &&
+      c.getVideoMode().getPixelFormat() == openni::PIXEL_FORMAT_RGB888) {
     f.color_intrinsics = intrinsicsOf(impl_->color);
     f.color_intrinsics.width = c.getWidth();
     f.color_intrinsics.height = c.getHeight();
     copyColor(c, f);
     // Registered depth is seen from the colour camera, at its own resolution
     // (the buffer keeps the depth size when the colour image is larger).
-    if (impl_->registered) f.depth_intrinsics = registeredDepthIntrinsics(f.color_intrinsics, d.getWidth(), d.getHeight());
+    if (impl_->registered)
+      f.depth_intrinsics = registeredDepthIntrinsics(f.color_intrinsics, d.getWidth(), d.getHeight());
   }
   try {
     checkFrameLayout(f);

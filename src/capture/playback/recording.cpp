@@ -1,16 +1,16 @@
 #include "capture/playback/recording.h"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
-#include <sys/stat.h>
 
+#include <yaml-cpp/yaml.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "capture/frame_processing.h"
 #include "core/atomic_file.h"
@@ -34,9 +34,12 @@ std::string frameName(std::size_t i) {
 void writePng(const std::string& path, const cv::Mat& image) {
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", image, bytes)) throw Error("cannot encode '" + path + "' as PNG");
-  writeFileAtomically(path, [&](std::ostream& o) {
-    o.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  }, true);
+  writeFileAtomically(
+      path,
+      [&](std::ostream& o) {
+        o.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      },
+      true);
 }
 
 std::string intrinsicsYaml(const char* key, const Intrinsics& k) {
@@ -50,8 +53,8 @@ std::string intrinsicsYaml(const char* key, const Intrinsics& k) {
 Intrinsics readIntrinsics(const YAML::Node& n, const std::string& where) {
   if (!n || !n.IsMap()) throw Error(where + ": missing intrinsics");
   try {
-    Intrinsics k{n["width"].as<int>(), n["height"].as<int>(), n["fx"].as<double>(), n["fy"].as<double>(),
-                 n["cx"].as<double>(), n["cy"].as<double>()};
+    Intrinsics k{n["width"].as<int>(), n["height"].as<int>(), n["fx"].as<double>(),
+                 n["fy"].as<double>(), n["cx"].as<double>(),  n["cy"].as<double>()};
     if (k.width <= 0 || k.height <= 0 || !(k.fx > 0) || !(k.fy > 0)) throw Error(where + ": impossible intrinsics");
     return k;
   } catch (const YAML::Exception& e) {
@@ -73,11 +76,13 @@ void Recorder::write(const RgbdFrame& f) {
   if (count_ == 0) {
     std::ostringstream s;
     s.precision(12);
-    s << "# seamline recording v1 (TUM RGB-D style)\n" << intrinsicsYaml("depth", d)
-      << intrinsicsYaml("color", f.color_intrinsics) << "depth_scale: " << f.depth_scale << "  # m per unit\n"
+    s << "# seamline recording v1 (TUM RGB-D style)\n"
+      << intrinsicsYaml("depth", d) << intrinsicsYaml("color", f.color_intrinsics) << "depth_scale: " << f.depth_scale
+      << "  # m per unit\n"
       << "depth_to_color:  # 4x4, rows\n";
     const Eigen::Matrix4d m = f.depth_to_color.matrix();
-    for (int r = 0; r < 4; ++r) s << "  - [" << m(r, 0) << ", " << m(r, 1) << ", " << m(r, 2) << ", " << m(r, 3) << "]\n";
+    for (int r = 0; r < 4; ++r)
+      s << "  - [" << m(r, 0) << ", " << m(r, 1) << ", " << m(r, 2) << ", " << m(r, 3) << "]\n";
     const std::string text = s.str();
     writeFileAtomically(folder_ + "/intrinsics.yaml", [&](std::ostream& o) { o << text; });
   }
@@ -101,9 +106,7 @@ void Recorder::write(const RgbdFrame& f) {
   });
 }
 
-std::vector<DeviceInfo> PlaybackSource::listDevices() {
-  return {{"DIR", "a recording folder"}};
-}
+std::vector<DeviceInfo> PlaybackSource::listDevices() { return {{"DIR", "a recording folder"}}; }
 
 void PlaybackSource::open(const std::string& uri) {
   if (!uri.empty()) folder_ = uri;
@@ -146,7 +149,8 @@ void PlaybackSource::open(const std::string& uri) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
     Entry e;
-    if (!(ls >> e.timestamp >> e.rgb >> e.depth)) throw Error("'" + folder_ + "/associations.txt': bad line '" + line + "'");
+    if (!(ls >> e.timestamp >> e.rgb >> e.depth))
+      throw Error("'" + folder_ + "/associations.txt': bad line '" + line + "'");
     entries_.push_back(e);
   }
   if (entries_.empty()) throw Error("'" + folder_ + "' holds no frames");
@@ -156,7 +160,8 @@ void PlaybackSource::open(const std::string& uri) {
 std::vector<VideoMode> PlaybackSource::videoModes() const {
   std::vector<double> steps;
   for (std::size_t i = 1; i < entries_.size(); ++i)
-    if (entries_[i].timestamp > entries_[i - 1].timestamp) steps.push_back(entries_[i].timestamp - entries_[i - 1].timestamp);
+    if (entries_[i].timestamp > entries_[i - 1].timestamp)
+      steps.push_back(entries_[i].timestamp - entries_[i - 1].timestamp);
   int fps = 30;
   if (!steps.empty()) {
     std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());

@@ -106,7 +106,8 @@ GrabResult RealSenseSource::grab(RgbdFrame& f) {
                   static_cast<std::size_t>(d.get_width()) * 2);
     f.color.resize(static_cast<std::size_t>(c.get_width()) * c.get_height());
     for (int v = 0; v < c.get_height(); ++v) {
-      const auto* row = static_cast<const std::uint8_t*>(c.get_data()) + static_cast<std::size_t>(v) * c.get_stride_in_bytes();
+      const auto* row =
+          static_cast<const std::uint8_t*>(c.get_data()) + static_cast<std::size_t>(v) * c.get_stride_in_bytes();
       for (int u = 0; u < c.get_width(); ++u)
         f.color[static_cast<std::size_t>(v) * c.get_width() + u] = Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
     }

@@ -10,7 +10,8 @@ namespace seamline::capture {
 
 std::vector<DeviceInfo> SimSource::listDevices() {
   std::vector<DeviceInfo> out;
-  for (const auto& s : sim::sceneNames()) out.push_back({s, "simulated " + std::string(enumName(params_.sensor)) + " looking at a " + s});
+  for (const auto& s : sim::sceneNames())
+    out.push_back({s, "simulated " + std::string(enumName(params_.sensor)) + " looking at a " + s});
   return out;
 }
 
@@ -26,7 +27,8 @@ void SimSource::open(const std::string& uri) {
 
 std::vector<VideoMode> SimSource::videoModes() const {
   std::vector<VideoMode> out{{params_.width, params_.height, 30}};
-  for (const VideoMode& m : {VideoMode{320, 240, 30}, VideoMode{640, 480, 30}, VideoMode{848, 480, 30}, VideoMode{1280, 720, 30}})
+  for (const VideoMode& m :
+       {VideoMode{320, 240, 30}, VideoMode{640, 480, 30}, VideoMode{848, 480, 30}, VideoMode{1280, 720, 30}})
     if (!(m == out.front())) out.push_back(m);
   return out;
 }
@@ -56,7 +58,8 @@ GrabResult SimSource::grab(RgbdFrame& f) {
   f.color = out.cloud.colors;
   for (std::size_t i = 0; i < out.cloud.size(); ++i) {
     const float z = out.cloud.points[i].z();
-    if (std::isfinite(z) && z > 0) f.depth[i] = static_cast<std::uint16_t>(std::min(65535.0, std::round(z / f.depth_scale)));
+    if (std::isfinite(z) && z > 0)
+      f.depth[i] = static_cast<std::uint16_t>(std::min(65535.0, std::round(z / f.depth_scale)));
   }
   f.timestamp_us = frame_ * 33333;
   ++frame_;

@@ -21,7 +21,7 @@ class QWidget;
 namespace seamline::edit {
 class LineEdit;
 class LineSet;
-}
+}  // namespace seamline::edit
 
 namespace seamline::app {
 
@@ -36,7 +36,7 @@ class ModeHost {
   virtual ~ModeHost() = default;
   virtual Session* session() const = 0;
   virtual ScreenProjection projection() const = 0;
-  virtual double pixelRatio() const = 0;  // device pixels per widget pixel
+  virtual double pixelRatio() const = 0;              // device pixels per widget pixel
   virtual int lineAt(const QPoint& pixel) const = 0;  // widget pixels
   virtual const edit::LineSet& shownLines() const = 0;
   virtual EditHandles* handles() = 0;

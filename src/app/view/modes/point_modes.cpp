@@ -48,7 +48,8 @@ void AddLineMode::cancel() {
   host_->requestRender();
 }
 
-PickMode::PickMode(ModeHost* host, PickPurpose purpose, const QString& prompt) : InteractionMode(host), purpose_(purpose) {
+PickMode::PickMode(ModeHost* host, PickPurpose purpose, const QString& prompt)
+    : InteractionMode(host), purpose_(purpose) {
   host_->surface()->setCursor(Qt::CrossCursor);
   host_->status(prompt + QObject::tr(" (Esc cancels)"));
 }
