@@ -18,6 +18,7 @@ add_library(seamline_app STATIC
   jobs/colour_seam_jobs.cpp
   jobs/detection_jobs.cpp
   jobs/document_jobs.cpp
+  jobs/hand_eye_jobs.cpp
   jobs/job_gate.cpp
   jobs/notices.h
   line_edits.cpp
@@ -38,6 +39,7 @@ add_library(seamline_app STATIC
   dialogs/capture_dialog.cpp
   dialogs/capture_dialog_grab.cpp
   dialogs/export_dialog.cpp
+  dialogs/hand_eye_dialog.cpp
   dialogs/help_dialogs.cpp
   dialogs/path_export_dialog.cpp
   dialogs/program_export_dialog.cpp
@@ -58,6 +60,7 @@ add_library(seamline_app STATIC
   tools/colour_seam_tool.cpp
   tools/detection_tool.cpp
   tools/document_tool.cpp
+  tools/hand_eye_tool.cpp
   tools/help_tool.cpp
   tools/history_tool.cpp
   tools/jobs_tool.cpp

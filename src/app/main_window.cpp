@@ -25,6 +25,7 @@
 #include "app/tools/colour_seam_tool.h"
 #include "app/tools/detection_tool.h"
 #include "app/tools/document_tool.h"
+#include "app/tools/hand_eye_tool.h"
 #include "app/tools/help_tool.h"
 #include "app/tools/history_tool.h"
 #include "app/tools/jobs_tool.h"
@@ -92,9 +93,10 @@ MainWindow::~MainWindow() {
 // The tools, in the order their actions and docks are placed.
 void MainWindow::createTools() {
   const ToolContext c{workbench_.get(), view_, this};
-  tools_ = {new DocumentTool(c),   new CaptureTool(c),     new LinesTool(c), new CalibrationTool(c), new HistoryTool(c),
-            new LineEditTool(c),   new PassThroughTool(c), new ViewTool(c),  new DetectionTool(c),   new JobsTool(c),
-            new ColourSeamTool(c), new LogTool(c),         new PosesTool(c), new HelpTool(c)};
+  tools_ = {new DocumentTool(c), new CaptureTool(c),   new LinesTool(c),    new CalibrationTool(c),
+            new HandEyeTool(c),  new HistoryTool(c),   new LineEditTool(c), new PassThroughTool(c),
+            new ViewTool(c),     new DetectionTool(c), new JobsTool(c),     new ColourSeamTool(c),
+            new LogTool(c),      new PosesTool(c),     new HelpTool(c)};
 }
 
 void MainWindow::placeActions() {

@@ -8,6 +8,7 @@ Workbench::Workbench(QObject* parent)
       documents_(&session_, &gate_, &notices_, &detection_),
       colour_seam_(&session_, &gate_, &notices_),
       calibration_(&session_, &gate_, &notices_),
+      hand_eye_(&session_, &gate_, &notices_),
       edits_(&session_, &notices_) {}
 
 // The gate (destroyed after the parts) cancels and joins a running job first:

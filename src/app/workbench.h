@@ -2,7 +2,7 @@
 // The workbench's document and what runs on it: the session (the single source
 // of truth), the one job gate every engine call goes through, the notices the
 // operator reads, and one object per job: the document's files, the detection,
-// the colour seam, the calibration, the line edits. The window's tools call
+// the colour seam, the calibration, the hand-eye calibration, the line edits. The window's tools call
 // these; the tests drive the same objects through the real actions.
 #include <QObject>
 
@@ -12,6 +12,7 @@
 #include "app/jobs/colour_seam_jobs.h"
 #include "app/jobs/detection_jobs.h"
 #include "app/jobs/document_jobs.h"
+#include "app/jobs/hand_eye_jobs.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
 #include "app/line_edits.h"
@@ -32,6 +33,7 @@ class Workbench : public QObject {
   DetectionJobs* detection() { return &detection_; }
   ColourSeamJobs* colourSeam() { return &colour_seam_; }
   CalibrationJobs* calibration() { return &calibration_; }
+  HandEyeJobs* handEye() { return &hand_eye_; }
   LineEdits* edits() { return &edits_; }
 
   // Idle: no job runs and no parameter change waits for its re-run.
@@ -50,6 +52,7 @@ class Workbench : public QObject {
   DocumentJobs documents_;
   ColourSeamJobs colour_seam_;
   CalibrationJobs calibration_;
+  HandEyeJobs hand_eye_;
   LineEdits edits_;
 };
 

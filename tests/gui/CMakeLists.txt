@@ -98,6 +98,12 @@ seamline_gui_test(test_calibration_dialog SOURCES test_calibration_dialog.cpp FU
   sensorPointPickedInTheViewSnapsToTheCorner
   savedLoadedAppliedAndKeptBySession)
 
+seamline_gui_test(test_hand_eye_dialog SOURCES test_hand_eye_dialog.cpp FUNCTIONS
+  importedPairsComputeAsTheEngineAndTheTruth
+  chessboardImagesFillThePairs
+  appliedToTheSessionAsOneUndoStep
+  badCellsAndFilesAreReportedInTheDialog)
+
 # The command line's --screenshot, as a user runs it: exit 0 and a PNG.
 add_test(NAME gui.seamline.screenshot
   COMMAND ${CMAKE_COMMAND} -DSEAMLINE=$<TARGET_FILE:seamline> -DXVFB_RUN=${XVFB_RUN}
@@ -115,7 +121,7 @@ set_tests_properties(gui.seamline.man_synopsis PROPERTIES LABELS gui TIMEOUT 120
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
 seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots colourToolScreenshots
-  calibrationScreenshot captureScreenshot)
+  calibrationScreenshot handEyeScreenshot captureScreenshot)
 
 # File > Capture: the simulator against its truth, OpenNI2's Dummy device, failing
 # sources, record and play back.

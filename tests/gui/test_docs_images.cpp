@@ -16,14 +16,18 @@
 #include "app/capture_feed.h"
 #include "app/dialogs/calibration_dialog.h"
 #include "app/dialogs/capture_dialog.h"
+#include "app/dialogs/hand_eye_dialog.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/passthrough_panel.h"
+#include "app/tools/hand_eye_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
+#include "calib/hand_eye_io.h"
 #include "calib/horn.h"
 #include "edit/line_ops.h"
 #include "gui/gui_support.h"
+#include "sim/virtual_robot.h"
 #include "ui_calibration_dialog.h"
 #include "ui_capture_dialog.h"
 #include "ui_colour_panel.h"
@@ -142,6 +146,32 @@ class DocsImagesTest : public QObject {
     QVERIFY(!image.isNull());
     if (qEnvironmentVariableIsSet("SEAMLINE_DOCS_IMAGES"))
       QVERIFY(image.save(QDir(SEAMLINE_SOURCE_DIR).filePath("docs/images/calibration-dialog.png")));
+  }
+
+  // Tools > Hand-eye calibration: the virtual robot's 15 pose pairs, one robot
+  // reading 6 mm off (flagged), computed.
+  void handEyeScreenshot() {
+    MainWindow w;
+    w.resize(1500, 920);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const sim::SimulatedPairs d = sim::simulatePosePairs(sim::makeVirtualRobot(), sim::PosePairSim{});
+    std::vector<calib::PosePair> pairs;
+    for (std::size_t i = 0; i < d.flange.size(); ++i) pairs.push_back({d.flange[i], d.target[i]});
+    pairs[4].flange.translation().x() += 0.006;
+    w.findChild<QAction*>("actionHandEye")->trigger();
+    HandEyeDialog* he = w.tool<HandEyeTool>()->dialog();
+    he->setPairs(pairs);
+    QSignalSpy done(he, &HandEyeDialog::computed);
+    he->findChild<QPushButton*>("compute")->click();
+    QVERIFY(done.wait(30000));
+    QVERIFY(done.front().front().toBool());
+    he->resize(1200, 860);
+    QApplication::processEvents();
+    const QImage image = he->grab().toImage();
+    QVERIFY(!image.isNull());
+    if (qEnvironmentVariableIsSet("SEAMLINE_DOCS_IMAGES"))
+      QVERIFY(image.save(QDir(SEAMLINE_SOURCE_DIR).filePath("docs/images/hand-eye-dialog.png")));
   }
 
   // File > Capture with the simulated Kinect on the T joint: the preview

@@ -17,7 +17,7 @@ class Progress;
 
 namespace seamline::app {
 
-enum class JobKind { OpenClouds, OpenSession, Detect, Rerun, ColourSeam, Calibration, MergeFrames };
+enum class JobKind { OpenClouds, OpenSession, Detect, Rerun, ColourSeam, Calibration, HandEye, MergeFrames };
 
 struct JobOutcome {
   enum class Status { Done, Failed, Cancelled };
