@@ -31,6 +31,7 @@ add_library(seamline_app STATIC
   workbench.cpp
   commands/line_edit_command.cpp
   commands/path_edit_command.cpp
+  commands/replace_clouds_command.cpp
   commands/replace_detection_command.cpp
   commands/set_calibration_command.cpp
   commands/set_kept_command.cpp
@@ -38,6 +39,7 @@ add_library(seamline_app STATIC
   dialogs/calibration_dialog.cpp
   dialogs/capture_dialog.cpp
   dialogs/capture_dialog_grab.cpp
+  dialogs/robot_pose_grabs.cpp
   dialogs/export_dialog.cpp
   dialogs/hand_eye_dialog.cpp
   dialogs/help_dialogs.cpp
@@ -96,7 +98,7 @@ target_include_directories(seamline_app SYSTEM PUBLIC ${VTK_INCLUDE_DIRS})
 # The forms' generated headers, for the tests that drive the window's actions.
 target_include_directories(seamline_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/seamline_app_autogen/include)
 target_link_libraries(seamline_app
-  PUBLIC seamline_edit seamline_edges seamline_poses seamline_calib seamline_capture seamline_core Qt5::Widgets ${VTK_LIBRARIES}
+  PUBLIC seamline_edit seamline_edges seamline_poses seamline_calib seamline_registration seamline_capture seamline_core Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE seamline_warnings nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS seamline_app MODULES ${VTK_LIBRARIES})
 # Help > User guide from a build folder: the source tree's guide (an installed

@@ -32,6 +32,22 @@ void Session::setClouds(std::vector<CloudSource> sources, std::shared_ptr<const 
   setDirty(true);
 }
 
+CloudState Session::cloudState() const { return {sources_, cloud_, detection_, weld_.seams}; }
+
+void Session::restoreClouds(CloudState state, UndoAccess) {
+  sources_ = std::move(state.sources);
+  cloud_ = std::move(state.cloud);
+  detection_ = std::move(state.detection);
+  weld_.seams = std::move(state.seam_welds);
+  selection_.clear();
+  emit cloudChanged();
+  emit detectionChanged();
+  emit linesChanged();
+  emit pathsChanged();
+  emit selectionChanged();
+  emit weldChanged();
+}
+
 void Session::openDetection(Detection detection) { replaceDetection(std::move(detection)); }
 
 void Session::setDetection(Detection detection, UndoAccess) { replaceDetection(std::move(detection)); }

@@ -9,6 +9,7 @@
 #include <QUndoStack>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -52,6 +53,15 @@ struct Detection {
   std::vector<OrientedPath> paths;               // the colour-seam paths, editable
 };
 
+// What replacing the clouds as an undo step swaps (a robot-pose capture added,
+// captures merged): the clouds and everything that belongs to them.
+struct CloudState {
+  std::vector<CloudSource> sources;
+  std::shared_ptr<const PointCloud> cloud;
+  Detection detection;
+  std::map<int, poses::SeamSettings> seam_welds;  // the per-seam weld settings of detection's lines
+};
+
 // The key to the session's undoable mutators: only the undo commands
 // (commands/) can make one, so every change an operator makes goes through the
 // undo stack, and nothing else can change the document behind its back.
@@ -63,6 +73,7 @@ class UndoAccess {
   friend class PathEditCommand;
   friend class SetCalibrationCommand;
   friend class SetWeldSettingsCommand;
+  friend class ReplaceCloudsCommand;
 };
 
 class Session : public QObject {
@@ -79,6 +90,10 @@ class Session : public QObject {
   const std::vector<CloudSource>& sources() const { return sources_; }
   std::shared_ptr<const PointCloud> cloud() const { return cloud_; }
   bool hasCloud() const { return cloud_ != nullptr; }
+  // Undo commands only: the clouds replaced within the document (its history
+  // stays), with their detection and seam settings; the selection goes.
+  CloudState cloudState() const;
+  void restoreClouds(CloudState state, UndoAccess);
 
   const Config& config() const { return detection_.config; }
   std::shared_ptr<const edges::EdgeResult> result() const { return detection_.result; }

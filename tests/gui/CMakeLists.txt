@@ -104,6 +104,10 @@ seamline_gui_test(test_hand_eye_dialog SOURCES test_hand_eye_dialog.cpp FUNCTION
   appliedToTheSessionAsOneUndoStep
   badCellsAndFilesAreReportedInTheDialog)
 
+seamline_gui_test(test_capture_robot_poses SOURCES test_capture_robot_poses.cpp FUNCTIONS
+  twoSidesMergeIntoOneCloudWithBothFillets
+  aLiveGrabJoinsTheRobotPoses)
+
 # The command line's --screenshot, as a user runs it: exit 0 and a PNG.
 add_test(NAME gui.seamline.screenshot
   COMMAND ${CMAKE_COMMAND} -DSEAMLINE=$<TARGET_FILE:seamline> -DXVFB_RUN=${XVFB_RUN}

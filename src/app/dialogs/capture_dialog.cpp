@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include "app/dialogs/capture_text.h"
+#include "app/dialogs/robot_pose_grabs.h"
 #include "app/view/scene_view.h"
 #include "capture/frame_processing.h"
 #include "core/cloud_io.h"
@@ -70,6 +71,7 @@ CaptureDialog::CaptureDialog(Workbench* workbench, QWidget* parent)
   auto* holder = new QVBoxLayout(ui_->cloudHolder);
   holder->setContentsMargins(0, 0, 0, 0);
   holder->addWidget(view_);
+  setUpRobotPoses();
 
   ui_->merge->addItem(tr("Temporal median"), "median");
   ui_->merge->addItem(tr("Concatenation"), "concat");
@@ -132,6 +134,17 @@ CaptureDialog::CaptureDialog(Workbench* workbench, QWidget* parent)
 
   populateBackends();
   updateButtons();
+}
+
+// Below the grab box: grabs placed by robot poses instead of opened one by one.
+void CaptureDialog::setUpRobotPoses() {
+  poses_ = new RobotPoseGrabs(workbench_, &jobs_, this);
+  ui_->controlsLayout->insertWidget(ui_->controlsLayout->indexOf(ui_->grabBox) + 1, poses_);
+  connect(poses_, &RobotPoseGrabs::finished, this, [this](bool ok, const QString& text) {
+    emit logMessage(ok ? LogLevel::Info : LogLevel::Warning, tr("Capture: %1").arg(text));
+    showMessage(text, !ok);
+    updateButtons();
+  });
 }
 
 CaptureDialog::~CaptureDialog() {

@@ -29,6 +29,7 @@ class CaptureDialog;
 
 namespace seamline::app {
 
+class RobotPoseGrabs;
 class SceneView;
 
 class CaptureDialog : public QDialog {
@@ -42,6 +43,8 @@ class CaptureDialog : public QDialog {
 
   Ui::CaptureDialog* ui() { return ui_.get(); }
   SceneView* previewView() { return view_; }
+  // The robot poses' box: grabs placed in the robot base and merged.
+  RobotPoseGrabs* robotPoses() { return poses_; }
   // The running (or paused) capture; null when none was started since the
   // source was last chosen.
   CaptureFeed* feed() { return feed_.get(); }
@@ -71,6 +74,7 @@ class CaptureDialog : public QDialog {
 
  private:
   void populateBackends();
+  void setUpRobotPoses();
   void backendChanged();
   void refreshDevices();
   void deviceEdited();
@@ -106,6 +110,7 @@ class CaptureDialog : public QDialog {
   std::unique_ptr<Ui::CaptureDialog> ui_;
   QPointer<Workbench> workbench_;
   SceneView* view_ = nullptr;
+  RobotPoseGrabs* poses_ = nullptr;
   Session preview_session_;  // the 3D preview's own document, never the workbench's
   bool preview_camera_set_ = false;
   // The source opened for the chosen device (its video modes listed), until a start hands it to a feed.

@@ -9,6 +9,7 @@
 
 #include "app/dialogs/capture_dialog.h"
 #include "app/dialogs/capture_text.h"
+#include "app/dialogs/robot_pose_grabs.h"
 #include "capture/frame_processing.h"
 #include "core/cloud_io.h"
 #include "core/errors.h"
@@ -77,6 +78,11 @@ void CaptureDialog::framesGrabbed() {
             tr("%1 merged by %2: %3 valid points, saved as %4").arg(framesText(count), how).arg(*valid).arg(path);
         if (count < asked) summary += tr(" (the recording ended after %1 of %2)").arg(count).arg(framesText(asked));
         emit logMessage(LogLevel::Info, tr("Capture: %1").arg(summary));
+        if (poses_->active()) {
+          // It joins the captures of the other robot poses (one undo step): no new document.
+          poses_->addGrab(path);
+          return;
+        }
         openInSession(path, summary);
       });
   updateButtons();

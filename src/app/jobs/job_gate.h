@@ -17,7 +17,17 @@ class Progress;
 
 namespace seamline::app {
 
-enum class JobKind { OpenClouds, OpenSession, Detect, Rerun, ColourSeam, Calibration, HandEye, MergeFrames };
+enum class JobKind {
+  OpenClouds,
+  OpenSession,
+  Detect,
+  Rerun,
+  ColourSeam,
+  Calibration,
+  HandEye,
+  MergeFrames,
+  MergeViews
+};
 
 struct JobOutcome {
   enum class Status { Done, Failed, Cancelled };

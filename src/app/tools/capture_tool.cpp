@@ -4,6 +4,7 @@
 #include <QMainWindow>
 
 #include "app/dialogs/capture_dialog.h"
+#include "app/dialogs/robot_pose_grabs.h"
 #include "app/workbench.h"
 
 namespace seamline::app {
@@ -20,6 +21,11 @@ CaptureDialog* CaptureTool::dialog() {
   if (!dialog_) {
     dialog_ = new CaptureDialog(workbench(), window());
     connect(dialog_, &CaptureDialog::logMessage, workbench()->notices(), &Notices::logMessage);
+    // Captures side by side are told apart by colour; merged, they show their own.
+    // Through the view tool's actions (by name), so its menu and box follow.
+    connect(dialog_->robotPoses(), &RobotPoseGrabs::showCaptures, this, [this](bool sideBySide) {
+      if (auto* a = window()->findChild<QAction*>(sideBySide ? "actionColorCapture" : "actionColorRgb")) a->trigger();
+    });
   }
   return dialog_;
 }

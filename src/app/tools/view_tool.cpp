@@ -66,9 +66,11 @@ void ViewTool::createColouring() {
                        tr("Height above the largest plane (the table)"));
   plane_ = makeAction("actionColorPlane", tr("Colour by &plane"), {}, {},
                       tr("Each plane its colour, unassigned points grey"));
+  capture_ = makeAction("actionColorCapture", tr("Colour by &capture"), {}, {},
+                        tr("Each capture of a cloud its colour (the clouds of several robot poses)"));
   auto* group = new QActionGroup(this);
   int order = 20;
-  for (QAction* a : {rgb_, height_, plane_}) {
+  for (QAction* a : {rgb_, height_, plane_, capture_}) {
     a->setCheckable(true);
     group->addAction(a);
     actions_ << ToolAction{a, MenuId::View, order++};
@@ -76,6 +78,7 @@ void ViewTool::createColouring() {
   connect(rgb_, &QAction::triggered, this, [this] { setColour(ColorMode::Rgb); });
   connect(height_, &QAction::triggered, this, [this] { setColour(ColorMode::Height); });
   connect(plane_, &QAction::triggered, this, [this] { setColour(ColorMode::Plane); });
+  connect(capture_, &QAction::triggered, this, [this] { setColour(ColorMode::Capture); });
   rgb_->setChecked(true);
   // The toolbar's box: "Colour [RGB]".
   auto* box = new QWidget(window());
@@ -84,8 +87,8 @@ void ViewTool::createColouring() {
   layout->addWidget(new QLabel(tr("Colour"), box));
   colour_ = new QComboBox(box);
   colour_->setObjectName("colourBox");
-  colour_->addItems({tr("RGB"), tr("Height"), tr("Plane")});
-  colour_->setToolTip(tr("Colour the cloud by its RGB, by height above the largest plane, or by plane"));
+  colour_->addItems({tr("RGB"), tr("Height"), tr("Plane"), tr("Capture")});
+  colour_->setToolTip(tr("Colour the cloud by its RGB, by height above the largest plane, by plane, or by capture"));
   layout->addWidget(colour_);
   connect(colour_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           [this](int i) { setColour(static_cast<ColorMode>(i)); });
@@ -97,9 +100,14 @@ void ViewTool::createColouring() {
 void ViewTool::setColour(ColorMode mode) {
   view()->setColorMode(mode);
   const ColorMode shown = view()->colorMode();
+  showColour(shown);
+}
+
+void ViewTool::showColour(ColorMode shown) {
   rgb_->setChecked(shown == ColorMode::Rgb);
   height_->setChecked(shown == ColorMode::Height);
   plane_->setChecked(shown == ColorMode::Plane);
+  capture_->setChecked(shown == ColorMode::Capture);
   QSignalBlocker block(colour_);
   colour_->setCurrentIndex(static_cast<int>(shown));
 }
@@ -161,11 +169,7 @@ void ViewTool::createLayers() {
 
 void ViewTool::cloudChanged() {
   rgb_->setEnabled(view()->cloudHasColor());
-  rgb_->setChecked(view()->colorMode() == ColorMode::Rgb);
-  height_->setChecked(view()->colorMode() == ColorMode::Height);
-  plane_->setChecked(view()->colorMode() == ColorMode::Plane);
-  QSignalBlocker block(colour_);
-  colour_->setCurrentIndex(static_cast<int>(view()->colorMode()));
+  showColour(view()->colorMode());
   const QString drawn = view()->drawnPointsNote();
   Notices* notices = workbench()->notices();
   // Queued: after the "Loaded ..." line, which follows the session's signal.

@@ -25,10 +25,11 @@ class ViewTool : public WorkbenchTool {
   void createSizes();
   void createLayers();
   void setColour(ColorMode mode);
+  void showColour(ColorMode shown);  // the actions and the toolbar box, as the view draws
   void cloudChanged();
 
   QList<ToolAction> actions_;
-  QAction *rgb_ = nullptr, *height_ = nullptr, *plane_ = nullptr, *look_ = nullptr;
+  QAction *rgb_ = nullptr, *height_ = nullptr, *plane_ = nullptr, *capture_ = nullptr, *look_ = nullptr;
   QComboBox* colour_ = nullptr;
 };
 

@@ -193,6 +193,8 @@ void CloudActor::setCloud(const PointCloud& cloud) {
   for (std::uint32_t i = 0; i < cloud.size(); ++i)
     if (isFinite(cloud.points[i])) order_.push_back(i);
   finite_count_ = order_.size();
+  view_begins_.clear();
+  for (const auto& v : cloud.views) view_begins_.push_back(v.begin);
   // A fixed seed: the same cloud gives the same subset (screenshots stay comparable).
   std::mt19937 rng(12345);
   std::shuffle(order_.begin(), order_.end(), rng);
@@ -302,6 +304,16 @@ void CloudActor::updateColors() {
     const float span = std::max(hi - lo, 1e-6f);
     for (std::size_t k = 0; k < n; ++k) {
       const Rgb c = ramp((height_[k] - lo) / span);
+      out[4 * k] = c.r;
+      out[4 * k + 1] = c.g;
+      out[4 * k + 2] = c.b;
+    }
+  } else if (mode_ == ColorMode::Capture) {
+    for (std::size_t k = 0; k < n; ++k) {
+      // The last capture that begins at or before the point (none: the first).
+      const auto after = std::upper_bound(view_begins_.begin(), view_begins_.end(), order_[k]);
+      const int view = after == view_begins_.begin() ? 0 : static_cast<int>(after - view_begins_.begin()) - 1;
+      const Rgb c = planeColor(view);
       out[4 * k] = c.r;
       out[4 * k + 1] = c.g;
       out[4 * k + 2] = c.b;

@@ -24,7 +24,8 @@ struct EdgeResult;
 
 namespace seamline::app {
 
-enum class ColorMode { Rgb, Height, Plane };
+// Capture: each capture of a cloud of several (PointCloud::views) its own colour.
+enum class ColorMode { Rgb, Height, Plane, Capture };
 
 class CloudActor {
  public:
@@ -92,13 +93,14 @@ class CloudActor {
   vtkSmartPointer<vtkPolyData> subset_;
   vtkSmartPointer<vtkActor> subset_actor_;
   vtkSmartPointer<vtkUnsignedCharArray> colors_;
-  vtkSmartPointer<vtkFloatArray> coords_;  // the drawn points' x y z, in vtk order
-  std::vector<std::uint32_t> order_;       // vtk point k = cloud point order_[k] (the drawn ones)
-  std::vector<std::int16_t> labels_;       // plane id per cloud point (-1: none)
-  std::vector<Rgb> rgb_;                   // cloud colours in vtk order (empty: none)
-  std::vector<float> height_;              // height along up_ per vtk point
-  std::vector<std::uint8_t> inside_;       // per cloud point; empty: no greying
-  std::vector<std::uint8_t> marked_;       // per cloud point; empty: no colour mask
+  vtkSmartPointer<vtkFloatArray> coords_;   // the drawn points' x y z, in vtk order
+  std::vector<std::uint32_t> order_;        // vtk point k = cloud point order_[k] (the drawn ones)
+  std::vector<std::int16_t> labels_;        // plane id per cloud point (-1: none)
+  std::vector<Rgb> rgb_;                    // cloud colours in vtk order (empty: none)
+  std::vector<std::uint32_t> view_begins_;  // the cloud's captures' first points (Capture)
+  std::vector<float> height_;               // height along up_ per vtk point
+  std::vector<std::uint8_t> inside_;        // per cloud point; empty: no greying
+  std::vector<std::uint8_t> marked_;        // per cloud point; empty: no colour mask
   Rgb mark_colour_{255, 0, 255};
   Eigen::Vector3d up_ = -Eigen::Vector3d::UnitY();
   ColorMode mode_ = ColorMode::Rgb;
