@@ -44,12 +44,13 @@ bool LineEdits::exportLines(const ExportRequest& request) {
     emit notices_->error(tr("Nothing to export"), tr("There are no lines: detect seams first (Ctrl+D)."));
     return false;
   }
-  if (request.robot_frame && !session_->calibration()) {
+  if (request.robot_frame && !session_->calibration() && !session_->cloudInRobotFrame()) {
     emit notices_->error(tr("No calibration"),
                          tr("The robot frame needs a calibration: load one first (File > Load calibration)."));
     return false;
   }
-  const SimilarityTransform* robot = request.robot_frame ? &session_->calibration()->transform : nullptr;
+  const std::optional<SimilarityTransform> transform = session_->exportTransform(request.robot_frame);
+  const SimilarityTransform* robot = transform ? &*transform : nullptr;
   const LinesFile file = edit::toLinesFile(session_->lines(), request.choice, session_->selection(), robot);
   if (file.lines.empty()) {
     emit notices_->error(tr("Nothing to export"),

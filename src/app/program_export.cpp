@@ -42,7 +42,7 @@ poses::PoseSet programPoses(const Session& session, const ProgramRequest& reques
                     ? "there are no seams to write a program for (none detected)"
                     : "no seam is kept, so there is nothing to weld: the detection found only convex edges, or Keep "
                       "is unchecked for every line in the lines table");
-  if (request.robot_frame && !session.calibration())
+  if (request.robot_frame && !session.calibration() && !session.cloudInRobotFrame())
     throw Error(
         "the robot frame needs a calibration, and none is applied in this session (File > Load calibration, "
         "or compute one with Tools > Calibration); export in the sensor frame or apply one first");
@@ -51,7 +51,8 @@ poses::PoseSet programPoses(const Session& session, const ProgramRequest& reques
       throw Error("line " + edit::lineLabel(l->uid) +
                   " was drawn by hand and has no planes, so there is no joint to aim the torch into; uncheck its "
                   "Keep to leave it out of the program");
-  const SimilarityTransform* robot = request.robot_frame ? &session.calibration()->transform : nullptr;
+  const std::optional<SimilarityTransform> transform = session.exportTransform(request.robot_frame);
+  const SimilarityTransform* robot = transform ? &*transform : nullptr;
   // The lines file of exactly the kept lines (its ids are theirs: 0, 1, ... in
   // the session's order, as File > Export lines numbers them), then put in the
   // table's order.

@@ -32,6 +32,12 @@ void Session::setClouds(std::vector<CloudSource> sources, std::shared_ptr<const 
   setDirty(true);
 }
 
+std::optional<SimilarityTransform> Session::exportTransform(bool robot_frame) const {
+  if (cloudInRobotFrame()) return SimilarityTransform{};
+  if (robot_frame && calibration_) return calibration_->transform;
+  return std::nullopt;
+}
+
 CloudState Session::cloudState() const { return {sources_, cloud_, detection_, weld_.seams}; }
 
 void Session::restoreClouds(CloudState state, UndoAccess) {

@@ -125,6 +125,13 @@ class Session : public QObject {
   void setSelection(std::vector<int> uids);
 
   const std::optional<calib::CalibrationFile>& calibration() const { return calibration_; }
+  // The cloud is in the robot base already (merged from robot poses): its seams
+  // are exported as they are, labelled robot, with or without a calibration.
+  bool cloudInRobotFrame() const { return cloud_ && cloud_->robot_frame; }
+  // The transform of an export: identity for a cloud in the robot base, the
+  // calibration's when `robot_frame` is asked, none (the sensor frame) otherwise
+  // or when there is no calibration (the callers refuse that with a message).
+  std::optional<SimilarityTransform> exportTransform(bool robot_frame) const;
   QString calibrationPath() const { return calibration_path_; }
   // The calibration a document opens with (not an undo step).
   void openCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path);

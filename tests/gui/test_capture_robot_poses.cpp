@@ -20,10 +20,13 @@
 
 #include "app/dialogs/capture_dialog.h"
 #include "app/dialogs/robot_pose_grabs.h"
+#include "app/line_edits.h"
+#include "app/program_export.h"
 #include "app/tools/capture_tool.h"
 #include "app/workbench.h"
 #include "calib/hand_eye_io.h"
 #include "core/cloud_io.h"
+#include "core/lines_file.h"
 #include "gui/gui_support.h"
 #include "registration/merge_scene.h"
 #include "ui_capture_dialog.h"
@@ -162,6 +165,21 @@ class CaptureRobotPosesTest : public QObject {
       qInfo("fillet in the base: %.3f mm, %.3f deg", mm, deg);
       QVERIFY2(mm < 1.0 && deg < 1.0, qPrintable(QString("%1 mm, %2 deg").arg(mm).arg(deg)));
     }
+
+    // Exported as it is, labelled robot, without a calibration: the cloud is in the base.
+    QVERIFY(!session().calibration());
+    const QString lines = tempPath("merged-lines.txt");
+    QVERIFY(w().workbench()->edits()->exportLines({lines, edit::LineChoice::Kept, false}));
+    const LinesFile file = readLinesFile(lines.toStdString());
+    QCOMPARE(file.frame, std::string("robot"));
+    QVERIFY(!file.lines.empty());
+    QVERIFY((file.lines.front().p0 - session().lines().lines().front().p0).norm() < 1e-6);
+    ProgramRequest program;
+    program.path = tempPath("merged.mod");
+    program.robot_frame = true;
+    const ProgramWritten written = writeProgramFile(session(), program);
+    QCOMPARE(written.frame, std::string("robot"));
+    QVERIFY(QFileInfo::exists(program.path));
   }
 
   // The grab button of the simulator joins the robot poses too (identity pose and

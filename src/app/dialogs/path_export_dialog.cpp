@@ -28,7 +28,12 @@ PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
   ui_->calibrationNote->setText(calibrated ? tr("Calibration: %1").arg(session.calibrationPath())
                                            : tr("No calibration is loaded (Tools > Calibration, or File > Load "
                                                 "calibration): the robot frame is not available."));
-  if (calibrated) ui_->robotFrame->setChecked(true);
+  if (session.cloudInRobotFrame()) {
+    ui_->robotFrame->setEnabled(true);
+    ui_->calibrationNote->setText(
+        tr("The cloud is in the robot base (merged from robot poses): exported in the robot frame as it is."));
+  }
+  if (calibrated || session.cloudInRobotFrame()) ui_->robotFrame->setChecked(true);
   const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
   const QString base =
       session.filePath().isEmpty()

@@ -53,6 +53,11 @@ ProgramExportDialog::ProgramExportDialog(const Session& session, QWidget* parent
                 .arg(session.calibrationPath().isEmpty() ? tr("computed in this session") : session.calibrationPath())
           : tr("No calibration is applied in this session: the robot frame is not "
                "available (File > Load calibration)."));
+  if (session.cloudInRobotFrame()) {
+    calibrated_ = true;  // nothing to map: the robot frame is the cloud's
+    ui_->calibrationNote->setText(
+        tr("The cloud is in the robot base (merged from robot poses): exported in the robot frame as it is."));
+  }
   if (calibrated_) ui_->robotFrame->setChecked(true);
   const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
   const QString base = session.filePath().isEmpty()

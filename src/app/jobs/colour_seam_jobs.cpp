@@ -109,12 +109,13 @@ bool ColourSeamJobs::exportPath(const QString& path, bool robot_frame) {
     emit notices_->error(tr("Nothing to export"), tr("There is no colour-seam path: extract one first."));
     return false;
   }
-  if (robot_frame && !session_->calibration()) {
+  if (robot_frame && !session_->calibration() && !session_->cloudInRobotFrame()) {
     emit notices_->error(tr("No calibration"),
                          tr("The robot frame needs a calibration: load one first (File > Load calibration)."));
     return false;
   }
-  const SimilarityTransform* robot = robot_frame ? &session_->calibration()->transform : nullptr;
+  const std::optional<SimilarityTransform> transform = session_->exportTransform(robot_frame);
+  const SimilarityTransform* robot = transform ? &*transform : nullptr;
   try {
     if (session_->paths().size() != 1) throw Error("several paths: not written (one path per file in this version)");
     seam::writePathFile(session_->paths().front().points, robot, path.toStdString());
