@@ -14,6 +14,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -80,6 +81,26 @@ class CaptureRobotPosesTest : public QObject {
     const QString path = tempPath("handeye.yaml");
     write(path, calib::formatHandEyeYaml(r));
     return path;
+  }
+
+  // Exported as they are, labelled robot, without a calibration: the cloud is in the base.
+  void exportedAsTheyAre() {
+    QVERIFY(!session().calibration());
+    const QString lines = tempPath("merged-lines.txt");
+    QVERIFY(w().workbench()->edits()->exportLines({lines, edit::LineChoice::Kept, false}));
+    const LinesFile file = readLinesFile(lines.toStdString());
+    QCOMPARE(file.frame, std::string("robot"));
+    QVERIFY(!file.lines.empty());
+    const auto& all = session().lines().lines();
+    const auto firstKept = std::find_if(all.begin(), all.end(), [](const auto& l) { return l.kept; });
+    QVERIFY(firstKept != all.end());
+    QVERIFY((file.lines.front().p0 - firstKept->p0).norm() < 1e-6);  // no transform: the base's coordinates
+    ProgramRequest program;
+    program.path = tempPath("merged.mod");
+    program.robot_frame = true;
+    const ProgramWritten written = writeProgramFile(session(), program);
+    QCOMPARE(written.frame, std::string("robot"));
+    QVERIFY(QFileInfo::exists(program.path));
   }
 
  private slots:
@@ -166,20 +187,7 @@ class CaptureRobotPosesTest : public QObject {
       QVERIFY2(mm < 1.0 && deg < 1.0, qPrintable(QString("%1 mm, %2 deg").arg(mm).arg(deg)));
     }
 
-    // Exported as it is, labelled robot, without a calibration: the cloud is in the base.
-    QVERIFY(!session().calibration());
-    const QString lines = tempPath("merged-lines.txt");
-    QVERIFY(w().workbench()->edits()->exportLines({lines, edit::LineChoice::Kept, false}));
-    const LinesFile file = readLinesFile(lines.toStdString());
-    QCOMPARE(file.frame, std::string("robot"));
-    QVERIFY(!file.lines.empty());
-    QVERIFY((file.lines.front().p0 - session().lines().lines().front().p0).norm() < 1e-6);
-    ProgramRequest program;
-    program.path = tempPath("merged.mod");
-    program.robot_frame = true;
-    const ProgramWritten written = writeProgramFile(session(), program);
-    QCOMPARE(written.frame, std::string("robot"));
-    QVERIFY(QFileInfo::exists(program.path));
+    exportedAsTheyAre();
   }
 
   // The grab button of the simulator joins the robot poses too (identity pose and
