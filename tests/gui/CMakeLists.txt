@@ -131,7 +131,7 @@ seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editin
 # sources, record and play back.
 seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   simulatorPreviewAndGrabMatchTheTruth
-  grabIsGuardedByTheUnsavedQuestion
+  grabIsAnUndoStep
   openni2DummyDevicePreviews
   failingSourceIsReportedOnceAndTheDialogRecovers
   recordAndPlayBack

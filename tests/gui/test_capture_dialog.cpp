@@ -1,6 +1,6 @@
 // File > Capture driven through the real window and dialog (QtTest, under
 // xvfb-run): the simulator's preview and a grab compared with the simulator's
-// truth, the unsaved guard in front of a grab, OpenNI2's Dummy device, a source
+// truth, a grab as one undo step, OpenNI2's Dummy device, a source
 // that fails (a missing recording, a recording broken in the middle) reported
 // once and then another source, record and play back.
 #include <QAction>
@@ -16,6 +16,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <cmath>
@@ -212,7 +213,9 @@ class CaptureDialogTest : public QObject {
   }
 
   // A grab into a session with unsaved changes asks first; Cancel keeps it.
-  void grabIsGuardedByTheUnsavedQuestion() {
+  // A grab into a session with seams is one undo step: no question, and Edit >
+  // Undo puts the cloud back with its seams (redo the grab).
+  void grabIsAnUndoStep() {
     choose("sim", "box");
     ui().resolution->setCurrentIndex(ui().resolution->findText("320x240 at 30 fps"));
     QVERIFY(grabAndWait(2));  // starts the preview by itself
@@ -221,21 +224,21 @@ class CaptureDialogTest : public QObject {
     waitIdle(w());
     QVERIFY(session().isModified());
     const auto kept = session().cloud();
-    QString question;
-    answerNextMessageBox("unsavedBox", QMessageBox::Cancel, &question);
-    QSignalSpy done(&d(), &CaptureDialog::grabFinished);
-    QTest::mouseClick(ui().grabButton, Qt::LeftButton);
-    QVERIFY(done.wait(60000));
-    QVERIFY(question.contains("unsaved"));
-    QCOMPARE(done.front().at(0).toBool(), false);
-    const QString path = done.front().at(1).toString();
-    QVERIFY(QFile::exists(path));  // the grab is kept as a file
-    QCOMPARE(session().cloud(), kept);
-    QVERIFY(session().result());
-    QVERIFY2(d().message().contains("the session was kept"), qPrintable(d().message()));
-    // Discard: the grab replaces it.
-    answerNextMessageBox("unsavedBox", QMessageBox::Discard);
+    const auto keptResult = session().result();
+    const std::size_t keptLines = session().lines().size();
+    QVERIFY(keptResult && keptLines > 0);
+    const int steps = session().undoStack()->count();
     QVERIFY(grabAndWait(2));
+    QVERIFY(!seamline::testing::visibleMessageBox("unsavedBox"));  // nothing to ask: nothing is lost
+    QVERIFY(session().cloud() != kept);
+    QVERIFY(!session().result());
+    QCOMPARE(session().undoStack()->count(), steps + 1);
+    QVERIFY(QFile::exists(session().sources().front().path));
+    session().undoStack()->undo();
+    QCOMPARE(session().cloud(), kept);
+    QCOMPARE(session().result(), keptResult);
+    QCOMPARE(session().lines().size(), keptLines);
+    session().undoStack()->redo();
     QVERIFY(session().cloud() != kept);
     QVERIFY(!session().result());
   }

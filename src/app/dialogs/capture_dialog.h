@@ -5,9 +5,9 @@
 // grabs N frames (temporal median or concatenation) into the session, and
 // records or plays back the raw frames. The engine's work runs off the UI
 // thread: the frames on the capture worker (capture_feed.h), the merge as a job.
-// A grabbed cloud is written as a PCD file and opened through the workbench's
-// own open path, so the unsaved guard, the recent files and sessions treat it
-// like any opened cloud.
+// A grabbed cloud is written as a PCD file (what the session file refers to)
+// and becomes the session's cloud as one undo step: Edit > Undo puts the
+// previous cloud back with its seams.
 #include <QDialog>
 #include <QElapsedTimer>
 #include <QImage>
@@ -35,9 +35,7 @@ class SceneView;
 class CaptureDialog : public QDialog {
   Q_OBJECT
  public:
-  // A grabbed cloud opens through the workbench's documents, behind the window's
-  // unsaved-changes guard; when it says no, the session stays and the file is
-  // kept where it was written.
+  // A grabbed cloud replaces the session's as one undo step.
   CaptureDialog(Workbench* workbench, QWidget* parent = nullptr);
   ~CaptureDialog() override;
 
@@ -63,8 +61,8 @@ class CaptureDialog : public QDialog {
 
  signals:
   void logMessage(seamline::app::LogLevel level, const QString& text);
-  // A grab ended: `path` was written, and opened in the session or not
-  // (the guard said no, or opening failed); empty `path` when the grab failed.
+  // A grab ended: `path` was written and opened in the session (`opened`); empty
+  // `path` when the grab failed.
   void grabFinished(bool opened, const QString& path);
 
  protected:
@@ -85,7 +83,7 @@ class CaptureDialog : public QDialog {
   bool ensureFeed();
   void grabFrames();  // not grab(): that is QWidget::grab, the picture of the widget
   void framesGrabbed();
-  void openInSession(const QString& path, const QString& summary);
+  void openInSession(const QString& path, const QString& summary, std::shared_ptr<const PointCloud> cloud);
   void toggleRecording();
   void finishRecording(const QString& why);
   void feedFailed(const QString& message);

@@ -7,9 +7,11 @@
 #include <QRegularExpression>
 #include <QSettings>
 
+#include "app/commands/replace_clouds_command.h"
 #include "app/dialogs/capture_dialog.h"
 #include "app/dialogs/capture_text.h"
 #include "app/dialogs/robot_pose_grabs.h"
+#include "app/session_file.h"
 #include "capture/frame_processing.h"
 #include "core/cloud_io.h"
 #include "core/errors.h"
@@ -55,11 +57,13 @@ void CaptureDialog::framesGrabbed() {
   const QString how = ui_->merge->currentText().toLower();
   auto input = std::make_shared<std::vector<capture::RgbdFrame>>(std::move(frames));
   auto valid = std::make_shared<std::size_t>(0);
+  auto grabbed = std::make_shared<std::shared_ptr<PointCloud>>();
   showMessage(tr("Merging %1...").arg(framesText(count)), false);
   jobs_.start(
       JobKind::MergeFrames, tr("Merge the grabbed frames"),
-      [input, mode, options, path, valid](Progress& progress) {
-        const PointCloud cloud = capture::mergeFrames(*input, mode, options);
+      [input, mode, options, path, valid, grabbed](Progress& progress) {
+        *grabbed = std::make_shared<PointCloud>(capture::mergeFrames(*input, mode, options));
+        const PointCloud& cloud = **grabbed;
         *valid = countFinite(cloud);
         if (*valid == 0)
           throw Error(std::string("the grabbed frames have no valid depth") +
@@ -67,7 +71,7 @@ void CaptureDialog::framesGrabbed() {
         progress.throwIfCancelled();
         saveCloudPcd(cloud, path.toStdString());  // atomically: a failed write leaves no half file
       },
-      [this, path, count, asked, how, valid](const JobOutcome& outcome) {
+      [this, path, count, asked, how, valid, grabbed](const JobOutcome& outcome) {
         updateButtons();
         if (!outcome.ok()) {
           reportError(tr("The grab was not saved: %1").arg(outcome.error));
@@ -83,33 +87,21 @@ void CaptureDialog::framesGrabbed() {
           poses_->addGrab(path);
           return;
         }
-        openInSession(path, summary);
+        openInSession(path, summary, *grabbed);
       });
   updateButtons();
 }
 
-void CaptureDialog::openInSession(const QString& path, const QString& summary) {
+void CaptureDialog::openInSession(const QString& path, const QString& summary,
+                                  std::shared_ptr<const PointCloud> cloud) {
   if (!workbench_) return;
-  // Opened as File > Open opens a cloud: the window's guard asks about a changed
-  // session (saved, discarded or kept; then the file waits in its folder).
-  DocumentJobs* docs = workbench_->documents();
-  auto kept = std::make_shared<bool>(false);
-  auto declined = std::make_shared<QMetaObject::Connection>();
-  *declined = connect(docs, &DocumentJobs::declined, this, [kept] { *kept = true; });
-  auto once = std::make_shared<QMetaObject::Connection>();
-  *once = connect(docs, &DocumentJobs::opened, this, [this, once, declined, kept, path, summary](bool ok) {
-    disconnect(*once);
-    disconnect(*declined);
-    if (ok)
-      showMessage(tr("%1, and opened in the session.").arg(summary), false);
-    else if (*kept)
-      showMessage(tr("%1. Not opened: the session was kept (File > Open cloud opens the file later).").arg(summary),
-                  false);
-    else
-      showMessage(tr("%1, but opening it failed (see the log).").arg(summary), true);
-    emit grabFinished(ok, path);
-  });
-  docs->openClouds({path});
+  // One undo step within the document: Edit > Undo puts the previous cloud back
+  // with its seams, so nothing is lost and nothing needs asking.
+  Session* s = workbench_->session();
+  s->undoStack()->push(new ReplaceCloudsCommand(s, {CloudSource{path, QFileInfo(path).size(), fileSha256(path)}},
+                                                std::move(cloud), tr("Grab from %1").arg(device())));
+  showMessage(tr("%1, and opened in the session (Edit > Undo puts the previous cloud back).").arg(summary), false);
+  emit grabFinished(true, path);
 }
 
 QString CaptureDialog::nextCapturePath(QString* error) const {
