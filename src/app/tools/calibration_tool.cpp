@@ -38,11 +38,7 @@ CalibrationDialog* CalibrationTool::dialog() {
   return dialog_;
 }
 
-void CalibrationTool::activate() {
-  dialog()->show();
-  dialog_->raise();
-  dialog_->activateWindow();
-}
+void CalibrationTool::activate() { present(dialog()); }
 
 void CalibrationTool::deactivate() {
   if (dialog_) dialog_->close();

@@ -30,11 +30,7 @@ CaptureDialog* CaptureTool::dialog() {
   return dialog_;
 }
 
-void CaptureTool::activate() {
-  dialog()->show();
-  dialog_->raise();
-  dialog_->activateWindow();
-}
+void CaptureTool::activate() { present(dialog()); }
 
 void CaptureTool::deactivate() {
   if (dialog_) dialog_->close();

@@ -21,11 +21,7 @@ HandEyeDialog* HandEyeTool::dialog() {
   return dialog_;
 }
 
-void HandEyeTool::activate() {
-  dialog()->show();
-  dialog_->raise();
-  dialog_->activateWindow();
-}
+void HandEyeTool::activate() { present(dialog()); }
 
 void HandEyeTool::deactivate() {
   if (dialog_) dialog_->close();

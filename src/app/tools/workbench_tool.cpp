@@ -36,4 +36,10 @@ QDockWidget* WorkbenchTool::makeDock(const char* name, const QString& title, QWi
   return d;
 }
 
+void WorkbenchTool::present(QWidget* window) {
+  window->show();
+  window->raise();
+  window->activateWindow();
+}
+
 }  // namespace seamline::app

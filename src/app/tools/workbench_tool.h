@@ -60,6 +60,8 @@ class WorkbenchTool : public QObject {
                       const QString& icon = QString(), const QString& tip = QString());
   // A dock for `widget` (in a scroll area when `scrolled`, for long panels).
   QDockWidget* makeDock(const char* name, const QString& title, QWidget* widget, bool scrolled = false);
+  // A tool's non-modal dialog (or any window) shown in front, with the focus.
+  static void present(QWidget* window);
 
  private:
   ToolContext context_;
