@@ -15,20 +15,12 @@ Session::Session(QObject* parent) : QObject(parent) {
 Session::~Session() = default;
 
 void Session::setClouds(std::vector<CloudSource> sources, std::shared_ptr<const PointCloud> cloud) {
-  sources_ = std::move(sources);
-  cloud_ = std::move(cloud);
-  Config config = detection_.config;  // the parameters stay; the results belong to the old cloud
-  detection_ = Detection{};
-  detection_.config = config;
-  selection_.clear();
-  weld_.seams.clear();  // they belong to the old cloud's lines; the defaults stay, as the parameters do
+  CloudState state{std::move(sources), std::move(cloud), Detection{}, {}};
+  // The parameters stay, the results belong to the old cloud; so do the seams'
+  // own weld settings (the defaults stay, as the parameters do).
+  state.detection.config = detection_.config;
   undo_.clear();
-  emit cloudChanged();
-  emit detectionChanged();
-  emit linesChanged();
-  emit pathsChanged();
-  emit selectionChanged();
-  emit weldChanged();
+  replaceClouds(std::move(state));
   setDirty(true);
 }
 
@@ -40,7 +32,9 @@ std::optional<SimilarityTransform> Session::exportTransform(bool robot_frame) co
 
 CloudState Session::cloudState() const { return {sources_, cloud_, detection_, weld_.seams}; }
 
-void Session::restoreClouds(CloudState state, UndoAccess) {
+void Session::restoreClouds(CloudState state, UndoAccess) { replaceClouds(std::move(state)); }
+
+void Session::replaceClouds(CloudState state) {
   sources_ = std::move(state.sources);
   cloud_ = std::move(state.cloud);
   detection_ = std::move(state.detection);

@@ -175,6 +175,7 @@ class Session : public QObject {
  private:
   void setDirty(bool dirty);
   void replaceDetection(Detection detection);
+  void replaceClouds(CloudState state);
   void replaceCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path);
 
   QUndoStack undo_;

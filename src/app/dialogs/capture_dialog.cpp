@@ -139,6 +139,8 @@ CaptureDialog::CaptureDialog(Workbench* workbench, QWidget* parent)
 // Below the grab box: grabs placed by robot poses instead of opened one by one.
 void CaptureDialog::setUpRobotPoses() {
   poses_ = new RobotPoseGrabs(workbench_, &jobs_, this);
+  // A merge of the robot poses' grabs holds the grab button as a merge of frames does.
+  connect(&jobs_, &JobGate::started, this, &CaptureDialog::updateButtons);
   ui_->controlsLayout->insertWidget(ui_->controlsLayout->indexOf(ui_->grabBox) + 1, poses_);
   connect(poses_, &RobotPoseGrabs::finished, this, [this](bool ok, const QString& text) {
     emit logMessage(ok ? LogLevel::Info : LogLevel::Warning, tr("Capture: %1").arg(text));
