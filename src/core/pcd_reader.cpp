@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/binary_value.h"
 #include "core/cloud_readers.h"
 #include "core/errors.h"
 #include "core/number_cast.h"
@@ -31,30 +32,27 @@ struct Field {
   throw Error("cannot read '" + path + "': not a valid PCD file (" + why + ")");
 }
 
-// Tables, one row a line:
-// clang-format off
 double scalar(const unsigned char* p, const Field& f) {
   switch (f.type) {
     case 'F':
-      if (f.size == 4) { float v; std::memcpy(&v, p, 4); return v; }
-      if (f.size == 8) { double v; std::memcpy(&v, p, 8); return v; }
+      if (f.size == 4) return loadAs<float>(p);
+      if (f.size == 8) return loadAs<double>(p);
       break;
     case 'I':
-      if (f.size == 1) { std::int8_t v; std::memcpy(&v, p, 1); return v; }
-      if (f.size == 2) { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-      if (f.size == 4) { std::int32_t v; std::memcpy(&v, p, 4); return v; }
-      if (f.size == 8) { std::int64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      if (f.size == 1) return loadAs<std::int8_t>(p);
+      if (f.size == 2) return loadAs<std::int16_t>(p);
+      if (f.size == 4) return loadAs<std::int32_t>(p);
+      if (f.size == 8) return loadAs<std::int64_t>(p);
       break;
     case 'U':
       if (f.size == 1) return *p;
-      if (f.size == 2) { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-      if (f.size == 4) { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-      if (f.size == 8) { std::uint64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      if (f.size == 2) return loadAs<std::uint16_t>(p);
+      if (f.size == 4) return loadAs<std::uint32_t>(p);
+      if (f.size == 8) return loadAs<std::uint64_t>(p);
       break;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
-// clang-format on
 
 // A whole number of a header line (SIZE, COUNT): strtol, not atoi, whose result
 // is undefined for a number beyond int.

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/binary_value.h"
 #include "core/cloud_readers.h"
 #include "core/errors.h"
 #include "core/number_cast.h"
@@ -41,37 +42,12 @@ bool typeOf(const std::string& t, Property& p) {
 
 double binaryValue(const unsigned char* b, const Property& p) {
   switch (p.size) {
-    case 1: return p.kind == 'i' ? double(static_cast<std::int8_t>(*b)) : double(*b);
-    case 2: {
-      if (p.kind == 'i') {
-        std::int16_t v;
-        std::memcpy(&v, b, 2);
-        return v;
-      }
-      std::uint16_t v;
-      std::memcpy(&v, b, 2);
-      return v;
-    }
-    case 4: {
-      if (p.kind == 'f') {
-        float v;
-        std::memcpy(&v, b, 4);
-        return v;
-      }
-      if (p.kind == 'i') {
-        std::int32_t v;
-        std::memcpy(&v, b, 4);
-        return v;
-      }
-      std::uint32_t v;
-      std::memcpy(&v, b, 4);
-      return v;
-    }
-    default: {
-      double v;
-      std::memcpy(&v, b, 8);
-      return v;
-    }
+    case 1: return p.kind == 'i' ? loadAs<std::int8_t>(b) : loadAs<std::uint8_t>(b);
+    case 2: return p.kind == 'i' ? loadAs<std::int16_t>(b) : loadAs<std::uint16_t>(b);
+    case 4:
+      if (p.kind == 'f') return loadAs<float>(b);
+      return p.kind == 'i' ? loadAs<std::int32_t>(b) : loadAs<std::uint32_t>(b);
+    default: return loadAs<double>(b);
   }
 }
 
