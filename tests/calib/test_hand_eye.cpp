@@ -6,6 +6,7 @@
 
 #include "calib/calibration_file.h"
 #include "calib/hand_eye.h"
+#include "calib/hand_eye_case.h"
 #include "calib/hand_eye_io.h"
 #include "calib/pose_math.h"
 #include "core/errors.h"
@@ -34,11 +35,7 @@ sim::PosePairSim issueSim(std::uint64_t seed, bool eye_to_hand = false) {
   return s;  // robot noise 0.05 mm / 0.01 deg (the robot's), target 0.3 mm / 0.1 deg: the issue's
 }
 
-std::vector<PosePair> pairsOf(const sim::SimulatedPairs& s) {
-  std::vector<PosePair> out;
-  for (std::size_t i = 0; i < s.flange.size(); ++i) out.push_back({s.flange[i], s.target[i]});
-  return out;
-}
+using seamline::testing::posePairsOf;
 
 struct Error2 {
   double deg = 0, mm = 0;
@@ -69,7 +66,7 @@ TEST(HandEye, ExactPairsGiveTheTruthWithEveryMethod) {
       // fixed after 4.6 by #24897. The eye-to-hand poses here have such motions.
       if (eyeToHand && (m == HandEyeMethod::Tsai || m == HandEyeMethod::Daniilidis)) continue;
       const auto setup = eyeToHand ? HandEyeSetup::EyeToHand : HandEyeSetup::EyeInHand;
-      const calib::HandEyeSolution r = calib::solveHandEye(pairsOf(data), options(m, setup));
+      const calib::HandEyeSolution r = calib::solveHandEye(posePairsOf(data), options(m, setup));
       const Error2 e = errorOf(r.hand_eye, data.hand_eye);
       EXPECT_LT(e.deg, 1e-5) << calib::methodName(m) << (eyeToHand ? " eye-to-hand" : "");
       EXPECT_LT(e.mm, 1e-4) << calib::methodName(m) << (eyeToHand ? " eye-to-hand" : "");
@@ -90,7 +87,7 @@ void checkAccuracy(bool eye_to_hand) {
   const int seeds = 8;
   for (int seed = 1; seed <= seeds; ++seed) {
     const sim::SimulatedPairs data = sim::simulatePosePairs(robot, issueSim(seed, eye_to_hand));
-    const auto pairs = pairsOf(data);
+    const auto pairs = posePairsOf(data);
     const calib::HandEyeSolution r = calib::solveHandEye(pairs, options(HandEyeMethod::Refined, setup));
     const Error2 e = errorOf(r.hand_eye, data.hand_eye);
     EXPECT_LT(e.deg, 0.1) << "seed " << seed;
@@ -118,7 +115,7 @@ TEST(HandEye, EyeToHandWithinATenthOfADegreeAndAMillimetreAndBeatsTheClosedForms
 
 TEST(HandEye, ReportHasResidualsLeaveOneOutAndFlagsABadPose) {
   const sim::SimulatedPairs data = sim::simulatePosePairs(sim::makeVirtualRobot(), issueSim(4));
-  auto pairs = pairsOf(data);
+  auto pairs = posePairsOf(data);
   pairs[6].target.translation() += Eigen::Vector3d(0.004, -0.003, 0.0);  // 5 mm off: a bad reading
   const calib::HandEyeResult r = calib::calibrateHandEye(pairs, options(HandEyeMethod::Refined));
   ASSERT_EQ(r.poses.size(), pairs.size());
@@ -136,7 +133,7 @@ TEST(HandEye, ReportHasResidualsLeaveOneOutAndFlagsABadPose) {
 TEST(HandEye, DegeneratePosesGiveAMessage) {
   const sim::VirtualRobot robot = sim::makeVirtualRobot();
   const sim::SimulatedPairs data = sim::simulatePosePairs(robot, issueSim(5));
-  auto pairs = pairsOf(data);
+  auto pairs = posePairsOf(data);
   auto message = [](const std::vector<PosePair>& p) {
     try {
       calib::calibrateHandEye(p, HandEyeOptions{});
@@ -168,7 +165,7 @@ TEST(HandEye, DegeneratePosesGiveAMessage) {
 
 TEST(HandEyeFiles, PosePairsCsvRoundTripAndBadRows) {
   const sim::SimulatedPairs data = sim::simulatePosePairs(sim::makeVirtualRobot(), issueSim(6));
-  const auto pairs = pairsOf(data);
+  const auto pairs = posePairsOf(data);
   const std::string text = "# a comment\n" + calib::formatPosePairsCsv(pairs);
   const auto back = calib::parsePosePairsCsv(text, "p.csv");
   ASSERT_EQ(back.size(), pairs.size());
@@ -198,7 +195,7 @@ TEST(HandEyeFiles, YamlReadsBackAndIsNoSensorToRobotCalibration) {
   const sim::SimulatedPairs data = sim::simulatePosePairs(sim::makeVirtualRobot(), issueSim(7));
   HandEyeOptions o;
   o.leave_one_out = false;
-  const calib::HandEyeResult r = calib::calibrateHandEye(pairsOf(data), o);
+  const calib::HandEyeResult r = calib::calibrateHandEye(posePairsOf(data), o);
   const std::string yaml = calib::formatHandEyeYaml(r);
   const calib::HandEyeFile f = calib::parseHandEyeText(yaml, "h.yaml");
   EXPECT_EQ(f.setup, HandEyeSetup::EyeInHand);
@@ -213,7 +210,7 @@ TEST(HandEyeFiles, YamlReadsBackAndIsNoSensorToRobotCalibration) {
   }
   o.setup = HandEyeSetup::EyeToHand;
   const sim::SimulatedPairs fixed = sim::simulatePosePairs(sim::makeVirtualRobot(), issueSim(7, true));
-  const std::string y2 = calib::formatHandEyeYaml(calib::calibrateHandEye(pairsOf(fixed), o));
+  const std::string y2 = calib::formatHandEyeYaml(calib::calibrateHandEye(posePairsOf(fixed), o));
   EXPECT_NO_THROW(calib::parseCalibrationText(y2, "e.yaml"));  // a fixed camera in the base: a calibration
   EXPECT_THROW(calib::parseHandEyeText("rotation: [[1,0,0],[0,1,0],[0,0,1]]\ntranslation: [0,0,0]\n", "c.yaml"), Error);
 }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "calib/hand_eye_case.h"
 #include "calib/hand_eye_io.h"
 #include "calib/pose_math.h"
 #include "e2e/cli_run.h"
@@ -31,22 +32,10 @@ constexpr double kDeg = M_PI / 180.0;
 std::string dir() { return seamline::e2e::dir("seamline-handeye-"); }
 CliRun cli(const std::string& args) { return seamline::e2e::runCli(dir(), args); }
 
-// The issue's pose pairs: 15 poses, robot 0.05 mm / 0.01 deg, target 0.3 mm / 0.1 deg.
-sim::SimulatedPairs issuePairs(bool eyeToHand, std::uint64_t seed) {
-  sim::PosePairSim s;
-  s.spread.seed = seed;
-  s.eye_to_hand = eyeToHand;
-  s.world_from_fixed_camera.linear() =
-      (Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
-  s.world_from_fixed_camera.translation() = Eigen::Vector3d(0.3, 0.4, 0.9);
-  return sim::simulatePosePairs(sim::makeVirtualRobot(), s);
-}
+using seamline::testing::issuePosePairs;
 
 std::string pairsCsv(const sim::SimulatedPairs& d) {
-  std::vector<calib::PosePair> pairs;
-  for (std::size_t i = 0; i < d.flange.size(); ++i) pairs.push_back({d.flange[i], d.target[i]});
-  return "# simulated by the virtual robot\n" + calib::formatPosePairsCsv(pairs);
+  return "# simulated by the virtual robot\n" + calib::formatPosePairsCsv(seamline::testing::posePairsOf(d));
 }
 
 void expectNear(const std::string& yaml, const Eigen::Isometry3d& truth, double deg, double mm) {
@@ -71,7 +60,7 @@ TEST(CliHandEye, HelpAndManPageShowTheDesignsSpellings) {
 }
 
 TEST(CliHandEye, PairsGiveTheCameraOnTheFlangeWithTheReport) {
-  const sim::SimulatedPairs d = issuePairs(false, 2);
+  const sim::SimulatedPairs d = issuePosePairs(false, 2);
   write(dir() + "/pairs.csv", pairsCsv(d));
   const CliRun r = cli("handeye --pairs " + dir() + "/pairs.csv -o " + dir() + "/he.yaml --json " + dir() + "/he.json");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -94,7 +83,7 @@ TEST(CliHandEye, PairsGiveTheCameraOnTheFlangeWithTheReport) {
 }
 
 TEST(CliHandEye, EyeToHandAndAClosedForm) {
-  const sim::SimulatedPairs d = issuePairs(true, 3);
+  const sim::SimulatedPairs d = issuePosePairs(true, 3);
   write(dir() + "/pairs.csv", pairsCsv(d));
   const CliRun r = cli("handeye --pairs " + dir() + "/pairs.csv -o " + dir() + "/fixed.yaml --eye-to-hand");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "calib/hand_eye_case.h"
 #include "calib/hand_eye_io.h"
 #include "calib/pose_math.h"
 #include "core/cloud_io.h"
@@ -39,9 +40,7 @@ std::string writeCaptures(const seamline::testing::TwoSided& t, const std::vecto
 // The virtual robot's camera calibrated through the CLI from simulated pose pairs.
 void calibrateRobot(const sim::VirtualRobot& robot) {
   const sim::SimulatedPairs d = sim::simulatePosePairs(robot, sim::PosePairSim{});
-  std::vector<calib::PosePair> pairs;
-  for (std::size_t i = 0; i < d.flange.size(); ++i) pairs.push_back({d.flange[i], d.target[i]});
-  write(dir() + "/pairs.csv", calib::formatPosePairsCsv(pairs));
+  write(dir() + "/pairs.csv", calib::formatPosePairsCsv(seamline::testing::posePairsOf(d)));
   const CliRun r = cli("handeye --pairs " + dir() + "/pairs.csv -o " + dir() + "/handeye.yaml");
   ASSERT_EQ(r.code, 0) << r.err;
 }

@@ -23,6 +23,7 @@
 #include "app/tools/hand_eye_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
+#include "calib/hand_eye_case.h"
 #include "calib/hand_eye_io.h"
 #include "calib/horn.h"
 #include "edit/line_ops.h"
@@ -156,8 +157,7 @@ class DocsImagesTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     const sim::SimulatedPairs d = sim::simulatePosePairs(sim::makeVirtualRobot(), sim::PosePairSim{});
-    std::vector<calib::PosePair> pairs;
-    for (std::size_t i = 0; i < d.flange.size(); ++i) pairs.push_back({d.flange[i], d.target[i]});
+    std::vector<calib::PosePair> pairs = seamline::testing::posePairsOf(d);
     pairs[4].flange.translation().x() += 0.006;
     w.findChild<QAction*>("actionHandEye")->trigger();
     HandEyeDialog* he = w.tool<HandEyeTool>()->dialog();

@@ -31,6 +31,7 @@
 #include "app/jobs/job_gate.h"
 #include "app/tools/hand_eye_tool.h"
 #include "app/workbench.h"
+#include "calib/hand_eye_case.h"
 #include "calib/hand_eye_io.h"
 #include "calib/pose_math.h"
 #include "gui/gui_support.h"
@@ -44,23 +45,8 @@ using seamline::testing::answerNextFileDialog;
 using seamline::testing::tempPath;
 
 namespace {
-// The issue's pose pairs: 15 poses, robot 0.05 mm / 0.01 deg, target 0.3 mm / 0.1 deg.
-sim::SimulatedPairs issuePairs(bool eyeToHand, std::uint64_t seed) {
-  sim::PosePairSim s;
-  s.spread.seed = seed;
-  s.eye_to_hand = eyeToHand;
-  s.world_from_fixed_camera.linear() =
-      (Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
-  s.world_from_fixed_camera.translation() = Eigen::Vector3d(0.3, 0.4, 0.9);
-  return sim::simulatePosePairs(sim::makeVirtualRobot(), s);
-}
-
-std::vector<calib::PosePair> pairsOf(const sim::SimulatedPairs& d) {
-  std::vector<calib::PosePair> pairs;
-  for (std::size_t i = 0; i < d.flange.size(); ++i) pairs.push_back({d.flange[i], d.target[i]});
-  return pairs;
-}
+using seamline::testing::issuePosePairs;
+using seamline::testing::posePairsOf;
 
 void write(const QString& path, const std::string& text) { std::ofstream(path.toStdString()) << text; }
 
@@ -98,9 +84,9 @@ class HandEyeDialogTest : public QObject {
   void cleanup() { seamline::testing::closeMainWindow(window_); }
 
   void importedPairsComputeAsTheEngineAndTheTruth() {
-    const sim::SimulatedPairs d = issuePairs(false, 3);
+    const sim::SimulatedPairs d = issuePosePairs(false, 3);
     const QString csv = tempPath("pairs.csv");
-    write(csv, "# the virtual robot's\n" + calib::formatPosePairsCsv(pairsOf(d)));
+    write(csv, "# the virtual robot's\n" + calib::formatPosePairsCsv(posePairsOf(d)));
     w().action("actionHandEye")->trigger();
     QVERIFY(dialog().isVisible());
     QVERIFY(!dialog().isModal());
@@ -205,9 +191,9 @@ class HandEyeDialogTest : public QObject {
   // eye to hand: X itself. Each apply is one undo step; the YAML is the one
   // `seamline-cli merge --hand-eye` reads.
   void appliedToTheSessionAsOneUndoStep() {
-    const sim::SimulatedPairs d = issuePairs(false, 5);
+    const sim::SimulatedPairs d = issuePosePairs(false, 5);
     w().action("actionHandEye")->trigger();
-    dialog().setPairs(pairsOf(d));
+    dialog().setPairs(posePairsOf(d));
     QVERIFY(computeThroughTheButton());
     QVERIFY(!dialog().applyToSession());  // no flange pose for the cloud
     QVERIFY2(dialog().note().contains("flange pose"), qPrintable(dialog().note()));
@@ -242,10 +228,10 @@ class HandEyeDialogTest : public QObject {
     QVERIFY(mmOff(back.hand_eye, dialog().result()->hand_eye) < 1e-6);
 
     // Eye to hand: the fixed camera in the base, no flange pose needed.
-    const sim::SimulatedPairs fixed = issuePairs(true, 6);
+    const sim::SimulatedPairs fixed = issuePosePairs(true, 6);
     dialog().setSetup(calib::HandEyeSetup::EyeToHand);
     dialog().setSessionFlange(QString());
-    dialog().setPairs(pairsOf(fixed));
+    dialog().setPairs(posePairsOf(fixed));
     QVERIFY(computeThroughTheButton());
     QVERIFY(degOff(dialog().result()->hand_eye, fixed.hand_eye) < 0.1);
     QVERIFY(dialog().applyToSession());
@@ -255,7 +241,7 @@ class HandEyeDialogTest : public QObject {
 
   void badCellsAndFilesAreReportedInTheDialog() {
     w().action("actionHandEye")->trigger();
-    dialog().setPairs(pairsOf(issuePairs(false, 7)));
+    dialog().setPairs(posePairsOf(issuePosePairs(false, 7)));
     table("pairs")->item(1, 9)->setText("abc");
     QVERIFY(!computeThroughTheButton());
     QVERIFY2(dialog().note().contains("Row 2, column z mm: 'abc' is not a number"), qPrintable(dialog().note()));
@@ -264,7 +250,7 @@ class HandEyeDialogTest : public QObject {
     QVERIFY(!computeThroughTheButton());
     QVERIFY2(dialog().note().startsWith("Not computed: Row 3: the flange's quaternion has length"),
              qPrintable(dialog().note()));
-    const std::vector<calib::PosePair> all = pairsOf(issuePairs(false, 7));
+    const std::vector<calib::PosePair> all = posePairsOf(issuePosePairs(false, 7));
     dialog().setPairs({all.begin(), all.begin() + 2});
     QVERIFY(!computeThroughTheButton());  // the engine's reason, in the dialog
     QVERIFY2(dialog().note().contains("needs at least 3 pose pairs"), qPrintable(dialog().note()));
