@@ -118,6 +118,25 @@ class CaptureDialogTest : public QObject {
     QVERIFY(!ui().depthImage->pixmap(Qt::ReturnByValue).isNull());
   }
 
+  // `frames` of the simulated box at 160x120 recorded into `folder`; with
+  // `step_us`, their timestamps that far apart (else the source's own).
+  bool recordBox(const QString& folder, int frames, std::uint64_t step_us = 0) {
+    SimParams p;
+    p.width = 160;
+    p.height = 120;
+    capture::SimSource s(p);
+    s.open("box");
+    s.start();
+    capture::Recorder rec(folder.toStdString());
+    capture::RgbdFrame f;
+    for (int i = 0; i < frames; ++i) {
+      if (!s.grab(f).ok) return false;
+      if (step_us > 0) f.timestamp_us = 1000000 + static_cast<std::uint64_t>(i) * step_us;
+      rec.write(f);
+    }
+    return true;
+  }
+
   // Grab through the button; true when the cloud was opened in the session.
   bool grabAndWait(int frames) {
     ui().frames->setValue(frames);
@@ -274,20 +293,7 @@ class CaptureDialogTest : public QObject {
 
     // Three frames recorded from the simulator, the second's depth image removed.
     const QString broken = tempPath("broken-recording");
-    {
-      SimParams p;
-      p.width = 160;
-      p.height = 120;
-      capture::SimSource s(p);
-      s.open("box");
-      s.start();
-      capture::Recorder rec(broken.toStdString());
-      capture::RgbdFrame f;
-      for (int i = 0; i < 3; ++i) {
-        QVERIFY(s.grab(f).ok);
-        rec.write(f);
-      }
-    }
+    QVERIFY(recordBox(broken, 3));
     QVERIFY(QFile::remove(broken + "/depth/000001.png"));
     log_ = {};
     choose("playback", broken);
@@ -453,21 +459,7 @@ class CaptureDialogTest : public QObject {
   // at 30 fps they took 0.17 s; a loaded machine can only make it longer.)
   void aRecordingPlaysAtItsRecordedRate() {
     const QString folder = tempPath("five-fps-recording");
-    {
-      SimParams p;
-      p.width = 160;
-      p.height = 120;
-      capture::SimSource s(p);
-      s.open("box");
-      s.start();
-      capture::Recorder rec(folder.toStdString());
-      capture::RgbdFrame f;
-      for (int i = 0; i < 6; ++i) {
-        QVERIFY(s.grab(f).ok);
-        f.timestamp_us = 1000000 + i * 200000;  // 5 fps
-        rec.write(f);
-      }
-    }
+    QVERIFY(recordBox(folder, 6, 200000));  // 5 fps
     choose("playback", folder);
     QVERIFY2(!d().messageIsError(), qPrintable(d().message()));
     QVERIFY2(ui().resolution->currentText().contains("at 5 fps"), qPrintable(ui().resolution->currentText()));
