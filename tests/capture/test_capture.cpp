@@ -16,6 +16,7 @@
 #include "capture/openni2/openni2_source.h"
 #include "capture/playback/recording.h"
 #include "capture/sim/sim_source.h"
+#include "capture/sim_recording.h"
 #include "core/cloud_io.h"
 #include "core/errors.h"
 
@@ -159,21 +160,13 @@ TEST(SimSource, TemporalMedianLowersNoiseByTheExpectedFactor) {
 }
 
 TEST(Playback, RecordThenPlayBackGivesTheSameFramesAndCloud) {
-  SimParams p;
-  p.width = 200;
-  p.height = 150;
-  SimSource source(p);
-  source.open("corner");
-  source.start();
   const std::string dir = ::testing::TempDir() + "/seamline-recording";
-  std::vector<RgbdFrame> original(3);
-  {
-    Recorder rec(dir);
-    for (auto& f : original) {
-      ASSERT_TRUE(source.grab(f).ok);
-      rec.write(f);
-    }
-  }
+  seamline::testing::SimRecording r;
+  r.scene = "corner";
+  r.width = 200;
+  r.height = 150;
+  const std::vector<RgbdFrame> original = seamline::testing::recordSim(dir, r);
+  ASSERT_EQ(original.size(), 3u);
   PlaybackSource play(dir);
   play.open("");
   play.start();
@@ -204,28 +197,18 @@ TEST(Playback, RecordThenPlayBackGivesTheSameFramesAndCloud) {
 
 // A recording's mode is its recorded rate, not a fixed 30 fps.
 TEST(Playback, TheModeIsTheRecordedRate) {
-  SimParams p;
-  p.width = 64;
-  p.height = 48;
-  SimSource source(p);
-  source.open("box");
-  source.start();
   const std::string dir = ::testing::TempDir() + "/seamline-recording-10fps";
-  {
-    Recorder rec(dir);
-    RgbdFrame f;
-    for (int i = 0; i < 4; ++i) {
-      ASSERT_TRUE(source.grab(f).ok);
-      f.timestamp_us = 5000000 + i * 100000;  // 10 fps
-      rec.write(f);
-    }
-  }
+  seamline::testing::SimRecording r;
+  r.frames = 4;
+  r.first_us = 5000000;
+  r.step_us = 100000;  // 10 fps
+  ASSERT_EQ(seamline::testing::recordSim(dir, r).size(), 4u);
   PlaybackSource play(dir);
   play.open("");
   ASSERT_EQ(play.videoModes().size(), 1u);
   EXPECT_EQ(play.videoModes()[0], (VideoMode{64, 48, 10}));
   EXPECT_TRUE(play.replaysRecordedTime());
-  EXPECT_FALSE(source.replaysRecordedTime());
+  EXPECT_FALSE(SimSource(SimParams{}).replaysRecordedTime());  // a live source: its own clock
 }
 
 // The due times of a recording follow its timestamps; of anything else, the period.
@@ -289,21 +272,8 @@ TEST(Playback, AnIntrinsicsFileOfTheWrongShapeIsAnError) {
 }
 
 TEST(Playback, AMissingFrameIsAnErrorNamingItNotTheEnd) {
-  SimParams p;
-  p.width = 64;
-  p.height = 48;
-  SimSource source(p);
-  source.open("box");
-  source.start();
   const std::string dir = ::testing::TempDir() + "/seamline-broken-recording";
-  {
-    Recorder rec(dir);
-    RgbdFrame f;
-    for (int i = 0; i < 3; ++i) {
-      ASSERT_TRUE(source.grab(f).ok);
-      rec.write(f);
-    }
-  }
+  ASSERT_EQ(seamline::testing::recordSim(dir, {}).size(), 3u);
   ASSERT_EQ(std::remove((dir + "/depth/000001.png").c_str()), 0);
   std::ofstream(dir + "/rgb/000002.png") << "not a png";
   PlaybackSource play(dir);
@@ -346,21 +316,10 @@ TEST(CaptureWorker, LivePreviewStartsStopsAndRestarts) {
 }
 
 TEST(CaptureWorker, AFailingSourceIsReportedOnce) {
-  SimParams p;
-  p.width = 64;
-  p.height = 48;
-  SimSource source(p);
-  source.open("box");
-  source.start();
   const std::string dir = ::testing::TempDir() + "/seamline-short-recording";
-  {
-    Recorder rec(dir);
-    RgbdFrame f;
-    for (int i = 0; i < 2; ++i) {
-      ASSERT_TRUE(source.grab(f).ok);
-      rec.write(f);
-    }
-  }
+  seamline::testing::SimRecording r;
+  r.frames = 2;
+  ASSERT_EQ(seamline::testing::recordSim(dir, r).size(), 2u);
   auto play = std::make_unique<PlaybackSource>(dir);
   play->open("");
   std::atomic<int> frames{0}, errors{0};
@@ -472,18 +431,11 @@ TEST(VideoModes, SimulatorChangesItsSizeAndKeepsItsFieldOfView) {
 
 TEST(VideoModes, OneModeBackendsTakeOnlyTheirOwn) {
   const std::string dir = ::testing::TempDir() + "/seamline-mode-recording";
-  {
-    SimParams p;
-    p.width = 32;
-    p.height = 24;
-    SimSource s(p);
-    s.open("box");
-    s.start();
-    Recorder rec(dir);
-    RgbdFrame f;
-    ASSERT_TRUE(s.grab(f).ok);
-    rec.write(f);
-  }
+  seamline::testing::SimRecording r;
+  r.width = 32;
+  r.height = 24;
+  r.frames = 1;
+  ASSERT_EQ(seamline::testing::recordSim(dir, r).size(), 1u);
   PlaybackSource play(dir);
   play.open("");
   EXPECT_NO_THROW(play.setVideoMode(VideoMode{32, 24, 30}));

@@ -29,6 +29,7 @@
 #include "app/workbench.h"
 #include "capture/playback/recording.h"
 #include "capture/sim/sim_source.h"
+#include "capture/sim_recording.h"
 #include "core/cloud_io.h"
 #include "gui/gui_support.h"
 #include "sim/simulator.h"
@@ -121,20 +122,12 @@ class CaptureDialogTest : public QObject {
   // `frames` of the simulated box at 160x120 recorded into `folder`; with
   // `step_us`, their timestamps that far apart (else the source's own).
   bool recordBox(const QString& folder, int frames, std::uint64_t step_us = 0) {
-    SimParams p;
-    p.width = 160;
-    p.height = 120;
-    capture::SimSource s(p);
-    s.open("box");
-    s.start();
-    capture::Recorder rec(folder.toStdString());
-    capture::RgbdFrame f;
-    for (int i = 0; i < frames; ++i) {
-      if (!s.grab(f).ok) return false;
-      if (step_us > 0) f.timestamp_us = 1000000 + static_cast<std::uint64_t>(i) * step_us;
-      rec.write(f);
-    }
-    return true;
+    seamline::testing::SimRecording r;
+    r.width = 160;
+    r.height = 120;
+    r.frames = frames;
+    r.step_us = step_us;
+    return seamline::testing::recordSim(folder.toStdString(), r).size() == std::size_t(frames);
   }
 
   // Grab through the button; true when the cloud was opened in the session.
