@@ -104,6 +104,7 @@ sim:                          # the simulator: seamline-cli generate, tests, ben
   outlier_rate: 0.0005        # fraction of pixels with a random depth
   marker: red                 # marker colour of the marked scenes (butt, usweep, tube, loop, vgroove)
   seed: 1
+  open_seconds: 0.0           # s; the simulated sensor takes this long to open, as a real device does (USB and firmware start: 1-2 s)
   plate_thickness: 0.0        # m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 25 mm)
   weld: none                  # weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe): none | bead (a root pass) | tacks | fillet (a finished fillet weld)
   weld_size: 0.008            # m; the weld metal's leg: how far it reaches along each face from the root
@@ -115,6 +116,7 @@ sim:                          # the simulator: seamline-cli generate, tests, ben
   bevel_deg: 45.0             # deg; bevel: the bevel's angle from the vertical (30-45: V and half-V preparations)
   turn_deg: 0.0               # deg; tubepipe: the square tube's turn about the vertical
   corner_radius: 0.008        # m; tubepipe: the square tube's outer corner radius (EN 10219 hollow sections: 1.6-2.4 times the wall)
+  wall_height: 0.018          # m; tjointwall: the wall's height above the base plate, 30 mm beside the web
   views: 1                    # captures of the part from this many sensor poses, each in the world frame with its pose as VIEWPOINT
   view_step_deg: 0.0          # deg; azimuth between the poses; 0 = evenly around (360 / views)
   disparity_steps: false      # Kinect v1: disparity in 1/8 pixel (580 px, 75 mm baseline), depth steps of 2.9e-3 z^2 (1.4 mm at 0.7 m)
@@ -122,3 +124,14 @@ sim:                          # the simulator: seamline-cli generate, tests, ben
   specular_cone_deg: 0.0      # deg; bright metal seen within this angle of its normal (the mirror direction) returns little (0 = off)
   specular_dropout: 0.9       # fraction of those returns lost
   grazing_holes_deg: 0.0      # deg; D435: holes from this incidence angle, growing to none returned at 81 deg (0 = off)
+
+torch:                        # the welding torch: its shape in the workbench and the clearance check (poses)
+  tip_distance: 0.015         # m; the gas nozzle's front from the tool centre point (MIG/MAG contact tip to work: 12-20 mm)
+  nozzle_radius: 0.009        # m; the gas nozzle's outer radius (nozzles: 16-22 mm across)
+  nozzle_length: 0.04         # m; the gas nozzle, a cylinder along the tool axis
+  body_radius: 0.02           # m; the body, a cone from the nozzle's back widening to this radius (necks: 35-45 mm across)
+  body_length: 0.12           # m; the cone's length along the tool axis
+  clearance: 0.005            # m; a pose whose torch comes closer than this to the cloud is flagged
+  seam_radius: 0.025          # m; points this close to the tool centre point are the seam's own (its plates and weld metal at the root): left out of the check
+  work_limits: [-45.0, 45.0]  # deg; the work angles a clearing suggestion may use
+  travel_limits: [-30.0, 30.0] # deg; the travel angles a clearing suggestion may use

@@ -141,6 +141,7 @@ struct Row {
   Row& edges(EdgeStage s) { info.pipeline = Pipeline::Edges; info.stage = static_cast<int>(s); return *this; }
   Row& seam(SeamStage s) { info.pipeline = Pipeline::Seam; info.stage = static_cast<int>(s); return *this; }
   Row& sim() { info.pipeline = Pipeline::Sim; info.stage = 0; return *this; }
+  Row& torch() { info.pipeline = Pipeline::Torch; info.stage = 0; return *this; }
 };
 
 #define SL_ROW(KEY, FIELD, KIND, HELP)                                                    \
@@ -260,6 +261,7 @@ void addSimRows(std::vector<Row>& rows) {
   SL_ROW("sim.outlier_rate", sim.outlier_rate, Real, "fraction of pixels with a random depth").limits(0, 1).sim();
   SL_ROW("sim.marker", sim.marker, Choice, "marker colour of the marked scenes (butt, usweep, tube, loop, vgroove)").choices(choicesOf<MarkerColour>()).sim();
   SL_ROW("sim.seed", sim.seed, Int, "").limits(0, kMaxSeed).sim();
+  SL_ROW("sim.open_seconds", sim.open_seconds, Real, "the simulated sensor takes this long to open, as a real device does (USB and firmware start: 1-2 s)").unit("s").limits(0, 10).sim();
   SL_ROW("sim.plate_thickness", sim.plate_thickness, Real, "0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 25 mm)").unit("m").limits(0.002, 0.05).zeroOff().sim();
   SL_ROW("sim.weld", sim.weld, Choice, "weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe): none | bead (a root pass) | tacks | fillet (a finished fillet weld)").choices(choicesOf<WeldKind>()).sim();
   SL_ROW("sim.weld_size", sim.weld_size, Real, "the weld metal's leg: how far it reaches along each face from the root").unit("m").above(0, 0.04).sim();
@@ -271,6 +273,7 @@ void addSimRows(std::vector<Row>& rows) {
   SL_ROW("sim.bevel_deg", sim.bevel_deg, Real, "bevel: the bevel's angle from the vertical (30-45: V and half-V preparations)").unit("deg").limits(10, 60).sim();
   SL_ROW("sim.turn_deg", sim.turn_deg, Real, "tubepipe: the square tube's turn about the vertical").unit("deg").limits(-180, 180).sim();
   SL_ROW("sim.corner_radius", sim.corner_radius, Real, "tubepipe: the square tube's outer corner radius (EN 10219 hollow sections: 1.6-2.4 times the wall)").unit("m").limits(0.002, 0.04).sim();
+  SL_ROW("sim.wall_height", sim.wall_height, Real, "tjointwall: the wall's height above the base plate, 30 mm beside the web").unit("m").limits(0.002, 0.2).sim();
   SL_ROW("sim.views", sim.views, Int, "captures of the part from this many sensor poses, each in the world frame with its pose as VIEWPOINT").limits(1, 4).sim();
   SL_ROW("sim.view_step_deg", sim.view_step_deg, Real, "azimuth between the poses; 0 = evenly around (360 / views)").unit("deg").limits(0, 180).sim();
   SL_ROW("sim.disparity_steps", sim.disparity_steps, Bool, "Kinect v1: disparity in 1/8 pixel (580 px, 75 mm baseline), depth steps of 2.9e-3 z^2 (1.4 mm at 0.7 m)").sim();
@@ -278,6 +281,18 @@ void addSimRows(std::vector<Row>& rows) {
   SL_ROW("sim.specular_cone_deg", sim.specular_cone_deg, Real, "bright metal seen within this angle of its normal (the mirror direction) returns little (0 = off)").unit("deg").limits(0, 45).sim();
   SL_ROW("sim.specular_dropout", sim.specular_dropout, Real, "fraction of those returns lost").limits(0, 1).sim();
   SL_ROW("sim.grazing_holes_deg", sim.grazing_holes_deg, Real, "D435: holes from this incidence angle, growing to none returned at 81 deg (0 = off)").unit("deg").limits(30, 81).zeroOff().sim();
+}
+
+void addTorchRows(std::vector<Row>& rows) {
+  SL_ROW("torch.tip_distance", torch.tip_distance, Real, "the gas nozzle's front from the tool centre point (MIG/MAG contact tip to work: 12-20 mm)").unit("m").limits(0, 0.1).torch();
+  SL_ROW("torch.nozzle_radius", torch.nozzle_radius, Real, "the gas nozzle's outer radius (nozzles: 16-22 mm across)").unit("m").above(0, 0.1).torch();
+  SL_ROW("torch.nozzle_length", torch.nozzle_length, Real, "the gas nozzle, a cylinder along the tool axis").unit("m").above(0, 0.5).torch();
+  SL_ROW("torch.body_radius", torch.body_radius, Real, "the body, a cone from the nozzle's back widening to this radius (necks: 35-45 mm across)").unit("m").above(0, 0.2).torch();
+  SL_ROW("torch.body_length", torch.body_length, Real, "the cone's length along the tool axis").unit("m").limits(0, 1).torch();
+  SL_ROW("torch.clearance", torch.clearance, Real, "a pose whose torch comes closer than this to the cloud is flagged").unit("m").limits(0, 0.1).torch();
+  SL_ROW("torch.seam_radius", torch.seam_radius, Real, "points this close to the tool centre point are the seam's own (its plates and weld metal at the root): left out of the check").unit("m").limits(0, 0.2).torch();
+  SL_ROW("torch.work_limits", torch.work_limits, Range, "the work angles a clearing suggestion may use").unit("deg").limits(-89, 89).torch();
+  SL_ROW("torch.travel_limits", torch.travel_limits, Range, "the travel angles a clearing suggestion may use").unit("deg").limits(-89, 89).torch();
 }
 // clang-format on
 
@@ -287,6 +302,7 @@ std::vector<ParamInfo> makeParams() {
   addEdgeRows(rows);
   addSeamRows(rows);
   addSimRows(rows);
+  addTorchRows(rows);
   std::vector<ParamInfo> out;
   out.reserve(rows.size());
   for (auto& r : rows) out.push_back(std::move(r.info));
@@ -461,6 +477,7 @@ const std::vector<SectionInfo>& configSections() {
       {"viewpoint", "the side of each plane that is free space (for concave/convex)"},
       {"seam", "colour-marked seams (extract-seam): segmentation, ordering, spline"},
       {"sim", "the simulator: seamline-cli generate, tests, benchmarks"},
+      {"torch", "the welding torch: its shape in the workbench and the clearance check (poses)"},
   };
   return sections;
 }

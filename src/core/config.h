@@ -199,6 +199,7 @@ struct SimParams {
   double outlier_rate = 0.0005;             // fraction of pixels with a random depth
   MarkerColour marker = MarkerColour::Red;  // marker colour of the marked scenes
   std::uint64_t seed = 1;
+  double open_seconds = 0.0;  // s; the simulated sensor takes this long to open, as a real one's 1-2 s
   // Real parts (docs/simulator.md): the scene's plates, its weld metal and fit-up.
   double plate_thickness = 0.0;  // m; 0 = the scene's own (tjoint web 10 mm, buttjoint and lapjoint 8 mm, bevel 25 mm)
   WeldKind weld = WeldKind::None;  // weld metal at the fillet and lap roots (tjoint, squaretube, lapjoint, tubepipe)
@@ -211,6 +212,7 @@ struct SimParams {
   double bevel_deg = 45.0;  // deg; bevel: the bevel's angle from the vertical
   double turn_deg = 0.0;    // deg; tubepipe: the square tube's turn about the vertical
   double corner_radius = 0.008;  // m; tubepipe: the square tube's outer corner radius (EN 10219: 1.6-2.4 x the wall)
+  double wall_height = 0.018;    // m; tjointwall: the wall's height above the base plate
   int views = 1;                 // captures of the part from this many sensor poses (world frame)
   double view_step_deg = 0.0;    // deg of azimuth between the poses; 0 = evenly around (360 / views)
   // Real sensors' artefacts (all off by default: the scenes of the accuracy table stay as they were).
@@ -222,10 +224,27 @@ struct SimParams {
   double grazing_holes_deg = 0.0;  // deg; D435: holes from this incidence up to the 81 deg cut-off (0 = off)
 };
 
+// The welding torch as a solid of revolution about the tool z axis, from the
+// tool centre point back: a gap of tip_distance, the gas nozzle (a cylinder),
+// then the body (a cone widening to body_radius). Drawn at the poses in the
+// workbench and used by the clearance check (docs/robot-programs.md).
+struct TorchParams {
+  double tip_distance = 0.015;   // m; the nozzle's front from the tool centre point (MIG/MAG: 12-20 mm)
+  double nozzle_radius = 0.009;  // m; the gas nozzle's outer radius (16-22 mm across)
+  double nozzle_length = 0.04;   // m
+  double body_radius = 0.02;     // m; the cone's far end (the neck, 35-45 mm across)
+  double body_length = 0.12;     // m; the cone, from the nozzle's back
+  double clearance = 0.005;      // m; a pose whose torch comes closer than this to the cloud is flagged
+  double seam_radius = 0.025;    // m; points this close to the tool centre point are the seam's own: left out
+  Range work_limits{-45, 45};    // deg; the work angles a suggestion may use
+  Range travel_limits{-30, 30};  // deg; the travel angles a suggestion may use
+};
+
 struct Config {
   EdgeConfig edges;
   SimParams sim;
   SeamParams seam;
+  TorchParams torch;
 };
 
 // The stages of the two pipelines in the order they run. A change of config

@@ -26,7 +26,7 @@ enum class ParamKind {
 // A key's value. Whole numbers are long long, choices their name.
 using ParamValue = std::variant<bool, long long, double, Range, IntRange, Eigen::Vector3d, std::string>;
 
-enum class Pipeline { Edges, Seam, Sim };
+enum class Pipeline { Edges, Seam, Sim, Torch };  // Sim and Torch re-run no detection
 
 struct ParamInfo {
   std::string key;  // "planes.voxel_size"

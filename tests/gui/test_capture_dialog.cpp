@@ -13,9 +13,11 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -107,6 +109,7 @@ class CaptureDialogTest : public QObject {
     d().setDevice(device);
     QCOMPARE(d().device(), device);
     QTest::qWait(600);  // the pause after typing (400 ms) opens the source
+    QVERIFY(QTest::qWaitFor([&] { return !d().opening(); }, 30000));  // off the UI thread
   }
 
   // Start, and frames arriving in the preview.
@@ -466,6 +469,48 @@ class CaptureDialogTest : public QObject {
     qInfo("6 frames at 5 fps played in %lld ms", ms);
     QCOMPARE(d().feed()->sourceFrames(), std::uint64_t(6));
     QVERIFY2(ms >= 1000, qPrintable(QString("%1 ms").arg(ms)));
+  }
+
+  // A device that takes 1.5 s to open (sim.open_seconds: a real one's USB and
+  // firmware start) is opened off the UI thread: the window keeps taking input
+  // (a 20 ms timer is never held up for half the open), the dialog says what it
+  // is opening, a Start clicked meanwhile is not lost, and the device chosen
+  // last is the one that opens.
+  void aSlowDeviceOpensWithoutFreezingTheWindow() {
+    Detection slow = session().detection();
+    slow.config.sim.open_seconds = 1.5;
+    session().openDetection(slow);
+    d().setBackend("sim");
+    d().setDevice("no-such-scene");  // fails before the wait: a known state to start from
+    QVERIFY(QTest::qWaitFor([&] { return !d().opening() && d().messageIsError(); }, 30000));
+    QElapsedTimer clock;
+    qint64 last = 0, worst = 0;
+    QTimer tick;
+    tick.setInterval(20);
+    connect(&tick, &QTimer::timeout, this, [&] {
+      const qint64 now = clock.elapsed();
+      worst = std::max(worst, now - last);
+      last = now;
+    });
+    clock.start();
+    tick.start();
+    d().setDevice("corner");
+    QVERIFY(QTest::qWaitFor([&] { return d().opening(); }, 5000));
+    QVERIFY2(d().message().startsWith("Opening 'corner'"), qPrintable(d().message()));
+    QTest::qWait(300);
+    d().setDevice("box");  // chosen while the corner opens: it waits for it, then wins
+    QTest::mouseClick(ui().startButton, Qt::LeftButton);
+    QVERIFY(!d().feed());
+    QVERIFY(QTest::qWaitFor([&] { return !d().opening(); }, 30000));
+    tick.stop();
+    qInfo("opened in %lld ms; the longest wait between timer ticks %lld ms", clock.elapsed(), worst);
+    QVERIFY2(worst < 750, qPrintable(QString("the window was held %1 ms").arg(worst)));
+    QVERIFY2(!d().messageIsError(), qPrintable(d().message()));
+    QCOMPARE(QSettings().value("capture/device/sim").toString(), QString("box"));
+    QVERIFY(ui().resolution->count() > 1);
+    QVERIFY2(d().feed(), qPrintable(d().message()));  // the Start clicked while opening
+    QVERIFY(QTest::qWaitFor([&] { return d().feed()->shownFrames() >= 1; }, 30000));
+    QCOMPARE(int(d().feed()->running()), 1);
   }
 
   // The clipping distance drops the far depths from the preview and the grab.

@@ -13,6 +13,8 @@
 #include <QStandardPaths>
 #include <QVBoxLayout>
 
+#include <utility>
+
 #include "app/dialogs/capture_text.h"
 #include "app/dialogs/robot_pose_grabs.h"
 #include "app/view/scene_view.h"
@@ -132,6 +134,7 @@ CaptureDialog::CaptureDialog(Workbench* workbench, QWidget* parent)
   prepare_timer_.setInterval(400);
   connect(&prepare_timer_, &QTimer::timeout, this, &CaptureDialog::prepareSource);
 
+  opener_ = std::make_unique<SourceOpener>([this](OpenResult r) { sourceOpened(std::move(r)); });
   populateBackends();
   updateButtons();
 }
@@ -150,8 +153,10 @@ void CaptureDialog::setUpRobotPoses() {
 }
 
 CaptureDialog::~CaptureDialog() {
-  // The feed first (its worker calls into this dialog), then the view, which
-  // observes the preview's session: a member, gone before the child widgets.
+  // An open in progress first (it ends on its own: a driver's open cannot be
+  // interrupted), the feed next (its worker calls into this dialog), then the
+  // view, which observes the preview's session: a member, gone before the child widgets.
+  opener_.reset();
   feed_.reset();
   prepared_.reset();
   delete view_;
@@ -242,9 +247,10 @@ void CaptureDialog::deviceEdited() {
 
 void CaptureDialog::prepareSource() {
   prepare_timer_.stop();
+  // A Start, Grab or Record that waits for the source waits for this one.
+  std::function<void()> pending = std::exchange(after_open_, nullptr);
   releaseSource();
   const QString b = backend(), d = device();
-  const capture::VideoMode previous = chosenMode();
   QSignalBlocker block(ui_->resolution);
   ui_->resolution->clear();
   ui_->resolution->setEnabled(false);
@@ -260,32 +266,45 @@ void CaptureDialog::prepareSource() {
     updateButtons();
     return;
   }
-  try {
-    auto source = capture::makeCaptureSource(b.toStdString(), captureOptions());
-    source->open(d.toStdString());
-    const std::vector<capture::VideoMode> modes = source->videoModes();
+  showMessage(tr("Opening %1...").arg(d.isEmpty() ? backendLabel(b) : "'" + d + "'"), false);
+  opener_->open(OpenRequest{b.toStdString(), d.toStdString(), captureOptions()});
+  after_open_ = std::move(pending);
+  updateButtons();
+}
+
+void CaptureDialog::sourceOpened(OpenResult r) {
+  const QString b = qs(r.request.backend), d = qs(r.request.device);
+  if (!r.source) {
+    after_open_ = nullptr;
+    reportError(tr("%1 did not open: %2").arg(d.isEmpty() ? backendLabel(b) : "'" + d + "'", qs(r.error)));
+    updateButtons();
+    return;
+  }
+  {
+    const capture::VideoMode previous = chosenMode();
+    QSignalBlocker block(ui_->resolution);
+    ui_->resolution->clear();
     int pick = 0;
-    for (const auto& m : modes) {
+    for (const auto& m : r.modes) {
       if (m == previous) pick = ui_->resolution->count();
       ui_->resolution->addItem(qs(capture::formatVideoMode(m)), QVariantList{m.width, m.height, m.fps});
     }
     ui_->resolution->setCurrentIndex(pick);
-    ui_->resolution->setEnabled(modes.size() > 1);
-    prepared_ = std::move(source);
-    QSettings settings;
-    settings.setValue("capture/device/" + b, d);
-    if (b == "playback") {
-      QStringList folders = settings.value("capture/playbackFolders").toStringList();
-      folders.removeAll(d);
-      folders.prepend(d);
-      while (folders.size() > kMaxPlaybackFolders) folders.removeLast();
-      settings.setValue("capture/playbackFolders", folders);
-    }
-    if (message_is_error_) showMessage(QString(), false);
-  } catch (const Error& e) {
-    reportError(tr("%1 did not open: %2").arg(d.isEmpty() ? backendLabel(b) : "'" + d + "'", qs(e.what())));
+    ui_->resolution->setEnabled(r.modes.size() > 1);
   }
+  prepared_ = std::move(r.source);
+  QSettings settings;
+  settings.setValue("capture/device/" + b, d);
+  if (b == "playback") {
+    QStringList folders = settings.value("capture/playbackFolders").toStringList();
+    folders.removeAll(d);
+    folders.prepend(d);
+    while (folders.size() > kMaxPlaybackFolders) folders.removeLast();
+    settings.setValue("capture/playbackFolders", folders);
+  }
+  showMessage(QString(), false);
   updateButtons();
+  if (auto retry = std::exchange(after_open_, nullptr)) retry();
 }
 
 void CaptureDialog::resolutionChanged() {
@@ -317,13 +336,16 @@ capture::VideoMode CaptureDialog::chosenMode() const {
   return capture::VideoMode{m[0].toInt(), m[1].toInt(), m[2].toInt()};
 }
 
-bool CaptureDialog::ensureFeed() {
+bool CaptureDialog::ensureFeed(std::function<void()> retry) {
   if (feed_ && !feed_->finished()) return true;
   // After a failure or the end of a recording the source is opened again: that
   // is how a replugged device, or a recording from its start, comes back.
   dropFeed();
-  if (!prepared_) prepareSource();
-  if (!prepared_) return false;
+  if (!prepared_) {
+    if (!opener_->busy()) prepareSource();
+    if (opener_->busy()) after_open_ = std::move(retry);
+    return false;
+  }
   const capture::VideoMode mode = chosenMode();
   try {
     if (mode.width > 0) prepared_->setVideoMode(mode);
@@ -347,8 +369,8 @@ bool CaptureDialog::ensureFeed() {
 void CaptureDialog::start() {
   if (feed_ && feed_->running()) return;
   // What the last run ended with is old news now (a grab's own line stays).
-  if (grab_frames_ == 0) showMessage(QString(), false);
-  if (!ensureFeed()) return;
+  if (grab_frames_ == 0 && !opening()) showMessage(QString(), false);
+  if (!ensureFeed([this] { start(); })) return;
   feed_->start();
   clock_.start();
   rate_samples_.assign(1, RateSample{0, feed_->shownFrames(), feed_->sourceFrames()});
@@ -468,7 +490,12 @@ void CaptureDialog::dropFeed() {
   ui_->rate->setText(tr("Stopped"));
 }
 
-void CaptureDialog::releaseSource() { prepared_.reset(); }
+void CaptureDialog::releaseSource() {
+  // What was being opened belongs to the old choice too.
+  opener_->cancel();
+  after_open_ = nullptr;
+  prepared_.reset();
+}
 
 void CaptureDialog::showMessage(const QString& text, bool error) {
   message_is_error_ = error && !text.isEmpty();
@@ -493,7 +520,7 @@ void CaptureDialog::hideEvent(QHideEvent* event) {
 
 void CaptureDialog::showEvent(QShowEvent* event) {
   QDialog::showEvent(event);
-  if (!event->spontaneous() && !prepared_ && !feed_) prepareSource();
+  if (!event->spontaneous() && !prepared_ && !feed_ && !opening()) prepareSource();
 }
 
 void CaptureDialog::resizeEvent(QResizeEvent* event) {

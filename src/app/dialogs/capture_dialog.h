@@ -21,6 +21,7 @@
 #include "app/capture_feed.h"
 #include "app/jobs/job_gate.h"
 #include "app/session.h"
+#include "app/source_opener.h"
 #include "app/workbench.h"
 
 namespace Ui {
@@ -58,6 +59,8 @@ class CaptureDialog : public QDialog {
   QString device() const;
   void setBackend(const QString& backend);
   void setDevice(const QString& device);
+  // The chosen source is being opened (off the UI thread: a device takes 1-2 s).
+  bool opening() const { return opener_ && opener_->busy(); }
 
  signals:
   void logMessage(seamline::app::LogLevel level, const QString& text);
@@ -76,11 +79,17 @@ class CaptureDialog : public QDialog {
   void backendChanged();
   void refreshDevices();
   void deviceEdited();
+  // Opens the chosen source off the UI thread; sourceOpened() takes the result.
   void prepareSource();
+  void sourceOpened(OpenResult result);
   void resolutionChanged();
   void start();
   void stop();
-  bool ensureFeed();
+  // A feed of the prepared source; false when there is none yet. While the
+  // source is being opened, `retry` runs once it is (the Start, Grab or Record
+  // that asked), so an operator's click is not lost to a slow device.
+  bool ensureFeed(std::function<void()> retry = {});
+  void beginRecording(const QString& folder, bool replace);
   void grabFrames();  // not grab(): that is QWidget::grab, the picture of the widget
   void framesGrabbed();
   void openInSession(const QString& path, const QString& summary, std::shared_ptr<const PointCloud> cloud);
@@ -114,6 +123,8 @@ class CaptureDialog : public QDialog {
   // The source opened for the chosen device (its video modes listed), until a start hands it to a feed.
   std::unique_ptr<capture::CaptureSource> prepared_;
   std::unique_ptr<CaptureFeed> feed_;
+  std::unique_ptr<SourceOpener> opener_;
+  std::function<void()> after_open_;  // what waits for the source being opened
   JobGate jobs_;  // the merge of grabbed frames (the dialog's own: a grab does not wait for a detection)
   QTimer rate_timer_, prepare_timer_;
   QElapsedTimer clock_;  // since the start, for the rates

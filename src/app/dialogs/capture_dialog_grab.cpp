@@ -25,7 +25,7 @@ using namespace capture_text;
 void CaptureDialog::grabFrames() {
   if (jobs_.busy() || grab_frames_ > 0) return;
   const int n = ui_->frames->value();
-  if (!ensureFeed()) return;
+  if (!ensureFeed([this] { grabFrames(); })) return;
   // Asked before a new source starts, so that its first frames are the grab's.
   feed_->grab(n);
   grab_frames_ = n;
@@ -171,7 +171,11 @@ void CaptureDialog::toggleRecording() {
     }
     replace = true;
   }
-  if (!ensureFeed()) return;
+  beginRecording(folder, replace);
+}
+
+void CaptureDialog::beginRecording(const QString& folder, bool replace) {
+  if (!ensureFeed([this, folder, replace] { beginRecording(folder, replace); })) return;
   QDir().mkpath(QFileInfo(QDir::cleanPath(folder)).absolutePath());  // a new folder needs its parent
   try {
     feed_->startRecording(folder, replace);

@@ -1,7 +1,9 @@
 #include "capture/sim/sim_source.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "core/errors.h"
 #include "sim/simulator.h"
@@ -21,6 +23,8 @@ void SimSource::open(const std::string& uri) {
   Config c;
   c.sim = params_;
   validateConfig(c);
+  // A real device's open blocks its caller this long; the workbench must not freeze meanwhile.
+  if (params_.open_seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(params_.open_seconds));
   scene_ = scene;
   frame_ = 0;
 }
