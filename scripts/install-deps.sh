@@ -11,9 +11,11 @@ packages=(
   # .deb its Depends (cpack, the package.deb test); ccache is optional but CI uses it
   build-essential cmake ninja-build ccache pkg-config
   # the programs: Qt + VTK (workbench; libqt5svg5 draws its SVG icons), OpenCV
-  # (capture images), Eigen, OpenNI2 and libfreenect (capture), yaml-cpp, JSON, CLI11
+  # (capture images), Eigen, OpenNI2 and libfreenect (capture), yaml-cpp, JSON, CLI11,
+  # nanoflann (the torch clearance check's k-d tree)
   libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libqt5svg5
   libopencv-dev libeigen3-dev libopenni2-dev libfreenect-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libnanoflann-dev
   # the tests: GoogleTest, PCL (the reference loop and PCD cross-checks), Xvfb and
   # Mesa for the GUI tests, GNU time for scripts/bench-10m.sh's peak memory
   libgtest-dev libpcl-dev xvfb xauth libgl1-mesa-dri time

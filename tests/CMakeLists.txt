@@ -88,7 +88,7 @@ else()
   message(STATUS "libfreenect or its fakenect player not found: test_freenect is not built")
 endif()
 seamline_add_test(test_poses poses/test_torch_poses.cpp poses/test_rotations.cpp poses/test_programs.cpp
-                  poses/test_seam_settings.cpp)
+                  poses/test_seam_settings.cpp poses/test_torch_clearance.cpp)
 target_link_libraries(test_poses PRIVATE seamline_poses seamline_seam)
 seamline_add_test(test_e2e e2e/test_cli.cpp e2e/test_cli_synopsis.cpp e2e/test_cli_parts.cpp e2e/test_cli_poses.cpp e2e/test_cli_capture.cpp
                   e2e/test_catalogue.cpp e2e/test_interrupt.cpp e2e/test_cli_handeye.cpp e2e/test_cli_merge.cpp)

@@ -1,5 +1,7 @@
 # Torch poses and robot programs: Eigen and core only, so the GUI and the CLI can
-# both link it without pulling in PCL or Qt.
+# both link it without pulling in PCL or Qt; the clearance check's k-d tree is
+# nanoflann's (header only, kept out of the public headers).
+find_package(nanoflann REQUIRED)
 add_library(seamline_poses
   csv_poses.cpp
   program_files.cpp
@@ -8,9 +10,10 @@ add_library(seamline_poses
   rapid_program.cpp
   robot_programs.cpp
   rotations.cpp
+  torch_clearance.cpp
   torch_poses.cpp
   urscript_program.cpp
 )
 target_link_libraries(seamline_poses
   PUBLIC seamline_core
-  PRIVATE seamline_warnings)
+  PRIVATE seamline_warnings nanoflann::nanoflann)

@@ -1,6 +1,8 @@
 // The scenes of real joints: a butt joint with a root gap and high-low, a lap
-// joint, a single-bevel groove and a rounded square tube beside a pipe.
+// joint, a single-bevel groove, a rounded square tube beside a pipe, and a T
+// joint with a wall beside it (the torch clearance check).
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -165,6 +167,34 @@ Scene tubePipeScene(const SimParams& p) {
   if (p.table) addContactEdges(s, plateLo, plateHi);
   s.target = V(0.01, 0, 0.05);
   s.base_azimuth_deg = -90;
+  return s;
+}
+
+// A T joint with a wall standing on the base plate 30 mm beside the web's +y
+// face (the clearance check's scene: the torch held on the bisector of that
+// fillet meets the wall). The seams are the web's two fillets and the wall's two.
+Scene tJointWallScene(const SimParams& p) {
+  Scene s;
+  s.name = "tjointwall";
+  const double t = 0.010, web = thickness(p, 0.010), gap = 0.030, wall_t = 0.010, wall_h = p.wall_height;
+  const V baseLo(-0.15, -0.10, 0), baseHi(0.15, 0.10, t);
+  const double wall0 = web / 2 + gap, wall1 = wall0 + wall_t;
+  s.solids.push_back(makeAlignedBox("base plate", baseLo, baseHi));
+  s.solids.push_back(makeAlignedBox("web plate", {-0.12, -web / 2, t}, {0.12, web / 2, t + 0.10}));
+  s.solids.push_back(makeAlignedBox("wall", {-0.12, wall0, t}, {0.12, wall1, t + wall_h}));
+  for (auto& so : s.solids) so.albedo = kSteel;
+  const V up(0, 0, 1);
+  for (const auto& [y, side] : {std::pair{-web / 2, -1.0}, {web / 2, 1.0}, {wall0, -1.0}, {wall1, 1.0}})
+    s.edges.push_back(makeEdge({-0.12, y, t}, {0.12, y, t}, up, {0, side, 0}, {0, side, 0}, up, true));
+  if (p.table) {
+    const V lo = baseLo, hi = baseHi;
+    s.edges.push_back(makeEdge({lo.x(), hi.y(), 0}, {hi.x(), hi.y(), 0}, up, {0, 1, 0}, {0, 1, 0}, up, false));
+    s.edges.push_back(makeEdge({lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, up, {0, -1, 0}, {0, -1, 0}, up, false));
+    s.edges.push_back(makeEdge({hi.x(), lo.y(), 0}, {hi.x(), hi.y(), 0}, up, {1, 0, 0}, {1, 0, 0}, up, false));
+    s.edges.push_back(makeEdge({lo.x(), lo.y(), 0}, {lo.x(), hi.y(), 0}, up, {-1, 0, 0}, {-1, 0, 0}, up, false));
+  }
+  s.target = V(0, web / 2 + gap / 2, 0.03);
+  s.base_azimuth_deg = 0;  // along the seams: both faces of the gap are seen
   return s;
 }
 

@@ -44,5 +44,6 @@ Scene buttJointScene(const SimParams& p);
 Scene lapJointScene(const SimParams& p);
 Scene bevelScene(const SimParams& p);
 Scene tubePipeScene(const SimParams& p);
+Scene tJointWallScene(const SimParams& p);
 
 }  // namespace seamline::sim

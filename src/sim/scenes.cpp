@@ -299,8 +299,8 @@ Rgb markerAlbedo(MarkerColour colour) {
 }
 
 std::vector<std::string> sceneNames() {
-  return {"tjoint", "corner", "box",        "vgroove",   "butt",     "usweep", "tube",
-          "loop",   "pipe",   "squaretube", "buttjoint", "lapjoint", "bevel",  "tubepipe"};
+  return {"tjoint", "corner",     "box",       "vgroove",  "butt",  "usweep",   "tube",      "loop",
+          "pipe",   "squaretube", "buttjoint", "lapjoint", "bevel", "tubepipe", "tjointwall"};
 }
 
 namespace {
@@ -321,6 +321,7 @@ Scene buildPart(const std::string& name, const SimParams& p) {
   if (name == "lapjoint") return lapJointScene(p);
   if (name == "bevel") return bevelScene(p);
   if (name == "tubepipe") return tubePipeScene(p);
+  if (name == "tjointwall") return tJointWallScene(p);
   std::string list;
   for (const auto& n : sceneNames()) list += (list.empty() ? "" : ", ") + n;
   throw Error("unknown scene '" + name + "'; scenes: " + list);
