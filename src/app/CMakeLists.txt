@@ -13,6 +13,8 @@ add_library(seamline_app STATIC
   app_options.cpp
   autosave.cpp
   capture_feed.cpp
+  source_opener.cpp
+  torch_check.cpp
   input_guards.cpp
   jobs/calibration_jobs.cpp
   jobs/colour_seam_jobs.cpp
@@ -24,6 +26,7 @@ add_library(seamline_app STATIC
   line_edits.cpp
   main_window.cpp
   program_export.cpp
+  part_report.cpp
   session.cpp
   session_file.cpp
   weld_settings_json.cpp
@@ -54,6 +57,7 @@ add_library(seamline_app STATIC
   panels/colour_panel.cpp
   panels/passthrough_panel.cpp
   panels/poses_panel.cpp
+  panels/torch_box.cpp
   panels/range_slider.cpp
   panels/parameters_panel.cpp
   panels/quantity_edit.cpp
@@ -71,9 +75,12 @@ add_library(seamline_app STATIC
   tools/log_tool.cpp
   tools/passthrough_tool.cpp
   tools/poses_tool.cpp
+  tools/report_tool.cpp
+  tools/torch_tool.cpp
   tools/view_tool.cpp
   tools/workbench_tool.cpp
   view/cloud_actor.cpp
+  view/torch_actor.cpp
   view/edit_handles.cpp
   view/frame_axes.cpp
   view/glyph_actors.cpp

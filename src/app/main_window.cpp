@@ -34,6 +34,8 @@
 #include "app/tools/log_tool.h"
 #include "app/tools/passthrough_tool.h"
 #include "app/tools/poses_tool.h"
+#include "app/tools/report_tool.h"
+#include "app/tools/torch_tool.h"
 #include "app/tools/view_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
@@ -96,7 +98,8 @@ void MainWindow::createTools() {
   tools_ = {new DocumentTool(c), new CaptureTool(c),   new LinesTool(c),    new CalibrationTool(c),
             new HandEyeTool(c),  new HistoryTool(c),   new LineEditTool(c), new PassThroughTool(c),
             new ViewTool(c),     new DetectionTool(c), new JobsTool(c),     new ColourSeamTool(c),
-            new LogTool(c),      new PosesTool(c),     new HelpTool(c)};
+            new LogTool(c),      new PosesTool(c),     new TorchTool(c),    new ReportTool(c),
+            new HelpTool(c)};
 }
 
 void MainWindow::placeActions() {

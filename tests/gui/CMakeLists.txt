@@ -125,13 +125,14 @@ set_tests_properties(gui.seamline.man_synopsis PROPERTIES LABELS gui TIMEOUT 120
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
 seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots colourToolScreenshots
-  calibrationScreenshot handEyeScreenshot captureScreenshot)
+  calibrationScreenshot handEyeScreenshot captureScreenshot torchScreenshot)
 
 # File > Capture: the simulator against its truth, OpenNI2's Dummy device, failing
 # sources, record and play back.
 seamline_gui_test(test_capture_dialog SOURCES test_capture_dialog.cpp FUNCTIONS
   simulatorPreviewAndGrabMatchTheTruth
   grabIsAnUndoStep
+  aSlowDeviceOpensWithoutFreezingTheWindow
   openni2DummyDevicePreviews
   failingSourceIsReportedOnceAndTheDialogRecovers
   recordAndPlayBack
@@ -150,3 +151,9 @@ seamline_gui_test(test_robot_program SOURCES test_robot_program.cpp FUNCTIONS
   posesPanelEditsUndoAndRedo
   weldSettingsKeptInTheSession)
 add_dependencies(test_robot_program seamline seamline-cli)
+
+# The torch along the seams (issue 24, items 2 and 7): clearance, suggestion, slider.
+seamline_gui_test(test_torch SOURCES test_torch.cpp FUNCTIONS
+  wallBesideTheFilletIsFlaggedAndTheSuggestionClearsIt
+  sliderPutsTheTorchAtEachPose
+  reportHasEveryKeptSeam)

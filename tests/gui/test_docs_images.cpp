@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QTest>
 
@@ -20,14 +21,18 @@
 #include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/passthrough_panel.h"
+#include "app/panels/torch_box.h"
 #include "app/tools/hand_eye_tool.h"
+#include "app/tools/torch_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "calib/hand_eye_case.h"
 #include "calib/hand_eye_io.h"
 #include "calib/horn.h"
+#include "core/cloud_io.h"
 #include "edit/line_ops.h"
 #include "gui/gui_support.h"
+#include "sim/simulator.h"
 #include "sim/virtual_robot.h"
 #include "ui_calibration_dialog.h"
 #include "ui_capture_dialog.h"
@@ -92,6 +97,40 @@ class DocsImagesTest : public QObject {
     QApplication::processEvents();
     QVERIFY(box.kept->text().startsWith("Kept: "));
     shoot(w, "edit-passthrough");
+    s->markSaved();
+  }
+
+  // The torch panel on the clearance scene: the fillet beside the wall checked,
+  // its flagged poses red, the torch at the middle of the seam.
+  void torchScreenshot() {
+    MainWindow w;
+    w.resize(1500, 920);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Workbench* wb = w.workbench();
+    const sim::SimOutput out = sim::simulate("tjointwall", SimParams{});
+    const QString path = testing::tempPath("tjointwall.pcd");
+    saveCloudPcd(out.cloud, path.toStdString());
+    wb->documents()->openClouds({path});
+    testing::waitIdle(w);
+    wb->detection()->detect();
+    testing::waitIdle(w);
+    Session* s = wb->session();
+    QVERIFY(s->result());
+    const sim::TruthEdge& e = out.truth.edges[1];  // the web's fillet beside the wall
+    int beside = -1;
+    for (const auto& l : s->lines().lines())
+      if (((l.p0 + l.p1) / 2 - (e.p0 + e.p1) / 2).norm() < 0.03) beside = l.uid;
+    QVERIFY(beside >= 0);
+    s->setSelection({beside});
+    TorchTool& torch = *w.tool<TorchTool>();
+    torch.activate();
+    QVERIFY(torch.checkClearance());
+    testing::waitIdle(w);
+    QVERIFY(torch.check().checked());
+    torch.box()->slider()->setValue(torch.box()->slider()->maximum() / 2);
+    w.view()->applyPreset(ViewPreset::Sensor);
+    shoot(w, "torch-clearance");
     s->markSaved();
   }
 

@@ -26,7 +26,8 @@ enum class JobKind {
   Calibration,
   HandEye,
   MergeFrames,
-  MergeViews
+  MergeViews,
+  Clearance
 };
 
 struct JobOutcome {

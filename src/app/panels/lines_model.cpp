@@ -34,6 +34,26 @@ int LinesModel::rowOf(int uid) const {
   return -1;
 }
 
+void LinesModel::setClearance(std::map<int, ClearanceCell> cells) {
+  clearance_ = std::move(cells);
+  if (rowCount() > 0) emit dataChanged(index(0, Clearance), index(rowCount() - 1, Clearance));
+}
+
+QVariant LinesModel::clearanceData(int uid, int role) const {
+  const auto it = clearance_.find(uid);
+  if (it == clearance_.end()) return role == SortRole ? QVariant(1e30) : QVariant();
+  const ClearanceCell& cell = it->second;
+  switch (role) {
+    case Qt::DisplayRole: return cell.text;
+    case Qt::ToolTipRole: return cell.tip;
+    case SortRole: return cell.nearest_m;
+    case Qt::TextAlignmentRole: return int(Qt::AlignRight | Qt::AlignVCenter);
+    case Qt::BackgroundRole: return cell.flagged ? QVariant(QColor(255, 205, 205)) : QVariant();
+    case Qt::ForegroundRole: return cell.flagged ? QVariant(QColor(150, 0, 0)) : QVariant();
+    default: return {};
+  }
+}
+
 QVariant LinesModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
   const edit::EditableLine& l = session_->lines().lines()[static_cast<std::size_t>(index.row())];
@@ -41,6 +61,7 @@ QVariant LinesModel::data(const QModelIndex& index, int role) const {
   const int c = index.column();
   if (role == Qt::CheckStateRole && c == Keep) return l.kept ? Qt::Checked : Qt::Unchecked;
   if (role == Qt::DecorationRole && c == Type) return color(l.concave ? SeamColors::concave : SeamColors::convex);
+  if (c == Clearance) return clearanceData(l.uid, role);
   if (role == Qt::TextAlignmentRole && (c == Id || c == Length || c == Angle))
     return int(Qt::AlignRight | Qt::AlignVCenter);
   if (role == Qt::ToolTipRole && c == Type)
@@ -86,6 +107,10 @@ QVariant LinesModel::headerData(int section, Qt::Orientation orientation, int ro
         return tr("The kind of joint the detection found: fillet (T), inside or outside corner, lap, butt, groove");
       case FitUp: return tr("Root gap, high-low, weld metal already in the root, tacks (mm), as measured");
       case Angle: return tr("Angle between the two planes' free-space normals");
+      case Clearance:
+        return tr(
+            "How near the torch comes to the part along the seam (Poses > Check clearance); red: nearer "
+            "than the clearance");
       case Start: return tr("First endpoint, mm, in the sensor frame");
       case End: return tr("Second endpoint, mm, in the sensor frame");
       default: return {};
@@ -100,6 +125,7 @@ QVariant LinesModel::headerData(int section, Qt::Orientation orientation, int ro
     case FitUp: return tr("Fit-up");
     case Length: return tr("Length mm");
     case Angle: return tr("Angle \u00b0");
+    case Clearance: return tr("Clearance");
     case Start: return tr("Start (x, y, z mm)");
     case End: return tr("End (x, y, z mm)");
     default: return {};

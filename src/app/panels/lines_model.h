@@ -1,21 +1,30 @@
 #pragma once
 // The session's lines as a table: keep, id, type, joint and fit-up (what the
-// detection measured), length (mm), angle between the planes (deg), endpoints
-// (mm). Checking "keep" asks for an undoable change;
+// detection measured), length (mm), angle between the planes (deg), the torch's
+// clearance (once checked: the Poses tool sets it), endpoints (mm). Checking "keep" asks for an undoable change;
 // the model itself only reflects the session.
 #include <QAbstractTableModel>
 #include <QSortFilterProxyModel>
 
 #include <functional>
+#include <map>
 
 #include "app/session.h"
 
 namespace seamline::app {
 
+// One seam's torch clearance as the table shows it.
+struct ClearanceCell {
+  QString text;             // "nearest 0.2 mm; 23 of 27 poses nearer than 5.0 mm", "nearest 12.0 mm"
+  QString tip;              // the suggestion, or why there are no poses
+  bool flagged = false;     // some pose is nearer than the clearance
+  double nearest_m = 1e30;  // for sorting
+};
+
 class LinesModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Keep, Id, Type, Joint, FitUp, Length, Angle, Start, End, ColumnCount };
+  enum Column { Keep, Id, Type, Joint, FitUp, Length, Angle, Clearance, Start, End, ColumnCount };
   static constexpr int UidRole = Qt::UserRole + 1;
   static constexpr int SortRole = Qt::UserRole + 2;
 
@@ -28,12 +37,16 @@ class LinesModel : public QAbstractTableModel {
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
 
   int rowOf(int uid) const;
+  // The clearance column, by line uid (empty: not checked; a line not in it shows nothing).
+  void setClearance(std::map<int, ClearanceCell> cells);
 
  signals:
   void keepRequested(int uid, bool kept);
 
  private:
   Session* session_;
+  QVariant clearanceData(int uid, int role) const;
+  std::map<int, ClearanceCell> clearance_;
 };
 
 // "Concave only" and "hide shorter than".

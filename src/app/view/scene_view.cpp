@@ -435,6 +435,8 @@ void SceneView::renderNow(bool lod) {
 
 void SceneView::renderFull() { renderNow(false); }
 
+vtkRenderer* SceneView::renderer() const { return vtk_->renderer; }
+
 QImage SceneView::grabView() {
   renderFull();
   return widget_->grabFramebuffer();

@@ -21,6 +21,7 @@
 
 class QRubberBand;
 class QVTKOpenGLNativeWidget;
+class vtkRenderer;
 
 namespace seamline::app {
 
@@ -97,6 +98,10 @@ class SceneView : public QWidget {
   CloudActor* cloudActor() { return cloud_.get(); }
   void setInteracting(bool interacting);
   QVTKOpenGLNativeWidget* vtkWidget() { return widget_; }
+  // For the tools' own actors (the torch): the scene's renderer, and a render
+  // at the next idle moment once they changed.
+  vtkRenderer* renderer() const;
+  void requestRender();
   // Milliseconds of the last render and whether it drew the subset.
   double lastRenderMs() const { return last_render_ms_; }
 
@@ -132,7 +137,6 @@ class SceneView : public QWidget {
   void release(const struct MouseState& m);
   void hover(const struct MouseState& m);
   bool eventFilter(QObject* watched, QEvent* event) override;
-  void requestRender();
   void renderNow(bool lod);
   double tubeRadius() const;
   Eigen::AlignedBox3d sceneBounds() const;
