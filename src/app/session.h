@@ -35,6 +35,9 @@ struct CloudSource {
   QString path;  // absolute
   qint64 bytes = 0;
   QByteArray sha256;  // hex
+  // The factor its coordinates were multiplied by on loading: 0.001 for a cloud
+  // in millimetres the operator chose to open in metres, 1 for one in metres.
+  double scale = 1;
 };
 
 struct CameraState {

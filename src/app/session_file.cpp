@@ -202,7 +202,8 @@ std::string formatSessionJson(const SessionData& d, const QString& session_path)
   for (const auto& c : d.clouds)
     clouds.push_back({{"path", base.relativeFilePath(c.path).toStdString()},
                       {"bytes", c.bytes},
-                      {"sha256", c.sha256.toStdString()}});
+                      {"sha256", c.sha256.toStdString()},
+                      {"scale", c.scale}});
   j["clouds"] = clouds;
   json config = json::object();
   for (const auto& p : configParams()) config[p.section()][p.name()] = paramToJson(p.get(d.config));
@@ -311,6 +312,9 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
       s.path = QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(c.at("path").get<std::string>())));
       s.bytes = toWhole<qint64>(c.at("bytes"), "a cloud's bytes");
       s.sha256 = QByteArray::fromStdString(c.at("sha256").get<std::string>());
+      // Sessions before the scale was kept have none: their clouds were opened as they are.
+      s.scale = c.contains("scale") ? toNumber(c["scale"], "a cloud's scale") : 1;
+      if (!(s.scale > 0) || !std::isfinite(s.scale)) throw Error("a cloud's scale must be a number above 0");
       d.clouds.push_back(s);
     }
     part = "config";

@@ -21,11 +21,17 @@ PointCloud loadCloudInMetres(const std::string& path, const CloudLoadOptions& op
 }
 
 LoadedClouds loadClouds(const std::vector<std::string>& paths, const CloudLoadOptions& options, Progress* progress) {
+  return loadClouds(paths, std::vector<CloudLoadOptions>(paths.size(), options), progress);
+}
+
+LoadedClouds loadClouds(const std::vector<std::string>& paths, const std::vector<CloudLoadOptions>& options,
+                        Progress* progress) {
+  if (options.size() != paths.size()) throw Error("loadClouds: one set of options per cloud");
   std::vector<PointCloud> clouds;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const double n = double(paths.size());
     Progress::Span span(progress, double(i) / n, double(i + 1) / n, "loading");
-    clouds.push_back(loadCloudInMetres(paths[i], options));
+    clouds.push_back(loadCloudInMetres(paths[i], options[i]));
     if (progress) progress->throwIfCancelled();
   }
   LoadedClouds out;

@@ -40,5 +40,9 @@ PointCloud loadCloudInMetres(const std::string& path, const CloudLoadOptions& op
 // Throws Error (NotInMetresError for the units) naming the file; reports
 // progress per file and throws CancelledError when `progress` is cancelled.
 LoadedClouds loadClouds(const std::vector<std::string>& paths, const CloudLoadOptions& options, Progress* progress);
+// The same, each cloud with its own options (one per path, in their order): a
+// session's clouds, each opened at the scale it was opened with.
+LoadedClouds loadClouds(const std::vector<std::string>& paths, const std::vector<CloudLoadOptions>& options,
+                        Progress* progress);
 
 }  // namespace seamline

@@ -89,6 +89,23 @@ TEST(SessionFile, AWronglyTypedFieldSaysWhatWasExpectedAndWhere) {
   }
 }
 
+// A millimetre cloud opened in metres keeps its scale (issue 21): written and read
+// back; a session of an older version (no "scale") has its clouds at 1.
+TEST(SessionFile, ACloudsScaleRoundTripsAndIsOneWhenAbsent) {
+  SessionData d = parseSessionJson(session(""), kPath);
+  ASSERT_EQ(d.clouds.size(), 1u);
+  EXPECT_EQ(d.clouds[0].scale, 1.0);
+  d.clouds[0].scale = 0.001;
+  EXPECT_EQ(parseSessionJson(formatSessionJson(d, kPath), kPath).clouds.at(0).scale, 0.001);
+  for (const char* bad : {"0", "-0.001", "\"small\""})
+    EXPECT_NE(
+        parseError(std::string(R"({"version": 1, "clouds": [{"path": "c.pcd", "bytes": 1, "sha256": "ab", "scale": )") +
+                   bad + "}], \"lines\": []}")
+            .find("scale must be a number"),
+        std::string::npos)
+        << bad;
+}
+
 TEST(SessionFile, AVersionBeyondIntIsNotVersionOne) {
   // get<int> read 4294967297 as 1 and took the file for a version 1 session.
   EXPECT_NE(parseError(session("", "").replace(12, 1, "4294967297")).find("is a session of version 4294967297"),

@@ -60,7 +60,8 @@ seamline_gui_test(test_recovery SOURCES test_recovery.cpp FUNCTIONS
 seamline_gui_test(test_documents SOURCES test_documents.cpp FUNCTIONS
   theUnsavedQuestionComesOnceTheFileHasLoaded
   aMissingCloudOfASessionIsLocatedByHand
-  aMillimetreCloudOpensInMetresOnlyWhenConfirmed)
+  aMillimetreCloudOpensInMetresOnlyWhenConfirmed
+  aMillimetreCloudsSessionReopensInMetres)
 
 seamline_gui_test(test_input SOURCES test_input.cpp FUNCTIONS
   wheelOverThePanelsScrollsThemAndEditsNothing

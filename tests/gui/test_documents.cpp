@@ -148,6 +148,37 @@ class DocumentsTest : public QObject {
     waitIdle(w());
     QVERIFY2(w().lastError().contains("millimetres"), qPrintable(w().lastError()));
   }
+
+  // A millimetre cloud opened in metres ("Yes, scale it") kept no scale in its
+  // session: the saved session (and its recovery file) could not be opened
+  // ("looks like it is in millimetres"). The scale is stored per cloud.
+  void aMillimetreCloudsSessionReopensInMetres() {
+    PointCloud mm = loadCloud(sourcePath(kCorner).toStdString());
+    const PointCloud metres = mm;
+    for (auto& p : mm.points) p *= 1000.0f;
+    const QString file = tempPath("corner-mm.pcd");
+    saveCloudPcd(mm, file.toStdString());
+    answerNextMessageBox("scaleBox", QMessageBox::Yes);
+    w().workbench()->documents()->openClouds({file});
+    waitIdle(w());
+    QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
+    QCOMPARE(w().workbench()->documents()->sessionData().clouds.at(0).scale, 0.001);  // what the autosave writes
+    const QString saved = tempPath("corner-mm.seamline");
+    QVERIFY(w().workbench()->documents()->saveSession(saved));
+    seamline::testing::closeMainWindow(window_);
+    window_ = seamline::testing::showMainWindow();
+    QString asked;
+    answerNextMessageBox("scaleBox", QMessageBox::Cancel, &asked);
+    w().workbench()->documents()->openSession(saved);
+    waitIdle(w());
+    QVERIFY2(w().lastError().isEmpty(), qPrintable(w().lastError()));
+    QVERIFY2(asked.isEmpty(), qPrintable("asked again: " + asked));
+    QVERIFY(session().hasCloud());
+    QCOMPARE(session().cloud()->size(), metres.size());
+    for (std::size_t i = 0; i < metres.size(); i += 997)
+      if (isFinite(metres.points[i])) QVERIFY((session().cloud()->points[i] - metres.points[i]).norm() < 1e-6f);
+    QCOMPARE(session().sources().at(0).scale, 0.001);  // and saved so again
+  }
 };
 
 SEAMLINE_GUI_TEST_MAIN(DocumentsTest)

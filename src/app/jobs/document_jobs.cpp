@@ -39,7 +39,8 @@ void DocumentJobs::openClouds(const QStringList& paths, double scale) {
   }
   auto loaded = std::make_shared<Loaded>();
   gate_->start(JobKind::OpenClouds, tr("Open %1").arg(QFileInfo(paths.front()).fileName()),
-               loadWork(paths, scale, loaded), [this, paths, loaded](const JobOutcome& outcome) {
+               loadWork(paths, std::vector<double>(std::size_t(paths.size()), scale), loaded),
+               [this, paths, loaded](const JobOutcome& outcome) {
                  if (outcome.status == JobOutcome::Status::Failed) {
                    emit notices_->logMessage(LogLevel::Error, tr("Open failed: %1").arg(outcome.error));
                    emit notices_->error(tr("Cannot open the cloud"), outcome.error);
@@ -158,10 +159,14 @@ void DocumentJobs::openSession(const QString& path, bool recovery) {
       std::all_of(data->clouds.begin(), data->clouds.end(), [](const auto& c) { return QFileInfo(c.path).isFile(); });
   const bool relocated = !before && locateMissing(*data);
   QStringList paths;
-  for (const auto& c : data->clouds) paths << c.path;
+  std::vector<double> scales;  // as they were opened: a millimetre cloud at its 0.001, one in metres checked again
+  for (const auto& c : data->clouds) {
+    paths << c.path;
+    scales.push_back(c.scale == 1 ? 0 : c.scale);
+  }
   auto loaded = std::make_shared<Loaded>();
   const QString absolute = QFileInfo(path).absoluteFilePath();
-  gate_->start(JobKind::OpenSession, tr("Open %1").arg(QFileInfo(path).fileName()), loadWork(paths, 0, loaded),
+  gate_->start(JobKind::OpenSession, tr("Open %1").arg(QFileInfo(path).fileName()), loadWork(paths, scales, loaded),
                [this, data, loaded, absolute, recovery, relocated](const JobOutcome& outcome) {
                  if (outcome.status == JobOutcome::Status::Failed) {
                    // The error names a cloud of the session: say which session it is.
@@ -180,8 +185,8 @@ void DocumentJobs::openSession(const QString& path, bool recovery) {
 void DocumentJobs::sessionLoaded(const QString& absolute, const std::shared_ptr<SessionData>& data,
                                  const std::shared_ptr<Loaded>& loaded, bool recovery, bool relocated) {
   if (!loaded->units.isEmpty()) {
-    // A session's clouds are in metres (the workbench opened them so): a file
-    // changed behind it, in another unit.
+    // A cloud the session has in metres as it is (not scaled) looks like
+    // millimetres now: the file changed behind it, in another unit.
     emit notices_->error(tr("Cannot open the session"),
                          tr("%1: %2").arg(QFileInfo(absolute).fileName(), loaded->units));
     emit opened(false);
@@ -221,23 +226,27 @@ void DocumentJobs::sessionLoaded(const QString& absolute, const std::shared_ptr<
   emit opened(true);
 }
 
-JobGate::Work DocumentJobs::loadWork(const QStringList& paths, double scale, const std::shared_ptr<Loaded>& out) {
-  return [paths, scale, out](Progress& progress) {
+JobGate::Work DocumentJobs::loadWork(const QStringList& paths, const std::vector<double>& scales,
+                                     const std::shared_ptr<Loaded>& out) {
+  return [paths, scales, out](Progress& progress) {
     std::vector<std::string> files;
     for (const QString& p : paths) files.push_back(QFileInfo(p).absoluteFilePath().toStdString());
     if (files.empty()) return;  // a session without clouds
+    std::vector<CloudLoadOptions> options;
+    for (double scale : scales) options.push_back(CloudLoadOptions{scale});
     LoadedClouds loaded;
     try {
-      loaded = loadClouds(files, CloudLoadOptions{scale}, &progress);
+      loaded = loadClouds(files, options, &progress);
     } catch (const NotInMetresError& e) {
       out->units = QString::fromStdString(e.what());
       return;
     }
     *out->cloud = std::move(loaded.cloud);
     out->warnings = std::move(loaded.warnings);
-    for (const std::string& f : files) {
-      const QString path = QString::fromStdString(f);
-      out->sources.push_back(CloudSource{path, QFileInfo(path).size(), fileSha256(path)});
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const QString path = QString::fromStdString(files[i]);
+      out->sources.push_back(
+          CloudSource{path, QFileInfo(path).size(), fileSha256(path), scales[i] > 0 ? scales[i] : 1});
     }
   };
 }

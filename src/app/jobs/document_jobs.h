@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "app/session_file.h"
 
@@ -69,7 +70,9 @@ class DocumentJobs : public QObject {
  private:
   struct Loaded;
   // The job's work: the clouds by the loading policy, and their hashes.
-  static std::function<void(Progress&)> loadWork(const QStringList& paths, double scale,
+  // scales: one per path, the factor its coordinates are multiplied by (0: none,
+  // and the cloud must look like metres).
+  static std::function<void(Progress&)> loadWork(const QStringList& paths, const std::vector<double>& scales,
                                                  const std::shared_ptr<Loaded>& out);
   void cloudsLoaded(const QStringList& paths, const std::shared_ptr<Loaded>& loaded, double ms);
   void sessionLoaded(const QString& absolute, const std::shared_ptr<SessionData>& data,
