@@ -66,9 +66,12 @@ template <class T> T toWhole(const json& j, const std::string& what) {
   return *v;
 }
 
+std::string item(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
+std::string field(const std::string& object, const char* key) { return object.empty() ? key : object + "." + key; }
+
 Eigen::Vector3d toVec(const json& j, const std::string& what) {
   if (!j.is_array() || j.size() != 3) throw Error(what + " must be a list of three numbers");
-  return {toNumber(j[0], what), toNumber(j[1], what), toNumber(j[2], what)};
+  return {toNumber(j[0], item(what, 0)), toNumber(j[1], item(what, 1)), toNumber(j[2], item(what, 2))};
 }
 
 // nlohmann's "[json.exception.type_error.302] type must be string, but is number"
@@ -95,6 +98,49 @@ std::string plainJsonError(const json::exception& e) {
   if (m.rfind("cannot use operator[] with ", 0) == 0) return "expected an object, got a " + m.substr(27);
   if (rephrase("key '", "' not found", "the field '", "' is missing")) return m;
   return m;
+}
+
+// A field of the wrong type or shape, named by its path in the file
+// ("lines[2].kept: expected a boolean, got a string").
+class FieldError : public Error {
+ public:
+  using Error::Error;
+};
+
+// `read`, with nlohmann's errors said of the field at `where`.
+template <class F> auto reading(const std::string& where, F&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const json::exception& e) {
+    throw FieldError(where.empty() ? plainJsonError(e) : where + ": " + plainJsonError(e));
+  }
+}
+
+std::string aType(const json& j) {
+  const std::string t = j.type_name();
+  return (t == "array" || t == "object" ? "an " : "a ") + t;
+}
+
+// The field `key` of the object at `where`: an error when it is missing or that is no object.
+const json& required(const json& object, const std::string& where, const char* key) {
+  return reading(where, [&]() -> const json& { return object.at(key); });
+}
+
+// The field `key` as a T, or `fallback` when it is absent.
+template <class T> T optional(const json& object, const std::string& where, const char* key, const T& fallback) {
+  return reading(field(where, key), [&] { return object.value(key, fallback); });
+}
+
+template <class T> T as(const json& j, const std::string& where) {
+  return reading(where, [&] { return j.get<T>(); });
+}
+
+// A list (of `size` values, when given).
+const json& listAt(const json& j, const std::string& where, std::size_t size = 0) {
+  if (!j.is_array()) throw FieldError(where + ": expected an array, got " + aType(j));
+  if (size && j.size() != size)
+    throw FieldError(where + ": expected " + std::to_string(size) + " values, got " + std::to_string(j.size()));
+  return j;
 }
 
 json paramToJson(const ParamValue& v) {
@@ -154,40 +200,54 @@ json lineToJson(const edit::EditableLine& l) {
   return j;
 }
 
-edit::EditableLine lineFromJson(const json& l) {
+// `where`: the line's place in the file ("lines[2]"), for the messages.
+edit::EditableLine lineFromJson(const json& l, const std::string& where) {
   edit::EditableLine e;
-  e.uid = toWhole<int>(l.at("id"), "line id");
-  e.p0 = toVec(l.at("p0"), "line p0");
-  e.p1 = toVec(l.at("p1"), "line p1");
-  if (l.contains("planes"))
-    e.planes = {toWhole<int>(l["planes"].at(0), "line planes"), toWhole<int>(l["planes"].at(1), "line planes")};
-  if (l.contains("normals")) {
-    e.normals[0] = toVec(l["normals"].at(0), "line normals");
-    e.normals[1] = toVec(l["normals"].at(1), "line normals");
+  e.uid = toWhole<int>(required(l, where, "id"), field(where, "id"));
+  e.p0 = toVec(required(l, where, "p0"), field(where, "p0"));
+  e.p1 = toVec(required(l, where, "p1"), field(where, "p1"));
+  if (l.contains("planes")) {
+    const std::string w = field(where, "planes");
+    const json& planes = listAt(l["planes"], w, 2);
+    e.planes = {toWhole<int>(planes[0], item(w, 0)), toWhole<int>(planes[1], item(w, 1))};
   }
-  e.angle_deg = l.value("angle_deg", 0.0);
-  e.concave = l.value("concave", false);
-  e.kept = l.value("kept", true);
-  e.source = l.value("source", std::string("detected")) == "hand" ? edit::LineSource::Hand : edit::LineSource::Detected;
-  e.name = l.value("name", std::string());
-  e.edited = l.value("edited", false);
-  e.detected_p0 = l.contains("detected_p0") ? toVec(l["detected_p0"], "line detected_p0") : e.p0;
-  e.detected_p1 = l.contains("detected_p1") ? toVec(l["detected_p1"], "line detected_p1") : e.p1;
-  e.origin = l.contains("origin") ? toWhole<int>(l["origin"], "line origin") : -1;
-  if (!e.p0.allFinite() || !e.p1.allFinite()) throw Error("a line has coordinates that are not numbers");
+  if (l.contains("normals")) {
+    const std::string w = field(where, "normals");
+    const json& normals = listAt(l["normals"], w, 2);
+    e.normals = {toVec(normals[0], item(w, 0)), toVec(normals[1], item(w, 1))};
+  }
+  e.angle_deg = optional(l, where, "angle_deg", 0.0);
+  e.concave = optional(l, where, "concave", false);
+  e.kept = optional(l, where, "kept", true);
+  e.source = optional(l, where, "source", std::string("detected")) == "hand" ? edit::LineSource::Hand
+                                                                             : edit::LineSource::Detected;
+  e.name = optional(l, where, "name", std::string());
+  e.edited = optional(l, where, "edited", false);
+  e.detected_p0 = l.contains("detected_p0") ? toVec(l["detected_p0"], field(where, "detected_p0")) : e.p0;
+  e.detected_p1 = l.contains("detected_p1") ? toVec(l["detected_p1"], field(where, "detected_p1")) : e.p1;
+  e.origin = l.contains("origin") ? toWhole<int>(l["origin"], field(where, "origin")) : -1;
+  if (!e.p0.allFinite() || !e.p1.allFinite()) throw Error(where + " has coordinates that are not numbers");
   return e;
+}
+
+std::vector<edit::EditableLine> linesFromJson(const json& j, const std::string& where) {
+  std::vector<edit::EditableLine> out;
+  const json& list = listAt(j, where);
+  for (std::size_t i = 0; i < list.size(); ++i) out.push_back(lineFromJson(list[i], item(where, i)));
+  return out;
 }
 
 json calibrationToJson(const calib::CalibrationFile& c) { return json::parse(calib::calibrationJson(c)); }
 
 calib::CalibrationFile calibrationFromJson(const json& j) {
   calib::CalibrationFile c;
-  const json& r = j.at("rotation");
-  if (!r.is_array() || r.size() != 3) throw Error("calibration rotation must be 3 rows of 3");
-  for (int i = 0; i < 3; ++i) c.transform.rotation.row(i) = toVec(r[i], "calibration rotation").transpose();
-  c.transform.translation = toVec(j.at("translation"), "calibration translation");
-  c.transform.scale = toNumber(j.value("scale", json(1.0)), "calibration scale");
-  c.rms = toNumber(j.value("rms", json(0.0)), "calibration rms");
+  const json& r = required(j, "calibration", "rotation");
+  if (!r.is_array() || r.size() != 3) throw Error("calibration.rotation must be 3 rows of 3");
+  for (std::size_t i = 0; i < 3; ++i)
+    c.transform.rotation.row(int(i)) = toVec(r[i], item("calibration.rotation", i)).transpose();
+  c.transform.translation = toVec(required(j, "calibration", "translation"), "calibration.translation");
+  c.transform.scale = toNumber(optional(j, "calibration", "scale", json(1.0)), "calibration.scale");
+  c.rms = toNumber(optional(j, "calibration", "rms", json(0.0)), "calibration.rms");
   // The same checks as the calibration YAML: the text goes through its reader.
   return calib::parseCalibrationText(calib::formatCalibrationYaml(c), "the session's calibration");
 }
@@ -245,6 +305,7 @@ namespace {
 // The config keys a session keeps, over the defaults; keys of another version
 // are left at their defaults.
 Config configFromJson(const json& sections) {
+  if (!sections.is_object()) throw FieldError("config: expected an object, got " + aType(sections));
   Config config;
   for (const auto& [section, keys] : sections.items()) {
     if (!keys.is_object()) throw Error("config section '" + section + "' must be an object");
@@ -260,31 +321,85 @@ Config configFromJson(const json& sections) {
   return config;
 }
 
-OrientedPath pathFromJson(const json& p) {
+OrientedPath pathFromJson(const json& p, const std::string& where) {
   OrientedPath path;
-  path.id = toWhole<int>(p.at("id"), "path id");
-  path.name = p.value("name", std::string());
-  for (const auto& q : p.at("points")) {
-    if (!q.is_array() || q.size() != 9) throw Error("a path sample must be 9 numbers (x y z tx ty tz nx ny nz)");
+  path.id = toWhole<int>(required(p, where, "id"), field(where, "id"));
+  path.name = optional(p, where, "name", std::string());
+  const std::string w = field(where, "points");
+  const json& points = listAt(required(p, where, "points"), w);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const json& q = points[i];
+    const std::string at = item(w, i);
+    if (!q.is_array() || q.size() != 9) throw Error(at + ": a path sample must be 9 numbers (x y z tx ty tz nx ny nz)");
+    double v[9];
+    for (std::size_t k = 0; k < 9; ++k) v[k] = toNumber(q[k], item(at, k));
     OrientedPoint s;
-    s.position = {toNumber(q[0], "path"), toNumber(q[1], "path"), toNumber(q[2], "path")};
-    s.tangent = {toNumber(q[3], "path"), toNumber(q[4], "path"), toNumber(q[5], "path")};
-    s.normal = {toNumber(q[6], "path"), toNumber(q[7], "path"), toNumber(q[8], "path")};
+    s.position = {v[0], v[1], v[2]};
+    s.tangent = {v[3], v[4], v[5]};
+    s.normal = {v[6], v[7], v[8]};
     if (!s.position.allFinite() || !s.tangent.allFinite() || !s.normal.allFinite())
-      throw Error("a path sample has values that are not numbers");
+      throw Error(at + ": a path sample has values that are not numbers");
     path.points.push_back(s);
   }
   return path;
 }
 
 CameraState cameraFromJson(const json& c) {
+  using Point = std::array<double, 3>;
   CameraState camera;
   camera.valid = true;
-  camera.position = c.at("position").get<std::array<double, 3>>();
-  camera.focal_point = c.at("focal_point").get<std::array<double, 3>>();
-  camera.view_up = c.at("view_up").get<std::array<double, 3>>();
-  camera.view_angle = c.at("view_angle").get<double>();
+  camera.position = as<Point>(required(c, "camera", "position"), "camera.position");
+  camera.focal_point = as<Point>(required(c, "camera", "focal_point"), "camera.focal_point");
+  camera.view_up = as<Point>(required(c, "camera", "view_up"), "camera.view_up");
+  camera.view_angle = as<double>(required(c, "camera", "view_angle"), "camera.view_angle");
   return camera;
+}
+
+QString pathFrom(const QDir& base, const json& j, const std::string& where) {
+  return QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(as<std::string>(j, where))));
+}
+
+std::vector<CloudSource> cloudsFromJson(const json& j, const QDir& base) {
+  if (!j.is_array()) throw Error("not a valid Seamline session: 'clouds' must be a list of clouds");
+  std::vector<CloudSource> clouds;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const json& c = j[i];
+    const std::string where = item("clouds", i);
+    CloudSource s;
+    s.path = pathFrom(base, required(c, where, "path"), field(where, "path"));
+    s.bytes = toWhole<qint64>(required(c, where, "bytes"), field(where, "bytes"));
+    s.sha256 = QByteArray::fromStdString(as<std::string>(required(c, where, "sha256"), field(where, "sha256")));
+    // Sessions before the scale was kept have none: their clouds were opened as they are.
+    s.scale = c.contains("scale") ? toNumber(c["scale"], field(where, "scale")) : 1;
+    if (!(s.scale > 0) || !std::isfinite(s.scale)) throw Error(field(where, "scale") + " must be a number above 0");
+    clouds.push_back(s);
+  }
+  return clouds;
+}
+
+// Everything after the version, each field named by its path when it is wrong.
+SessionData sessionFromJson(const json& j, const QDir& base) {
+  SessionData d;
+  d.clouds = cloudsFromJson(required(j, "", "clouds"), base);
+  if (j.contains("config")) d.config = configFromJson(j["config"]);
+  d.detected = optional(j, "", "detected", false);
+  d.lines = linesFromJson(required(j, "", "lines"), "lines");
+  if (j.contains("deleted")) d.deleted = linesFromJson(j["deleted"], "deleted");
+  d.next_hand_uid =
+      j.contains("next_hand_uid") ? toWhole<int>(j["next_hand_uid"], "next_hand_uid") : edit::kHandUidBase;
+  if (j.contains("paths")) {
+    const json& paths = listAt(j["paths"], "paths");
+    for (std::size_t i = 0; i < paths.size(); ++i) d.paths.push_back(pathFromJson(paths[i], item("paths", i)));
+  }
+  if (j.contains("calibration") && !j["calibration"].is_null()) {
+    d.calibration = calibrationFromJson(j["calibration"]);
+    if (j.contains("calibration_path")) d.calibration_path = pathFrom(base, j["calibration_path"], "calibration_path");
+  }
+  if (j.contains("weld")) d.weld = reading("weld", [&] { return weldFromJson(j["weld"]); });
+  if (j.contains("original_path"))
+    d.original_path = QString::fromStdString(as<std::string>(j["original_path"], "original_path"));
+  if (j.contains("camera") && !j["camera"].is_null()) d.camera = cameraFromJson(j["camera"]);
+  return d;
 }
 
 }  // namespace
@@ -302,51 +417,15 @@ SessionData parseSessionJson(const std::string& text, const QString& session_pat
   if (!j["version"].is_number_integer() || j["version"] != kVersion)
     throw Error("'" + name + "' is a session of version " + j["version"].dump() + "; this Seamline reads version " +
                 std::to_string(kVersion));
-  const QDir base = QFileInfo(session_path).absoluteDir();
-  SessionData d;
-  std::string part = "clouds";  // what is being read, for the message
   try {
-    if (!j.at("clouds").is_array()) throw Error("not a valid Seamline session: 'clouds' must be a list of clouds");
-    for (const auto& c : j.at("clouds")) {
-      CloudSource s;
-      s.path = QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(c.at("path").get<std::string>())));
-      s.bytes = toWhole<qint64>(c.at("bytes"), "a cloud's bytes");
-      s.sha256 = QByteArray::fromStdString(c.at("sha256").get<std::string>());
-      // Sessions before the scale was kept have none: their clouds were opened as they are.
-      s.scale = c.contains("scale") ? toNumber(c["scale"], "a cloud's scale") : 1;
-      if (!(s.scale > 0) || !std::isfinite(s.scale)) throw Error("a cloud's scale must be a number above 0");
-      d.clouds.push_back(s);
-    }
-    part = "config";
-    if (j.contains("config")) d.config = configFromJson(j["config"]);
-    part = "lines";
-    d.detected = j.value("detected", false);
-    for (const auto& l : j.at("lines")) d.lines.push_back(lineFromJson(l));
-    if (j.contains("deleted"))
-      for (const auto& l : j["deleted"]) d.deleted.push_back(lineFromJson(l));
-    d.next_hand_uid =
-        j.contains("next_hand_uid") ? toWhole<int>(j["next_hand_uid"], "next_hand_uid") : edit::kHandUidBase;
-    part = "paths";
-    if (j.contains("paths"))
-      for (const auto& p : j["paths"]) d.paths.push_back(pathFromJson(p));
-    part = "calibration";
-    if (j.contains("calibration") && !j["calibration"].is_null()) {
-      d.calibration = calibrationFromJson(j["calibration"]);
-      if (j.contains("calibration_path"))
-        d.calibration_path =
-            QDir::cleanPath(base.absoluteFilePath(QString::fromStdString(j["calibration_path"].get<std::string>())));
-    }
-    part = "weld";
-    if (j.contains("weld")) d.weld = weldFromJson(j["weld"]);
-    part = "camera";
-    if (j.contains("original_path")) d.original_path = QString::fromStdString(j["original_path"].get<std::string>());
-    if (j.contains("camera") && !j["camera"].is_null()) d.camera = cameraFromJson(j["camera"]);
+    return sessionFromJson(j, QFileInfo(session_path).absoluteDir());
+  } catch (const FieldError& e) {
+    throw Error("'" + name + "' is not a valid Seamline session: " + e.what());
   } catch (const json::exception& e) {
-    throw Error("'" + name + "' is not a valid Seamline session: in '" + part + "', " + plainJsonError(e));
+    throw Error("'" + name + "' is not a valid Seamline session: " + plainJsonError(e));
   } catch (const Error& e) {
     throw Error("'" + name + "': " + e.what());
   }
-  return d;
 }
 
 void writeSessionFile(const SessionData& data, const QString& path) {

@@ -43,18 +43,18 @@ TEST(SessionFile, WholeNumbersAreReadWithinTheirRange) {
 
 TEST(SessionFile, NumbersBeyondTheirTypeAreErrorsNamingTheKey) {
   const std::pair<std::string, std::string> cases[] = {
-      {session(line(R"("id": 1e300)")), "line id must be a whole number"},
-      {session(line(R"("id": -1e300)")), "line id must be a whole number"},
-      {session(line(R"("id": 2.5)")), "line id must be a whole number"},
-      {session(line(R"("id": 4294967297)")), "line id must be a whole number"},
-      {session(line(R"("id": 18446744073709551615)")), "line id must be a whole number"},
-      {session(line(R"("id": 1, "planes": [1e20, 0])")), "line planes must be a whole number"},
-      {session(line(R"("id": 1, "origin": -3e9)")), "line origin must be a whole number"},
+      {session(line(R"("id": 1e300)")), "lines[0].id must be a whole number"},
+      {session(line(R"("id": -1e300)")), "lines[0].id must be a whole number"},
+      {session(line(R"("id": 2.5)")), "lines[0].id must be a whole number"},
+      {session(line(R"("id": 4294967297)")), "lines[0].id must be a whole number"},
+      {session(line(R"("id": 18446744073709551615)")), "lines[0].id must be a whole number"},
+      {session(line(R"("id": 1, "planes": [1e20, 0])")), "lines[0].planes[0] must be a whole number"},
+      {session(line(R"("id": 1, "origin": -3e9)")), "lines[0].origin must be a whole number"},
       {session(line(R"("id": 1)"), R"(, "next_hand_uid": 1e10)"), "next_hand_uid must be a whole number"},
-      {session("", R"(, "paths": [{"id": 1e300, "points": []}])"), "path id must be a whole number"},
-      {session("", R"(, "paths": [{"id": -2147483649, "points": []}])"), "path id must be a whole number"},
+      {session("", R"(, "paths": [{"id": 1e300, "points": []}])"), "paths[0].id must be a whole number"},
+      {session("", R"(, "paths": [{"id": -2147483649, "points": []}])"), "paths[0].id must be a whole number"},
       {R"({"version": 1, "clouds": [{"path": "c.pcd", "bytes": 1e300, "sha256": "ab"}], "lines": []})",
-       "a cloud's bytes must be a whole number"},
+       "clouds[0].bytes must be a whole number"},
       {session("", R"(, "config": {"seam": {"hue": [4294967326, 50]}})"),
        "config key 'seam.hue' must be a whole number"},
       {session("", R"(, "config": {"planes": {"hypotheses": 18446744073709551615}})"),
@@ -70,15 +70,31 @@ TEST(SessionFile, NumbersBeyondTheirTypeAreErrorsNamingTheKey) {
 // A field of the wrong type: a message a person reads (what was expected, where),
 // not nlohmann's "[json.exception.type_error.304] cannot use at() with number".
 TEST(SessionFile, AWronglyTypedFieldSaysWhatWasExpectedAndWhere) {
+  const std::string two = line(R"("id": 1)") + ", " + line(R"("id": 2, "kept": "yes")");
+  const std::string calibration = R"(, "calibration": {"rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], )"
+                                  R"("translation": [0, 0, 0]}, "calibration_path": 3)";
   const std::pair<std::string, std::string> cases[] = {
       {R"({"version": 1, "clouds": [{"path": 3, "bytes": 1, "sha256": "ab"}], "lines": []})",
-       "in 'clouds', expected a string, got a number"},
+       "clouds[0].path: expected a string, got a number"},
       {R"({"version": 1, "clouds": [3], "lines": []})",
-       "in 'clouds', expected an object with named fields, got a number"},
+       "clouds[0]: expected an object with named fields, got a number"},
       {R"({"version": 1, "clouds": [{"bytes": 1, "sha256": "ab"}], "lines": []})",
-       "in 'clouds', the field 'path' is missing"},
+       "clouds[0]: the field 'path' is missing"},
       {R"({"version": 1, "clouds": 3, "lines": []})", "'clouds' must be a list of clouds"},
-      {session("", R"(, "camera": {"position": "here"})"), "in 'camera', expected an array, got a string"},
+      {session("", R"(, "camera": {"position": "here"})"), "camera.position: expected an array, got a string"},
+      // These said "in 'lines'" (issue 21), and original_path "in 'camera'".
+      {session("", R"(, "detected": "yes")"), "detected: expected a boolean, got a string"},
+      {session("", R"(, "deleted": 4)"), "deleted: expected an array, got a number"},
+      {session(two), "lines[1].kept: expected a boolean, got a string"},
+      {session("", R"(, "deleted": [)" + line(R"("id": 4, "name": 5)") + "]"),
+       "deleted[0].name: expected a string, got a number"},
+      {session(line(R"("id": 1, "normals": [[0, 0, 1]])")), "lines[0].normals: expected 2 values, got 1"},
+      {session("", R"(, "original_path": 3)"), "original_path: expected a string, got a number"},
+      {session("", calibration), "calibration_path: expected a string, got a number"},
+      {session("", R"(, "paths": [{"id": 0, "name": 7, "points": []}])"),
+       "paths[0].name: expected a string, got a number"},
+      {R"({"version": 1, "clouds": [], "lines": 4})", "lines: expected an array, got a number"},
+      {session("", R"(, "config": 3)"), "config: expected an object, got a number"},
   };
   for (const auto& [text, message] : cases) {
     SCOPED_TRACE(text);

@@ -72,7 +72,7 @@ const std::vector<GuiCase> kCases = {
   {"workbench/open-session/cloud-missing", Path::OpenSession, "gone.seamline",
    "{\"version\": 1, \"clouds\": [{\"path\": \"gone.pcd\", \"bytes\": 1, \"sha256\": \"00\"}], \"lines\": []}", "gone.pcd"},
   {"workbench/open-session/line-not-numbers", Path::OpenSession, "line.seamline",
-   "{\"version\": 1, \"clouds\": [], \"lines\": [{\"id\": 1, \"p0\": [0, 0, \"x\"], \"p1\": [1, 0, 0]}]}", "line p0"},
+   "{\"version\": 1, \"clouds\": [], \"lines\": [{\"id\": 1, \"p0\": [0, 0, \"x\"], \"p1\": [1, 0, 0]}]}", "lines[0].p0[2] must be a number"},
   {"workbench/load-config/not-yaml", Path::LoadConfig, "broken.yaml", "planes: [1, 2\n", "broken.yaml"},
   {"workbench/load-config/wrong-type", Path::LoadConfig, "type.yaml", "planes:\n  distance_threshold: thin\n", "planes.distance_threshold"},
   {"workbench/load-config/out-of-range", Path::LoadConfig, "range.yaml", "lines:\n  min_plane_angle_deg: -30\n", "lines.min_plane_angle_deg"},
