@@ -80,4 +80,5 @@ for page in seamline seamline-cli; do
   text=$(zcat "$root/usr/share/man/man1/$page.1.gz") || fail "$page.1.gz is not gzip"
   grep -q "^\.TH .*\"Seamline $version\"" <<<"$text" || fail "$page.1.gz has no title line with $version"
 done
+bash "$(dirname "$0")/man_paths.sh" "$root" || fail "a man page names a file the package does not have"
 echo "the .deb works: $rows seam(s) on the installed sample"
