@@ -229,6 +229,46 @@ Snapshot snapshot(const std::string& path) {
   return {slurp(path), static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec};
 }
 
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// The "what the user sees" cell of the case's row of docs/failure-catalogue.md.
+std::string pageMessage(const std::string& id) {
+  static const std::string page = slurp(std::string(SEAMLINE_SOURCE_DIR) + "/docs/failure-catalogue.md");
+  const std::size_t row = page.find("\n| `" + id + "` |");
+  if (row == std::string::npos) return {};
+  const std::string line = page.substr(row + 1, page.find('\n', row + 1) - row - 1);
+  std::vector<std::string> cells(1);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
+      cells.back() += line[++i];  // a | inside a cell
+    } else if (line[i] == '|') {
+      cells.emplace_back();
+    } else {
+      cells.back() += line[i];
+    }
+  }
+  return cells.size() > 3 ? trim(cells[3]) : std::string();
+}
+
+// When the cell starts with a quote, the message's words in the order the page
+// gives them ("..." stands for what varies: a path, a count); else nothing (a
+// cell that describes the message rather than quotes it).
+std::vector<std::string> quotedPieces(const std::string& cell) {
+  if (cell.empty() || cell[0] != '`') return {};
+  const std::string quote = cell.substr(1, cell.find('`', 1) - 1);
+  std::vector<std::string> pieces;
+  for (std::size_t from = 0;;) {
+    const std::size_t dots = quote.find("...", from);
+    const std::string piece = trim(quote.substr(from, dots == std::string::npos ? std::string::npos : dots - from));
+    if (!piece.empty()) pieces.push_back(piece);
+    if (dots == std::string::npos) return pieces;
+    from = dots + 3;
+  }
+}
+
 class Catalogue : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Catalogue, ClearMessageNoSignalOutputsUntouched) {
@@ -265,6 +305,14 @@ TEST_P(Catalogue, ClearMessageNoSignalOutputsUntouched) {
   EXPECT_LT(r.code, 128) << "ended by a signal: " << r.err;
   EXPECT_EQ(r.code, c.exit) << r.err;
   EXPECT_NE(r.err.find(c.message), std::string::npos) << "stderr: " << r.err;
+  // The page quotes what the program prints: each quoted piece, in order.
+  std::size_t at = 0;
+  for (const std::string& piece : quotedPieces(pageMessage(c.id))) {
+    const std::size_t found = r.err.find(piece, at);
+    EXPECT_NE(found, std::string::npos) << "docs/failure-catalogue.md quotes '" << piece << "' for " << c.id
+                                        << ", which stderr does not have (after what came before it): " << r.err;
+    if (found != std::string::npos) at = found + piece.size();
+  }
   for (const char* crash : {"terminate called", "Sanitizer", "runtime error", "Aborted", "Segmentation"})
     EXPECT_EQ(r.err.find(crash), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty() || c.exit == 2) << "no summary for a failed run: " << r.out;
