@@ -1,6 +1,7 @@
 // Real parts through the command line (issue 22): generate's part flags and
 // --views, and detect-edges' joint, fit-up and confidence in the JSON report
-// and the lines file's comment rows.
+// and the lines file's comment rows; views that were not registered into one
+// frame are warned of.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "cli_run.h"
+#include "core/cloud_io.h"
 #include "core/lines_file.h"
 
 namespace {
@@ -65,6 +67,24 @@ TEST(CliParts, ButtJointReportsItsGap) {
     EXPECT_LE(l["confidence"].get<double>(), 1.0);
   }
   EXPECT_EQ(butts, 1) << j["lines"].dump();
+}
+
+// Two captures of one part that were not registered into one frame (the second
+// 3 m off the first) share almost nothing: detect-edges says so on stderr,
+// naming the capture; the same capture twice (registered) gives no warning.
+TEST(CliParts, UnregisteredViewsAreWarnedOfOnStderr) {
+  const std::string a = std::string(SEAMLINE_SOURCE_DIR) + "/data/samples/tjoint_kinect.pcd";
+  seamline::PointCloud moved = seamline::loadCloud(a);
+  for (auto& p : moved.points) p.x() += 3.0f;
+  const std::string b = dir() + "/unregistered.pcd";
+  seamline::saveCloudPcd(moved, b);
+  const CliRun r = cli("detect-edges " + a + " " + b + " -o " + dir() + "/two.lines");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("'" + b + "' overlaps the other clouds in only 0 % of its"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("are the clouds registered into one frame?"), std::string::npos) << r.err;
+  const CliRun same = cli("detect-edges " + a + " " + a + " -o " + dir() + "/same.lines");
+  ASSERT_EQ(same.code, 0) << same.err;
+  EXPECT_EQ(same.err.find("overlaps the other clouds"), std::string::npos) << same.err;
 }
 
 }  // namespace

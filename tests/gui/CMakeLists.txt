@@ -61,7 +61,8 @@ seamline_gui_test(test_documents SOURCES test_documents.cpp FUNCTIONS
   theUnsavedQuestionComesOnceTheFileHasLoaded
   aMissingCloudOfASessionIsLocatedByHand
   aMillimetreCloudOpensInMetresOnlyWhenConfirmed
-  aMillimetreCloudsSessionReopensInMetres)
+  aMillimetreCloudsSessionReopensInMetres
+  unregisteredCloudsOpenedTogetherAreWarnedOf)
 
 seamline_gui_test(test_input SOURCES test_input.cpp FUNCTIONS
   wheelOverThePanelsScrollsThemAndEditsNothing

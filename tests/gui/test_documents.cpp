@@ -179,6 +179,31 @@ class DocumentsTest : public QObject {
       if (isFinite(metres.points[i])) QVERIFY((session().cloud()->points[i] - metres.points[i]).norm() < 1e-6f);
     QCOMPARE(session().sources().at(0).scale, 0.001);  // and saved so again
   }
+
+  // Two captures of one part that were not registered into one frame (the second
+  // 3 m off the first) share almost nothing: the workbench warns of it in the log
+  // and the status bar, as seamline-cli detect-edges does on stderr; the same
+  // capture twice (registered) gives no warning.
+  void unregisteredCloudsOpenedTogetherAreWarnedOf() {
+    PointCloud moved = loadCloud(sourcePath(kCorner).toStdString());
+    for (auto& p : moved.points) p.x() += 3.0f;
+    const QString b = tempPath("unregistered.pcd");
+    saveCloudPcd(moved, b.toStdString());
+    w().workbench()->documents()->openClouds({sourcePath(kCorner), sourcePath(kCorner)});
+    waitIdle(w());
+    QVERIFY2(session().hasCloud(), qPrintable(w().lastError()));
+    QVERIFY(!w().logPanel()->text().contains("overlaps the other clouds"));
+    seamline::testing::closeMainWindow(window_);
+    window_ = seamline::testing::showMainWindow();
+    w().workbench()->documents()->openClouds({sourcePath(kCorner), b});
+    waitIdle(w());
+    QCOMPARE(session().sources().size(), std::size_t(2));
+    QCOMPARE(session().sources().at(1).path, b);
+    const QString warning = "'" + b + "' overlaps the other clouds in only 0 % of its";
+    QVERIFY2(w().logPanel()->text().contains(warning), qPrintable(w().logPanel()->text()));
+    QVERIFY2(w().statusText().contains(warning), qPrintable(w().statusText()));
+    QVERIFY(w().statusText().contains("are the clouds registered into one frame?"));
+  }
 };
 
 SEAMLINE_GUI_TEST_MAIN(DocumentsTest)
