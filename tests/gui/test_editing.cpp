@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "app/panels/inspector_panel.h"
+#include "app/panels/lines_model.h"
 #include "app/panels/lines_panel.h"
 #include "app/panels/param_editor.h"
 #include "app/panels/parameters_panel.h"
@@ -407,6 +408,13 @@ class EditingTest : public QObject {
     QVERIFY((view().screenPosition(h->p0) - p).manhattanLength() < 8);
     QVERIFY((view().screenPosition(h->p1) - q).manhattanLength() < 8);
     QVERIFY2(w().statusText().contains("drawn"), qPrintable(w().statusText()));  // the prompt is gone
+    // On the flat floor plate it has no planes: the lines table says "drawn", not "convex".
+    QTableView* table = w().linesPanel()->table();
+    QString kind;
+    for (int r = 0; r < table->model()->rowCount(); ++r)
+      if (table->model()->index(r, 0).data(LinesModel::UidRole).toInt() == h->uid)
+        kind = table->model()->index(r, LinesModel::Type).data().toString();
+    QCOMPARE(kind, QString("drawn"));
     // The whole view boxed with Ctrl+Shift (Alt+drag moves the window on most desktops): every line selected.
     dragInView(QPoint(2, 2), QPoint(view().width() - 3, view().height() - 3), Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(session().selection().size(), session().lines().size());
