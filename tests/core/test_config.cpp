@@ -85,7 +85,7 @@ TEST(Config, TableHasUniqueKeysInKnownSectionsWithAccessors) {
     EXPECT_NO_THROW(p.check(p.get(Config{}))) << "the default of " << p.key << " is outside its limits";
     EXPECT_EQ(findParam(p.key), &p);
   }
-  EXPECT_EQ(keys.size(), 98u) << "a key was added or removed: update this count and config/default.yaml";
+  EXPECT_EQ(keys.size(), 109u) << "a key was added or removed: update this count and config/default.yaml";
   EXPECT_EQ(findParam("planes.nothing"), nullptr);
 }
 
