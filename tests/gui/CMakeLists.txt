@@ -158,4 +158,5 @@ add_dependencies(test_robot_program seamline seamline-cli)
 seamline_gui_test(test_torch SOURCES test_torch.cpp FUNCTIONS
   wallBesideTheFilletIsFlaggedAndTheSuggestionClearsIt
   sliderPutsTheTorchAtEachPose
+  detectionIsNotRefusedByACheck
   reportHasEveryKeptSeam)

@@ -8,6 +8,7 @@
 // calibration is applied. File > Export report writes every kept seam with
 // its clearance, as HTML and as PDF, and an old report survives a failed write.
 #include <QAction>
+#include <QApplication>
 #include <QColor>
 #include <QFile>
 #include <QLabel>
@@ -20,6 +21,7 @@
 #include <memory>
 
 #include "app/commands/set_calibration_command.h"
+#include "app/jobs/job_gate.h"
 #include "app/panels/lines_model.h"
 #include "app/panels/lines_panel.h"
 #include "app/panels/torch_box.h"
@@ -87,6 +89,9 @@ class TorchTest : public QObject {
   void init() {
     window_ = seamline::testing::showMainWindow();
     QVERIFY(window_);
+    QVERIFY(!tool().actor()->torchShown());  // put away until the panel is shown
+    tool().activate();
+    QApplication::processEvents();
   }
   void cleanup() { seamline::testing::closeMainWindow(window_); }
 
@@ -164,6 +169,21 @@ class TorchTest : public QObject {
                                                    .arg(p.y(), 0, 'f', 1)
                                                    .arg(p.z(), 0, 'f', 1)),
              qPrintable(tool().box()->poseText()));
+  }
+
+  // Detect while a check runs (it starts by itself after a change): the check
+  // gives way, the detection runs and is not refused as "busy".
+  void detectionIsNotRefusedByACheck() {
+    openScene("tjoint");
+    const int steps = session().undoStack()->count();
+    QVERIFY(tool().checkClearance());
+    QCOMPARE(w().workbench()->jobs()->kind(), JobKind::Clearance);
+    w().action("actionDetect")->trigger();
+    // The detection starts once the check has given way, then lands as an undo step.
+    QVERIFY(QTest::qWaitFor([&] { return session().undoStack()->count() == steps + 1; }, 30000));
+    waitIdle(w());
+    QVERIFY2(w().lastError().isEmpty(), qPrintable(w().lastError()));
+    QVERIFY(QTest::qWaitFor([&] { return tool().check().checked(); }, 30000));  // and the check ran again
   }
 
   void reportHasEveryKeptSeam() {

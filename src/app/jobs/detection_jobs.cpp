@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <map>
+#include <memory>
 
 #include "app/commands/replace_detection_command.h"
 #include "app/jobs/job_gate.h"
@@ -66,6 +67,17 @@ void DetectionJobs::detect() {
   const Config config = displayedConfig();
   pending_config_.reset();
   rerun_timer_.stop();
+  if (gate_->busy() && gate_->kind() == JobKind::Clearance) {
+    // The torch check (started by itself after a change) gives way: the
+    // detection changes the seams, and the check runs again after it.
+    gate_->cancel();
+    auto once = std::make_shared<QMetaObject::Connection>();
+    *once = connect(gate_, &JobGate::finished, this, [this, once] {
+      disconnect(*once);
+      QTimer::singleShot(0, this, &DetectionJobs::detect);
+    });
+    return;
+  }
   if (gate_->busy()) {
     if (!isEdgeJob(gate_->kind())) {
       emit notices_->error(tr("Busy"),

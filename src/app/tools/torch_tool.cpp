@@ -25,6 +25,12 @@ TorchTool::TorchTool(const ToolContext& context) : WorkbenchTool(context) {
   box_ = new TorchBox(window());
   dock_ = makeDock("torchDock", tr("Torch"), box_, true);
   actor_ = std::make_unique<TorchActor>(view()->renderer());
+  // Drawn while the panel is shown: the torch is the panel's picture, not the view's.
+  actor_->setVisible(false);
+  connect(dock_, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    actor_->setVisible(shown);
+    view()->requestRender();
+  });
   check_action_ = makeAction("actionCheckClearance", tr("Check torch &clearance"), QString(), QString(),
                              tr("How near the torch comes to the part along the kept seams"));
   connect(check_action_, &QAction::triggered, this, [this] {
@@ -52,7 +58,7 @@ TorchTool::~TorchTool() = default;
 
 QList<ToolAction> TorchTool::actions() { return {{check_action_, MenuId::Tools, 40, -1}}; }
 
-QList<ToolDock> TorchTool::docks() { return {{dock_, Qt::RightDockWidgetArea, {}, "posesDock", false}}; }
+QList<ToolDock> TorchTool::docks() { return {{dock_, Qt::RightDockWidgetArea, "posesDock", {}, true}}; }
 
 void TorchTool::activate() {
   dock_->show();
