@@ -1,4 +1,5 @@
 #include <cctype>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "core/output_set.h"
 #include "poses/program_files.h"
 #include "poses/robot_programs.h"
+#include "poses/torch_clearance.h"
 #include "poses/torch_poses.h"
 #include "seam/path_file.h"
 #include "seam/paths_file.h"
@@ -41,9 +43,8 @@ bool isVersion(const std::string& line, const std::string& version) {
 }
 
 // The input kind is its version line; each reader checks the rest.
-poses::PoseSet computePoses(const std::string& file, const poses::PoseOptions& options,
+poses::PoseSet computePoses(const std::string& file, const std::string& text, const poses::PoseOptions& options,
                             const SimilarityTransform* robot) {
-  const std::string text = readTextFile(file);
   const std::string first = firstLine(text);
   if (first.empty()) throw Error("'" + file + "' is empty, not a seamline lines, path or paths file");
   try {
@@ -72,11 +73,54 @@ poses::PoseSet computePoses(const std::string& file, const poses::PoseOptions& o
 }
 
 struct Options {
-  std::string input, out, format = "poses", calibration;
+  std::string input, out, format = "poses", calibration, clearance, config;
   std::string source;
   bool has_source = false;  // --source given (it may be empty: no source line)
   poses::PoseOptions pose;
 };
+
+std::string mm(double m) {
+  std::ostringstream o;
+  o.precision(1);
+  o << std::fixed << m * 1000 << " mm";
+  return o.str();
+}
+
+// --clearance: every seam's torch against the cloud, in the input's own frame
+// (the poses made without the calibration), each seam a line on stderr, a
+// warning with the clearing angles where a pose comes too near.
+void checkClearance(const Options& o, const std::string& text, const poses::PoseSet& set) {
+  const TorchParams torch = loadConfigOption(o.config).torch;
+  const PointCloud cloud = loadOneWithScaleOption(o.clearance, 0);
+  const std::string cloud_frame = cloud.robot_frame ? "robot" : "sensor";
+  if (cloud_frame != set.frame)
+    throw Error("--clearance: the cloud '" + o.clearance + "' is in the " + cloud_frame +
+                " frame and the seams in the " + set.frame + " frame; give the cloud they were detected in");
+  const poses::ClearanceCloud index(cloud, poses::ClearanceCloud::voxelFor(torch.clearance));
+  for (std::size_t i = 0; i < set.seams.size(); ++i) {
+    const poses::PoseMaker remake = [&](double work, double travel) {
+      poses::PoseOptions tried = o.pose;
+      tried.work_angle_deg = work;
+      tried.travel_angle_deg = travel;
+      return computePoses(o.input, text, tried, nullptr).seams.at(i).poses;
+    };
+    const poses::SeamClearance c =
+        poses::checkClearance(index, torch, set.seams[i].poses, o.pose.work_angle_deg, o.pose.travel_angle_deg, remake);
+    const std::string seam = "clearance: seam " + std::to_string(set.seams[i].id) + ": nearest " +
+                             (std::isinf(c.nearest) ? "beyond " + mm(c.reach) : mm(c.nearest));
+    if (c.flagged.empty()) {
+      std::cerr << "seamline-cli: " << seam << "\n";
+      continue;
+    }
+    std::cerr << "seamline-cli: warning: " << seam << "; " << c.flagged.size() << " of " << set.seams[i].poses.size()
+              << " poses nearer than " << mm(torch.clearance) << "; ";
+    if (c.suggested)
+      std::cerr << "clears at --work-angle " << c.work_angle_deg << " --travel-angle " << c.travel_angle_deg
+                << " (nearest " << mm(c.suggested_nearest) << ")\n";
+    else
+      std::cerr << "no work and travel angle within torch.work_limits and torch.travel_limits clears it\n";
+  }
+}
 
 int run(const Options& o) {
   OutputSet outputs;
@@ -88,9 +132,15 @@ int run(const Options& o) {
   // The flags' validators hold the engine's ranges; this stays as the engine's own check.
   poses::validatePoseOptions(o.pose);
 
+  if (!o.clearance.empty()) outputs.addInput(o.clearance);
+  if (!o.config.empty()) outputs.addInput(o.config);
+
   std::optional<calib::CalibrationFile> calibration;
   if (!o.calibration.empty()) calibration = calib::readCalibrationFile(o.calibration);
-  poses::PoseSet set = computePoses(o.input, o.pose, calibration ? &calibration->transform : nullptr);
+  const std::string text = readTextFile(o.input);
+  poses::PoseSet set = computePoses(o.input, text, o.pose, calibration ? &calibration->transform : nullptr);
+  // Checked first: a refused cloud writes nothing.
+  if (!o.clearance.empty()) checkClearance(o, text, calibration ? computePoses(o.input, text, o.pose, nullptr) : set);
   set.source = o.has_source ? o.source : o.input;
   const poses::ProgramOptions program;
   outputs.write(programOut, poses::formatProgram(set, *format, program));
@@ -141,6 +191,12 @@ Command addPoses(CLI::App& app) {
       ->type_name("TEXT")
       ->each([o](const std::string&) { o->has_source = true; });
   c->add_option("--calibration", o->calibration, "calibration YAML: poses in the robot frame")->type_name("F");
+  c->add_option("--clearance", o->clearance,
+                "check how near the torch comes to this cloud (the seams' own) at every pose; a warning with the "
+                "clearing angles where it is nearer than torch.clearance")
+      ->type_name("CLOUD");
+  c->add_option("--config", o->config, "YAML over config/default.yaml (the torch: section, for --clearance)")
+      ->type_name("F");
   return [o] { return run(*o); };
 }
 

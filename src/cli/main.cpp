@@ -36,7 +36,7 @@ const char* kSynopsis =
     "                        [--gap M] [--high-low M] [--bevel DEG] [--turn DEG] [--views N] [--view-step DEG]\n"
     "  seamline-cli poses LINES.txt|PATH.txt|PATHS.txt -o OUT [--format poses|rapid|urscript|csv]\n"
     "                     [--work-angle DEG] [--travel-angle DEG] [--step M] [--standoff M] [--calibration F]\n"
-    "                     [--source TEXT]\n"
+    "                     [--source TEXT] [--clearance CLOUD] [--config F]\n"
     "  seamline-cli handeye --pairs POSES.csv -o HANDEYE.yaml [--method tsai|park|horaud|andreff|daniilidis|refined]\n"
     "                       [--eye-to-hand] [--json F]\n"
     "  seamline-cli handeye --images DIR --flange-poses FLANGE.csv -o HANDEYE.yaml [--board WxH:SQUARE_M]\n"

@@ -355,3 +355,46 @@ TEST_F(CliPoses, UsageErrorsExitTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+// --clearance (issue 24, item 7, headless): the simulator's tjointwall through
+// generate and detect-edges; the fillet beside the wall is flagged with its
+// clearing angles, which then give a clear torch; a cloud of another frame is
+// refused and the output stays as it was.
+TEST(CliPosesClearance, TheWallIsFlaggedAndTheSuggestedAnglesClearIt) {
+  const std::string d = e2e::dir("seamline-e2e-clearance-");
+  auto run = [&](const std::string& args) { return e2e::runCli(d, args); };
+  ASSERT_EQ(run("generate tjointwall -o " + d + "/wall.pcd").code, 0);
+  ASSERT_EQ(run("detect-edges " + d + "/wall.pcd -o " + d + "/lines.txt").code, 0);
+  const e2e::CliRun flagged = run("poses " + d + "/lines.txt -o " + d + "/a.txt --clearance " + d + "/wall.pcd");
+  ASSERT_EQ(flagged.code, 0) << flagged.err;
+  const std::size_t at = flagged.err.find("clears at --work-angle ");
+  ASSERT_NE(at, std::string::npos) << flagged.err;
+  EXPECT_NE(flagged.err.find("warning: clearance: seam 0: nearest"), std::string::npos) << flagged.err;
+  std::istringstream in(flagged.err.substr(at + 23));
+  double work = 0, travel = 0;
+  std::string flag;
+  in >> work >> flag >> travel;
+  EXPECT_EQ(flag, "--travel-angle");
+  EXPECT_LT(work, 0);  // steeper, toward the web
+  const e2e::CliRun clear =
+      run("poses " + d + "/lines.txt -o " + d + "/b.txt --clearance " + d + "/wall.pcd --work-angle " +
+          std::to_string(work) + " --travel-angle " + std::to_string(travel));
+  ASSERT_EQ(clear.code, 0) << clear.err;
+  EXPECT_NE(clear.err.find("clearance: seam 0: nearest"), std::string::npos) << clear.err;
+  EXPECT_EQ(clear.err.find("warning: clearance: seam 0"), std::string::npos) << clear.err;
+  // The seams in the sensor frame, a cloud marked as in the robot base (merge's
+  // header comment): refused, nothing written.
+  std::string pcd = slurp(d + "/wall.pcd");
+  pcd.insert(pcd.find('\n') + 1, "# frame: robot\n");
+  write(d + "/robot.pcd", pcd);
+  write(d + "/a.txt", "old");
+  const e2e::CliRun refused = run("poses " + d + "/lines.txt -o " + d + "/a.txt --clearance " + d + "/robot.pcd");
+  EXPECT_EQ(refused.code, 1);
+  EXPECT_NE(refused.err.find("is in the robot frame and the seams in the sensor frame"), std::string::npos)
+      << refused.err;
+  EXPECT_EQ(slurp(d + "/a.txt"), "old");
+}
+
+}  // namespace
