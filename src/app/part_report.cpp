@@ -42,7 +42,7 @@ QString seamsTable(const ReportInput& in) {
                   esc(clearance), num(s.pose.work_angle_deg), num(s.pose.travel_angle_deg));
   }
   h += "</table>";
-  h += QObject::tr("<p>%1 kept seams of %2 lines.</p>").arg(kept).arg(in.session->lines().size());
+  h += QObject::tr("<p>Kept: %1 of the %2 lines found.</p>").arg(kept).arg(in.session->lines().size());
   return h;
 }
 

@@ -8,11 +8,13 @@
 #include <QDir>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPainter>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTest>
+#include <QTextDocument>
 
 #include "app/capture_feed.h"
 #include "app/dialogs/calibration_dialog.h"
@@ -22,6 +24,7 @@
 #include "app/panels/inspector_panel.h"
 #include "app/panels/passthrough_panel.h"
 #include "app/panels/torch_box.h"
+#include "app/part_report.h"
 #include "app/tools/hand_eye_tool.h"
 #include "app/tools/torch_tool.h"
 #include "app/view/scene_view.h"
@@ -131,6 +134,24 @@ class DocsImagesTest : public QObject {
     torch.box()->slider()->setValue(torch.box()->slider()->maximum() / 2);
     w.view()->applyPreset(ViewPreset::Sensor);
     shoot(w, "torch-clearance");
+    // The part report as File > Export report lays it out (its PDF's pages are this document).
+    ReportInput report;
+    report.session = s;
+    report.torch = &torch.check();
+    report.view = w.view()->grabView();
+    report.created = "2026-12-17T12:00:00";
+    QTextDocument doc;
+    doc.addResource(QTextDocument::ImageResource, QUrl("view.png"), report.view);
+    doc.setHtml(reportHtml(report, "view.png"));
+    doc.setTextWidth(900);
+    QImage page(900, int(doc.size().height()), QImage::Format_RGB32);
+    page.fill(Qt::white);
+    QPainter painter(&page);
+    doc.drawContents(&painter);
+    painter.end();
+    QVERIFY(page.height() > 400);
+    if (qEnvironmentVariableIsSet("SEAMLINE_DOCS_IMAGES"))
+      QVERIFY(page.save(QDir(SEAMLINE_SOURCE_DIR).filePath("docs/images/part-report.png")));
     s->markSaved();
   }
 

@@ -208,7 +208,7 @@ class TorchTest : public QObject {
       if (l.kept && t) QVERIFY(text.contains(clearanceSummary(*t, tool().check().clearance).toHtmlEscaped()));
     }
     QVERIFY(kept >= 1 && kept < int(session().lines().size()));  // the convex edge is not kept
-    QVERIFY(text.contains(QString("%1 kept seams of").arg(kept)));
+    QVERIFY(text.contains(QString("Kept: %1 of the").arg(kept)));
     QVERIFY(text.contains("<img src='data:image/png;base64,"));
     QVERIFY(text.contains("None applied: the seams are in the sensor frame"));
     QFile p(pdf);
