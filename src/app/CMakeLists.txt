@@ -24,9 +24,11 @@ add_library(seamline_app STATIC
   jobs/job_gate.cpp
   jobs/notices.h
   line_edits.cpp
+  path_edits.cpp
   main_window.cpp
   program_export.cpp
   part_report.cpp
+  seam_paths.cpp
   session.cpp
   session_file.cpp
   weld_settings_json.cpp
@@ -54,6 +56,7 @@ add_library(seamline_app STATIC
   panels/lines_panel.cpp
   panels/log_panel.cpp
   panels/param_editor.cpp
+  panels/path_box.cpp
   panels/colour_panel.cpp
   panels/passthrough_panel.cpp
   panels/poses_panel.cpp

@@ -45,6 +45,7 @@ void Session::replaceClouds(CloudState state) {
   emit linesChanged();
   emit pathsChanged();
   emit selectionChanged();
+  prunePathSelection();
   emit weldChanged();
 }
 
@@ -62,11 +63,31 @@ void Session::replaceDetection(Detection detection) {
   emit linesChanged();
   emit pathsChanged();
   if (selection_.size() != before) emit selectionChanged();
+  prunePathSelection();
 }
 
 void Session::setPaths(std::vector<OrientedPath> paths, UndoAccess) {
   detection_.paths = std::move(paths);
   emit pathsChanged();
+  prunePathSelection();
+}
+
+void Session::prunePathSelection() {
+  std::vector<int> still;
+  for (int id : path_selection_)
+    if (std::any_of(detection_.paths.begin(), detection_.paths.end(),
+                    [id](const OrientedPath& p) { return p.id == id; }))
+      still.push_back(id);
+  setPathSelection(still);
+}
+
+void Session::setPathSelection(std::vector<int> ids) {
+  std::vector<int> unique;
+  for (int id : ids)
+    if (std::find(unique.begin(), unique.end(), id) == unique.end()) unique.push_back(id);
+  if (unique == path_selection_) return;
+  path_selection_ = std::move(unique);
+  emit pathSelectionChanged();
 }
 
 void Session::setLineKept(int uid, bool kept, UndoAccess) {

@@ -53,7 +53,9 @@ struct Detection {
   std::shared_ptr<const edges::EdgeResult> result;  // null: nothing detected yet
   edit::LineSet lines;
   std::shared_ptr<const seam::SeamResult> seam;  // null: no colour seam extracted
-  std::vector<OrientedPath> paths;               // the colour-seam paths, editable
+  // The path seams, editable: the colour-seam paths (one per marker blob), then
+  // the curved edge seams (app/seam_paths.h).
+  std::vector<OrientedPath> paths;
 };
 
 // What replacing the clouds as an undo step swaps (a robot-pose capture added,
@@ -126,6 +128,10 @@ class Session : public QObject {
   // Selected line uids in the order they were selected (not part of the undo history).
   const std::vector<int>& selection() const { return selection_; }
   void setSelection(std::vector<int> uids);
+  // Selected path ids (the lines table's path rows), apart from the lines':
+  // the line tools never see a path.
+  const std::vector<int>& pathSelection() const { return path_selection_; }
+  void setPathSelection(std::vector<int> ids);
 
   const std::optional<calib::CalibrationFile>& calibration() const { return calibration_; }
   // The cloud is in the robot base already (merged from robot poses): its seams
@@ -170,6 +176,7 @@ class Session : public QObject {
   void previewChanged();
   void pathsChanged();
   void selectionChanged();
+  void pathSelectionChanged();
   void calibrationChanged();
   void weldChanged();
   void modifiedChanged(bool modified);
@@ -180,12 +187,14 @@ class Session : public QObject {
   void replaceDetection(Detection detection);
   void replaceClouds(CloudState state);
   void replaceCalibration(std::optional<calib::CalibrationFile> calibration, const QString& path);
+  void prunePathSelection();
 
   QUndoStack undo_;
   std::vector<CloudSource> sources_;
   std::shared_ptr<const PointCloud> cloud_;
   Detection detection_;
   std::vector<int> selection_;
+  std::vector<int> path_selection_;
   std::optional<edit::LineSet> preview_;
   std::optional<calib::CalibrationFile> calibration_;
   QString calibration_path_;

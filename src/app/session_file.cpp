@@ -282,7 +282,9 @@ std::string formatSessionJson(const SessionData& d, const QString& session_path)
     for (const auto& q : p.points)
       points.push_back({q.position.x(), q.position.y(), q.position.z(), q.tangent.x(), q.tangent.y(), q.tangent.z(),
                         q.normal.x(), q.normal.y(), q.normal.z()});
-    paths.push_back({{"id", p.id}, {"name", p.name}, {"points", points}});
+    json o = {{"id", p.id}, {"name", p.name}, {"kept", p.kept}, {"points", points}};
+    if (!p.kind.empty()) o["kind"] = p.kind;
+    paths.push_back(std::move(o));
   }
   j["paths"] = paths;
   j["calibration"] = d.calibration ? calibrationToJson(*d.calibration) : json(nullptr);
@@ -325,6 +327,10 @@ OrientedPath pathFromJson(const json& p, const std::string& where) {
   OrientedPath path;
   path.id = toWhole<int>(required(p, where, "id"), field(where, "id"));
   path.name = optional(p, where, "name", std::string());
+  path.kept = optional(p, where, "kept", true);
+  path.kind = optional(p, where, "kind", std::string());
+  if (!path.kind.empty() && path.kind != "circle" && path.kind != "ellipse")
+    throw Error(field(where, "kind") + ": '" + path.kind + "' is not a kind of path (circle or ellipse, or none)");
   const std::string w = field(where, "points");
   const json& points = listAt(required(p, where, "points"), w);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -389,7 +395,13 @@ SessionData sessionFromJson(const json& j, const QDir& base) {
       j.contains("next_hand_uid") ? toWhole<int>(j["next_hand_uid"], "next_hand_uid") : edit::kHandUidBase;
   if (j.contains("paths")) {
     const json& paths = listAt(j["paths"], "paths");
-    for (std::size_t i = 0; i < paths.size(); ++i) d.paths.push_back(pathFromJson(paths[i], item("paths", i)));
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      d.paths.push_back(pathFromJson(paths[i], item("paths", i)));
+      for (std::size_t k = 0; k + 1 < d.paths.size(); ++k)
+        if (d.paths[k].id == d.paths.back().id)
+          throw Error(field(item("paths", i), "id") + ": " + std::to_string(d.paths.back().id) +
+                      " is the id of an earlier path too");
+    }
   }
   if (j.contains("calibration") && !j["calibration"].is_null()) {
     d.calibration = calibrationFromJson(j["calibration"]);

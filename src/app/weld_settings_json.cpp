@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/seam_paths.h"
 #include "core/errors.h"
 
 namespace seamline::app {
@@ -74,7 +75,11 @@ json weldToJson(const WeldSettings& weld) {
   json seams = json::array();
   for (const auto& [uid, s] : weld.seams) {
     json j = poseToJson(s.pose);
-    j["line"] = uid;
+    // A path's settings name the path (app/seam_paths.h keys them apart from the lines).
+    if (uid >= kPathSeamKeyBase)
+      j["path"] = uid - kPathSeamKeyBase;
+    else
+      j["line"] = uid;
     j["reverse"] = s.reverse;
     seams.push_back(j);
   }
@@ -98,11 +103,13 @@ WeldSettings weldFromJson(const json& j) {
   if (j.contains("seams")) {
     if (!j["seams"].is_array()) throw Error("weld seams must be a list");
     for (const json& s : j["seams"]) {
-      if (!s.is_object() || !s.contains("line") || !s["line"].is_number_integer())
-        throw Error("each of the weld seams needs its line's id ('line', a whole number)");
-      const long long uid = s["line"].get<long long>();
-      if (uid < 0 || uid > 2147483647LL) throw Error("a weld seam's line id is out of range");
-      const std::string where = "the weld settings of line " + std::to_string(uid);
+      const char* key = s.is_object() && s.contains("path") ? "path" : "line";
+      if (!s.is_object() || !s.contains(key) || !s[key].is_number_integer())
+        throw Error("each of the weld seams needs its line's id ('line', a whole number) or its path's ('path')");
+      const long long id = s[key].get<long long>();
+      if (id < 0 || id >= kPathSeamKeyBase) throw Error(std::string("a weld seam's ") + key + " id is out of range");
+      const long long uid = key[0] == 'p' ? id + kPathSeamKeyBase : id;
+      const std::string where = std::string("the weld settings of ") + key + " " + std::to_string(id);
       poses::SeamSettings settings;
       settings.pose = poseFromJson(s, w.defaults, where);
       if (s.contains("reverse") && !s["reverse"].is_boolean()) throw Error(where + ": 'reverse' must be true or false");

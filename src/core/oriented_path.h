@@ -29,7 +29,14 @@ struct OrientedPath {
   int id = 0;
   std::vector<OrientedPoint> points;  // in travel order
   std::string name;                   // the operator's, or empty
-  bool operator==(const OrientedPath& o) const { return id == o.id && points == o.points && name == o.name; }
+  // What the seam is: "circle" or "ellipse" for a curved edge seam (pipe to
+  // plate), empty for a colour seam's path. The files of paths do not carry it.
+  std::string kind;
+  // The operator's: only kept paths are exported and welded.
+  bool kept = true;
+  bool operator==(const OrientedPath& o) const {
+    return id == o.id && points == o.points && name == o.name && kind == o.kind && kept == o.kept;
+  }
 };
 
 // The length of the polyline through the points (m): what the torch travels, and

@@ -9,6 +9,7 @@
 #include "app/commands/replace_detection_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
+#include "app/seam_paths.h"
 #include "core/config_params.h"
 #include "core/errors.h"
 #include "edges/edge_pipeline.h"
@@ -178,6 +179,8 @@ void DetectionJobs::redetectOpened(const Config& config, SavedLines saved) {
         // The seams' own weld settings follow their seams to the uids of this detection.
         WeldSettings weld = session_->weld();
         weld.seams.clear();
+        for (const auto& [key, settings] : session_->weld().seams)
+          if (key >= kPathSeamKeyBase) weld.seams[key] = settings;  // a path's: paths are not re-detected
         for (const auto& [saved, now] : uids)
           if (const auto it = session_->weld().seams.find(saved); it != session_->weld().seams.end())
             weld.seams[now] = it->second;
@@ -193,6 +196,10 @@ void DetectionJobs::redetectOpened(const Config& config, SavedLines saved) {
 void DetectionJobs::landAsUndoStep(Detection& d, const edges::EdgeResult& result, const QString& title) {
   std::vector<edit::EditableLine> unmatched;
   d.lines = edit::LineSet::fromDetection(result, session_->lines(), &unmatched);
+  // The curved seams: the detection's, unless it found the same ones again (then
+  // the operator's trims, reversals and keep flags stay).
+  if (!session_->result() || !sameCurves(*session_->result(), result))
+    d.paths = withCurves(d.paths, curvePathsOf(result));
   session_->undoStack()->push(new ReplaceDetectionCommand(session_, d, title));
   reportUnmatched(unmatched);
 }
@@ -259,15 +266,21 @@ void DetectionJobs::logRun(const QString& title, EdgeStage from, const edges::Ed
   QStringList stages;
   for (const auto& [name, t] : r.timings_ms) stages << QString("%1 %2").arg(qs(name)).arg(t, 0, 'f', 1);
   const QString ran = from == EdgeStage::PassThrough ? tr("ran") : tr("re-ran from the %1 stage").arg(stageName(from));
-  notices_->info(tr("%1: %2 planes, %3 lines (%4 concave), %5 corners; %6 in %7 ms of engine time (per stage, ms: %8)")
-                     .arg(title)
-                     .arg(r.planes.size())
-                     .arg(r.lines.size())
-                     .arg(concave)
-                     .arg(r.corners.size())
-                     .arg(ran)
-                     .arg(ms, 0, 'f', 1)
-                     .arg(stages.join(", ")));
+  const QString curved = r.cylinders.empty() ? QString()
+                                             : tr(", %1 cylinders with %2 curved seams (the lines table's C1, C2...)")
+                                                   .arg(r.cylinders.size())
+                                                   .arg(r.curves.size());
+  notices_->info(
+      tr("%1: %2 planes, %3 lines (%4 concave), %5 corners%6; %7 in %8 ms of engine time (per stage, ms: %9)")
+          .arg(title)
+          .arg(r.planes.size())
+          .arg(r.lines.size())
+          .arg(concave)
+          .arg(r.corners.size())
+          .arg(curved)
+          .arg(ran)
+          .arg(ms, 0, 'f', 1)
+          .arg(stages.join(", ")));
   // The measured sampling and the parameters derived from it, as the CLI prints
   // them: a user tuning a key set to 0 sees what it stood for.
   notices_->info(tr("%1: %2").arg(title, qs(edges::describeScale(r))));
