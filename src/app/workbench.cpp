@@ -9,7 +9,8 @@ Workbench::Workbench(QObject* parent)
       colour_seam_(&session_, &gate_, &notices_),
       calibration_(&session_, &gate_, &notices_),
       hand_eye_(&session_, &gate_, &notices_),
-      edits_(&session_, &notices_) {}
+      edits_(&session_, &notices_),
+      path_edits_(&session_, &notices_) {}
 
 // The gate (destroyed after the parts) cancels and joins a running job first:
 // its completion, which would touch the parts, is dropped.

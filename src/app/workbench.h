@@ -2,7 +2,7 @@
 // The workbench's document and what runs on it: the session (the single source
 // of truth), the one job gate every engine call goes through, the notices the
 // operator reads, and one object per job: the document's files, the detection,
-// the colour seam, the calibration, the hand-eye calibration, the line edits. The window's tools call
+// the colour seam, the calibration, the hand-eye calibration, the line and path edits. The window's tools call
 // these; the tests drive the same objects through the real actions.
 #include <QObject>
 
@@ -16,6 +16,7 @@
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
 #include "app/line_edits.h"
+#include "app/path_edits.h"
 #include "app/session.h"
 
 namespace seamline::app {
@@ -35,6 +36,7 @@ class Workbench : public QObject {
   CalibrationJobs* calibration() { return &calibration_; }
   HandEyeJobs* handEye() { return &hand_eye_; }
   LineEdits* edits() { return &edits_; }
+  PathEdits* pathEdits() { return &path_edits_; }
 
   // Idle: no job runs and no parameter change waits for its re-run.
   bool idle() const { return !gate_.busy() && !detection_.hasPendingConfig(); }
@@ -54,6 +56,7 @@ class Workbench : public QObject {
   CalibrationJobs calibration_;
   HandEyeJobs hand_eye_;
   LineEdits edits_;
+  PathEdits path_edits_;
 };
 
 }  // namespace seamline::app

@@ -1,5 +1,7 @@
 #pragma once
-// The session's lines as a table: keep, id, type, joint and fit-up (what the
+// The session's seams as a table: the lines, then the paths (curved edge seams
+// and colour paths, app/seam_paths.h). Keep, id, kind (line, circle, ellipse,
+// path), type, joint and fit-up (what the
 // detection measured), length (mm), angle between the planes (deg), the torch's
 // clearance (once checked: the Poses tool sets it), endpoints (mm). Checking "keep" asks for an undoable change;
 // the model itself only reflects the session.
@@ -24,9 +26,12 @@ struct ClearanceCell {
 class LinesModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Keep, Id, Type, Joint, FitUp, Length, Angle, Clearance, Start, End, ColumnCount };
+  enum Column { Keep, Id, Kind, Type, Joint, FitUp, Length, Angle, Clearance, Start, End, ColumnCount };
   static constexpr int UidRole = Qt::UserRole + 1;
   static constexpr int SortRole = Qt::UserRole + 2;
+  // A path row's path id (-1 on a line row, whose UidRole is its uid; a path
+  // row's UidRole is -1).
+  static constexpr int PathIdRole = Qt::UserRole + 3;
 
   explicit LinesModel(Session* session, QObject* parent = nullptr);
   int rowCount(const QModelIndex& parent = {}) const override;
@@ -37,15 +42,19 @@ class LinesModel : public QAbstractTableModel {
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
 
   int rowOf(int uid) const;
+  int rowOfPath(int id) const;
   // The clearance column, by line uid (empty: not checked; a line not in it shows nothing).
   void setClearance(std::map<int, ClearanceCell> cells);
 
  signals:
   void keepRequested(int uid, bool kept);
+  void pathKeepRequested(int id, bool kept);
 
  private:
   Session* session_;
   QVariant clearanceData(int uid, int role) const;
+  QVariant pathData(const OrientedPath& path, int column, int role) const;
+  int lineRows() const { return static_cast<int>(session_->lines().size()); }
   std::map<int, ClearanceCell> clearance_;
 };
 

@@ -23,18 +23,25 @@ LinesPanel::LinesPanel(Session* session, QWidget* parent)
   ui_->table->horizontalHeader()->setStretchLastSection(true);
   ui_->table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   connect(model_, &LinesModel::keepRequested, this, [this](int uid, bool kept) { emit keepRequested({uid}, kept); });
+  connect(model_, &LinesModel::pathKeepRequested, this,
+          [this](int id, bool kept) { emit pathKeepRequested({id}, kept); });
   connect(ui_->concaveOnly, &QCheckBox::toggled, filter_, &LinesFilter::setConcaveOnly);
   connect(ui_->minLength, QOverload<double>::of(&QDoubleSpinBox::valueChanged), filter_, &LinesFilter::setMinLengthMm);
   connect(ui_->table->selectionModel(), &QItemSelectionModel::selectionChanged, this, &LinesPanel::selectionToSession);
   connect(session_, &Session::selectionChanged, this, &LinesPanel::selectFromSession);
+  connect(session_, &Session::pathSelectionChanged, this, &LinesPanel::selectFromSession);
   // A model reset (new lines) drops the view's selection: put the session's back.
   connect(model_, &QAbstractItemModel::modelReset, this, [this] {
     selectFromSession();
     updateSummary();
   });
   connect(filter_, &QAbstractItemModel::layoutChanged, this, &LinesPanel::selectFromSession);
-  connect(ui_->keepSelected, &QPushButton::clicked, this, [this] { emit keepRequested(selectedUids(), true); });
-  connect(ui_->dropSelected, &QPushButton::clicked, this, [this] { emit keepRequested(selectedUids(), false); });
+  auto keep = [this](bool kept) {
+    if (const auto uids = selectedUids(); !uids.empty()) emit keepRequested(uids, kept);
+    if (const auto ids = selectedPathIds(); !ids.empty()) emit pathKeepRequested(ids, kept);
+  };
+  connect(ui_->keepSelected, &QPushButton::clicked, this, [keep] { keep(true); });
+  connect(ui_->dropSelected, &QPushButton::clicked, this, [keep] { keep(false); });
   connect(ui_->lookAlong, &QPushButton::clicked, this, &LinesPanel::lookAlongRequested);
   updateSummary();
 }
@@ -46,7 +53,7 @@ QTableView* LinesPanel::table() const { return ui_->table; }
 std::vector<int> LinesPanel::selectedUids() const {
   std::vector<int> rows;
   for (const QModelIndex& i : ui_->table->selectionModel()->selectedRows())
-    rows.push_back(filter_->data(i, LinesModel::UidRole).toInt());
+    if (const int uid = filter_->data(i, LinesModel::UidRole).toInt(); uid >= 0) rows.push_back(uid);
   // The session's order for the lines that stay selected, then the newly selected
   // ones: a Ctrl+click in the table adds at the end, as in the view.
   std::vector<int> uids;
@@ -57,10 +64,18 @@ std::vector<int> LinesPanel::selectedUids() const {
   return uids;
 }
 
+std::vector<int> LinesPanel::selectedPathIds() const {
+  std::vector<int> ids;
+  for (const QModelIndex& i : ui_->table->selectionModel()->selectedRows())
+    if (const int id = filter_->data(i, LinesModel::PathIdRole).toInt(); id >= 0) ids.push_back(id);
+  return ids;
+}
+
 void LinesPanel::selectionToSession() {
   if (syncing_) return;
   syncing_ = true;
   session_->setSelection(selectedUids());
+  session_->setPathSelection(selectedPathIds());
   syncing_ = false;
 }
 
@@ -68,8 +83,10 @@ void LinesPanel::selectFromSession() {
   if (syncing_) return;
   syncing_ = true;
   QItemSelection selection;
-  for (int uid : session_->selection()) {
-    const int row = model_->rowOf(uid);
+  std::vector<int> rows;
+  for (int uid : session_->selection()) rows.push_back(model_->rowOf(uid));
+  for (int id : session_->pathSelection()) rows.push_back(model_->rowOfPath(id));
+  for (int row : rows) {
     if (row < 0) continue;
     const QModelIndex i = filter_->mapFromSource(model_->index(row, 0));
     if (i.isValid()) selection.select(i, i.siblingAtColumn(LinesModel::ColumnCount - 1));
@@ -85,7 +102,14 @@ void LinesPanel::updateSummary() {
     kept += l.kept;
     concave += l.concave;
   }
-  ui_->summary->setText(tr("%1 lines, %2 concave, %3 kept").arg(session_->lines().size()).arg(concave).arg(kept));
+  int paths = 0, keptPaths = 0;
+  for (const auto& p : session_->paths()) {
+    ++paths;
+    keptPaths += p.kept;
+  }
+  QString text = tr("%1 lines, %2 concave, %3 kept").arg(session_->lines().size()).arg(concave).arg(kept);
+  if (paths > 0) text += tr("; %1 paths, %2 kept").arg(paths).arg(keptPaths);
+  ui_->summary->setText(text);
 }
 
 }  // namespace seamline::app

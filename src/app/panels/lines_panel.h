@@ -29,12 +29,14 @@ class LinesPanel : public QWidget {
 
  signals:
   void keepRequested(const std::vector<int>& uids, bool kept);
+  void pathKeepRequested(const std::vector<int>& ids, bool kept);
   void lookAlongRequested();
 
  private:
   void selectFromSession();
   void selectionToSession();
   std::vector<int> selectedUids() const;
+  std::vector<int> selectedPathIds() const;
   void updateSummary();
 
   std::unique_ptr<Ui::LinesPanel> ui_;

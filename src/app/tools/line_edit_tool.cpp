@@ -3,8 +3,10 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QVBoxLayout>
 
 #include "app/panels/inspector_panel.h"
+#include "app/panels/path_box.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "edit/line_ops.h"
@@ -15,15 +17,20 @@ LineEditTool::LineEditTool(const ToolContext& context) : WorkbenchTool(context) 
   LineEdits* edits = workbench()->edits();
   Session* s = workbench()->session();
   panel_ = new InspectorPanel(workbench(), window());
+  // The selected paths' tools, under the line's summary.
+  if (auto* layout = qobject_cast<QVBoxLayout*>(panel_->layout()))
+    layout->insertWidget(1, new PathBox(workbench(), panel_));
   dock_ = makeDock("inspectorDock", tr("Inspector"), panel_, true);
   int order = 20;
   for (QAction* a : panel_->toolActions()) actions_ << ToolAction{a, MenuId::Edit, order++};
-  QAction* remove =
-      makeAction("actionDeleteLines", tr("&Delete lines"), {}, {}, tr("Delete the selected lines (undoable)"));
+  QAction* remove = makeAction("actionDeleteLines", tr("&Delete lines"), {}, {},
+                               tr("Delete the selected lines and paths (undoable)"));
   remove->setShortcut(QKeySequence::Delete);
-  connect(remove, &QAction::triggered, this, [edits, s] {
+  PathEdits* paths = workbench()->pathEdits();
+  connect(remove, &QAction::triggered, this, [edits, paths, s] {
     const auto uids = s->selection();
     if (!uids.empty()) edits->apply([&](const edit::LineSet& set) { return edit::remove(set, uids); });
+    if (!s->pathSelection().empty()) paths->remove(s->pathSelection());
   });
   QAction* add = makeAction("actionAddLine", tr("&Add line (two points)"), "Ctrl+Shift+A");
   connect(add, &QAction::triggered, view(), &SceneView::startAddLine);

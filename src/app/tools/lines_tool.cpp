@@ -16,6 +16,7 @@ LinesTool::LinesTool(const ToolContext& context) : WorkbenchTool(context) {
   dock_ = makeDock("linesDock", tr("Lines"), panel_);
   dock_->setMinimumWidth(360);
   connect(panel_, &LinesPanel::keepRequested, workbench()->edits(), &LineEdits::setKept);
+  connect(panel_, &LinesPanel::pathKeepRequested, workbench()->pathEdits(), &PathEdits::setKept);
   // The View menu's action (ViewTool), so the two do the same.
   connect(panel_, &LinesPanel::lookAlongRequested, this, [this] {
     if (auto* look = window()->findChild<QAction*>("actionLookAlong")) look->trigger();

@@ -24,6 +24,8 @@ namespace {
 constexpr double kPathRgb[3] = {1.0, 0.85, 0.1};
 constexpr double kTangentRgb[3] = {0.2, 0.9, 0.3};
 constexpr double kNormalRgb[3] = {0.2, 0.85, 1.0};
+constexpr double kDroppedRgb[3] = {0.55, 0.55, 0.58};
+constexpr double kSelectedRgb[3] = {1.0, 1.0, 1.0};
 
 vtkSmartPointer<vtkActor> withMapper(vtkAlgorithmOutput* port, const double* rgb) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -79,19 +81,40 @@ void PathActor::removeAll() {
   glyphs_ = 0;
 }
 
-void PathActor::setPaths(const std::vector<OrientedPath>& paths, double radius, int every) {
+vtkSmartPointer<vtkActor> PathActor::tube(const std::vector<const OrientedPath*>& paths, double radius,
+                                          const double* rgb) const {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  for (const OrientedPath* path : paths) {
+    std::vector<vtkIdType> ids;
+    for (const auto& p : path->points) ids.push_back(points->InsertNextPoint(p.position.data()));
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetLines(cells);
+  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+  tube->SetInputData(pd);
+  tube->SetRadius(radius);
+  tube->SetNumberOfSides(12);
+  tube->CappingOn();
+  return withMapper(tube->GetOutputPort(), rgb);
+}
+
+void PathActor::setPaths(const std::vector<OrientedPath>& paths, double radius, int every,
+                         const std::vector<int>& selected) {
   removeAll();
   every = std::max(1, every);
   std::vector<Eigen::Vector3d> at, tangents, normals, starts;
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  // Kept, dropped (grey, as a dropped line) and selected (white, thicker) apart.
+  std::vector<const OrientedPath*> kept, dropped, chosen;
   double length = 0;
   for (const auto& path : paths) {
     if (path.points.size() < 2) continue;
+    const bool isSelected = std::find(selected.begin(), selected.end(), path.id) != selected.end();
+    (isSelected ? chosen : path.kept ? kept : dropped).push_back(&path);
+    if (!isSelected && !path.kept) continue;  // a dropped path: its tube only, no frames
     length = std::max(length, pathLength(path.points));
-    std::vector<vtkIdType> ids;
-    for (const auto& p : path.points) ids.push_back(points->InsertNextPoint(p.position.data()));
-    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
     starts.push_back(path.points.front().position);
     const std::size_t n = path.points.size();
     for (std::size_t i = 0; i < n; i += static_cast<std::size_t>(every)) {
@@ -105,18 +128,13 @@ void PathActor::setPaths(const std::vector<OrientedPath>& paths, double radius, 
       normals.push_back(path.points.back().normal);
     }
   }
-  if (cells->GetNumberOfCells() == 0) return;
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetLines(cells);
-  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-  tube->SetInputData(pd);
-  tube->SetRadius(radius * 0.7);
-  tube->SetNumberOfSides(12);
-  tube->CappingOn();
-  actors_.push_back(withMapper(tube->GetOutputPort(), kPathRgb));
+  if (kept.empty() && dropped.empty() && chosen.empty()) return;
+  if (!kept.empty()) actors_.push_back(tube(kept, radius * 0.7, kPathRgb));
+  if (!dropped.empty()) actors_.push_back(tube(dropped, radius * 0.7, kDroppedRgb));
+  if (!chosen.empty()) actors_.push_back(tube(chosen, radius * 1.1, kSelectedRgb));
 
   // The start of travel: a sphere, so that a reversed path reads as such.
+  if (starts.empty()) return addActors();
   SphereGlyphStyle start;
   start.radius = radius * 1.6;
   start.rgb = {kPathRgb[0], kPathRgb[1], kPathRgb[2]};
@@ -129,6 +147,10 @@ void PathActor::setPaths(const std::vector<OrientedPath>& paths, double radius, 
   actors_.push_back(arrows(at, tangents, arrow, kTangentRgb));
   actors_.push_back(arrows(at, normals, arrow, kNormalRgb));
   glyphs_ = static_cast<int>(at.size());
+  addActors();
+}
+
+void PathActor::addActors() {
   for (auto& a : actors_) {
     a->SetVisibility(visible_);
     renderer_->AddActor(a);

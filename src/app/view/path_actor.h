@@ -1,5 +1,5 @@
 #pragma once
-// The colour-seam paths in the view: a tube along each path, its start marked,
+// The path seams in the view (colour paths, curved edge seams): a tube along each path, its start marked,
 // and every N samples the frame the torch will use: the tangent (travel, green
 // arrow) and the surface normal (cyan arrow).
 #include <vtkSmartPointer.h>
@@ -18,14 +18,18 @@ class PathActor {
   explicit PathActor(vtkRenderer* renderer);
   ~PathActor();
 
-  // `radius` of the tube in metres; a glyph pair every `every` samples (and at both ends).
-  void setPaths(const std::vector<OrientedPath>& paths, double radius, int every = 10);
+  // `radius` of the tube in metres; a glyph pair every `every` samples (and at
+  // both ends); the paths of `selected` (ids) in white, dropped ones in grey.
+  void setPaths(const std::vector<OrientedPath>& paths, double radius, int every = 10,
+                const std::vector<int>& selected = {});
   void setVisible(bool visible);
   // How many glyph pairs are drawn (for the tests).
   int glyphCount() const { return glyphs_; }
 
  private:
   void removeAll();
+  void addActors();
+  vtkSmartPointer<vtkActor> tube(const std::vector<const OrientedPath*>& paths, double radius, const double* rgb) const;
   vtkRenderer* renderer_;
   std::vector<vtkSmartPointer<vtkActor>> actors_;
   bool visible_ = true;

@@ -105,6 +105,7 @@ SceneView::SceneView(Session* session, QWidget* parent)
   connect(session_, &Session::previewChanged, this, &SceneView::rebuildLines);
   connect(session_, &Session::calibrationChanged, this, &SceneView::rebuildFrames);
   connect(session_, &Session::pathsChanged, this, &SceneView::rebuildPaths);
+  connect(session_, &Session::pathSelectionChanged, this, &SceneView::rebuildPaths);
   setMinimumSize(320, 240);
 }
 
@@ -328,7 +329,7 @@ void SceneView::rebuildLines() {
 }
 
 void SceneView::rebuildPaths() {
-  paths_->setPaths(session_->paths(), tubeRadius());
+  paths_->setPaths(session_->paths(), tubeRadius(), 10, session_->pathSelection());
   requestRender();
 }
 
