@@ -11,6 +11,7 @@
 
 #include "app/panels/joint_text.h"
 #include "app/panels/torch_box.h"
+#include "app/seam_paths.h"
 #include "app/session.h"
 #include "app/torch_check.h"
 #include "core/errors.h"
@@ -24,7 +25,7 @@ QString num(double v, int decimals = 1) { return QString::number(v, 'f', decimal
 
 QString seamsTable(const ReportInput& in) {
   QString h =
-      "<h2>Seams</h2><table border='1' cellspacing='0' cellpadding='3'><tr><th>Line</th><th>Type</th>"
+      "<h2>Seams</h2><table border='1' cellspacing='0' cellpadding='3'><tr><th>Seam</th><th>Type</th>"
       "<th>Joint</th><th>Length mm</th><th>Fit-up</th><th>Clearance</th><th>Work / travel \u00b0</th></tr>";
   int kept = 0;
   for (const auto& l : in.session->lines().lines()) {
@@ -41,8 +42,25 @@ QString seamsTable(const ReportInput& in) {
                   esc(jointText(l)), num(l.length() * 1000), esc(fitUpText(l)), flagged ? " style='color:#a00000'" : "",
                   esc(clearance), num(s.pose.work_angle_deg), num(s.pose.travel_angle_deg));
   }
+  int keptPaths = 0;
+  for (const auto& p : in.session->paths()) {
+    if (!p.kept) continue;
+    ++keptPaths;
+    const poses::SeamSettings s = in.session->weld().forSeam(pathSeamKey(p.id));
+    h += QString(
+             "<tr><td>%1</td><td>%2</td><td>%3</td><td align='right'>%4</td><td></td><td>%5</td>"
+             "<td align='right'>%6 / %7</td></tr>")
+             .arg(esc(QString::fromStdString(pathLabel(p))), esc(QString::fromStdString(pathKind(p))),
+                  isCurve(p) ? QObject::tr("pipe to plate") : QObject::tr("colour-marked"),
+                  num(pathLength(p.points) * 1000), QObject::tr("not checked (a path)"), num(s.pose.work_angle_deg),
+                  num(s.pose.travel_angle_deg));
+  }
   h += "</table>";
   h += QObject::tr("<p>Kept: %1 of the %2 lines found.</p>").arg(kept).arg(in.session->lines().size());
+  if (!in.session->paths().empty())
+    h += QObject::tr("<p>Kept: %1 of the %2 paths (curved seams, colour paths).</p>")
+             .arg(keptPaths)
+             .arg(in.session->paths().size());
   return h;
 }
 
@@ -108,7 +126,7 @@ QString reportHtml(const ReportInput& in, const QString& image_src) {
 }
 
 void writeReport(const ReportInput& in, const QString& path) {
-  if (!in.session || in.session->lines().empty())
+  if (!in.session || (in.session->lines().empty() && in.session->paths().empty()))
     throw Error("there is nothing to report: no seams were detected (Detect first)");
   if (path.trimmed().isEmpty()) throw Error("no file name was given for the report");
   QSaveFile file(path);  // atomic: an old report stays when anything fails

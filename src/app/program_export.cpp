@@ -4,10 +4,13 @@
 
 #include <algorithm>
 
+#include "app/seam_paths.h"
 #include "app/session.h"
 #include "core/errors.h"
 #include "edit/line_set.h"
+#include "edit/path_ops.h"
 #include "poses/program_files.h"
+#include "seam/paths_file.h"
 
 namespace seamline::app {
 
@@ -35,13 +38,50 @@ std::string programSource(const Session& session) {
   return s;
 }
 
+namespace {
+
+// The kept paths' poses, numbered from `first_id` on in the document's order,
+// each with its own settings (the defaults unless set), from the paths as a
+// paths file writes them: what seamline-cli poses reads from File > Export paths.
+std::vector<poses::SeamPoses> pathSeamPoses(const Session& session, const SimilarityTransform* robot, int first_id,
+                                            std::vector<std::string>* warnings) {
+  seam::PathsFile file;
+  file.frame = robot ? "robot" : "sensor";
+  file.seams = keptPathsForExport(session.paths(), robot);
+  if (file.seams.empty()) return {};
+  const seam::PathsFile written = seam::parsePathsFile(seam::formatPathsFile(file), "the paths");
+  std::vector<int> documentIds;
+  for (const auto& p : session.paths())
+    if (p.kept) documentIds.push_back(p.id);
+  std::vector<poses::SeamPoses> out;
+  for (std::size_t i = 0; i < written.seams.size(); ++i) {
+    const OrientedPath& p = *findPath(session.paths(), documentIds[i]);
+    const poses::SeamSettings settings = session.weld().forSeam(pathSeamKey(p.id));
+    OrientedPath seam{first_id + static_cast<int>(i), written.seams[i].points};
+    if (settings.reverse) seam = edit::reversePath(seam);
+    try {
+      poses::PoseSet one = poses::posesForPaths({seam}, written.frame, settings.pose);
+      one.seams.front().settings = settings;
+      out.push_back(std::move(one.seams.front()));
+      warnings->insert(warnings->end(), one.warnings.begin(), one.warnings.end());
+    } catch (const Error& e) {
+      throw Error("path " + pathLabel(p) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 poses::PoseSet programPoses(const Session& session, const ProgramRequest& request) {
   const std::vector<const edit::EditableLine*> kept = orderedKept(session.lines(), request.order);
-  if (kept.empty())
-    throw Error(session.lines().empty()
+  const bool anyPath =
+      std::any_of(session.paths().begin(), session.paths().end(), [](const OrientedPath& p) { return p.kept; });
+  if (kept.empty() && !anyPath)
+    throw Error(session.lines().empty() && session.paths().empty()
                     ? "there are no seams to write a program for (none detected)"
                     : "no seam is kept, so there is nothing to weld: the detection found only convex edges, or Keep "
-                      "is unchecked for every line in the lines table");
+                      "is unchecked for every seam in the lines table");
   if (request.robot_frame && !session.calibration() && !session.cloudInRobotFrame())
     throw Error(
         "the robot frame needs a calibration, and none is applied in this session (File > Load calibration, "
@@ -53,22 +93,30 @@ poses::PoseSet programPoses(const Session& session, const ProgramRequest& reques
                   "Keep to leave it out of the program");
   const std::optional<SimilarityTransform> transform = session.exportTransform(request.robot_frame);
   const SimilarityTransform* robot = transform ? &*transform : nullptr;
-  // The lines file of exactly the kept lines (its ids are theirs: 0, 1, ... in
-  // the session's order, as File > Export lines numbers them), then put in the
-  // table's order.
-  const LinesFile all = edit::toLinesFile(session.lines(), edit::LineChoice::Kept, {}, robot);
-  std::vector<int> keptUids;
-  for (const auto& l : session.lines().lines())
-    if (l.kept) keptUids.push_back(l.uid);
-  LinesFile file;
-  file.frame = all.frame;
-  std::vector<poses::SeamSettings> settings;
-  for (const edit::EditableLine* l : kept) {
-    const auto at = std::find(keptUids.begin(), keptUids.end(), l->uid) - keptUids.begin();
-    file.lines.push_back(all.lines[static_cast<std::size_t>(at)]);
-    settings.push_back(session.weld().forSeam(l->uid));
+  poses::PoseSet set;
+  set.options = session.weld().defaults;
+  set.frame = robot ? "robot" : "sensor";
+  if (!kept.empty()) {
+    // The lines file of exactly the kept lines (its ids are theirs: 0, 1, ... in
+    // the session's order, as File > Export lines numbers them), then put in the
+    // table's order.
+    const LinesFile all = edit::toLinesFile(session.lines(), edit::LineChoice::Kept, {}, robot);
+    std::vector<int> keptUids;
+    for (const auto& l : session.lines().lines())
+      if (l.kept) keptUids.push_back(l.uid);
+    LinesFile file;
+    file.frame = all.frame;
+    std::vector<poses::SeamSettings> settings;
+    for (const edit::EditableLine* l : kept) {
+      const auto at = std::find(keptUids.begin(), keptUids.end(), l->uid) - keptUids.begin();
+      file.lines.push_back(all.lines[static_cast<std::size_t>(at)]);
+      settings.push_back(session.weld().forSeam(l->uid));
+    }
+    set = poses::posesForLines(poses::asWrittenToLinesFile(file), settings, session.weld().defaults);
   }
-  poses::PoseSet set = poses::posesForLines(poses::asWrittenToLinesFile(file), settings, session.weld().defaults);
+  // The paths after the lines, numbered on from the lines' ids.
+  for (auto& seam : pathSeamPoses(session, robot, static_cast<int>(kept.size()), &set.warnings))
+    set.seams.push_back(std::move(seam));
   set.source = programSource(session);
   return set;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // File > Export robot program and `seamline --export-program`: the kept seams,
-// in the lines table's order, with the session's weld settings, through the
-// engine's torch poses and writers (src/poses), written atomically. The same
-// numbers as `seamline-cli poses` on the lines file of the same seams.
+// the lines in the lines table's order and then the kept paths (curved seams,
+// colour paths), with the session's weld settings, through the engine's torch
+// poses and writers (src/poses), written atomically. The same numbers as
+// `seamline-cli poses` on the lines file (or, for paths alone, the paths file)
+// of the same seams.
 #include <QString>
 
 #include <string>

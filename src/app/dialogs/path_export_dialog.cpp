@@ -6,6 +6,7 @@
 #include <QPushButton>
 #include <QSettings>
 
+#include "app/seam_paths.h"
 #include "app/session.h"
 #include "ui_path_export_dialog.h"
 
@@ -18,11 +19,22 @@ const char* kLastFolder = "export/lastFolder";
 PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
     : QDialog(parent), ui_(std::make_unique<Ui::PathExportDialog>()) {
   ui_->setupUi(this);
-  if (!session.paths().empty()) {
-    const auto& p = session.paths().front();
-    ui_->summary->setText(
-        tr("The path: %1 mm in %2 samples.").arg(pathLength(p.points) * 1000, 0, 'f', 1).arg(p.points.size()));
+  int kept = 0, curves = 0;
+  double length = 0;
+  std::size_t samples = 0;
+  for (const auto& p : session.paths()) {
+    if (!p.kept) continue;
+    ++kept;
+    curves += isCurve(p);
+    length += pathLength(p.points);
+    samples += p.points.size();
   }
+  const bool oneColourPath = kept == 1 && curves == 0;
+  ui_->summary->setText(kept == 0 ? tr("No path is kept: check Keep for a path in the lines table.")
+                                  : tr("%n kept path(s): %1 mm in %2 samples, written as a %3 file.", nullptr, kept)
+                                        .arg(length * 1000, 0, 'f', 1)
+                                        .arg(samples)
+                                        .arg(oneColourPath ? tr("path (v1, one seam)") : tr("paths (v1)")));
   const bool calibrated = session.calibration().has_value();
   ui_->robotFrame->setEnabled(calibrated);
   ui_->calibrationNote->setText(calibrated ? tr("Calibration: %1").arg(session.calibrationPath())
@@ -39,9 +51,9 @@ PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
       session.filePath().isEmpty()
           ? (session.sources().empty() ? QString("seam") : QFileInfo(session.sources().front().path).completeBaseName())
           : QFileInfo(session.filePath()).completeBaseName();
-  ui_->path->setText(QDir(folder).filePath(base + "-path.txt"));
+  ui_->path->setText(QDir(folder).filePath(base + (oneColourPath ? "-path.txt" : "-paths.txt")));
   connect(ui_->browse, &QPushButton::clicked, this, [this] {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export the path"), ui_->path->text(),
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export the paths"), ui_->path->text(),
                                                       tr("Path files (*.txt);;All files (*)"));
     if (!file.isEmpty()) ui_->path->setText(file);
   });

@@ -45,7 +45,11 @@ ProgramExportDialog::ProgramExportDialog(const Session& session, QWidget* parent
   for (const auto& e : kFormats) ui_->format->addItem(tr(e.label), static_cast<int>(e.format));
   int kept = 0;
   for (const auto& l : session.lines().lines()) kept += l.kept;
-  ui_->summary->setText(tr("%n kept seam(s), in the lines table's order.", nullptr, kept));
+  int paths = 0;
+  for (const auto& p : session.paths()) paths += p.kept;
+  ui_->summary->setText(
+      paths == 0 ? tr("%n kept seam(s), in the lines table's order.", nullptr, kept)
+                 : tr("%1 kept line(s), in the lines table's order, then %2 kept path(s).").arg(kept).arg(paths));
   calibrated_ = session.calibration().has_value();
   ui_->calibrationNote->setText(
       calibrated_

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "app/seam_paths.h"
 #include "app/session.h"
 #include "core/errors.h"
 #include "edit/line_set.h"
@@ -17,6 +18,11 @@
 namespace seamline::app {
 
 namespace {
+
+QString capitalised(QString s) {
+  if (!s.isEmpty()) s[0] = s[0].toUpper();
+  return s;
+}
 
 // The torch fields: what a person types (deg, mm) and where it goes (deg, m).
 struct FieldInfo {
@@ -54,6 +60,7 @@ PosesPanel::PosesPanel(Session* session, QWidget* parent) : QWidget(parent), ses
   layout->addStretch(1);
   connect(session_, &Session::weldChanged, this, &PosesPanel::refresh);
   connect(session_, &Session::selectionChanged, this, &PosesPanel::refresh);
+  connect(session_, &Session::pathSelectionChanged, this, &PosesPanel::refresh);
   connect(session_, &Session::linesChanged, this, &PosesPanel::refresh);
   refresh();
 }
@@ -132,21 +139,37 @@ QGroupBox* PosesPanel::buildProgramGroup() {
 
 QString PosesPanel::message() const { return message_->text(); }
 
+QString PosesPanel::seamName() const {
+  if (uid_ < kPathSeamKeyBase) return tr("line %1").arg(QString::fromStdString(edit::lineLabel(uid_)));
+  const OrientedPath* p = findPath(session_->paths(), uid_ - kPathSeamKeyBase);
+  return tr("path %1").arg(p ? QString::fromStdString(pathLabel(*p)) : QString::number(uid_ - kPathSeamKeyBase));
+}
+
 void PosesPanel::refresh() {
   syncing_ = true;
   const WeldSettings& w = session_->weld();
   for (int f = 0; f < FieldCount; ++f) defaults_[f]->setValue(w.defaults.*kFields[f].member * kFields[f].scale);
   const std::vector<int>& selection = session_->selection();
   const edit::EditableLine* line = selection.empty() ? nullptr : session_->lines().find(selection.front());
-  uid_ = line ? line->uid : -1;
-  const bool own = line && w.hasOwn(uid_);
-  const poses::SeamSettings s = line ? w.forSeam(uid_) : poses::SeamSettings{w.defaults, false};
-  seamLabel_->setText(
-      line ? tr("Line %1: %2, %3 mm")
-                 .arg(QString::fromStdString(edit::lineLabel(uid_)), QString::fromStdString(edit::lineKind(*line)))
-                 .arg(line->length() * 1000, 0, 'f', 1)
-           : tr("Select a seam in the lines table or the view to give it settings of its own."));
-  own_->setEnabled(line != nullptr);
+  // No line selected: the first selected path seam (keyed apart from the lines).
+  const OrientedPath* path = line || session_->pathSelection().empty()
+                                 ? nullptr
+                                 : findPath(session_->paths(), session_->pathSelection().front());
+  uid_ = line ? line->uid : path ? pathSeamKey(path->id) : -1;
+  const bool own = uid_ >= 0 && w.hasOwn(uid_);
+  const poses::SeamSettings s = uid_ >= 0 ? w.forSeam(uid_) : poses::SeamSettings{w.defaults, false};
+  if (line)
+    seamLabel_->setText(
+        tr("Line %1: %2, %3 mm")
+            .arg(QString::fromStdString(edit::lineLabel(uid_)), QString::fromStdString(edit::lineKind(*line)))
+            .arg(line->length() * 1000, 0, 'f', 1));
+  else if (path)
+    seamLabel_->setText(tr("Path %1: %2, %3 mm")
+                            .arg(QString::fromStdString(pathLabel(*path)), QString::fromStdString(pathKind(*path)))
+                            .arg(pathLength(path->points) * 1000, 0, 'f', 1));
+  else
+    seamLabel_->setText(tr("Select a seam in the lines table or the view to give it settings of its own."));
+  own_->setEnabled(uid_ >= 0);
   own_->setChecked(own);
   for (int f = 0; f < FieldCount; ++f) {
     seam_[f]->setValue(s.pose.*kFields[f].member * kFields[f].scale);
@@ -188,21 +211,19 @@ void PosesPanel::seamEdited(Field f) {
   if (uid_ < 0 || !session_->weld().hasOwn(uid_)) return;
   WeldSettings w = session_->weld();
   w.seams[uid_].pose.*kFields[f].member = seam_[f]->value() / kFields[f].scale;
-  request(w, tr("Set the %1 of line %2 to %3%4")
-                 .arg(tr(kFields[f].label).toLower(), QString::fromStdString(edit::lineLabel(uid_)),
-                      number(seam_[f]->value()), kFields[f].unit));
+  request(w, tr("Set the %1 of %2 to %3%4")
+                 .arg(tr(kFields[f].label).toLower(), seamName(), number(seam_[f]->value()), kFields[f].unit));
 }
 
 void PosesPanel::ownToggled(bool on) {
   if (syncing_ || uid_ < 0) return;
   WeldSettings w = session_->weld();
-  const QString line = QString::fromStdString(edit::lineLabel(uid_));
   if (on) {
     w.seams[uid_] = poses::SeamSettings{w.defaults, false};  // starts from the defaults
-    request(w, tr("Own weld settings for line %1").arg(line));
+    request(w, tr("Own weld settings for %1").arg(seamName()));
   } else {
     w.seams.erase(uid_);
-    request(w, tr("Line %1 back to the default weld settings").arg(line));
+    request(w, tr("%1 back to the default weld settings").arg(capitalised(seamName())));
   }
 }
 
@@ -210,8 +231,7 @@ void PosesPanel::reverseToggled(bool on) {
   if (syncing_ || uid_ < 0 || !session_->weld().hasOwn(uid_)) return;
   WeldSettings w = session_->weld();
   w.seams[uid_].reverse = on;
-  request(
-      w, (on ? tr("Reverse line %1") : tr("Line %1 forward again")).arg(QString::fromStdString(edit::lineLabel(uid_))));
+  request(w, on ? tr("Reverse %1").arg(seamName()) : tr("%1 forward again").arg(capitalised(seamName())));
 }
 
 void PosesPanel::programEdited(QWidget* field) {

@@ -38,13 +38,16 @@ class PosesPanel : public QWidget {
   QDoubleSpinBox* weldSpeed() const { return speed_; }  // mm/s
   QDoubleSpinBox* zone() const { return zone_; }        // mm
   QString message() const;                              // why the last edit was refused ("" when it was not)
-  int shownSeam() const { return uid_; }                // the seam the lower group shows; -1: none
+  // The seam the lower group shows: a line's uid, a path's pathSeamKey; -1: none.
+  int shownSeam() const { return uid_; }
 
  signals:
   // One undo step: the settings after the edit, and its name for the history.
   void changeRequested(const WeldSettings& after, const QString& text);
 
  private:
+  // "line 3", "path C1": the selected seam as the undo texts name it.
+  QString seamName() const;
   QGroupBox* buildPoseGroup(const QString& title, std::array<QDoubleSpinBox*, FieldCount>& fields, bool seam);
   QGroupBox* buildProgramGroup();
   void refresh();
