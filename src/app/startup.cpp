@@ -77,7 +77,7 @@ void Startup::afterDetect(bool ok) {
     disconnect(seam_);
     if (shot) finish(done, done ? QString() : window_->lastError());
   });
-  w->colourSeam()->extract(window_->colourPanel()->params());
+  w->colourSeam()->extract(window_->colourPanel()->params(), window_->colourPanel()->everyBlob());
 }
 
 void Startup::finish(bool ok, const QString& error) {

@@ -1,14 +1,13 @@
 #include "app/jobs/colour_seam_jobs.h"
 
-#include "app/commands/path_edit_command.h"
 #include "app/commands/replace_detection_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
+#include "app/seam_paths.h"
 #include "app/session.h"
 #include "core/config_params.h"
 #include "core/errors.h"
 #include "seam/color_mask.h"
-#include "seam/path_file.h"
 #include "seam/seam_pipeline.h"
 
 namespace seamline::app {
@@ -35,7 +34,36 @@ std::vector<std::uint8_t> ColourSeamJobs::previewMask(const SeamParams& params, 
   return mask;
 }
 
-void ColourSeamJobs::extract(const SeamParams& params) {
+namespace {
+
+// The other blobs' paths (every blob but `main.blob`'s), each re-run from the
+// blob stage on `main`'s mask; a blob too small or too tangled for a path is
+// left out and named in `skipped`.
+std::vector<std::vector<OrientedPoint>> otherBlobPaths(const PointCloud& cloud, const SeamParams& params,
+                                                       const seam::SeamResult& main, Progress& progress,
+                                                       std::vector<std::string>* skipped) {
+  std::vector<std::vector<OrientedPoint>> out;
+  for (std::size_t b = 0; b < main.blobs_found; ++b) {
+    if (static_cast<int>(b) == params.blob) continue;
+    progress.throwIfCancelled();
+    SeamParams p = params;
+    p.blob = static_cast<int>(b);
+    seam::SeamResult r = main;
+    try {
+      seam::rerunSeamPipeline(cloud, p, SeamStage::Blobs, r, &progress);
+      out.push_back(std::move(r.path));
+    } catch (const CancelledError&) {
+      throw;
+    } catch (const Error& e) {
+      skipped->push_back("blob " + std::to_string(b + 1) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void ColourSeamJobs::extract(const SeamParams& params, bool every_blob) {
   if (!session_->hasCloud()) {
     emit notices_->error(tr("Nothing to extract"), tr("Open a cloud with colour first (File > Open cloud)."));
     emit finished(false);
@@ -50,83 +78,62 @@ void ColourSeamJobs::extract(const SeamParams& params) {
   auto previous = session_->seamResult();
   const SeamStage from = previous ? firstAffectedSeamStage(session_->config().seam, params) : SeamStage::Mask;
   auto next = std::make_shared<seam::SeamResult>();
+  auto others = std::make_shared<std::vector<std::vector<OrientedPoint>>>();
+  auto skipped = std::make_shared<std::vector<std::string>>();
   gate_->start(
-      JobKind::ColourSeam, tr("Extract the colour seam"),
-      [cloud, previous, next, params, from](Progress& progress) {
+      JobKind::ColourSeam, every_blob ? tr("Extract the colour seams") : tr("Extract the colour seam"),
+      [cloud, previous, next, params, from, every_blob, others, skipped](Progress& progress) {
         if (previous) *next = *previous;
         seam::rerunSeamPipeline(*cloud, params, from == SeamStage::None ? SeamStage::Frames : from, *next, &progress);
+        if (every_blob) *others = otherBlobPaths(*cloud, params, *next, progress, skipped.get());
       },
-      [this, cloud, next, params](const JobOutcome& outcome) {
-        if (outcome.ok() && session_->cloud() != cloud) {
-          notices_->info(tr("Colour seam: its cloud was replaced meanwhile; the path is dropped"));
-          emit finished(false);
-          return;
-        }
-        if (!outcome.ok()) {
-          if (outcome.status == JobOutcome::Status::Failed) {
-            emit notices_->logMessage(LogLevel::Error, tr("Colour seam: %1").arg(outcome.error));
-            emit notices_->error(tr("No colour seam"), outcome.error);
-          } else {
-            notices_->info(tr("Colour seam: cancelled; the previous path is unchanged"));
-          }
-          emit finished(false);
-          return;
-        }
-        QStringList counts, stages;
-        for (const auto& [name, n] : next->counts) counts << QString("%1 %2").arg(qs(name)).arg(n);
-        for (const auto& [name, ms] : next->timings_ms) stages << QString("%1 %2").arg(qs(name)).arg(ms, 0, 'f', 1);
-        notices_->info(tr("Colour seam: a path of %1 mm in %2 samples%3, spline residual %4 mm rms; points after each "
-                          "stage: %5; ms per stage: %6")
-                           .arg(pathLength(next->path) * 1000, 0, 'f', 1)
-                           .arg(next->path.size())
-                           .arg(next->closed ? tr(" (a closed loop)") : QString())
-                           .arg(next->spline.residual_rms * 1000, 0, 'f', 3)
-                           .arg(counts.join(", "), stages.join(", ")));
-        Detection d = session_->detection();
-        d.config.seam = params;
-        d.seam = next;
-        d.paths = {OrientedPath{0, next->path, std::string()}};
-        session_->undoStack()->push(new ReplaceDetectionCommand(session_, d, tr("Extract the colour seam")));
-        emit finished(true);
+      [this, cloud, next, params, others, skipped](const JobOutcome& outcome) {
+        landExtraction(outcome, cloud, next, params, *others, *skipped);
       });
 }
 
-bool ColourSeamJobs::applyPathEdit(const PathTool& tool, const QString& text) {
-  std::vector<OrientedPath> after;
-  try {
-    after = tool(session_->paths());
-  } catch (const Error& err) {
-    notices_->warning(qs(err.what()));
-    emit notices_->status(qs(err.what()));
-    return false;
+void ColourSeamJobs::landExtraction(const JobOutcome& outcome, const std::shared_ptr<const PointCloud>& cloud,
+                                    const std::shared_ptr<const seam::SeamResult>& next, const SeamParams& params,
+                                    const std::vector<std::vector<OrientedPoint>>& others,
+                                    const std::vector<std::string>& skipped) {
+  if (outcome.ok() && session_->cloud() != cloud) {
+    notices_->info(tr("Colour seam: its cloud was replaced meanwhile; the path is dropped"));
+    emit finished(false);
+    return;
   }
-  session_->undoStack()->push(new PathEditCommand(session_, std::move(after), text));
-  return true;
-}
-
-bool ColourSeamJobs::exportPath(const QString& path, bool robot_frame) {
-  if (session_->paths().empty()) {
-    emit notices_->error(tr("Nothing to export"), tr("There is no colour-seam path: extract one first."));
-    return false;
+  if (!outcome.ok()) {
+    if (outcome.status == JobOutcome::Status::Failed) {
+      emit notices_->logMessage(LogLevel::Error, tr("Colour seam: %1").arg(outcome.error));
+      emit notices_->error(tr("No colour seam"), outcome.error);
+    } else {
+      notices_->info(tr("Colour seam: cancelled; the previous path is unchanged"));
+    }
+    emit finished(false);
+    return;
   }
-  if (robot_frame && !session_->calibration() && !session_->cloudInRobotFrame()) {
-    emit notices_->error(tr("No calibration"),
-                         tr("The robot frame needs a calibration: load one first (File > Load calibration)."));
-    return false;
-  }
-  const std::optional<SimilarityTransform> transform = session_->exportTransform(robot_frame);
-  const SimilarityTransform* robot = transform ? &*transform : nullptr;
-  try {
-    if (session_->paths().size() != 1) throw Error("several paths: not written (one path per file in this version)");
-    seam::writePathFile(session_->paths().front().points, robot, path.toStdString());
-  } catch (const Error& e) {
-    emit notices_->error(tr("Export failed"), qs(e.what()));
-    return false;
-  }
-  notices_->info(tr("Exported the colour-seam path (%1 samples) to %2 (frame: %3)")
-                     .arg(session_->paths().front().points.size())
-                     .arg(path, robot ? "robot" : "sensor"));
-  return true;
+  QStringList counts, stages;
+  for (const auto& [name, n] : next->counts) counts << QString("%1 %2").arg(qs(name)).arg(n);
+  for (const auto& [name, ms] : next->timings_ms) stages << QString("%1 %2").arg(qs(name)).arg(ms, 0, 'f', 1);
+  notices_->info(tr("Colour seam: a path of %1 mm in %2 samples%3, spline residual %4 mm rms; points after each "
+                    "stage: %5; ms per stage: %6")
+                     .arg(pathLength(next->path) * 1000, 0, 'f', 1)
+                     .arg(next->path.size())
+                     .arg(next->closed ? tr(" (a closed loop)") : QString())
+                     .arg(next->spline.residual_rms * 1000, 0, 'f', 3)
+                     .arg(counts.join(", "), stages.join(", ")));
+  // The chosen blob's path first (P1), then the other blobs' by size.
+  std::vector<OrientedPath> colour{OrientedPath{0, next->path}};
+  for (const auto& p : others) colour.emplace_back(static_cast<int>(colour.size()), p);
+  if (colour.size() > 1 || next->blobs_found > 1)
+    notices_->info(tr("Colour seam: %1 marker blob(s), %2 path(s)").arg(next->blobs_found).arg(colour.size()));
+  for (const auto& s : skipped) notices_->warning(tr("Colour seam: no path for %1").arg(qs(s)));
+  Detection d = session_->detection();
+  d.config.seam = params;
+  d.seam = next;
+  d.paths = withColourPaths(d.paths, std::move(colour));
+  const QString text = others.empty() ? tr("Extract the colour seam") : tr("Extract the colour seams");
+  session_->undoStack()->push(new ReplaceDetectionCommand(session_, d, text));
+  emit finished(true);
 }
 
 }  // namespace seamline::app

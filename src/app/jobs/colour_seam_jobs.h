@@ -1,19 +1,27 @@
 #pragma once
-// The colour seam in the workbench: the live mask, the path extracted off the UI
-// thread (re-run from the stage a change affects), the path's edits as undo
-// steps, and its export.
+// The colour seam in the workbench: the live mask, and the paths extracted off
+// the UI thread (re-run from the stage a change affects), one per marker blob
+// or the chosen blob's; their edits and export are PathEdits'.
 #include <QObject>
 #include <QString>
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "core/config.h"
 #include "core/oriented_path.h"
+#include "core/types.h"
+
+namespace seamline::seam {
+struct SeamResult;
+}
 
 namespace seamline::app {
 
+struct JobOutcome;
 class JobGate;
 class Notices;
 class Session;
@@ -26,21 +34,20 @@ class ColourSeamJobs : public QObject {
   // The colour mask of `params` over the cloud (1 per point) and its count: for
   // the colour tool's live view (a pass over the cloud, on the UI thread).
   std::vector<std::uint8_t> previewMask(const SeamParams& params, std::size_t* marked) const;
-  using PathTool = std::function<std::vector<OrientedPath>(const std::vector<OrientedPath>&)>;
-  // Undoable: an edit of the colour-seam paths (delete, trim, reverse).
-  bool applyPathEdit(const PathTool& tool, const QString& text);
-  // The path file v1 of the colour-seam path, in the sensor or the robot frame.
-  bool exportPath(const QString& path, bool robot_frame);
 
  public slots:
-  // The colour seam of the cloud with `params` (off the UI thread); its path
-  // replaces the previous one, as one undo step.
-  void extract(const SeamParams& params);
+  // The colour seam of the cloud with `params` (off the UI thread): the path of
+  // `params.blob`'s blob and, with `every_blob`, one of every other blob's too;
+  // they replace the previous colour paths (the curves stay), as one undo step.
+  void extract(const SeamParams& params, bool every_blob = false);
 
  signals:
   void finished(bool ok);
 
  private:
+  void landExtraction(const JobOutcome& outcome, const std::shared_ptr<const PointCloud>& cloud,
+                      const std::shared_ptr<const seam::SeamResult>& next, const SeamParams& params,
+                      const std::vector<std::vector<OrientedPoint>>& others, const std::vector<std::string>& skipped);
   Session* session_;
   JobGate* gate_;
   Notices* notices_;

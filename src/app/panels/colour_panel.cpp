@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "app/panels/range_slider.h"
+#include "app/seam_paths.h"
 #include "ui_colour_panel.h"
 
 namespace seamline::app {
@@ -206,20 +207,55 @@ void ColourPanel::setImage(const QImage& image) {
 }
 
 void ColourPanel::setPaths(const std::vector<OrientedPath>& paths, bool has_calibration) {
-  const bool any = !paths.empty();
-  for (auto* b : {ui_->trimStart, ui_->trimEnd, ui_->reverse, ui_->deletePath, ui_->exportPath}) b->setEnabled(any);
+  std::vector<const OrientedPath*> colour;
+  for (const auto& p : paths)
+    if (!isCurve(p)) colour.push_back(&p);
+  const int chosen = ui_->pathChoice->currentData().toInt();
+  {
+    QSignalBlocker block(ui_->pathChoice);
+    ui_->pathChoice->clear();
+    if (colour.size() != 1) ui_->pathChoice->addItem(tr("All %n colour path(s)", nullptr, int(colour.size())), -1);
+    for (const OrientedPath* p : colour)
+      ui_->pathChoice->addItem(tr("%1: %2 mm, %3 samples%4")
+                                   .arg(QString::fromStdString(pathLabel(*p)))
+                                   .arg(pathLength(p->points) * 1000, 0, 'f', 1)
+                                   .arg(p->points.size())
+                                   .arg(p->kept ? QString() : tr(" (dropped)")),
+                               p->id);
+    const int at = ui_->pathChoice->findData(chosen);
+    ui_->pathChoice->setCurrentIndex(std::max(0, at));
+  }
+  colour_ids_.clear();
+  for (const OrientedPath* p : colour) colour_ids_.push_back(p->id);
+  const bool any = !colour.empty();
+  for (auto* b : {ui_->trimStart, ui_->trimEnd, ui_->reverse, ui_->deletePath}) b->setEnabled(any);
+  ui_->exportPath->setEnabled(!paths.empty());
   ui_->trimLength->setEnabled(any);
+  ui_->pathChoice->setEnabled(colour.size() > 1);
   if (!any) {
     ui_->pathInfo->setText(tr("No path yet: Extract makes one."));
     return;
   }
-  const auto& p = paths.front();
+  double length = 0;
+  std::size_t samples = 0;
+  for (const OrientedPath* p : colour) {
+    length += pathLength(p->points);
+    samples += p->points.size();
+  }
+  const QString calibrated = has_calibration ? tr("; a calibration is loaded (robot frame available)") : QString();
   ui_->pathInfo->setText(
-      tr("%1 mm, %2 samples%3")
-          .arg(pathLength(p.points) * 1000, 0, 'f', 1)
-          .arg(p.points.size())
-          .arg(has_calibration ? tr("; a calibration is loaded (robot frame available)") : QString()));
+      colour.size() == 1
+          ? tr("%1 mm, %2 samples%3").arg(length * 1000, 0, 'f', 1).arg(samples).arg(calibrated)
+          : tr("%1 paths, %2 mm in all%3").arg(colour.size()).arg(length * 1000, 0, 'f', 1).arg(calibrated));
 }
+
+std::vector<int> ColourPanel::chosenPathIds() const {
+  const int chosen = ui_->pathChoice->currentData().toInt();
+  if (chosen >= 0 && std::find(colour_ids_.begin(), colour_ids_.end(), chosen) != colour_ids_.end()) return {chosen};
+  return colour_ids_;
+}
+
+bool ColourPanel::everyBlob() const { return ui_->everyBlob->isChecked(); }
 
 void ColourPanel::setPicking(bool on) {
   QSignalBlocker block(ui_->pickColour);

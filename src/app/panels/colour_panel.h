@@ -49,7 +49,12 @@ class ColourPanel : public QWidget {
   void setMarked(std::size_t marked, std::size_t total);
   // The 2D view of an organized cloud (a null image hides it).
   void setImage(const QImage& image);
+  // The document's paths: the colour ones are listed in the chooser.
   void setPaths(const std::vector<OrientedPath>& paths, bool has_calibration);
+  // The colour paths the path buttons change: the chooser's, or all of them.
+  std::vector<int> chosenPathIds() const;
+  // Extract makes a path of every marker blob.
+  bool everyBlob() const;
   void setPicking(bool on);
   double trimLength() const;  // m
 
@@ -81,6 +86,7 @@ class ColourPanel : public QWidget {
   QSpinBox* min_[6] = {};
   QSpinBox* max_[6] = {};
   QImage image_;
+  std::vector<int> colour_ids_;
   bool updating_ = false;
 };
 

@@ -26,10 +26,11 @@ ColourSeamTool::ColourSeamTool(const ToolContext& context) : WorkbenchTool(conte
   toggle_->setCheckable(true);
   extract_ = makeAction("actionExtractSeam", tr("E&xtract colour seam"), {}, {},
                         tr("Extract the colour-marked seam with the colour tool's ranges"));
-  export_ = makeAction("actionExportPath", tr("Export &path..."), {}, {},
-                       tr("Write the colour-seam path file for the path planner"));
+  export_ = makeAction("actionExportPath", tr("Export &paths..."), {}, {},
+                       tr("Write the kept paths (colour seams, curved seams) for the path planner"));
   connect(toggle_, &QAction::toggled, this, [this](bool on) { on ? activate() : deactivate(); });
-  connect(extract_, &QAction::triggered, this, [this] { workbench()->colourSeam()->extract(panel_->params()); });
+  connect(extract_, &QAction::triggered, this,
+          [this] { workbench()->colourSeam()->extract(panel_->params(), panel_->everyBlob()); });
   connect(export_, &QAction::triggered, this, &ColourSeamTool::exportPath);
   connect(dock_, &QDockWidget::visibilityChanged, this, [this](bool) {
     // Closed with its own button: the mask goes with it.
@@ -40,7 +41,8 @@ ColourSeamTool::ColourSeamTool(const ToolContext& context) : WorkbenchTool(conte
   Session* session = workbench()->session();
   auto showPaths = [this, session] {
     panel_->setPaths(session->paths(), session->calibration().has_value());
-    export_->setEnabled(!session->paths().empty());
+    export_->setEnabled(
+        std::any_of(session->paths().begin(), session->paths().end(), [](const OrientedPath& p) { return p.kept; }));
   };
   connect(session, &Session::pathsChanged, this, showPaths);
   connect(session, &Session::calibrationChanged, this, showPaths);
@@ -55,7 +57,7 @@ ColourSeamTool::ColourSeamTool(const ToolContext& context) : WorkbenchTool(conte
 }
 
 QList<ToolAction> ColourSeamTool::actions() {
-  return {{toggle_, MenuId::Tools, 10, 31}, {extract_, MenuId::Tools, 11}, {export_, MenuId::Tools, 12}};
+  return {{toggle_, MenuId::Tools, 10, 31}, {extract_, MenuId::Tools, 11}, {export_, MenuId::File, 31}};
 }
 
 QList<ToolDock> ColourSeamTool::docks() { return {{dock_, Qt::LeftDockWidgetArea, "parametersDock", {}, true}}; }
@@ -67,21 +69,13 @@ void ColourSeamTool::connectPanel() {
   connect(panel_, &ColourPanel::dragStarted, this, [this] { view()->setInteracting(true); });
   connect(panel_, &ColourPanel::dragFinished, this, [this] { view()->setInteracting(false); });
   connect(panel_, &ColourPanel::extractRequested, extract_, &QAction::trigger);
-  connect(panel_, &ColourPanel::trimRequested, this,
-          [this](edit::PathEnd end, double metres) { trim(end == edit::PathEnd::Start ? 0 : 1, metres); });
-  connect(panel_, &ColourPanel::reverseRequested, this, [this] {
-    workbench()->colourSeam()->applyPathEdit(
-        [](const std::vector<OrientedPath>& paths) {
-          std::vector<OrientedPath> out;
-          for (const auto& p : paths) out.push_back(edit::reversePath(p));
-          return out;
-        },
-        tr("Reverse the path"));
+  connect(panel_, &ColourPanel::trimRequested, this, [this](edit::PathEnd end, double metres) {
+    workbench()->pathEdits()->trim(panel_->chosenPathIds(), end, metres);
   });
-  connect(panel_, &ColourPanel::deleteRequested, this, [this] {
-    workbench()->colourSeam()->applyPathEdit(
-        [](const std::vector<OrientedPath>&) { return std::vector<OrientedPath>{}; }, tr("Delete the path"));
-  });
+  connect(panel_, &ColourPanel::reverseRequested, this,
+          [this] { workbench()->pathEdits()->reverse(panel_->chosenPathIds()); });
+  connect(panel_, &ColourPanel::deleteRequested, this,
+          [this] { workbench()->pathEdits()->remove(panel_->chosenPathIds()); });
   connect(panel_, &ColourPanel::exportRequested, this, &ColourSeamTool::exportPath);
 }
 
@@ -195,27 +189,17 @@ void ColourSeamTool::pickAt(qint64 index) {
   preview();
 }
 
-void ColourSeamTool::trim(int end, double metres) {
-  const edit::PathEnd which = end == 0 ? edit::PathEnd::Start : edit::PathEnd::End;
-  workbench()->colourSeam()->applyPathEdit(
-      [which, metres](const std::vector<OrientedPath>& paths) {
-        std::vector<OrientedPath> out;
-        for (const auto& p : paths) out.push_back(edit::trimPath(p, which, metres));
-        return out;
-      },
-      (end == 0 ? tr("Trim the path's start by %1 mm") : tr("Trim the path's end by %1 mm"))
-          .arg(metres * 1000, 0, 'f', 1));
-}
-
 void ColourSeamTool::exportPath() {
   if (workbench()->session()->paths().empty()) {
-    emit workbench()->notices()->error(tr("Nothing to export"), tr("There is no colour-seam path: extract one first."));
+    emit workbench()->notices()->error(
+        tr("Nothing to export"),
+        tr("There is no path: extract a colour seam, or detect the seams of a pipe on a plate."));
     return;
   }
   auto* dialog = new PathExportDialog(*workbench()->session(), window());
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   connect(dialog, &QDialog::accepted, this,
-          [this, dialog] { workbench()->colourSeam()->exportPath(dialog->path(), dialog->robotFrame()); });
+          [this, dialog] { workbench()->pathEdits()->exportPaths(dialog->path(), dialog->robotFrame()); });
   dialog->open();
 }
 

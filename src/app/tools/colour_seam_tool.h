@@ -34,7 +34,6 @@ class ColourSeamTool : public WorkbenchTool {
   void connectPanel();
   void connectPicking();
   void pickAt(qint64 index);
-  void trim(int end, double metres);
 
   ColourPanel* panel_ = nullptr;
   QDockWidget* dock_ = nullptr;
