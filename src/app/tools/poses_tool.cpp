@@ -41,7 +41,7 @@ PosesTool::PosesTool(const ToolContext& context) : WorkbenchTool(context) {
   export_->setEnabled(false);
 }
 
-QList<ToolAction> PosesTool::actions() { return {{export_, MenuId::File, 31, -1}}; }
+QList<ToolAction> PosesTool::actions() { return {{export_, MenuId::File, 32, -1}}; }
 
 QList<ToolDock> PosesTool::docks() { return {{dock_, Qt::RightDockWidgetArea, "linesDock", {}, false}}; }
 

@@ -32,7 +32,7 @@ ReportTool::ReportTool(const ToolContext& context) : WorkbenchTool(context) {
   export_->setEnabled(false);
 }
 
-QList<ToolAction> ReportTool::actions() { return {{export_, MenuId::File, 32, -1}}; }
+QList<ToolAction> ReportTool::actions() { return {{export_, MenuId::File, 33, -1}}; }
 
 bool ReportTool::exportReport(const QString& path) {
   Notices* notices = workbench()->notices();
