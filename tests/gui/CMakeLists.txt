@@ -127,7 +127,7 @@ set_tests_properties(gui.seamline.man_synopsis PROPERTIES LABELS gui TIMEOUT 120
 
 # The user guide's editing screenshots (written with SEAMLINE_DOCS_IMAGES=1).
 seamline_gui_test(test_docs_images SOURCES test_docs_images.cpp FUNCTIONS editingScreenshots colourToolScreenshots
-  calibrationScreenshot handEyeScreenshot captureScreenshot torchScreenshot)
+  calibrationScreenshot handEyeScreenshot captureScreenshot torchScreenshot curveScreenshot posesScreenshots)
 
 # File > Capture: the simulator against its truth, OpenNI2's Dummy device, failing
 # sources, record and play back.
@@ -160,3 +160,11 @@ seamline_gui_test(test_torch SOURCES test_torch.cpp FUNCTIONS
   sliderPutsTheTorchAtEachPose
   detectionIsNotRefusedByACheck
   reportHasEveryKeptSeam)
+
+# Path seams (issue 24, items 5 and 6): curves of a pipe on a plate, several colour paths.
+seamline_gui_test(test_paths SOURCES test_paths.cpp FUNCTIONS
+  curvesAreListedAndExportedAsTheCliDoes
+  curvesAreEditedAsPathsWithUndo
+  pathsTakeTheirOwnWeldSettings
+  twoColourPathsFromOneCloud)
+add_dependencies(test_paths seamline-cli)
