@@ -6,6 +6,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPainter>
@@ -20,12 +21,14 @@
 #include "app/dialogs/calibration_dialog.h"
 #include "app/dialogs/capture_dialog.h"
 #include "app/dialogs/hand_eye_dialog.h"
+#include "app/dialogs/program_export_dialog.h"
 #include "app/panels/colour_panel.h"
 #include "app/panels/inspector_panel.h"
 #include "app/panels/passthrough_panel.h"
 #include "app/panels/torch_box.h"
 #include "app/part_report.h"
 #include "app/tools/hand_eye_tool.h"
+#include "app/tools/poses_tool.h"
 #include "app/tools/torch_tool.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
@@ -100,6 +103,82 @@ class DocsImagesTest : public QObject {
     QApplication::processEvents();
     QVERIFY(box.kept->text().startsWith("Kept: "));
     shoot(w, "edit-passthrough");
+    s->markSaved();
+  }
+
+  // A pipe on a plate: its fillet (a circle) selected in the lines table, white
+  // in the view, the inspector's Selected paths box.
+  void curveScreenshot() {
+    MainWindow w;
+    w.resize(1500, 920);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Workbench* wb = w.workbench();
+    SimParams params;
+    params.distance = 0.6;
+    const sim::SimOutput out = sim::simulate("pipe", params);
+    const QString path = testing::tempPath("pipe.pcd");
+    saveCloudPcd(out.cloud, path.toStdString());
+    wb->documents()->openClouds({path});
+    testing::waitIdle(w);
+    wb->detection()->detect();
+    testing::waitIdle(w);
+    Session* s = wb->session();
+    int fillet = -1;
+    for (const auto& p : s->paths())
+      if (p.kind == "circle" && p.kept) fillet = p.id;
+    QVERIFY(fillet >= 0);
+    s->setPathSelection({fillet});
+    QApplication::processEvents();
+    QVERIFY(w.findChild<QWidget*>("pathBox")->isVisible());
+    w.view()->applyPreset(ViewPreset::Sensor);
+    // Closer: the pipe fills the view's middle, seen from the sensor.
+    CameraState camera = w.view()->cameraState();
+    const Eigen::Vector3d at = out.truth.curves.front().center;
+    const Eigen::Vector3d eye = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d near = at + 0.75 * (eye - at);
+    camera.focal_point = {at.x(), at.y(), at.z()};
+    camera.position = {near.x(), near.y(), near.z()};
+    w.view()->setCameraState(camera);
+    shoot(w, "curve-seam");
+    s->markSaved();
+  }
+
+  // The Poses panel on the inside-corner sample and File > Export robot program's dialog.
+  void posesScreenshots() {
+    MainWindow w;
+    w.resize(1500, 920);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    Workbench* wb = w.workbench();
+    wb->documents()->openClouds({testing::sourcePath("data/samples/corner_kinect.pcd")});
+    testing::waitIdle(w);
+    wb->detection()->detect();
+    testing::waitIdle(w);
+    Session* s = wb->session();
+    QVERIFY(s->result());
+    s->setSelection({s->lines().lines().front().uid});
+    PosesTool& poses = *w.tool<PosesTool>();
+    poses.activate();
+    // The Poses panel tall enough for all its groups, as a user drags the dock's edge.
+    QDockWidget* dock = w.findChild<QDockWidget*>("posesDock");
+    QVERIFY(dock);
+    w.resizeDocks({dock}, {640}, Qt::Vertical);
+    QApplication::processEvents();
+    w.view()->applyPreset(ViewPreset::Sensor);
+    shoot(w, "poses-panel");
+    w.findChild<QAction*>("actionExportProgram")->trigger();
+    QApplication::processEvents();
+    ProgramExportDialog* dialog = poses.exportDialog();
+    QVERIFY(dialog && dialog->isVisible());
+    // A plain path in the picture, not the test's temporary folder.
+    dialog->findChild<QLineEdit*>("path")->setText("/home/welder/parts/corner.mod");
+    QApplication::processEvents();
+    const QImage image = dialog->grab().toImage();
+    QVERIFY(!image.isNull());
+    if (qEnvironmentVariableIsSet("SEAMLINE_DOCS_IMAGES"))
+      QVERIFY(image.save(QDir(SEAMLINE_SOURCE_DIR).filePath("docs/images/program-export.png")));
+    dialog->reject();
     s->markSaved();
   }
 
