@@ -53,6 +53,9 @@ std::vector<poses::SeamPoses> pathSeamPoses(const Session& session, const Simila
   std::vector<int> documentIds;
   for (const auto& p : session.paths())
     if (p.kept) documentIds.push_back(p.id);
+  // Every kept path has rows (the session refuses a path of fewer than 2 samples).
+  if (written.seams.size() != documentIds.size())
+    throw Error("a kept path has no samples; delete it or drop it (uncheck its Keep)");
   std::vector<poses::SeamPoses> out;
   for (std::size_t i = 0; i < written.seams.size(); ++i) {
     const OrientedPath& p = *findPath(session.paths(), documentIds[i]);

@@ -1,6 +1,7 @@
 #include "app/seam_paths.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include "edges/edge_types.h"
 
@@ -61,6 +62,16 @@ std::vector<OrientedPath> keptPathsForExport(const std::vector<OrientedPath>& pa
         s.normal = robot->applyToDirection(s.normal);
       }
     out.push_back(std::move(q));
+  }
+  return out;
+}
+
+WeldSettings withoutPathWelds(const WeldSettings& weld, bool curves) {
+  WeldSettings out = weld;
+  for (auto it = out.seams.begin(); it != out.seams.end();) {
+    const bool path = it->first >= kPathSeamKeyBase;
+    const bool curve = it->first >= kPathSeamKeyBase + kCurvePathIdBase;
+    it = path && curve == curves ? out.seams.erase(it) : std::next(it);
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/weld_settings.h"
 #include "core/oriented_path.h"
 #include "core/types.h"
 
@@ -47,5 +48,10 @@ std::vector<OrientedPath> withColourPaths(const std::vector<OrientedPath>& paths
 std::vector<OrientedPath> keptPathsForExport(const std::vector<OrientedPath>& paths, const SimilarityTransform* robot);
 
 const OrientedPath* findPath(const std::vector<OrientedPath>& paths, int id);
+
+// `weld` without the own settings of the curves (`curves`) or of the colour
+// paths: new paths of that kind reuse the ids, so old settings must not pass to
+// them.
+WeldSettings withoutPathWelds(const WeldSettings& weld, bool curves);
 
 }  // namespace seamline::app

@@ -1,4 +1,5 @@
 #include "app/session_file.h"
+#include "app/seam_paths.h"
 #include "app/weld_settings_json.h"
 
 #include <QCryptographicHash>
@@ -347,6 +348,12 @@ OrientedPath pathFromJson(const json& p, const std::string& where) {
       throw Error(at + ": a path sample has values that are not numbers");
     path.points.push_back(s);
   }
+  if (path.points.size() < 2) throw Error(w + ": a path needs at least 2 samples");
+  if (path.id < 0) throw Error(field(where, "id") + ": a path's id must not be negative");
+  if ((path.id >= kCurvePathIdBase) != !path.kind.empty())
+    throw Error(field(where, "id") + ": " + std::to_string(path.id) +
+                (path.kind.empty() ? " is a curve's id (from 1000), but the path has no kind"
+                                   : " is a colour path's id (below 1000), but the path is a " + path.kind));
   return path;
 }
 

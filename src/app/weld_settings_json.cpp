@@ -103,6 +103,8 @@ WeldSettings weldFromJson(const json& j) {
   if (j.contains("seams")) {
     if (!j["seams"].is_array()) throw Error("weld seams must be a list");
     for (const json& s : j["seams"]) {
+      if (s.is_object() && s.contains("path") && s.contains("line"))
+        throw Error("a weld seam names a line and a path; it is the settings of one of them");
       const char* key = s.is_object() && s.contains("path") ? "path" : "line";
       if (!s.is_object() || !s.contains(key) || !s[key].is_number_integer())
         throw Error("each of the weld seams needs its line's id ('line', a whole number) or its path's ('path')");

@@ -155,5 +155,40 @@ TEST(SessionFile, WeldSettingsRoundTripAndOldSessionsOpen) {
   EXPECT_NE(parseError(session("", R"(, "weld": {"seams": [{"step": 0.01}]})")).find("'line'"), std::string::npos);
 }
 
+// The path seams: a curve's kind, a dropped path's flag and a path's own weld
+// settings (under 'path') come back; a kind that does not fit the id, a path of
+// one sample, two paths with one id and a weld seam naming both are refused.
+TEST(SessionFile, PathSeamsRoundTripWithKindKeptAndWeldSettings) {
+  SessionData d = parseSessionJson(session(""), kPath);
+  const std::vector<OrientedPoint> two{{{0, 0, 1}, {1, 0, 0}, {0, 0, -1}}, {{0.1, 0, 1}, {1, 0, 0}, {0, 0, -1}}};
+  OrientedPath colour(0, two), curve(1000, two);
+  colour.kept = false;
+  curve.kind = "ellipse";
+  d.paths = {colour, curve};
+  d.weld.seams[2001000] = poses::SeamSettings{d.weld.defaults, true};
+  const std::string text = formatSessionJson(d, kPath);
+  EXPECT_NE(text.find("\"path\": 1000"), std::string::npos);
+  const SessionData back = parseSessionJson(text, kPath);
+  ASSERT_EQ(back.paths.size(), 2u);
+  EXPECT_TRUE(back.paths[0] == colour);
+  EXPECT_TRUE(back.paths[1] == curve);
+  EXPECT_TRUE(back.weld == d.weld);
+
+  const std::string pts = R"("points": [[0,0,1,1,0,0,0,0,-1],[0.1,0,1,1,0,0,0,0,-1]])";
+  const auto paths = [](const std::string& list) { return session("", ", \"paths\": [" + list + "]"); };
+  EXPECT_NE(parseError(paths(R"({"id": 3, "kind": "circle", )" + pts + "}")).find("colour path's id"),
+            std::string::npos);
+  EXPECT_NE(parseError(paths(R"({"id": 1001, )" + pts + "}")).find("curve's id"), std::string::npos);
+  EXPECT_NE(parseError(paths(R"({"id": 1001, "kind": "spiral", )" + pts + "}")).find("not a kind of path"),
+            std::string::npos);
+  EXPECT_NE(parseError(paths(R"({"id": 0, "points": [[0,0,1,1,0,0,0,0,-1]]})")).find("at least 2 samples"),
+            std::string::npos);
+  EXPECT_NE(parseError(paths(R"({"id": 0, )" + pts + R"(}, {"id": 0, )" + pts + "}")).find("earlier path"),
+            std::string::npos);
+  EXPECT_NE(parseError(paths(R"({"id": 0, "kept": 1, )" + pts + "}")).find("paths[0].kept"), std::string::npos);
+  EXPECT_NE(parseError(session("", R"(, "weld": {"seams": [{"line": 1, "path": 1}]})")).find("names a line and a path"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace seamline::app

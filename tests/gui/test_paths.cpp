@@ -7,6 +7,7 @@
 // strokes gives two colour paths, each edited on its own from the colour tool's
 // chooser, both exported and both in the program. A path's own weld settings
 // (the Poses panel) reach the program and the session file.
+#include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -33,6 +34,7 @@
 #include "app/program_export.h"
 #include "app/seam_paths.h"
 #include "app/tools/poses_tool.h"
+#include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "core/cloud_io.h"
 #include "gui/gui_support.h"
@@ -271,6 +273,15 @@ class PathsTest : public QObject {
     session().setPathSelection({id});
     w().action("actionDeleteLines")->trigger();
     QVERIFY(!findPath(session().paths(), id));
+    QVERIFY(session().pathSelection().empty());
+    session().undoStack()->undo();  // back, and selected again
+    QCOMPARE(session().pathSelection(), std::vector<int>{id});
+    // A click on the view's empty background selects nothing: the path goes too,
+    // so the Delete key cannot remove a path the operator no longer sees selected.
+    QTest::mouseClick(w().view()->vtkWidget(), Qt::LeftButton, {}, QPoint(4, 4));
+    QApplication::processEvents();
+    QVERIFY(session().pathSelection().empty());
+    QVERIFY(!box->isVisible());
     while (session().undoStack()->canUndo()) session().undoStack()->undo();
     QVERIFY(findPath(session().paths(), id));
   }
@@ -347,7 +358,8 @@ class PathsTest : public QObject {
     QVERIFY(std::abs(pathLength(session().paths()[0].points) - pathLength(session().paths()[1].points)) > 0.05);
     // The chooser: the second path alone is reversed.
     QComboBox* chooser = panel->ui()->pathChoice;
-    QCOMPARE(chooser->count(), 3);  // all, P1, P2
+    QCOMPARE(chooser->count(), 3);                 // all, P1, P2
+    QCOMPARE(chooser->currentData().toInt(), -1);  // all of them, to begin with
     const std::vector<OrientedPath> before = session().paths();
     chooser->setCurrentIndex(chooser->findData(before[1].id));
     panel->ui()->reverse->click();
@@ -364,11 +376,21 @@ class PathsTest : public QObject {
     const poses::PoseSet set = programPoses(session(), ProgramRequest{});
     QCOMPARE(set.seams.size(), std::size_t(2));
 
+    // P2's own weld settings do not pass to another path that takes its id:
+    // extracted again, they go in the same undo step.
+    session().setPathSelection({before[1].id});
+    PosesPanel& poses = *w().tool<PosesTool>()->panel();
+    poses.ownSettings()->click();
+    QVERIFY(session().weld().hasOwn(pathSeamKey(before[1].id)));
     // Unchecked, one path: the largest blob's (the circle).
     panel->ui()->everyBlob->setChecked(false);
     panel->ui()->extract->click();
     waitIdle(w());
     QCOMPARE(session().paths().size(), std::size_t(1));
+    QVERIFY(!session().weld().hasOwn(pathSeamKey(before[1].id)));
+    session().undoStack()->undo();
+    QCOMPARE(session().paths().size(), std::size_t(2));
+    QVERIFY(session().weld().hasOwn(pathSeamKey(before[1].id)));
   }
 };
 

@@ -3,6 +3,10 @@
 namespace seamline::app {
 
 PathEditCommand::PathEditCommand(Session* session, std::vector<OrientedPath> after, const QString& text)
-    : QUndoCommand(text), session_(session), before_(session->paths()), after_(std::move(after)) {}
+    : QUndoCommand(text),
+      session_(session),
+      before_(session->paths()),
+      after_(std::move(after)),
+      selection_before_(session->pathSelection()) {}
 
 }  // namespace seamline::app

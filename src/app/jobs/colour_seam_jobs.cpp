@@ -1,6 +1,9 @@
 #include "app/jobs/colour_seam_jobs.h"
 
+#include <algorithm>
+
 #include "app/commands/replace_detection_command.h"
+#include "app/commands/set_weld_settings_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
 #include "app/seam_paths.h"
@@ -43,7 +46,9 @@ std::vector<std::vector<OrientedPoint>> otherBlobPaths(const PointCloud& cloud, 
                                                        const seam::SeamResult& main, Progress& progress,
                                                        std::vector<std::string>* skipped) {
   std::vector<std::vector<OrientedPoint>> out;
-  for (std::size_t b = 0; b < main.blobs_found; ++b) {
+  // Colour path ids stay below the curves' (app/seam_paths.h).
+  const std::size_t most = std::min<std::size_t>(main.blobs_found, kCurvePathIdBase);
+  for (std::size_t b = 0; b < most; ++b) {
     if (static_cast<int>(b) == params.blob) continue;
     progress.throwIfCancelled();
     SeamParams p = params;
@@ -132,7 +137,15 @@ void ColourSeamJobs::landExtraction(const JobOutcome& outcome, const std::shared
   d.seam = next;
   d.paths = withColourPaths(d.paths, std::move(colour));
   const QString text = others.empty() ? tr("Extract the colour seam") : tr("Extract the colour seams");
+  // The old colour paths' own weld settings go with them, in the same undo step.
+  const WeldSettings weld = withoutPathWelds(session_->weld(), false);
+  const bool welds = weld != session_->weld();
+  if (welds) session_->undoStack()->beginMacro(text);
   session_->undoStack()->push(new ReplaceDetectionCommand(session_, d, text));
+  if (welds) {
+    session_->undoStack()->push(new SetWeldSettingsCommand(session_, weld, text));
+    session_->undoStack()->endMacro();
+  }
   emit finished(true);
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/commands/replace_detection_command.h"
+#include "app/commands/set_weld_settings_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
 #include "app/seam_paths.h"
@@ -198,9 +199,16 @@ void DetectionJobs::landAsUndoStep(Detection& d, const edges::EdgeResult& result
   d.lines = edit::LineSet::fromDetection(result, session_->lines(), &unmatched);
   // The curved seams: the detection's, unless it found the same ones again (then
   // the operator's trims, reversals and keep flags stay).
-  if (!session_->result() || !sameCurves(*session_->result(), result))
-    d.paths = withCurves(d.paths, curvePathsOf(result));
+  const bool newCurves = !session_->result() || !sameCurves(*session_->result(), result);
+  if (newCurves) d.paths = withCurves(d.paths, curvePathsOf(result));
+  // The old curves' own weld settings go with them, in the same undo step.
+  const WeldSettings weld = newCurves ? withoutPathWelds(session_->weld(), true) : session_->weld();
+  if (weld != session_->weld()) session_->undoStack()->beginMacro(title);
   session_->undoStack()->push(new ReplaceDetectionCommand(session_, d, title));
+  if (weld != session_->weld()) {
+    session_->undoStack()->push(new SetWeldSettingsCommand(session_, weld, title));
+    session_->undoStack()->endMacro();
+  }
   reportUnmatched(unmatched);
 }
 

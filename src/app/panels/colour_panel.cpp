@@ -210,7 +210,7 @@ void ColourPanel::setPaths(const std::vector<OrientedPath>& paths, bool has_cali
   std::vector<const OrientedPath*> colour;
   for (const auto& p : paths)
     if (!isCurve(p)) colour.push_back(&p);
-  const int chosen = ui_->pathChoice->currentData().toInt();
+  const int chosen = ui_->pathChoice->currentData().isValid() ? ui_->pathChoice->currentData().toInt() : -1;
   {
     QSignalBlocker block(ui_->pathChoice);
     ui_->pathChoice->clear();
@@ -229,7 +229,7 @@ void ColourPanel::setPaths(const std::vector<OrientedPath>& paths, bool has_cali
   for (const OrientedPath* p : colour) colour_ids_.push_back(p->id);
   const bool any = !colour.empty();
   for (auto* b : {ui_->trimStart, ui_->trimEnd, ui_->reverse, ui_->deletePath}) b->setEnabled(any);
-  ui_->exportPath->setEnabled(!paths.empty());
+  ui_->exportPath->setEnabled(std::any_of(paths.begin(), paths.end(), [](const OrientedPath& p) { return p.kept; }));
   ui_->trimLength->setEnabled(any);
   ui_->pathChoice->setEnabled(colour.size() > 1);
   if (!any) {

@@ -37,8 +37,14 @@ LinesPanel::LinesPanel(Session* session, QWidget* parent)
   });
   connect(filter_, &QAbstractItemModel::layoutChanged, this, &LinesPanel::selectFromSession);
   auto keep = [this](bool kept) {
-    if (const auto uids = selectedUids(); !uids.empty()) emit keepRequested(uids, kept);
-    if (const auto ids = selectedPathIds(); !ids.empty()) emit pathKeepRequested(ids, kept);
+    const auto uids = selectedUids();
+    const auto ids = selectedPathIds();
+    // Lines and paths together: one undo step.
+    const bool both = !uids.empty() && !ids.empty();
+    if (both) session_->undoStack()->beginMacro(kept ? tr("Keep the selection") : tr("Drop the selection"));
+    if (!uids.empty()) emit keepRequested(uids, kept);
+    if (!ids.empty()) emit pathKeepRequested(ids, kept);
+    if (both) session_->undoStack()->endMacro();
   };
   connect(ui_->keepSelected, &QPushButton::clicked, this, [keep] { keep(true); });
   connect(ui_->dropSelected, &QPushButton::clicked, this, [keep] { keep(false); });

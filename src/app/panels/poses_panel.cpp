@@ -61,6 +61,7 @@ PosesPanel::PosesPanel(Session* session, QWidget* parent) : QWidget(parent), ses
   connect(session_, &Session::weldChanged, this, &PosesPanel::refresh);
   connect(session_, &Session::selectionChanged, this, &PosesPanel::refresh);
   connect(session_, &Session::pathSelectionChanged, this, &PosesPanel::refresh);
+  connect(session_, &Session::pathsChanged, this, &PosesPanel::refresh);
   connect(session_, &Session::linesChanged, this, &PosesPanel::refresh);
   refresh();
 }

@@ -29,8 +29,13 @@ LineEditTool::LineEditTool(const ToolContext& context) : WorkbenchTool(context) 
   PathEdits* paths = workbench()->pathEdits();
   connect(remove, &QAction::triggered, this, [edits, paths, s] {
     const auto uids = s->selection();
+    const auto ids = s->pathSelection();
+    // Lines and paths together: one undo step.
+    const bool both = !uids.empty() && !ids.empty();
+    if (both) s->undoStack()->beginMacro(tr("Delete %1 line(s) and %2 path(s)").arg(uids.size()).arg(ids.size()));
     if (!uids.empty()) edits->apply([&](const edit::LineSet& set) { return edit::remove(set, uids); });
-    if (!s->pathSelection().empty()) paths->remove(s->pathSelection());
+    if (!ids.empty()) paths->remove(ids);
+    if (both) s->undoStack()->endMacro();
   });
   QAction* add = makeAction("actionAddLine", tr("&Add line (two points)"), "Ctrl+Shift+A");
   connect(add, &QAction::triggered, view(), &SceneView::startAddLine);
@@ -39,6 +44,7 @@ LineEditTool::LineEditTool(const ToolContext& context) : WorkbenchTool(context) 
   connect(all, &QAction::triggered, this, [s] {
     std::vector<int> uids;
     for (const auto& l : s->lines().lines()) uids.push_back(l.uid);
+    s->setPathSelection({});
     s->setSelection(uids);
   });
   actions_ << ToolAction{remove, MenuId::Edit, 30} << ToolAction{add, MenuId::Edit, 31}

@@ -37,7 +37,9 @@ PosesTool::PosesTool(const ToolContext& context) : WorkbenchTool(context) {
     connect(dialog_, &QObject::destroyed, this, [this] { dialog_ = nullptr; });
     dialog_->open();
   });
-  connect(s, &Session::linesChanged, this, [this, s] { export_->setEnabled(!s->lines().empty()); });
+  auto enable = [this, s] { export_->setEnabled(!s->lines().empty() || !s->paths().empty()); };
+  connect(s, &Session::linesChanged, this, enable);
+  connect(s, &Session::pathsChanged, this, enable);
   export_->setEnabled(false);
 }
 

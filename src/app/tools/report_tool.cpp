@@ -28,7 +28,9 @@ ReportTool::ReportTool(const ToolContext& context) : WorkbenchTool(context) {
     if (QFileInfo(path).suffix().isEmpty()) path += ".pdf";
     exportReport(path);
   });
-  connect(s, &Session::linesChanged, this, [this, s] { export_->setEnabled(!s->lines().empty()); });
+  auto enable = [this, s] { export_->setEnabled(!s->lines().empty() || !s->paths().empty()); };
+  connect(s, &Session::linesChanged, this, enable);
+  connect(s, &Session::pathsChanged, this, enable);
   export_->setEnabled(false);
 }
 

@@ -31,6 +31,7 @@ void BoxMode::release(const MouseState&) {
         box.contains(QPoint(int(b.x() / ratio), int(b.y() / ratio))))
       selection.push_back(l.uid);
   }
+  session->setPathSelection({});
   session->setSelection(selection);
   host_->status(QObject::tr("%1 line(s) selected").arg(session->selection().size()));
   host_->finishMode();

@@ -27,7 +27,10 @@ void SelectMode::click(const QPoint& pixel, bool ctrl) {
   Session* session = host_->session();
   const int uid = host_->lineAt(pixel);
   if (uid < 0) {
-    if (!ctrl) session->setSelection({});
+    if (!ctrl) {
+      session->setSelection({});
+      session->setPathSelection({});
+    }
     showPoint(pixel);
     return;
   }
@@ -39,6 +42,7 @@ void SelectMode::click(const QPoint& pixel, bool ctrl) {
     selection.push_back(uid);
   else
     selection = {uid};
+  if (!ctrl) session->setPathSelection({});  // a click picks this line alone
   session->setSelection(selection);
   const edit::EditableLine* l = session->lines().find(uid);
   host_->status(QObject::tr("Line %1: %2 mm, %3")
