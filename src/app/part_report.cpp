@@ -47,13 +47,16 @@ QString seamsTable(const ReportInput& in) {
     if (!p.kept) continue;
     ++keptPaths;
     const poses::SeamSettings s = in.session->weld().forSeam(pathSeamKey(p.id));
+    const SeamTorch* t = in.torch ? in.torch->find(pathSeamKey(p.id)) : nullptr;
+    const QString clearance = t ? clearanceSummary(*t, in.torch->clearance) : QObject::tr("not checked");
+    const bool flagged = t && t->checked && !t->clearance.flagged.empty();
     h += QString(
-             "<tr><td>%1</td><td>%2</td><td>%3</td><td align='right'>%4</td><td></td><td>%5</td>"
-             "<td align='right'>%6 / %7</td></tr>")
+             "<tr><td>%1</td><td>%2</td><td>%3</td><td align='right'>%4</td><td></td><td%5>%6</td>"
+             "<td align='right'>%7 / %8</td></tr>")
              .arg(esc(QString::fromStdString(pathLabel(p))), esc(QString::fromStdString(pathKind(p))),
                   isCurve(p) ? QObject::tr("pipe to plate") : QObject::tr("colour-marked"),
-                  num(pathLength(p.points) * 1000), QObject::tr("not checked (a path)"), num(s.pose.work_angle_deg),
-                  num(s.pose.travel_angle_deg));
+                  num(pathLength(p.points) * 1000), flagged ? " style='color:#a00000'" : "", esc(clearance),
+                  num(s.pose.work_angle_deg), num(s.pose.travel_angle_deg));
   }
   h += "</table>";
   h += QObject::tr("<p>Kept: %1 of the %2 lines found.</p>").arg(kept).arg(in.session->lines().size());

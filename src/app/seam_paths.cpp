@@ -4,11 +4,18 @@
 #include <iterator>
 
 #include "edges/edge_types.h"
+#include "edit/line_set.h"
 
 namespace seamline::app {
 
 std::string pathLabel(const OrientedPath& path) {
   return isCurve(path) ? "C" + std::to_string(path.id - kCurvePathIdBase + 1) : "P" + std::to_string(path.id + 1);
+}
+
+std::string seamLabel(int key, const std::vector<OrientedPath>& paths) {
+  if (key < kPathSeamKeyBase) return edit::lineLabel(key);
+  const OrientedPath* p = findPath(paths, key - kPathSeamKeyBase);
+  return p ? pathLabel(*p) : "path " + std::to_string(key - kPathSeamKeyBase);
 }
 
 std::string pathKind(const OrientedPath& path) { return isCurve(path) ? path.kind : "path"; }

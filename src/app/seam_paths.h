@@ -27,6 +27,8 @@ inline int pathSeamKey(int path_id) { return kPathSeamKeyBase + path_id; }
 inline bool isCurve(const OrientedPath& path) { return !path.kind.empty(); }
 // What the operator reads: "P1" for the first colour path, "C1" for the first curve.
 std::string pathLabel(const OrientedPath& path);
+// A seam's label by its weld-settings key: a line's ("12", "H3") or a path's ("C1").
+std::string seamLabel(int key, const std::vector<OrientedPath>& paths);
 // The lines table's kind: "circle" or "ellipse" for a curve, "path" for a colour path.
 std::string pathKind(const OrientedPath& path);
 

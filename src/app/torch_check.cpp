@@ -1,8 +1,13 @@
 #include "app/torch_check.h"
 
+#include <functional>
+
+#include "app/seam_paths.h"
 #include "core/errors.h"
 #include "core/progress.h"
+#include "edit/path_ops.h"
 #include "poses/program_files.h"
+#include "poses/torch_poses.h"
 
 namespace seamline::app {
 
@@ -35,19 +40,57 @@ bool TorchCheck::checked() const {
 
 namespace {
 
-// The kept line's poses; `line` (when given) gets the line as the poses were made from it.
-SeamTorch seamTorch(const edit::LineSet& lines, const edit::EditableLine& l, const WeldSettings& weld,
-                    LinesFile* line = nullptr) {
-  SeamTorch s;
-  s.uid = l.uid;
-  if (l.drawn()) {
-    s.error = "drawn by hand: no planes to aim the torch between";
-    return s;
+// A kept seam's poses at any angles: a line as the lines file writes it, a path
+// as it is (the cloud's frame).
+using SeamPoseMaker = std::function<std::vector<poses::Pose>(const poses::SeamSettings&)>;
+
+SeamPoseMaker lineMaker(const edit::LineSet& lines, int uid, const poses::PoseOptions& defaults) {
+  const LinesFile one = oneLine(lines, uid);
+  return [one, defaults](const poses::SeamSettings& s) { return posesOf(one, s, defaults); };
+}
+
+SeamPoseMaker pathMaker(const OrientedPath& path) {
+  return [path](const poses::SeamSettings& s) {
+    const OrientedPath travelled = s.reverse ? edit::reversePath(path) : path;
+    return poses::posesForPaths({travelled}, "sensor", s.pose).seams.at(0).poses;
+  };
+}
+
+// The kept seams, each with its uid and how its poses are made (null: a line
+// drawn by hand, with `why`).
+struct KeptSeam {
+  int uid;
+  SeamPoseMaker make;
+  std::string why;
+};
+
+std::vector<KeptSeam> keptSeams(const edit::LineSet& lines, const std::vector<OrientedPath>& paths,
+                                const WeldSettings& weld) {
+  std::vector<KeptSeam> out;
+  for (const auto& l : lines.lines()) {
+    if (!l.kept) continue;
+    if (l.drawn()) {
+      out.push_back({l.uid, nullptr, "drawn by hand: no planes to aim the torch between"});
+      continue;
+    }
+    try {
+      out.push_back({l.uid, lineMaker(lines, l.uid, weld.defaults), {}});
+    } catch (const Error& e) {
+      out.push_back({l.uid, nullptr, e.what()});
+    }
   }
+  for (const auto& p : paths)
+    if (p.kept) out.push_back({pathSeamKey(p.id), pathMaker(p), {}});
+  return out;
+}
+
+SeamTorch seamTorch(const KeptSeam& k, const WeldSettings& weld) {
+  SeamTorch s;
+  s.uid = k.uid;
+  s.error = k.why;
+  if (!k.make) return s;
   try {
-    LinesFile one = oneLine(lines, l.uid);
-    s.poses = posesOf(one, weld.forSeam(l.uid), weld.defaults);
-    if (line) *line = std::move(one);
+    s.poses = k.make(weld.forSeam(k.uid));
   } catch (const Error& e) {
     s.error = e.what();
   }
@@ -56,34 +99,32 @@ SeamTorch seamTorch(const edit::LineSet& lines, const edit::EditableLine& l, con
 
 }  // namespace
 
-TorchCheck torchPoses(const edit::LineSet& lines, const WeldSettings& weld) {
+TorchCheck torchPoses(const edit::LineSet& lines, const std::vector<OrientedPath>& paths, const WeldSettings& weld) {
   TorchCheck out;
-  for (const auto& l : lines.lines())
-    if (l.kept) out.seams.push_back(seamTorch(lines, l, weld));
+  for (const KeptSeam& k : keptSeams(lines, paths, weld)) out.seams.push_back(seamTorch(k, weld));
   return out;
 }
 
-TorchCheck checkTorchClearance(const PointCloud& cloud, const edit::LineSet& lines, const WeldSettings& weld,
+TorchCheck checkTorchClearance(const PointCloud& cloud, const edit::LineSet& lines,
+                               const std::vector<OrientedPath>& paths, const WeldSettings& weld,
                                const TorchParams& torch, Progress* progress) {
   poses::validateTorch(torch);
   TorchCheck out;
   out.clearance = torch.clearance;
   if (progress) progress->report(0.05, "torch clearance: indexing the cloud");
   const poses::ClearanceCloud index(cloud, poses::ClearanceCloud::voxelFor(torch.clearance));
-  std::size_t kept = 0, done = 0;
-  for (const auto& l : lines.lines()) kept += l.kept;
-  for (const auto& l : lines.lines()) {
-    if (!l.kept) continue;
-    if (progress) progress->report(0.1 + 0.9 * double(done++) / double(kept), "torch clearance");
-    LinesFile line;
-    SeamTorch s = seamTorch(lines, l, weld, &line);
+  const std::vector<KeptSeam> kept = keptSeams(lines, paths, weld);
+  std::size_t done = 0;
+  for (const KeptSeam& k : kept) {
+    if (progress) progress->report(0.1 + 0.9 * double(done++) / double(kept.size()), "torch clearance");
+    SeamTorch s = seamTorch(k, weld);
     if (!s.poses.empty()) {
       const poses::SeamSettings own = weld.forSeam(s.uid);
       const poses::PoseMaker remake = [&](double work, double travel) {
         poses::SeamSettings tried = own;
         tried.pose.work_angle_deg = work;
         tried.pose.travel_angle_deg = travel;
-        return posesOf(line, tried, weld.defaults);
+        return k.make(tried);
       };
       s.clearance =
           poses::checkClearance(index, torch, s.poses, own.pose.work_angle_deg, own.pose.travel_angle_deg, remake);

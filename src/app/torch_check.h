@@ -11,6 +11,7 @@
 
 #include "app/weld_settings.h"
 #include "core/config.h"
+#include "core/oriented_path.h"
 #include "core/types.h"
 #include "edit/line_set.h"
 #include "poses/torch_clearance.h"
@@ -22,7 +23,7 @@ class Progress;
 namespace seamline::app {
 
 struct SeamTorch {
-  int uid = 0;
+  int uid = 0;                     // a line's uid, or a path's pathSeamKey (app/seam_paths.h)
   std::vector<poses::Pose> poses;  // approach, weld ..., retreat; empty with `error`
   std::string error;               // why there are none: a line drawn by hand, a seam the engine refuses
   bool checked = false;            // `clearance` holds the check of these poses
@@ -30,19 +31,20 @@ struct SeamTorch {
 };
 
 struct TorchCheck {
-  std::vector<SeamTorch> seams;  // the kept lines, in the session's order
+  std::vector<SeamTorch> seams;  // the kept lines, then the kept paths, in the session's order
   double clearance = 0;          // m, what was checked against
   const SeamTorch* find(int uid) const;
   bool checked() const;  // every seam with poses was checked
 };
 
-// The kept lines' poses (milliseconds: the UI thread may call it).
-TorchCheck torchPoses(const edit::LineSet& lines, const WeldSettings& weld);
+// The kept seams' poses (milliseconds: the UI thread may call it).
+TorchCheck torchPoses(const edit::LineSet& lines, const std::vector<OrientedPath>& paths, const WeldSettings& weld);
 
 // The same, and each seam's clearance to `cloud` with a suggestion where a
 // pose is too near; seconds on a big cloud: a job's work. Reports to `progress`
 // between seams (it throws CancelledError once cancelled). Throws Error for a torch that is no solid.
-TorchCheck checkTorchClearance(const PointCloud& cloud, const edit::LineSet& lines, const WeldSettings& weld,
+TorchCheck checkTorchClearance(const PointCloud& cloud, const edit::LineSet& lines,
+                               const std::vector<OrientedPath>& paths, const WeldSettings& weld,
                                const TorchParams& torch, Progress* progress);
 
 // The seam's settings with the suggested angles (its own settings from now on).

@@ -166,5 +166,6 @@ seamline_gui_test(test_paths SOURCES test_paths.cpp FUNCTIONS
   curvesAreListedAndExportedAsTheCliDoes
   curvesAreEditedAsPathsWithUndo
   pathsTakeTheirOwnWeldSettings
+  curvesAreCheckedForTorchClearance
   twoColourPathsFromOneCloud)
 add_dependencies(test_paths seamline-cli)

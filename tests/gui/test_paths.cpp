@@ -34,6 +34,8 @@
 #include "app/program_export.h"
 #include "app/seam_paths.h"
 #include "app/tools/poses_tool.h"
+#include "app/tools/torch_tool.h"
+#include "app/torch_check.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "core/cloud_io.h"
@@ -330,6 +332,36 @@ class PathsTest : public QObject {
     waitIdle(w());
     QVERIFY2(session().weld().hasOwn(pathSeamKey(fillet.id)), qPrintable(w().lastError()));
     QVERIFY(session().weld().forSeam(pathSeamKey(fillet.id)) == own);
+  }
+
+  // The Torch panel checks the curve as it checks lines: the torch drawn along
+  // it, its clearance in the lines table's path row and in the report.
+  void curvesAreCheckedForTorchClearance() {
+    openPipe(tempPath("pipe-torch.pcd"));
+    const OrientedPath* c = curve();
+    QVERIFY(c);
+    const int key = pathSeamKey(c->id);
+    session().setPathSelection({c->id});
+    TorchTool& torch = *w().tool<TorchTool>();
+    torch.activate();
+    QApplication::processEvents();
+    QCOMPARE(torch.shownSeam(), key);
+    QVERIFY(torch.checkClearance());
+    waitIdle(w());
+    const SeamTorch* s = torch.check().find(key);
+    QVERIFY(s && s->checked);
+    QVERIFY(s->poses.size() >= 4);
+    // The torch is at the path's poses: the first weld pose on the path's start.
+    QVERIFY((s->poses[1].position - c->points.front().position).norm() < 1e-9);
+    qInfo("fillet: nearest %.1f mm, %zu of %zu poses flagged", s->clearance.nearest * 1000, s->clearance.flagged.size(),
+          s->poses.size());
+    LinesModel* model = w().linesPanel()->model();
+    const QString cell = model->index(model->rowOfPath(c->id), LinesModel::Clearance).data().toString();
+    QVERIFY2(cell.startsWith("nearest"), qPrintable(cell));
+    ReportInput report;
+    report.session = &session();
+    report.torch = &torch.check();
+    QVERIFY(reportHtml(report, "").contains(cell.toHtmlEscaped()));
   }
 
   // Two strokes, two colour paths, each on its true centreline; the chooser

@@ -47,6 +47,7 @@ int LinesModel::rowOfPath(int id) const {
 QVariant LinesModel::pathData(const OrientedPath& p, int c, int role) const {
   if (role == PathIdRole) return p.id;
   if (role == UidRole) return -1;
+  if (c == Clearance) return clearanceData(pathSeamKey(p.id), role);
   if (role == Qt::CheckStateRole && c == Keep) return p.kept ? Qt::Checked : Qt::Unchecked;
   if (role == Qt::TextAlignmentRole && (c == Id || c == Length)) return int(Qt::AlignRight | Qt::AlignVCenter);
   if (role == Qt::ToolTipRole && (c == Kind || c == Type))

@@ -98,7 +98,7 @@ void TorchBox::showSeam(const SeamTorch* seam, double clearance, const QString& 
     return;
   }
   const QString suggestion = suggestionText(*seam);
-  summary_->setText(tr("Line %1: %2").arg(label, clearanceSummary(*seam, clearance)) +
+  summary_->setText(tr("Seam %1: %2").arg(label, clearanceSummary(*seam, clearance)) +
                     (suggestion.isEmpty() ? QString() : "\n" + suggestion));
   apply_->setEnabled(seam->checked && seam->clearance.suggested);
 }

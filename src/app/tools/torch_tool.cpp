@@ -13,6 +13,7 @@
 #include "app/panels/lines_model.h"
 #include "app/panels/lines_panel.h"
 #include "app/panels/torch_box.h"
+#include "app/seam_paths.h"
 #include "app/view/scene_view.h"
 #include "app/view/torch_actor.h"
 #include "app/workbench.h"
@@ -46,10 +47,11 @@ TorchTool::TorchTool(const ToolContext& context) : WorkbenchTool(context) {
   connect(&recheck_, &QTimer::timeout, this, [this] {
     if (!checkClearance()) recheck_.start(1000);  // another job runs: later
   });
-  for (auto signal :
-       {&Session::linesChanged, &Session::weldChanged, &Session::cloudChanged, &Session::detectionChanged})
+  for (auto signal : {&Session::linesChanged, &Session::pathsChanged, &Session::weldChanged, &Session::cloudChanged,
+                      &Session::detectionChanged})
     connect(s, signal, this, &TorchTool::refresh);
   connect(s, &Session::selectionChanged, this, &TorchTool::show);
+  connect(s, &Session::pathSelectionChanged, this, &TorchTool::show);
   // Once every tool exists (the lines table is another tool's).
   QTimer::singleShot(0, this, &TorchTool::refresh);
 }
@@ -69,6 +71,8 @@ int TorchTool::shownSeam() const {
   const Session* s = workbench()->session();
   for (int uid : s->selection())
     if (check_.find(uid)) return uid;
+  for (int id : s->pathSelection())
+    if (check_.find(pathSeamKey(id))) return pathSeamKey(id);
   for (const auto& seam : check_.seams)
     if (!seam.poses.empty()) return seam.uid;
   return check_.seams.empty() ? -1 : check_.seams.front().uid;
@@ -77,7 +81,7 @@ int TorchTool::shownSeam() const {
 void TorchTool::refresh() {
   Session* s = workbench()->session();
   ++generation_;
-  check_ = torchPoses(s->lines(), s->weld());
+  check_ = torchPoses(s->lines(), s->paths(), s->weld());
   if (wanted_ && s->hasCloud()) recheck_.start();
   show();
 }
@@ -100,8 +104,8 @@ bool TorchTool::checkClearance() {
   box_->setChecking(true);
   return gate->start(
       JobKind::Clearance, tr("Check the torch clearance"),
-      [cloud = s->cloud(), lines = s->lines(), weld = s->weld(), torch = s->config().torch,
-       result](Progress& progress) { *result = checkTorchClearance(*cloud, lines, weld, torch, &progress); },
+      [cloud = s->cloud(), lines = s->lines(), paths = s->paths(), weld = s->weld(), torch = s->config().torch,
+       result](Progress& progress) { *result = checkTorchClearance(*cloud, lines, paths, weld, torch, &progress); },
       [this, result, generation](const JobOutcome& outcome) {
         box_->setChecking(false);
         if (!outcome.ok()) {
@@ -131,16 +135,17 @@ bool TorchTool::applySuggestion() {
   if (!seam || !seam->checked || !seam->clearance.suggested) return false;
   WeldSettings after = s->weld();
   after.seams[seam->uid] = suggestedSettings(after, *seam);
-  s->undoStack()->push(new SetWeldSettingsCommand(
-      s, after,
-      tr("Torch angles of line %1 to clear the part").arg(QString::fromStdString(edit::lineLabel(seam->uid)))));
+  s->undoStack()->push(new SetWeldSettingsCommand(s, after,
+                                                  tr("Torch angles of %1 %2 to clear the part")
+                                                      .arg(seam->uid >= kPathSeamKeyBase ? tr("path") : tr("line"),
+                                                           QString::fromStdString(seamLabel(seam->uid, s->paths())))));
   return true;
 }
 
 void TorchTool::show() {
   const int uid = shownSeam();
   const SeamTorch* seam = check_.find(uid);
-  box_->showSeam(seam, check_.clearance, QString::fromStdString(edit::lineLabel(uid)),
+  box_->showSeam(seam, check_.clearance, QString::fromStdString(seamLabel(uid, workbench()->session()->paths())),
                  check_.seams.empty() ? tr("No kept seam.") : QString());
   showPose(box_->pose());
   updateTable();
