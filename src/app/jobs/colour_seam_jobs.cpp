@@ -54,6 +54,9 @@ std::vector<std::vector<OrientedPoint>> otherBlobPaths(const PointCloud& cloud, 
     SeamParams p = params;
     p.blob = static_cast<int>(b);
     seam::SeamResult r = main;
+    // The other blobs share the second half of the bar.
+    Progress::Span span(&progress, 0.5 + 0.5 * double(b) / double(most), 0.5 + 0.5 * double(b + 1) / double(most),
+                        "blob " + std::to_string(b + 1));
     try {
       seam::rerunSeamPipeline(cloud, p, SeamStage::Blobs, r, &progress);
       out.push_back(std::move(r.path));
@@ -89,7 +92,10 @@ void ColourSeamJobs::extract(const SeamParams& params, bool every_blob) {
       JobKind::ColourSeam, every_blob ? tr("Extract the colour seams") : tr("Extract the colour seam"),
       [cloud, previous, next, params, from, every_blob, others, skipped](Progress& progress) {
         if (previous) *next = *previous;
-        seam::rerunSeamPipeline(*cloud, params, from == SeamStage::None ? SeamStage::Frames : from, *next, &progress);
+        {
+          Progress::Span span(&progress, 0, every_blob ? 0.5 : 1, "colour seam");
+          seam::rerunSeamPipeline(*cloud, params, from == SeamStage::None ? SeamStage::Frames : from, *next, &progress);
+        }
         if (every_blob) *others = otherBlobPaths(*cloud, params, *next, progress, skipped.get());
       },
       [this, cloud, next, params, others, skipped](const JobOutcome& outcome) {
