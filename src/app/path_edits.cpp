@@ -65,7 +65,8 @@ bool PathEdits::trim(const std::vector<int>& ids, edit::PathEnd end, double metr
 
 bool PathEdits::reverse(const std::vector<int>& ids) {
   return apply(
-      ids, [](const OrientedPath& p) { return edit::reversePath(p); }, tr("Reverse the path"));
+      ids, [](const OrientedPath& p) { return edit::reversePath(p); },
+      ids.size() == 1 ? tr("Reverse the path") : tr("Reverse %1 paths").arg(ids.size()));
 }
 
 bool PathEdits::remove(const std::vector<int>& ids) {

@@ -331,7 +331,8 @@ OrientedPath pathFromJson(const json& p, const std::string& where) {
   path.kept = optional(p, where, "kept", true);
   path.kind = optional(p, where, "kind", std::string());
   if (!path.kind.empty() && path.kind != "circle" && path.kind != "ellipse")
-    throw Error(field(where, "kind") + ": '" + path.kind + "' is not a kind of path (circle or ellipse, or none)");
+    throw Error(field(where, "kind") + ": '" + path.kind +
+                "' is not a kind of path (a curve's is circle or ellipse; a colour path has none)");
   const std::string w = field(where, "points");
   const json& points = listAt(required(p, where, "points"), w);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -346,9 +347,12 @@ OrientedPath pathFromJson(const json& p, const std::string& where) {
     s.normal = {v[6], v[7], v[8]};
     if (!s.position.allFinite() || !s.tangent.allFinite() || !s.normal.allFinite())
       throw Error(at + ": a path sample has values that are not numbers");
+    if (s.tangent.norm() < 1e-6 || s.normal.norm() < 1e-6)
+      throw Error(at + ": a path sample's tangent or normal is zero (they are unit vectors)");
     path.points.push_back(s);
   }
   if (path.points.size() < 2) throw Error(w + ": a path needs at least 2 samples");
+  if (pathLength(path.points) < 1e-6) throw Error(w + ": all the path's samples are at one point");
   if (path.id < 0) throw Error(field(where, "id") + ": a path's id must not be negative");
   if ((path.id >= kCurvePathIdBase) != !path.kind.empty())
     throw Error(field(where, "id") + ": " + std::to_string(path.id) +

@@ -83,22 +83,26 @@ void Startup::afterDetect(bool ok) {
 void Startup::finish(bool ok, const QString& error) {
   if (finished_) return;
   finished_ = true;
+  // Queued: a failure found before the event loop runs (a session file that
+  // does not parse, a bad --config) would otherwise ask a loop not yet started
+  // to exit, and the headless run would never end.
+  auto exitWith = [](int code) { QTimer::singleShot(0, qApp, [code] { QApplication::exit(code); }); };
   if (!ok) {
     const QString what = !options_.export_program.isEmpty() ? tr("the run failed; no program was written")
                                                             : tr("the run failed; no screenshot");
     std::fprintf(stderr, "seamline: %s\n", qPrintable(error.isEmpty() ? what : error));
-    QApplication::exit(1);
+    exitWith(1);
     return;
   }
   if (!options_.export_program.isEmpty() && !exportProgram()) {
-    QApplication::exit(1);
+    exitWith(1);
     return;
   }
   if (!options_.screenshot.isEmpty() && !saveScreenshot()) {
-    QApplication::exit(1);
+    exitWith(1);
     return;
   }
-  QApplication::exit(0);
+  exitWith(0);
 }
 
 bool Startup::exportProgram() {

@@ -186,6 +186,12 @@ TEST(SessionFile, PathSeamsRoundTripWithKindKeptAndWeldSettings) {
   EXPECT_NE(parseError(paths(R"({"id": 0, )" + pts + R"(}, {"id": 0, )" + pts + "}")).find("earlier path"),
             std::string::npos);
   EXPECT_NE(parseError(paths(R"({"id": 0, "kept": 1, )" + pts + "}")).find("paths[0].kept"), std::string::npos);
+  EXPECT_NE(parseError(paths(R"({"id": 0, "points": [[0,0,1,1,0,0,0,0,0],[0.1,0,1,1,0,0,0,0,-1]]})"))
+                .find("tangent or normal is zero"),
+            std::string::npos);
+  EXPECT_NE(
+      parseError(paths(R"({"id": 0, "points": [[0,0,1,1,0,0,0,0,-1],[0,0,1,1,0,0,0,0,-1]]})")).find("at one point"),
+      std::string::npos);
   EXPECT_NE(parseError(session("", R"(, "weld": {"seams": [{"line": 1, "path": 1}]})")).find("names a line and a path"),
             std::string::npos);
 }

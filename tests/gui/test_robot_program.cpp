@@ -225,6 +225,17 @@ class PosesTest : public QObject {
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("cannot write the program"), qPrintable(r.err));
     QCOMPARE(slurp(blocker), old);
+
+    // A session file that does not parse fails before the event loop runs: the
+    // run still ends, exit 1 with the reason (it used to wait forever).
+    const QString bad = tempPath("bad.seamline");
+    write(bad, R"({"version": 1, "clouds": [], "lines": [], "paths": [{"id": 0, "kind": "spiral", "points": []}]})");
+    const QString kept = tempPath("kept.mod");
+    write(kept, old);
+    r = workbench({bad, "--export-program", kept});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("'spiral' is not a kind of path"), qPrintable(r.err));
+    QCOMPARE(slurp(kept), old);
   }
 
   // File > Export robot program: every format equals seamline-cli poses on the

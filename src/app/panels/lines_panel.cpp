@@ -114,7 +114,8 @@ void LinesPanel::updateSummary() {
     keptPaths += p.kept;
   }
   QString text = tr("%1 lines, %2 concave, %3 kept").arg(session_->lines().size()).arg(concave).arg(kept);
-  if (paths > 0) text += tr("; %1 paths, %2 kept").arg(paths).arg(keptPaths);
+  if (paths > 0)
+    text += paths == 1 ? tr("; 1 path, %1 kept").arg(keptPaths) : tr("; %1 paths, %2 kept").arg(paths).arg(keptPaths);
   ui_->summary->setText(text);
 }
 
