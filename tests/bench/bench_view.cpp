@@ -3,6 +3,7 @@
 //  - frames per second while the camera orbits, drawing the level-of-detail
 //    subset (as while the operator drags) and the whole cloud (as once it stops),
 //    for 307 k and 1.3 M points;
+//  - an orbit's first frame, and the time from the last move to full density;
 //  - the longest gap between ticks of a 10 ms UI timer while a detection runs
 //    on 1.3 M points off the UI thread, and the one full render after it;
 //  - the engine time of a re-run from the lines stage after a parameter change
@@ -111,6 +112,39 @@ double orbit(SceneView& view, bool lod, double seconds) {
   return frames * 1000.0 / static_cast<double>(clock.elapsed());
 }
 
+// The ends of an orbit, as the operator feels them (medians of 5): the first
+// frame after the camera starts to move (the subset's), and how long after the
+// last move the view is at full density again (the wait, then the full frame).
+struct OrbitEnds {
+  double first_ms = 0, full_ms = 0;
+};
+
+OrbitEnds orbitEnds(SceneView& view) {
+  vtkRenderWindow* window = view.vtkWidget()->renderWindow();
+  vtkCamera* camera = window->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
+  std::vector<double> first, full;
+  auto ms = [](const QElapsedTimer& c) { return static_cast<double>(c.nsecsElapsed()) / 1e6; };
+  for (int k = 0; k < 5; ++k) {
+    QElapsedTimer clock;
+    clock.start();
+    view.setInteracting(true);
+    camera->Azimuth(2);
+    window->Render();
+    first.push_back(ms(clock));
+    for (int i = 0; i < 5; ++i) {
+      camera->Azimuth(2);
+      window->Render();
+    }
+    view.setInteracting(false);
+    clock.restart();
+    while (view.cloudActor()->lod()) QApplication::processEvents(QEventLoop::AllEvents, 2);
+    full.push_back(ms(clock));
+  }
+  std::sort(first.begin(), first.end());
+  std::sort(full.begin(), full.end());
+  return {first[2], full[2]};
+}
+
 // The reference: the same points in a plain VTK window with VTK's defaults
 // (what a first implementation draws), every frame with every point.
 double plainVtkFps(const PointCloud& cloud, double seconds) {
@@ -175,6 +209,11 @@ void renderingSpeed(int width, int height, bool reference = true) {
   const double lodFps = orbit(view, true, 3.0);
   const std::size_t lodPoints = view.cloudActor()->lodCount();
   const double fullFps = orbit(view, false, 4.0);
+  const OrbitEnds ends = orbitEnds(view);
+  std::printf(
+      "  %zu points: an orbit's first frame %.0f ms (the issue's bound 50), full density %.0f ms after the last "
+      "move (bound 300), against a full frame of %.0f ms\n",
+      view.cloudActor()->pointCount(), ends.first_ms, ends.full_ms, 1000.0 / fullFps);
   if (!reference) {
     std::printf(
         "  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "

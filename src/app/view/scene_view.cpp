@@ -44,7 +44,10 @@ namespace {
 constexpr double kLodTargetMs = 60;
 // Clouds up to this size are always drawn whole.
 constexpr std::size_t kAlwaysWhole = 150000;
-constexpr int kSettleMs = 350;
+// Full density this long after the last move (the wait, then the full frame as
+// last measured); the wait at least 80 ms, so a pause between wheel steps is no stop.
+constexpr double kFullDensityMs = 280;
+int settleMs(double full_frame_ms) { return static_cast<int>(std::clamp(kFullDensityMs - full_frame_ms, 80.0, 350.0)); }
 }  // namespace
 
 struct SceneView::Vtk {
@@ -94,7 +97,7 @@ SceneView::SceneView(Session* session, QWidget* parent)
   lod_render_.setInterval(0);
   connect(&lod_render_, &QTimer::timeout, this, [this] { renderNow(cloud_->pointCount() > kAlwaysWhole); });
   settle_render_.setSingleShot(true);
-  settle_render_.setInterval(kSettleMs);
+  settle_render_.setInterval(settleMs(0));
   connect(&settle_render_, &QTimer::timeout, this, [this] {
     if (!interacting_) renderNow(false);
   });
@@ -163,6 +166,7 @@ void SceneView::timeRenders() {
       return;
     }
     view->last_render_ms_ = static_cast<double>(view->vtk_->renderClock.nsecsElapsed()) / 1e6;
+    if (view->cloud_ && !view->cloud_->lod()) view->settle_render_.setInterval(settleMs(view->last_render_ms_));
     if (view->cloud_ && view->cloud_->lod() && view->last_render_ms_ > 0) {
       // Adapt the subset to the machine: proportional, with a damped step.
       const double factor = std::clamp(kLodTargetMs / view->last_render_ms_, 0.5, 2.0);
