@@ -63,7 +63,7 @@ bool LineEdits::exportLines(const ExportRequest& request) {
     emit notices_->error(tr("Export failed"), qs(e.what()));
     return false;
   }
-  notices_->info(tr("Exported %1 line(s) to %2 (frame: %3)").arg(file.lines.size()).arg(request.path, qs(file.frame)));
+  notices_->done(tr("Exported %1 line(s) to %2 (frame: %3)").arg(file.lines.size()).arg(request.path, qs(file.frame)));
   return true;
 }
 

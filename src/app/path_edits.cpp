@@ -112,7 +112,7 @@ bool PathEdits::exportPaths(const QString& path, bool robot_frame) {
   }
   std::size_t samples = 0;
   for (const auto& p : kept) samples += p.points.size();
-  notices_->info(tr("Exported %1 path(s) (%2 samples) to %3 as a %4 file (frame: %5)")
+  notices_->done(tr("Exported %1 path(s) (%2 samples) to %3 as a %4 file (frame: %5)")
                      .arg(kept.size())
                      .arg(samples)
                      .arg(path, asPathFile ? "path" : "paths", robot ? "robot" : "sensor"));

@@ -400,9 +400,13 @@ class PathsTest : public QObject {
     session().undoStack()->undo();
     QVERIFY(session().paths() == before);
 
-    // Exported: a paths file of both; the program has both seams.
+    // Exported: a paths file of both; the program has both seams. A failed
+    // export's text in the status bar gives way to the next one's success.
+    QVERIFY(!edits().exportPaths(tempPath(""), false));
+    QVERIFY2(w().statusText().contains("Export failed"), qPrintable(w().statusText()));
     const QString file = tempPath("two.paths");
     QVERIFY(edits().exportPaths(file, false));
+    QVERIFY2(w().statusText().startsWith("Exported 2 path(s)"), qPrintable(w().statusText()));
     const seam::PathsFile written = seam::readPathsFile(file.toStdString());
     QCOMPARE(written.seams.size(), std::size_t(2));
     const poses::PoseSet set = programPoses(session(), ProgramRequest{});

@@ -15,6 +15,11 @@ class Notices : public QObject {
   using QObject::QObject;
   void info(const QString& text) { emit logMessage(LogLevel::Info, text); }
   void warning(const QString& text) { emit logMessage(LogLevel::Warning, text); }
+  // A file written: logged, and in the status bar (over an earlier failure's text).
+  void done(const QString& text) {
+    emit logMessage(LogLevel::Info, text);
+    emit status(text);
+  }
 
  signals:
   void logMessage(seamline::app::LogLevel level, const QString& text);

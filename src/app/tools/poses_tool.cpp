@@ -76,7 +76,7 @@ bool PosesTool::exportProgram(ProgramRequest request) {
   try {
     const ProgramWritten w = writeProgramFile(*s, request);
     for (const auto& warning : w.warnings) notices->warning(QString::fromStdString(warning));
-    notices->info(tr("Exported the robot program %1 (%2, frame: %3): %4")
+    notices->done(tr("Exported the robot program %1 (%2, frame: %3): %4")
                       .arg(request.path, poses::programFormatName(request.format), QString::fromStdString(w.frame),
                            QString::fromStdString(w.summary)));
     return true;

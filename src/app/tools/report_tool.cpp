@@ -47,7 +47,7 @@ bool ReportTool::exportReport(const QString& path) {
   input.created = QDateTime::currentDateTime().toString(Qt::ISODate);
   try {
     writeReport(input, path);
-    notices->info(tr("Exported the report %1").arg(path));
+    notices->done(tr("Exported the report %1").arg(path));
     return true;
   } catch (const Error& e) {
     emit notices->error(tr("Cannot export the report"), QString::fromStdString(e.what()));
