@@ -4,10 +4,12 @@
 #include <QAbstractButton>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileDialog>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPointer>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -148,6 +150,27 @@ int runGuiTest(int argc, char** argv, const std::function<int(int, char**)>& run
   });
   watchdog.start(1000);
   return run(argc, argv);
+}
+
+ProgramRun runProgram(const QString& name, const QStringList& args) {
+  QProcess p;
+  p.start(QString(SEAMLINE_BINARY_DIR) + "/bin/" + name, args);
+  ProgramRun r;
+  if (!p.waitForFinished(120000)) {
+    p.kill();
+    p.waitForFinished();
+    r.err = "did not finish";
+    return r;
+  }
+  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : 128;
+  r.out = QString::fromLocal8Bit(p.readAllStandardOutput());
+  r.err = QString::fromLocal8Bit(p.readAllStandardError());
+  return r;
+}
+
+QByteArray fileBytes(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(unreadable)");
 }
 
 }  // namespace seamline::testing

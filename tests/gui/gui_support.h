@@ -2,7 +2,9 @@
 // Helpers for the QtTest GUI tests: a test main that sets up VTK's OpenGL
 // format and private settings, waiting for jobs, answering modal dialogs.
 #include <QApplication>
+#include <QByteArray>
 #include <QString>
+#include <QStringList>
 #include <QSurfaceFormat>
 
 #include <functional>
@@ -35,6 +37,17 @@ void answerNextFileDialog(const QString& path);
 void answerNextMessageBox(const QString& object_name, int button, QString* text = nullptr);
 // A visible, non-modal message box named `object_name` (error boxes), or null.
 QMessageBox* visibleMessageBox(const QString& object_name);
+
+// One of the project's programs (`name` under the build's bin/) run with
+// `args` for up to 2 minutes: its exit code (128 when it crashed, -1 and `err`
+// "did not finish" when it did not end) and its output.
+struct ProgramRun {
+  int code = -1;
+  QString out, err;
+};
+ProgramRun runProgram(const QString& name, const QStringList& args);
+// A file's bytes, or "(unreadable)".
+QByteArray fileBytes(const QString& path);
 
 // Runs a QtTest object with a QApplication set up as the workbench's main does.
 int runGuiTest(int argc, char** argv, const std::function<int(int, char**)>& run);

@@ -60,19 +60,25 @@ class DocsImagesTest : public QObject {
       QVERIFY(image.save(QDir(SEAMLINE_SOURCE_DIR).filePath("docs/images/" + name + ".png")));
   }
 
- private slots:
-  void editingScreenshots() {
-    MainWindow w;
+  // The window at the pictures' size with `cloud` opened and detected.
+  void openDetected(MainWindow& w, const QString& cloud) {
     w.resize(1500, 920);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.workbench()->documents()->openClouds({cloud});
+    testing::waitIdle(w);
+    w.workbench()->detection()->detect();
+    testing::waitIdle(w);
+    QVERIFY(w.workbench()->session()->result());
+  }
+
+ private slots:
+  void editingScreenshots() {
+    MainWindow w;
+    openDetected(w, testing::sourcePath("data/samples/corner_kinect.pcd"));
+    if (QTest::currentTestFailed()) return;
     Workbench* wb = w.workbench();
-    wb->documents()->openClouds({testing::sourcePath("data/samples/corner_kinect.pcd")});
-    testing::waitIdle(w);
-    wb->detection()->detect();
-    testing::waitIdle(w);
     Session* s = wb->session();
-    QVERIFY(s->result());
     w.view()->applyPreset(ViewPreset::Sensor);
     w.view()->renderFull();
 
@@ -110,19 +116,14 @@ class DocsImagesTest : public QObject {
   // in the view, the inspector's Selected paths box.
   void curveScreenshot() {
     MainWindow w;
-    w.resize(1500, 920);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    Workbench* wb = w.workbench();
     SimParams params;
     params.distance = 0.6;
     const sim::SimOutput out = sim::simulate("pipe", params);
     const QString path = testing::tempPath("pipe.pcd");
     saveCloudPcd(out.cloud, path.toStdString());
-    wb->documents()->openClouds({path});
-    testing::waitIdle(w);
-    wb->detection()->detect();
-    testing::waitIdle(w);
+    openDetected(w, path);
+    if (QTest::currentTestFailed()) return;
+    Workbench* wb = w.workbench();
     Session* s = wb->session();
     int fillet = -1;
     for (const auto& p : s->paths())
@@ -147,16 +148,10 @@ class DocsImagesTest : public QObject {
   // The Poses panel on the inside-corner sample and File > Export robot program's dialog.
   void posesScreenshots() {
     MainWindow w;
-    w.resize(1500, 920);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openDetected(w, testing::sourcePath("data/samples/corner_kinect.pcd"));
+    if (QTest::currentTestFailed()) return;
     Workbench* wb = w.workbench();
-    wb->documents()->openClouds({testing::sourcePath("data/samples/corner_kinect.pcd")});
-    testing::waitIdle(w);
-    wb->detection()->detect();
-    testing::waitIdle(w);
     Session* s = wb->session();
-    QVERIFY(s->result());
     s->setSelection({s->lines().lines().front().uid});
     PosesTool& poses = *w.tool<PosesTool>();
     poses.activate();
@@ -186,17 +181,12 @@ class DocsImagesTest : public QObject {
   // its flagged poses red, the torch at the middle of the seam.
   void torchScreenshot() {
     MainWindow w;
-    w.resize(1500, 920);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    Workbench* wb = w.workbench();
     const sim::SimOutput out = sim::simulate("tjointwall", SimParams{});
     const QString path = testing::tempPath("tjointwall.pcd");
     saveCloudPcd(out.cloud, path.toStdString());
-    wb->documents()->openClouds({path});
-    testing::waitIdle(w);
-    wb->detection()->detect();
-    testing::waitIdle(w);
+    openDetected(w, path);
+    if (QTest::currentTestFailed()) return;
+    Workbench* wb = w.workbench();
     Session* s = wb->session();
     QVERIFY(s->result());
     const sim::TruthEdge& e = out.truth.edges[1];  // the web's fillet beside the wall

@@ -16,7 +16,6 @@
 #include <QFile>
 #include <QHeaderView>
 #include <QMessageBox>
-#include <QProcess>
 #include <QPushButton>
 #include <QTableView>
 #include <QTest>
@@ -54,30 +53,9 @@ using seamline::testing::waitIdle;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  QString err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(QString(SEAMLINE_BINARY_DIR) + "/bin/seamline-cli", args);
-  Run r;
-  if (!p.waitForFinished(120000)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "did not finish";
-    return r;
-  }
-  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : 128;
-  r.err = QString::fromLocal8Bit(p.readAllStandardError());
-  return r;
-}
-
-QByteArray slurp(const QString& path) {
-  QFile f(path);
-  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(unreadable)");
-}
+using Run = seamline::testing::ProgramRun;
+Run cli(const QStringList& args) { return seamline::testing::runProgram("seamline-cli", args); }
+QByteArray slurp(const QString& path) { return seamline::testing::fileBytes(path); }
 
 // The largest distance from the path's samples to the polyline, m.
 double worstDistance(const std::vector<OrientedPoint>& path, const std::vector<Eigen::Vector3d>& truth) {

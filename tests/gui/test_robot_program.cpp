@@ -11,7 +11,6 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QMessageBox>
-#include <QProcess>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QTest>
@@ -42,34 +41,10 @@ namespace {
 const QString kCorner = "data/samples/corner_kinect.pcd";
 const QString kTJoint = "data/samples/tjoint_kinect.pcd";
 
-struct Run {
-  int code = -1;
-  QString out, err;
-};
-
-Run run(const QString& program, const QStringList& args) {
-  QProcess p;
-  p.start(program, args);
-  Run r;
-  if (!p.waitForFinished(120000)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "did not finish";
-    return r;
-  }
-  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : 128;
-  r.out = QString::fromLocal8Bit(p.readAllStandardOutput());
-  r.err = QString::fromLocal8Bit(p.readAllStandardError());
-  return r;
-}
-
-Run workbench(const QStringList& args) { return run(QString(SEAMLINE_BINARY_DIR) + "/bin/seamline", args); }
-Run cli(const QStringList& args) { return run(QString(SEAMLINE_BINARY_DIR) + "/bin/seamline-cli", args); }
-
-QByteArray slurp(const QString& path) {
-  QFile f(path);
-  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(unreadable)");
-}
+using Run = seamline::testing::ProgramRun;
+Run workbench(const QStringList& args) { return seamline::testing::runProgram("seamline", args); }
+Run cli(const QStringList& args) { return seamline::testing::runProgram("seamline-cli", args); }
+QByteArray slurp(const QString& path) { return seamline::testing::fileBytes(path); }
 
 void write(const QString& path, const QByteArray& bytes) {
   QFile f(path);
