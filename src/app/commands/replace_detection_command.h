@@ -18,4 +18,9 @@ class ReplaceDetectionCommand : public QUndoCommand {
   Detection before_, after_;
 };
 
+// `after` as one undo step named `text`; when `weld` differs from the session's
+// (the own settings of paths that `after` replaces dropped), the weld settings
+// change in the same step.
+void pushDetection(Session* session, Detection after, const WeldSettings& weld, const QString& text);
+
 }  // namespace seamline::app

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "app/commands/replace_detection_command.h"
-#include "app/commands/set_weld_settings_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
 #include "app/seam_paths.h"
@@ -144,14 +143,7 @@ void ColourSeamJobs::landExtraction(const JobOutcome& outcome, const std::shared
   d.paths = withColourPaths(d.paths, std::move(colour));
   const QString text = others.empty() ? tr("Extract the colour seam") : tr("Extract the colour seams");
   // The old colour paths' own weld settings go with them, in the same undo step.
-  const WeldSettings weld = withoutPathWelds(session_->weld(), false);
-  const bool welds = weld != session_->weld();
-  if (welds) session_->undoStack()->beginMacro(text);
-  session_->undoStack()->push(new ReplaceDetectionCommand(session_, d, text));
-  if (welds) {
-    session_->undoStack()->push(new SetWeldSettingsCommand(session_, weld, text));
-    session_->undoStack()->endMacro();
-  }
+  pushDetection(session_, d, withoutPathWelds(session_->weld(), false), text);
   emit finished(true);
 }
 

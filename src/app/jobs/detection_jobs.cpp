@@ -7,7 +7,6 @@
 #include <memory>
 
 #include "app/commands/replace_detection_command.h"
-#include "app/commands/set_weld_settings_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
 #include "app/seam_paths.h"
@@ -202,13 +201,7 @@ void DetectionJobs::landAsUndoStep(Detection& d, const edges::EdgeResult& result
   const bool newCurves = !session_->result() || !sameCurves(*session_->result(), result);
   if (newCurves) d.paths = withCurves(d.paths, curvePathsOf(result));
   // The old curves' own weld settings go with them, in the same undo step.
-  const WeldSettings weld = newCurves ? withoutPathWelds(session_->weld(), true) : session_->weld();
-  if (weld != session_->weld()) session_->undoStack()->beginMacro(title);
-  session_->undoStack()->push(new ReplaceDetectionCommand(session_, d, title));
-  if (weld != session_->weld()) {
-    session_->undoStack()->push(new SetWeldSettingsCommand(session_, weld, title));
-    session_->undoStack()->endMacro();
-  }
+  pushDetection(session_, d, newCurves ? withoutPathWelds(session_->weld(), true) : session_->weld(), title);
   reportUnmatched(unmatched);
 }
 
