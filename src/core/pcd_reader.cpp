@@ -128,7 +128,8 @@ bool lzfDecompress(const unsigned char* in, std::size_t in_len, unsigned char* o
     unsigned int ctrl = *ip++;
     if (ctrl < 32) {  // a literal run of ctrl + 1 bytes
       ++ctrl;
-      if (op + ctrl > out_end || ip + ctrl > in_end) return false;
+      // Lengths, not pointers: with an empty output `out` may be null, and null + n is undefined.
+      if (ctrl > static_cast<std::size_t>(out_end - op) || ctrl > static_cast<std::size_t>(in_end - ip)) return false;
       std::memcpy(op, ip, ctrl);
       op += ctrl;
       ip += ctrl;
@@ -141,7 +142,7 @@ bool lzfDecompress(const unsigned char* in, std::size_t in_len, unsigned char* o
       }
       const std::size_t back = ((ctrl & 0x1f) << 8) + 1 + *ip++;
       len += 2;
-      if (back > static_cast<std::size_t>(op - out) || op + len > out_end) return false;
+      if (back > static_cast<std::size_t>(op - out) || len > static_cast<std::size_t>(out_end - op)) return false;
       const unsigned char* ref = op - back;
       for (std::size_t k = 0; k < len; ++k) *op++ = *ref++;  // may overlap: byte by byte
     }
