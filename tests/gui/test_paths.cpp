@@ -42,6 +42,7 @@
 #include "seam/paths_file.h"
 #include "sim/scenes.h"
 #include "sim/simulator.h"
+#include "support/seam_match.h"
 #include "ui_colour_panel.h"
 
 using namespace seamline;
@@ -60,15 +61,7 @@ QByteArray slurp(const QString& path) { return seamline::testing::fileBytes(path
 // The largest distance from the path's samples to the polyline, m.
 double worstDistance(const std::vector<OrientedPoint>& path, const std::vector<Eigen::Vector3d>& truth) {
   double worst = 0;
-  for (const auto& q : path) {
-    double best = 1e9;
-    for (std::size_t i = 0; i + 1 < truth.size(); ++i) {
-      const Eigen::Vector3d a = truth[i], ab = truth[i + 1] - a;
-      const double t = std::clamp((q.position - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      best = std::min(best, (q.position - (a + t * ab)).norm());
-    }
-    worst = std::max(worst, best);
-  }
+  for (const auto& q : path) worst = std::max(worst, seamline::testing::distanceToPolyline(q.position, truth));
   return worst;
 }
 
