@@ -57,7 +57,15 @@ target_compile_options(seamline_warnings INTERFACE -Wall -Wextra)
 set(CMAKE_INSTALL_DOCDIR "share/doc/seamline" CACHE PATH "Documentation folder (DATAROOTDIR/doc/seamline)")
 include(GNUInstallDirs)
 
+# The programs' sources are compiled in batches (CMake's unity build): the Qt, VTK,
+# Eigen and CLI11 headers are parsed once a batch instead of once a file, which
+# halves the cold build of the README's first command on 2 cores (docs/testing.md).
+# OFF for quicker rebuilds of one file while editing.
+option(SEAMLINE_UNITY_BUILD "Compile the programs' sources in batches" ON)
+set(CMAKE_UNITY_BUILD ${SEAMLINE_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 12)
 add_subdirectory(src)
+set(CMAKE_UNITY_BUILD OFF)
 
 if(SEAMLINE_BUILD_TESTS)
   enable_testing()

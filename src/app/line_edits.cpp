@@ -3,15 +3,12 @@
 #include "app/commands/line_edit_command.h"
 #include "app/commands/set_kept_command.h"
 #include "app/jobs/notices.h"
+#include "app/qt_text.h"
 #include "app/session.h"
 #include "core/errors.h"
 #include "core/lines_file.h"
 
 namespace seamline::app {
-
-namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
-}  // namespace
 
 LineEdits::LineEdits(Session* session, Notices* notices, QObject* parent)
     : QObject(parent), session_(session), notices_(notices) {}

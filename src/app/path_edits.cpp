@@ -4,6 +4,7 @@
 
 #include "app/commands/path_edit_command.h"
 #include "app/jobs/notices.h"
+#include "app/qt_text.h"
 #include "app/seam_paths.h"
 #include "app/session.h"
 #include "core/errors.h"
@@ -13,7 +14,6 @@
 namespace seamline::app {
 
 namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
 bool contains(const std::vector<int>& ids, int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
 }  // namespace
 

@@ -16,3 +16,5 @@ target_include_directories(seamline_calib SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(seamline_calib
   PUBLIC seamline_core
   PRIVATE seamline_warnings yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+# Their own number formatting (fmt) overloads the others'; compiled on their own.
+set_source_files_properties(hand_eye_io.cpp calibration_file.cpp hand_eye.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -9,13 +9,13 @@
 
 #include "calib/hand_eye_solvers.h"
 #include "calib/pose_math.h"
+#include "core/angles.h"
 #include "core/errors.h"
 
 namespace seamline::calib {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 // Below this rotation about a second axis the rotation about the first is not
 // determined (a good robot's and target's noise is 0.01 to 0.1 deg).
 constexpr double kMinSecondAxisDeg = 2.0;

@@ -13,6 +13,9 @@ add_executable(seamline-cli
   options.cpp
   run_progress.cpp
 )
+# Each command's file has its own Options and run() (unnamed namespaces), so the
+# CLI is not compiled in batches; it is not part of the README's first command.
+set_target_properties(seamline-cli PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(seamline-cli PRIVATE
   seamline_edges seamline_poses seamline_seam seamline_capture seamline_sim seamline_calib seamline_registration seamline_core seamline_warnings
   CLI11::CLI11)

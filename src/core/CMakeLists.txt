@@ -20,3 +20,5 @@ target_include_directories(seamline_core PRIVATE ${PROJECT_BINARY_DIR}/generated
 target_link_libraries(seamline_core
   PUBLIC Eigen3::Eigen
   PRIVATE seamline_warnings yaml-cpp)
+# Its header reader has the PCD reader's helper names; compiled on its own.
+set_source_files_properties(ply_reader.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.h"
 #include "edges/cylinders.h"
+#include "edges/plane_model.h"
 
 // The curves where a found cylinder meets a plane (findCurves): apart from the
 // cylinder detection in cylinders.cpp, which they only read the results of.
@@ -11,14 +13,6 @@
 namespace seamline::edges {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
-
-// Two unit vectors across the axis n: the curve's angle phi is measured in them.
-void basis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
-  e1 = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
-  e2 = n.cross(e1);
-}
 
 // Where a cylinder meets a plane: the axis meets the plane at `center`; a point
 // of the cylinder's circle at angle phi goes along the axis onto the plane.
@@ -144,7 +138,7 @@ std::vector<EdgeCurve> findCurves(const VoxelGrid& grid, const std::vector<Plane
   for (const auto& cyl : cylinders) {
     const CylinderModel& m = cyl.model;
     Eigen::Vector3d e1, e2;
-    basis(m.axis, e1, e2);
+    unitBasis(m.axis, e1, e2);
     Eigen::Vector3d cylMean = Eigen::Vector3d::Zero();
     for (std::uint32_t v : cyl.voxels) cylMean += grid.centroid(v);
     if (!cyl.voxels.empty()) cylMean /= double(cyl.voxels.size());

@@ -8,18 +8,13 @@
 #include <limits>
 #include <random>
 
+#include "core/angles.h"
 #include "edges/plane_extraction.h"
+#include "edges/plane_model.h"
 
 namespace seamline::edges {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
-
-void basis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
-  e1 = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
-  e2 = n.cross(e1);
-}
 
 // A cylinder through two oriented points: the axis is across both normals, the
 // centre where the normal lines meet in the plane across the axis.
@@ -60,7 +55,7 @@ bool refineCylinder(const std::vector<Eigen::Vector3d>& pts, const std::vector<d
   cur.point += (centroid - cur.point).dot(cur.axis) * cur.axis;
   for (int it = 0; it < 10; ++it) {
     Eigen::Vector3d e1, e2;
-    basis(cur.axis, e1, e2);
+    unitBasis(cur.axis, e1, e2);
     Eigen::Matrix<double, 5, 5> H = Eigen::Matrix<double, 5, 5>::Zero();
     Eigen::Matrix<double, 5, 1> g = Eigen::Matrix<double, 5, 1>::Zero();
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -365,7 +360,7 @@ std::vector<std::uint32_t> biggestPatch(const VoxelGrid& grid, const std::vector
 double turnAround(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels, const CylinderModel& model) {
   if (voxels.empty()) return 0;
   Eigen::Vector3d e1, e2;
-  basis(model.axis, e1, e2);
+  unitBasis(model.axis, e1, e2);
   std::vector<double> ang;
   for (std::uint32_t v : voxels) {
     const Eigen::Vector3d r = model.radial(grid.centroid(v));

@@ -1,5 +1,6 @@
 #include "edges/intersection_lines.h"
 
+#include "core/angles.h"
 #include "edges/root_fill.h"
 
 #include <algorithm>
@@ -8,8 +9,6 @@
 namespace seamline::edges {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 // Voxels of a plane within `near` of the line, as line parameters.
 void nearVoxels(const VoxelGrid& grid, const Plane& p, const Line3& line, double near, std::vector<double>& t) {

@@ -1,4 +1,5 @@
 #include "edges/joint_classify.h"
+#include "core/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@
 namespace seamline::edges {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 struct Context {
   const std::vector<EdgeLine>& lines;

@@ -1,4 +1,5 @@
 #include "edges/line_identity.h"
+#include "core/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@
 namespace seamline::edges {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 const Plane* planeById(const std::vector<Plane>& planes, int id) {
   for (const auto& p : planes)

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "edges/plane_extraction.h"
+#include "edges/plane_model.h"
 
 namespace seamline::edges {
 
@@ -14,11 +15,6 @@ Eigen::Vector3d voxelCentroid(const VoxelGrid& grid, const Plane& p) {
   Moments m;
   for (std::uint32_t v : p.voxels) m.add(grid.moments(v));
   return m.n > 0 ? Eigen::Vector3d(grid.reference() + m.sum / m.n) : Eigen::Vector3d::Zero();
-}
-
-void basis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
-  e1 = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
-  e2 = n.cross(e1);
 }
 
 std::uint64_t cellKey(double a, double b, double inv) {
@@ -213,7 +209,7 @@ void orientPlanesFromData(const VoxelGrid& grid, std::vector<Plane>& planes, dou
 
 double footprintOverlap(const VoxelGrid& grid, const Plane& big, const Plane& small) {
   Eigen::Vector3d e1, e2;
-  basis(big.model.normal, e1, e2);
+  unitBasis(big.model.normal, e1, e2);
   const double inv = 1.0 / grid.voxelSize();
   // The big plane's footprint cells in one open-addressed table: a node-based
   // set cost one allocation per voxel (40 k a run, most of the pipeline's).

@@ -1,6 +1,7 @@
 #include "edges/plane_model.h"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 namespace seamline::edges {
 
@@ -35,6 +36,11 @@ bool planeThrough(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eige
   out.normal = n / len;
   out.d = -out.normal.dot(a);
   return true;
+}
+
+void unitBasis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
+  e1 = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
+  e2 = n.cross(e1);
 }
 
 }  // namespace seamline::edges

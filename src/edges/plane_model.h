@@ -49,6 +49,9 @@ struct PlaneFit {
 PlaneFit fitPlane(const Moments& m, const Eigen::Vector3d& reference, bool fast = false);
 
 // Plane through three points; ok is false for (nearly) collinear points.
+// Two unit vectors across the unit vector n (n, e1, e2 right-handed).
+void unitBasis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d& e2);
+
 bool planeThrough(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, PlaneModel& out);
 
 }  // namespace seamline::edges

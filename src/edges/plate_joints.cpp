@@ -9,13 +9,12 @@
 #include <random>
 #include <unordered_map>
 
+#include "core/angles.h"
 #include "edges/intersection_lines.h"
 
 namespace seamline::edges {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 // Coordinates in the plane of `a`: s along the boundary, u across it towards `b`.
 struct Frame2 {

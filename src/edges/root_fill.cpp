@@ -1,4 +1,5 @@
 #include "edges/root_fill.h"
+#include "core/angles.h"
 
 #include <Eigen/Cholesky>
 
@@ -9,8 +10,6 @@
 namespace seamline::edges {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 double distanceToLine(const Eigen::Vector3d& c, const Line3& line) {
   const Eigen::Vector3d r = c - line.point;

@@ -17,3 +17,6 @@ add_library(seamline_poses
 target_link_libraries(seamline_poses
   PUBLIC seamline_core
   PRIVATE seamline_warnings nanoflann::nanoflann)
+# Its k-d tree types live in an unnamed namespace and are members of a public class:
+# fine in its own file, a -Wsubobject-linkage warning inside a batch.
+set_source_files_properties(torch_clearance.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "core/angles.h"
 #include "core/errors.h"
 #include "poses/rotations.h"
 
@@ -13,7 +14,6 @@ namespace seamline::poses {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 // Below a micrometre the files' six decimals cannot tell a seam from a point.
 constexpr double kMinLength = 1e-6;
 // A normal this far from perpendicular to its seam belongs to another seam (a

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/angles.h"
 #include "core/cloud_checks.h"
 #include "core/cloud_io.h"
 #include "core/errors.h"
@@ -12,8 +13,6 @@
 namespace seamline::registration {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 void checkInputs(const std::vector<PointCloud>& clouds, const std::vector<Eigen::Isometry3d>& flange) {
   if (clouds.empty()) throw Error("merge needs at least one cloud");

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/angles.h"
 #include "sim/scene_build.h"
 
 namespace seamline::sim {
@@ -13,7 +14,6 @@ namespace seamline::sim {
 namespace {
 
 using V = Eigen::Vector3d;
-constexpr double kDeg = M_PI / 180.0;
 
 double thickness(const SimParams& p, double own) { return p.plate_thickness > 0 ? p.plate_thickness : own; }
 

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/angles.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "sim/scene_cast.h"
@@ -17,7 +18,6 @@ namespace seamline::sim {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // Beyond this incidence angle a structured-light or stereo sensor returns nothing.
 constexpr double kMinIncidenceCos = 0.15;

@@ -1,12 +1,11 @@
 #include "sim/virtual_robot.h"
+#include "core/angles.h"
 
 #include <cmath>
 
 namespace seamline::sim {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 Eigen::Matrix3d rotationFromVector(const Eigen::Vector3d& v) {
   const double a = v.norm();

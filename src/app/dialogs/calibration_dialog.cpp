@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/qt_text.h"
 #include "app/view/scene_view.h"
 #include "app/workbench.h"
 #include "core/errors.h"
@@ -69,7 +70,6 @@ int usedPairs(const calib::CalibrationFile& c) {
 }
 
 QString mm(double metres, int decimals = 3) { return QString::number(metres * 1000, 'f', decimals); }
-QString qs(const std::string& s) { return QString::fromStdString(s); }
 }  // namespace
 
 CalibrationDialog::CalibrationDialog(Workbench* workbench, SceneView* view, QWidget* parent)

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-namespace seamline::app::capture_text {
+#include "app/qt_text.h"
 
-inline QString qs(const std::string& s) { return QString::fromStdString(s); }
+namespace seamline::app::capture_text {
 
 inline QString framesText(std::uint64_t n) { return n == 1 ? QObject::tr("1 frame") : QObject::tr("%1 frames").arg(n); }
 

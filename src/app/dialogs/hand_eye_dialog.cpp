@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "app/jobs/job_gate.h"
+#include "app/qt_text.h"
 #include "app/workbench.h"
 #include "calib/hand_eye_io.h"
 #include "calib/pose_math.h"
@@ -33,7 +34,6 @@
 namespace seamline::app {
 
 namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
 
 // The table's columns: the flange in the base, then the target in the camera;
 // translations in mm (the operator's unit), quaternions w x y z.

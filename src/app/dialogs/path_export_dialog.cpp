@@ -13,7 +13,7 @@
 namespace seamline::app {
 
 namespace {
-const char* kLastFolder = "export/lastFolder";
+const char* kLastPathFolder = "export/lastFolder";
 }
 
 PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
@@ -46,7 +46,7 @@ PathExportDialog::PathExportDialog(const Session& session, QWidget* parent)
         tr("The cloud is in the robot base (merged from robot poses): exported in the robot frame as it is."));
   }
   if (calibrated || session.cloudInRobotFrame()) ui_->robotFrame->setChecked(true);
-  const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
+  const QString folder = QSettings().value(kLastPathFolder, QDir::homePath()).toString();
   const QString base =
       session.filePath().isEmpty()
           ? (session.sources().empty() ? QString("seam") : QFileInfo(session.sources().front().path).completeBaseName())
@@ -74,7 +74,7 @@ void PathExportDialog::accept() {
     ui_->path->setPlaceholderText(tr("a file name is needed"));
     return;
   }
-  QSettings().setValue(kLastFolder, QFileInfo(path()).absolutePath());
+  QSettings().setValue(kLastPathFolder, QFileInfo(path()).absolutePath());
   QDialog::accept();
 }
 

@@ -13,7 +13,7 @@ namespace seamline::app {
 
 namespace {
 
-const char* kLastFolder = "exportProgram/lastFolder";
+const char* kLastProgramFolder = "exportProgram/lastFolder";
 
 struct FormatEntry {
   poses::ProgramFormat format;
@@ -63,7 +63,7 @@ ProgramExportDialog::ProgramExportDialog(const Session& session, QWidget* parent
         tr("The cloud is in the robot base (merged from robot poses): exported in the robot frame as it is."));
   }
   if (calibrated_) ui_->robotFrame->setChecked(true);
-  const QString folder = QSettings().value(kLastFolder, QDir::homePath()).toString();
+  const QString folder = QSettings().value(kLastProgramFolder, QDir::homePath()).toString();
   const QString base = session.filePath().isEmpty()
                            ? (session.sources().empty() ? QString("program")
                                                         : QFileInfo(session.sources().front().path).completeBaseName())
@@ -118,7 +118,7 @@ void ProgramExportDialog::accept() {
            "compute one first (File > Load calibration), or export in the sensor frame."));
     return;
   }
-  QSettings().setValue(kLastFolder, QFileInfo(ui_->path->text().trimmed()).absolutePath());
+  QSettings().setValue(kLastProgramFolder, QFileInfo(ui_->path->text().trimmed()).absolutePath());
   QDialog::accept();
 }
 

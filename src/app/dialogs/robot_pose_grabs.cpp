@@ -19,6 +19,7 @@
 
 #include "app/commands/replace_clouds_command.h"
 #include "app/jobs/job_gate.h"
+#include "app/qt_text.h"
 #include "app/session.h"
 #include "app/session_file.h"
 #include "app/workbench.h"
@@ -31,7 +32,6 @@
 namespace seamline::app {
 
 namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
 
 // A new file for a state of the grabs, beside the last grab.
 QString statePath(const std::vector<PoseGrab>& grabs) {

@@ -5,14 +5,11 @@
 #include "app/commands/set_calibration_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
+#include "app/qt_text.h"
 #include "app/session.h"
 #include "core/errors.h"
 
 namespace seamline::app {
-
-namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
-}  // namespace
 
 CalibrationJobs::CalibrationJobs(Session* session, JobGate* gate, Notices* notices, QObject* parent)
     : QObject(parent), session_(session), gate_(gate), notices_(notices) {}

@@ -5,6 +5,7 @@
 #include "app/commands/replace_detection_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
+#include "app/qt_text.h"
 #include "app/seam_paths.h"
 #include "app/session.h"
 #include "core/config_params.h"
@@ -13,10 +14,6 @@
 #include "seam/seam_pipeline.h"
 
 namespace seamline::app {
-
-namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
-}  // namespace
 
 ColourSeamJobs::ColourSeamJobs(Session* session, JobGate* gate, Notices* notices, QObject* parent)
     : QObject(parent), session_(session), gate_(gate), notices_(notices) {}

@@ -9,6 +9,7 @@
 #include "app/commands/replace_detection_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
+#include "app/qt_text.h"
 #include "app/seam_paths.h"
 #include "core/config_params.h"
 #include "core/errors.h"
@@ -19,8 +20,6 @@
 namespace seamline::app {
 
 namespace {
-
-QString qs(const std::string& s) { return QString::fromStdString(s); }
 
 // "planes.voxel_size 0.005 -> 0.006" for each changed key, for undo texts and the log.
 QStringList changedKeys(const Config& before, const Config& after) {

@@ -7,16 +7,13 @@
 #include "app/jobs/detection_jobs.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
+#include "app/qt_text.h"
 #include "app/session.h"
 #include "core/cloud_io.h"
 #include "core/cloud_loading.h"
 #include "core/errors.h"
 
 namespace seamline::app {
-
-namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
-}  // namespace
 
 // What a loading job hands to the UI thread.
 struct DocumentJobs::Loaded {

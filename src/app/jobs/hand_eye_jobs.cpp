@@ -9,6 +9,7 @@
 #include "app/commands/set_calibration_command.h"
 #include "app/jobs/job_gate.h"
 #include "app/jobs/notices.h"
+#include "app/qt_text.h"
 #include "app/session.h"
 #include "calib/hand_eye_io.h"
 #include "core/errors.h"
@@ -17,7 +18,6 @@
 namespace seamline::app {
 
 namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
 
 QString failure(const JobOutcome& outcome) {
   return outcome.status == JobOutcome::Status::Failed ? outcome.error : QObject::tr("cancelled");

@@ -9,6 +9,7 @@
 
 #include "app/session.h"
 #include "app/workbench.h"
+#include "core/angles.h"
 #include "edges/edge_types.h"
 #include "edit/line_ops.h"
 #include "ui_inspector_panel.h"
@@ -17,7 +18,6 @@ namespace seamline::app {
 
 namespace {
 constexpr double kMm = 1000.0;
-constexpr double kDeg = M_PI / 180.0;
 }  // namespace
 
 InspectorPanel::InspectorPanel(Workbench* workbench, QWidget* parent)

@@ -3,15 +3,13 @@
 #include <QColor>
 
 #include "app/panels/joint_text.h"
+#include "app/qt_text.h"
 #include "app/seam_paths.h"
 #include "app/view/lines_actor.h"
 
 namespace seamline::app {
 
 namespace {
-QString mm(const Eigen::Vector3d& p) {
-  return QString("%1, %2, %3").arg(p.x() * 1000, 0, 'f', 1).arg(p.y() * 1000, 0, 'f', 1).arg(p.z() * 1000, 0, 'f', 1);
-}
 QColor color(const double* rgb) { return QColor::fromRgbF(rgb[0], rgb[1], rgb[2]); }
 }  // namespace
 
@@ -78,8 +76,8 @@ QVariant LinesModel::pathData(const OrientedPath& p, int c, int role) const {
     case Kind: return tr(pathKind(p).c_str());
     case Type: return isCurve(p) ? tr("curve") : tr("colour");
     case Length: return QString::number(pathLength(p.points) * 1000, 'f', 1);
-    case Start: return mm(start);
-    case End: return mm(end);
+    case Start: return mmPoint(start);
+    case End: return mmPoint(end);
     default: return {};
   }
 }
@@ -146,8 +144,8 @@ QVariant LinesModel::data(const QModelIndex& index, int role) const {
     case FitUp: return fitUpText(l);
     case Length: return QString::number(l.length() * 1000, 'f', 1);
     case Angle: return QString::number(l.angle_deg, 'f', 1);
-    case Start: return mm(l.p0);
-    case End: return mm(l.p1);
+    case Start: return mmPoint(l.p0);
+    case End: return mmPoint(l.p1);
     default: return {};
   }
 }

@@ -11,12 +11,11 @@
 #include <cmath>
 
 #include "app/panels/quantity_edit.h"
+#include "app/qt_text.h"
 
 namespace seamline::app {
 
 namespace {
-
-QString qs(const std::string& s) { return QString::fromStdString(s); }
 
 bool fitsInt(const ParamInfo& p) { return p.min >= INT_MIN && p.max <= INT_MAX; }
 

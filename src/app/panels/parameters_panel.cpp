@@ -9,14 +9,11 @@
 #include <QVBoxLayout>
 
 #include "app/panels/param_editor.h"
+#include "app/qt_text.h"
 #include "core/config_params.h"
 #include "core/errors.h"
 
 namespace seamline::app {
-
-namespace {
-QString qs(const std::string& s) { return QString::fromStdString(s); }
-}  // namespace
 
 ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   auto* outer = new QVBoxLayout(this);

@@ -5,16 +5,11 @@
 #include <QLabel>
 #include <QPushButton>
 
+#include "app/qt_text.h"
 #include "app/seam_paths.h"
 #include "app/workbench.h"
 
 namespace seamline::app {
-
-namespace {
-QString mm(const Eigen::Vector3d& p) {
-  return QString("%1, %2, %3").arg(p.x() * 1000, 0, 'f', 1).arg(p.y() * 1000, 0, 'f', 1).arg(p.z() * 1000, 0, 'f', 1);
-}
-}  // namespace
 
 PathBox::PathBox(Workbench* workbench, QWidget* parent)
     : QGroupBox(tr("Selected paths"), parent), workbench_(workbench) {
@@ -70,7 +65,7 @@ void PathBox::refresh() {
                      p->kept ? QString() : tr(", dropped"))
                 .arg(pathLength(p->points) * 1000, 0, 'f', 1)
                 .arg(p->points.size())
-                .arg(mm(p->points.front().position), mm(p->points.back().position));
+                .arg(mmPoint(p->points.front().position), mmPoint(p->points.back().position));
   }
   setVisible(!rows.isEmpty());
   summary_->setText(rows.join("\n"));
