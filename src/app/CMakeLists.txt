@@ -100,7 +100,9 @@ add_library(seamline_app STATIC
   view/point_size.cpp
   view/planes_actor.cpp
   view/scale_bar.cpp
+  view/progressive_render.cpp
   view/scene_view.cpp
+  view/scene_view_modes.cpp
   view/view_presets.cpp
   ${PROJECT_SOURCE_DIR}/resources/seamline.qrc
 )

@@ -117,12 +117,14 @@ double orbit(SceneView& view, bool lod, double seconds) {
 // last move the view is at full density again (the wait, then the full frame).
 struct OrbitEnds {
   double first_ms = 0, full_ms = 0;
+  double longest_ms = 0;  // the longest turn of the event loop on the way to full density
+  int renders = 0;        // the renders the whole cloud took at rest
 };
 
 OrbitEnds orbitEnds(SceneView& view) {
   vtkRenderWindow* window = view.vtkWidget()->renderWindow();
   vtkCamera* camera = window->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
-  std::vector<double> first, full;
+  std::vector<double> first, full, longest;
   auto ms = [](const QElapsedTimer& c) { return static_cast<double>(c.nsecsElapsed()) / 1e6; };
   for (int k = 0; k < 5; ++k) {
     QElapsedTimer clock;
@@ -137,12 +139,20 @@ OrbitEnds orbitEnds(SceneView& view) {
     }
     view.setInteracting(false);
     clock.restart();
-    while (view.cloudActor()->lod()) QApplication::processEvents(QEventLoop::AllEvents, 2);
+    double worst = 0;
+    while (!view.wholeCloudShown()) {
+      QElapsedTimer turn;
+      turn.start();
+      QApplication::processEvents(QEventLoop::AllEvents, 2);
+      worst = std::max(worst, ms(turn));
+    }
     full.push_back(ms(clock));
+    longest.push_back(worst);
   }
   std::sort(first.begin(), first.end());
   std::sort(full.begin(), full.end());
-  return {first[2], full[2]};
+  std::sort(longest.begin(), longest.end());
+  return {first[2], full[2], longest[2], view.lastRestRenders()};
 }
 
 // The reference: the same points in a plain VTK window with VTK's defaults
@@ -212,8 +222,8 @@ void renderingSpeed(int width, int height, bool reference = true) {
   const OrbitEnds ends = orbitEnds(view);
   std::printf(
       "  %zu points: an orbit's first frame %.0f ms (the issue's bound 50), full density %.0f ms after the last "
-      "move (bound 300), against a full frame of %.0f ms\n",
-      view.cloudActor()->pointCount(), ends.first_ms, ends.full_ms, 1000.0 / fullFps);
+      "move (bound 300), in %d renders, the longest wait for input on the way %.0f ms; a full frame %.0f ms\n",
+      view.cloudActor()->pointCount(), ends.first_ms, ends.full_ms, ends.renders, ends.longest_ms, 1000.0 / fullFps);
   if (!reference) {
     std::printf(
         "  %zu points in the view (1280x800): moving %.1f frames/s with a %zu-point subset; "

@@ -84,6 +84,7 @@ seamline_gui_test(test_rendering SOURCES test_rendering.cpp FUNCTIONS
   cornerPlanePatchesFromTheSide
   tjointHeightWithoutLines
   cloudDrawnInPiecesIsTheSinglePicture
+  cloudDrawnAcrossRendersIsTheOnePicture
   allBlackRgbIsDrawnByHeight
   sparseScanGetsBiggerPoints)
 

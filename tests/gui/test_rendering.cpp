@@ -1,11 +1,13 @@
 // The 3D view rendered and compared with committed baselines within a
 // tolerance: the corner sample with its seams in RGB from the sensor, and by
 // plane from the top. A fixed view size and camera; Mesa renders under Xvfb.
+#include <QVTKOpenGLNativeWidget.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <QTest>
+#include <QTimer>
 
 #include <algorithm>
 #include <memory>
@@ -143,6 +145,43 @@ class RenderingTest : public QObject {
     }
     QVERIFY2(lit > 20000, qPrintable(QString("only %1 pixels show points").arg(lit)));
     QVERIFY2(differ == 0, qPrintable(QString("%1 of %2 lit pixels differ").arg(differ).arg(lit)));
+  }
+
+  // At rest the view draws the whole cloud in pieces across renders, taking
+  // input between them (issue 26), and what it shows at the end is the picture
+  // of one render: the pieces accumulate, the seams are drawn over them last.
+  // Input in the middle abandons the drawing for the subset.
+  void cloudDrawnAcrossRendersIsTheOnePicture() {
+    load("data/samples/tjoint_kinect.pcd");
+    QVERIFY(session_->lines().size() > 0);
+    view_->applyPreset(ViewPreset::Sensor);
+    vtkRenderWindow* window = view_->vtkWidget()->renderWindow();
+    auto pixels = [&] {
+      auto data = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      window->GetPixelData(0, 0, 639, 479, 0, data);
+      return data;
+    };
+    view_->renderFull();
+    const auto one = pixels();
+    bool ranBetween = false;
+    view_->renderAtRest();
+    QVERIFY2(!view_->wholeCloudShown(), "the first render must not draw all of the cloud's pieces");
+    QTimer::singleShot(0, [&] { ranBetween = !view_->wholeCloudShown(); });
+    QTRY_VERIFY(view_->wholeCloudShown());
+    QVERIFY2(ranBetween, "no event was handled between the renders");
+    QVERIFY2(view_->lastRestRenders() >= 2, qPrintable(QString("%1 render(s)").arg(view_->lastRestRenders())));
+    const auto accumulated = pixels();
+    QCOMPARE(accumulated->GetNumberOfValues(), one->GetNumberOfValues());
+    long differ = 0;
+    for (vtkIdType i = 0; i < one->GetNumberOfValues(); ++i) differ += one->GetValue(i) != accumulated->GetValue(i);
+    QVERIFY2(differ == 0, qPrintable(QString("%1 of %2 values differ").arg(differ).arg(one->GetNumberOfValues())));
+
+    view_->renderAtRest();
+    view_->setInteracting(true);  // the operator grabs the view mid-way
+    QVERIFY(!view_->wholeCloudShown());
+    QVERIFY(view_->cloudActor()->lod());
+    view_->setInteracting(false);
+    QTRY_VERIFY(view_->wholeCloudShown());
   }
 
   // Pixels where points show: those that differ from the view with the cloud

@@ -76,6 +76,8 @@ class PieceMapper : public vtkOpenGLPolyDataMapper {
     fences_ = std::move(fences);
     last_ = last;
   }
+  // The last piece drawn in a frame waits for the rest (a frame may draw a few).
+  void setLast(bool last) { last_ = last; }
 
  protected:
   PieceMapper() = default;
@@ -381,8 +383,27 @@ void CloudActor::setPointSize(double pixels) {
 void CloudActor::setVisible(bool visible) {
   visible_ = visible;
   if (!subset_actor_) return;
-  for (const auto& a : piece_actors_) a->SetVisibility(visible && !lod_);
+  const std::size_t end = std::min(piece_end_, piece_actors_.size());
+  for (std::size_t i = 0; i < piece_actors_.size(); ++i) {
+    piece_actors_[i]->SetVisibility(visible && !lod_ && i >= piece_begin_ && i < end);
+    if (auto* mapper = PieceMapper::SafeDownCast(piece_actors_[i]->GetMapper())) mapper->setLast(i + 1 == end);
+  }
   subset_actor_->SetVisibility(visible && lod_);
+}
+
+Eigen::AlignedBox3d CloudActor::bounds() const {
+  Eigen::AlignedBox3d box;
+  if (!subset_ || order_.empty()) return box;
+  const double* b = subset_->GetPoints()->GetBounds();  // cached by VTK until the points change
+  box.extend(Eigen::Vector3d(b[0], b[2], b[4]));
+  box.extend(Eigen::Vector3d(b[1], b[3], b[5]));
+  return box;
+}
+
+void CloudActor::setPieceRange(std::size_t begin, std::size_t end) {
+  piece_begin_ = begin;
+  piece_end_ = end;
+  setVisible(visible_);
 }
 
 void CloudActor::setLod(bool lod) {

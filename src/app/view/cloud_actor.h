@@ -5,6 +5,7 @@
 #include <vtkSmartPointer.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <vector>
@@ -64,6 +65,12 @@ class CloudActor {
 
   // Draw the subset (true) or the whole cloud.
   void setLod(bool lod);
+  // The pieces drawn when the whole cloud is: [begin, end) of pieceCount()
+  // (ProgressiveRender draws a few a frame); setPieceRange(0, -1) draws all.
+  void setPieceRange(std::size_t begin, std::size_t end);
+  std::size_t pieceCount() const { return piece_actors_.size(); }
+  // The drawn points' bounding box (empty when there are none).
+  Eigen::AlignedBox3d bounds() const;
   bool lod() const { return lod_; }
   std::size_t pointCount() const { return order_.size(); }  // drawn
   // The cloud indices of the drawn points, in vtk order.
@@ -109,6 +116,7 @@ class CloudActor {
   bool lod_ = false;
   bool visible_ = true;
   std::size_t lod_count_ = 0;
+  std::size_t piece_begin_ = 0, piece_end_ = static_cast<std::size_t>(-1);
   std::size_t cloud_size_ = 0;
   std::size_t finite_count_ = 0;
   std::size_t draw_budget_ = kDefaultDrawBudget;

@@ -11,9 +11,11 @@
 
 namespace seamline::app {
 
-PassThroughBox::PassThroughBox(vtkRenderWindowInteractor* interactor) {
+PassThroughBox::PassThroughBox(vtkRenderWindowInteractor* interactor, vtkRenderer* renderer) {
   widget_ = vtkSmartPointer<vtkBoxWidget2>::New();
   widget_->SetInteractor(interactor);
+  // Not the renderer under the mouse: with none there, VTK would take the window's first (the cloud's).
+  widget_->SetDefaultRenderer(renderer);
   auto rep = vtkSmartPointer<vtkBoxRepresentation>::New();
   rep->SetPlaceFactor(1.0);
   rep->GetOutlineProperty()->SetColor(0.3, 0.9, 1.0);

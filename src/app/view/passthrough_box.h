@@ -11,12 +11,14 @@
 class vtkBoxWidget2;
 class vtkCallbackCommand;
 class vtkRenderWindowInteractor;
+class vtkRenderer;
 
 namespace seamline::app {
 
 class PassThroughBox {
  public:
-  explicit PassThroughBox(vtkRenderWindowInteractor* interactor);
+  // `renderer`: the one it is drawn in and takes the mouse in (the scene's).
+  PassThroughBox(vtkRenderWindowInteractor* interactor, vtkRenderer* renderer);
   ~PassThroughBox();
 
   void setBox(const Eigen::AlignedBox3d& box);

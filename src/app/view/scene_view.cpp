@@ -32,6 +32,7 @@
 #include "app/view/path_actor.h"
 #include "app/view/planes_actor.h"
 #include "app/view/point_size.h"
+#include "app/view/progressive_render.h"
 #include "app/view/scale_bar.h"
 #include "core/errors.h"
 #include "edges/edge_types.h"
@@ -52,6 +53,10 @@ int settleMs(double full_frame_ms) { return static_cast<int>(std::clamp(kFullDen
 
 struct SceneView::Vtk {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  // The cloud has a renderer of its own, which clears the frame; the scene's
+  // (seams, frames, tools' actors) draws over it with its depth, so that the
+  // cloud can be drawn in pieces across renders (ProgressiveRender).
+  vtkSmartPointer<vtkRenderer> cloudRenderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
   // The edit handles and the ring, drawn over the scene: they must stay
   // grabbable when the part stands in front of them.
@@ -79,18 +84,21 @@ SceneView::SceneView(Session* session, QWidget* parent)
   vtk_->scale = std::make_unique<ScaleBar>(vtk_->renderer);
   vtk_->orientation->SetOrientationMarker(vtk_->orientationAxes);
   vtk_->orientation->SetInteractor(vtk_->window->GetInteractor());
+  vtk_->orientation->SetDefaultRenderer(vtk_->renderer);
   vtk_->orientation->SetViewport(0.0, 0.0, 0.12, 0.18);
   vtk_->orientation->SetEnabled(1);
   vtk_->orientation->InteractiveOff();
   // The sensor's frame unlabelled: the reset view looks along it, and labels would cover the part.
   vtk_->sensorAxes = std::make_unique<FrameAxes>(vtk_->renderer, "");
   vtk_->robotAxes = std::make_unique<FrameAxes>(vtk_->renderer, "robot");
-  cloud_ = std::make_unique<CloudActor>(vtk_->renderer);
+  cloud_ = std::make_unique<CloudActor>(vtk_->cloudRenderer);
+  progressive_ = std::make_unique<ProgressiveRender>(widget_, vtk_->window, vtk_->cloudRenderer, cloud_.get());
+  progressive_->finished = [this](double total_ms, double) { settle_render_.setInterval(settleMs(total_ms)); };
   lines_ = std::make_unique<LinesActor>(vtk_->renderer);
   planes_ = std::make_unique<PlanesActor>(vtk_->renderer);
   handles_ = std::make_unique<EditHandles>(vtk_->overlay);
   paths_ = std::make_unique<PathActor>(vtk_->renderer);
-  box_ = std::make_unique<PassThroughBox>(vtk_->window->GetInteractor());
+  box_ = std::make_unique<PassThroughBox>(vtk_->window->GetInteractor(), vtk_->renderer);
   box_->onChanged = [this](const Eigen::AlignedBox3d& b) { emit passThroughBoxChanged(b); };
 
   lod_render_.setSingleShot(true);
@@ -99,7 +107,7 @@ SceneView::SceneView(Session* session, QWidget* parent)
   settle_render_.setSingleShot(true);
   settle_render_.setInterval(settleMs(0));
   connect(&settle_render_, &QTimer::timeout, this, [this] {
-    if (!interacting_) renderNow(false);
+    if (!interacting_) renderAtRest();
   });
   connect(session_, &Session::cloudChanged, this, &SceneView::rebuildCloud);
   connect(session_, &Session::detectionChanged, this, &SceneView::rebuildDetection);
@@ -117,14 +125,21 @@ void SceneView::setUpRenderers() {
   vtk_->window->SetMultiSamples(0);
   widget_->setRenderWindow(vtk_->window);
   vtk_->window->SetNumberOfLayers(2);
+  // Both in layer 0, the cloud's first; the scene's takes the mouse (the
+  // interactor moves the camera they share).
+  vtk_->window->AddRenderer(vtk_->cloudRenderer);
   vtk_->window->AddRenderer(vtk_->renderer);
+  vtkCamera* camera = vtk_->renderer->GetActiveCamera();
+  vtk_->cloudRenderer->SetActiveCamera(camera);
+  vtk_->cloudRenderer->InteractiveOff();
+  vtk_->renderer->EraseOff();
   vtk_->overlay->SetLayer(1);
-  vtk_->overlay->SetActiveCamera(vtk_->renderer->GetActiveCamera());
+  vtk_->overlay->SetActiveCamera(camera);
   vtk_->overlay->InteractiveOff();
   vtk_->window->AddRenderer(vtk_->overlay);
-  vtk_->renderer->GradientBackgroundOn();
-  vtk_->renderer->SetBackground(0.20, 0.21, 0.24);
-  vtk_->renderer->SetBackground2(0.45, 0.48, 0.53);
+  vtk_->cloudRenderer->GradientBackgroundOn();
+  vtk_->cloudRenderer->SetBackground(0.20, 0.21, 0.24);
+  vtk_->cloudRenderer->SetBackground2(0.45, 0.48, 0.53);
 }
 
 // The mouse through the interactor style to the active mode, and the subset
@@ -158,6 +173,9 @@ void SceneView::timeRenders() {
     auto* view = static_cast<SceneView*>(self);
     if (event == vtkCommand::StartEvent) {
       view->vtk_->renderClock.start();
+      // Not while pieces accumulate: their depths must compare across renders.
+      if (view->progressive_) view->progressive_->renderStarting();
+      if (view->progressive_ && !view->progressive_->active()) view->resetClipping();
       view->vtk_->scale->update();
       view->updatePointSize();
       double dop[3];
@@ -166,6 +184,8 @@ void SceneView::timeRenders() {
       return;
     }
     view->last_render_ms_ = static_cast<double>(view->vtk_->renderClock.nsecsElapsed()) / 1e6;
+    if (!view->progressive_ || view->progressive_->active()) return;  // a piece: timed as a whole
+    view->progressive_->renderEnded();
     if (view->cloud_ && !view->cloud_->lod()) view->settle_render_.setInterval(settleMs(view->last_render_ms_));
     if (view->cloud_ && view->cloud_->lod() && view->last_render_ms_ > 0) {
       // Adapt the subset to the machine: proportional, with a damped step.
@@ -178,6 +198,7 @@ void SceneView::timeRenders() {
 }
 
 SceneView::~SceneView() {
+  progressive_.reset();
   mode_.reset();
   retired_.reset();
   // The actors go before the renderer they are in.
@@ -372,7 +393,7 @@ void SceneView::applyPreset(ViewPreset preset) {
   camera->SetPosition(pose.position.data());
   camera->SetFocalPoint(pose.focal_point.data());
   camera->SetViewUp(pose.view_up.data());
-  vtk_->renderer->ResetCameraClippingRange();
+  resetClipping();
   requestRender();
 }
 
@@ -385,7 +406,7 @@ bool SceneView::lookAlongSelection() {
   camera->SetPosition(pose.position.data());
   camera->SetFocalPoint(pose.focal_point.data());
   camera->SetViewUp(pose.view_up.data());
-  vtk_->renderer->ResetCameraClippingRange();
+  resetClipping();
   requestRender();
   return true;
 }
@@ -409,7 +430,7 @@ void SceneView::setCameraState(const CameraState& s) {
   camera->SetViewUp(s.view_up.data());
   camera->SetViewAngle(s.view_angle);
   camera_moved_ = true;
-  vtk_->renderer->ResetCameraClippingRange();
+  resetClipping();
   requestRender();
 }
 
@@ -419,6 +440,7 @@ void SceneView::setInteracting(bool interacting) {
   if (cloud_->pointCount() <= kAlwaysWhole) return;
   if (interacting) {
     settle_render_.stop();
+    progressive_->abandon();
     cloud_->setLod(true);
   } else {
     settle_render_.start();
@@ -427,11 +449,13 @@ void SceneView::setInteracting(bool interacting) {
 
 void SceneView::requestRender() {
   if (!isVisible()) return;
+  progressive_->abandon();
   lod_render_.start();
   if (cloud_->pointCount() > kAlwaysWhole) settle_render_.start();
 }
 
 void SceneView::renderNow(bool lod) {
+  progressive_->abandon();
   lod_render_.stop();
   if (!lod) settle_render_.stop();
   cloud_->setLod(lod || interacting_);
@@ -439,6 +463,32 @@ void SceneView::renderNow(bool lod) {
 }
 
 void SceneView::renderFull() { renderNow(false); }
+
+// The whole cloud, in pieces when it has several (the view takes input between them).
+void SceneView::renderAtRest() {
+  lod_render_.stop();
+  settle_render_.stop();
+  cloud_->setLod(false);
+  if (!progressive_->start(kLodTargetMs)) vtk_->window->Render();
+}
+
+bool SceneView::wholeCloudShown() const { return !cloud_->lod() && !progressive_->active(); }
+
+int SceneView::lastRestRenders() const { return progressive_->lastRenders(); }
+
+// Near and far planes around the whole cloud (not the pieces of it drawn now) and the scene.
+void SceneView::resetClipping() {
+  double scene[6];
+  vtk_->renderer->ComputeVisiblePropBounds(scene);
+  Eigen::AlignedBox3d box;
+  if (scene[0] <= scene[1])
+    box = Eigen::AlignedBox3d(Eigen::Vector3d(scene[0], scene[2], scene[4]),
+                              Eigen::Vector3d(scene[1], scene[3], scene[5]));
+  if (cloud_->pointCount() > 0) box.extend(cloud_->bounds());
+  if (box.isEmpty()) return;
+  double b[6] = {box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(), box.max().z()};
+  vtk_->renderer->ResetCameraClippingRange(b);
+}
 
 vtkRenderer* SceneView::renderer() const { return vtk_->renderer; }
 
@@ -518,7 +568,10 @@ class SceneView::Host : public ModeHost {
   }
   void setInteracting(bool on) override { v_->setInteracting(on); }
   void requestRender() override { v_->requestRender(); }
-  void renderNow() override { v_->vtk_->window->Render(); }  // the subset: interacting
+  void renderNow() override {  // the subset: interacting
+    v_->progressive_->abandon();
+    v_->vtk_->window->Render();
+  }
   std::int64_t pointAt(const QPoint& pixel) const override {
     const auto cloud = v_->session_->cloud();
     if (!cloud) return -1;
@@ -540,59 +593,5 @@ class SceneView::Host : public ModeHost {
  private:
   SceneView* v_;
 };
-
-void SceneView::setMode(std::unique_ptr<InteractionMode> next, bool cancel_current) {
-  if (cancel_current && mode_) mode_->cancel();
-  // The mode that asked for this may still be running: it goes at the next event.
-  retired_ = std::move(mode_);
-  mode_ = std::move(next);
-}
-
-void SceneView::startAddLine() { setMode(std::make_unique<AddLineMode>(host_.get()), true); }
-
-void SceneView::startPick(PickPurpose purpose, const QString& prompt) {
-  setMode(std::make_unique<PickMode>(host_.get(), purpose, prompt), true);
-}
-
-PickPurpose SceneView::pickPurpose() const {
-  const auto* pick = dynamic_cast<const PickMode*>(mode_.get());
-  return pick ? pick->purpose() : PickPurpose::None;
-}
-
-bool SceneView::addingLine() const { return dynamic_cast<const AddLineMode*>(mode_.get()) != nullptr; }
-
-void SceneView::cancelMode() {
-  if (dynamic_cast<SelectMode*>(mode_.get())) return;
-  mode_->cancel();
-  setMode(std::make_unique<SelectMode>(host_.get()), false);
-}
-
-bool SceneView::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == widget_ && event->type() == QEvent::KeyPress &&
-      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape && (addingLine() || pickPurpose() != PickPurpose::None)) {
-    cancelMode();
-    return true;
-  }
-  return QWidget::eventFilter(watched, event);
-}
-
-void SceneView::clickAt(const QPoint& pixel, bool ctrl) {
-  retired_.reset();
-  mode_->click(pixel, ctrl);
-}
-
-bool SceneView::press(const MouseState& m) {
-  retired_.reset();
-  return mode_->press(m);
-}
-
-void SceneView::drag(const MouseState& m) { mode_->move(m); }
-
-void SceneView::release(const MouseState& m) { mode_->release(m); }
-
-void SceneView::hover(const MouseState& m) {
-  retired_.reset();
-  mode_->hover(m);
-}
 
 }  // namespace seamline::app

@@ -60,6 +60,13 @@ class SceneView : public QWidget {
 
   // Renders the whole cloud now (blocks for as long as that takes).
   void renderFull();
+  // The camera stands still: the whole cloud, drawn in pieces across renders
+  // when it has several (ProgressiveRender), else in one.
+  void renderAtRest();
+  // The screen shows the whole cloud (not the subset, no drawing in progress).
+  bool wholeCloudShown() const;
+  // Renders the last drawing at rest took (1: in one piece).
+  int lastRestRenders() const;
   // The 3D view as the operator sees it at rest.
   QImage grabView();
 
@@ -138,6 +145,7 @@ class SceneView : public QWidget {
   void hover(const struct MouseState& m);
   bool eventFilter(QObject* watched, QEvent* event) override;
   void renderNow(bool lod);
+  void resetClipping();
   double tubeRadius() const;
   Eigen::AlignedBox3d sceneBounds() const;
 
@@ -146,6 +154,7 @@ class SceneView : public QWidget {
   QVTKOpenGLNativeWidget* widget_;
   std::unique_ptr<Vtk> vtk_;
   std::unique_ptr<CloudActor> cloud_;
+  std::unique_ptr<class ProgressiveRender> progressive_;
   std::unique_ptr<class LinesActor> lines_;
   std::unique_ptr<class PlanesActor> planes_;
   std::unique_ptr<class EditHandles> handles_;
