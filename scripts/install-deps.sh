@@ -5,24 +5,36 @@
 # libfreenect-dev brings libfreenect0.5, whose fakenect player the Kinect v1 test uses.
 set -euo pipefail
 
-# Exactly what the build, the tests and CI use (issue 14), with who uses it:
-packages=(
+# Exactly what the build, the tests and CI use (issue 14), with who uses it.
+# `install-deps.sh --app` installs only what the programs need (the README's first
+# command: no PCL, GoogleTest or clang, about a third less to download); without it,
+# everything (the test command, CI).
+app_packages=(
   # the toolchain; build-essential brings dpkg-dev, whose dpkg-shlibdeps gives the
   # .deb its Depends (cpack, the package.deb test); ccache is optional but CI uses it
   build-essential cmake ninja-build ccache pkg-config
   # the programs: Qt + VTK (workbench; libqt5svg5 draws its SVG icons), OpenCV
   # (capture images), Eigen, OpenNI2 and libfreenect (capture), yaml-cpp, JSON, CLI11,
-  # nanoflann (the torch clearance check's k-d tree)
+  # nanoflann (the torch clearance check's k-d tree); Mesa draws the view where there
+  # is no GPU driver, Xvfb runs the workbench without a display (the README's
+  # --screenshot variant)
   libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libqt5svg5
   libopencv-dev libeigen3-dev libopenni2-dev libfreenect-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libnanoflann-dev
-  # the tests: GoogleTest, PCL (the reference loop and PCD cross-checks), Xvfb and
-  # Mesa for the GUI tests, GNU time for scripts/bench-10m.sh's peak memory
-  libgtest-dev libpcl-dev xvfb xauth libgl1-mesa-dri time
+  libnanoflann-dev libgl1-mesa-dri xvfb xauth
+)
+test_packages=(
+  # the tests: GoogleTest, PCL (the reference loop and PCD cross-checks), GNU time for
+  # scripts/bench-10m.sh's peak memory
+  libgtest-dev libpcl-dev time
   # CI's fuzz and sanitizer phases (clang, libFuzzer, OpenMP for clang); the style
   # test (style.clang_format, .clang-format)
   clang libclang-rt-14-dev libomp-14-dev clang-format
 )
+case "${1:-}" in
+  "") packages=("${app_packages[@]}" "${test_packages[@]}") ;;
+  --app) packages=("${app_packages[@]}") ;;
+  *) echo "usage: install-deps.sh [--app]  (--app: only what the programs need, not the tests)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
