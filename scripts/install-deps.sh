@@ -7,8 +7,8 @@ set -euo pipefail
 
 # Exactly what the build, the tests and CI use (issue 14), with who uses it.
 # `install-deps.sh --app` installs only what the programs need (the README's first
-# command: no PCL, GoogleTest or clang, about a third less to download); without it,
-# everything (the test command, CI).
+# command: no PCL, CGAL, GoogleTest or clang); without it, everything (the test
+# command, CI).
 app_packages=(
   # the toolchain; build-essential brings dpkg-dev, whose dpkg-shlibdeps gives the
   # .deb its Depends (cpack, the package.deb test); ccache is optional but CI uses it
@@ -23,9 +23,9 @@ app_packages=(
   libnanoflann-dev libgl1-mesa-dri xvfb xauth
 )
 test_packages=(
-  # the tests: GoogleTest, PCL (the reference loop and PCD cross-checks), GNU time for
-  # scripts/bench-10m.sh's peak memory
-  libgtest-dev libpcl-dev time
+  # the tests: GoogleTest, PCL (the reference loop and PCD cross-checks), CGAL (its
+  # Efficient RANSAC in bench_cgal), GNU time for scripts/bench-10m.sh's peak memory
+  libgtest-dev libpcl-dev libcgal-dev time
   # CI's fuzz and sanitizer phases (clang, libFuzzer, OpenMP for clang); the style
   # test (style.clang_format, .clang-format)
   clang libclang-rt-14-dev libomp-14-dev clang-format

@@ -14,6 +14,17 @@ target_link_libraries(accuracy_report PRIVATE seamline_test_support seamline_edg
 add_executable(bench_seam bench_seam.cpp)
 target_link_libraries(bench_seam PRIVATE seamline_test_support seamline_seam seamline_sim seamline_core seamline_warnings)
 
+# Our pipeline against CGAL's Efficient RANSAC on the same clouds (libcgal-dev,
+# header-only; the strongest plane detector Debian has: docs/benchmarks.md).
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_executable(bench_cgal bench_cgal.cpp alloc_count.cpp)
+  target_include_directories(bench_cgal PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(bench_cgal PRIVATE CGAL::CGAL seamline_edges seamline_sim seamline_core seamline_warnings)
+else()
+  message(STATUS "CGAL not found: bench_cgal is not built (scripts/install-deps.sh installs libcgal-dev)")
+endif()
+
 # The workbench's rendering and responsiveness; needs a display: run under xvfb-run.
 add_executable(bench_view bench_view.cpp)
 target_link_libraries(bench_view PRIVATE seamline_app seamline_sim seamline_warnings)

@@ -122,6 +122,9 @@ void run(int width, int height, int repeats, bool withReference) {
       "  ratio literal / ours: %.1fx   PCL user / ours: %.1fx   (planes only for the references; ours is the whole "
       "pipeline)\n",
       ref.ms / median, userMs / median);
+  // What one CLI run pays: ours' first run of this cloud (the process's first at 640x480).
+  std::printf("  against our first run (%.1f ms): literal %.1fx   PCL user %.1fx\n", times.front(), ref.ms / times.front(),
+              userMs / times.front());
 }
 
 }  // namespace
