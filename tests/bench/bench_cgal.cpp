@@ -86,9 +86,10 @@ void run(int width, int height, int repeats) {
   const seamline::EdgeConfig cfg;
   std::printf("T joint %dx%d (%zu points, Kinect model, %.2f m):\n", width, height, sim.cloud.size(), sp.distance);
   const Timed ours = timeOurs(sim.cloud, cfg, repeats);
-  std::printf("  ours (whole pipeline): median %.1f ms of %d, first run %.1f ms; %zu planes; %ld page faults, %lld "
-              "allocations a run\n",
-              ours.median_ms, repeats, ours.first_ms, ours.found, ours.faults, ours.allocations);
+  std::printf(
+      "  ours (whole pipeline): median %.1f ms of %d, first run %.1f ms; %zu planes; %ld page faults, %lld "
+      "allocations a run\n",
+      ours.median_ms, repeats, ours.first_ms, ours.found, ours.faults, ours.allocations);
 
   Points points;
   points.reserve(sim.cloud.size());
@@ -110,9 +111,10 @@ void run(int width, int height, int repeats) {
     planes = ransac.shapes().size();
   }
   const double detect_ms = medianOf(detect);
-  std::printf("  CGAL normals (PCA, k = 12, one core): %.0f ms; Efficient RANSAC detection: median %.0f ms of %zu, "
-              "%zu planes; %ld page faults, %lld allocations a detection\n",
-              normals.ms, detect_ms, detect.size(), planes, last.faults, last.allocations);
+  std::printf(
+      "  CGAL normals (PCA, k = 12, one core): %.0f ms; Efficient RANSAC detection: median %.0f ms of %zu, "
+      "%zu planes; %ld page faults, %lld allocations a detection\n",
+      normals.ms, detect_ms, detect.size(), planes, last.faults, last.allocations);
   std::printf("  ratio CGAL detection / ours: %.1fx (first run of ours: %.1fx); normals + detection / ours: %.1fx\n",
               detect_ms / ours.median_ms, detect_ms / ours.first_ms, (normals.ms + detect_ms) / ours.median_ms);
 }

@@ -123,8 +123,8 @@ void run(int width, int height, int repeats, bool withReference) {
       "pipeline)\n",
       ref.ms / median, userMs / median);
   // What one CLI run pays: ours' first run of this cloud (the process's first at 640x480).
-  std::printf("  against our first run (%.1f ms): literal %.1fx   PCL user %.1fx\n", times.front(), ref.ms / times.front(),
-              userMs / times.front());
+  std::printf("  against our first run (%.1f ms): literal %.1fx   PCL user %.1fx\n", times.front(),
+              ref.ms / times.front(), userMs / times.front());
 }
 
 }  // namespace
