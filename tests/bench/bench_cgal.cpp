@@ -43,7 +43,8 @@ double medianOf(std::vector<double> v) {
 }
 
 // CGAL's detection with our thresholds where they mean the same (5 mm from the
-// plane, the 500-point floor) and CGAL's documented defaults otherwise.
+// plane, the 500-point floor), its clusters joined within two thresholds (CGAL's
+// default, 1 % of the bounding box, is 10-15 mm here), CGAL's probability default.
 Ransac::Parameters cgalParameters(const seamline::EdgeConfig& cfg) {
   Ransac::Parameters p;
   p.probability = 0.05;

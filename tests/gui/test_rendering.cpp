@@ -164,23 +164,44 @@ class RenderingTest : public QObject {
     view_->renderFull();
     const auto one = pixels();
     bool ranBetween = false;
-    view_->renderAtRest();
+    view_->renderAtRest(0.001);  // a piece a render, however fast the machine
     QVERIFY2(!view_->wholeCloudShown(), "the first render must not draw all of the cloud's pieces");
+    QVERIFY2(!view_->vtkWidget()->updatesEnabled(), "the screen must keep its picture while the pieces accumulate");
     QTimer::singleShot(0, [&] { ranBetween = !view_->wholeCloudShown(); });
     QTRY_VERIFY(view_->wholeCloudShown());
     QVERIFY2(ranBetween, "no event was handled between the renders");
-    QVERIFY2(view_->lastRestRenders() >= 2, qPrintable(QString("%1 render(s)").arg(view_->lastRestRenders())));
+    QVERIFY2(view_->lastRestRenders() == static_cast<int>(view_->cloudActor()->pieceCount()),
+             qPrintable(QString("%1 render(s)").arg(view_->lastRestRenders())));
+    QVERIFY(view_->vtkWidget()->updatesEnabled());
     const auto accumulated = pixels();
     QCOMPARE(accumulated->GetNumberOfValues(), one->GetNumberOfValues());
     long differ = 0;
     for (vtkIdType i = 0; i < one->GetNumberOfValues(); ++i) differ += one->GetValue(i) != accumulated->GetValue(i);
     QVERIFY2(differ == 0, qPrintable(QString("%1 of %2 values differ").arg(differ).arg(one->GetNumberOfValues())));
 
-    view_->renderAtRest();
+    view_->renderAtRest(0.001);
     view_->setInteracting(true);  // the operator grabs the view mid-way
     QVERIFY(!view_->wholeCloudShown());
     QVERIFY(view_->cloudActor()->lod());
     view_->setInteracting(false);
+    QTRY_VERIFY(view_->wholeCloudShown());
+    QTRY_VERIFY(view_->vtkWidget()->updatesEnabled());
+
+    // Someone else's render in the middle (a VTK widget's drag) gets the subset and the settle.
+    view_->renderAtRest(0.001);
+    window->Render();
+    QVERIFY(view_->cloudActor()->lod());
+    QVERIFY(view_->vtkWidget()->updatesEnabled());
+    QTRY_VERIFY(view_->wholeCloudShown());
+
+    // A cloud replaced while hidden: nothing is held, the new cloud is drawn when shown again.
+    view_->renderAtRest(0.001);
+    view_->hide();
+    session_->setClouds({}, std::make_shared<PointCloud>(*session_->cloud()));
+    QVERIFY(view_->vtkWidget()->updatesEnabled());
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+    view_->requestRender();
     QTRY_VERIFY(view_->wholeCloudShown());
   }
 

@@ -62,6 +62,7 @@ class CloudActor {
   ColorMode colorMode() const { return mode_; }
   void setPointSize(double pixels);
   void setVisible(bool visible);
+  bool visible() const { return visible_; }
 
   // Draw the subset (true) or the whole cloud.
   void setLod(bool lod);

@@ -34,10 +34,12 @@ ProgressiveRender::~ProgressiveRender() {
 
 bool ProgressiveRender::start(double frame_ms) {
   abandon();
-  if (cloud_->pieceCount() < 2) return false;
+  const int* size = window_->GetSize();
+  if (cloud_->pieceCount() < 2 || !cloud_->visible() || size[0] <= 0 || size[1] <= 0) return false;
   frame_ms_ = frame_ms;
   active_ = true;
   drawn_ = 0;
+  pieces_ = cloud_->pieceCount();
   renders_ = 0;
   longest_ms_ = 0;
   total_.start();
@@ -48,7 +50,7 @@ bool ProgressiveRender::start(double frame_ms) {
   while (vtkRenderer* r = renderers->GetNextItem())
     if (r != cloud_renderer_ && r->GetDraw()) {
       r->DrawOff();
-      held_back_.push_back(r);
+      held_back_.emplace_back(r);
     }
   drawNext();
   return true;
@@ -56,32 +58,29 @@ bool ProgressiveRender::start(double frame_ms) {
 
 void ProgressiveRender::drawNext() {
   if (!active_) return;
-  const std::size_t pieces = cloud_->pieceCount();
-  if (drawn_ >= pieces) {  // the cloud changed under a drawing: start again from the caller
-    abandon();
-    return;
-  }
+  if (cloud_->pieceCount() != pieces_) return giveUp();  // the cloud changed under the drawing
   std::size_t count = 1;
   if (ms_per_piece_ > 0) count = static_cast<std::size_t>(std::max(1.0, std::floor(frame_ms_ / ms_per_piece_)));
-  count = std::min(count, pieces - drawn_);
-  const bool last = drawn_ + count == pieces;
+  count = std::min(count, pieces_ - drawn_);
+  const bool last = drawn_ + count == pieces_;
   cloud_renderer_->SetErase(drawn_ == 0);
   cloud_->setPieceRange(drawn_, drawn_ + count);
   if (last)
-    for (vtkRenderer* r : held_back_) r->DrawOn();
+    for (const auto& r : held_back_) r->DrawOn();
   QElapsedTimer clock;
   clock.start();
   own_render_ = true;
   window_->Render();
   own_render_ = false;
-  const double ms = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+  if (!active_) return;  // given up inside the render (the window's size changed)
   ++renders_;
+  drawn_ += count;
+  if (!last) keepDepth();
+  const double ms = static_cast<double>(clock.nsecsElapsed()) / 1e6;
   longest_ms_ = std::max(longest_ms_, ms);
   // The last render also draws the other renderers: it measures more than pieces.
   if (!last) ms_per_piece_ = ms_per_piece_ > 0 ? 0.5 * (ms_per_piece_ + ms / count) : ms / count;
-  drawn_ += count;
   if (!last) {
-    keepDepth();
     next_.start();
     return;
   }
@@ -89,6 +88,11 @@ void ProgressiveRender::drawNext() {
   last_renders_ = renders_;
   holdScreen(false);
   if (finished) finished(static_cast<double>(total_.nsecsElapsed()) / 1e6, longest_ms_);
+}
+
+void ProgressiveRender::giveUp() {
+  abandon();
+  if (gaveUp) gaveUp();
 }
 
 void ProgressiveRender::abandon() {
@@ -106,7 +110,7 @@ void ProgressiveRender::restore() {
   active_ = false;
   cloud_renderer_->EraseOn();
   cloud_->setPieceRange(0, static_cast<std::size_t>(-1));
-  for (vtkRenderer* r : held_back_) r->DrawOn();
+  for (const auto& r : held_back_) r->DrawOn();
   held_back_.clear();
 }
 
@@ -116,11 +120,16 @@ void ProgressiveRender::keepDepth() {
   window_->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, depth_.data());
 }
 
-// As the cloud's renderer starts a piece after the first.
+// As the cloud's renderer starts a piece after the first. A window of another
+// size has lost the pieces drawn: this render then draws everything instead.
 void ProgressiveRender::putDepthBack() {
   if (!active_ || !own_render_ || drawn_ == 0) return;
   const int* size = window_->GetSize();
-  if (depth_.size() != static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1])) return;
+  if (size[0] <= 0 || size[1] <= 0 ||
+      depth_.size() != static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1])) {
+    abandon();
+    return;
+  }
   window_->SetZbufferData(0, 0, size[0] - 1, size[1] - 1, depth_.data());
 }
 

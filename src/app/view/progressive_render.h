@@ -40,9 +40,12 @@ class ProgressiveRender {
   // render ends (renderEnded), so the caller renders next.
   void abandon();
   // From the window's start-of-render observer: a render of someone else's
-  // (a VTK widget's, during its own interaction) abandons a drawing in pieces.
-  void renderStarting() {
-    if (active_ && !own_render_) abandon();
+  // (a VTK widget's, during its own interaction) abandons a drawing in pieces;
+  // true when it did.
+  bool renderStarting() {
+    if (!active_ || own_render_) return false;
+    abandon();
+    return true;
   }
   // From the window's end-of-render observer: shows a render made outside a
   // drawing in pieces after an abandoned one.
@@ -52,6 +55,9 @@ class ProgressiveRender {
   // Called when the whole cloud is on the screen: the drawing's total time and
   // its longest render (the longest stretch without input), ms.
   std::function<void(double total_ms, double longest_ms)> finished;
+  // Called when it gives up on its own (the cloud or the window changed under
+  // it): the caller renders again, which shows the screen again.
+  std::function<void()> gaveUp;
   // Renders of the last finished drawing (1 when it was not drawn in pieces).
   int lastRenders() const { return last_renders_; }
 
@@ -61,6 +67,7 @@ class ProgressiveRender {
   void holdScreen(bool hold);
   void keepDepth();
   void putDepthBack();
+  void giveUp();
 
   QWidget* surface_;
   vtkRenderWindow* window_;
@@ -68,7 +75,7 @@ class ProgressiveRender {
   CloudActor* cloud_;
   QTimer next_;
   QElapsedTimer total_;
-  std::vector<vtkRenderer*> held_back_;  // renderers drawn in the last render only
+  std::vector<vtkSmartPointer<vtkRenderer>> held_back_;  // renderers drawn in the last render only
   // The render window keeps its colours from one render to the next, not its
   // depths: they are kept here and put back before the next piece is drawn.
   std::vector<float> depth_;
@@ -76,7 +83,8 @@ class ProgressiveRender {
   bool active_ = false;
   bool screen_held_ = false;
   bool own_render_ = false;
-  std::size_t drawn_ = 0;  // pieces drawn so far
+  std::size_t pieces_ = 0;  // the cloud's pieces when the drawing started
+  std::size_t drawn_ = 0;   // pieces drawn so far
   int renders_ = 0, last_renders_ = 0;
   double frame_ms_ = 60;
   double ms_per_piece_ = 0;  // measured; 0 until the first render

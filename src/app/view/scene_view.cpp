@@ -71,6 +71,53 @@ struct SceneView::Vtk {
   QElapsedTimer renderClock;
 };
 
+// What the interaction modes may use of the view, and the signals they raise.
+class SceneView::Host : public ModeHost {
+ public:
+  explicit Host(SceneView* view) : v_(view) {}
+  Session* session() const override { return v_->session_; }
+  ScreenProjection projection() const override { return v_->projection(); }
+  double pixelRatio() const override { return v_->widget_->devicePixelRatioF(); }
+  int lineAt(const QPoint& pixel) const override { return v_->lineAt(pixel); }
+  const edit::LineSet& shownLines() const override { return v_->shownLines(); }
+  EditHandles* handles() override { return v_->handles_.get(); }
+  CloudActor* cloudActor() override { return v_->cloud_.get(); }
+  QRubberBand* band() override { return v_->band_; }
+  QWidget* surface() override { return v_->widget_; }
+  double tubeRadius() const override { return v_->tubeRadius(); }
+  Eigen::Vector3d viewDirection() const override {
+    double dop[3];
+    v_->vtk_->renderer->GetActiveCamera()->GetDirectionOfProjection(dop);
+    return Eigen::Vector3d(dop[0], dop[1], dop[2]).normalized();
+  }
+  void setInteracting(bool on) override { v_->setInteracting(on); }
+  void requestRender() override { v_->requestRender(); }
+  void renderNow() override {  // the subset: interacting
+    v_->progressive_->abandon();
+    v_->vtk_->window->Render();
+  }
+  std::int64_t pointAt(const QPoint& pixel) const override {
+    const auto cloud = v_->session_->cloud();
+    if (!cloud) return -1;
+    const double ratio = pixelRatio();
+    return pickPoint(projection(), *cloud, Eigen::Vector2d(pixel.x() * ratio, pixel.y() * ratio), 4.0 * ratio);
+  }
+  void status(const QString& text) override { emit v_->statusMessage(text); }
+  void pointPicked(const Eigen::Vector3d& p, int plane) override { emit v_->pointPicked(p, plane); }
+  void editFinished(const edit::LineEdit& e) override { emit v_->editFinished(e); }
+  void lineDrawn(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) override { emit v_->lineDrawn(p0, p1); }
+  void toolPointPicked(PickPurpose purpose, std::int64_t index, const Eigen::Vector3d& p,
+                       const QPoint& pixel) override {
+    emit v_->toolPointPicked(purpose, index, p, pixel);
+  }
+  void switchTo(std::unique_ptr<InteractionMode> next) override { v_->setMode(std::move(next), true); }
+  void finishMode() override { v_->setMode(std::make_unique<SelectMode>(this), false); }
+  void click(const QPoint& pixel, bool ctrl) override { v_->mode_->click(pixel, ctrl); }
+
+ private:
+  SceneView* v_;
+};
+
 SceneView::SceneView(Session* session, QWidget* parent)
     : QWidget(parent), session_(session), widget_(new QVTKOpenGLNativeWidget(this)), vtk_(std::make_unique<Vtk>()) {
   auto* layout = new QVBoxLayout(this);
@@ -78,7 +125,8 @@ SceneView::SceneView(Session* session, QWidget* parent)
   layout->addWidget(widget_);
   setUpRenderers();
   host_ = std::make_unique<Host>(this);
-  mode_ = std::make_unique<SelectMode>(host_.get());
+  mode_host_ = host_.get();
+  mode_ = std::make_unique<SelectMode>(mode_host_);
   connectInteraction();
   timeRenders();
   vtk_->scale = std::make_unique<ScaleBar>(vtk_->renderer);
@@ -94,6 +142,7 @@ SceneView::SceneView(Session* session, QWidget* parent)
   cloud_ = std::make_unique<CloudActor>(vtk_->cloudRenderer);
   progressive_ = std::make_unique<ProgressiveRender>(widget_, vtk_->window, vtk_->cloudRenderer, cloud_.get());
   progressive_->finished = [this](double total_ms, double) { settle_render_.setInterval(settleMs(total_ms)); };
+  progressive_->gaveUp = [this] { requestRender(); };
   lines_ = std::make_unique<LinesActor>(vtk_->renderer);
   planes_ = std::make_unique<PlanesActor>(vtk_->renderer);
   handles_ = std::make_unique<EditHandles>(vtk_->overlay);
@@ -156,7 +205,8 @@ void SceneView::connectInteraction() {
   vtk_->style->onRelease = [this](const MouseState& m) { release(m); };
   vtk_->style->onHover = [this](const MouseState& m) { hover(m); };
   widget_->installEventFilter(this);
-  band_ = new QRubberBand(QRubberBand::Rectangle, widget_);
+  // On the view, over the GL widget: it must move while the GL widget's updates are held.
+  band_ = new QRubberBand(QRubberBand::Rectangle, this);
   vtk_->onInteraction->SetClientData(this);
   vtk_->onInteraction->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
     static_cast<SceneView*>(self)->setInteracting(event == vtkCommand::StartInteractionEvent);
@@ -174,7 +224,8 @@ void SceneView::timeRenders() {
     if (event == vtkCommand::StartEvent) {
       view->vtk_->renderClock.start();
       // Not while pieces accumulate: their depths must compare across renders.
-      if (view->progressive_) view->progressive_->renderStarting();
+      // Someone else's render (a VTK widget's drag) gets the subset, and the settle.
+      if (view->progressive_ && view->progressive_->renderStarting()) view->showSubsetThenSettle();
       if (view->progressive_ && !view->progressive_->active()) view->resetClipping();
       view->vtk_->scale->update();
       view->updatePointSize();
@@ -291,25 +342,7 @@ void SceneView::rebuildCloud() {
   bounds_.setEmpty();
   if (auto cloud = session_->cloud()) {
     cloud_->setCloud(*cloud);
-    // Robust bounds: the 0.5 and 99.5 percentiles, so a few flying pixels do not
-    // make the part a speck in the reset view.
-    std::vector<float> xs, ys, zs;
-    const std::size_t step = std::max<std::size_t>(1, cloud->size() / 50000);
-    for (std::size_t i = 0; i < cloud->size(); i += step)
-      if (isFinite(cloud->points[i])) {
-        xs.push_back(cloud->points[i].x());
-        ys.push_back(cloud->points[i].y());
-        zs.push_back(cloud->points[i].z());
-      }
-    if (!xs.empty()) {
-      auto pct = [](std::vector<float>& v, double q) {
-        const std::size_t k = static_cast<std::size_t>(q * (v.size() - 1));
-        std::nth_element(v.begin(), v.begin() + k, v.end());
-        return double(v[k]);
-      };
-      bounds_.extend(Eigen::Vector3d(pct(xs, 0.005), pct(ys, 0.005), pct(zs, 0.005)));
-      bounds_.extend(Eigen::Vector3d(pct(xs, 0.995), pct(ys, 0.995), pct(zs, 0.995)));
-    }
+    bounds_ = robustBounds(*cloud);
     cloud_->setLod(false);
     had_lines_ = false;
     camera_moved_ = false;
@@ -448,8 +481,11 @@ void SceneView::setInteracting(bool interacting) {
 }
 
 void SceneView::requestRender() {
-  if (!isVisible()) return;
   progressive_->abandon();
+  if (!isVisible()) {
+    progressive_->renderEnded();  // nothing to show: no screen held
+    return;
+  }
   lod_render_.start();
   if (cloud_->pointCount() > kAlwaysWhole) settle_render_.start();
 }
@@ -465,11 +501,16 @@ void SceneView::renderNow(bool lod) {
 void SceneView::renderFull() { renderNow(false); }
 
 // The whole cloud, in pieces when it has several (the view takes input between them).
-void SceneView::renderAtRest() {
+void SceneView::renderAtRest(double frame_ms) {
   lod_render_.stop();
   settle_render_.stop();
   cloud_->setLod(false);
-  if (!progressive_->start(kLodTargetMs)) vtk_->window->Render();
+  if (!progressive_->start(frame_ms > 0 ? frame_ms : kLodTargetMs)) vtk_->window->Render();
+}
+
+void SceneView::showSubsetThenSettle() {
+  cloud_->setLod(cloud_->pointCount() > kAlwaysWhole);
+  settle_render_.start();
 }
 
 bool SceneView::wholeCloudShown() const { return !cloud_->lod() && !progressive_->active(); }
@@ -546,52 +587,5 @@ int SceneView::lineAt(const QPoint& pixel) const {
   for (const auto& l : shownLines().lines()) segments.push_back({l.uid, l.p0, l.p1});
   return pickSegment(projection(), segments, Eigen::Vector2d(pixel.x() * ratio, pixel.y() * ratio), 6.0 * ratio);
 }
-
-// What the interaction modes may use of the view, and the signals they raise.
-class SceneView::Host : public ModeHost {
- public:
-  explicit Host(SceneView* view) : v_(view) {}
-  Session* session() const override { return v_->session_; }
-  ScreenProjection projection() const override { return v_->projection(); }
-  double pixelRatio() const override { return v_->widget_->devicePixelRatioF(); }
-  int lineAt(const QPoint& pixel) const override { return v_->lineAt(pixel); }
-  const edit::LineSet& shownLines() const override { return v_->shownLines(); }
-  EditHandles* handles() override { return v_->handles_.get(); }
-  CloudActor* cloudActor() override { return v_->cloud_.get(); }
-  QRubberBand* band() override { return v_->band_; }
-  QWidget* surface() override { return v_->widget_; }
-  double tubeRadius() const override { return v_->tubeRadius(); }
-  Eigen::Vector3d viewDirection() const override {
-    double dop[3];
-    v_->vtk_->renderer->GetActiveCamera()->GetDirectionOfProjection(dop);
-    return Eigen::Vector3d(dop[0], dop[1], dop[2]).normalized();
-  }
-  void setInteracting(bool on) override { v_->setInteracting(on); }
-  void requestRender() override { v_->requestRender(); }
-  void renderNow() override {  // the subset: interacting
-    v_->progressive_->abandon();
-    v_->vtk_->window->Render();
-  }
-  std::int64_t pointAt(const QPoint& pixel) const override {
-    const auto cloud = v_->session_->cloud();
-    if (!cloud) return -1;
-    const double ratio = pixelRatio();
-    return pickPoint(projection(), *cloud, Eigen::Vector2d(pixel.x() * ratio, pixel.y() * ratio), 4.0 * ratio);
-  }
-  void status(const QString& text) override { emit v_->statusMessage(text); }
-  void pointPicked(const Eigen::Vector3d& p, int plane) override { emit v_->pointPicked(p, plane); }
-  void editFinished(const edit::LineEdit& e) override { emit v_->editFinished(e); }
-  void lineDrawn(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) override { emit v_->lineDrawn(p0, p1); }
-  void toolPointPicked(PickPurpose purpose, std::int64_t index, const Eigen::Vector3d& p,
-                       const QPoint& pixel) override {
-    emit v_->toolPointPicked(purpose, index, p, pixel);
-  }
-  void switchTo(std::unique_ptr<InteractionMode> next) override { v_->setMode(std::move(next), true); }
-  void finishMode() override { v_->setMode(std::make_unique<SelectMode>(this), false); }
-  void click(const QPoint& pixel, bool ctrl) override { v_->mode_->click(pixel, ctrl); }
-
- private:
-  SceneView* v_;
-};
 
 }  // namespace seamline::app

@@ -62,7 +62,8 @@ class SceneView : public QWidget {
   void renderFull();
   // The camera stands still: the whole cloud, drawn in pieces across renders
   // when it has several (ProgressiveRender), else in one.
-  void renderAtRest();
+  // frame_ms: about how long each render may draw (0: the view's own 60 ms).
+  void renderAtRest(double frame_ms = 0);
   // The screen shows the whole cloud (not the subset, no drawing in progress).
   bool wholeCloudShown() const;
   // Renders the last drawing at rest took (1: in one piece).
@@ -146,6 +147,7 @@ class SceneView : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
   void renderNow(bool lod);
   void resetClipping();
+  void showSubsetThenSettle();
   double tubeRadius() const;
   Eigen::AlignedBox3d sceneBounds() const;
 
@@ -161,6 +163,7 @@ class SceneView : public QWidget {
   std::unique_ptr<class PassThroughBox> box_;
   std::unique_ptr<class PathActor> paths_;
   std::unique_ptr<Host> host_;
+  class ModeHost* mode_host_ = nullptr;  // host_, for the modes (Host is complete in scene_view.cpp only)
   std::unique_ptr<class InteractionMode> mode_, retired_;
   QRubberBand* band_ = nullptr;
   QTimer lod_render_, settle_render_;

@@ -18,10 +18,10 @@ void SceneView::setMode(std::unique_ptr<InteractionMode> next, bool cancel_curre
   mode_ = std::move(next);
 }
 
-void SceneView::startAddLine() { setMode(std::make_unique<AddLineMode>(host_.get()), true); }
+void SceneView::startAddLine() { setMode(std::make_unique<AddLineMode>(mode_host_), true); }
 
 void SceneView::startPick(PickPurpose purpose, const QString& prompt) {
-  setMode(std::make_unique<PickMode>(host_.get(), purpose, prompt), true);
+  setMode(std::make_unique<PickMode>(mode_host_, purpose, prompt), true);
 }
 
 PickPurpose SceneView::pickPurpose() const {
@@ -34,7 +34,7 @@ bool SceneView::addingLine() const { return dynamic_cast<const AddLineMode*>(mod
 void SceneView::cancelMode() {
   if (dynamic_cast<SelectMode*>(mode_.get())) return;
   mode_->cancel();
-  setMode(std::make_unique<SelectMode>(host_.get()), false);
+  setMode(std::make_unique<SelectMode>(mode_host_), false);
 }
 
 bool SceneView::eventFilter(QObject* watched, QEvent* event) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace seamline::app {
 
@@ -78,6 +79,27 @@ CameraPose lookAlongLine(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, c
   pose.position = pose.focal_point - back * dir + 0.15 * back * lift;
   pose.view_up = lift;
   return pose;
+}
+
+Eigen::AlignedBox3d robustBounds(const PointCloud& cloud) {
+  Eigen::AlignedBox3d box;
+  std::vector<float> xs, ys, zs;
+  const std::size_t step = std::max<std::size_t>(1, cloud.size() / 50000);
+  for (std::size_t i = 0; i < cloud.size(); i += step)
+    if (isFinite(cloud.points[i])) {
+      xs.push_back(cloud.points[i].x());
+      ys.push_back(cloud.points[i].y());
+      zs.push_back(cloud.points[i].z());
+    }
+  if (xs.empty()) return box;
+  auto pct = [](std::vector<float>& v, double q) {
+    const std::size_t k = static_cast<std::size_t>(q * (v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    return double(v[k]);
+  };
+  box.extend(Eigen::Vector3d(pct(xs, 0.005), pct(ys, 0.005), pct(zs, 0.005)));
+  box.extend(Eigen::Vector3d(pct(xs, 0.995), pct(ys, 0.995), pct(zs, 0.995)));
+  return box;
 }
 
 }  // namespace seamline::app

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/types.h"
+
 namespace seamline::app {
 
 struct CameraPose {
@@ -25,6 +27,11 @@ CameraPose presetPose(ViewPreset preset, const Eigen::AlignedBox3d& bounds, cons
                       const Eigen::Vector3d& up, double view_angle_deg, double aspect = 1.0);
 
 // Looking along a line from beyond its first end, the whole line in view.
+// The cloud's extent for framing it: the 0.5 and 99.5 percentiles of a sample of
+// its points on each axis, so that a few flying pixels do not make the part a
+// speck in the reset view; empty without finite points.
+Eigen::AlignedBox3d robustBounds(const PointCloud& cloud);
+
 CameraPose lookAlongLine(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& up,
                          double view_angle_deg);
 
