@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "alloc_count.h"
+#include "bench_scene.h"
 #include "core/config.h"
 #include "core/heap_setup.h"
 #include "edges/edge_pipeline.h"
-#include "sim/simulator.h"
 
 namespace {
 
@@ -79,13 +79,8 @@ Timed timeOurs(const seamline::PointCloud& cloud, const seamline::EdgeConfig& cf
 }
 
 void run(int width, int height, int repeats) {
-  seamline::SimParams sp;
-  sp.width = width;
-  sp.height = height;
-  sp.seed = 7;
-  const auto sim = seamline::sim::simulate("tjoint", sp);
+  const auto sim = seamline::bench::benchScene(width, height);
   const seamline::EdgeConfig cfg;
-  std::printf("T joint %dx%d (%zu points, Kinect model, %.2f m):\n", width, height, sim.cloud.size(), sp.distance);
   const Timed ours = timeOurs(sim.cloud, cfg, repeats);
   std::printf(
       "  ours (whole pipeline): median %.1f ms of %d, first run %.1f ms; %zu planes; %ld page faults, %lld "

@@ -16,13 +16,13 @@
 #include <vector>
 
 #include "alloc_count.h"
+#include "bench_scene.h"
 #include "core/config.h"
 #include "core/heap_setup.h"
 #include "edges/edge_pipeline.h"
 #include "edges/intersection_lines.h"
 #include "edges/plane_merge.h"
 #include "reference_pipeline.h"
-#include "sim/simulator.h"
 #include "support/seam_match.h"
 
 namespace {
@@ -55,13 +55,8 @@ std::vector<seamline::edges::EdgeLine> linesOf(const seamline::PointCloud& cloud
 }
 
 void run(int width, int height, int repeats, bool withReference) {
-  seamline::SimParams sp;
-  sp.width = width;
-  sp.height = height;
-  sp.seed = 7;
-  const auto sim = seamline::sim::simulate("tjoint", sp);
+  const auto sim = seamline::bench::benchScene(width, height);
   const seamline::EdgeConfig cfg;
-  std::printf("T joint %dx%d (%zu points, Kinect model, %.2f m):\n", width, height, sim.cloud.size(), sp.distance);
 
   std::vector<double> times, faults, allocations, bytes;
   std::map<std::string, std::vector<double>> stages;
