@@ -77,7 +77,7 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
   reference_ = cloud.points[indices.front()].cast<double>();
   const double inv = 1.0 / voxel_size;
   const std::int64_t n = static_cast<std::int64_t>(indices.size());
-  point_voxel_.resize(indices.size());
+  point_voxel_.reserve(indices.size());
   // Surfaces fill a few points per voxel; reserving avoids most regrowth.
   cells_.reserve(indices.size() / 4 + 1024);
   // One thread fills the hash in point order, so the voxel numbering (and all
@@ -134,12 +134,15 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
         if (r.key != kk) r = {kk, insert(kk, view)};
         lastVoxel = r.voxel;
       }
-      point_voxel_[k] = lastVoxel;
+      point_voxel_.push_back(lastVoxel);
     }
     // The first block's voxels, scaled to the cloud, size the table once: each
     // doubling rehashes it and touches fresh memory (page faults on first use).
     if (b0 == 0 && b1 < n) grow(static_cast<std::size_t>(double(cells_.size()) * double(n) / double(b1)));
   }
+  // The reserve above is sized for the densest surfaces; the grid is kept for
+  // re-runs, so its spare capacity (12 bytes a quarter point) is given back.
+  cells_.shrink_to_fit();
   sumMoments(cloud, indices, progress);
   buildAdjacency();
   computeNormals();
@@ -258,8 +261,9 @@ void VoxelGrid::buildAdjacency() {
       adjacency_[at[v]++] = nb;
       adjacency_[at[nb]++] = static_cast<std::uint32_t>(v);
     }
-  // Neighbours are all anyone asks for from here on: the hash can go.
-  slots_ = {};
+  // Neighbours are all anyone asks for from here on: the hash can go. (Not
+  // `slots_ = {}`: that assigns an empty initializer list and keeps the memory.)
+  std::vector<Slot>().swap(slots_);
   mask_ = 0;
 }
 

@@ -11,6 +11,7 @@
 #include "core/progress.h"
 #include "core/types.h"
 #include "edges/plane_model.h"
+#include "edges/point_voxels.h"
 
 namespace seamline::edges {
 
@@ -45,7 +46,7 @@ class VoxelGrid {
   std::uint32_t view(std::uint32_t v) const { return views_.empty() ? 0u : views_[v]; }
   bool splitByView() const { return !views_.empty(); }
   // Voxel index for each entry of the `indices` given to the constructor.
-  const std::vector<std::uint32_t>& pointVoxel() const { return point_voxel_; }
+  const PointVoxels& pointVoxel() const { return point_voxel_; }
 
   // -1 when the cell is empty; only while the grid is being built (the hash is
   // freed once the neighbour lists exist).
@@ -86,7 +87,7 @@ class VoxelGrid {
   std::vector<LocalMoments> moments_;
   std::vector<std::array<int, 3>> cells_;
   std::vector<std::uint32_t> views_;  // per voxel, only when split by capture
-  std::vector<std::uint32_t> point_voxel_;
+  PointVoxels point_voxel_;
   std::vector<std::uint32_t> adjacency_, adjacency_start_{0};
   std::vector<Eigen::Vector3f> normals_;
   // Open addressing, linear probing; kEmpty marks a free slot.

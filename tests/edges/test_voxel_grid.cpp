@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "edges/edge_pipeline.h"
+#include "edges/point_voxels.h"
+#include "edges/voxel_grid.h"
+
+namespace seamline {
+namespace {
+
+// A floor and a wall sampled row by row, as a scan is.
+PointCloud scannedCorner() {
+  PointCloud c;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0, 0.0005);
+  for (double a = 0; a <= 0.3; a += 0.001)
+    for (double b = 0; b <= 0.3; b += 0.001) c.points.emplace_back(float(a), float(b), float(g(rng)));
+  for (double a = 0; a <= 0.3; a += 0.001)
+    for (double z = 0.001; z <= 0.15; z += 0.001) c.points.emplace_back(float(a), 0.3f + float(g(rng)), float(z));
+  c.width = static_cast<std::uint32_t>(c.size());
+  c.sensor_origin = Eigen::Vector3f(0.15f, -0.4f, 0.5f);
+  return c;
+}
+
+// Every kept point's voxel is the cell its coordinates fall in.
+void expectEachPointInItsVoxel(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+                               const edges::VoxelGrid& grid) {
+  ASSERT_EQ(grid.pointVoxel().size(), kept.size());
+  const Eigen::Vector3d ref = grid.reference();
+  std::size_t wrong = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const Eigen::Vector3d rel = (cloud.points[kept[k]].cast<double>() - ref) / grid.voxelSize();
+    const auto& cell = grid.cell(grid.pointVoxel()[k]);
+    for (int a = 0; a < 3; ++a) wrong += static_cast<int>(std::floor(rel[a])) != cell[a];
+  }
+  EXPECT_EQ(wrong, 0u);
+}
+
+std::vector<std::uint32_t> allPoints(const PointCloud& cloud) {
+  std::vector<std::uint32_t> kept(cloud.size());
+  std::iota(kept.begin(), kept.end(), 0u);
+  return kept;
+}
+
+TEST(PointVoxels, ScanOrderIsStoredInTwoBytesAPoint) {
+  const PointCloud cloud = scannedCorner();
+  const auto kept = allPoints(cloud);
+  const edges::VoxelGrid grid(cloud, kept, 0.005);
+  EXPECT_TRUE(grid.pointVoxel().compact());
+  expectEachPointInItsVoxel(cloud, kept, grid);
+}
+
+TEST(PointVoxels, ACloudInNoScanOrderIsStoredPlainlyAndStaysRight) {
+  PointCloud cloud = scannedCorner();
+  std::mt19937 rng(9);
+  std::shuffle(cloud.points.begin(), cloud.points.end(), rng);
+  const auto kept = allPoints(cloud);
+  const edges::VoxelGrid grid(cloud, kept, 0.0015);  // more voxels than 16 bits span
+  ASSERT_GT(grid.size(), 40000u);
+  EXPECT_FALSE(grid.pointVoxel().compact());
+  expectEachPointInItsVoxel(cloud, kept, grid);
+}
+
+TEST(PointVoxels, WidensMidwayWithoutLosingWhatCameBefore) {
+  edges::PointVoxels v;
+  std::vector<std::uint32_t> truth;
+  for (std::uint32_t k = 0; k < 1000; ++k) truth.push_back(k / 3);
+  truth.push_back(100000);  // 99 667 past its block's first: beyond 16 bits
+  for (std::uint32_t k = 0; k < 600; ++k) truth.push_back(5 + k % 7);
+  v.reserve(truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    v.push_back(truth[k]);
+    EXPECT_EQ(v.compact(), k < 1000) << k;
+  }
+  ASSERT_EQ(v.size(), truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k) EXPECT_EQ(v[k], truth[k]) << k;
+}
+
+TEST(PointVoxels, NegativeDifferencesInsideABlock) {
+  edges::PointVoxels v;
+  const std::vector<std::uint32_t> truth = {40000, 39990, 7233, 40000 + 32767, 40000 - 32768, 0};
+  for (std::uint32_t x : truth) v.push_back(x);
+  // 0 is 40 000 below the block's first: the rest are within 16 bits of it.
+  EXPECT_FALSE(v.compact());
+  for (std::size_t k = 0; k < truth.size(); ++k) EXPECT_EQ(v[k], truth[k]) << k;
+  edges::PointVoxels w;
+  for (std::size_t k = 0; k + 1 < truth.size(); ++k) w.push_back(truth[k]);
+  EXPECT_TRUE(w.compact());
+  for (std::size_t k = 0; k + 1 < truth.size(); ++k) EXPECT_EQ(w[k], truth[k]) << k;
+}
+
+// The view labels its drawn points and answers "which plane is this point
+// on" by walking and searching the planes' inliers: they must ascend.
+TEST(EdgePipeline, EveryPlanesInliersAscend) {
+  PointCloud cloud = scannedCorner();
+  for (int shuffled = 0; shuffled < 2; ++shuffled) {
+    if (shuffled) std::shuffle(cloud.points.begin(), cloud.points.end(), std::mt19937(2));
+    const EdgeConfig config;
+    const edges::EdgeResult r = edges::runEdgePipeline(cloud, config);
+    ASSERT_GE(r.planes.size(), 2u);
+    for (const auto& p : r.planes) EXPECT_TRUE(std::is_sorted(p.inliers.begin(), p.inliers.end())) << p.id;
+  }
+}
+
+}  // namespace
+}  // namespace seamline
