@@ -158,44 +158,53 @@ struct Boundary {
   double s0 = 0, s1 = 0;
 };
 
-// The points of each voxel and the plane of each point (by position in `kept`),
-// so that a band along a boundary is gathered from its voxels, not from all of
-// a plane's inliers.
-struct PointIndex {
-  std::vector<std::uint32_t> start, items;  // voxel v's points: items[start[v] .. start[v + 1])
-  std::vector<std::int16_t> plane;          // per kept point: plane index, -1 none
-  const std::vector<std::uint32_t>* kept = nullptr;
+// One plane's points by voxel, so that a band along a boundary is gathered
+// from its voxels, not from all of the plane's inliers. Made for each pair of
+// plates from their own points: an index of every kept point (6 bytes a point,
+// 60 MB at 10 M points) was the largest allocation at the end of a detection.
+struct PlanePoints {
+  std::vector<std::uint32_t> start, items;  // voxel v's points (cloud indices): items[start[v] .. start[v + 1])
 
-  PointIndex(const VoxelGrid& grid, const std::vector<std::uint32_t>& k, const std::vector<Plane>& planes) : kept(&k) {
+  PlanePoints(const VoxelGrid& grid, const std::vector<std::uint32_t>& kept, const Plane& plane) {
     const auto& pv = grid.pointVoxel();
-    start.assign(grid.size() + 1, 0);
-    for (std::uint32_t v : pv) ++start[v + 1];
-    for (std::size_t v = 0; v < grid.size(); ++v) start[v + 1] += start[v];
-    items.resize(pv.size());
-    std::vector<std::uint32_t> at(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < pv.size(); ++i) items[at[pv[i]]++] = static_cast<std::uint32_t>(i);
-    plane.assign(k.size(), -1);
-    for (std::size_t p = 0; p < planes.size(); ++p) {
-      std::size_t j = 0;  // inliers and kept both ascend
-      for (std::uint32_t c : planes[p].inliers) {
-        while (j < k.size() && k[j] < c) ++j;
-        if (j < k.size() && k[j] == c) plane[j] = static_cast<std::int16_t>(p);
+    // Each inlier's position in `kept` (both ascend): a galloping search from the last.
+    std::vector<std::uint32_t> voxel(plane.inliers.size());
+    std::size_t j = 0;
+    for (std::size_t n = 0; n < plane.inliers.size(); ++n) {
+      const std::uint32_t c = plane.inliers[n];
+      std::size_t step = 1, hi = j;
+      while (hi < kept.size() && kept[hi] < c) {
+        j = hi;
+        hi += step;
+        step *= 2;
       }
+      j = static_cast<std::size_t>(
+          std::lower_bound(kept.begin() + static_cast<std::ptrdiff_t>(j),
+                           kept.begin() + static_cast<std::ptrdiff_t>(std::min(hi + 1, kept.size())), c) -
+          kept.begin());
+      voxel[n] = j < kept.size() && kept[j] == c ? pv[j] : ~0u;
     }
+    start.assign(grid.size() + 1, 0);
+    for (std::uint32_t v : voxel)
+      if (v != ~0u) ++start[v + 1];
+    for (std::size_t v = 0; v < grid.size(); ++v) start[v + 1] += start[v];
+    items.resize(start.back());
+    std::vector<std::uint32_t> at(start.begin(), start.end() - 1);
+    for (std::size_t n = 0; n < voxel.size(); ++n)
+      if (voxel[n] != ~0u) items[at[voxel[n]]++] = plane.inliers[n];
   }
 };
 
 class PlatePair {
  public:
   PlatePair(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t ia,
-            std::size_t ib, const PointIndex& index, const PlateJointParams& p)
+            std::size_t ib, const std::vector<std::uint32_t>& kept, const PlateJointParams& p)
       : cloud_(cloud),
         grid_(grid),
         a_(planes[ia]),
         b_(planes[ib]),
-        ia_(static_cast<int>(ia)),
-        ib_(static_cast<int>(ib)),
-        index_(index),
+        points_a_(grid, kept, a_),
+        points_b_(grid, kept, b_),
         p_(p),
         v_(grid.voxelSize()) {
     f_.e1 = (std::abs(a_.model.normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
@@ -219,15 +228,13 @@ class PlatePair {
   // Cloud indices of plane p's points with s in [s0, s1] (a voxel more) and u in [lo, hi].
   std::vector<std::uint32_t> band(const Plane& p, const Boundary& bd, double lo, double hi) const {
     std::vector<std::uint32_t> out;
-    const int want = &p == &a_ ? ia_ : ib_;
+    const PlanePoints& points = &p == &a_ ? points_a_ : points_b_;
     for (std::uint32_t v : candidates_) {
       const Eigen::Vector2d q = f_.at(grid_.centroid(v)) - bd.origin;
       const double s = q.dot(bd.d), u = q.dot(bd.u);
       if (s < bd.s0 - v_ || s > bd.s1 + v_ || u < lo - v_ || u > hi + v_) continue;
-      for (std::uint32_t k = index_.start[v]; k < index_.start[v + 1]; ++k) {
-        const std::uint32_t i = index_.items[k];
-        if (index_.plane[i] != want) continue;
-        const std::uint32_t c = (*index_.kept)[i];
+      for (std::uint32_t k = points.start[v]; k < points.start[v + 1]; ++k) {
+        const std::uint32_t c = points.items[k];
         const Eigen::Vector2d r = f_.at(cloud_.points[c].cast<double>()) - bd.origin;
         const double rs = r.dot(bd.d), ru = r.dot(bd.u);
         if (rs >= bd.s0 && rs <= bd.s1 && ru >= lo && ru <= hi) out.push_back(c);
@@ -240,8 +247,7 @@ class PlatePair {
   const VoxelGrid& grid_;
   const Plane& a_;
   const Plane& b_;
-  const int ia_, ib_;
-  const PointIndex& index_;
+  const PlanePoints points_a_, points_b_;
   const PlateJointParams& p_;
   const double v_;
   Frame2 f_;
@@ -408,7 +414,6 @@ std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector
                                       const PlateJointParams& p) {
   std::vector<EdgeLine> out;
   const double cosMax = std::cos(p.max_angle_deg * kDeg);
-  std::unique_ptr<PointIndex> index;  // built for the first parallel pair
   // The background: a plane three times the area of any other (the table or
   // fixture the parts stand on) is no plate; a part resting on it is no joint.
   std::size_t support = planes.size();
@@ -422,8 +427,7 @@ std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector
     for (std::size_t j = i + 1; j < planes.size(); ++j) {
       if (i == support || j == support) continue;
       if (planes[i].model.normal.dot(planes[j].model.normal) < cosMax) continue;
-      if (!index) index = std::make_unique<PointIndex>(grid, kept, planes);
-      PlatePair pair(cloud, grid, planes, i, j, *index, p);
+      PlatePair pair(cloud, grid, planes, i, j, kept, p);
       pair.add(out);
     }
   return out;

@@ -87,11 +87,16 @@ std::int16_t nearestPlane(const Cand& c, const std::vector<Plane>& planes, const
   return bestPlane;
 }
 
+// A point's plane: one byte a point when there are fewer than 255 planes (the
+// usual case: 10 MB instead of 20 at 10 M points), two bytes otherwise.
+template <typename Label> constexpr Label kNoPlane = std::numeric_limits<Label>::max();
+
 // Each point to its nearest candidate plane (pointLabel), the planes refit on
 // their points `refits` times; the last pass only measures rms and centroid.
-void labelAndRefit(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
-                   const std::vector<Cand>& cand, std::vector<Plane>& planes, double threshold, int refits,
-                   const Progress* progress, int threads, std::vector<std::int16_t>& pointLabel) {
+template <typename Label> void labelAndRefit(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+                                             const VoxelGrid& grid, const std::vector<Cand>& cand,
+                                             std::vector<Plane>& planes, double threshold, int refits,
+                                             const Progress* progress, int threads, std::vector<Label>& pointLabel) {
   const int P = static_cast<int>(planes.size());
   const auto& pointVoxel = grid.pointVoxel();
   const Eigen::Vector3d ref = grid.reference();
@@ -106,7 +111,7 @@ void labelAndRefit(const PointCloud& cloud, const std::vector<std::uint32_t>& ke
         if (progress && progress->isCancelled()) continue;  // no break out of an omp for
         const Eigen::Vector3d p = cloud.points[kept[k]].cast<double>();
         const std::int16_t bestPlane = nearestPlane(cand[pointVoxel[k]], planes, p, threshold);
-        pointLabel[k] = bestPlane;
+        pointLabel[k] = bestPlane >= 0 ? static_cast<Label>(bestPlane) : kNoPlane<Label>;
         if (bestPlane >= 0) mine[bestPlane].add(p - ref);
       }
     }
@@ -131,8 +136,9 @@ void labelAndRefit(const PointCloud& cloud, const std::vector<std::uint32_t>& ke
 // Each block of points is counted and bounded on its own (whichever thread
 // takes it); the blocks are then written in order, so every plane's inliers
 // stay in point order. Also sets each plane's bounding box.
-void writeInliers(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
-                  const std::vector<std::int16_t>& pointLabel, std::vector<Plane>& planes, int threads) {
+template <typename Label> void writeInliers(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+                                            const std::vector<Label>& pointLabel, std::vector<Plane>& planes,
+                                            int threads) {
   const int P = static_cast<int>(planes.size());
   const std::int64_t n = static_cast<std::int64_t>(kept.size());
   std::vector<std::vector<std::size_t>> count(threads, std::vector<std::size_t>(P, 0));
@@ -144,8 +150,8 @@ void writeInliers(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     std::vector<Eigen::Vector3d> mn(P, Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
     std::vector<Eigen::Vector3d> mx(P, -mn.front());
     for (std::int64_t k = b0; k < b1; ++k) {
-      const std::int16_t l = pointLabel[k];
-      if (l < 0) continue;
+      const Label l = pointLabel[k];
+      if (l == kNoPlane<Label>) continue;
       ++cnt[l];
       const Eigen::Vector3d q = cloud.points[kept[k]].cast<double>();
       mn[l] = mn[l].cwiseMin(q);
@@ -173,8 +179,8 @@ void writeInliers(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
     const std::int64_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
     auto& at = offset[me];
     for (std::int64_t k = b0; k < b1; ++k) {
-      const std::int16_t l = pointLabel[k];
-      if (l >= 0) planes[l].inliers[at[l]++] = kept[k];
+      const Label l = pointLabel[k];
+      if (l != kNoPlane<Label>) planes[l].inliers[at[l]++] = kept[k];
     }
   }
 }
@@ -189,10 +195,16 @@ void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kep
   std::vector<Cand> cand = candidatePlanes(grid, planes);
   const std::vector<std::uint8_t> isBlocked = blockVoxels(cand, blocked);
   growCandidates(grid, cand, isBlocked);
-  std::vector<std::int16_t> pointLabel(kept.size(), -1);
   const int threads = omp_get_max_threads();
-  labelAndRefit(cloud, kept, grid, cand, planes, threshold, refits, progress, threads, pointLabel);
-  writeInliers(cloud, kept, pointLabel, planes, threads);
+  const auto labelAndWrite = [&](auto none) {
+    std::vector<decltype(none)> pointLabel(kept.size(), none);
+    labelAndRefit(cloud, kept, grid, cand, planes, threshold, refits, progress, threads, pointLabel);
+    writeInliers(cloud, kept, pointLabel, planes, threads);
+  };
+  if (P < kNoPlane<std::uint8_t>)
+    labelAndWrite(kNoPlane<std::uint8_t>);
+  else
+    labelAndWrite(kNoPlane<std::uint16_t>);
   planes.erase(std::remove_if(planes.begin(), planes.end(), [](const Plane& p) { return p.inliers.size() < 10; }),
                planes.end());
 }
