@@ -111,7 +111,8 @@ class RenderingTest : public QObject {
   // one a single draw of every point gives: the subset, grown to the whole
   // cloud, is that single draw.
   void cloudDrawnInPiecesIsTheSinglePicture() {
-    const PointCloud cloud = loadCloud(testing::sourcePath("data/samples/tjoint_kinect.pcd").toStdString());
+    const auto cloud = std::make_shared<const PointCloud>(
+        loadCloud(testing::sourcePath("data/samples/tjoint_kinect.pcd").toStdString()));
     auto renderer = vtkSmartPointer<vtkRenderer>::New();
     renderer->SetBackground(0.1, 0.1, 0.12);
     auto window = vtkSmartPointer<vtkRenderWindow>::New();

@@ -471,7 +471,16 @@ class WorkbenchTest : public QObject {
     const std::vector<std::uint32_t> drawn = cloud->drawnPoints();
     for (const auto& plane : result->planes) {
       std::size_t in = 0;
-      for (std::uint32_t i : drawn) in += cloud->planeOf(i) == plane.id;
+      for (std::size_t k = 0; k < drawn.size(); ++k) {
+        in += cloud->planeOf(drawn[k]) == plane.id;
+        // The labels of the drawn points are the planes' inliers.
+        if ((cloud->drawnPlane(k) == plane.id) != (cloud->planeOf(drawn[k]) == plane.id))
+          QFAIL(qPrintable(QString("drawn point %1 (cloud point %2): label %3, plane of the point %4")
+                               .arg(k)
+                               .arg(drawn[k])
+                               .arg(cloud->drawnPlane(k))
+                               .arg(cloud->planeOf(drawn[k]))));
+      }
       const double all = double(plane.inliers.size()) / double(cloud->finiteCount());
       const double shown = double(in) / double(drawn.size());
       QVERIFY2(

@@ -134,14 +134,15 @@ void ViewTool::createSizes() {
   const qulonglong budget =
       QSettings().value("view/maxDrawnPoints", qulonglong(CloudActor::kDefaultDrawBudget)).toULongLong();
   view()->setDrawBudget(static_cast<std::size_t>(budget));
-  for (const qulonglong millions : {1ULL, 3ULL, 10ULL, 30ULL}) {
-    QAction* a = drawnMenu->addAction(tr("%1 million").arg(millions));
+  for (const qulonglong thousands : {1000ULL, 1500ULL, 3000ULL, 10000ULL, 30000ULL}) {
+    const qulonglong points = thousands * 1000;
+    QAction* a = drawnMenu->addAction(tr("%1 million").arg(double(thousands) / 1000));
     a->setCheckable(true);
-    a->setChecked(millions * 1000000 == view()->drawBudget());
+    a->setChecked(points == view()->drawBudget());
     budgets->addAction(a);
-    connect(a, &QAction::triggered, this, [this, millions] {
-      QSettings().setValue("view/maxDrawnPoints", millions * 1000000);
-      view()->setDrawBudget(static_cast<std::size_t>(millions * 1000000));
+    connect(a, &QAction::triggered, this, [this, points] {
+      QSettings().setValue("view/maxDrawnPoints", points);
+      view()->setDrawBudget(static_cast<std::size_t>(points));
     });
   }
   actions_ << ToolAction{drawnMenu->menuAction(), MenuId::View, 24};

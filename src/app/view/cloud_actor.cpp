@@ -4,6 +4,7 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
+#include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkPointData.h>
@@ -78,6 +79,21 @@ class PieceMapper : public vtkOpenGLPolyDataMapper {
   }
   // The last piece drawn in a frame waits for the rest (a frame may draw a few).
   void setLast(bool last) { last_ = last; }
+  // The points [begin, end) of `xyz` are the piece's. VTK 9.1 would find a
+  // piece's bounds from its cells (the points are shared), through a list of
+  // their ids that it keeps: 8 bytes a drawn point (16 MB at 2 M points).
+  void setBounds(const float* xyz, std::size_t begin, std::size_t end) {
+    vtkMath::UninitializeBounds(bounds_);
+    if (begin >= end) return;
+    for (int a = 0; a < 3; ++a) bounds_[2 * a] = bounds_[2 * a + 1] = xyz[3 * begin + a];
+    for (std::size_t k = begin; k < end; ++k)
+      for (int a = 0; a < 3; ++a) {
+        bounds_[2 * a] = std::min<double>(bounds_[2 * a], xyz[3 * k + a]);
+        bounds_[2 * a + 1] = std::max<double>(bounds_[2 * a + 1], xyz[3 * k + a]);
+      }
+  }
+  double* GetBounds() override { return bounds_; }
+  void GetBounds(double bounds[6]) override { Superclass::GetBounds(bounds); }
 
  protected:
   PieceMapper() = default;
@@ -90,24 +106,29 @@ class PieceMapper : public vtkOpenGLPolyDataMapper {
  private:
   std::shared_ptr<PieceFences> fences_;
   bool last_ = false;
+  double bounds_[6] = {1, -1, 1, -1, 1, -1};
 };
 vtkStandardNewMacro(PieceMapper);
 
-// The points [begin, end) as one poly-vertex cell: 4 bytes a point, where a
-// vertex cell a point would take 8 (its offset too).
+// The points [begin, end) as poly-vertex cells of up to kCellPoints points:
+// about 4 bytes a point, where a vertex cell a point would take 8 (its offset
+// too). Not one cell for the whole range: a vtkCellArray keeps a list of ids
+// as long as its longest cell once VTK has walked it (8 bytes a point).
 vtkSmartPointer<vtkCellArray> vertexCells(std::size_t begin, std::size_t end) {
+  constexpr std::size_t kCellPoints = 1024;
   const std::size_t count = end - begin;
+  const std::size_t cells = (count + kCellPoints - 1) / kCellPoints;
   auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
   auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
-  offsets->SetNumberOfValues(count > 0 ? 2 : 1);  // no points: no cell
-  offsets->SetValue(0, 0);
-  if (count > 0) offsets->SetValue(1, static_cast<std::int32_t>(count));
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(cells + 1));  // no points: no cell
+  for (std::size_t c = 0; c <= cells; ++c)
+    offsets->SetValue(static_cast<vtkIdType>(c), static_cast<std::int32_t>(std::min(count, c * kCellPoints)));
   connectivity->SetNumberOfValues(static_cast<vtkIdType>(count));
   for (std::size_t i = 0; i < count; ++i)
     connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<std::int32_t>(begin + i));
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->SetData(offsets, connectivity);
-  return cells;
+  auto cellArray = vtkSmartPointer<vtkCellArray>::New();
+  cellArray->SetData(offsets, connectivity);
+  return cellArray;
 }
 
 vtkSmartPointer<vtkActor> pointActor(vtkPolyData* data, vtkSmartPointer<vtkPolyDataMapper> mapper) {
@@ -144,6 +165,52 @@ Rgb ramp(double t) {
   return Rgb{mix(0), mix(1), mix(2)};
 }
 
+// The cloud indices drawn, in a shuffled order whose first N are an even
+// subset: every finite point, or an even `budget` of them. A fixed seed: the
+// same cloud gives the same subset (screenshots stay comparable). Over the
+// budget the subset is drawn by reservoir sampling, so no list of every finite
+// point (4 bytes each: 40 MB at 10 M points) is made to be cut.
+std::vector<std::uint32_t> drawnOrder(const PointCloud& cloud, std::size_t budget, std::size_t& finite) {
+  std::mt19937 rng(12345);
+  std::vector<std::uint32_t> order;
+  order.reserve(std::min(cloud.size(), budget));
+  finite = 0;
+  for (std::uint32_t i = 0; i < cloud.size(); ++i) {
+    if (!isFinite(cloud.points[i])) continue;
+    if (finite < budget) {
+      order.push_back(i);
+    } else {
+      const std::size_t j = std::uniform_int_distribution<std::size_t>(0, finite)(rng);
+      if (j < budget) order[j] = i;
+    }
+    ++finite;
+  }
+  std::shuffle(order.begin(), order.end(), rng);
+  return order;
+}
+
+// The plane of each drawn point (-1: none), 2 bytes a drawn point
+// (planes.max_planes is at most 1000). The cloud is labelled a range of a
+// million points at a time, each plane's sorted inliers walked once: no label
+// per cloud point is held (20 MB at 10 M points, at the end of a detection).
+std::vector<std::int16_t> drawnLabels(const std::vector<edges::Plane>& planes, const std::vector<std::uint32_t>& drawn,
+                                      std::size_t cloud_size) {
+  constexpr std::size_t kRange = std::size_t(1) << 20;
+  std::vector<std::int16_t> labels(drawn.size(), -1), range(std::min(cloud_size, kRange));
+  std::vector<std::size_t> next(planes.size(), 0);
+  for (std::size_t r0 = 0; r0 < cloud_size; r0 += kRange) {
+    const std::size_t r1 = std::min(cloud_size, r0 + kRange);
+    std::fill(range.begin(), range.end(), std::int16_t(-1));
+    for (std::size_t p = 0; p < planes.size(); ++p) {
+      const auto& in = planes[p].inliers;
+      for (std::size_t& i = next[p]; i < in.size() && in[i] < r1; ++i) range[in[i] - r0] = std::int16_t(planes[p].id);
+    }
+    for (std::size_t k = 0; k < drawn.size(); ++k)
+      if (drawn[k] >= r0 && drawn[k] < r1) labels[k] = range[drawn[k] - r0];
+  }
+  return labels;
+}
+
 }  // namespace
 
 CloudActor::CloudActor(vtkRenderer* renderer) : renderer_(renderer) {}
@@ -158,10 +225,10 @@ void CloudActor::clear() {
   subset_actor_ = nullptr;
   subset_ = nullptr;
   coords_ = nullptr;
-  order_.clear();
-  labels_.clear();
-  rgb_.clear();
-  height_.clear();
+  // Swapped out, not cleared: the memory goes with them.
+  std::vector<std::uint32_t>().swap(order_);
+  std::vector<std::int16_t>().swap(labels_);
+  cloud_ = nullptr;
   cloud_size_ = 0;
   finite_count_ = 0;
   spacing_ = 0;
@@ -171,39 +238,30 @@ void CloudActor::clear() {
 
 void CloudActor::setDrawBudget(std::size_t points, const PointCloud* cloud) {
   draw_budget_ = std::max<std::size_t>(points, 100000);
-  if (!cloud || !coords_ || std::min(finite_count_, draw_budget_) == order_.size()) return;
-  // What setCloud clears, kept across the rebuild.
-  auto labels = std::move(labels_);
+  if (!cloud || cloud != cloud_.get() || std::min(finite_count_, draw_budget_) == order_.size()) return;
+  // What setCloud clears, kept across the rebuild (the labels follow the drawn points).
   auto inside = std::move(inside_);
   auto marked = std::move(marked_);
-  const Eigen::Vector3d up = up_;
   const ColorMode mode = mode_;
   const bool lod = lod_;
-  setCloud(*cloud);
-  labels_ = std::move(labels);
+  const auto result = result_;
+  setCloud(cloud_);
   inside_ = std::move(inside);
   marked_ = std::move(marked);
-  up_ = up;
   mode_ = mode;
-  updateColors();
+  setResult(result);
   setLod(lod);
 }
 
-void CloudActor::setCloud(const PointCloud& cloud) {
+void CloudActor::setCloud(std::shared_ptr<const PointCloud> shared) {
   clear();
+  if (!shared) return;
+  cloud_ = std::move(shared);
+  const PointCloud& cloud = *cloud_;
   cloud_size_ = cloud.size();
-  for (std::uint32_t i = 0; i < cloud.size(); ++i)
-    if (isFinite(cloud.points[i])) order_.push_back(i);
-  finite_count_ = order_.size();
+  order_ = drawnOrder(cloud, draw_budget_, finite_count_);
   view_begins_.clear();
   for (const auto& v : cloud.views) view_begins_.push_back(v.begin);
-  // A fixed seed: the same cloud gives the same subset (screenshots stay comparable).
-  std::mt19937 rng(12345);
-  std::shuffle(order_.begin(), order_.end(), rng);
-  if (order_.size() > draw_budget_) {
-    order_.resize(draw_budget_);
-    order_.shrink_to_fit();
-  }
   const std::size_t n = order_.size();
   spacing_ = arealSpacing(cloud, order_);
   auto coords = vtkSmartPointer<vtkFloatArray>::New();
@@ -218,10 +276,6 @@ void CloudActor::setCloud(const PointCloud& cloud) {
   }
   coords_ = coords;
   has_color_ = variedColours(cloud, order_);
-  if (has_color_) {
-    rgb_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) rgb_[k] = cloud.colors[order_[k]];
-  }
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coords);
   // RGBA: VTK draws four unsigned bytes a point as they are, where three would
@@ -246,6 +300,7 @@ void CloudActor::setCloud(const PointCloud& cloud) {
     piece->GetPointData()->SetScalars(colors_);
     auto mapper = vtkSmartPointer<PieceMapper>::New();
     mapper->setPiece(fences, end == n);
+    mapper->setBounds(coords->GetPointer(0), begin, end);
     auto actor = pointActor(piece, mapper);
     renderer_->AddActor(actor);
     pieces_.push_back(piece);
@@ -266,22 +321,22 @@ void CloudActor::setCloud(const PointCloud& cloud) {
   setVisible(visible_);
 }
 
-void CloudActor::setResult(const edges::EdgeResult* result) {
-  labels_.assign(cloud_size_, -1);
+void CloudActor::setResult(std::shared_ptr<const edges::EdgeResult> result) {
+  result_ = std::move(result);
+  std::vector<std::int16_t>().swap(labels_);
   up_ = -Eigen::Vector3d::UnitY();
-  if (result) {
-    // 2 bytes a point: planes.max_planes is at most 1000.
-    for (const auto& p : result->planes)
-      for (std::uint32_t i : p.inliers)
-        if (i < labels_.size()) labels_[i] = static_cast<std::int16_t>(p.id);
-    // The largest plane is most often the table: its free-space side is up.
-    if (!result->planes.empty()) up_ = result->planes.front().model.normal;
-  }
+  if (result_ && !order_.empty()) labels_ = drawnLabels(result_->planes, order_, cloud_size_);
+  // The largest plane is most often the table: its free-space side is up.
+  if (result_ && !result_->planes.empty()) up_ = result_->planes.front().model.normal;
   if (coords_) updateColors();
 }
 
 int CloudActor::planeOf(std::size_t cloud_index) const {
-  return cloud_index < labels_.size() ? labels_[cloud_index] : -1;
+  if (!result_) return -1;
+  // Each plane's inliers are in point order.
+  for (const auto& p : result_->planes)
+    if (std::binary_search(p.inliers.begin(), p.inliers.end(), static_cast<std::uint32_t>(cloud_index))) return p.id;
+  return -1;
 }
 
 void CloudActor::setColorMode(ColorMode mode) {
@@ -293,19 +348,21 @@ void CloudActor::updateColors() {
   const std::size_t n = order_.size();
   std::uint8_t* out = colors_->GetPointer(0);
   if (mode_ == ColorMode::Height) {
-    // Between the 1st and 99th percentile, so a few outliers do not flatten the ramp.
-    height_.resize(n);
     const Eigen::Vector3f up = up_.cast<float>();
     const float* xyz = coords_->GetPointer(0);
-    for (std::size_t k = 0; k < n; ++k)
-      height_[k] = up.x() * xyz[3 * k] + up.y() * xyz[3 * k + 1] + up.z() * xyz[3 * k + 2];
-    std::vector<float> sorted(height_.begin(), height_.begin() + std::min<std::size_t>(n, 20000));
+    const auto height = [&](std::size_t k) {
+      return up.x() * xyz[3 * k] + up.y() * xyz[3 * k + 1] + up.z() * xyz[3 * k + 2];
+    };
+    // Between the 1st and 99th percentile of an even subset (the first of the
+    // shuffled order), so a few outliers do not flatten the ramp.
+    std::vector<float> sorted(std::min<std::size_t>(n, 20000));
+    for (std::size_t k = 0; k < sorted.size(); ++k) sorted[k] = height(k);
     std::sort(sorted.begin(), sorted.end());
     const float lo = sorted.empty() ? 0 : sorted[sorted.size() / 100];
     const float hi = sorted.empty() ? 1 : sorted[sorted.size() - 1 - sorted.size() / 100];
     const float span = std::max(hi - lo, 1e-6f);
     for (std::size_t k = 0; k < n; ++k) {
-      const Rgb c = ramp((height_[k] - lo) / span);
+      const Rgb c = ramp((height(k) - lo) / span);
       out[4 * k] = c.r;
       out[4 * k + 1] = c.g;
       out[4 * k + 2] = c.b;
@@ -322,16 +379,19 @@ void CloudActor::updateColors() {
     }
   } else if (mode_ == ColorMode::Plane) {
     for (std::size_t k = 0; k < n; ++k) {
-      const Rgb c = planeColor(labels_.empty() ? -1 : labels_[order_[k]]);
+      const Rgb c = planeColor(labels_.empty() ? -1 : labels_[k]);
       out[4 * k] = c.r;
       out[4 * k + 1] = c.g;
       out[4 * k + 2] = c.b;
     }
   } else {
+    // Read from the cloud: a copy in the drawn order would be 3 bytes a drawn point more.
+    const std::vector<Rgb>& rgb = cloud_->colors;
     for (std::size_t k = 0; k < n; ++k) {
-      out[4 * k] = rgb_[k].r;
-      out[4 * k + 1] = rgb_[k].g;
-      out[4 * k + 2] = rgb_[k].b;
+      const Rgb& c = rgb[order_[k]];
+      out[4 * k] = c.r;
+      out[4 * k + 1] = c.g;
+      out[4 * k + 2] = c.b;
     }
   }
   if (inside_.size() == cloud_size_ && cloud_size_ > 0) {

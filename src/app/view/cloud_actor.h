@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/types.h"
@@ -36,9 +37,13 @@ class CloudActor {
   // Rebuilds from `cloud` (points without coordinates are left out). At most
   // drawBudget() points are drawn: an even subset (the first of the shuffled
   // order) when the cloud has more, so that a 10 M-point capture neither holds
-  // the view's copies of every point nor takes seconds a frame.
-  void setCloud(const PointCloud& cloud);
-  static constexpr std::size_t kDefaultDrawBudget = 3'000'000;
+  // the view's copies of every point nor takes seconds a frame. The cloud is
+  // kept (shared) for its colours, which are not copied.
+  void setCloud(std::shared_ptr<const PointCloud> cloud);
+  // 1.5 M: about a point a pixel of a full-screen view; each drawn point costs
+  // about 45 bytes (VTK's copies, Mesa's buffers), so that this, not the
+  // cloud, sets the view's memory (docs/benchmarks.md, "Ten million points").
+  static constexpr std::size_t kDefaultDrawBudget = 1'500'000;
   // At rest the cloud is drawn in pieces of this many points, each waiting for
   // the one before it (cloud_actor.cpp says why).
   static constexpr std::size_t kPiecePoints = 100'000;
@@ -50,8 +55,9 @@ class CloudActor {
   std::size_t finiteCount() const { return finite_count_; }
   void clear();
   // Plane labels for ColorMode::Plane and the "height" direction (the largest
-  // plane's free-space normal); null clears them.
-  void setResult(const edges::EdgeResult* result);
+  // plane's free-space normal); null clears them. The result is kept (shared)
+  // for planeOf.
+  void setResult(std::shared_ptr<const edges::EdgeResult> result);
   void setColorMode(ColorMode mode);
   // Points outside a pass-through being set up are greyed: 1 per cloud point
   // inside; null: none greyed.
@@ -81,6 +87,8 @@ class CloudActor {
   void setLodCount(std::size_t count);
   // Plane id of cloud point i, -1 when it belongs to none.
   int planeOf(std::size_t cloud_index) const;
+  // Plane id of drawn point k (drawnPoints()[k]), as the plane colours show it.
+  int drawnPlane(std::size_t k) const { return k < labels_.size() ? labels_[k] : -1; }
   // The direction "up" in the scene (the largest plane's normal, or -y).
   Eigen::Vector3d upDirection() const { return up_; }
   // False also when every point has the same colour (a scan whose RGB field
@@ -101,12 +109,12 @@ class CloudActor {
   vtkSmartPointer<vtkPolyData> subset_;
   vtkSmartPointer<vtkActor> subset_actor_;
   vtkSmartPointer<vtkUnsignedCharArray> colors_;
-  vtkSmartPointer<vtkFloatArray> coords_;   // the drawn points' x y z, in vtk order
-  std::vector<std::uint32_t> order_;        // vtk point k = cloud point order_[k] (the drawn ones)
-  std::vector<std::int16_t> labels_;        // plane id per cloud point (-1: none)
-  std::vector<Rgb> rgb_;                    // cloud colours in vtk order (empty: none)
+  vtkSmartPointer<vtkFloatArray> coords_;  // the drawn points' x y z, in vtk order
+  std::vector<std::uint32_t> order_;       // vtk point k = cloud point order_[k] (the drawn ones)
+  std::vector<std::int16_t> labels_;       // plane id per drawn point (-1: none; empty: no result)
+  std::shared_ptr<const PointCloud> cloud_;
+  std::shared_ptr<const edges::EdgeResult> result_;
   std::vector<std::uint32_t> view_begins_;  // the cloud's captures' first points (Capture)
-  std::vector<float> height_;               // height along up_ per vtk point
   std::vector<std::uint8_t> inside_;        // per cloud point; empty: no greying
   std::vector<std::uint8_t> marked_;        // per cloud point; empty: no colour mask
   Rgb mark_colour_{255, 0, 255};

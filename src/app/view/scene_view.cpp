@@ -341,7 +341,7 @@ QString SceneView::drawnPointsNote() const {
 void SceneView::rebuildCloud() {
   bounds_.setEmpty();
   if (auto cloud = session_->cloud()) {
-    cloud_->setCloud(*cloud);
+    cloud_->setCloud(cloud);
     bounds_ = robustBounds(*cloud);
     cloud_->setLod(false);
     had_lines_ = false;
@@ -361,7 +361,7 @@ void SceneView::rebuildCloud() {
 
 void SceneView::rebuildDetection() {
   const auto result = session_->result();
-  cloud_->setResult(result.get());
+  cloud_->setResult(result);
   planes_->setPlanes(session_->cloud().get(), result.get());
   std::vector<Eigen::Vector3d> corners;
   if (result)
