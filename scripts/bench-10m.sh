@@ -24,14 +24,33 @@ print("stages (ms):", ", ".join("%s %.0f" % (k, v) for k, v in t.items()))
 PY
 
 # The workbench on the same cloud through its real window under Xvfb: open,
-# detect, render every point, grab the window, exit (--detect --screenshot).
-# time runs inside xvfb-run, so the peak is the workbench's, not Xvfb's.
+# detect, render every drawn point, grab the window, exit (--detect
+# --screenshot), against the empty program (--screenshot alone), median of 3
+# runs each. time runs inside xvfb-run, so the peak is the workbench's, not
+# Xvfb's. Issue 26's bound: at most 2.5x the raw cloud above the empty program.
 app="$build/bin/seamline"
 if [ -x "$app" ] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1600x1000x24" /usr/bin/time -f "%e s wall, %M KiB peak resident" \
-    "$app" "$cloud" --detect --screenshot "$work/workbench.png" >"$work/app.out" 2>"$work/app.err" || {
-    echo "workbench: failed"; cat "$work/app.err"; exit 1; }
-  echo "workbench (open + detect + full render + grab): $(tail -n 1 "$work/app.err")"
+  peak() {  # peak resident KiB of one run of the workbench with the given arguments
+    xvfb-run -a -s "-screen 0 1600x1000x24" /usr/bin/time -f "%M" "$app" "$@" >"$work/app.out" 2>"$work/app.err" || {
+      echo "workbench: failed" >&2; cat "$work/app.err" >&2; exit 1; }
+    tail -n 1 "$work/app.err"
+  }
+  median3() { printf "%s\n" "$@" | sort -n | sed -n 2p; }
+  empty=$(median3 "$(peak --screenshot "$work/empty.png")" "$(peak --screenshot "$work/empty.png")" \
+    "$(peak --screenshot "$work/empty.png")")
+  full=$(median3 "$(peak "$cloud" --detect --screenshot "$work/workbench.png")" \
+    "$(peak "$cloud" --detect --screenshot "$work/workbench.png")" \
+    "$(peak "$cloud" --detect --screenshot "$work/workbench.png")")
+  raw=$(stat -c %s "$cloud")
+  python3 - "$empty" "$full" "$raw" <<'PY'
+import sys
+empty, full, raw = int(sys.argv[1]) / 1024, int(sys.argv[2]) / 1024, int(sys.argv[3]) / 2**20
+above = full - empty
+print("workbench, empty (--screenshot): %.1f MiB peak resident (median of 3)" % empty)
+print("workbench, open + detect + draw + grab: %.1f MiB (median of 3)" % full)
+print("above the empty program: %.1f MiB = %.2fx the raw cloud (%.1f MiB); bound 2.5x: %s"
+      % (above, above / raw, raw, "met" if above <= 2.5 * raw else "NOT met"))
+PY
 fi
 
 # Ctrl+C at 1, 2, ... s after the start: the time from the signal to the exit.
