@@ -114,8 +114,6 @@ void scaleCloud(PointCloud& cloud, double factor) {
 
 void checkCellRange(const PointCloud& cloud, const std::vector<std::uint32_t>* indices, const Eigen::Vector3d& origin,
                     double cell, const std::string& key) {
-  // One cell of margin for the neighbour lookups at +-1.
-  const double limit = double(1 << 20) - 2;
   // The farthest point along each axis is a corner of the bounding box: one
   // pass of min and max, no division per point (this runs on every detection).
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
@@ -131,7 +129,13 @@ void checkCellRange(const PointCloud& cloud, const std::vector<std::uint32_t>* i
   } else {
     for (const auto& p : cloud.points) visit(p);
   }
-  if (!any) return;
+  if (any) checkCellRange(lo, hi, origin, cell, key);
+}
+
+void checkCellRange(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const Eigen::Vector3d& origin, double cell,
+                    const std::string& key) {
+  // One cell of margin for the neighbour lookups at +-1.
+  const double limit = double(1 << 20) - 2;
   const double worst =
       std::max((lo.cast<double>() - origin).cwiseAbs().maxCoeff(), (hi.cast<double>() - origin).cwiseAbs().maxCoeff()) /
       cell;

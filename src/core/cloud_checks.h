@@ -44,5 +44,8 @@ void scaleCloud(PointCloud& cloud, double factor);
 // and unrelated points would share a cell.
 void checkCellRange(const PointCloud& cloud, const std::vector<std::uint32_t>* indices, const Eigen::Vector3d& origin,
                     double cell, const std::string& key);
+// The same for points within the box [lo, hi].
+void checkCellRange(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const Eigen::Vector3d& origin, double cell,
+                    const std::string& key);
 
 }  // namespace seamline

@@ -63,8 +63,8 @@ LocalMeasure measure(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d
 // sample's cells (a few thousand), no allocation per point.
 class SampleNeighbourhoods {
  public:
-  SampleNeighbourhoods(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
-                       const std::vector<Eigen::Vector3d>& samples, const Eigen::Vector3d& ref, double cell)
+  SampleNeighbourhoods(const PointCloud& cloud, const CompactIndices& kept, const std::vector<Eigen::Vector3d>& samples,
+                       const Eigen::Vector3d& ref, double cell)
       : ref_(ref), cell_(cell) {
     std::size_t cap = 1;
     while (cap < samples.size() * 27 * 2) cap <<= 1;
@@ -136,11 +136,11 @@ class SampleNeighbourhoods {
 };
 
 // A seeded sample of positions in `kept`: the same cloud gives the same numbers.
-std::vector<std::uint32_t> samplePositions(const std::vector<std::uint32_t>& kept, std::uint64_t seed) {
+std::vector<std::uint32_t> samplePositions(const CompactIndices& kept, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<std::uint32_t> pick;
   if (kept.size() <= kMaxSamples) {
-    pick = kept;
+    pick = kept.toVector();
   } else {
     std::uniform_int_distribution<std::size_t> any(0, kept.size() - 1);
     pick.resize(kMaxSamples);
@@ -214,7 +214,7 @@ void measureOrganized(const PointCloud& cloud, const std::vector<std::uint32_t>&
 }
 
 // The same for a cloud without an image: neighbours from a hash of cells.
-void measureUnorganized(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+void measureUnorganized(const PointCloud& cloud, const CompactIndices& kept,
                         const std::vector<Eigen::Vector3d>& samples, CloudScale& s, std::vector<double>& rms) {
   std::vector<double> nearest, across;
   // A first cell from the sample's box (a scan is a surface), then one from
@@ -250,7 +250,7 @@ void measureUnorganized(const PointCloud& cloud, const std::vector<std::uint32_t
 
 }  // namespace
 
-CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, std::uint64_t seed) {
+CloudScale estimateScale(const PointCloud& cloud, const CompactIndices& kept, std::uint64_t seed) {
   CloudScale s;
   if (kept.size() < 10) return s;
   const std::vector<std::uint32_t> pick = samplePositions(kept, seed);

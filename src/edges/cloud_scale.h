@@ -10,6 +10,7 @@
 
 #include "core/config.h"
 #include "core/types.h"
+#include "edges/compact_indices.h"
 
 namespace seamline::edges {
 
@@ -32,7 +33,7 @@ struct CloudScale {
 // Measures `kept` (indices of finite points of `cloud`) on a seeded sample of
 // at most 2000 points: image neighbours for organized clouds, a hash grid
 // around the sample otherwise. Deterministic; a few milliseconds.
-CloudScale estimateScale(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, std::uint64_t seed);
+CloudScale estimateScale(const PointCloud& cloud, const CompactIndices& kept, std::uint64_t seed);
 
 // The values the pipeline uses: the config's where it sets them (non-zero),
 // else derived from the scale (docs/edge-pipeline.md, "Scale from the data").

@@ -108,7 +108,7 @@ double areaOf(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels,
 }
 
 // Full-resolution inliers of the cylinders, then a refit on them.
-void assignCylinderPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+void assignCylinderPoints(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
                           std::vector<FoundCylinder>& cylinders, double thr) {
   if (cylinders.empty()) return;
   std::vector<std::int16_t> label(grid.size(), -1);
@@ -415,9 +415,9 @@ Eigen::Vector3d CylinderModel::radial(const Eigen::Vector3d& p) const {
   return n > 1e-12 ? Eigen::Vector3d(r / n) : Eigen::Vector3d::UnitX();
 }
 
-std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
-                                         const VoxelGrid& grid, std::vector<Plane>& planes, const CylinderParams& p,
-                                         double thr, const Eigen::Vector3d* viewpoint, Progress* progress) {
+std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
+                                         std::vector<Plane>& planes, const CylinderParams& p, double thr,
+                                         const Eigen::Vector3d* viewpoint, Progress* progress) {
   std::vector<FoundCylinder> found;
   if (!p.enabled) return found;
   const std::size_t M = grid.size();

@@ -23,9 +23,8 @@ namespace seamline::edges {
 // The full-resolution inliers (points of the cylinder's voxels and the
 // neighbouring ones within the threshold of the surface) refine each cylinder;
 // one whose refit leaves the radius limits is dropped.
-std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
-                                         const VoxelGrid& grid, std::vector<Plane>& planes,
-                                         const CylinderParams& params, double threshold,
+std::vector<FoundCylinder> findCylinders(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
+                                         std::vector<Plane>& planes, const CylinderParams& params, double threshold,
                                          const Eigen::Vector3d* viewpoint, Progress* progress = nullptr);
 
 // Every plane that a cylinder crosses at more than 30 deg from its axis gives

@@ -129,7 +129,7 @@ ViewSensors sensorsOf(const std::vector<PointCloud::View>& views) {
 // scan lines, two and a half times the planes' noise, at least 3 mm; its steps
 // along a seam hold two scan lines, at least 5 mm.
 LineContext lineContext(const EdgeConfig& rc, const CloudScale& scale, const std::vector<Plane>& planes,
-                        const std::vector<std::uint32_t>* kept, const ViewSensors* sensors) {
+                        const CompactIndices* kept, const ViewSensors* sensors) {
   std::vector<std::pair<double, std::size_t>> rms;
   std::size_t total = 0;
   for (const auto& p : planes) {
@@ -204,12 +204,17 @@ struct PlanesOut {
 };
 
 PlanesOut planesStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc, const CloudScale& scale,
-                      const std::vector<std::uint32_t>& kept, StageLog& log, Progress* progress) {
+                      const CompactIndices& kept, StageLog& log, Progress* progress) {
   PlanesOut out;
   {
     Progress::Span span(progress, kPassThroughEnd, kGridEnd, "voxel grid");
     // The grid keys its cells relative to the first kept point, 21 bits per axis.
-    checkCellRange(cloud, &kept, cloud.points[kept.front()].cast<double>(), rc.planes.voxel_size, "planes.voxel_size");
+    Eigen::Vector3f lo = cloud.points[kept.front()], hi = lo;
+    for (std::uint32_t i : kept) {
+      lo = lo.cwiseMin(cloud.points[i]);
+      hi = hi.cwiseMax(cloud.points[i]);
+    }
+    checkCellRange(lo, hi, cloud.points[kept.front()].cast<double>(), rc.planes.voxel_size, "planes.voxel_size");
     const std::vector<std::uint32_t> begins = captureBegins(cloud, config.viewpoint);
     out.grid = std::make_shared<const VoxelGrid>(cloud, kept, rc.planes.voxel_size, progress,
                                                  begins.empty() ? nullptr : &begins);
@@ -243,7 +248,7 @@ struct PointsOut {
 };
 
 PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc, const CloudScale& scale,
-                      const std::vector<std::uint32_t>& kept, const VoxelGrid& grid, const std::vector<Plane>& merged,
+                      const CompactIndices& kept, const VoxelGrid& grid, const std::vector<Plane>& merged,
                       bool sidesData, StageLog& log, Progress* progress) {
   PointsOut out;
   out.planes = merged;
@@ -288,7 +293,7 @@ PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const E
 // Intersection lines of adjacent planes, and butt and lap seams between
 // parallel plates side by side, without duplicates.
 std::vector<EdgeLine> linesStage(const PointCloud& cloud, const EdgeConfig& config, const EdgeConfig& rc,
-                                 const CloudScale& scale, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+                                 const CloudScale& scale, const CompactIndices& kept, const VoxelGrid& grid,
                                  const std::vector<Plane>& planes, Progress* progress) {
   const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
   const ViewSensors sensors = sensorsOf(views);
@@ -333,7 +338,7 @@ void cornersStage(const EdgeConfig& rc, const std::vector<Plane>& planes, const 
 // and the next stage reads that stage's output from the result instead.
 struct RunOutputs {
   Eigen::Vector3d viewpoint;
-  std::shared_ptr<const std::vector<std::uint32_t>> kept;
+  std::shared_ptr<const CompactIndices> kept;
   CloudScale scale;
   PlanesOut planes;
   std::vector<Plane> merged;
@@ -348,8 +353,7 @@ void passThroughStage(const PointCloud& cloud, const EdgeConfig& config, RunOutp
                       Progress* progress) {
   Progress::Span span(progress, 0.0, kPassThroughEnd, "pass-through");
   o.viewpoint = viewpointFor(cloud, config.viewpoint);
-  o.kept =
-      std::make_shared<const std::vector<std::uint32_t>>(passThrough(cloud, config.passthrough, o.viewpoint, progress));
+  o.kept = std::make_shared<const CompactIndices>(passThrough(cloud, config.passthrough, o.viewpoint, progress));
   log.lap("passthrough");
   // A fixed seed: the scale is a measurement of the cloud, not a choice of
   // planes.seed (which a re-run from the planes stage may change).
@@ -410,7 +414,7 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   // depend on the config and on `scale` (a pass-through output) only.
   const EdgeConfig rc = resolvedConfig(config, o.scale);
   const DerivedParams derived = deriveParams(config, o.scale);
-  const std::vector<std::uint32_t>& kept = *o.kept;
+  const CompactIndices& kept = *o.kept;
 
   const std::vector<Plane>* rawIn = &r.raw_planes;
   if (from <= EdgeStage::Planes) {

@@ -102,8 +102,8 @@ struct EdgeCurve {
 // copies of a result (the workbench's undo history, a re-run on a copy) share
 // them until a re-run replaces them.
 struct EdgeResult {
-  bool complete = false;                                   // every stage has run (rerunEdgePipeline needs it)
-  std::shared_ptr<const std::vector<std::uint32_t>> kept;  // indices left by the pass-through, finite
+  bool complete = false;                       // every stage has run (rerunEdgePipeline needs it)
+  std::shared_ptr<const CompactIndices> kept;  // indices left by the pass-through, finite
   std::shared_ptr<const VoxelGrid> grid;
   CloudScale scale;       // measured on the kept points (pass-through stage)
   DerivedParams derived;  // the values used: the config's, or derived from `scale`

@@ -41,7 +41,7 @@ bool kfAdjacent(const Plane& a, const Plane& b, double kf);
 // lines come from the points within adjacency.near_distance only, as in the
 // published method).
 struct LineContext {
-  const std::vector<std::uint32_t>* kept = nullptr;  // the grid's points: needed for the weld metal (max_fill > 0)
+  const CompactIndices* kept = nullptr;  // the grid's points: needed for the weld metal (max_fill > 0)
   const ViewSensors* sensors = nullptr;  // with a grid split by capture: concavity from what each sensor saw
   double threshold = 0.005;              // m: planes.distance_threshold
   double max_fill = 0;                   // m: adjacency.max_fill; 0: no fill bridged

@@ -4,9 +4,9 @@
 
 namespace seamline::edges {
 
-std::vector<std::uint32_t> passThrough(const PointCloud& cloud, const PassThroughParams& p,
-                                       const Eigen::Vector3d& viewpoint, const Progress* progress) {
-  std::vector<std::uint32_t> out;
+CompactIndices passThrough(const PointCloud& cloud, const PassThroughParams& p, const Eigen::Vector3d& viewpoint,
+                           const Progress* progress) {
+  CompactIndices out;
   out.reserve(cloud.size());
   std::size_t finite = 0;
   const Eigen::Vector3f vp = viewpoint.cast<float>();
@@ -22,6 +22,7 @@ std::vector<std::uint32_t> passThrough(const PointCloud& cloud, const PassThroug
     }
     out.push_back(static_cast<std::uint32_t>(i));
   }
+  out.shrinkUnused();  // reserved for every point; a box may keep few
   if (finite == 0) throw Error("the cloud has no valid points (all coordinates are NaN or infinite)");
   if (out.empty())
     throw Error("the pass-through filter removed all " + std::to_string(finite) +

@@ -112,7 +112,7 @@ void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen
   }
 }
 
-void orientPlanesByViews(const VoxelGrid& grid, const std::vector<std::uint32_t>& kept, std::vector<Plane>& planes,
+void orientPlanesByViews(const VoxelGrid& grid, const CompactIndices& kept, std::vector<Plane>& planes,
                          const std::vector<PointCloud::View>& views, double on_plane_distance) {
   if (views.size() <= 1) {
     orientPlanes(grid, planes,

@@ -15,7 +15,7 @@ void orientPlanes(const VoxelGrid& grid, std::vector<Plane>& planes, const Eigen
 // Several clouds, each with its sensor: every plane is oriented by a vote of
 // its points, each towards the sensor that saw it (views sorted by begin, as
 // in PointCloud::views). Planes through every viewpoint are guessed as above.
-void orientPlanesByViews(const VoxelGrid& grid, const std::vector<std::uint32_t>& kept, std::vector<Plane>& planes,
+void orientPlanesByViews(const VoxelGrid& grid, const CompactIndices& kept, std::vector<Plane>& planes,
                          const std::vector<PointCloud::View>& views, double on_plane_distance);
 
 // Clouds without a usable viewpoint (a world frame with the origin on the

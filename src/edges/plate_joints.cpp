@@ -165,7 +165,7 @@ struct Boundary {
 struct PlanePoints {
   std::vector<std::uint32_t> start, items;  // voxel v's points (cloud indices): items[start[v] .. start[v + 1])
 
-  PlanePoints(const VoxelGrid& grid, const std::vector<std::uint32_t>& kept, const Plane& plane) {
+  PlanePoints(const VoxelGrid& grid, const CompactIndices& kept, const Plane& plane) {
     const auto& pv = grid.pointVoxel();
     // Each inlier's position in `kept` (both ascend): a galloping search from the last.
     std::vector<std::uint32_t> voxel(plane.inliers.size());
@@ -198,7 +198,7 @@ struct PlanePoints {
 class PlatePair {
  public:
   PlatePair(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t ia,
-            std::size_t ib, const std::vector<std::uint32_t>& kept, const PlateJointParams& p)
+            std::size_t ib, const CompactIndices& kept, const PlateJointParams& p)
       : cloud_(cloud),
         grid_(grid),
         a_(planes[ia]),
@@ -409,9 +409,8 @@ void PlatePair::add(std::vector<EdgeLine>& out) {
 
 }  // namespace
 
-std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
-                                      const VoxelGrid& grid, const std::vector<Plane>& planes,
-                                      const PlateJointParams& p) {
+std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
+                                      const std::vector<Plane>& planes, const PlateJointParams& p) {
   std::vector<EdgeLine> out;
   const double cosMax = std::cos(p.max_angle_deg * kDeg);
   // The background: a plane three times the area of any other (the table or

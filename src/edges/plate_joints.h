@@ -28,9 +28,8 @@ struct PlateJointParams {
 // A plane three times the area of every other is the background (the table the
 // parts stand on): it makes no butt or lap seams.
 // `kept`: the grid's points (the indices it was built from).
-std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
-                                      const VoxelGrid& grid, const std::vector<Plane>& planes,
-                                      const PlateJointParams& params);
+std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
+                                      const std::vector<Plane>& planes, const PlateJointParams& params);
 
 // A lap found both ways (the upper plate's edge face is a plane of its own, so
 // its line with the lower plate is an intersection line too): the boundary line

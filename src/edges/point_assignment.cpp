@@ -93,10 +93,10 @@ template <typename Label> constexpr Label kNoPlane = std::numeric_limits<Label>:
 
 // Each point to its nearest candidate plane (pointLabel), the planes refit on
 // their points `refits` times; the last pass only measures rms and centroid.
-template <typename Label> void labelAndRefit(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
-                                             const VoxelGrid& grid, const std::vector<Cand>& cand,
-                                             std::vector<Plane>& planes, double threshold, int refits,
-                                             const Progress* progress, int threads, std::vector<Label>& pointLabel) {
+template <typename Label> void labelAndRefit(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
+                                             const std::vector<Cand>& cand, std::vector<Plane>& planes,
+                                             double threshold, int refits, const Progress* progress, int threads,
+                                             std::vector<Label>& pointLabel) {
   const int P = static_cast<int>(planes.size());
   const auto& pointVoxel = grid.pointVoxel();
   const Eigen::Vector3d ref = grid.reference();
@@ -136,7 +136,7 @@ template <typename Label> void labelAndRefit(const PointCloud& cloud, const std:
 // Each block of points is counted and bounded on its own (whichever thread
 // takes it); the blocks are then written in order, so every plane's inliers
 // stay in point order. Also sets each plane's bounding box.
-template <typename Label> void writeInliers(const PointCloud& cloud, const std::vector<std::uint32_t>& kept,
+template <typename Label> void writeInliers(const PointCloud& cloud, const CompactIndices& kept,
                                             const std::vector<Label>& pointLabel, std::vector<Plane>& planes,
                                             int threads) {
   const int P = static_cast<int>(planes.size());
@@ -187,7 +187,7 @@ template <typename Label> void writeInliers(const PointCloud& cloud, const std::
 
 }  // namespace
 
-void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+void assignPoints(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
                   std::vector<Plane>& planes, double threshold, int refits, const Progress* progress,
                   const std::vector<std::uint32_t>* blocked) {
   const int P = static_cast<int>(planes.size());

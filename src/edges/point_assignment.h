@@ -13,7 +13,7 @@ namespace seamline::edges {
 // axis-aligned limits and rms. Planes left with fewer than 10 points are dropped.
 // Polls `progress` (may be null) for a cancel: a pass over 10 M points takes seconds.
 // The points of `blocked` voxels (weld metal taken out of the planes) join none.
-void assignPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+void assignPoints(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
                   std::vector<Plane>& planes, double threshold, int refits, const Progress* progress = nullptr,
                   const std::vector<std::uint32_t>* blocked = nullptr);
 

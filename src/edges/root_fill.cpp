@@ -324,7 +324,7 @@ bool fillBulgesOut(std::vector<Eigen::Vector2d> pts) {
 
 }  // namespace
 
-RootMeasure measureRoot(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+RootMeasure measureRoot(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
                         const std::vector<std::int16_t>& label, const Plane& a, const Plane& b, const Line3& line,
                         double t0, double t1, double reach, double floor, double bin, double min_count) {
   RootMeasure m;

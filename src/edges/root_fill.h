@@ -60,7 +60,7 @@ struct RootMeasure {
 // radius, not weld metal); tacks: short runs of such bins when they cover under
 // 70 % of the seam.
 // `kept`: the grid's points (the indices it was built from).
-RootMeasure measureRoot(const PointCloud& cloud, const std::vector<std::uint32_t>& kept, const VoxelGrid& grid,
+RootMeasure measureRoot(const PointCloud& cloud, const CompactIndices& kept, const VoxelGrid& grid,
                         const std::vector<std::int16_t>& label, const Plane& a, const Plane& b, const Line3& line,
                         double t0, double t1, double reach, double floor, double bin, double min_count);
 

@@ -70,7 +70,7 @@ std::uint32_t VoxelGrid::insert(std::uint64_t k, std::uint32_t view) {
   return v;
 }
 
-VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, double voxel_size,
+VoxelGrid::VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, double voxel_size,
                      const Progress* progress, const std::vector<std::uint32_t>* view_begins)
     : voxel_size_(voxel_size) {
   if (indices.empty()) return;
@@ -149,8 +149,7 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& 
 }
 
 // Each voxel's point moments, relative to its corner, and its centroid.
-void VoxelGrid::sumMoments(const PointCloud& cloud, const std::vector<std::uint32_t>& indices,
-                           const Progress* progress) {
+void VoxelGrid::sumMoments(const PointCloud& cloud, const CompactIndices& indices, const Progress* progress) {
   const std::int64_t n = static_cast<std::int64_t>(indices.size());
   moments_.assign(cells_.size(), LocalMoments{});
   // Each thread sums the voxels of its own range of numbers: no two write one

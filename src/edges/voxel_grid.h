@@ -10,8 +10,8 @@
 
 #include "core/progress.h"
 #include "core/types.h"
+#include "edges/compact_indices.h"
 #include "edges/plane_model.h"
-#include "edges/point_voxels.h"
 
 namespace seamline::edges {
 
@@ -25,7 +25,7 @@ class VoxelGrid {
   // PointCloud::views) and more than one capture, each capture's points get
   // voxels of their own: a voxel's points were all seen from one sensor, so the
   // two faces of a thin plate seen from its two sides never share one.
-  VoxelGrid(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, double voxel_size,
+  VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, double voxel_size,
             const Progress* progress = nullptr, const std::vector<std::uint32_t>* view_begins = nullptr);
 
   std::size_t size() const { return centroids_.size(); }
@@ -46,7 +46,7 @@ class VoxelGrid {
   std::uint32_t view(std::uint32_t v) const { return views_.empty() ? 0u : views_[v]; }
   bool splitByView() const { return !views_.empty(); }
   // Voxel index for each entry of the `indices` given to the constructor.
-  const PointVoxels& pointVoxel() const { return point_voxel_; }
+  const CompactIndices& pointVoxel() const { return point_voxel_; }
 
   // -1 when the cell is empty; only while the grid is being built (the hash is
   // freed once the neighbour lists exist).
@@ -70,7 +70,7 @@ class VoxelGrid {
   std::uint32_t insert(std::uint64_t k, std::uint32_t view);
   // Doubles the table, or more until `cells` fit at half load.
   void grow(std::size_t cells);
-  void sumMoments(const PointCloud& cloud, const std::vector<std::uint32_t>& indices, const Progress* progress);
+  void sumMoments(const PointCloud& cloud, const CompactIndices& indices, const Progress* progress);
   void buildAdjacency();
   void computeNormals();
 
@@ -87,7 +87,7 @@ class VoxelGrid {
   std::vector<LocalMoments> moments_;
   std::vector<std::array<int, 3>> cells_;
   std::vector<std::uint32_t> views_;  // per voxel, only when split by capture
-  PointVoxels point_voxel_;
+  CompactIndices point_voxel_;
   std::vector<std::uint32_t> adjacency_, adjacency_start_{0};
   std::vector<Eigen::Vector3f> normals_;
   // Open addressing, linear probing; kEmpty marks a free slot.

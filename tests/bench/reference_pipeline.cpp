@@ -84,7 +84,7 @@ std::vector<edges::Plane> literalLoop(pcl::PointCloud<pcl::PointXYZ>::Ptr remain
   return planes;
 }
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr keptPoints(const PointCloud& cloud, const std::vector<std::uint32_t>& kept) {
+pcl::PointCloud<pcl::PointXYZ>::Ptr keptPoints(const PointCloud& cloud, const edges::CompactIndices& kept) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr out(new pcl::PointCloud<pcl::PointXYZ>);
   out->reserve(kept.size());
   for (std::uint32_t i : kept) {
@@ -96,7 +96,7 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr keptPoints(const PointCloud& cloud, const st
 
 // Voxels for our line stage: a voxel belongs to the plane holding most of its points.
 void assignVoxels(const PointCloud& cloud, std::vector<edges::Plane>& planes, const edges::VoxelGrid& grid,
-                  const std::vector<std::uint32_t>& kept) {
+                  const edges::CompactIndices& kept) {
   std::vector<int> position(cloud.size(), -1);
   for (std::size_t k = 0; k < kept.size(); ++k) position[kept[k]] = static_cast<int>(k);
   std::vector<std::vector<int>> votes(grid.size());
@@ -117,8 +117,8 @@ void assignVoxels(const PointCloud& cloud, std::vector<edges::Plane>& planes, co
 }  // namespace
 
 std::vector<edges::Plane> referencePlanes(const PointCloud& cloud, const ReferenceParams& p,
-                                          const edges::VoxelGrid& grid, const std::vector<std::uint32_t>& kept) {
-  std::vector<edges::Plane> planes = literalLoop(keptPoints(cloud, kept), kept, p, [&](std::uint32_t i) {
+                                          const edges::VoxelGrid& grid, const edges::CompactIndices& kept) {
+  std::vector<edges::Plane> planes = literalLoop(keptPoints(cloud, kept), kept.toVector(), p, [&](std::uint32_t i) {
     return Eigen::Vector3d(cloud.points[i].cast<double>());
   });
   assignVoxels(cloud, planes, grid, kept);
@@ -126,8 +126,7 @@ std::vector<edges::Plane> referencePlanes(const PointCloud& cloud, const Referen
 }
 
 std::vector<edges::Plane> pclUserPlanes(const PointCloud& cloud, const ReferenceParams& p, double leaf,
-                                        const edges::VoxelGrid& grid, const std::vector<std::uint32_t>& kept,
-                                        double* ms) {
+                                        const edges::VoxelGrid& grid, const edges::CompactIndices& kept, double* ms) {
   const auto t0 = std::chrono::steady_clock::now();
   pcl::PointCloud<pcl::PointXYZ>::Ptr down(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::VoxelGrid<pcl::PointXYZ> vg;

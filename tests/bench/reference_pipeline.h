@@ -20,13 +20,12 @@ struct ReferenceParams {
 
 // Planes with model, inliers and (for our line stage) voxels of `grid`.
 std::vector<edges::Plane> referencePlanes(const PointCloud& cloud, const ReferenceParams& params,
-                                          const edges::VoxelGrid& grid, const std::vector<std::uint32_t>& kept);
+                                          const edges::VoxelGrid& grid, const edges::CompactIndices& kept);
 
 // What a PCL user who knows PCL writes: the same loop after a pcl::VoxelGrid of
 // `leaf` (the input of the timing, `*ms`, is the kept points; the mapping back
 // to full resolution for the scoring is not timed).
 std::vector<edges::Plane> pclUserPlanes(const PointCloud& cloud, const ReferenceParams& params, double leaf,
-                                        const edges::VoxelGrid& grid, const std::vector<std::uint32_t>& kept,
-                                        double* ms);
+                                        const edges::VoxelGrid& grid, const edges::CompactIndices& kept, double* ms);
 
 }  // namespace seamline::bench

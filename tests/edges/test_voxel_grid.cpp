@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
+#include "edges/compact_indices.h"
 #include "edges/edge_pipeline.h"
-#include "edges/point_voxels.h"
+#include "edges/passthrough.h"
 #include "edges/voxel_grid.h"
 
 namespace seamline {
@@ -46,7 +48,7 @@ std::vector<std::uint32_t> allPoints(const PointCloud& cloud) {
   return kept;
 }
 
-TEST(PointVoxels, ScanOrderIsStoredInTwoBytesAPoint) {
+TEST(CompactIndices, ScanOrderIsStoredInTwoBytesAPoint) {
   const PointCloud cloud = scannedCorner();
   const auto kept = allPoints(cloud);
   const edges::VoxelGrid grid(cloud, kept, 0.005);
@@ -54,7 +56,7 @@ TEST(PointVoxels, ScanOrderIsStoredInTwoBytesAPoint) {
   expectEachPointInItsVoxel(cloud, kept, grid);
 }
 
-TEST(PointVoxels, ACloudInNoScanOrderIsStoredPlainlyAndStaysRight) {
+TEST(CompactIndices, ACloudInNoScanOrderIsStoredPlainlyAndStaysRight) {
   PointCloud cloud = scannedCorner();
   std::mt19937 rng(9);
   std::shuffle(cloud.points.begin(), cloud.points.end(), rng);
@@ -65,32 +67,53 @@ TEST(PointVoxels, ACloudInNoScanOrderIsStoredPlainlyAndStaysRight) {
   expectEachPointInItsVoxel(cloud, kept, grid);
 }
 
-TEST(PointVoxels, WidensMidwayWithoutLosingWhatCameBefore) {
-  edges::PointVoxels v;
+TEST(CompactIndices, AFarEntryPutsOnlyItsBlockAside) {
+  edges::CompactIndices v;
   std::vector<std::uint32_t> truth;
   for (std::uint32_t k = 0; k < 1000; ++k) truth.push_back(k / 3);
   truth.push_back(100000);  // 99 667 past its block's first: beyond 16 bits
-  for (std::uint32_t k = 0; k < 600; ++k) truth.push_back(5 + k % 7);
+  for (std::uint32_t k = 0; k < 6000; ++k) truth.push_back(5 + k % 7);
   v.reserve(truth.size());
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    v.push_back(truth[k]);
-    EXPECT_EQ(v.compact(), k < 1000) << k;
-  }
+  for (std::uint32_t x : truth) v.push_back(x);
+  EXPECT_TRUE(v.compact());
+  EXPECT_LT(v.bytes(), truth.size() * 3);  // one block of 256 at 4 bytes, the rest at 2
   ASSERT_EQ(v.size(), truth.size());
   for (std::size_t k = 0; k < truth.size(); ++k) EXPECT_EQ(v[k], truth[k]) << k;
 }
 
-TEST(PointVoxels, NegativeDifferencesInsideABlock) {
-  edges::PointVoxels v;
-  const std::vector<std::uint32_t> truth = {40000, 39990, 7233, 40000 + 32767, 40000 - 32768, 0};
-  for (std::uint32_t x : truth) v.push_back(x);
-  // 0 is 40 000 below the block's first: the rest are within 16 bits of it.
-  EXPECT_FALSE(v.compact());
-  for (std::size_t k = 0; k < truth.size(); ++k) EXPECT_EQ(v[k], truth[k]) << k;
-  edges::PointVoxels w;
-  for (std::size_t k = 0; k + 1 < truth.size(); ++k) w.push_back(truth[k]);
-  EXPECT_TRUE(w.compact());
-  for (std::size_t k = 0; k + 1 < truth.size(); ++k) EXPECT_EQ(w[k], truth[k]) << k;
+TEST(CompactIndices, NegativeDifferencesInsideABlock) {
+  const std::vector<std::uint32_t> truth = {40000, 39990, 7233, 40000 + 32767, 40000 - 32768, 0, 12, 40000};
+  const edges::CompactIndices v(truth);
+  EXPECT_EQ(v.toVector(), truth);
+  std::vector<std::uint32_t> many;
+  for (std::uint32_t k = 0; k < 100; ++k) many.insert(many.end(), truth.begin(), truth.end());
+  EXPECT_EQ(edges::CompactIndices(many).toVector(), many);
+}
+
+// The kept points of a scan in 2 bytes each, exactly the points a plain list
+// would hold, with NaN pixels and a pass-through box cutting rows.
+TEST(CompactIndices, KeptPointsOfAScanAreCompactAndExact) {
+  PointCloud cloud = scannedCorner();
+  for (std::size_t i = 0; i < cloud.size(); i += 97) cloud.points[i].x() = std::numeric_limits<float>::quiet_NaN();
+  PassThroughParams box;
+  box.enabled = true;
+  box.x = {0.05, 0.1};  // about a sixth of each row
+  const edges::CompactIndices kept = edges::passThrough(cloud, box, Eigen::Vector3d::Zero());
+  std::vector<std::uint32_t> truth;
+  for (std::uint32_t i = 0; i < cloud.size(); ++i) {
+    const float x = cloud.points[i].x();
+    if (std::isfinite(x) && double(x) >= 0.05 && double(x) <= 0.1) truth.push_back(i);
+  }
+  EXPECT_TRUE(kept.compact());
+  EXPECT_EQ(kept.toVector(), truth);
+  EXPECT_LT(kept.bytes(), truth.size() * 3);
+  // Kept points far apart (a few across a huge cloud) in every block: plain.
+  std::vector<std::uint32_t> sparse;
+  for (std::uint32_t i = 0; i < 100000; ++i) sparse.push_back(i * 20000u);
+  const edges::CompactIndices wide(sparse);
+  EXPECT_FALSE(wide.compact());
+  EXPECT_EQ(wide.toVector(), sparse);
+  EXPECT_EQ(*std::lower_bound(kept.begin(), kept.end(), truth[truth.size() / 2]), truth[truth.size() / 2]);
 }
 
 // The view labels its drawn points and answers "which plane is this point
