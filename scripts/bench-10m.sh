@@ -53,8 +53,9 @@ print("above the empty program: %.1f MiB = %.2fx the raw cloud (%.1f MiB); bound
 PY
 fi
 
-# Ctrl+C at 1, 2, ... s after the start: the time from the signal to the exit.
-for delay in 1 2 3 4 5 6 7 8; do
+# Ctrl+C at 0.2, 0.4, ... s after the start (a run takes about 1 s on an idle
+# machine, 5-20 s under load): the time from the signal to the exit.
+for delay in 0.2 0.4 0.6 0.8 1 2 4 8; do
   "$cli" detect-edges "$cloud" -o "$work/lines.txt" 2>"$work/int.err" >/dev/null &
   pid=$!
   sleep "$delay"
@@ -64,6 +65,6 @@ for delay in 1 2 3 4 5 6 7 8; do
   wait "$pid" || code=$?
   done_at=$(date +%s.%N)
   stage=$(grep -o '[0-9]*% [a-z -]*' "$work/int.err" | tail -n 1 || true)
-  printf "Ctrl+C at %d s (last progress: %s): exit %d after %.3f s\n" "$delay" "${stage:-none}" "$code" \
+  printf "Ctrl+C at %s s (last progress: %s): exit %d after %.3f s\n" "$delay" "${stage:-none}" "$code" \
     "$(echo "$done_at - $sent" | bc)"
 done
