@@ -36,11 +36,16 @@ if [ -x "$app" ] && command -v xvfb-run >/dev/null; then
     tail -n 1 "$work/app.err"
   }
   median3() { printf "%s\n" "$@" | sort -n | sed -n 2p; }
-  empty=$(median3 "$(peak --screenshot "$work/empty.png")" "$(peak --screenshot "$work/empty.png")" \
-    "$(peak --screenshot "$work/empty.png")")
-  full=$(median3 "$(peak "$cloud" --detect --screenshot "$work/workbench.png")" \
-    "$(peak "$cloud" --detect --screenshot "$work/workbench.png")" \
-    "$(peak "$cloud" --detect --screenshot "$work/workbench.png")")
+  # One assignment a run: under set -e a failed run ends the script here (inside
+  # an argument list its failure would only end the subshell).
+  e1=$(peak --screenshot "$work/empty.png")
+  e2=$(peak --screenshot "$work/empty.png")
+  e3=$(peak --screenshot "$work/empty.png")
+  f1=$(peak "$cloud" --detect --screenshot "$work/workbench.png")
+  f2=$(peak "$cloud" --detect --screenshot "$work/workbench.png")
+  f3=$(peak "$cloud" --detect --screenshot "$work/workbench.png")
+  empty=$(median3 "$e1" "$e2" "$e3")
+  full=$(median3 "$f1" "$f2" "$f3")
   raw=$(stat -c %s "$cloud")
   python3 - "$empty" "$full" "$raw" <<'PY'
 import sys

@@ -77,8 +77,9 @@ class CompactIndices {
   bool empty() const { return size() == 0; }
   std::uint32_t front() const { return (*this)[0]; }
   std::uint32_t back() const { return (*this)[size() - 1]; }
-  // Whether the 2-byte form holds (for the tests and the benchmarks).
+  // Whether the 2-byte form holds, and how many of its blocks are on the side (the tests).
   bool compact() const { return !wide_; }
+  std::size_t sideBlocks() const { return (side_.size() + kBlock - 1) / kBlock; }
   // Bytes held (the benchmarks).
   std::size_t bytes() const {
     return delta_.capacity() * sizeof(std::int16_t) +

@@ -159,9 +159,10 @@ struct Boundary {
 };
 
 // One plane's points by voxel, so that a band along a boundary is gathered
-// from its voxels, not from all of the plane's inliers. Made for each pair of
-// plates from their own points: an index of every kept point (6 bytes a point,
-// 60 MB at 10 M points) was the largest allocation at the end of a detection.
+// from its voxels, not from all of the plane's inliers. Made for the plates
+// that are in a parallel pair, from their own points: an index of every kept
+// point (6 bytes a point, 60 MB at 10 M points) was the largest allocation at
+// the end of a detection.
 struct PlanePoints {
   std::vector<std::uint32_t> start, items;  // voxel v's points (cloud indices): items[start[v] .. start[v + 1])
 
@@ -198,13 +199,13 @@ struct PlanePoints {
 class PlatePair {
  public:
   PlatePair(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t ia,
-            std::size_t ib, const CompactIndices& kept, const PlateJointParams& p)
+            std::size_t ib, const PlanePoints& points_a, const PlanePoints& points_b, const PlateJointParams& p)
       : cloud_(cloud),
         grid_(grid),
         a_(planes[ia]),
         b_(planes[ib]),
-        points_a_(grid, kept, a_),
-        points_b_(grid, kept, b_),
+        points_a_(points_a),
+        points_b_(points_b),
         p_(p),
         v_(grid.voxelSize()) {
     f_.e1 = (std::abs(a_.model.normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
@@ -247,7 +248,8 @@ class PlatePair {
   const VoxelGrid& grid_;
   const Plane& a_;
   const Plane& b_;
-  const PlanePoints points_a_, points_b_;
+  const PlanePoints& points_a_;
+  const PlanePoints& points_b_;
   const PlateJointParams& p_;
   const double v_;
   Frame2 f_;
@@ -422,11 +424,17 @@ std::vector<EdgeLine> findPlateJoints(const PointCloud& cloud, const CompactIndi
       dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
     if (dominates) support = i;
   }
+  // Each plate's points by voxel, made once, for the first pair it is in.
+  std::vector<std::unique_ptr<PlanePoints>> points(planes.size());
+  auto pointsOf = [&](std::size_t i) -> const PlanePoints& {
+    if (!points[i]) points[i] = std::make_unique<PlanePoints>(grid, kept, planes[i]);
+    return *points[i];
+  };
   for (std::size_t i = 0; i < planes.size(); ++i)
     for (std::size_t j = i + 1; j < planes.size(); ++j) {
       if (i == support || j == support) continue;
       if (planes[i].model.normal.dot(planes[j].model.normal) < cosMax) continue;
-      PlatePair pair(cloud, grid, planes, i, j, kept, p);
+      PlatePair pair(cloud, grid, planes, i, j, pointsOf(i), pointsOf(j), p);
       pair.add(out);
     }
   return out;

@@ -143,6 +143,7 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, dou
   // The reserve above is sized for the densest surfaces; the grid is kept for
   // re-runs, so its spare capacity (12 bytes a quarter point) is given back.
   cells_.shrink_to_fit();
+  views_.shrink_to_fit();
   sumMoments(cloud, indices, progress);
   buildAdjacency();
   computeNormals();

@@ -53,6 +53,7 @@ TEST(CompactIndices, ScanOrderIsStoredInTwoBytesAPoint) {
   const auto kept = allPoints(cloud);
   const edges::VoxelGrid grid(cloud, kept, 0.005);
   EXPECT_TRUE(grid.pointVoxel().compact());
+  EXPECT_LT(grid.pointVoxel().bytes(), kept.size() * 3);
   expectEachPointInItsVoxel(cloud, kept, grid);
 }
 
@@ -76,9 +77,20 @@ TEST(CompactIndices, AFarEntryPutsOnlyItsBlockAside) {
   v.reserve(truth.size());
   for (std::uint32_t x : truth) v.push_back(x);
   EXPECT_TRUE(v.compact());
-  EXPECT_LT(v.bytes(), truth.size() * 3);  // one block of 256 at 4 bytes, the rest at 2
+  EXPECT_EQ(v.sideBlocks(), 1u);
   ASSERT_EQ(v.size(), truth.size());
   for (std::size_t k = 0; k < truth.size(); ++k) EXPECT_EQ(v[k], truth[k]) << k;
+}
+
+// Side blocks among ordinary ones, each read at its own place on the side.
+TEST(CompactIndices, SeveralSideBlocksAmongOrdinaryOnes) {
+  std::vector<std::uint32_t> truth;
+  for (std::uint32_t k = 0; k < 100000; ++k) truth.push_back(k % 4000 == 3999 ? 2000000000u - k : 7 * k);
+  const edges::CompactIndices v(truth);
+  EXPECT_TRUE(v.compact());        // 25 blocks of 391 on the side: under one in eight
+  EXPECT_EQ(v.sideBlocks(), 25u);  // one block of 256 for each far entry
+  EXPECT_LT(v.bytes(), truth.size() * 3);
+  EXPECT_EQ(v.toVector(), truth);
 }
 
 TEST(CompactIndices, NegativeDifferencesInsideABlock) {
@@ -104,7 +116,9 @@ TEST(CompactIndices, KeptPointsOfAScanAreCompactAndExact) {
     const float x = cloud.points[i].x();
     if (std::isfinite(x) && double(x) >= 0.05 && double(x) <= 0.1) truth.push_back(i);
   }
+  // The box keeps a band of the floor and one of the wall: one far jump.
   EXPECT_TRUE(kept.compact());
+  EXPECT_EQ(kept.sideBlocks(), 1u);
   EXPECT_EQ(kept.toVector(), truth);
   EXPECT_LT(kept.bytes(), truth.size() * 3);
   // Kept points far apart (a few across a huge cloud) in every block: plain.

@@ -468,19 +468,26 @@ class WorkbenchTest : public QObject {
     QCOMPARE(cloud->colorMode(), ColorMode::Plane);
     // Even: each plane's share of the drawn points is its share of the cloud.
     const auto result = session().result();
+    // Each drawn point's label is the plane whose inliers hold it.
+    auto labelsMatchTheInliers = [&] {
+      std::vector<int> truth(session().cloud()->size(), -1);
+      for (const auto& plane : result->planes)
+        for (std::uint32_t i : plane.inliers) truth[i] = plane.id;
+      const std::vector<std::uint32_t>& shown = cloud->drawnPoints();
+      for (std::size_t k = 0; k < shown.size(); ++k)
+        if (cloud->drawnPlane(k) != truth[shown[k]])
+          return QString("drawn point %1 (cloud point %2): label %3, inliers of plane %4")
+              .arg(k)
+              .arg(shown[k])
+              .arg(cloud->drawnPlane(k))
+              .arg(truth[shown[k]]);
+      return QString();
+    };
+    QCOMPARE(labelsMatchTheInliers(), QString());
     const std::vector<std::uint32_t> drawn = cloud->drawnPoints();
     for (const auto& plane : result->planes) {
       std::size_t in = 0;
-      for (std::size_t k = 0; k < drawn.size(); ++k) {
-        in += cloud->planeOf(drawn[k]) == plane.id;
-        // The labels of the drawn points are the planes' inliers.
-        if ((cloud->drawnPlane(k) == plane.id) != (cloud->planeOf(drawn[k]) == plane.id))
-          QFAIL(qPrintable(QString("drawn point %1 (cloud point %2): label %3, plane of the point %4")
-                               .arg(k)
-                               .arg(drawn[k])
-                               .arg(cloud->drawnPlane(k))
-                               .arg(cloud->planeOf(drawn[k]))));
-      }
+      for (std::uint32_t i : drawn) in += cloud->planeOf(i) == plane.id;
       const double all = double(plane.inliers.size()) / double(cloud->finiteCount());
       const double shown = double(in) / double(drawn.size());
       QVERIFY2(
@@ -496,6 +503,7 @@ class WorkbenchTest : public QObject {
     one->trigger();
     QCOMPARE(cloud->pointCount(), cloud->finiteCount());
     QCOMPARE(cloud->colorMode(), ColorMode::Plane);
+    QCOMPARE(labelsMatchTheInliers(), QString());  // rebuilt for the new drawn points
     const std::uint32_t inlier = result->planes.front().inliers.front();
     QCOMPARE(cloud->planeOf(inlier), result->planes.front().id);
     QCOMPARE(QSettings().value("view/maxDrawnPoints").toULongLong(), 1000000ULL);

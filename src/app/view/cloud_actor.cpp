@@ -93,7 +93,7 @@ class PieceMapper : public vtkOpenGLPolyDataMapper {
       }
   }
   double* GetBounds() override { return bounds_; }
-  void GetBounds(double bounds[6]) override { Superclass::GetBounds(bounds); }
+  void GetBounds(double bounds[6]) override { std::copy(bounds_, bounds_ + 6, bounds); }
 
  protected:
   PieceMapper() = default;
@@ -229,6 +229,7 @@ void CloudActor::clear() {
   std::vector<std::uint32_t>().swap(order_);
   std::vector<std::int16_t>().swap(labels_);
   cloud_ = nullptr;
+  result_ = nullptr;
   cloud_size_ = 0;
   finite_count_ = 0;
   spacing_ = 0;
