@@ -203,7 +203,10 @@ std::vector<std::int16_t> drawnLabels(const std::vector<edges::Plane>& planes, c
     std::fill(range.begin(), range.end(), std::int16_t(-1));
     for (std::size_t p = 0; p < planes.size(); ++p) {
       const auto& in = planes[p].inliers;
-      for (std::size_t& i = next[p]; i < in.size() && in[i] < r1; ++i) range[in[i] - r0] = std::int16_t(planes[p].id);
+      // Inliers ascend (EdgePipeline.EveryPlanesInliersAscend); were one out
+      // of order, its label would be lost, never written out of the range.
+      for (std::size_t& i = next[p]; i < in.size() && in[i] < r1; ++i)
+        if (in[i] >= r0) range[in[i] - r0] = std::int16_t(planes[p].id);
     }
     for (std::size_t k = 0; k < drawn.size(); ++k)
       if (drawn[k] >= r0 && drawn[k] < r1) labels[k] = range[drawn[k] - r0];
