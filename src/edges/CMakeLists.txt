@@ -16,6 +16,7 @@ add_library(seamline_edges
   plate_split.cpp
   point_assignment.cpp
   root_fill.cpp
+  view_artefacts.cpp
   voxel_grid.cpp
 )
 target_link_libraries(seamline_edges

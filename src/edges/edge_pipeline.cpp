@@ -21,6 +21,7 @@
 #include "edges/plate_split.h"
 #include "edges/point_assignment.h"
 #include "edges/root_fill.h"
+#include "edges/view_artefacts.h"
 
 namespace seamline::edges {
 
@@ -102,23 +103,6 @@ std::vector<std::uint32_t> captureBegins(const PointCloud& cloud, const Viewpoin
   return begins;
 }
 
-// Seen from its voxels, the plane points at the sensor of the capture that
-// holds most of them (within 3 deg, or the threshold): a fan of that capture's
-// flying pixels, along its rays past a depth edge.
-bool throughOwnSensor(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors, double threshold) {
-  std::vector<std::size_t> count(sensors.size(), 0);
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (std::uint32_t v : p.voxels) {
-    ++count[std::min<std::size_t>(grid.view(v), sensors.size() - 1)];
-    centre += grid.centroid(v);
-  }
-  if (p.voxels.empty()) return false;
-  centre /= double(p.voxels.size());
-  const std::size_t w = static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin());
-  const double d = std::abs(p.model.signedDistance(sensors[w]));
-  return d < threshold || d < std::sin(3 * M_PI / 180) * (sensors[w] - centre).norm();
-}
-
 ViewSensors sensorsOf(const std::vector<PointCloud::View>& views) {
   ViewSensors s;
   for (const auto& v : views) s.push_back(v.origin.cast<double>());
@@ -179,24 +163,6 @@ class StageLog {
   std::vector<std::pair<std::string, double>> timings_;
 };
 
-// A sensor cannot see a surface edge-on: a plane through its one viewpoint is
-// made by the scan itself (one scan line of a line scanner, a fan of flying
-// pixels along a row), not by the part. Captures with voxels of their own: a
-// plane through the sensor of the capture that holds most of it is that
-// capture's fan of flying pixels.
-void dropPlanesThroughSensors(std::vector<Plane>& raw, const VoxelGrid& grid, const ViewSensors& sensors,
-                              double threshold) {
-  if (sensors.size() == 1)
-    raw.erase(
-        std::remove_if(raw.begin(), raw.end(),
-                       [&](const Plane& p) { return std::abs(p.model.signedDistance(sensors.front())) < threshold; }),
-        raw.end());
-  else if (grid.splitByView())
-    raw.erase(std::remove_if(raw.begin(), raw.end(),
-                             [&](const Plane& p) { return throughOwnSensor(grid, p, sensors, threshold); }),
-              raw.end());
-}
-
 struct PlanesOut {
   std::shared_ptr<const VoxelGrid> grid;
   std::vector<Plane> raw;
@@ -230,7 +196,8 @@ PlanesOut planesStage(const PointCloud& cloud, const EdgeConfig& config, const E
   if (out.sides_from_data) {
     orientPlanesFromData(grid, out.raw, rc.adjacency.near_distance, rc.planes.distance_threshold);
   } else {
-    dropPlanesThroughSensors(out.raw, grid, sensors, rc.planes.distance_threshold);
+    dropSensorArtefactPlanes(out.raw, grid, sensors,
+                             {rc.planes.distance_threshold, scale.spacing, rc.planes.voxel_size});
     orientPlanesByViews(grid, kept, out.raw, views, onPlane);
   }
   log.lap("planes");

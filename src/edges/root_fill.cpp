@@ -69,12 +69,23 @@ bool inSomeCorner(const std::vector<Plane>& planes, int self, const Piece& accep
   return false;
 }
 
+Eigen::Vector3d meanCentroid(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::uint32_t v : voxels) sum += grid.centroid(v);
+  return sum / double(std::max<std::size_t>(1, voxels.size()));
+}
+
 // A narrow strip joining two parallel planes at a slant (their step's edge,
 // smeared by the sensor's correlation window into a ramp): within max_fill of
 // both along its width, at least 20 deg from square to them (a plate's own edge
-// face is square), smaller than both, and both have voxels next to it.
+// face is square), smaller than both, and both have voxels next to it. The step
+// is at least 1.5 thresholds high, the least two planes are told apart by: a
+// 10 mm plate's face on a table, seen squarely or hidden, is smeared into such
+// a ramp by a 9 px window at 0.7 m, and the ramp's line with the table lies 4 mm
+// off the plate's edge.
 bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t s, const FillParams& p) {
   const Plane& S = planes[s];
+  std::vector<std::uint8_t> nearS;  // voxels next to the strip's, built on first use
   for (std::size_t i = 0; i < planes.size(); ++i)
     for (std::size_t j = i + 1; j < planes.size(); ++j) {
       if (i == s || j == s) continue;
@@ -87,10 +98,8 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
       // Between the two: each voxel within the step's height of both planes, and the
       // step lower than max_fill.
       // (Planes have no centroid before their points are assigned: b's voxels give it.)
-      Eigen::Vector3d mid = Eigen::Vector3d::Zero();
-      for (std::uint32_t v : b.voxels) mid += grid.centroid(v);
-      const double step = std::abs(a.model.signedDistance(mid / double(std::max<std::size_t>(1, b.voxels.size()))));
-      if (step > p.max_fill || step < 2 * p.threshold) continue;
+      const double step = std::abs(a.model.signedDistance(meanCentroid(grid, b.voxels)));
+      if (step > p.max_fill || step < 1.5 * p.threshold) continue;
       std::size_t between = 0;
       for (std::uint32_t v : S.voxels) {
         const Eigen::Vector3d c = grid.centroid(v);
@@ -100,12 +109,14 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
       if (between * 10 < S.voxels.size() * 9) continue;
       // It joins them: each has voxels next to the strip's (a bevel down to a
       // root on the table is no ramp: the table is not there).
-      std::vector<std::uint8_t> near(grid.size(), 0);
-      for (std::uint32_t v : S.voxels)
-        for (auto it = grid.neighboursBegin(v); it != grid.neighboursEnd(v); ++it) near[*it] = 1;
+      if (nearS.empty()) {
+        nearS.assign(grid.size(), 0);
+        for (std::uint32_t v : S.voxels)
+          for (auto it = grid.neighboursBegin(v); it != grid.neighboursEnd(v); ++it) nearS[*it] = 1;
+      }
       int na = 0, nb = 0;
-      for (std::uint32_t v : a.voxels) na += near[v];
-      for (std::uint32_t v : b.voxels) nb += near[v];
+      for (std::uint32_t v : a.voxels) na += nearS[v];
+      for (std::uint32_t v : b.voxels) nb += nearS[v];
       if (na >= p.min_points && nb >= p.min_points) return true;
     }
   return false;

@@ -103,6 +103,14 @@ std::vector<PartCase> cases() {
   out.push_back({"lap8_table", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 51; }, nullptr});
   out.push_back({"lap10", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 52; }, nullptr});
   out.push_back({"bevel45", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 53; }, nullptr});
+  // Sensor artefacts on the T joint (docs/simulator.md): each seam once, no
+  // plane of the sensor's own (the window's ramps across depth edges).
+  for (std::uint64_t seed : {62u, 63u})
+    out.push_back({"window9_seed" + std::to_string(seed), "tjoint", [=](SimParams& p) { p.disparity_steps = true; p.correlation_window_px = 9; p.distance = 0.7; p.seed = seed; }, nullptr});
+  out.push_back({"window9_az0", "tjoint", [](SimParams& p) { p.disparity_steps = true; p.correlation_window_px = 9; p.distance = 0.7; p.azimuth_deg = 0; p.seed = 64; }, nullptr});
+  out.push_back({"disparity_steps", "tjoint", [](SimParams& p) { p.disparity_steps = true; p.distance = 0.7; p.seed = 65; }, nullptr});
+  out.push_back({"bright_metal", "tjoint", [](SimParams& p) { p.specular_cone_deg = 10; p.distance = 0.7; p.seed = 66; }, nullptr});
+  out.push_back({"d435_grazing_holes", "tjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.grazing_holes_deg = 65; p.distance = 0.5; p.seed = 67; }, nullptr});
   for (double turn : {0.0, 20.0, 35.0, 45.0})
     out.push_back({"tube_turn" + std::to_string(static_cast<int>(turn)) + "_beside_pipe", "tubepipe",
                    [=](SimParams& p) { p.turn_deg = turn; p.distance = 0.75; p.seed = 54 + static_cast<int>(turn); }, onePipe()});
