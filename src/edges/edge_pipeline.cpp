@@ -225,6 +225,8 @@ PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const E
   // One sensor position to tell a pipe's outside from a rounded inside edge;
   // clouds without one (world frames, several views) skip that test.
   const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+  if (!sidesData) dropSeenThroughPlanes(planes, grid, sensorsOf(views), {thr, scale.spacing, rc.planes.voxel_size});
+  log.lap("seen_through");
   const Eigen::Vector3d sensor = views.front().origin.cast<double>();
   const bool oneSensor = views.size() == 1 && !sidesData;
   out.cylinders = findCylinders(cloud, kept, grid, planes, rc.cylinders, thr, oneSensor ? &sensor : nullptr, progress);
@@ -408,7 +410,7 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
     o.points = pointsStage(cloud, config, rc, o.scale, kept, grid, *mergedIn, o.planes.sides_from_data, log, progress);
     planesIn = &o.points.planes;
   } else {
-    log.reuse({"cylinders", "root_fill", "inliers", "plates", "curves"});
+    log.reuse({"seen_through", "cylinders", "root_fill", "inliers", "plates", "curves"});
   }
 
   const std::vector<EdgeLine>* candidatesIn = &r.candidate_lines;

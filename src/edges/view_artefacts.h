@@ -30,4 +30,12 @@ void dropSensorArtefactPlanes(std::vector<Plane>& raw, const VoxelGrid& grid, co
 // voxels. Exposed for the tests.
 bool isEdgeOnStrip(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors, const ViewArtefactParams& params);
 
+// A plane its sensors see through (to points more than 3 thresholds behind it)
+// over more cells of its box than it fills, when it fills less than half and
+// most of its voxels lie in separate pieces more than 20 deg off it: not one
+// surface. Run on merged planes (slices of one noisy surface are merged).
+bool isSeenThrough(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors, const ViewArtefactParams& params);
+void dropSeenThroughPlanes(std::vector<Plane>& planes, const VoxelGrid& grid, const ViewSensors& sensors,
+                           const ViewArtefactParams& params);
+
 }  // namespace seamline::edges

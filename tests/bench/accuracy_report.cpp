@@ -38,6 +38,7 @@ void realParts() {
       {"fillet weld 18 mm", "tjoint", [](SimParams& p) { p.weld = WeldKind::Fillet; p.weld_size = 0.018; p.distance = 0.7; }},
       {"root radius 12 mm", "tjoint", [](SimParams& p) { p.root_radius = 0.012; p.distance = 0.7; }},
       {"6 mm web, 2 views", "tjoint", [](SimParams& p) { p.plate_thickness = 0.006; p.views = 2; p.azimuth_deg = 0; }},
+      {"6 mm web, 2 views at 20 deg", "tjoint", [](SimParams& p) { p.plate_thickness = 0.006; p.views = 2; p.azimuth_deg = 20; }},
       {"butt gap 3 mm (Kinect 0.6 m)", "buttjoint", [](SimParams& p) { p.root_gap = 0.003; p.distance = 0.6; p.azimuth_deg = -20; p.table = false; }},
       {"butt gap 3 mm (D435 0.4 m)", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.003; p.distance = 0.4; p.table = false; }},
       {"butt gap 2 + high-low 2 (D435)", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.002; p.high_low = 0.002; p.distance = 0.35; p.table = false; }},

@@ -90,10 +90,11 @@ std::vector<PartCase> cases() {
   }
   out.push_back({"web6mm_two_views", "tjoint", [](SimParams& p) { p.plate_thickness = 0.006; p.views = 2; p.azimuth_deg = 0; p.seed = 46; },
                  [](const edges::EdgeResult&, const testing::StrictScore& s) { EXPECT_EQ(s.seams.size(), 2u) << "both fillets seen"; }});
-  // At azimuth 20 deg a 45 deg plane of 1.7 k points from the second capture
-  // appears in front of the web, gives an extra line and makes one fillet a
-  // "groove" (docs/edge-pipeline.md, Known limits); both fillets are found
-  // within 0.3 mm there (accuracy_report --real-parts).
+  // At azimuth 20 deg RANSAC laid a 45 deg plane across the web's top edge
+  // and the base's front face, 10 cm apart: an extra line, and a fillet called
+  // a groove, until a plane the sensor sees through was taken out.
+  out.push_back({"web6mm_two_views_az20", "tjoint", [](SimParams& p) { p.plate_thickness = 0.006; p.views = 2; p.azimuth_deg = 20; p.seed = 47; },
+                 [](const edges::EdgeResult&, const testing::StrictScore& s) { EXPECT_EQ(s.seams.size(), 2u) << "both fillets seen"; }});
   out.push_back({"butt_gap3_kinect", "buttjoint", [](SimParams& p) { p.root_gap = 0.003; p.distance = 0.6; p.azimuth_deg = -20; p.table = false; p.seed = 48; }, nullptr});
   out.push_back({"butt_gap3_d435", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.003; p.distance = 0.4; p.table = false; p.seed = 49; }, nullptr});
   out.push_back({"butt_gap2_highlow2_d435", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.002; p.high_low = 0.002; p.distance = 0.35; p.table = false; p.seed = 50; },

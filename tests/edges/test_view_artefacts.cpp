@@ -1,7 +1,7 @@
 // Planes the sensor makes (edges/view_artefacts.h): a strip seen edge-on and
 // narrow in the image is the correlation window's smear across a depth edge;
 // a table seen as flat but wide in the image, or a narrow face seen squarely,
-// is a surface and stays.
+// is a surface and stays. A plane the sensor sees through is no surface.
 #include <gtest/gtest.h>
 
 #include <numeric>
@@ -31,10 +31,15 @@ PointCloud tableRows(double h, int row0, int row1) {
   return c;
 }
 
-bool edgeOnStrip(const PointCloud& cloud) {
+// Every point, in voxels of 5 mm.
+edges::VoxelGrid gridOf(const PointCloud& cloud) {
   std::vector<std::uint32_t> all(cloud.size());
   std::iota(all.begin(), all.end(), 0u);
-  const edges::VoxelGrid grid(cloud, edges::CompactIndices(all), 0.005);
+  return edges::VoxelGrid(cloud, edges::CompactIndices(all), 0.005);
+}
+
+bool edgeOnStrip(const PointCloud& cloud) {
+  const edges::VoxelGrid grid = gridOf(cloud);
   edges::Plane table;
   table.model.normal = Eigen::Vector3d::UnitZ();
   table.voxels.resize(grid.size());
@@ -61,12 +66,65 @@ TEST(ViewArtefacts, ANarrowFaceSeenAt60DegStays) {
 
 TEST(ViewArtefacts, NoSensorNoVerdict) {
   const PointCloud c = tableRows(0.1, 58, 68);
-  std::vector<std::uint32_t> all(c.size());
-  std::iota(all.begin(), all.end(), 0u);
-  const edges::VoxelGrid grid(c, edges::CompactIndices(all), 0.005);
+  const edges::VoxelGrid grid = gridOf(c);
   edges::Plane table;
   table.voxels = {0, 1, 2, 3};
   EXPECT_FALSE(edges::isEdgeOnStrip(grid, table, {}, {}));
+}
+
+// Points on z = h over x in [-0.15, 0.15], y in [y0, y1], 2 mm apart.
+void addPatch(PointCloud& c, double h, double y0, double y1) {
+  for (double y = y0; y <= y1 + 1e-9; y += 0.002)
+    for (double x = -0.15; x <= 0.15 + 1e-9; x += 0.002) c.points.emplace_back(float(x), float(y), float(h));
+}
+
+// A face square to the floor at y, 10 mm tall around z = 0.1.
+void addUpright(PointCloud& c, double y) {
+  for (double z = 0.095; z <= 0.105 + 1e-9; z += 0.002)
+    for (double x = -0.15; x <= 0.15 + 1e-9; x += 0.002) c.points.emplace_back(float(x), float(y), float(z));
+}
+
+// The plane z = 0.1 over the points above 5 cm, seen from 1 m up.
+bool seenThrough(const PointCloud& c) {
+  const edges::VoxelGrid grid = gridOf(c);
+  edges::Plane p;
+  p.model.normal = Eigen::Vector3d::UnitZ();
+  p.model.d = -0.1;
+  for (std::uint32_t v = 0; v < grid.size(); ++v)
+    if (grid.centroid(v).z() > 0.05) p.voxels.push_back(v);
+  return edges::isSeenThrough(grid, p, {Eigen::Vector3d(0.05, 0.05, 1.0)}, {0.005, 0.002, 0.005});
+}
+
+TEST(ViewArtefacts, APlaneAcrossTwoUprightStripsWithFloorSeenBetweenIsNoSurface) {
+  PointCloud c;
+  addUpright(c, 0);              // a web's top edge
+  addUpright(c, 0.14);           // a plate's front face, 14 cm away
+  addPatch(c, 0.0, -0.05, 0.2);  // the floor, seen between them
+  EXPECT_TRUE(seenThrough(c));
+}
+
+TEST(ViewArtefacts, AChannelsTwoFlangesWithItsFloorSeenBetweenStay) {
+  PointCloud c;
+  addPatch(c, 0.1, 0, 0.01);  // flat along the plane, each of them
+  addPatch(c, 0.1, 0.14, 0.15);
+  addPatch(c, 0.0, -0.05, 0.2);
+  EXPECT_FALSE(seenThrough(c));
+}
+
+TEST(ViewArtefacts, TwoPlatesWithAGapAreNotSeenThrough) {
+  PointCloud c;
+  addPatch(c, 0.1, 0, 0.07);
+  addPatch(c, 0.1, 0.074, 0.15);  // a 4 mm root gap
+  addPatch(c, 0.0, -0.05, 0.2);
+  EXPECT_FALSE(seenThrough(c));
+}
+
+TEST(ViewArtefacts, TwoUprightStripsWithNothingSeenBetweenStay) {
+  // No evidence of free space: nothing behind the strips was seen.
+  PointCloud c;
+  addUpright(c, 0);
+  addUpright(c, 0.14);
+  EXPECT_FALSE(seenThrough(c));
 }
 
 }  // namespace
