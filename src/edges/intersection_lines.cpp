@@ -344,7 +344,10 @@ std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const 
     const bool plateJoint = l.joint == JointKind::Butt || l.joint == JointKind::Lap;
     for (const auto& k : kept) {
       const Eigen::Vector3d dk = (k.p1 - k.p0).normalized();
-      if (std::abs(dl.dot(dk)) < cosMax) continue;
+      // Two pieces of one plate pair's butt or lap seam lying over each other are
+      // one root whatever their angle: their boundaries give one seam.
+      const bool onePair = plateJoint && l.planes == k.planes;
+      if (!onePair && std::abs(dl.dot(dk)) < cosMax) continue;
       // A butt or lap seam (parallel plates) and an intersection line are not slices of one seam.
       if (plateJoint != (k.joint == JointKind::Butt || k.joint == JointKind::Lap)) continue;
       if (!sameSurfaces(l, k)) continue;

@@ -102,6 +102,8 @@ std::vector<PartCase> cases() {
                    for (const auto& m : s.seams) EXPECT_NEAR(r.lines[m.geometry.line].fitup.high_low, 0.002, 0.0005);
                  }});
   out.push_back({"lap8_table", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 51; }, nullptr});
+  // A boundary's bad piece, 4.7 deg off the seam over 88 mm of it: one root.
+  out.push_back({"lap8_table_seed102", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 102; }, nullptr});
   out.push_back({"lap10", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 52; }, nullptr});
   out.push_back({"bevel45", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 53; }, nullptr});
   // Sensor artefacts on the T joint (docs/simulator.md): each seam once, no
