@@ -197,7 +197,7 @@ PlanesOut planesStage(const PointCloud& cloud, const EdgeConfig& config, const E
     orientPlanesFromData(grid, out.raw, rc.adjacency.near_distance, rc.planes.distance_threshold);
   } else {
     dropSensorArtefactPlanes(out.raw, grid, sensors,
-                             {rc.planes.distance_threshold, scale.spacing, rc.planes.voxel_size});
+                             {rc.planes.distance_threshold, samplePitch(grid, sensors, scale.spacing)});
     orientPlanesByViews(grid, kept, out.raw, views, onPlane);
   }
   log.lap("planes");
@@ -225,7 +225,7 @@ PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const E
   // One sensor position to tell a pipe's outside from a rounded inside edge;
   // clouds without one (world frames, several views) skip that test.
   const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
-  if (!sidesData) dropSeenThroughPlanes(planes, grid, sensorsOf(views), {thr, scale.spacing, rc.planes.voxel_size});
+  if (!sidesData) dropSeenThroughPlanes(planes, grid, sensorsOf(views), {thr, 0});
   log.lap("seen_through");
   const Eigen::Vector3d sensor = views.front().origin.cast<double>();
   const bool oneSensor = views.size() == 1 && !sidesData;

@@ -346,7 +346,7 @@ std::vector<EdgeLine> suppressDuplicateLines(std::vector<EdgeLine> lines, const 
       const Eigen::Vector3d dk = (k.p1 - k.p0).normalized();
       // Two pieces of one plate pair's butt or lap seam lying over each other are
       // one root whatever their angle: their boundaries give one seam.
-      const bool onePair = plateJoint && l.planes == k.planes;
+      const bool onePair = plateJoint && std::minmax(l.planes[0], l.planes[1]) == std::minmax(k.planes[0], k.planes[1]);
       if (!onePair && std::abs(dl.dot(dk)) < cosMax) continue;
       // A butt or lap seam (parallel plates) and an intersection line are not slices of one seam.
       if (plateJoint != (k.joint == JointKind::Butt || k.joint == JointKind::Lap)) continue;

@@ -79,11 +79,14 @@ Eigen::Vector3d meanCentroid(const VoxelGrid& grid, const std::vector<std::uint3
 // smeared by the sensor's correlation window into a ramp): within max_fill of
 // both along its width, at least 20 deg from square to them (a plate's own edge
 // face is square), smaller than both, and both have voxels next to it. The step
-// is at least 1.5 thresholds high, the least two planes are told apart by: a
-// 10 mm plate's face on a table, seen squarely or hidden, is smeared into such
-// a ramp by a 9 px window at 0.7 m, and the ramp's line with the table lies 4 mm
-// off the plate's edge.
-bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t s, const FillParams& p) {
+// is at least two thresholds high; down to the support (the biggest plane, the
+// table the parts stand on) 1.5, the least two planes are told apart by: a
+// 10 mm plate's face on a table is smeared into such a ramp by a 9 px window at
+// 0.7 m, and the ramp's line with the table lies 4 mm off the plate's edge.
+// Between two plates it may be a lap's edge face tilted by noise, which the lap
+// needs.
+bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t s, std::size_t support,
+                const FillParams& p) {
   const Plane& S = planes[s];
   std::vector<std::uint8_t> nearS;  // voxels next to the strip's, built on first use
   for (std::size_t i = 0; i < planes.size(); ++i)
@@ -99,7 +102,7 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
       // step lower than max_fill.
       // (Planes have no centroid before their points are assigned: b's voxels give it.)
       const double step = std::abs(a.model.signedDistance(meanCentroid(grid, b.voxels)));
-      if (step > p.max_fill || step < 1.5 * p.threshold) continue;
+      if (step > p.max_fill || step < (i == support || j == support ? 1.5 : 2.0) * p.threshold) continue;
       std::size_t between = 0;
       for (std::uint32_t v : S.voxels) {
         const Eigen::Vector3d c = grid.centroid(v);
@@ -136,6 +139,9 @@ std::vector<std::uint32_t> removeRootFillPlanes(const VoxelGrid& grid, std::vect
   std::vector<std::uint32_t> fill;
   const double reach = p.max_fill + grid.voxelSize();
   std::vector<std::uint8_t> remove(planes.size(), 0);
+  std::size_t support = 0;
+  for (std::size_t k = 1; k < planes.size(); ++k)
+    if (planes[k].voxels.size() > planes[support].voxels.size()) support = k;
   for (std::size_t s = 0; s < planes.size(); ++s) {
     const Plane& S = planes[s];
     auto accept = [&](const Plane& a, const Plane& b, const Line3& line) {
@@ -147,7 +153,7 @@ std::vector<std::uint32_t> removeRootFillPlanes(const VoxelGrid& grid, std::vect
         return false;
       return inCorner(grid, S.voxels, a, b, line, reach, p.threshold, p.min_points);
     };
-    remove[s] = inSomeCorner(planes, static_cast<int>(s), accept, p) || isStepRamp(grid, planes, s, p);
+    remove[s] = inSomeCorner(planes, static_cast<int>(s), accept, p) || isStepRamp(grid, planes, s, support, p);
   }
   std::size_t k = 0;
   for (std::size_t s = 0; s < planes.size(); ++s) {

@@ -17,6 +17,13 @@ std::size_t viewOf(const VoxelGrid& grid, std::uint32_t v, const ViewSensors& se
   return std::min<std::size_t>(grid.view(v), sensors.size() - 1);
 }
 
+// Each capture's share of the plane's voxels (one entry without captures).
+std::vector<std::size_t> voxelsPerView(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors) {
+  std::vector<std::size_t> count(sensors.size(), 0);
+  for (std::uint32_t v : p.voxels) ++count[viewOf(grid, v, sensors)];
+  return count;
+}
+
 // Seen from its voxels, the plane points at the sensor of the capture that
 // holds most of them (within 3 deg, or the threshold): a fan of that capture's
 // flying pixels along its rays past a depth edge, or one scan line of a line
@@ -26,17 +33,10 @@ bool throughOwnSensor(const VoxelGrid& grid, const Plane& p, const ViewSensors& 
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (std::uint32_t v : p.voxels) centre += grid.centroid(v);
   centre /= double(p.voxels.size());
-  const Eigen::Vector3d& s = dominantSensor(grid, p, sensors);
+  const std::vector<std::size_t> count = voxelsPerView(grid, p, sensors);
+  const Eigen::Vector3d& s = sensors[std::max_element(count.begin(), count.end()) - count.begin()];
   const double d = std::abs(p.model.signedDistance(s));
   return d < threshold || d < std::sin(3 * kDeg) * (s - centre).norm();
-}
-
-}  // namespace
-
-const Eigen::Vector3d& dominantSensor(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors) {
-  std::vector<std::size_t> count(sensors.size(), 0);
-  for (std::uint32_t v : p.voxels) ++count[viewOf(grid, v, sensors)];
-  return sensors[static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin())];
 }
 
 // Why: a surface seen at 82 deg or more stretches the sensor's pattern more
@@ -45,36 +45,59 @@ const Eigen::Vector3d& dominantSensor(const VoxelGrid& grid, const Plane& p, con
 // correlation window averages the disparity across a depth edge into a ramp
 // along the rays, as narrow in the image as the window. A real table seen that
 // flat is wide in the image and stays.
-bool isEdgeOnStrip(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors,
-                   const ViewArtefactParams& params) {
-  if (p.voxels.size() < 3 || sensors.empty()) return false;
-  const Eigen::Vector3d& s = dominantSensor(grid, p, sensors);
+bool edgeOnFrom(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors, std::size_t view,
+                const ViewArtefactParams& params) {
+  const Eigen::Vector3d& s = sensors[view];
   std::vector<Eigen::Vector3d> own;
   for (std::uint32_t v : p.voxels)
-    if (&sensors[viewOf(grid, v, sensors)] == &s) own.push_back(grid.centroid(v));
-  const double maxCos = std::cos(82 * kDeg);
+    if (viewOf(grid, v, sensors) == view) own.push_back(grid.centroid(v));
   std::size_t edgeOn = 0;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& c : own) {
-    edgeOn += std::abs(p.model.normal.dot((c - s).normalized())) < maxCos;
+    edgeOn += std::abs(p.model.normal.dot((c - s).normalized())) < std::cos(82 * kDeg);
     centre += c;
   }
-  if (edgeOn * 2 <= own.size()) return false;
+  if (own.empty() || edgeOn * 2 <= own.size()) return false;
   centre /= double(own.size());
-  // Its long axis, and across it as seen from the sensor.
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& c : own) cov += (c - centre) * (c - centre).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  // Seen edge-on, the plane's width in the image lies along its normal.
   const Eigen::Vector3d ray = (centre - s).normalized();
-  const Eigen::Vector3d across = eig.eigenvectors().col(2).cross(ray).normalized();
+  const Eigen::Vector3d across = p.model.normal - p.model.normal.dot(ray) * ray;
+  if (across.norm() < 1e-9) return false;
   std::vector<double> angle;
   angle.reserve(own.size());
-  for (const auto& c : own) angle.push_back(std::asin(std::clamp((c - s).normalized().dot(across), -1.0, 1.0)));
+  for (const auto& c : own)
+    angle.push_back(std::asin(std::clamp((c - s).normalized().dot(across.normalized()), -1.0, 1.0)));
   std::sort(angle.begin(), angle.end());
   const double width = angle[angle.size() * 95 / 100] - angle[angle.size() * 5 / 100];
   // The widest correlation window (31 px) and a voxel on each side.
-  const double range = (centre - s).norm();
-  return width < (32 * params.spacing + 2 * params.voxel) / range;
+  return width < 32 * params.pitch + 2 * grid.voxelSize() / (centre - s).norm();
+}
+
+}  // namespace
+
+double samplePitch(const VoxelGrid& grid, const ViewSensors& sensors, double spacing) {
+  if (sensors.empty() || grid.size() == 0 || !(spacing > 0)) return 0;
+  std::vector<double> range;
+  const std::size_t stride = std::max<std::size_t>(1, grid.size() / 2000);
+  for (std::uint32_t v = 0; v < grid.size(); v += static_cast<std::uint32_t>(stride))
+    range.push_back((grid.centroid(v) - sensors[viewOf(grid, v, sensors)]).norm());
+  std::nth_element(range.begin(), range.begin() + range.size() / 2, range.end());
+  return range[range.size() / 2] > 0 ? spacing / range[range.size() / 2] : 0;
+}
+
+// Every capture that holds a quarter of the plane sees it edge-on: a face one
+// capture sees squarely is a face.
+bool isEdgeOnStrip(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors,
+                   const ViewArtefactParams& params) {
+  if (p.voxels.size() < 3 || sensors.empty()) return false;
+  const std::vector<std::size_t> count = voxelsPerView(grid, p, sensors);
+  bool any = false;
+  for (std::size_t view = 0; view < count.size(); ++view) {
+    if (count[view] * 4 < p.voxels.size()) continue;
+    if (!edgeOnFrom(grid, p, sensors, view, params)) return false;
+    any = true;
+  }
+  return any;
 }
 
 namespace {
@@ -148,7 +171,7 @@ PlaneCells cellsOf(const VoxelGrid& grid, const Plane& p) {
 bool piecesDisagree(const VoxelGrid& grid, const Plane& p) {
   std::vector<std::uint8_t> mark(grid.size(), 0);  // 1: the plane's, 2: visited
   for (std::uint32_t v : p.voxels) mark[v] = 1;
-  std::size_t pieces = 0, off = 0;
+  std::size_t pieces = 0, off = 0, judged = 0;
   std::vector<std::uint32_t> queue;
   for (std::uint32_t seed : p.voxels) {
     if (mark[seed] != 1) continue;
@@ -164,10 +187,13 @@ bool piecesDisagree(const VoxelGrid& grid, const Plane& p) {
         }
     }
     ++pieces;
+    // A piece too small to have a plane of its own is not judged.
     const PlaneFit own = fitPlane(m, grid.reference());
+    if (queue.size() < 3 || !own.ok) continue;
+    judged += queue.size();
     if (std::abs(own.plane.normal.dot(p.model.normal)) < std::cos(20 * kDeg)) off += queue.size();
   }
-  return pieces >= 2 && off * 2 > p.voxels.size();
+  return pieces >= 2 && off * 2 > judged;
 }
 
 }  // namespace
@@ -177,7 +203,8 @@ bool piecesDisagree(const VoxelGrid& grid, const Plane& p) {
 // surface, made of pieces that are not flat along it, is not one surface:
 // RANSAC laid it across strips too narrow for planes of their own (a web's top
 // edge and a plate's front face) with free space between them. Coplanar faces
-// apart (a channel's two flanges) are each flat along it and stay.
+// apart (a channel's two flanges) are each flat along it and stay. Cells next
+// to the plane's own are not counted: rays graze its edges.
 bool isSeenThrough(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors,
                    const ViewArtefactParams& params) {
   if (p.voxels.size() < 3 || sensors.empty()) return false;
@@ -193,10 +220,10 @@ bool isSeenThrough(const VoxelGrid& grid, const Plane& p, const ViewSensors& sen
     const std::int64_t k = c.at(s + ds / (ds - dc) * (grid.centroid(w) - s));
     if (k >= 0 && !(c.bits[k] & 2) && !c.nearOccupied(k)) {
       c.bits[k] |= 2;
-      ++through;
+      if (++through > c.occupied) return true;
     }
   }
-  return through > c.occupied;
+  return false;
 }
 
 void dropSeenThroughPlanes(std::vector<Plane>& planes, const VoxelGrid& grid, const ViewSensors& sensors,

@@ -1,7 +1,8 @@
 #pragma once
-// Planes the sensor makes, not the part (docs/edge-pipeline.md, "Planes the
-// sensor makes"): a fan of flying pixels or one scan line through the sensor,
-// and a strip seen edge-on that a correlation window smears across a depth edge.
+// Planes the sensor makes, not the part (docs/edge-pipeline.md, stages 5 and
+// 6b): a fan of flying pixels or one scan line through the sensor, a strip seen
+// edge-on that a correlation window smears across a depth edge, and a plane
+// laid across narrow strips that the sensor sees through.
 #include <vector>
 
 #include "edges/edge_types.h"
@@ -12,22 +13,22 @@ class VoxelGrid;
 
 struct ViewArtefactParams {
   double threshold = 0.005;  // m: planes.distance_threshold
-  double spacing = 0.0015;   // m: the cloud's sample spacing (CloudScale::spacing)
-  double voxel = 0.005;      // m: planes.voxel_size
+  double pitch = 0.0017;     // rad between samples (the Kinect's 1/580): samplePitch
 };
 
-// The sensor of the capture that holds most of the plane's voxels (the only
-// one without captures split in the grid).
-const Eigen::Vector3d& dominantSensor(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors);
+// The angle between neighbouring samples as the sensors see them: the cloud's
+// sample spacing (CloudScale::spacing, m) over the median range of its voxels.
+double samplePitch(const VoxelGrid& grid, const ViewSensors& sensors, double spacing);
 
 // Removes from `raw` the planes through their sensor and the edge-on strips;
 // needs a sensor per capture (or one), not a world frame without a viewpoint.
 void dropSensorArtefactPlanes(std::vector<Plane>& raw, const VoxelGrid& grid, const ViewSensors& sensors,
                               const ViewArtefactParams& params);
 
-// An edge-on strip: most voxels seen at more than 82 deg from the plane's
-// normal, and narrower across, seen from the sensor, than 32 samples and two
-// voxels. Exposed for the tests.
+// An edge-on strip, from every capture that holds a quarter of its voxels:
+// most of them seen at more than 82 deg from the plane's normal, and narrower
+// across, as that sensor sees it, than 32 samples and two voxels. Exposed for
+// the tests.
 bool isEdgeOnStrip(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors, const ViewArtefactParams& params);
 
 // A plane its sensors see through (to points more than 3 thresholds behind it)

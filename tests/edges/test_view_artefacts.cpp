@@ -45,8 +45,8 @@ bool edgeOnStrip(const PointCloud& cloud) {
   table.voxels.resize(grid.size());
   std::iota(table.voxels.begin(), table.voxels.end(), 0u);
   const edges::ViewSensors sensors{cloud.sensor_origin.cast<double>()};
-  // Samples 1/580 of the range apart across the rays: 1.7 mm at 1 m.
-  return edges::isEdgeOnStrip(grid, table, sensors, {0.005, 0.0017, 0.005});
+  // Samples 1/580 rad apart, the Kinect's.
+  return edges::isEdgeOnStrip(grid, table, sensors, {0.005, 1.0 / kFocal});
 }
 
 TEST(ViewArtefacts, AStripTenPixelsWideSeenAt83DegIsTheSensors) {
@@ -55,13 +55,33 @@ TEST(ViewArtefacts, AStripTenPixelsWideSeenAt83DegIsTheSensors) {
 }
 
 TEST(ViewArtefacts, ATableSeenAsFlatButWideInTheImageStays) {
-  // The same rows and 38 more beyond: 0.87-2.9 m away, all past 82 deg.
-  EXPECT_FALSE(edgeOnStrip(tableRows(0.1, 20, 68)));
+  // The same rows and 48 more beyond: 0.87-5.8 m away, all past 82 deg.
+  EXPECT_FALSE(edgeOnStrip(tableRows(0.1, 10, 68)));
 }
 
 TEST(ViewArtefacts, ANarrowFaceSeenAt60DegStays) {
   // Ten rows of the table from 0.6 m up, about 1 m away: 59 deg.
   EXPECT_FALSE(edgeOnStrip(tableRows(0.6, 340, 350)));
+}
+
+TEST(ViewArtefacts, AStripAnotherCaptureSeesSquarelyStays) {
+  // The edge-on strip of the first test, and 30 % of its voxels again from a
+  // second sensor 1 m above it.
+  PointCloud c = tableRows(0.1, 58, 68);
+  const auto first = static_cast<std::uint32_t>(c.size());
+  for (double y = 0.87; y <= 1.0; y += 0.002)
+    for (double x = -0.15; x <= 0.15; x += 0.002) c.points.emplace_back(float(x), float(y), 0.0f);
+  std::vector<std::uint32_t> all(c.size());
+  std::iota(all.begin(), all.end(), 0u);
+  const std::vector<std::uint32_t> begins{0, first};
+  const edges::VoxelGrid grid(c, edges::CompactIndices(all), 0.005, nullptr, &begins);
+  edges::Plane table;
+  table.voxels.resize(grid.size());
+  std::iota(table.voxels.begin(), table.voxels.end(), 0u);
+  const edges::ViewSensors sensors{Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d(0, 0.93, 1.0)};
+  EXPECT_FALSE(edges::isEdgeOnStrip(grid, table, sensors, {0.005, 1.0 / kFocal}));
+  // The first sensor alone calls it a strip.
+  EXPECT_TRUE(edges::isEdgeOnStrip(grid, table, {sensors[0], sensors[0]}, {0.005, 1.0 / kFocal}));
 }
 
 TEST(ViewArtefacts, NoSensorNoVerdict) {
@@ -84,15 +104,15 @@ void addUpright(PointCloud& c, double y) {
     for (double x = -0.15; x <= 0.15 + 1e-9; x += 0.002) c.points.emplace_back(float(x), float(y), float(z));
 }
 
-// The plane z = 0.1 over the points above 5 cm, seen from 1 m up.
+// The plane z = 0.1 over the points above 93 mm, seen from 1 m up.
 bool seenThrough(const PointCloud& c) {
   const edges::VoxelGrid grid = gridOf(c);
   edges::Plane p;
   p.model.normal = Eigen::Vector3d::UnitZ();
   p.model.d = -0.1;
   for (std::uint32_t v = 0; v < grid.size(); ++v)
-    if (grid.centroid(v).z() > 0.05) p.voxels.push_back(v);
-  return edges::isSeenThrough(grid, p, {Eigen::Vector3d(0.05, 0.05, 1.0)}, {0.005, 0.002, 0.005});
+    if (grid.centroid(v).z() > 0.093) p.voxels.push_back(v);
+  return edges::isSeenThrough(grid, p, {Eigen::Vector3d(0.05, 0.05, 1.0)}, {0.005, 0});
 }
 
 TEST(ViewArtefacts, APlaneAcrossTwoUprightStripsWithFloorSeenBetweenIsNoSurface) {
@@ -101,6 +121,24 @@ TEST(ViewArtefacts, APlaneAcrossTwoUprightStripsWithFloorSeenBetweenIsNoSurface)
   addUpright(c, 0.14);           // a plate's front face, 14 cm away
   addPatch(c, 0.0, -0.05, 0.2);  // the floor, seen between them
   EXPECT_TRUE(seenThrough(c));
+}
+
+TEST(ViewArtefacts, FloorSeenThroughLessThanTheStripsFillStays) {
+  // Seen through along one row between them: fewer cells than they fill.
+  PointCloud c;
+  addUpright(c, 0);
+  addUpright(c, 0.14);
+  addPatch(c, 0.0, 0.07, 0.07);
+  EXPECT_FALSE(seenThrough(c));
+}
+
+TEST(ViewArtefacts, ASurfaceJustBelowIsNotSeenThrough) {
+  // 1 cm below the plane (under 3 thresholds): its own noise, not free space.
+  PointCloud c;
+  addUpright(c, 0);
+  addUpright(c, 0.14);
+  addPatch(c, 0.09, -0.05, 0.2);
+  EXPECT_FALSE(seenThrough(c));
 }
 
 TEST(ViewArtefacts, AChannelsTwoFlangesWithItsFloorSeenBetweenStay) {
