@@ -139,9 +139,7 @@ std::vector<EdgeCurve> findCurves(const VoxelGrid& grid, const std::vector<Plane
     const CylinderModel& m = cyl.model;
     Eigen::Vector3d e1, e2;
     unitBasis(m.axis, e1, e2);
-    Eigen::Vector3d cylMean = Eigen::Vector3d::Zero();
-    for (std::uint32_t v : cyl.voxels) cylMean += grid.centroid(v);
-    if (!cyl.voxels.empty()) cylMean /= double(cyl.voxels.size());
+    const Eigen::Vector3d cylMean = grid.meanCentroid(cyl.voxels);
     for (const auto& pl : planes) {
       const double na = pl.model.normal.dot(m.axis);
       if (std::abs(na) < std::cos(60 * kDeg)) continue;  // the pipe lies along the plane: no closed seam

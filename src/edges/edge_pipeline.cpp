@@ -221,12 +221,13 @@ PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const E
   out.planes = merged;
   std::vector<Plane>& planes = out.planes;
   const double thr = rc.planes.distance_threshold;
+  const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
+  // Merged planes that the sensors see through are strips RANSAC joined.
+  if (!sidesData) dropSeenThroughPlanes(planes, grid, sensorsOf(views), {thr, 0});
+  log.lap("seen_through");
   // Before the points are assigned: a plane that is a strip of a pipe goes to it.
   // One sensor position to tell a pipe's outside from a rounded inside edge;
   // clouds without one (world frames, several views) skip that test.
-  const std::vector<PointCloud::View> views = viewpointsFor(cloud, config.viewpoint);
-  if (!sidesData) dropSeenThroughPlanes(planes, grid, sensorsOf(views), {thr, 0});
-  log.lap("seen_through");
   const Eigen::Vector3d sensor = views.front().origin.cast<double>();
   const bool oneSensor = views.size() == 1 && !sidesData;
   out.cylinders = findCylinders(cloud, kept, grid, planes, rc.cylinders, thr, oneSensor ? &sensor : nullptr, progress);

@@ -69,12 +69,6 @@ bool inSomeCorner(const std::vector<Plane>& planes, int self, const Piece& accep
   return false;
 }
 
-Eigen::Vector3d meanCentroid(const VoxelGrid& grid, const std::vector<std::uint32_t>& voxels) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (std::uint32_t v : voxels) sum += grid.centroid(v);
-  return sum / double(std::max<std::size_t>(1, voxels.size()));
-}
-
 // A narrow strip joining two parallel planes at a slant (their step's edge,
 // smeared by the sensor's correlation window into a ramp): within max_fill of
 // both along its width, at least 20 deg from square to them (a plate's own edge
@@ -101,7 +95,7 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
       // Between the two: each voxel within the step's height of both planes, and the
       // step lower than max_fill.
       // (Planes have no centroid before their points are assigned: b's voxels give it.)
-      const double step = std::abs(a.model.signedDistance(meanCentroid(grid, b.voxels)));
+      const double step = std::abs(a.model.signedDistance(grid.meanCentroid(b.voxels)));
       if (step > p.max_fill || step < (i == support || j == support ? 1.5 : 2.0) * p.threshold) continue;
       std::size_t between = 0;
       for (std::uint32_t v : S.voxels) {

@@ -30,9 +30,7 @@ std::vector<std::size_t> voxelsPerView(const VoxelGrid& grid, const Plane& p, co
 // scanner.
 bool throughOwnSensor(const VoxelGrid& grid, const Plane& p, const ViewSensors& sensors, double threshold) {
   if (p.voxels.empty()) return false;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (std::uint32_t v : p.voxels) centre += grid.centroid(v);
-  centre /= double(p.voxels.size());
+  const Eigen::Vector3d centre = grid.meanCentroid(p.voxels);
   const std::vector<std::size_t> count = voxelsPerView(grid, p, sensors);
   const Eigen::Vector3d& s = sensors[std::max_element(count.begin(), count.end()) - count.begin()];
   const double d = std::abs(p.model.signedDistance(s));

@@ -31,6 +31,12 @@ class VoxelGrid {
   std::size_t size() const { return centroids_.size(); }
   double voxelSize() const { return voxel_size_; }
   const Eigen::Vector3d& centroid(std::uint32_t v) const { return centroids_[v]; }
+  // The mean of these voxels' centroids (zero for none).
+  Eigen::Vector3d meanCentroid(const std::vector<std::uint32_t>& voxels) const {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::uint32_t v : voxels) sum += centroids_[v];
+    return voxels.empty() ? sum : Eigen::Vector3d(sum / double(voxels.size()));
+  }
   // The voxel's moments relative to reference() (its points' count, sum, outer products).
   Moments moments(std::uint32_t v) const;
   double count(std::uint32_t v) const { return moments_[v].n; }
