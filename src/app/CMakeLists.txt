@@ -19,6 +19,7 @@ add_library(seamline_app STATIC
   jobs/calibration_jobs.cpp
   jobs/colour_seam_jobs.cpp
   jobs/detection_jobs.cpp
+  jobs/rerun_memory.cpp
   jobs/document_jobs.cpp
   jobs/hand_eye_jobs.cpp
   jobs/job_gate.cpp

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 // Under AddressSanitizer malloc is the sanitizer's: the reserve would not be in
 // glibc's heap, and poisoning then quarantining 512 MiB cost 0.4 s of the ASan
@@ -49,6 +51,23 @@ bool setUpHeap(const HeapSetup& setup) {
   const bool advised = end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
   std::free(block);
   return advised;
+}
+
+std::optional<std::uint64_t> availableMemory() {
+  std::ifstream in("/proc/meminfo");
+  std::string key, unit;
+  std::uint64_t kib = 0;
+  while (in >> key >> kib) {
+    if (key == "MemAvailable:") return kib * 1024;
+    std::getline(in, unit);  // the rest of the line (" kB")
+  }
+  return std::nullopt;
+}
+
+void returnFreedMemory() {
+#if !SEAMLINE_HEAP_IS_THE_SANITIZERS
+  malloc_trim(0);
+#endif
 }
 
 }  // namespace seamline

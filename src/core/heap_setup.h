@@ -2,6 +2,8 @@
 // How a program's heap is set up, once, first thing in main() (the CLI and the
 // workbench).
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 
 namespace seamline {
 
@@ -23,5 +25,13 @@ struct HeapSetup {
 
 // Returns whether the kernel accepted the huge-page advice.
 bool setUpHeap(const HeapSetup& setup = {});
+
+// The memory the system can still give without swapping (Linux: MemAvailable
+// of /proc/meminfo), in bytes; nullopt where it cannot be read.
+std::optional<std::uint64_t> availableMemory();
+
+// Gives the heap's free memory back to the system (what keep_freed keeps for
+// the next run), for when memory is short.
+void returnFreedMemory();
 
 }  // namespace seamline

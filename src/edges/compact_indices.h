@@ -74,6 +74,11 @@ class CompactIndices {
     return static_cast<std::uint32_t>(std::int64_t(first) + delta_[k]);
   }
   std::size_t size() const { return wide_ ? plain_.size() : delta_.size(); }
+  // The heap memory the list holds (its capacity, not only its size).
+  std::size_t memoryBytes() const {
+    return delta_.capacity() * sizeof(std::int16_t) +
+           (first_.capacity() + side_.capacity() + plain_.capacity()) * sizeof(std::uint32_t);
+  }
   bool empty() const { return size() == 0; }
   std::uint32_t front() const { return (*this)[0]; }
   std::uint32_t back() const { return (*this)[size() - 1]; }

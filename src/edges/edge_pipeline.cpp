@@ -335,11 +335,13 @@ void passThroughStage(const PointCloud& cloud, const EdgeConfig& config, RunOutp
 void commit(RunOutputs& o, EdgeStage from, const DerivedParams& derived, StageLog& log, EdgeResult& r) {
   if (from <= EdgeStage::PassThrough) {
     r.viewpoint = o.viewpoint;
-    r.kept = std::move(o.kept);
+    r.kept_points = o.kept->size();
     r.scale = o.scale;
   }
   if (from <= EdgeStage::Planes) {
-    r.grid = std::move(o.planes.grid);
+    // A new holder: the results this one was copied from keep theirs.
+    r.voxels = o.planes.grid->size();
+    r.rerun = std::make_shared<RerunData>(RerunData{std::move(o.kept), std::move(o.planes.grid)});
     r.raw_planes = std::move(o.planes.raw);
     r.sides_from_data = o.planes.sides_from_data;
   }
@@ -362,18 +364,38 @@ void commit(RunOutputs& o, EdgeStage from, const DerivedParams& derived, StageLo
 
 }  // namespace
 
+EdgeStage rerunStart(const EdgeResult& r, EdgeStage from) {
+  if (from == EdgeStage::None && r.complete) return from;
+  if (!r.complete || !r.rerun || !r.rerun->kept) return EdgeStage::PassThrough;
+  if (!r.rerun->grid) return std::min(from, EdgeStage::Planes);
+  return from;
+}
+
+std::size_t rerunDataBytes(const EdgeResult& r) {
+  if (!r.rerun) return 0;
+  return (r.rerun->kept ? r.rerun->kept->memoryBytes() : 0) + (r.rerun->grid ? r.rerun->grid->memoryBytes() : 0);
+}
+
+void dropRerunData(const EdgeResult& r) {
+  if (!r.rerun) return;
+  r.rerun->kept.reset();
+  r.rerun->grid.reset();
+}
+
 void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeStage from, EdgeResult& r,
                        Progress* progress) {
   if (from == EdgeStage::None && r.complete) return;
-  if (!r.complete) from = EdgeStage::PassThrough;
+  from = rerunStart(r, from);
   StageLog log(r.timings_ms);
   // Every stage writes into `o` and reads its input from it or, when that
   // stage is not re-run, from `r`; `r` changes only in the commit at the end.
   RunOutputs o;
   o.viewpoint = r.viewpoint;
-  o.kept = r.kept;
+  if (r.rerun) {
+    o.kept = r.rerun->kept;
+    o.planes.grid = r.rerun->grid;
+  }
   o.scale = r.scale;
-  o.planes.grid = r.grid;
   o.planes.sides_from_data = r.sides_from_data;
   o.next_uid = r.next_line_uid;
   if (from <= EdgeStage::PassThrough)

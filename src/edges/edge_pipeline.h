@@ -36,4 +36,18 @@ EdgeResult runEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, Pr
 void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeStage from, EdgeResult& result,
                        Progress* progress = nullptr);
 
+// The stage a re-run of `result` from `from` starts at: the pass-through for an
+// incomplete result or one whose re-run data is dropped, the planes stage when
+// only the grid is gone, else `from`.
+EdgeStage rerunStart(const EdgeResult& result, EdgeStage from);
+
+// The heap memory of the re-run data `result` holds (shared with its copies).
+std::size_t rerunDataBytes(const EdgeResult& result);
+
+// Frees the re-run data of `result` and of every copy sharing it (a result
+// stays complete: lines and uids are still carried over by its re-runs, which
+// start from the pass-through). Not while a re-run of one of them runs: the
+// caller serialises (the workbench runs one job at a time and drops between).
+void dropRerunData(const EdgeResult& result);
+
 }  // namespace seamline::edges

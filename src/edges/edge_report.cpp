@@ -193,9 +193,7 @@ std::string edgeReportJson(const EdgeResult& result, const PointCloud& cloud, co
                   {"min_points", result.derived.min_points},
                   {"max_gap", result.derived.max_gap},
                   {"min_length", result.derived.min_length}}}};
-  j["points"] = {{"input", cloud.size()},
-                 {"kept", result.kept ? result.kept->size() : 0},
-                 {"voxels", result.grid ? result.grid->size() : 0}};
+  j["points"] = {{"input", cloud.size()}, {"kept", result.kept_points}, {"voxels", result.voxels}};
   return j.dump(2) + "\n";
 }
 

@@ -97,16 +97,28 @@ struct EdgeCurve {
   double length() const;
 };
 
+// The two big stage outputs, which a re-run from a later stage reuses instead
+// of running the pass-through and the voxel grid again (at 10 M points most of
+// a result's memory). Copies of a result share one of these, and
+// dropRerunData empties it for all of them at once; their next re-run then
+// starts from the pass-through and gives what a full run gives.
+struct RerunData {
+  std::shared_ptr<const CompactIndices> kept;  // indices left by the pass-through, finite
+  std::shared_ptr<const VoxelGrid> grid;
+};
+
 // Every stage's output is kept, so that a re-run from any stage starts from
 // exactly what a full run would have had there. The two big ones are shared:
 // copies of a result (the workbench's undo history, a re-run on a copy) share
 // them until a re-run replaces them.
 struct EdgeResult {
-  bool complete = false;                       // every stage has run (rerunEdgePipeline needs it)
-  std::shared_ptr<const CompactIndices> kept;  // indices left by the pass-through, finite
-  std::shared_ptr<const VoxelGrid> grid;
-  CloudScale scale;       // measured on the kept points (pass-through stage)
-  DerivedParams derived;  // the values used: the config's, or derived from `scale`
+  bool complete = false;  // every stage has run (rerunEdgePipeline needs it)
+  // Set by every run; its members are null once dropped (dropRerunData).
+  std::shared_ptr<RerunData> rerun;
+  std::size_t kept_points = 0;  // how many points the pass-through kept
+  std::size_t voxels = 0;       // the voxel grid's occupied voxels
+  CloudScale scale;             // measured on the kept points (pass-through stage)
+  DerivedParams derived;        // the values used: the config's, or derived from `scale`
   // No usable viewpoint (a world-frame cloud): free-space sides from the data.
   bool sides_from_data = false;
   std::vector<Plane> raw_planes;          // before merging (for re-running the merge)

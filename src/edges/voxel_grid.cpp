@@ -267,6 +267,12 @@ void VoxelGrid::buildAdjacency() {
   mask_ = 0;
 }
 
+std::size_t VoxelGrid::memoryBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(centroids_) + bytes(moments_) + bytes(cells_) + bytes(views_) + point_voxel_.memoryBytes() +
+         bytes(adjacency_) + bytes(adjacency_start_) + bytes(normals_) + bytes(slots_);
+}
+
 std::int64_t VoxelGrid::find(int ix, int iy, int iz, std::uint32_t view) const { return lookup(key(ix, iy, iz), view); }
 
 void VoxelGrid::computeNormals() {

@@ -53,6 +53,8 @@ class VoxelGrid {
   bool splitByView() const { return !views_.empty(); }
   // Voxel index for each entry of the `indices` given to the constructor.
   const CompactIndices& pointVoxel() const { return point_voxel_; }
+  // The heap memory the grid holds once built.
+  std::size_t memoryBytes() const;
 
   // -1 when the cell is empty; only while the grid is being built (the hash is
   // freed once the neighbour lists exist).

@@ -44,13 +44,13 @@ std::vector<seamline::edges::EdgeLine> linesOf(const seamline::PointCloud& cloud
                                                std::vector<seamline::edges::Plane> planes,
                                                const seamline::EdgeConfig& cfg) {
   // The same line stage as ours, with the derived values ours used.
-  seamline::edges::orientPlanes(*ours.grid, planes, ours.viewpoint, 2 * ours.derived.near_distance);
+  seamline::edges::orientPlanes(*ours.rerun->grid, planes, ours.viewpoint, 2 * ours.derived.near_distance);
   seamline::AdjacencyParams adj = cfg.adjacency;
   adj.near_distance = ours.derived.near_distance;
   adj.min_points = ours.derived.min_points;
   seamline::LineParams lp = cfg.lines;
   lp.max_gap = ours.derived.max_gap;
-  auto lines = seamline::edges::findLines(cloud, *ours.grid, planes, adj, lp);
+  auto lines = seamline::edges::findLines(cloud, *ours.rerun->grid, planes, adj, lp);
   return seamline::edges::suppressDuplicateLines(lines, lp);
 }
 
@@ -95,13 +95,15 @@ void run(int width, int height, int repeats, bool withReference) {
     }
     std::printf("  re-run from the lines stage: median %.2f ms of 30 (%.0f page faults, %.0f allocations)\n",
                 medianOf(rerun), medianOf(rerunFaults), medianOf(rerunAllocs));
+    std::printf("  re-run data held: %.1f MiB (the kept points' list and the voxel grid)\n",
+                double(seamline::edges::rerunDataBytes(ours)) / (1 << 20));
   }
   if (!withReference) return;
 
   seamline::bench::ReferenceParams rp;
   std::vector<seamline::edges::Plane> refPlanes;
-  const Cost ref =
-      measure([&] { refPlanes = seamline::bench::referencePlanes(sim.cloud, rp, *ours.grid, *ours.kept); });
+  const Cost ref = measure(
+      [&] { refPlanes = seamline::bench::referencePlanes(sim.cloud, rp, *ours.rerun->grid, *ours.rerun->kept); });
   std::printf(
       "  literal PCL loop: %.1f ms for %zu planes (SACSegmentation 1000 it + SOR k=50 per plane), %ld page faults\n",
       ref.ms, refPlanes.size(), ref.faults);
@@ -109,7 +111,8 @@ void run(int width, int height, int repeats, bool withReference) {
 
   double userMs = 0;
   const double leaf = ours.derived.voxel_size;
-  const auto userPlanes = seamline::bench::pclUserPlanes(sim.cloud, rp, leaf, *ours.grid, *ours.kept, &userMs);
+  const auto userPlanes =
+      seamline::bench::pclUserPlanes(sim.cloud, rp, leaf, *ours.rerun->grid, *ours.rerun->kept, &userMs);
   std::printf("  PCL user:  %.1f ms for %zu planes (pcl::VoxelGrid %.0f mm, then the same loop)\n", userMs,
               userPlanes.size(), leaf * 1000);
   printScore("PCL user", seamline::testing::scoreEdges(sim.truth, linesOf(sim.cloud, ours, userPlanes, cfg)));

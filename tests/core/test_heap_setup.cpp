@@ -58,4 +58,19 @@ TEST(HeapSetup, LaterLargeBlocksComeFromTheAdvisedReserve) {
 #endif
 }
 
+// The workbench's "memory is short" reads MemAvailable: a figure between 0 and
+// MemTotal.
+TEST(HeapSetup, AvailableMemoryIsReadFromTheKernel) {
+  std::ifstream meminfo("/proc/meminfo");
+  if (!meminfo) GTEST_SKIP() << "no /proc/meminfo";
+  std::string key;
+  std::uint64_t totalKib = 0;
+  meminfo >> key >> totalKib;
+  ASSERT_EQ(key, "MemTotal:");
+  const std::optional<std::uint64_t> before = seamline::availableMemory();
+  ASSERT_TRUE(before.has_value());
+  EXPECT_GT(*before, 0u);
+  EXPECT_LE(*before, totalKib * 1024);
+}
+
 }  // namespace

@@ -130,7 +130,7 @@ TEST(ScaleEstimate, ReportedByThePipeline) {
   const edges::EdgeResult r = edges::runEdgePipeline(sim.cloud, EdgeConfig{});
   EXPECT_TRUE(r.scale.line_scanner);
   EXPECT_GT(r.derived.voxel_size, 0.005);
-  EXPECT_DOUBLE_EQ(r.derived.voxel_size, r.grid->voxelSize());
+  EXPECT_DOUBLE_EQ(r.derived.voxel_size, r.rerun->grid->voxelSize());
   EXPECT_NEAR(edges::medianPlaneRms(r), 0.0015, 0.0008);  // the model's 1.5 mm
   EXPECT_NE(edges::describeScale(r).find("scan lines"), std::string::npos) << edges::describeScale(r);
 }

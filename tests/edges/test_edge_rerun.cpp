@@ -51,8 +51,11 @@ void expectSameSeam(const edges::EdgeLine& a, const edges::EdgeLine& b) {
 
 // Bit for bit: the same planes, inliers, lines and corners.
 void expectSameResult(const edges::EdgeResult& a, const edges::EdgeResult& b) {
-  EXPECT_EQ(*a.kept, *b.kept);
-  EXPECT_EQ(a.grid->size(), b.grid->size());
+  EXPECT_EQ(a.kept_points, b.kept_points);
+  EXPECT_EQ(a.voxels, b.voxels);
+  if (a.rerun->kept && b.rerun->kept) {
+    EXPECT_EQ(*a.rerun->kept, *b.rerun->kept);
+  }
   ASSERT_EQ(a.planes.size(), b.planes.size());
   for (std::size_t i = 0; i < a.planes.size(); ++i) {
     EXPECT_EQ(a.planes[i].model.normal, b.planes[i].model.normal) << "plane " << i;
@@ -73,7 +76,7 @@ void expectSameResult(const edges::EdgeResult& a, const edges::EdgeResult& b) {
 // What a user of the result sees differ between two runs ("" when nothing):
 // the kept points, planes, lines, corners, cylinders and curves.
 std::string firstDifference(const edges::EdgeResult& a, const edges::EdgeResult& b) {
-  if (*a.kept != *b.kept) return "the kept points";
+  if (*a.rerun->kept != *b.rerun->kept) return "the kept points";
   if (a.planes.size() != b.planes.size()) return "the number of planes";
   for (std::size_t i = 0; i < a.planes.size(); ++i)
     if (a.planes[i].model.normal != b.planes[i].model.normal || a.planes[i].model.d != b.planes[i].model.d ||
@@ -301,7 +304,7 @@ TEST(EdgeRerun, CancelledMidRunLeavesTheResultIntact) {
   EXPECT_THROW(edges::rerunEdgePipeline(sceneCloud(), changed, EdgeStage::Planes, r, &progress), CancelledError);
   canceller.join();
   expectSameResult(r, old);
-  EXPECT_EQ(r.grid, old.grid);  // the very same grid
+  EXPECT_EQ(r.rerun->grid, old.rerun->grid);  // the very same grid
 }
 
 TEST(EdgeRerun, FailedRunLeavesTheResultIntact) {
@@ -371,6 +374,45 @@ TEST(LineIdentity, UidsSurviveARerunAndNewLinesGetNewOnes) {
   edges::rerunEdgePipeline(cornerCloud(), config, EdgeStage::Lines, back);
   EXPECT_EQ(back.lines.size(), r.lines.size());
   EXPECT_EQ(back.next_line_uid, static_cast<int>(r.lines.size() + (r.lines.size() - fewer.lines.size())));
+}
+
+// The workbench drops the re-run data when memory is short: every copy sharing
+// it loses it, a re-run then starts from the pass-through, gives the full run's
+// result and still carries the lines' uids over.
+TEST(EdgeRerun, DroppedRerunDataIsRebuiltAndUidsCarryOver) {
+  const EdgeConfig config;
+  const edges::EdgeResult old = edges::runEdgePipeline(cornerCloud(), config);
+  ASSERT_GE(old.lines.size(), 2u);
+  EXPECT_GT(edges::rerunDataBytes(old), old.kept_points * 2);  // at least the kept list
+  EdgeConfig longer = config;
+  longer.lines.min_length = 0.05;
+  edges::EdgeResult shared = old;
+  edges::rerunEdgePipeline(cornerCloud(), longer, EdgeStage::Lines, shared);
+  EXPECT_EQ(shared.rerun, old.rerun);  // a re-run from the lines shares the data
+
+  edges::dropRerunData(shared);
+  EXPECT_EQ(old.rerun->grid, nullptr);  // dropped for every copy
+  EXPECT_EQ(old.rerun->kept, nullptr);
+  EXPECT_EQ(edges::rerunDataBytes(old), 0u);
+  EXPECT_EQ(edges::rerunStart(old, EdgeStage::Lines), EdgeStage::PassThrough);
+  EXPECT_EQ(edges::rerunStart(old, EdgeStage::None), EdgeStage::None);
+
+  edges::EdgeResult again = shared;
+  edges::rerunEdgePipeline(cornerCloud(), config, EdgeStage::Lines, again);
+  expectSameResult(again, old);
+  ASSERT_NE(again.rerun->grid, nullptr);  // rebuilt, in a holder of its own
+  EXPECT_EQ(old.rerun->grid, nullptr);
+  EXPECT_EQ(again.next_line_uid, old.next_line_uid);
+  for (std::size_t i = 0; i < again.lines.size(); ++i) EXPECT_EQ(again.lines[i].uid, old.lines[i].uid) << i;
+
+  // Only the grid gone: the pass-through's output is reused.
+  edges::EdgeResult gridless = again;
+  gridless.rerun = std::make_shared<edges::RerunData>(edges::RerunData{again.rerun->kept, nullptr});
+  EXPECT_EQ(edges::rerunStart(gridless, EdgeStage::Lines), EdgeStage::Planes);
+  EXPECT_EQ(edges::rerunStart(gridless, EdgeStage::PassThrough), EdgeStage::PassThrough);
+  edges::rerunEdgePipeline(cornerCloud(), longer, EdgeStage::Lines, gridless);
+  EXPECT_EQ(gridless.rerun->kept, again.rerun->kept);
+  expectSameResult(gridless, shared);
 }
 
 TEST(LineIdentity, DifferentSeamsDoNotMatch) {

@@ -35,6 +35,7 @@ seamline_gui_test(test_workbench SOURCES test_workbench.cpp FUNCTIONS
   sessionSavedAndOpenedInAFreshWindow
   unsavedChangesAreGuarded
   parameterChangeRerunsFromItsStageAndUndoes
+  shortMemoryDropsTheRerunDataAndTheNextChangeRunsItAll
   impossibleParameterIsMarkedAndNotApplied
   selectionFollowsBetweenViewAndTable
   keepCheckBoxIsUndoable

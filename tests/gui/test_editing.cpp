@@ -441,7 +441,7 @@ class EditingTest : public QObject {
     waitIdle(w());
     QVERIFY(session().result() != before);
     QCOMPARE(session().config().edges.passthrough.z.max, limits.z.max);
-    QCOMPARE(session().result()->kept->size(), kept.size());
+    QCOMPARE(session().result()->kept_points, kept.size());
     QVERIFY(session().undoStack()->undoText().startsWith("Change passthrough"));
     // In metres as the parameters, and short: no "0.5983999999999999" from a mm-to-m division.
     QVERIFY2(!session().undoStack()->undoText().contains("9999") && !session().undoStack()->undoText().contains("0000"),

@@ -24,6 +24,7 @@
 #include <memory>
 
 #include "app/dialogs/export_dialog.h"
+#include "app/jobs/detection_jobs.h"
 #include "app/panels/lines_model.h"
 #include "app/panels/lines_panel.h"
 #include "app/panels/log_panel.h"
@@ -333,6 +334,52 @@ class WorkbenchTest : public QObject {
     QCOMPARE(spin->quantity(), 0.02);  // the panel follows the undo
     session().undoStack()->redo();
     QVERIFY(session().lines().size() < before);
+  }
+
+  // Memory short after a run: the data kept for fast re-runs goes, from this
+  // result and the undo history's; the next change runs the whole detection,
+  // and its lines keep their uids.
+  void shortMemoryDropsTheRerunDataAndTheNextChangeRunsItAll() {
+    openThroughTheMenu(kCorner);
+    detect();
+    const auto first = session().result();
+    QVERIFY(first->rerun->grid);  // this machine has the memory
+    const std::vector<edit::EditableLine> lines = session().lines().lines();
+    double shortest = 1e9;
+    for (const auto& l : lines) shortest = std::min(shortest, l.length());
+    RerunMemory& memory = w().workbench()->detection()->rerunMemory();
+    memory.setProbe([] { return std::optional<std::uint64_t>(std::uint64_t(1) << 20); });
+    ParamEditor* editor = w().parametersPanel()->editor("lines.min_length");
+    auto* spin = editor->findChild<QuantityEdit*>();
+    spin->setValue(shortest + 0.002);
+    waitIdle(w());
+    QVERIFY(session().lines().size() < lines.size());
+    QVERIFY2(w().logPanel()->text().contains("re-ran from the lines stage"), qPrintable(w().logPanel()->text()));
+    QVERIFY2(w().logPanel()->text().contains("Memory is short (1 MiB available)"), qPrintable(w().logPanel()->text()));
+    QVERIFY(!session().result()->rerun->grid);
+    QVERIFY(!session().result()->rerun->kept);
+    QVERIFY(!first->rerun->grid);  // the undo history's too
+    const std::vector<edit::EditableLine> survivors = session().lines().lines();
+
+    memory.setProbe([] { return std::optional<std::uint64_t>(); });  // unknown: nothing is dropped
+    spin->setValue(0.02);
+    waitIdle(w());
+    QVERIFY2(
+        w().logPanel()->text().contains(QRegularExpression("Change lines.min_length [^\\n]* -> 0.02: [^\\n]*; ran in")),
+        qPrintable(w().logPanel()->text()));
+    QVERIFY(session().result()->rerun->grid);  // built again
+    QCOMPARE(session().lines().size(), lines.size());
+    for (const auto& l : lines) {  // where the first detection had them
+      const bool survived =
+          std::any_of(survivors.begin(), survivors.end(), [&](const auto& o) { return o.uid == l.uid; });
+      if (!survived) continue;  // the dropped short line comes back as a new seam
+      const edit::EditableLine* now = session().lines().find(l.uid);
+      QVERIFY2(now, qPrintable(QString("line uid %1 is gone").arg(l.uid)));
+      QVERIFY((now->p0 - l.p0).norm() < 1e-9 && (now->p1 - l.p1).norm() < 1e-9);
+    }
+    session().undoStack()->undo();
+    session().undoStack()->undo();
+    QCOMPARE(session().result(), first);
   }
 
   // A value the engine refuses: the editor says why, the result stays.

@@ -218,6 +218,8 @@ void DetectionJobs::reportUnmatched(const std::vector<edit::EditableLine>& unmat
 void DetectionJobs::start(const Config& config, const QString& title, EdgeStage from, bool full, Land land) {
   auto cloud = session_->cloud();
   auto previous = session_->result();
+  // Where the run starts: earlier than `from` when the re-run data was dropped.
+  if (previous) from = edges::rerunStart(*previous, from);
   auto next = std::make_shared<edges::EdgeResult>();
   auto engineMs = std::make_shared<double>(0);
   gate_->start(
@@ -253,6 +255,7 @@ void DetectionJobs::start(const Config& config, const QString& title, EdgeStage 
           d.config.seam = session_->config().seam;
           d.result = next;
           land(d, *next);
+          reportDropped(rerun_memory_.landed(*next));
         }
         emit displayedConfigChanged();
         emit finished(outcome.ok());
@@ -289,6 +292,15 @@ void DetectionJobs::logRun(const QString& title, EdgeStage from, const edges::Ed
       notices_->warning(tr("Plane %1 passes through the viewpoint: its free-space side is a guess "
                            "(set viewpoint.position for clouds in a world frame)")
                             .arg(p.id));
+}
+
+void DetectionJobs::reportDropped(const std::optional<RerunMemory::Dropped>& dropped) {
+  if (!dropped) return;
+  notices_->warning(tr("Memory is short (%1 MiB available): the data kept for fast re-runs (%2 MiB: the kept points "
+                       "and the voxel grids of this detection and of the undo history's) is freed; the next "
+                       "parameter change runs the whole detection again")
+                        .arg(double(dropped->available) / (1 << 20), 0, 'f', 0)
+                        .arg(double(dropped->bytes) / (1 << 20), 0, 'f', 1));
 }
 
 void DetectionJobs::cancel() {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/jobs/rerun_memory.h"
 #include "app/session.h"
 #include "core/config.h"
 
@@ -63,6 +64,10 @@ class DetectionJobs : public QObject {
   bool saveConfigFile(const QString& path);
   void resetConfig() { requestConfig(Config{}); }
 
+ public:
+  // What the results keep for fast re-runs, and when it goes (tests set its probe).
+  RerunMemory& rerunMemory() { return rerun_memory_; }
+
  signals:
   // A run finished (ok: its result is in the session), for --screenshot and the tests.
   void finished(bool ok);
@@ -79,6 +84,7 @@ class DetectionJobs : public QObject {
   void logRun(const QString& title, EdgeStage from, const edges::EdgeResult& result, double ms);
   void landAsUndoStep(Detection& d, const edges::EdgeResult& result, const QString& title);
   void reportUnmatched(const std::vector<edit::EditableLine>& unmatched);
+  void reportDropped(const std::optional<RerunMemory::Dropped>& dropped);
 
   Session* session_;
   JobGate* gate_;
@@ -87,6 +93,7 @@ class DetectionJobs : public QObject {
   std::optional<Config> pending_config_;
   bool detect_after_cancel_ = false;  // detect() cancelled a run: it starts when that one ends
   double last_engine_ms_ = 0;
+  RerunMemory rerun_memory_;
 };
 
 }  // namespace seamline::app
