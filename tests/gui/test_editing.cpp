@@ -225,6 +225,12 @@ class EditingTest : public QObject {
     QVERIFY((0.5 * (shorter.p0 + shorter.p1) - 0.5 * (original.p0 + original.p1)).norm() < kTenthMm);
     w().findChild<QAction*>("actionDeleteLines")->trigger();
     QCOMPARE(session().lines().find(uid), nullptr);
+    // Nothing selected: the fields are empty, not the deleted line's.
+    QVERIFY(session().selection().empty());
+    for (const QDoubleSpinBox* spin : {inspector().startX, inspector().endZ, inspector().length})
+      QCOMPARE(spin->text(), QString(" mm"));
+    QVERIFY(inspector().direction->text().isEmpty());
+    QVERIFY(inspector().name->text().isEmpty());
     session().undoStack()->undo();
     QVERIFY(*session().lines().find(uid) == shorter);
     session().undoStack()->undo();

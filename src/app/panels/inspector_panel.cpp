@@ -76,6 +76,16 @@ void InspectorPanel::refresh() {
     a->setEnabled(qobject_cast<QAbstractButton*>(a->property("button").value<QObject*>())->isEnabled());
   if (!l) {
     ui_->summary->setText(tr("Select a line in the view or the table (Ctrl+click for several)"));
+    ui_->summary->setToolTip(QString());
+    // Empty, not the last line's (or zero) values: nothing is selected.
+    const QSignalBlocker blockName(ui_->name);
+    ui_->name->clear();
+    for (QDoubleSpinBox* spin :
+         {ui_->startX, ui_->startY, ui_->startZ, ui_->endX, ui_->endY, ui_->endZ, ui_->length}) {
+      const QSignalBlocker block(spin);
+      spin->clear();
+    }
+    ui_->direction->clear();
     refreshing_ = false;
     return;
   }
