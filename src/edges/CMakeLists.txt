@@ -10,6 +10,7 @@ add_library(seamline_edges
   line_identity.cpp
   passthrough.cpp
   plane_extraction.cpp
+  plane_steps.cpp
   plane_merge.cpp
   plane_model.cpp
   plate_joints.cpp

@@ -1,6 +1,7 @@
 #include "edges/plane_extraction.h"
 
 #include "core/grid_key.h"
+#include "edges/plane_steps.h"
 
 #include <algorithm>
 #include <array>
@@ -153,6 +154,9 @@ class PlaneSearch {
   PlaneModel refine(const PlaneModel& best, std::uint32_t seed, int side, double& rms);
   // The paper's outlier removal as connectivity: the large enough components of `inliers_`.
   std::vector<std::uint32_t> keepComponents(const PlaneModel& model);
+  // A plane across a step (plane_steps.h) keeps the larger side; the other
+  // stays in the pool, for a plane of its own.
+  void dropTheStepsOtherSide(const PlaneModel& model, std::vector<std::uint32_t>& kept);
 
   const VoxelGrid& grid_;
   const PlaneParams& p_;
@@ -336,6 +340,19 @@ std::vector<std::uint32_t> PlaneSearch::keepComponents(const PlaneModel& model) 
   return kept;
 }
 
+void PlaneSearch::dropTheStepsOtherSide(const PlaneModel& model, std::vector<std::uint32_t>& kept) {
+  StepSplitParams sp;
+  sp.threshold = p_.distance_threshold;
+  sp.min_voxels = static_cast<std::size_t>(std::ceil(p_.min_area / voxelArea(1, grid_.voxelSize(), model.normal)));
+  const std::vector<std::uint32_t> other = voxelsAcrossAStep(grid_, kept, model.normal, sp);
+  if (other.empty()) return;
+  ++round_;
+  for (std::uint32_t v : other) stamp_[v] = round_;
+  kept.erase(std::remove_if(kept.begin(), kept.end(), [&](std::uint32_t v) { return stamp_[v] == round_; }),
+             kept.end());
+  ++round_;
+}
+
 std::vector<Plane> PlaneSearch::run(Progress* progress) {
   std::vector<Plane> planes;
   const std::size_t M = grid_.size();
@@ -366,6 +383,7 @@ std::vector<Plane> PlaneSearch::run(Progress* progress) {
     double rms = 0;
     const PlaneModel model = refine(best, bestSeed, bestSide, rms);
     std::vector<std::uint32_t> kept = keepComponents(model);
+    dropTheStepsOtherSide(model, kept);
     const double area = voxelArea(kept.size(), grid_.voxelSize(), model.normal);
     if (area < p_.min_area || kept.size() < 3) {
       // Too small: these voxels cannot form a plane; drop them from the search.

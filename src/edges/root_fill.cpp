@@ -78,7 +78,9 @@ bool inSomeCorner(const std::vector<Plane>& planes, int self, const Piece& accep
 // 10 mm plate's face on a table is smeared into such a ramp by a 9 px window at
 // 0.7 m, and the ramp's line with the table lies 4 mm off the plate's edge.
 // Between two plates it may be a lap's edge face tilted by noise, which the lap
-// needs.
+// needs; but a strip nearer the plates than square (a slope under 45 deg to
+// them) is no face: 1.5 there too (an 8 mm lap's upper edge taken as a 40 deg
+// strip kept the lap's boundaries too far apart for a seam).
 bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t s, std::size_t support,
                 const FillParams& p) {
   const Plane& S = planes[s];
@@ -96,7 +98,8 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
       // step lower than max_fill.
       // (Planes have no centroid before their points are assigned: b's voxels give it.)
       const double step = std::abs(a.model.signedDistance(grid.meanCentroid(b.voxels)));
-      if (step > p.max_fill || step < (i == support || j == support ? 1.5 : 2.0) * p.threshold) continue;
+      const bool slope = slant > std::cos(45 * kDeg);  // nearer the plates than square: no face
+      if (step > p.max_fill || step < (i == support || j == support || slope ? 1.5 : 2.0) * p.threshold) continue;
       std::size_t between = 0;
       for (std::uint32_t v : S.voxels) {
         const Eigen::Vector3d c = grid.centroid(v);

@@ -25,10 +25,15 @@ struct PartScene {
   std::function<void(SimParams&)> set;
 };
 
-// The real parts of issue 22 over three seeds each: the strict score (every
+// The real parts of issue 22 over three seeds each (or the seeds asked for): the strict score (every
 // seam within 1 mm and 1 deg, ends within 10 mm, its kind right, gap within
 // 0.5 mm, no extra lines). Sensor artefacts last.
-void realParts() {
+struct SeedRange {
+  std::uint64_t first = 101;
+  int count = 3;
+};
+
+void realParts(const SeedRange& seeds) {
   // Tables, one row a line:
   // clang-format off
   const std::vector<PartScene> scenes = {
@@ -55,7 +60,7 @@ void realParts() {
   for (const auto& sc : scenes) {
     int seams = 0, found = 0, typeRight = 0, extra = 0, within = 0;
     double worstAngle = 0, worstPos = 0, worstEnd = 0, worstGap = 0;
-    for (std::uint64_t seed : {101u, 102u, 103u}) {
+    for (std::uint64_t seed = seeds.first; seed < seeds.first + std::uint64_t(seeds.count); ++seed) {
       SimParams sp;
       sp.seed = seed;
       sc.set(sp);
@@ -94,7 +99,19 @@ int main(int argc, char** argv) {
   using namespace seamline;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   if (argc > 1 && std::string(argv[1]) == "--real-parts") {
-    realParts();
+    // --seeds N [--first-seed S]: N seeds from S (3 from 101: the docs' table).
+    SeedRange seeds;
+    for (int k = 2; k + 1 < argc; k += 2) {
+      const std::string key = argv[k];
+      const long long value = std::atoll(argv[k + 1]);
+      if (key == "--seeds" && value > 0)
+        seeds.count = static_cast<int>(value);
+      else if (key == "--first-seed" && value >= 0)
+        seeds.first = static_cast<std::uint64_t>(value);
+      else
+        return std::fprintf(stderr, "usage: accuracy_report [--real-parts [--seeds N] [--first-seed S]]\n"), 2;
+    }
+    realParts(seeds);
     return 0;
   }
   for (const char* scene : {"tjoint", "corner"}) {

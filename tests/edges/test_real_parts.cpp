@@ -104,6 +104,9 @@ std::vector<PartCase> cases() {
   out.push_back({"lap8_table", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 51; }, nullptr});
   // A boundary's bad piece, 4.7 deg off the seam over 88 mm of it: one root.
   out.push_back({"lap8_table_seed102", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 102; }, nullptr});
+  // RANSAC held both plates' tops in one plane tilted 2 deg (rms 2.1 mm against
+  // the sensor's 1.0): no lap, until a plane across a step was split.
+  out.push_back({"lap8_table_seed103", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 103; }, nullptr});
   out.push_back({"lap10", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 52; }, nullptr});
   out.push_back({"bevel45", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 53; }, nullptr});
   // Sensor artefacts on the T joint (docs/simulator.md): each seam once, no
@@ -123,6 +126,33 @@ std::vector<PartCase> cases() {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RealParts, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<PartCase>& i) { return i.param.name; });
+
+// A lap of 8 mm plates whose upper edge RANSAC took as a 40 deg strip between
+// the two tops: the lap's boundaries lay too far apart for a seam, and the
+// strip's line with the lower plate, 6 mm off, was reported instead. A strip
+// nearer the plates than square is a slope, no edge face: taken out as a step
+// ramp. The seam is then found, 1.4 mm off (outside the 1 mm of the suite
+// above: docs/edge-pipeline.md, Known limits).
+TEST(RealParts, ASlopeOnALapsStepIsNoEdgeFace) {
+  const PartCase c{"lap8_table_seed219", "lapjoint",
+                   [](SimParams& p) {
+                     p.plate_thickness = 0.008;
+                     p.distance = 0.6;
+                     p.seed = 219;
+                   },
+                   nullptr};
+  edges::EdgeResult r;
+  testing::StrictScore score;
+  runCase(c, r, score);
+  SCOPED_TRACE(score.describe());
+  ASSERT_EQ(score.seams.size(), 1u);
+  ASSERT_TRUE(score.seams[0].geometry.found);
+  EXPECT_TRUE(score.seams[0].type_right);
+  EXPECT_LT(score.seams[0].geometry.angle_deg, 1.0);
+  EXPECT_LT(score.seams[0].geometry.position_mm, 2.0);
+  EXPECT_EQ(score.seams[0].lines_on_it, 1);
+  EXPECT_EQ(score.extra, 0);
+}
 
 // (a) Free space joins nothing: a web standing 20 mm above the base (a clamp's
 // bar over a plate) gives no line with it, though within adjacency.max_fill.

@@ -80,8 +80,7 @@ void InspectorPanel::refresh() {
     // Empty, not the last line's (or zero) values: nothing is selected.
     const QSignalBlocker blockName(ui_->name);
     ui_->name->clear();
-    for (QDoubleSpinBox* spin :
-         {ui_->startX, ui_->startY, ui_->startZ, ui_->endX, ui_->endY, ui_->endZ, ui_->length}) {
+    for (QDoubleSpinBox* spin : {ui_->startX, ui_->startY, ui_->startZ, ui_->endX, ui_->endY, ui_->endZ, ui_->length}) {
       const QSignalBlocker block(spin);
       spin->clear();
     }
