@@ -258,12 +258,16 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
   const std::size_t limit = 2 * planes.size() + 2;
   // The background (three times the area of any other plane, with parts on it:
   // the table or floor) is not searched: plates side by side are parts.
+  // Parts stand on its free side: two plates of a butt taken as one plane are
+  // as dominant beside their own edge faces, which lie behind it.
   std::size_t background = planes.size();
   for (std::size_t i = 0; i < planes.size() && planes.size() > 1; ++i) {
-    bool dominates = true;
-    for (std::size_t j = 0; j < planes.size(); ++j)
+    bool dominates = true, carries = false;
+    for (std::size_t j = 0; j < planes.size(); ++j) {
       dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
-    if (dominates) background = i;
+      carries = carries || (i != j && planes[i].model.signedDistance(planes[j].centroid) > p.threshold);
+    }
+    if (dominates && carries) background = i;
   }
   for (std::size_t k = 0; k < planes.size() && static_cast<std::size_t>(cuts) < limit; ++k) {
     if (k == background) continue;

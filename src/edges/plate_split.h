@@ -21,7 +21,9 @@ struct PlateSplitParams {
 // Every plane whose inliers' footprint holds such a channel from one side of it
 // to the other is replaced by its two sides, each refit on its own points (the
 // points within the threshold of its plane); voxels go by their centroid.
-// The background (a plane three times the area of every other) is not searched.
+// The background (a plane three times the area of every other, with another
+// plane's centroid more than the threshold on its free side: parts on it) is
+// not searched.
 // Returns the number of cuts.
 int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plane>& planes,
                 const PlateSplitParams& params);
