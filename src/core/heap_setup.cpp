@@ -64,6 +64,14 @@ std::optional<std::uint64_t> availableMemory() {
   return std::nullopt;
 }
 
+std::uint64_t freeHeapBytes() {
+#if !SEAMLINE_HEAP_IS_THE_SANITIZERS
+  return mallinfo2().fordblks;
+#else
+  return 0;
+#endif
+}
+
 void returnFreedMemory() {
 #if !SEAMLINE_HEAP_IS_THE_SANITIZERS
   malloc_trim(0);

@@ -30,6 +30,10 @@ bool setUpHeap(const HeapSetup& setup = {});
 // of /proc/meminfo), in bytes; nullopt where it cannot be read.
 std::optional<std::uint64_t> availableMemory();
 
+// The bytes free inside this process's heap (what keep_freed keeps): memory
+// the next run reuses without asking the system.
+std::uint64_t freeHeapBytes();
+
 // Gives the heap's free memory back to the system (what keep_freed keeps for
 // the next run), for when memory is short.
 void returnFreedMemory();

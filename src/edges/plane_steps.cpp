@@ -100,7 +100,7 @@ bool groupHeights(const Gathered& g, const Eigen::Vector3d& n, double threshold,
 // The normal of the plane fitted to the larger group: one surface, where the
 // mean neighbourhood normal leans with the step's edge.
 Eigen::Vector3d largerGroupsNormal(const Gathered& g, const HeightGroups& h, const Eigen::Vector3d& n) {
-  const bool upper = h.count[1] > h.count[0];
+  const bool upper = h.count[1] >= h.count[0];  // the side the caller keeps
   Moments m;
   for (std::size_t i = 0; i < g.at.size(); ++i)
     if ((h.heights[i] >= h.split) == upper) {

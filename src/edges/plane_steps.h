@@ -1,8 +1,9 @@
 #pragma once
 // A plane RANSAC laid across a step: the tops of two stacked plates (a lap, 8 mm
 // apart) held within the threshold by a plane tilted a few degrees, its rms
-// twice the sensor's. Along the surfaces' own normal (the mean of the voxels'
-// clear neighbourhood normals, which a step does not tilt) its voxels' heights
+// twice the sensor's. Along the surfaces' own normal (fitted to the larger side
+// of a first split along the mean clear neighbourhood normal, which the step's
+// edge tilts by about a degree) its voxels' heights
 // fall in two groups much further apart than their spread; one flat surface,
 // warped or not, gives one group (a bend spreads heights evenly: never two),
 // and each group of a step is one piece.

@@ -259,10 +259,11 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
   // The background (three times the area of any other plane, with parts on it:
   // the table or floor) is not searched: plates side by side are parts.
   // Parts stand on its free side: two plates of a butt taken as one plane are
-  // as dominant beside their own edge faces, which lie behind it.
+  // as dominant beside their own edge faces, which lie behind it. Where that
+  // side is a guess, dominance alone decides (as before).
   std::size_t background = planes.size();
   for (std::size_t i = 0; i < planes.size() && planes.size() > 1; ++i) {
-    bool dominates = true, carries = false;
+    bool dominates = true, carries = !planes[i].oriented_by_viewpoint;
     for (std::size_t j = 0; j < planes.size(); ++j) {
       dominates = dominates && (i == j || planes[i].area >= 3 * planes[j].area);
       carries = carries || (i != j && planes[i].model.signedDistance(planes[j].centroid) > p.threshold);

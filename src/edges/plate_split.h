@@ -22,8 +22,8 @@ struct PlateSplitParams {
 // to the other is replaced by its two sides, each refit on its own points (the
 // points within the threshold of its plane); voxels go by their centroid.
 // The background (a plane three times the area of every other, with another
-// plane's centroid more than the threshold on its free side: parts on it) is
-// not searched.
+// plane's centroid more than the threshold on its free side: parts on it; any
+// dominant plane whose free side is a guess) is not searched.
 // Returns the number of cuts.
 int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plane>& planes,
                 const PlateSplitParams& params);

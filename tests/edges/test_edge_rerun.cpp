@@ -76,7 +76,8 @@ void expectSameResult(const edges::EdgeResult& a, const edges::EdgeResult& b) {
 // What a user of the result sees differ between two runs ("" when nothing):
 // the kept points, planes, lines, corners, cylinders and curves.
 std::string firstDifference(const edges::EdgeResult& a, const edges::EdgeResult& b) {
-  if (*a.rerun->kept != *b.rerun->kept) return "the kept points";
+  if (a.kept_points != b.kept_points || (a.rerun->kept && b.rerun->kept && *a.rerun->kept != *b.rerun->kept))
+    return "the kept points";
   if (a.planes.size() != b.planes.size()) return "the number of planes";
   for (std::size_t i = 0; i < a.planes.size(); ++i)
     if (a.planes[i].model.normal != b.planes[i].model.normal || a.planes[i].model.d != b.planes[i].model.d ||

@@ -344,6 +344,13 @@ class WorkbenchTest : public QObject {
     detect();
     const auto first = session().result();
     QVERIFY(first->rerun->grid);  // this machine has the memory
+    // A planes-stage change first: the undo history then holds two grids.
+    Config refit = session().config();
+    refit.edges.planes.refine_iterations += 1;
+    w().workbench()->detection()->applyConfigNow(refit);
+    waitIdle(w());
+    const auto second = session().result();
+    QVERIFY(second != first && second->rerun != first->rerun && second->rerun->grid);
     const std::vector<edit::EditableLine> lines = session().lines().lines();
     double shortest = 1e9;
     for (const auto& l : lines) shortest = std::min(shortest, l.length());
@@ -358,7 +365,7 @@ class WorkbenchTest : public QObject {
     QVERIFY2(w().logPanel()->text().contains("Memory is short (1 MiB available)"), qPrintable(w().logPanel()->text()));
     QVERIFY(!session().result()->rerun->grid);
     QVERIFY(!session().result()->rerun->kept);
-    QVERIFY(!first->rerun->grid);  // the undo history's too
+    QVERIFY(!first->rerun->grid && !second->rerun->grid);  // the undo history's too
     const std::vector<edit::EditableLine> survivors = session().lines().lines();
 
     memory.setProbe([] { return std::optional<std::uint64_t>(); });  // unknown: nothing is dropped
@@ -369,7 +376,7 @@ class WorkbenchTest : public QObject {
         qPrintable(w().logPanel()->text()));
     QVERIFY(session().result()->rerun->grid);  // built again
     QCOMPARE(session().lines().size(), lines.size());
-    for (const auto& l : lines) {  // where the first detection had them
+    for (const auto& l : lines) {  // where the refit's detection had them
       const bool survived =
           std::any_of(survivors.begin(), survivors.end(), [&](const auto& o) { return o.uid == l.uid; });
       if (!survived) continue;  // the dropped short line comes back as a new seam
@@ -377,8 +384,7 @@ class WorkbenchTest : public QObject {
       QVERIFY2(now, qPrintable(QString("line uid %1 is gone").arg(l.uid)));
       QVERIFY((now->p0 - l.p0).norm() < 1e-9 && (now->p1 - l.p1).norm() < 1e-9);
     }
-    session().undoStack()->undo();
-    session().undoStack()->undo();
+    for (int k = 0; k < 3; ++k) session().undoStack()->undo();
     QCOMPARE(session().result(), first);
   }
 

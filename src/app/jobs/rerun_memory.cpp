@@ -9,7 +9,13 @@
 
 namespace seamline::app {
 
-RerunMemory::RerunMemory() : probe_(availableMemory) {}
+RerunMemory::RerunMemory()
+    : probe_([]() -> std::optional<std::uint64_t> {
+        // What the system can give and what the heap keeps free for the next run.
+        const auto system = availableMemory();
+        if (!system) return std::nullopt;
+        return *system + freeHeapBytes();
+      }) {}
 
 std::uint64_t RerunMemory::heldBytes() const {
   // Results share their kept points across grids: each object counted once.

@@ -20,7 +20,8 @@ namespace seamline::app {
 
 class RerunMemory {
  public:
-  // Bytes the system can still give, nullopt where unknown (then nothing is dropped).
+  // Bytes the system can still give (MemAvailable, plus the heap's own free
+  // memory), nullopt where unknown (then nothing is dropped).
   using Probe = std::function<std::optional<std::uint64_t>()>;
   RerunMemory();
   // Tests give a machine whose memory is short.
