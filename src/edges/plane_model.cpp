@@ -1,29 +1,68 @@
 #include "edges/plane_model.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 namespace seamline::edges {
+
+SmallestEigen smallestEigen(const Eigen::Matrix3d& a) {
+  SmallestEigen out;
+  out.trace = a.trace();
+  // The trigonometric solution of the characteristic cubic (Smith 1961) for
+  // B = (A - q I) / p, whose eigenvalues are 2 cos(phi + 2 pi k / 3).
+  const double q = out.trace / 3;
+  const double off = a(0, 1) * a(0, 1) + a(0, 2) * a(0, 2) + a(1, 2) * a(1, 2);
+  const double diag = (a(0, 0) - q) * (a(0, 0) - q) + (a(1, 1) - q) * (a(1, 1) - q) + (a(2, 2) - q) * (a(2, 2) - q);
+  const double p = std::sqrt((diag + 2 * off) / 6);
+  if (!(p > 0)) return out;  // a multiple of the identity (or NaN): no direction stands out
+  const Eigen::Matrix3d b = (a - q * Eigen::Matrix3d::Identity()) / p;
+  const double phi = std::acos(std::clamp(b.determinant() / 2, -1.0, 1.0)) / 3;
+  constexpr double kThird = 2.0943951023931954923;  // 2 pi / 3
+  out.lambda0 = q + 2 * p * std::cos(phi + kThird);
+  const double largest = q + 2 * p * std::cos(phi);
+  out.lambda1 = 3 * q - out.lambda0 - largest;
+  // The eigenvector is across the rows of A - lambda0 I: the longest cross
+  // product of two of them is the best conditioned of the three.
+  const Eigen::Matrix3d r = a - out.lambda0 * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d c[3] = {r.row(0).cross(r.row(1)), r.row(0).cross(r.row(2)), r.row(1).cross(r.row(2))};
+  int best = 0;
+  for (int i = 1; i < 3; ++i)
+    if (c[i].squaredNorm() > c[best].squaredNorm()) best = i;
+  const double len = c[best].norm();
+  // lambda1 > 0 as the full solver's callers asked: a line of points (a double
+  // smallest root) may still pass by rounding, with a vector of chance, as it
+  // did with the full solver; the flatness tests that follow are the filter.
+  if (!(len > 0) || !(out.lambda1 > 0)) return out;
+  out.vector = c[best] / len;
+  out.ok = true;
+  return out;
+}
 
 PlaneFit fitPlane(const Moments& m, const Eigen::Vector3d& reference, bool fast) {
   PlaneFit f;
   if (m.n < 3) return f;
   const Eigen::Vector3d mean = m.sum / m.n;
   const Eigen::Matrix3d cov = m.outer / m.n - mean * mean.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  if (fast)
-    es.computeDirect(cov);
-  else
-    es.compute(cov);
-  if (es.info() != Eigen::Success) return f;
-  // Eigenvalues ascend: the first eigenvector is the plane normal.
-  f.plane.normal = es.eigenvectors().col(0).normalized();
+  Eigen::Vector3d normal;
+  double lambda0 = 0, lambda1 = 0, sum = 0;
+  if (fast) {
+    const SmallestEigen e = smallestEigen(cov);
+    if (!e.ok) return f;
+    normal = e.vector, lambda0 = e.lambda0, lambda1 = e.lambda1, sum = e.trace;
+  } else {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    if (es.info() != Eigen::Success) return f;
+    // Eigenvalues ascend: the first eigenvector is the plane normal.
+    normal = es.eigenvectors().col(0).normalized();
+    lambda0 = es.eigenvalues()(0), lambda1 = es.eigenvalues()(1), sum = es.eigenvalues().sum();
+  }
+  f.plane.normal = normal;
   f.centroid = reference + mean;
   f.plane.d = -f.plane.normal.dot(f.centroid);
-  f.rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
-  const double sum = es.eigenvalues().sum();
-  f.variation = sum > 0 ? std::max(0.0, es.eigenvalues()(0)) / sum : 1.0;
-  f.ok = es.eigenvalues()(1) > 0;
+  f.rms = std::sqrt(std::max(0.0, lambda0));
+  f.variation = sum > 0 ? std::max(0.0, lambda0) / sum : 1.0;
+  f.ok = lambda1 > 0;
   return f;
 }
 

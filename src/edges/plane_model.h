@@ -44,8 +44,20 @@ struct PlaneFit {
   bool ok = false;
 };
 
+// The smallest eigenvalue of a symmetric 3x3 matrix and a unit eigenvector of
+// it, in closed form: the local normals need nothing else, and a full solver
+// computes all three pairs (it was a fifth of the voxel grid's time). Accurate
+// to rounding when lambda0 stands apart from lambda1, as on any flat patch.
+struct SmallestEigen {
+  double lambda0 = 0, lambda1 = 0;  // the smallest eigenvalue and the next
+  double trace = 0;                 // the sum of all three
+  Eigen::Vector3d vector = Eigen::Vector3d::UnitZ();
+  bool ok = false;  // false for a multiple of the identity or lambda1 <= 0
+};
+SmallestEigen smallestEigen(const Eigen::Matrix3d& a);
+
 // PCA of the moments; `reference` is the point the moments are relative to.
-// `fast` uses the closed-form 3x3 solver: good for local normals, less exact.
+// `fast` uses smallestEigen: good for local normals, less exact.
 PlaneFit fitPlane(const Moments& m, const Eigen::Vector3d& reference, bool fast = false);
 
 // Plane through three points; ok is false for (nearly) collinear points.

@@ -209,42 +209,103 @@ Moments VoxelGrid::moments(std::uint32_t v) const {
   return out;
 }
 
+namespace {
+
+struct SortedCell {
+  std::uint64_t key;
+  std::uint32_t voxel;
+};
+
+// Sorts by key, least significant byte first, skipping the bytes all keys share
+// (a scene spans a few hundred cells an axis: five or six of the eight vary).
+void radixSortCells(SortedCell* first, SortedCell* last, std::vector<SortedCell>& tmp) {
+  const std::size_t n = static_cast<std::size_t>(last - first);
+  if (n < 2) return;
+  std::uint64_t varying = 0;
+  for (const SortedCell* c = first; c != last; ++c) varying |= c->key ^ first->key;
+  tmp.resize(n);
+  SortedCell *from = first, *to = tmp.data();
+  for (int shift = 0; shift < 64; shift += 8) {
+    if (((varying >> shift) & 0xff) == 0) continue;
+    std::array<std::size_t, 257> at{};
+    for (std::size_t i = 0; i < n; ++i) ++at[((from[i].key >> shift) & 0xff) + 1];
+    for (int b = 0; b < 256; ++b) at[b + 1] += at[b];
+    for (std::size_t i = 0; i < n; ++i) to[at[(from[i].key >> shift) & 0xff]++] = from[i];
+    std::swap(from, to);
+  }
+  if (from != first) std::copy(from, from + n, first);
+}
+
+using ForwardList = std::array<std::uint32_t, 13>;
+
+// The forward neighbours of each cell of `s` (one capture's cells, sorted by
+// key), in the order of the offsets (dx, dy, dz) read as a number: the order
+// the 13 hash probes gave, so that every later stage visits them alike.
+// `offset` turns a cell's key into the key of the cell (x+dx, y+dy, z-1) of
+// each forward column, of (x, y, z+1) for the cell's own.
+constexpr int kColumns = 5;
+void sweepForward(const SortedCell* s, std::size_t n, const std::array<std::uint64_t, kColumns>& offset,
+                  std::vector<ForwardList>& forward, std::vector<std::uint8_t>& forwardCount) {
+  const SortedCell* end = s + n;
+#pragma omp parallel
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t me = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = n * me / threads, hi = n * (me + 1) / threads;
+    const SortedCell* cursor[kColumns];
+    for (int c = 0; c < kColumns && lo < hi; ++c)
+      cursor[c] = std::lower_bound(s, end, s[lo].key + offset[c],
+                                   [](const SortedCell& a, std::uint64_t k) { return a.key < k; });
+    for (std::size_t i = lo; i < hi; ++i) {
+      ForwardList& out = forward[s[i].voxel];
+      std::uint8_t count = 0;
+      for (int c = 0; c < kColumns; ++c) {
+        const std::uint64_t target = s[i].key + offset[c];
+        const SortedCell* p = cursor[c];
+        while (p != end && p->key < target) ++p;
+        cursor[c] = p;
+        for (std::uint64_t dz = 0; dz < (c == 0 ? 1u : 3u); ++dz)
+          if (p != end && p->key == target + dz) out[count++] = (p++)->voxel;
+      }
+      forwardCount[s[i].voxel] = count;
+    }
+  }
+}
+
+}  // namespace
+
 void VoxelGrid::buildAdjacency() {
-  // Adjacency is symmetric: look up the 13 forward offsets and mirror them.
+  // Neighbours are all anyone asks for from here on: the hash can go. (Not
+  // `slots_ = {}`: that assigns an empty initializer list and keeps the memory.)
+  std::vector<Slot>().swap(slots_);
+  mask_ = 0;
+  // Adjacency is symmetric: find the 13 forward neighbours and mirror them.
+  // They are found by a sweep over the cells in key order (x, then y, then z),
+  // not by 13 probes of the hash: the cells of column (x+dx, y+dy) just above
+  // z-1 follow the cell's own position in that order, so five cursors, one a
+  // column, only move forward, and every read is sequential (the probes went
+  // to random places of a table larger than the cache: a third of the stage).
+  // A capture's voxels are one range of numbers (numbered in point order), and
+  // voxels of different captures are never neighbours: each range is swept alone.
   const std::int64_t M = static_cast<std::int64_t>(size());
-  std::vector<std::array<std::uint32_t, 13>> forward(size());
+  std::vector<ForwardList> forward(size());
   std::vector<std::uint8_t> forwardCount(size(), 0);
-#pragma omp parallel for schedule(static)
+  std::vector<SortedCell> sorted(size()), tmp;
   for (std::int64_t v = 0; v < M; ++v) {
     const auto& c = cells_[v];
-    const std::uint32_t vw = view(static_cast<std::uint32_t>(v));
-    // The 13 probes go to random places of a table larger than the cache: all
-    // their first slots are requested before any is read, so that the misses
-    // overlap instead of coming one after the other.
-    std::array<std::uint64_t, 13> keys;
-    std::array<std::size_t, 13> first;
-    int q = 0;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          // Forward: the first non-zero offset is positive.
-          if (!(dx > 0 || (dx == 0 && (dy > 0 || (dy == 0 && dz > 0))))) continue;
-          keys[q] = key(c[0] + dx, c[1] + dy, c[2] + dz);
-          first[q] = slotHash(keys[q], vw) & mask_;
-          __builtin_prefetch(&slots_[first[q]]);
-          ++q;
-        }
-    std::uint8_t k = 0;
-    for (int i = 0; i < 13; ++i) {
-      for (std::size_t s = first[i];; s = (s + 1) & mask_) {
-        if (slots_[s].key == keys[i] && slots_[s].view == vw) {
-          forward[v][k++] = slots_[s].value;
-          break;
-        }
-        if (slots_[s].key == kEmpty) break;
-      }
-    }
-    forwardCount[v] = k;
+    sorted[v] = {key(c[0], c[1], c[2]), static_cast<std::uint32_t>(v)};
+  }
+  // A key plus an offset is the key of the shifted cell: the fields are biased
+  // and stay in range (checkCellRange), so no field carries into the next.
+  const std::uint64_t origin = key(0, 0, 0);
+  const std::array<std::uint64_t, kColumns> offset = {key(0, 0, 1) - origin, key(0, 1, -1) - origin,
+                                                      key(1, -1, -1) - origin, key(1, 0, -1) - origin,
+                                                      key(1, 1, -1) - origin};
+  for (std::size_t begin = 0, end = 0; begin < sorted.size(); begin = end) {
+    end = begin + 1;
+    while (end < sorted.size() && view(sorted[end].voxel) == view(sorted[begin].voxel)) ++end;
+    radixSortCells(sorted.data() + begin, sorted.data() + end, tmp);
+    sweepForward(sorted.data() + begin, end - begin, offset, forward, forwardCount);
   }
   std::vector<std::uint32_t> count(size() + 1, 0);
   for (std::int64_t v = 0; v < M; ++v) {
@@ -261,10 +322,6 @@ void VoxelGrid::buildAdjacency() {
       adjacency_[at[v]++] = nb;
       adjacency_[at[nb]++] = static_cast<std::uint32_t>(v);
     }
-  // Neighbours are all anyone asks for from here on: the hash can go. (Not
-  // `slots_ = {}`: that assigns an empty initializer list and keeps the memory.)
-  std::vector<Slot>().swap(slots_);
-  mask_ = 0;
 }
 
 std::size_t VoxelGrid::memoryBytes() const {

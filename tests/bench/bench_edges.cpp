@@ -75,6 +75,8 @@ void run(int width, int height, int repeats, bool withReference) {
               *std::min_element(times.begin(), times.end()));
   std::printf("  stages (median ms):");
   for (const auto& [name, ms] : ours.timings_ms) std::printf(" %s %.1f", name.c_str(), medianOf(stages[name]));
+  std::printf("\n  first run's stages (ms):");
+  for (const auto& [name, ms] : ours.timings_ms) std::printf(" %s %.1f", name.c_str(), stages[name].front());
   std::printf("\n  per run: %.0f minor page faults, %.0f allocations (%.1f MiB); first run %.1f ms, %.0f page faults\n",
               medianOf(faults), medianOf(allocations), medianOf(bytes) / (1 << 20), times.front(), faults.front());
   std::printf("  %s\n", seamline::testing::scoreEdges(sim.truth, ours.lines).describe().c_str());
@@ -135,6 +137,12 @@ int main(int argc, char** argv) {
   std::printf("heap: freed memory kept, huge pages %s\n", seamline::setUpHeap(heap) ? "advised" : "not used");
   bool quick = false;
   for (int i = 1; i < argc; ++i) quick = quick || std::string(argv[i]) == "--quick";
+  // --profile: ours alone, many times at 640x480, for a sampling profiler.
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--profile") {
+      run(640, 480, 200, false);
+      return 0;
+    }
   run(640, 480, quick ? 3 : 7, !quick);
   run(1280, 1024, quick ? 3 : 5, !quick);
   return 0;

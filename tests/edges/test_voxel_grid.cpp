@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <random>
+#include <tuple>
 
 #include "edges/compact_indices.h"
 #include "edges/edge_pipeline.h"
@@ -128,6 +130,55 @@ TEST(CompactIndices, KeptPointsOfAScanAreCompactAndExact) {
   EXPECT_FALSE(wide.compact());
   EXPECT_EQ(wide.toVector(), sparse);
   EXPECT_EQ(*std::lower_bound(kept.begin(), kept.end(), truth[truth.size() / 2]), truth[truth.size() / 2]);
+}
+
+// Each voxel's neighbours are exactly the occupied cells of the 26 around it,
+// of its own capture, each once: compared with a search of every cell.
+void expectNeighboursAreTheOccupiedCellsAround(const edges::VoxelGrid& grid) {
+  std::map<std::tuple<int, int, int, std::uint32_t>, std::uint32_t> cells;
+  for (std::uint32_t v = 0; v < grid.size(); ++v) {
+    const auto& c = grid.cell(v);
+    cells[{c[0], c[1], c[2], grid.view(v)}] = v;
+  }
+  std::size_t wrong = 0, links = 0;
+  for (std::uint32_t v = 0; v < grid.size(); ++v) {
+    std::vector<std::uint32_t> truth, found(grid.neighboursBegin(v), grid.neighboursEnd(v));
+    const auto& c = grid.cell(v);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz, grid.view(v)});
+          if ((dx || dy || dz) && it != cells.end()) truth.push_back(it->second);
+        }
+    std::sort(truth.begin(), truth.end());
+    std::sort(found.begin(), found.end());
+    wrong += found != truth;
+    links += found.size();
+  }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GT(links, 8 * grid.size());  // a surface: most voxels have 8 or more
+}
+
+TEST(VoxelGrid, NeighboursAreTheOccupiedCellsAround) {
+  PointCloud cloud = scannedCorner();
+  // A tilted, wavy sheet below the origin: neighbours in every direction,
+  // negative cells, and columns holding several voxels.
+  for (double a = -0.1; a <= 0.1; a += 0.0015)
+    for (double b = -0.1; b <= 0.1; b += 0.0015)
+      cloud.points.emplace_back(float(a), float(b), float(-0.05 + 0.3 * a + 0.01 * std::sin(60 * b)));
+  const std::vector<std::uint32_t> all = allPoints(cloud);
+  const edges::CompactIndices kept(all);
+  const edges::VoxelGrid grid(cloud, kept, 0.004);
+  expectNeighboursAreTheOccupiedCellsAround(grid);
+  // Two captures of the same surfaces: voxels of one are never the other's neighbours.
+  PointCloud twice = cloud;
+  twice.points.insert(twice.points.end(), cloud.points.begin(), cloud.points.end());
+  const std::vector<std::uint32_t> begins = {0u, static_cast<std::uint32_t>(cloud.size())};
+  const edges::CompactIndices keptTwice(allPoints(twice));
+  const edges::VoxelGrid split(twice, keptTwice, 0.004, nullptr, &begins);
+  ASSERT_TRUE(split.splitByView());
+  EXPECT_EQ(split.size(), 2 * grid.size());
+  expectNeighboursAreTheOccupiedCellsAround(split);
 }
 
 // The view labels its drawn points and answers "which plane is this point
