@@ -6,22 +6,59 @@
 
 namespace seamline::edges {
 
-SmallestEigen smallestEigen(const Eigen::Matrix3d& a) {
-  SmallestEigen out;
-  out.trace = a.trace();
-  // The trigonometric solution of the characteristic cubic (Smith 1961) for
-  // B = (A - q I) / p, whose eigenvalues are 2 cos(phi + 2 pi k / 3).
-  const double q = out.trace / 3;
+namespace {
+
+// lambda0 by Newton's method on det(A - l I) = -l^3 + t l^2 - c l + d from
+// l = 0, below every eigenvalue of a covariance: the cubic falls and is convex
+// there, so the steps climb to lambda0 without overshooting. On a flat patch
+// (lambda0 a tenth of lambda1 or less) four or five steps reach rounding; false
+// when eight do not (lambda0 close to lambda1: an edge or a blob).
+bool newtonSmallest(const Eigen::Matrix3d& a, double t, double& lambda0, double& lambda1) {
+  const double c = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1) + a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2) + a(1, 1) * a(2, 2) -
+                   a(1, 2) * a(1, 2);
+  const double d = a.determinant();
+  double l = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double f = ((t - l) * l - c) * l + d;
+    const double slope = (2 * t - 3 * l) * l - c;
+    if (!(slope < 0)) return false;
+    const double step = f / slope;
+    l -= step;
+    if (std::abs(step) <= 1e-15 * t) {
+      // The other two roots solve l^2 - s l + (c - l0 s) = 0 with s = t - l0.
+      const double s = t - l, prod = c - l * s;
+      lambda0 = l;
+      lambda1 = (s - std::sqrt(std::max(0.0, s * s - 4 * prod))) / 2;
+      return true;
+    }
+  }
+  return false;
+}
+
+// lambda0 and lambda1 by the trigonometric solution of the cubic (Smith 1961),
+// for B = (A - q I) / p whose eigenvalues are 2 cos(phi + 2 pi k / 3).
+bool trigonometricSmallest(const Eigen::Matrix3d& a, double t, double& lambda0, double& lambda1) {
+  const double q = t / 3;
   const double off = a(0, 1) * a(0, 1) + a(0, 2) * a(0, 2) + a(1, 2) * a(1, 2);
   const double diag = (a(0, 0) - q) * (a(0, 0) - q) + (a(1, 1) - q) * (a(1, 1) - q) + (a(2, 2) - q) * (a(2, 2) - q);
   const double p = std::sqrt((diag + 2 * off) / 6);
-  if (!(p > 0)) return out;  // a multiple of the identity (or NaN): no direction stands out
+  if (!(p > 0)) return false;  // a multiple of the identity (or NaN): no direction stands out
   const Eigen::Matrix3d b = (a - q * Eigen::Matrix3d::Identity()) / p;
   const double phi = std::acos(std::clamp(b.determinant() / 2, -1.0, 1.0)) / 3;
   constexpr double kThird = 2.0943951023931954923;  // 2 pi / 3
-  out.lambda0 = q + 2 * p * std::cos(phi + kThird);
-  const double largest = q + 2 * p * std::cos(phi);
-  out.lambda1 = 3 * q - out.lambda0 - largest;
+  lambda0 = q + 2 * p * std::cos(phi + kThird);
+  lambda1 = 3 * q - lambda0 - (q + 2 * p * std::cos(phi));
+  return true;
+}
+
+}  // namespace
+
+SmallestEigen smallestEigen(const Eigen::Matrix3d& a) {
+  SmallestEigen out;
+  out.trace = a.trace();
+  if (!newtonSmallest(a, out.trace, out.lambda0, out.lambda1) &&
+      !trigonometricSmallest(a, out.trace, out.lambda0, out.lambda1))
+    return out;
   // The eigenvector is across the rows of A - lambda0 I: the longest cross
   // product of two of them is the best conditioned of the three.
   const Eigen::Matrix3d r = a - out.lambda0 * Eigen::Matrix3d::Identity();

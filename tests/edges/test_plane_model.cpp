@@ -42,6 +42,23 @@ TEST(SmallestEigen, AgreesWithTheIterativeSolverOnFlatAndRoughPatches) {
   }
 }
 
+// Newton's steps from zero stall when lambda0 nears lambda1 (edges, blobs):
+// the closed form takes over there and stays right.
+TEST(SmallestEigen, RoughPatchesWhereNewtonStallsAreSolvedToo) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 500; ++i) {
+    const double big = 1e-4, mid = big * (0.3 + 0.7 * u(rng)), small = mid * (0.9 + 0.09 * u(rng));
+    Eigen::Vector3d truth;
+    const Eigen::Matrix3d a = covarianceWith(Eigen::Vector3d(small, mid, big), rng, truth);
+    const edges::SmallestEigen e = edges::smallestEigen(a);
+    ASSERT_TRUE(e.ok) << i;
+    EXPECT_NEAR(e.lambda0, small, 1e-10 * e.trace) << i;
+    EXPECT_NEAR(e.lambda1, mid, 1e-10 * e.trace) << i;
+    EXPECT_GT(std::abs(e.vector.dot(truth)), std::cos(1e-5)) << i;
+  }
+}
+
 TEST(SmallestEigen, NoDirectionForAnIsotropicBlob) {
   // Isotropic: every direction is an eigenvector, none is the normal.
   EXPECT_FALSE(edges::smallestEigen(2e-5 * Eigen::Matrix3d::Identity()).ok);
