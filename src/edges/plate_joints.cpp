@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -336,15 +337,20 @@ bool PlatePair::measure(const Side& side, Boundary& bd) {
     if (s > bd.s0 - margin && s < bd.s1 + margin && u > sa - reach - 6 * v_ && u < sb + reach + 6 * v_)
       candidates_.push_back(v);
   }
-  // The boundary's direction refined: the mean of the two edges in four
-  // pieces along it, a least-squares slope.
+  // The boundary's direction refined: the middle of the two plates' edges in
+  // four pieces along it, a least-squares slope. The middle two of a piece's
+  // four edge estimates, not their mean: in a short piece one of them often
+  // misses its edge by half a centimetre (a gap in the points, the side face's
+  // points piling up), and one such piece tilted a lap's seam by 1.5 deg.
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (int k = 0; k < 4; ++k) {
     Boundary piece = bd;
     piece.s0 = bd.s0 + (bd.s1 - bd.s0) * k / 4;
     piece.s1 = bd.s0 + (bd.s1 - bd.s0) * (k + 1) / 4;
     edges(piece, sa, sb);
-    const double x = 0.5 * (piece.s0 + piece.s1), y = 0.25 * (piece.edgeA + piece.edgeB + piece.edgeAs + piece.edgeBs);
+    std::array<double, 4> e = {piece.edgeA, piece.edgeB, piece.edgeAs, piece.edgeBs};
+    std::sort(e.begin(), e.end());
+    const double x = 0.5 * (piece.s0 + piece.s1), y = 0.5 * (e[1] + e[2]);
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
   const double turn = std::atan((4 * sxy - sx * sy) / std::max(1e-12, 4 * sxx - sx * sx));
@@ -354,13 +360,37 @@ bool PlatePair::measure(const Side& side, Boundary& bd) {
   return true;
 }
 
+// Two straight sides of one outline meet at a corner, at the outline's angle.
+// A line near-parallel to one of `lines` (within 30 deg) that comes within
+// `reach` of it is the rest of that side's boundary voxels (scattered ones,
+// a few dozen, that RANSAC strung into a line across it), not a side of its own.
+bool besideAnother(const EdgeLine& e, const std::vector<EdgeLine>& lines, std::size_t first, double reach) {
+  const Eigen::Vector3d d = (e.p1 - e.p0).normalized();
+  for (std::size_t i = first; i < lines.size(); ++i) {
+    const EdgeLine& o = lines[i];
+    const Eigen::Vector3d od = o.p1 - o.p0;
+    if (std::abs(d.dot(od.normalized())) < std::cos(30 * kDeg)) continue;
+    for (int k = 0; k <= 8; ++k) {
+      const Eigen::Vector3d q = e.p0 + (e.p1 - e.p0) * (k / 8.0);
+      const double t = std::clamp((q - o.p0).dot(od) / od.squaredNorm(), 0.0, 1.0);
+      if ((q - (o.p0 + t * od)).norm() < reach) return true;
+    }
+  }
+  return false;
+}
+
 void PlatePair::add(std::vector<EdgeLine>& out) {
   const double reach = p_.max_opening + 2 * v_;
+  const std::size_t first = out.size();  // this pair's lines start here
   for (const Side& side : boundarySides(grid_, a_, b_, f_, reach, p_.max_step + 2 * v_)) {
     Boundary bd;
     if (!measure(side, bd)) continue;
     const double gap = bd.edgeB - bd.edgeA;
-    if (gap > p_.max_opening || gap < -2 * v_) continue;
+    // At a lap the lower plate's points stop at the upper plate's shadow when
+    // the sensor looks over the upper plate's edge: a plate thickness wide
+    // for sight lines 45 deg off the plates' normal. That much more is no gap.
+    const double rise = std::abs(a_.model.signedDistance(lift(bd, 0.5 * (bd.s0 + bd.s1), bd.edgeB, b_)));
+    if (gap > p_.max_opening + (rise > p_.lap_min_step ? rise : 0.0) || gap < -2 * v_) continue;
     // Along the seam: where both plates have points at their edges.
     std::vector<double> sa, sb;
     auto along = [&](const Plane& p, double edge, double sign, std::vector<double>& t) {
@@ -405,6 +435,7 @@ void PlatePair::add(std::vector<EdgeLine>& out) {
       e.fitup.gap = std::max(0.0, gap);
       e.fitup.high_low = std::abs(step);
     }
+    if (besideAnother(e, out, first, reach)) continue;
     out.push_back(e);
   }
 }

@@ -31,6 +31,9 @@ struct PartScene {
 struct SeedRange {
   std::uint64_t first = 101;
   int count = 3;
+  std::string only;     // --only TEXT: the scenes whose name holds TEXT
+  bool misses = false;  // --misses: a line for each seam of a seed outside the tolerances
+  std::string save;     // --save DIR: with --misses, those seeds' clouds (world frame) and truths
 };
 
 void realParts(const SeedRange& seeds) {
@@ -58,6 +61,7 @@ void realParts(const SeedRange& seeds) {
   };
   // clang-format on
   for (const auto& sc : scenes) {
+    if (!seeds.only.empty() && sc.name.find(seeds.only) == std::string::npos) continue;
     int seams = 0, found = 0, typeRight = 0, extra = 0, within = 0;
     double worstAngle = 0, worstPos = 0, worstEnd = 0, worstGap = 0;
     for (std::uint64_t seed = seeds.first; seed < seeds.first + std::uint64_t(seeds.count); ++seed) {
@@ -72,18 +76,40 @@ void realParts(const SeedRange& seeds) {
         std::printf("  %s seed %llu: %s\n", sc.name.c_str(), static_cast<unsigned long long>(seed), e.what());
       }
       const testing::StrictScore score = testing::scoreSeamsStrictly(out.truth, r.lines);
+      bool missed = score.extra > 0;
       extra += score.extra;
       for (const auto& m : score.seams) {
         ++seams;
-        if (!m.geometry.found) continue;
+        if (!m.geometry.found) {
+          missed = true;
+          if (seeds.misses) std::printf("  seed %llu: not found\n", static_cast<unsigned long long>(seed));
+          continue;
+        }
         ++found;
         typeRight += m.type_right;
         worstAngle = std::max(worstAngle, m.geometry.angle_deg);
         worstPos = std::max(worstPos, m.geometry.position_mm);
         worstEnd = std::max(worstEnd, m.geometry.endpoint_mm);
         worstGap = std::max(worstGap, m.gap_error_mm);
-        within += m.geometry.angle_deg < 1 && m.geometry.position_mm < 1 && m.geometry.endpoint_mm < 10 &&
-                  m.type_right && m.gap_error_mm < 0.5 && m.lines_on_it == 1;
+        const bool in = m.geometry.angle_deg < 1 && m.geometry.position_mm < 1 && m.geometry.endpoint_mm < 10 &&
+                        m.type_right && m.gap_error_mm < 0.5 && m.lines_on_it == 1;
+        within += in;
+        missed = missed || !in;
+        if (seeds.misses && !in)
+          std::printf("  seed %llu: %.2f deg, %.2f mm, ends %.1f mm, gap error %.2f mm, kind %s, %d lines on it\n",
+                      static_cast<unsigned long long>(seed), m.geometry.angle_deg, m.geometry.position_mm,
+                      m.geometry.endpoint_mm, m.gap_error_mm, m.type_right ? "right" : "wrong", m.lines_on_it);
+      }
+      if (seeds.misses && score.extra > 0)
+        std::printf("  seed %llu: %d extra lines\n", static_cast<unsigned long long>(seed), score.extra);
+      if (seeds.misses && missed && !seeds.save.empty()) {
+        const std::string base = seeds.save + "/" + sc.scene + "_" + std::to_string(seed);
+        try {
+          saveCloudPcd(concatenateClouds(out.clouds), base + ".pcd");
+          sim::writeTruthFile(out.truth, base + ".truth");
+        } catch (const Error& e) {
+          std::printf("  seed %llu: not saved: %s\n", static_cast<unsigned long long>(seed), e.what());
+        }
       }
     }
     std::printf(
@@ -101,15 +127,26 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--real-parts") {
     // --seeds N [--first-seed S]: N seeds from S (3 from 101: the docs' table).
     SeedRange seeds;
-    for (int k = 2; k + 1 < argc; k += 2) {
+    for (int k = 2; k < argc; ++k) {
       const std::string key = argv[k];
-      const long long value = std::atoll(argv[k + 1]);
-      if (key == "--seeds" && value > 0)
-        seeds.count = static_cast<int>(value);
-      else if (key == "--first-seed" && value >= 0)
-        seeds.first = static_cast<std::uint64_t>(value);
-      else
-        return std::fprintf(stderr, "usage: accuracy_report [--real-parts [--seeds N] [--first-seed S]]\n"), 2;
+      const bool hasValue = k + 1 < argc;
+      const long long value = hasValue ? std::atoll(argv[k + 1]) : -1;
+      if (key == "--misses") {
+        seeds.misses = true;
+      } else if (key == "--save" && hasValue) {
+        seeds.save = argv[++k];
+      } else if (key == "--only" && hasValue) {
+        seeds.only = argv[++k];
+      } else if (key == "--seeds" && value > 0) {
+        seeds.count = static_cast<int>(value), ++k;
+      } else if (key == "--first-seed" && value >= 0) {
+        seeds.first = static_cast<std::uint64_t>(value), ++k;
+      } else {
+        std::fprintf(stderr,
+                     "usage: accuracy_report [--real-parts [--seeds N] [--first-seed S] [--only TEXT] [--misses "
+                     "[--save DIR]]]\n");
+        return 2;
+      }
     }
     realParts(seeds);
     return 0;

@@ -110,6 +110,11 @@ std::vector<PartCase> cases() {
   // RANSAC held both plates' tops in one plane tilted 2 deg (rms 2.1 mm against
   // the sensor's 1.0): no lap, until a plane across a step was split.
   out.push_back({"lap8_table_seed103", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 103; }, nullptr});
+  // One piece's edge missed by half a centimetre had tilted the seam 1.5 deg
+  // (the middle two of the pieces' edges, not their mean); a second "side"
+  // strung across the lap from stray boundary voxels had given two extra lines.
+  out.push_back({"lap8_table_seed320", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 320; }, nullptr});
+  out.push_back({"lap8_table_seed204", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 204; }, nullptr});
   out.push_back({"lap10", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 52; }, nullptr});
   out.push_back({"bevel45", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 53; }, nullptr});
   // Sensor artefacts on the T joint (docs/simulator.md): each seam once, no
