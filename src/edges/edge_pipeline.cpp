@@ -365,8 +365,10 @@ void commit(RunOutputs& o, EdgeStage from, const DerivedParams& derived, StageLo
 }  // namespace
 
 EdgeStage rerunStart(const EdgeResult& r, EdgeStage from) {
-  if (from == EdgeStage::None && r.complete) return from;
-  if (!r.complete || !r.rerun || !r.rerun->kept) return EdgeStage::PassThrough;
+  if (!r.complete) return EdgeStage::PassThrough;
+  // The corners stage reads the planes and the candidate lines only.
+  if (from >= EdgeStage::Corners) return from;
+  if (!r.rerun || !r.rerun->kept) return EdgeStage::PassThrough;
   if (!r.rerun->grid) return std::min(from, EdgeStage::Planes);
   return from;
 }
@@ -377,9 +379,7 @@ std::size_t rerunDataBytes(const EdgeResult& r) {
 }
 
 void dropRerunData(const EdgeResult& r) {
-  if (!r.rerun) return;
-  r.rerun->kept.reset();
-  r.rerun->grid.reset();
+  if (r.rerun) r.rerun->drop();
 }
 
 void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeStage from, EdgeResult& r,
@@ -406,21 +406,23 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   // depend on the config and on `scale` (a pass-through output) only.
   const EdgeConfig rc = resolvedConfig(config, o.scale);
   const DerivedParams derived = deriveParams(config, o.scale);
-  const CompactIndices& kept = *o.kept;
+  // Null after a drop when only the corners are re-run (rerunStart): read by
+  // the stages before them only.
+  const CompactIndices* kept = o.kept.get();
 
   const std::vector<Plane>* rawIn = &r.raw_planes;
   if (from <= EdgeStage::Planes) {
-    o.planes = planesStage(cloud, config, rc, o.scale, kept, log, progress);
+    o.planes = planesStage(cloud, config, rc, o.scale, *kept, log, progress);
     rawIn = &o.planes.raw;
   } else {
     log.reuse({"voxel_grid", "planes"});
   }
-  const VoxelGrid& grid = *o.planes.grid;
+  const VoxelGrid* grid = o.planes.grid.get();
 
   const std::vector<Plane>* mergedIn = &r.merged_planes;
   if (from <= EdgeStage::Merge) {
     Progress::Span span(progress, kPlanesEnd, kMergeEnd, "merge");
-    o.merged = mergePlanes(grid, *rawIn, rc.merge);
+    o.merged = mergePlanes(*grid, *rawIn, rc.merge);
     mergedIn = &o.merged;
     log.lap("merge");
   } else {
@@ -430,7 +432,8 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   const std::vector<Plane>* planesIn = &r.planes;
   if (from <= EdgeStage::Points) {
     Progress::Span span(progress, kMergeEnd, kPointsEnd, "inliers");
-    o.points = pointsStage(cloud, config, rc, o.scale, kept, grid, *mergedIn, o.planes.sides_from_data, log, progress);
+    o.points =
+        pointsStage(cloud, config, rc, o.scale, *kept, *grid, *mergedIn, o.planes.sides_from_data, log, progress);
     planesIn = &o.points.planes;
   } else {
     log.reuse({"seen_through", "cylinders", "root_fill", "inliers", "plates", "curves"});
@@ -439,7 +442,7 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
   const std::vector<EdgeLine>* candidatesIn = &r.candidate_lines;
   if (from <= EdgeStage::Lines) {
     Progress::Span span(progress, kPointsEnd, kLinesEnd, "lines");
-    o.candidates = linesStage(cloud, config, rc, o.scale, kept, grid, *planesIn, progress);
+    o.candidates = linesStage(cloud, config, rc, o.scale, *kept, *grid, *planesIn, progress);
     if (r.complete) {
       carryLineUids(r.candidate_lines, r.planes, o.candidates, *planesIn, LineMatchParams{}, o.next_uid);
     } else {

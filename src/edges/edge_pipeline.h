@@ -38,7 +38,8 @@ void rerunEdgePipeline(const PointCloud& cloud, const EdgeConfig& config, EdgeSt
 
 // The stage a re-run of `result` from `from` starts at: the pass-through for an
 // incomplete result or one whose re-run data is dropped, the planes stage when
-// only the grid is gone, else `from`.
+// only the grid is gone, else `from`. The corners stage needs none of the
+// re-run data: from it (or None) a complete result starts where asked.
 EdgeStage rerunStart(const EdgeResult& result, EdgeStage from);
 
 // The heap memory of the re-run data `result` holds (shared with its copies).

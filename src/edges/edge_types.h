@@ -105,6 +105,12 @@ struct EdgeCurve {
 struct RerunData {
   std::shared_ptr<const CompactIndices> kept;  // indices left by the pass-through, finite
   std::shared_ptr<const VoxelGrid> grid;
+  // Frees both for every result sharing this holder (rerunStart then starts
+  // its re-runs from the pass-through).
+  void drop() {
+    kept.reset();
+    grid.reset();
+  }
 };
 
 // Every stage's output is kept, so that a re-run from any stage starts from

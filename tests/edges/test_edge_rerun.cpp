@@ -398,6 +398,18 @@ TEST(EdgeRerun, DroppedRerunDataIsRebuiltAndUidsCarryOver) {
   EXPECT_EQ(edges::rerunStart(old, EdgeStage::Lines), EdgeStage::PassThrough);
   EXPECT_EQ(edges::rerunStart(old, EdgeStage::None), EdgeStage::None);
 
+  // A corners-only change needs none of it: nothing is rebuilt, and the result
+  // is a full run's with that change.
+  EXPECT_EQ(edges::rerunStart(old, EdgeStage::Corners), EdgeStage::Corners);
+  EdgeConfig nearer = config;
+  nearer.corners.max_distance = 0.0005;
+  edges::EdgeResult cornersOnly = old;
+  edges::rerunEdgePipeline(cornerCloud(), nearer, EdgeStage::Corners, cornersOnly);
+  EXPECT_EQ(cornersOnly.rerun->grid, nullptr);
+  EXPECT_EQ(cornersOnly.rerun->kept, nullptr);
+  EXPECT_LT(cornersOnly.corners.size(), old.corners.size());
+  expectSameResult(cornersOnly, edges::runEdgePipeline(cornerCloud(), nearer));
+
   edges::EdgeResult again = shared;
   edges::rerunEdgePipeline(cornerCloud(), config, EdgeStage::Lines, again);
   expectSameResult(again, old);

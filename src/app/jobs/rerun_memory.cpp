@@ -39,7 +39,7 @@ std::optional<RerunMemory::Dropped> RerunMemory::landed(const edges::EdgeResult&
   if (mine == 0 || !available || *available >= 2 * mine) return std::nullopt;
   Dropped out{heldBytes(), *available};
   for (const auto& weak : held_)
-    if (const auto data = weak.lock()) *data = {};
+    if (const auto data = weak.lock()) data->drop();
   held_.clear();
   returnFreedMemory();
   return out;
