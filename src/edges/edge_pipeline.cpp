@@ -248,6 +248,7 @@ PointsOut pointsStage(const PointCloud& cloud, const EdgeConfig& config, const E
   split.min_area = rc.planes.min_area;
   split.min_length = rc.lines.min_length;
   split.cell = std::max(0.001, 1.5 * scale.line_spacing);
+  split.line_spacing = scale.line_spacing;
   splitPlates(cloud, grid, planes, split);
   numberPlanes(planes);
   log.lap("plates");

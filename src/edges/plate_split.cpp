@@ -139,7 +139,7 @@ std::vector<std::pair<double, double>> houghLines(const std::vector<std::uint8_t
 // or when it does not run between plate on both sides over most of the `chord`
 // (m) the line cuts through the footprint.
 bool refineGap(const std::vector<Eigen::Vector2d>& pts, double theta, double rho, double max_opening, double chord,
-               Channel& out) {
+               double min_run, Channel& out) {
   const double bin = 0.00025, half = max_opening + 0.004;
   const int B = static_cast<int>(2 * half / bin) + 1;
   double bestRun = 0, bestDt = 0;
@@ -183,7 +183,7 @@ bool refineGap(const std::vector<Eigen::Vector2d>& pts, double theta, double rho
       out.dir = Eigen::Vector2d(-n.y(), n.x());
     }
   }
-  if (bestRun < 0.00075) return false;
+  if (bestRun < min_run) return false;
   // The gap runs the whole way: in every 30 mm piece along it with plate on
   // both sides, its band holds under a fifth of the density beside it.
   const Eigen::Vector2d n(out.dir.y(), -out.dir.x());
@@ -278,11 +278,17 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
     std::vector<std::uint8_t> empty(closed.size());
     for (std::size_t i = 0; i < empty.size(); ++i) empty[i] = closed[i] && !f.occ[i];
     // A gap leaves at least a tenth of the cells along it empty (noise puts
-    // stray points into the others); the line must cross the footprint.
+    // stray points into the others); the line must cross the footprint. A gap
+    // not much wider than the raster's cells (3 mm at 2.4 mm cells: the Kinect
+    // at 0.6 m) leaves fewer, and the footprint's ragged outline gives the
+    // strongest lines: the four strongest with a tenth, or twelve with a
+    // twentieth whose gap on the points is wider than the scan lines lie apart
+    // (the empty bands between two scan lines are no gap).
     Channel gap;
     bool refined = false;
     std::vector<Eigen::Vector2d> all, pts;
-    for (const auto& [theta, rho] : houghLines(empty, f, std::max(8.0, 0.2 * p.min_length / p.cell), 4)) {
+    int rank = 0;
+    for (const auto& [theta, rho] : houghLines(empty, f, std::max(8.0, 0.2 * p.min_length / p.cell), 12)) {
       const Eigen::Vector2d n(std::cos(theta), std::sin(theta)), d(-n.y(), n.x());
       int chord = 0, hits = 0;
       for (double t = -std::hypot(f.W, f.H) * f.cell; t <= std::hypot(f.W, f.H) * f.cell; t += f.cell) {
@@ -292,7 +298,8 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
         ++chord;
         hits += empty[std::size_t(y) * f.W + x];
       }
-      if (hits * 10 < chord || chord * f.cell < p.min_length) continue;
+      const bool strong = rank++ < 4 && hits * 10 >= chord;
+      if ((!strong && hits * 20 < chord) || chord * f.cell < p.min_length) continue;
       if (all.empty()) {
         // Reserved: grown by doubling, the pages of a big plane's copy cost more than the projection.
         all.reserve(planes[k].inliers.size());
@@ -301,7 +308,8 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
       pts.clear();
       for (const auto& q : all)
         if (std::abs(q.dot(n) - rho) < p.max_opening + 0.012) pts.push_back(q);
-      if ((refined = refineGap(pts, theta, rho, p.max_opening, chord * f.cell, gap))) break;
+      const double minRun = strong ? 0.00075 : std::max(0.00075, p.line_spacing);
+      if ((refined = refineGap(pts, theta, rho, p.max_opening, chord * f.cell, minRun, gap))) break;
     }
     if (!refined) continue;
     Plane left, right;

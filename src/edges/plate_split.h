@@ -15,6 +15,7 @@ struct PlateSplitParams {
   double min_area = 0.002;          // m^2: each plate at least planes.min_area
   double min_length = 0.02;         // m: the gap runs at least lines.min_length
   double cell = 0.0015;             // m: the raster of the footprint (the sampling, at least 1 mm)
+  double line_spacing = 0.001;      // m: between the sensor's scan lines (the scale estimate's)
   std::size_t max_cells = 4000000;  // larger footprints (a whole cell's floor) are not searched
 };
 

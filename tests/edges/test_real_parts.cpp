@@ -98,6 +98,9 @@ std::vector<PartCase> cases() {
   out.push_back({"butt_gap3_kinect", "buttjoint", [](SimParams& p) { p.root_gap = 0.003; p.distance = 0.6; p.azimuth_deg = -20; p.table = false; p.seed = 48; }, nullptr});
   // RANSAC took both plates as one plane, three times the area of their edge
   // faces: taken for the background (a table), it was not searched for the gap.
+  // The gap 1.3 raster cells wide: its line only the 11th of the footprint's
+  // Hough peaks, with 9 % of its cells empty.
+  out.push_back({"butt_gap3_kinect_seed314", "buttjoint", [](SimParams& p) { p.root_gap = 0.003; p.distance = 0.6; p.azimuth_deg = -20; p.table = false; p.seed = 314; }, nullptr});
   out.push_back({"butt_gap3_kinect_seed303", "buttjoint", [](SimParams& p) { p.root_gap = 0.003; p.distance = 0.6; p.azimuth_deg = -20; p.table = false; p.seed = 303; }, nullptr});
   out.push_back({"butt_gap3_d435", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.003; p.distance = 0.4; p.table = false; p.seed = 49; }, nullptr});
   out.push_back({"butt_gap2_highlow2_d435", "buttjoint", [](SimParams& p) { p.sensor = SensorKind::D435; p.root_gap = 0.002; p.high_low = 0.002; p.distance = 0.35; p.table = false; p.seed = 50; },
