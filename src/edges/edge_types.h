@@ -101,12 +101,13 @@ struct EdgeCurve {
 // of running the pass-through and the voxel grid again (at 10 M points most of
 // a result's memory). Copies of a result share one of these, and
 // dropRerunData empties it for all of them at once; their next re-run then
-// starts from the pass-through and gives what a full run gives.
+// starts from the pass-through (a corners-only one needs none of it) and gives
+// what a full run gives.
 struct RerunData {
   std::shared_ptr<const CompactIndices> kept;  // indices left by the pass-through, finite
   std::shared_ptr<const VoxelGrid> grid;
   // Frees both for every result sharing this holder (rerunStart then starts
-  // its re-runs from the pass-through).
+  // its re-runs from the pass-through, but for the corners stage alone).
   void drop() {
     kept.reset();
     grid.reset();

@@ -429,6 +429,9 @@ void PlatePair::add(std::vector<EdgeLine>& out) {
       e.p0 = lift(bd, best.t0, edge, lower);
       e.p1 = lift(bd, best.t1, edge, lower);
     } else {
+      // The shadow's allowance above is a lap's: measured where the seam runs,
+      // this is a butt joint, whose gap is the gap.
+      if (gap > p_.max_opening) continue;
       e.joint = JointKind::Butt;
       e.p0 = 0.5 * (lift(bd, best.t0, bd.edgeA, a_) + lift(bd, best.t0, bd.edgeB, b_));
       e.p1 = 0.5 * (lift(bd, best.t1, bd.edgeA, a_) + lift(bd, best.t1, bd.edgeB, b_));

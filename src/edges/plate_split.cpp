@@ -281,8 +281,8 @@ int splitPlates(const PointCloud& cloud, const VoxelGrid& grid, std::vector<Plan
     // stray points into the others); the line must cross the footprint. A gap
     // not much wider than the raster's cells (3 mm at 2.4 mm cells: the Kinect
     // at 0.6 m) leaves fewer, and the footprint's ragged outline gives the
-    // strongest lines: the four strongest with a tenth, or twelve with a
-    // twentieth whose gap on the points is wider than the scan lines lie apart
+    // strongest lines: the four strongest with a tenth, or any of the twelve
+    // with a twentieth whose gap on the points is wider than the scan lines lie apart
     // (the empty bands between two scan lines are no gap).
     Channel gap;
     bool refined = false;

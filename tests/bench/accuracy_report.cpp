@@ -2,6 +2,7 @@
 // seeds), for the docs and closing notes; with --real-parts, the scenes of real
 // parts and sensor artefacts (issue 22). Not a test: it asserts nothing.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 #include <functional>
@@ -103,7 +104,11 @@ void realParts(const SeedRange& seeds) {
       if (seeds.misses && score.extra > 0)
         std::printf("  seed %llu: %d extra lines\n", static_cast<unsigned long long>(seed), score.extra);
       if (seeds.misses && missed && !seeds.save.empty()) {
-        const std::string base = seeds.save + "/" + sc.scene + "_" + std::to_string(seed);
+        // The row's name, not the scene's: several rows use one scene.
+        std::string name = sc.name;
+        for (char& ch : name)
+          if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+        const std::string base = seeds.save + "/" + name + "_" + std::to_string(seed);
         try {
           saveCloudPcd(concatenateClouds(out.clouds), base + ".pcd");
           sim::writeTruthFile(out.truth, base + ".truth");

@@ -298,7 +298,7 @@ void DetectionJobs::reportDropped(const std::optional<RerunMemory::Dropped>& dro
   if (!dropped) return;
   notices_->warning(tr("Memory is short (%1 MiB available): the data kept for fast re-runs (%2 MiB: the kept points "
                        "and the voxel grids of this detection and of the undo history's) is freed; the next "
-                       "parameter change runs the whole detection again")
+                       "parameter change runs the whole detection again (a corners-only change does not)")
                         .arg(double(dropped->available) / (1 << 20), 0, 'f', 0)
                         .arg(double(dropped->bytes) / (1 << 20), 0, 'f', 1));
 }
