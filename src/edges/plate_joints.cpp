@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "core/angles.h"
+#include "edges/corners.h"
 #include "edges/intersection_lines.h"
 
 namespace seamline::edges {
@@ -370,11 +371,8 @@ bool besideAnother(const EdgeLine& e, const std::vector<EdgeLine>& lines, std::s
     const EdgeLine& o = lines[i];
     const Eigen::Vector3d od = o.p1 - o.p0;
     if (std::abs(d.dot(od.normalized())) < std::cos(30 * kDeg)) continue;
-    for (int k = 0; k <= 8; ++k) {
-      const Eigen::Vector3d q = e.p0 + (e.p1 - e.p0) * (k / 8.0);
-      const double t = std::clamp((q - o.p0).dot(od) / od.squaredNorm(), 0.0, 1.0);
-      if ((q - (o.p0 + t * od)).norm() < reach) return true;
-    }
+    for (int k = 0; k <= 8; ++k)
+      if (distanceToSegment(e.p0 + (e.p1 - e.p0) * (k / 8.0), o.p0, o.p1) < reach) return true;
   }
   return false;
 }
