@@ -49,7 +49,7 @@ seamline_add_test(test_sim sim/test_simulator.cpp sim/test_real_parts.cpp sim/te
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp
                   edges/test_world_frame.cpp edges/test_cylinders.cpp edges/test_real_parts.cpp
-                  edges/test_voxel_grid.cpp edges/test_view_artefacts.cpp
+                  edges/test_voxel_grid.cpp edges/test_voxel_numbering.cpp edges/test_view_artefacts.cpp
                   edges/test_plane_steps.cpp edges/test_plane_model.cpp)
 seamline_add_test(test_registration registration/test_merge.cpp registration/test_icp_vs_pcl.cpp)
 # PCL's ICP is the reference for ours (registration/pcl_icp.h). GCC 12 warns about

@@ -8,6 +8,9 @@
 
 namespace seamline {
 
+// What is added to each axis's cell number before it is packed.
+constexpr int kCellKeyBias = 1 << 20;
+
 // Three cell numbers, biased by 2^20 and each taken modulo 2^21, packed x
 // highest: the key order is the (x, y, z) order of the cells.
 inline std::uint64_t packCellKey(std::uint64_t fx, std::uint64_t fy, std::uint64_t fz) {
@@ -19,7 +22,7 @@ inline std::uint64_t cellKeyField(std::uint64_t key, int axis) { return (key >> 
 
 inline std::uint64_t cellKey(const Eigen::Vector3d& q, double size, int dx = 0, int dy = 0, int dz = 0) {
   auto axis = [size](double x, int d) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / size)) + d + (1 << 20));
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / size)) + d + kCellKeyBias);
   };
   return packCellKey(axis(q.x(), dx), axis(q.y(), dy), axis(q.z(), dz));
 }

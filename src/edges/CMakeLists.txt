@@ -3,6 +3,7 @@ add_library(seamline_edges
   cylinders.cpp
   cylinder_curves.cpp
   cloud_scale.cpp
+  compact_indices.cpp
   edge_pipeline.cpp
   edge_report.cpp
   intersection_lines.cpp
@@ -19,6 +20,7 @@ add_library(seamline_edges
   root_fill.cpp
   view_artefacts.cpp
   voxel_grid.cpp
+  voxel_numbering.cpp
 )
 target_link_libraries(seamline_edges
   PUBLIC seamline_core

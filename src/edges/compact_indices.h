@@ -1,6 +1,7 @@
 #pragma once
 // A list of 32-bit indices in 2 bytes each where neighbours are close, 4 where
 // they are not: the pass-through's kept points and each point's voxel.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -30,6 +31,10 @@ class CompactIndices {
     reserve(values.size());
     for (std::uint32_t v : values) push_back(v);
   }
+
+  // The list of `values`, built on all cores: the same entries, compact or
+  // plain as appending them one by one would leave it.
+  static CompactIndices fromValues(const std::vector<std::uint32_t>& values);
 
   // Room for `count` entries, appended by push_back.
   void reserve(std::size_t count) {
@@ -72,6 +77,33 @@ class CompactIndices {
     const std::uint32_t first = first_[k >> kBlockBits];
     if (first & kSide) return side_[(std::size_t(first & ~kSide) << kBlockBits) + (k & (kBlock - 1))];
     return static_cast<std::uint32_t>(std::int64_t(first) + delta_[k]);
+  }
+  // Entries [begin, begin + count) into out: a loop over a block's deltas,
+  // not a test of the form for each.
+  void decode(std::size_t begin, std::size_t count, std::uint32_t* out) const {
+    if (wide_) {
+      std::copy(plain_.begin() + begin, plain_.begin() + begin + count, out);
+      return;
+    }
+    for (std::size_t k = begin, end = begin + count; k < end;) {
+      const std::size_t blockEnd = std::min(end, ((k >> kBlockBits) + 1) << kBlockBits);
+      const std::uint32_t first = first_[k >> kBlockBits];
+      if (first & kSide) {
+        const std::uint32_t* side = side_.data() + (std::size_t(first & ~kSide) << kBlockBits);
+        for (; k < blockEnd; ++k) *out++ = side[k & (kBlock - 1)];
+      } else {
+        for (; k < blockEnd; ++k) *out++ = static_cast<std::uint32_t>(std::int64_t(first) + delta_[k]);
+      }
+    }
+  }
+  // f(k, entry k) for k in [begin, end), decoded a block at a time.
+  template <typename F> void forEach(std::size_t begin, std::size_t end, F&& f) const {
+    std::uint32_t value[kBlock];
+    for (std::size_t k0 = begin; k0 < end; k0 += kBlock) {
+      const std::size_t count = std::min(kBlock, end - k0);
+      decode(k0, count, value);
+      for (std::size_t j = 0; j < count; ++j) f(k0 + j, value[j]);
+    }
   }
   std::size_t size() const { return wide_ ? plain_.size() : delta_.size(); }
   // The heap memory the list holds (its capacity, not only its size).

@@ -87,6 +87,41 @@ std::int16_t nearestPlane(const Cand& c, const std::vector<Plane>& planes, const
   return bestPlane;
 }
 
+// A point's moments, the outer product's six distinct entries only: the same
+// sums, bit for bit, as Moments::add (x * y is y * x), for two thirds of the work.
+struct PointSums {
+  double n = 0, sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add(const Eigen::Vector3d& p) {
+    n += 1;
+    sx += p.x(), sy += p.y(), sz += p.z();
+    xx += p.x() * p.x(), xy += p.x() * p.y(), xz += p.x() * p.z();
+    yy += p.y() * p.y(), yz += p.y() * p.z(), zz += p.z() * p.z();
+  }
+  Moments moments() const {
+    Moments m;
+    m.n = n;
+    m.sum = Eigen::Vector3d(sx, sy, sz);
+    m.outer << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+    return m;
+  }
+};
+
+// The points of one thread under `schedule(static)` (libgomp's split: the
+// first n % threads threads one more): the per-thread sums, and so the
+// results, stay those of the loop this replaced.
+struct PointRange {
+  std::size_t begin, end;
+};
+PointRange staticRange(std::size_t n, int threads, int me) {
+  const std::size_t t = static_cast<std::size_t>(threads), i = static_cast<std::size_t>(me);
+  const std::size_t q = n / t, r = n % t;
+  const std::size_t begin = q * i + std::min(i, r);
+  return {begin, begin + q + (i < r ? 1 : 0)};
+}
+
+// The lists are read a block at a time, decoded in loops of their own.
+constexpr std::size_t kDecodeBlock = 2048;
+
 // A point's plane: one byte a point when there are fewer than 255 planes (the
 // usual case: 10 MB instead of 20 at 10 M points), two bytes otherwise.
 template <typename Label> constexpr Label kNoPlane = std::numeric_limits<Label>::max();
@@ -102,23 +137,29 @@ template <typename Label> void labelAndRefit(const PointCloud& cloud, const Comp
   const Eigen::Vector3d ref = grid.reference();
   for (int pass = 0; pass <= refits; ++pass) {
     // Per-thread sums, added in thread order so a run repeats exactly.
-    std::vector<std::vector<Moments>> local(threads, std::vector<Moments>(P));
+    std::vector<std::vector<PointSums>> local(threads, std::vector<PointSums>(P));
 #pragma omp parallel num_threads(threads)
     {
       auto& mine = local[omp_get_thread_num()];
-#pragma omp for schedule(static)
-      for (std::size_t k = 0; k < kept.size(); ++k) {
-        if (progress && progress->isCancelled()) continue;  // no break out of an omp for
-        const Eigen::Vector3d p = cloud.points[kept[k]].cast<double>();
-        const std::int16_t bestPlane = nearestPlane(cand[pointVoxel[k]], planes, p, threshold);
-        pointLabel[k] = bestPlane >= 0 ? static_cast<Label>(bestPlane) : kNoPlane<Label>;
-        if (bestPlane >= 0) mine[bestPlane].add(p - ref);
+      const PointRange range = staticRange(kept.size(), omp_get_num_threads(), omp_get_thread_num());
+      std::uint32_t index[kDecodeBlock], voxel[kDecodeBlock];
+      for (std::size_t b0 = range.begin; b0 < range.end; b0 += kDecodeBlock) {
+        if (progress && progress->isCancelled()) break;  // thrown below
+        const std::size_t count = std::min(kDecodeBlock, range.end - b0);
+        kept.decode(b0, count, index);
+        pointVoxel.decode(b0, count, voxel);
+        for (std::size_t j = 0; j < count; ++j) {
+          const Eigen::Vector3d p = cloud.points[index[j]].cast<double>();
+          const std::int16_t bestPlane = nearestPlane(cand[voxel[j]], planes, p, threshold);
+          pointLabel[b0 + j] = bestPlane >= 0 ? static_cast<Label>(bestPlane) : kNoPlane<Label>;
+          if (bestPlane >= 0) mine[bestPlane].add(p - ref);
+        }
       }
     }
     checkCancelled(progress);
     std::vector<Moments> sums(P);
     for (const auto& t : local)
-      for (int k = 0; k < P; ++k) sums[k].add(t[k]);
+      for (int k = 0; k < P; ++k) sums[k].add(t[k].moments());
     for (int k = 0; k < P; ++k) {
       const PlaneFit fit = fitPlane(sums[k], ref);
       if (!fit.ok) continue;
@@ -140,23 +181,23 @@ template <typename Label> void writeInliers(const PointCloud& cloud, const Compa
                                             const std::vector<Label>& pointLabel, std::vector<Plane>& planes,
                                             int threads) {
   const int P = static_cast<int>(planes.size());
-  const std::int64_t n = static_cast<std::int64_t>(kept.size());
+  const std::size_t n = kept.size();
   std::vector<std::vector<std::size_t>> count(threads, std::vector<std::size_t>(P, 0));
   std::vector<std::vector<Eigen::Vector3d>> lo(threads), hi(threads);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int me = 0; me < threads; ++me) {
-    const std::int64_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
+    const std::size_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
     auto& cnt = count[me];
     std::vector<Eigen::Vector3d> mn(P, Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
     std::vector<Eigen::Vector3d> mx(P, -mn.front());
-    for (std::int64_t k = b0; k < b1; ++k) {
+    kept.forEach(b0, b1, [&](std::size_t k, std::uint32_t index) {
       const Label l = pointLabel[k];
-      if (l == kNoPlane<Label>) continue;
+      if (l == kNoPlane<Label>) return;
       ++cnt[l];
-      const Eigen::Vector3d q = cloud.points[kept[k]].cast<double>();
+      const Eigen::Vector3d q = cloud.points[index].cast<double>();
       mn[l] = mn[l].cwiseMin(q);
       mx[l] = mx[l].cwiseMax(q);
-    }
+    });
     lo[me] = std::move(mn);
     hi[me] = std::move(mx);
   }
@@ -176,12 +217,12 @@ template <typename Label> void writeInliers(const PointCloud& cloud, const Compa
   }
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int me = 0; me < threads; ++me) {
-    const std::int64_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
+    const std::size_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
     auto& at = offset[me];
-    for (std::int64_t k = b0; k < b1; ++k) {
+    kept.forEach(b0, b1, [&](std::size_t k, std::uint32_t index) {
       const Label l = pointLabel[k];
-      if (l != kNoPlane<Label>) planes[l].inliers[at[l]++] = kept[k];
-    }
+      if (l != kNoPlane<Label>) planes[l].inliers[at[l]++] = index;
+    });
   }
 }
 

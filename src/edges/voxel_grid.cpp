@@ -4,70 +4,17 @@
 #include <cmath>
 
 #include <omp.h>
+
 #include <cstdint>
+
+#include "core/grid_key.h"
+#include "edges/voxel_numbering.h"
 
 namespace seamline::edges {
 
-namespace {
-constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
-constexpr int kBias = 1 << 20;  // 21 bits per axis: +-1M voxels
-inline std::uint64_t mix(std::uint64_t k) {
-  k ^= k >> 33;
-  k *= 0xff51afd7ed558ccdULL;
-  k ^= k >> 33;
-  return k;
-}
-}  // namespace
-
 std::uint64_t VoxelGrid::key(int ix, int iy, int iz) {
-  return (std::uint64_t(ix + kBias) << 42) | (std::uint64_t(iy + kBias) << 21) | std::uint64_t(iz + kBias);
-}
-
-// One hash for a cell of one capture; capture 0 hashes as the key alone.
-inline std::uint64_t slotHash(std::uint64_t k, std::uint32_t view) {
-  return mix(k ^ (std::uint64_t(view) * 0x9E3779B97F4A7C15ULL));
-}
-
-std::int64_t VoxelGrid::lookup(std::uint64_t k, std::uint32_t view) const {
-  if (slots_.empty()) return -1;
-  for (std::size_t s = slotHash(k, view) & mask_;; s = (s + 1) & mask_) {
-    if (slots_[s].key == k && slots_[s].view == view) return slots_[s].value;
-    if (slots_[s].key == kEmpty) return -1;
-  }
-}
-
-void VoxelGrid::grow(std::size_t cells) {
-  std::size_t cap = slots_.empty() ? 1 << 16 : slots_.size() * 2;
-  while (cap < 2 * cells) cap *= 2;
-  std::vector<Slot> slots(cap);
-  const std::size_t mask = cap - 1;
-  for (const Slot& old : slots_) {
-    if (old.key == kEmpty) continue;
-    std::size_t s = slotHash(old.key, old.view) & mask;
-    while (slots[s].key != kEmpty) s = (s + 1) & mask;
-    slots[s] = old;
-  }
-  slots_.swap(slots);
-  mask_ = mask;
-}
-
-std::uint32_t VoxelGrid::insert(std::uint64_t k, std::uint32_t view) {
-  if ((cells_.size() + 1) * 2 > slots_.size()) grow(cells_.size() + 1);
-  std::size_t s = slotHash(k, view) & mask_;
-  while (true) {
-    if (slots_[s].key == k && slots_[s].view == view) return slots_[s].value;
-    if (slots_[s].key == kEmpty) break;
-    s = (s + 1) & mask_;
-  }
-  const auto v = static_cast<std::uint32_t>(cells_.size());
-  slots_[s] = {k, v, view};
-  if (!views_.empty() || view != 0) {
-    views_.resize(cells_.size(), 0);
-    views_.push_back(view);
-  }
-  cells_.push_back({static_cast<int>((k >> 42) & 0x1fffff) - kBias, static_cast<int>((k >> 21) & 0x1fffff) - kBias,
-                    static_cast<int>(k & 0x1fffff) - kBias});
-  return v;
+  return packCellKey(std::uint64_t(ix + kCellKeyBias), std::uint64_t(iy + kCellKeyBias),
+                     std::uint64_t(iz + kCellKeyBias));
 }
 
 VoxelGrid::VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, double voxel_size,
@@ -75,75 +22,14 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, dou
     : voxel_size_(voxel_size) {
   if (indices.empty()) return;
   reference_ = cloud.points[indices.front()].cast<double>();
-  const double inv = 1.0 / voxel_size;
-  const std::int64_t n = static_cast<std::int64_t>(indices.size());
-  point_voxel_.reserve(indices.size());
-  // Surfaces fill a few points per voxel; reserving avoids most regrowth.
-  cells_.reserve(indices.size() / 4 + 1024);
-  // One thread fills the hash in point order, so the voxel numbering (and all
-  // that follows from it) is the same on any number of cores.
-  std::uint64_t lastKey = kEmpty;
-  std::uint32_t lastVoxel = 0;
-  // The voxels met lately, direct-mapped by a multiplicative hash of the key: a
-  // scan line meets the voxels of the lines before it (a few hundred voxels
-  // back, in any direction the sensor's rows run), and this table stays in the
-  // cache where the hash table does not. Almost every miss is a new voxel.
-  struct Recent {
-    std::uint64_t key = kEmpty;
-    std::uint32_t voxel = 0;
-  };
-  std::vector<Recent> recent(1 << 14);
-  // Keys are computed on all cores a block at a time (a block's keys stay in
-  // the cache, and no array of n keys is allocated), then numbered in order.
-  constexpr std::int64_t kBlock = 1 << 16;
-  std::vector<std::uint64_t> keys(static_cast<std::size_t>(std::min(n, kBlock)));
-  // The capture of the points being numbered (indices ascend, captures are ranges).
-  const bool split = view_begins && view_begins->size() > 1;
-  std::uint32_t view = 0;
-  auto nextViewAt = [&]() -> std::uint64_t {
-    return split && view + 1 < view_begins->size() ? (*view_begins)[view + 1] : ~std::uint64_t(0);
-  };
-  std::uint64_t viewEnd = nextViewAt();
-  if (split) views_.reserve(cells_.capacity());
-  for (std::int64_t b0 = 0; b0 < n; b0 += kBlock) {
-    if ((b0 & 0xfffff) == 0) checkCancelled(progress);  // every million points
-    const std::int64_t b1 = std::min(n, b0 + kBlock);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t k = b0; k < b1; ++k) {
-      // The caller checked the range (checkCellRange): rel / size + kBias is
-      // positive, so truncation is the floor, without a call to floor() per axis.
-      const Eigen::Vector3d rel = (cloud.points[indices[k]].cast<double>() - reference_) * inv;
-      keys[k - b0] = key(static_cast<int>(rel.x() + kBias) - kBias, static_cast<int>(rel.y() + kBias) - kBias,
-                         static_cast<int>(rel.z() + kBias) - kBias);
-    }
-    for (std::int64_t k = b0; k < b1; ++k) {
-      if (indices[k] >= viewEnd) {
-        // A new capture: nothing met so far is one of its voxels.
-        while (indices[k] >= viewEnd) {
-          ++view;
-          viewEnd = nextViewAt();
-        }
-        lastKey = kEmpty;
-        std::fill(recent.begin(), recent.end(), Recent{});
-      }
-      const std::uint64_t kk = keys[k - b0];
-      // Neighbouring pixels usually share a voxel: skip the hash for them.
-      if (kk != lastKey) {
-        lastKey = kk;
-        Recent& r = recent[(kk * 0x9E3779B97F4A7C15ULL) >> 50];
-        if (r.key != kk) r = {kk, insert(kk, view)};
-        lastVoxel = r.voxel;
-      }
-      point_voxel_.push_back(lastVoxel);
-    }
-    // The first block's voxels, scaled to the cloud, size the table once: each
-    // doubling rehashes it and touches fresh memory (page faults on first use).
-    if (b0 == 0 && b1 < n) grow(static_cast<std::size_t>(double(cells_.size()) * double(n) / double(b1)));
-  }
-  // The reserve above is sized for the densest surfaces; the grid is kept for
-  // re-runs, so its spare capacity (12 bytes a quarter point) is given back.
-  cells_.shrink_to_fit();
-  views_.shrink_to_fit();
+  VoxelNumbering numbering = numberVoxels(cloud, indices, reference_, voxel_size, view_begins, progress);
+  cells_.resize(numbering.keys.size());
+  for (std::size_t v = 0; v < cells_.size(); ++v)
+    for (int axis = 0; axis < 3; ++axis)
+      cells_[v][axis] = static_cast<int>(cellKeyField(numbering.keys[v], axis)) - kCellKeyBias;
+  views_ = std::move(numbering.views);
+  point_voxel_ = CompactIndices::fromValues(numbering.point_voxel);
+  numbering = {};  // the plain list is four bytes a point
   sumMoments(cloud, indices, progress);
   buildAdjacency();
   computeNormals();
@@ -151,7 +37,7 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, dou
 
 // Each voxel's point moments, relative to its corner, and its centroid.
 void VoxelGrid::sumMoments(const PointCloud& cloud, const CompactIndices& indices, const Progress* progress) {
-  const std::int64_t n = static_cast<std::int64_t>(indices.size());
+  const std::size_t n = indices.size();
   moments_.assign(cells_.size(), LocalMoments{});
   // Each thread sums the voxels of its own range of numbers: no two write one
   // voxel, and each voxel's sum runs in point order on any number of cores.
@@ -160,28 +46,45 @@ void VoxelGrid::sumMoments(const PointCloud& cloud, const CompactIndices& indice
   {
     const std::uint64_t threads = static_cast<std::uint64_t>(omp_get_num_threads());
     const std::uint64_t me = static_cast<std::uint64_t>(omp_get_thread_num());
-    const std::uint32_t lo = static_cast<std::uint32_t>(cells_.size() * me / threads);
-    const std::uint32_t hi = static_cast<std::uint32_t>(cells_.size() * (me + 1) / threads);
-    for (std::int64_t k = 0; k < n; ++k) {
-      if ((k & 0xfffff) == 0 && progress && progress->isCancelled()) break;  // thrown below
-      const std::uint32_t v = point_voxel_[k];
-      if (v < lo || v >= hi) continue;
-      const auto& c = cells_[v];
-      const Eigen::Vector3d rel = cloud.points[indices[k]].cast<double>() - reference_;
-      const float x = static_cast<float>(rel.x() - c[0] * voxel_size_);
-      const float y = static_cast<float>(rel.y() - c[1] * voxel_size_);
-      const float z = static_cast<float>(rel.z() - c[2] * voxel_size_);
-      LocalMoments& m = moments_[v];
-      m.n += 1;
-      m.sx += x;
-      m.sy += y;
-      m.sz += z;
-      m.xx += x * x;
-      m.xy += x * y;
-      m.xz += x * z;
-      m.yy += y * y;
-      m.yz += y * z;
-      m.zz += z * z;
+    // Voxels are numbered in point order, so the voxel of the point at a
+    // fraction of the list splits the points about evenly (an even split of
+    // the numbers left one thread twice the points of the other).
+    // (A running maximum: the ranges must not overlap.)
+    auto split = [&](std::uint64_t t) {
+      std::uint32_t at = 0;
+      for (std::uint64_t s = 1; s <= t; ++s)
+        at = std::max(at, s == threads ? static_cast<std::uint32_t>(cells_.size()) : point_voxel_[n * s / threads]);
+      return at;
+    };
+    const std::uint32_t lo = split(me), hi = split(me + 1);
+    // A block of the two lists at a time, decoded in loops of their own.
+    constexpr std::size_t kBlock = 2048;
+    std::uint32_t voxel[kBlock], index[kBlock];
+    for (std::size_t b0 = 0; b0 < n; b0 += kBlock) {
+      if ((b0 & 0xfffff) < kBlock && progress && progress->isCancelled()) break;  // thrown below
+      const std::size_t count = std::min(kBlock, n - b0);
+      point_voxel_.decode(b0, count, voxel);
+      indices.decode(b0, count, index);
+      for (std::size_t j = 0; j < count; ++j) {
+        const std::uint32_t v = voxel[j];
+        if (v < lo || v >= hi) continue;
+        const auto& c = cells_[v];
+        const Eigen::Vector3d rel = cloud.points[index[j]].cast<double>() - reference_;
+        const float x = static_cast<float>(rel.x() - c[0] * voxel_size_);
+        const float y = static_cast<float>(rel.y() - c[1] * voxel_size_);
+        const float z = static_cast<float>(rel.z() - c[2] * voxel_size_);
+        LocalMoments& m = moments_[v];
+        m.n += 1;
+        m.sx += x;
+        m.sy += y;
+        m.sz += z;
+        m.xx += x * x;
+        m.xy += x * y;
+        m.xz += x * z;
+        m.yy += y * y;
+        m.yz += y * z;
+        m.zz += z * z;
+      }
     }
   }
   checkCancelled(progress);
@@ -275,10 +178,6 @@ void sweepForward(const SortedCell* s, std::size_t n, const std::array<std::uint
 }  // namespace
 
 void VoxelGrid::buildAdjacency() {
-  // Neighbours are all anyone asks for from here on: the hash can go. (Not
-  // `slots_ = {}`: that assigns an empty initializer list and keeps the memory.)
-  std::vector<Slot>().swap(slots_);
-  mask_ = 0;
   // Adjacency is symmetric: find the 13 forward neighbours and mirror them.
   // They are found by a sweep over the cells in key order (x, then y, then z),
   // not by 13 probes of the hash: the cells of column (x+dx, y+dy) just above
@@ -327,10 +226,8 @@ void VoxelGrid::buildAdjacency() {
 std::size_t VoxelGrid::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(centroids_) + bytes(moments_) + bytes(cells_) + bytes(views_) + point_voxel_.memoryBytes() +
-         bytes(adjacency_) + bytes(adjacency_start_) + bytes(normals_) + bytes(slots_);
+         bytes(adjacency_) + bytes(adjacency_start_) + bytes(normals_);
 }
-
-std::int64_t VoxelGrid::find(int ix, int iy, int iz, std::uint32_t view) const { return lookup(key(ix, iy, iz), view); }
 
 void VoxelGrid::computeNormals() {
   // 0.10: a patch whose noise is well under a third of its extent. The Kinect

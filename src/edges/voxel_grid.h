@@ -56,9 +56,6 @@ class VoxelGrid {
   // The heap memory the grid holds once built.
   std::size_t memoryBytes() const;
 
-  // -1 when the cell is empty; only while the grid is being built (the hash is
-  // freed once the neighbour lists exist).
-  std::int64_t find(int ix, int iy, int iz, std::uint32_t view = 0) const;
   // The occupied voxels among the 26 around v (precomputed once).
   const std::uint32_t* neighboursBegin(std::uint32_t v) const { return adjacency_.data() + adjacency_start_[v]; }
   const std::uint32_t* neighboursEnd(std::uint32_t v) const { return adjacency_.data() + adjacency_start_[v + 1]; }
@@ -74,10 +71,6 @@ class VoxelGrid {
 
  private:
   static std::uint64_t key(int ix, int iy, int iz);
-  std::int64_t lookup(std::uint64_t k, std::uint32_t view) const;
-  std::uint32_t insert(std::uint64_t k, std::uint32_t view);
-  // Doubles the table, or more until `cells` fit at half load.
-  void grow(std::size_t cells);
   void sumMoments(const PointCloud& cloud, const CompactIndices& indices, const Progress* progress);
   void buildAdjacency();
   void computeNormals();
@@ -98,15 +91,6 @@ class VoxelGrid {
   CompactIndices point_voxel_;
   std::vector<std::uint32_t> adjacency_, adjacency_start_{0};
   std::vector<Eigen::Vector3f> normals_;
-  // Open addressing, linear probing; kEmpty marks a free slot.
-  // Key and value side by side: one cache miss a probe, not two.
-  struct Slot {
-    std::uint64_t key = ~std::uint64_t(0);
-    std::uint32_t value = 0;
-    std::uint32_t view = 0;  // in the padding: still 16 bytes a slot
-  };
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0;
 };
 
 }  // namespace seamline::edges
