@@ -27,12 +27,16 @@ CompactIndices passThrough(const PointCloud& cloud, const PassThroughParams& p, 
   for (std::int64_t b = 0; b < blocks; ++b) {
     if (progress && progress->isCancelled()) continue;  // thrown below
     const std::size_t end = std::min(n, std::size_t(b + 1) * kBlock);
+    // Counted in registers, stored once: the blocks' counts share cache lines.
+    std::size_t finiteHere = 0, keptHere = 0;
     for (std::size_t i = std::size_t(b) * kBlock; i < end; ++i) {
       const Eigen::Vector3f& q = cloud.points[i];
       if (!isFinite(q)) continue;
-      ++finite[b];
-      kept[b + 1] += keeps(q);
+      ++finiteHere;
+      keptHere += keeps(q);
     }
+    finite[b] = finiteHere;
+    kept[b + 1] = keptHere;
   }
   checkCancelled(progress);
   std::size_t finiteCount = 0;

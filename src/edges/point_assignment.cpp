@@ -119,6 +119,11 @@ PointRange staticRange(std::size_t n, int threads, int me) {
   return {begin, begin + q + (i < r ? 1 : 0)};
 }
 
+// Entries past the end of each thread's own sums and counts, written for
+// every point: with a cache line of them unused, no two threads' writes share
+// a line (their allocations lie side by side in the heap).
+template <typename T> constexpr std::size_t kPad = 64 / sizeof(T) + 1;
+
 // The lists are read a block at a time, decoded in loops of their own.
 constexpr std::size_t kDecodeBlock = 2048;
 
@@ -137,7 +142,7 @@ template <typename Label> void labelAndRefit(const PointCloud& cloud, const Comp
   const Eigen::Vector3d ref = grid.reference();
   for (int pass = 0; pass <= refits; ++pass) {
     // Per-thread sums, added in thread order so a run repeats exactly.
-    std::vector<std::vector<PointSums>> local(threads, std::vector<PointSums>(P));
+    std::vector<std::vector<PointSums>> local(threads, std::vector<PointSums>(P + kPad<PointSums>));
 #pragma omp parallel num_threads(threads)
     {
       auto& mine = local[omp_get_thread_num()];
@@ -182,14 +187,15 @@ template <typename Label> void writeInliers(const PointCloud& cloud, const Compa
                                             int threads) {
   const int P = static_cast<int>(planes.size());
   const std::size_t n = kept.size();
-  std::vector<std::vector<std::size_t>> count(threads, std::vector<std::size_t>(P, 0));
+  std::vector<std::vector<std::size_t>> count(threads, std::vector<std::size_t>(P + kPad<std::size_t>, 0));
   std::vector<std::vector<Eigen::Vector3d>> lo(threads), hi(threads);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int me = 0; me < threads; ++me) {
     const std::size_t b0 = n * me / threads, b1 = n * (me + 1) / threads;
     auto& cnt = count[me];
-    std::vector<Eigen::Vector3d> mn(P, Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
-    std::vector<Eigen::Vector3d> mx(P, -mn.front());
+    std::vector<Eigen::Vector3d> mn(P + kPad<Eigen::Vector3d>,
+                                    Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
+    std::vector<Eigen::Vector3d> mx(mn.size(), -mn.front());
     kept.forEach(b0, b1, [&](std::size_t k, std::uint32_t index) {
       const Label l = pointLabel[k];
       if (l == kNoPlane<Label>) return;
@@ -201,7 +207,7 @@ template <typename Label> void writeInliers(const PointCloud& cloud, const Compa
     lo[me] = std::move(mn);
     hi[me] = std::move(mx);
   }
-  std::vector<std::vector<std::size_t>> offset(threads, std::vector<std::size_t>(P, 0));
+  std::vector<std::vector<std::size_t>> offset(threads, std::vector<std::size_t>(P + kPad<std::size_t>, 0));
   for (int k = 0; k < P; ++k) {
     Plane& p = planes[k];
     p.min = lo[0][k];

@@ -22,8 +22,9 @@ inline std::uint64_t slotHash(std::uint64_t k, std::uint32_t view) {
 
 // The cells of one range of points, numbered in the order met: open
 // addressing with linear probing, key and number side by side (one cache miss
-// a probe, not two).
-class FirstSeen {
+// a probe, not two). One a thread, each on cache lines of its own: an insert
+// writes the ends of its lists.
+class alignas(64) FirstSeen {
  public:
   FirstSeen() { rehash(1 << 15); }
   std::size_t size() const { return keys.size(); }
