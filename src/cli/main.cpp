@@ -51,8 +51,6 @@ int main(int argc, char** argv) {
   // First-touch page faults cost more than the pipeline's arithmetic on
   // virtual machines: freed memory stays in the heap, and huge pages back it.
   seamline::setUpHeap();
-#pragma omp parallel
-  { }
 
   CLI::App app{"Seamline: weld seams from point clouds, in metres.", "seamline-cli"};
   app.footer(kSynopsis);
