@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace seamline::edges {
 
@@ -18,7 +19,7 @@ std::size_t firstFarEntry(const std::uint32_t* block, std::size_t count) {
 }
 }  // namespace
 
-CompactIndices CompactIndices::fromValues(const std::vector<std::uint32_t>& values) {
+CompactIndices CompactIndices::fromValues(std::vector<std::uint32_t> values) {
   CompactIndices out;
   const std::size_t n = values.size();
   const std::int64_t blocks = static_cast<std::int64_t>((n + kBlock - 1) / kBlock);
@@ -41,7 +42,7 @@ CompactIndices CompactIndices::fromValues(const std::vector<std::uint32_t>& valu
     const std::size_t side = sideBlocks * kBlock + far[b] + 1, before = std::size_t(b) * kBlock + far[b];
     if (side / kBlock > 16 && side > before / 8) {
       std::vector<std::uint32_t>().swap(out.first_);
-      out.plain_ = values;
+      out.plain_ = std::move(values);
       out.wide_ = true;
       return out;
     }

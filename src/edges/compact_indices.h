@@ -34,7 +34,7 @@ class CompactIndices {
 
   // The list of `values`, built on all cores: the same entries, compact or
   // plain as appending them one by one would leave it.
-  static CompactIndices fromValues(const std::vector<std::uint32_t>& values);
+  static CompactIndices fromValues(std::vector<std::uint32_t> values);
 
   // Room for `count` entries, appended by push_back.
   void reserve(std::size_t count) {

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <utility>
+
 #include "core/errors.h"
 
 namespace seamline::edges {
@@ -56,7 +58,7 @@ CompactIndices passThrough(const PointCloud& cloud, const PassThroughParams& p, 
     for (std::size_t i = std::size_t(b) * kBlock; i < end; ++i)
       if (isFinite(cloud.points[i]) && keeps(cloud.points[i])) *out++ = static_cast<std::uint32_t>(i);
   }
-  return CompactIndices::fromValues(values);
+  return CompactIndices::fromValues(std::move(values));
 }
 
 }  // namespace seamline::edges

@@ -88,7 +88,8 @@ std::int16_t nearestPlane(const Cand& c, const std::vector<Plane>& planes, const
 }
 
 // A point's moments, the outer product's six distinct entries only: the same
-// sums, bit for bit, as Moments::add (x * y is y * x), for two thirds of the work.
+// sums, bit for bit, as Moments::add (x * y is y * x; the build contracts no
+// multiply-adds), for two thirds of the work.
 struct PointSums {
   double n = 0, sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   void add(const Eigen::Vector3d& p) {

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include <omp.h>
-
 #include <cstdint>
 
 #include "core/grid_key.h"
@@ -27,8 +26,10 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, dou
   for (std::size_t v = 0; v < cells_.size(); ++v)
     for (int axis = 0; axis < 3; ++axis)
       cells_[v][axis] = static_cast<int>(cellKeyField(numbering.keys[v], axis)) - kCellKeyBias;
+  // The grid is kept for re-runs: no spare capacity (the lists grew by doubling).
   views_ = std::move(numbering.views);
-  point_voxel_ = CompactIndices::fromValues(numbering.point_voxel);
+  views_.shrink_to_fit();
+  point_voxel_ = CompactIndices::fromValues(std::move(numbering.point_voxel));
   numbering = {};  // the plain list is four bytes a point
   sumMoments(cloud, indices, progress);
   buildAdjacency();

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <new>
 
 #include "core/grid_key.h"
 
@@ -199,10 +200,19 @@ VoxelNumbering numberVoxels(const PointCloud& cloud, const CompactIndices& indic
   for (std::size_t c = 0; c <= ranges; ++c) begin[c] = n * c / ranges;
   std::vector<FirstSeen> tables(ranges);
   const NumberingInput range{cloud, indices, reference, 1.0 / voxel_size, view_begins};
+  // The tables grow inside the parallel loop, and an exception may not leave
+  // it (the program would end): an allocation that fails is thrown after it.
+  std::vector<char> outOfMemory(ranges, 0);
 #pragma omp parallel for schedule(static, 1)
-  for (std::int64_t c = 0; c < static_cast<std::int64_t>(ranges); ++c)
-    numberRange(range, begin[c], begin[c + 1], tables[c], out.point_voxel.data(), progress);
+  for (std::int64_t c = 0; c < static_cast<std::int64_t>(ranges); ++c) try {
+      numberRange(range, begin[c], begin[c + 1], tables[c], out.point_voxel.data(), progress);
+    } catch (const std::bad_alloc&) {
+      outOfMemory[c] = 1;
+    }
+  if (std::find(outOfMemory.begin(), outOfMemory.end(), 1) != outOfMemory.end()) throw std::bad_alloc();
   checkCancelled(progress);  // a range stopped early only when cancelled
+  // Range 0's numbers are the whole list's; its table is still searched below
+  // (find reads only its slots).
   out.keys = std::move(tables[0].keys);
   out.views = std::move(tables[0].views);
   std::vector<std::vector<std::uint32_t>> global(ranges);

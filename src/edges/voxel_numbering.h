@@ -23,7 +23,7 @@ struct VoxelNumbering {
 // 2^20 - 2 cells of it (checkCellRange). With `view_begins` (the first cloud
 // index of each capture, ascending; `indices` ascend) of more than one capture,
 // each capture's points get cells of their own. Polls `progress` (may be null):
-// throws Cancelled.
+// throws CancelledError.
 VoxelNumbering numberVoxels(const PointCloud& cloud, const CompactIndices& indices, const Eigen::Vector3d& reference,
                             double voxel_size, const std::vector<std::uint32_t>* view_begins, const Progress* progress);
 

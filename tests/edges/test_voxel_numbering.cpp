@@ -61,14 +61,21 @@ edges::VoxelNumbering numberedInOrder(const PointCloud& cloud, const std::vector
 // be the one-pass numbering, whatever the number of cores (which decides the
 // ranges), with one capture or several.
 TEST(VoxelNumbering, IsTheFirstSeenOrderOnAnyNumberOfCores) {
-  PointCloud cloud = scannedRows(600, 500, 3);  // 300 k points: up to four ranges of 64 k
+  PointCloud cloud = scannedRows(620, 500, 3);
   std::vector<std::uint32_t> kept;
   for (std::uint32_t k = 0; k < cloud.size(); ++k)
     if (k % 7 != 3) kept.push_back(k);  // gaps, as NaN pixels leave
+  ASSERT_GE(kept.size(), 4u << 16);     // four ranges of 64 k points on four threads
   const edges::CompactIndices compact(kept);
   const Eigen::Vector3d reference = cloud.points[kept.front()].cast<double>();
-  const std::vector<std::vector<std::uint32_t>> captures = {{}, {0u, 120000u}, {0u, 70000u, 150000u, 230000u}};
-  const int cores = omp_get_max_threads();
+  // One capture, two, four, and four of which one is empty.
+  const std::vector<std::vector<std::uint32_t>> captures = {
+      {}, {0u, 120000u}, {0u, 70000u, 150000u, 230000u}, {0u, 70000u, 70000u, 230000u}};
+  // Restores the number of threads however the test ends.
+  struct Threads {
+    int cores = omp_get_max_threads();
+    ~Threads() { omp_set_num_threads(cores); }
+  } restore;
   for (const auto& begins : captures) {
     const edges::VoxelNumbering truth = numberedInOrder(cloud, kept, reference, 0.004, begins);
     ASSERT_GT(truth.keys.size(), 10000u);
@@ -81,7 +88,6 @@ TEST(VoxelNumbering, IsTheFirstSeenOrderOnAnyNumberOfCores) {
       EXPECT_EQ(got.point_voxel, truth.point_voxel) << threads << " threads, " << begins.size() << " captures";
     }
   }
-  omp_set_num_threads(cores);
 }
 
 TEST(VoxelNumbering, ACancelledRunThrows) {
@@ -120,8 +126,9 @@ TEST(CompactIndices, FromValuesEqualsAppendingOneByOne) {
   std::vector<std::uint32_t> random(50000);
   for (auto& v : random) v = any(rng);
   check(random, "no order");
-  // Just under and just over the widening test: 16 and 17 blocks aside in a long list.
-  for (std::size_t aside : {std::size_t(16), std::size_t(17), std::size_t(40)}) {
+  // Around the widening test (more than 16 whole blocks aside before the one
+  // going aside): 16 and 17 stay compact, 18 go plain at the 18th, 40 too.
+  for (std::size_t aside : {std::size_t(16), std::size_t(17), std::size_t(18), std::size_t(40)}) {
     std::vector<std::uint32_t> some = scan;
     for (std::size_t b = 0; b < aside; ++b) some[b * edges::CompactIndices::kBlock * 3 + 7] += far(rng);
     check(some, "blocks aside");
