@@ -20,6 +20,16 @@ inline std::uint64_t packCellKey(std::uint64_t fx, std::uint64_t fy, std::uint64
 // The biased cell number along `axis` (0 x, 1 y, 2 z) of a packed key.
 inline std::uint64_t cellKeyField(std::uint64_t key, int axis) { return (key >> (42 - 21 * axis)) & 0x1fffff; }
 
+// Spreads a packed key over all 64 bits (MurmurHash3's finaliser, two rounds):
+// neighbouring cells' keys differ in a few low bits of a field, and open
+// addressing on the low bits would cluster them.
+inline std::uint64_t mixCellKey(std::uint64_t k) {
+  k ^= k >> 33;
+  k *= 0xff51afd7ed558ccdULL;
+  k ^= k >> 33;
+  return k;
+}
+
 inline std::uint64_t cellKey(const Eigen::Vector3d& q, double size, int dx = 0, int dy = 0, int dz = 0) {
   auto axis = [size](double x, int d) {
     return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / size)) + d + kCellKeyBias);

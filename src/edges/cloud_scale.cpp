@@ -101,12 +101,7 @@ class SampleNeighbourhoods {
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
-  static std::size_t mix(std::uint64_t k) {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdULL;
-    k ^= k >> 33;
-    return static_cast<std::size_t>(k);
-  }
+  static std::size_t mix(std::uint64_t k) { return static_cast<std::size_t>(mixCellKey(k)); }
   void insert(std::uint64_t k) {
     const std::size_t mask = keys_.size() - 1;
     for (std::size_t s = mix(k) & mask;; s = (s + 1) & mask) {

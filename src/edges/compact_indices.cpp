@@ -29,9 +29,8 @@ CompactIndices CompactIndices::fromValues(std::vector<std::uint32_t> values) {
     const std::size_t begin = std::size_t(b) * kBlock;
     far[b] = static_cast<std::uint32_t>(firstFarEntry(values.data() + begin, std::min(kBlock, n - begin)));
   }
-  // push_back widens when a block goes aside and the side then holds more than
-  // 16 blocks and more than an eighth of the entries before this one; the
-  // blocks before it are whole, so the test needs only their count.
+  // push_back's test where each block goes aside; the blocks before it are
+  // whole, so the side's size needs only their count.
   out.first_.resize(static_cast<std::size_t>(blocks));
   std::size_t sideBlocks = 0;
   for (std::int64_t b = 0; b < blocks; ++b) {
@@ -40,7 +39,7 @@ CompactIndices CompactIndices::fromValues(std::vector<std::uint32_t> values) {
       continue;
     }
     const std::size_t side = sideBlocks * kBlock + far[b] + 1, before = std::size_t(b) * kBlock + far[b];
-    if (side / kBlock > 16 && side > before / 8) {
+    if (tooMuchAside(side, before)) {
       std::vector<std::uint32_t>().swap(out.first_);
       out.plain_ = std::move(values);
       out.wide_ = true;

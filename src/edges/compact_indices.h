@@ -68,7 +68,7 @@ class CompactIndices {
       for (std::size_t j = k & ~(kBlock - 1); j < k; ++j) side_.push_back((*this)[j]);
       side_.push_back(value);
       first = kSide | static_cast<std::uint32_t>(at >> kBlockBits);
-      if (side_.size() / kBlock > 16 && side_.size() > delta_.size() / 8) return widen(), void();
+      if (tooMuchAside(side_.size(), delta_.size())) return widen(), void();
     }
     delta_.push_back(static_cast<std::int16_t>(first & kSide ? 0 : d));
   }
@@ -171,6 +171,11 @@ class CompactIndices {
 
  private:
   static constexpr std::uint32_t kSide = std::uint32_t(1) << 31;  // in first_: the block is side_'s nth
+
+  // Whether the list goes plain when a block has just gone aside: the side then
+  // holds `side` entries (over 16 blocks' worth), more than an eighth of the
+  // `before` entries ahead of the one being added.
+  static bool tooMuchAside(std::size_t side, std::size_t before) { return side / kBlock > 16 && side > before / 8; }
 
   // Everything plainly from now on: the entries so far and the one being added
   // (the last of side_).

@@ -29,10 +29,9 @@ VoxelGrid::VoxelGrid(const PointCloud& cloud, const CompactIndices& indices, dou
   // The grid is kept for re-runs: no spare capacity (the lists grew by doubling).
   views_ = std::move(numbering.views);
   views_.shrink_to_fit();
-  point_voxel_ = CompactIndices::fromValues(std::move(numbering.point_voxel));
-  numbering = {};  // the plain list is four bytes a point
+  point_voxel_ = CompactIndices::fromValues(std::move(numbering.point_voxel));  // frees the plain list
   sumMoments(cloud, indices, progress);
-  buildAdjacency();
+  buildAdjacency(numbering.keys);
   computeNormals();
 }
 
@@ -178,7 +177,7 @@ void sweepForward(const SortedCell* s, std::size_t n, const std::array<std::uint
 
 }  // namespace
 
-void VoxelGrid::buildAdjacency() {
+void VoxelGrid::buildAdjacency(const std::vector<std::uint64_t>& keys) {
   // Adjacency is symmetric: find the 13 forward neighbours and mirror them.
   // They are found by a sweep over the cells in key order (x, then y, then z),
   // not by 13 probes of the hash: the cells of column (x+dx, y+dy) just above
@@ -191,10 +190,7 @@ void VoxelGrid::buildAdjacency() {
   std::vector<ForwardList> forward(size());
   std::vector<std::uint8_t> forwardCount(size(), 0);
   std::vector<SortedCell> sorted(size()), tmp;
-  for (std::int64_t v = 0; v < M; ++v) {
-    const auto& c = cells_[v];
-    sorted[v] = {key(c[0], c[1], c[2]), static_cast<std::uint32_t>(v)};
-  }
+  for (std::int64_t v = 0; v < M; ++v) sorted[v] = {keys[v], static_cast<std::uint32_t>(v)};
   // A key plus an offset is the key of the shifted cell: the fields are biased
   // and stay in range (checkCellRange), so no field carries into the next.
   const std::uint64_t origin = key(0, 0, 0);

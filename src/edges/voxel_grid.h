@@ -72,7 +72,8 @@ class VoxelGrid {
  private:
   static std::uint64_t key(int ix, int iy, int iz);
   void sumMoments(const PointCloud& cloud, const CompactIndices& indices, const Progress* progress);
-  void buildAdjacency();
+  // `keys`: each voxel's cell key (VoxelNumbering::keys).
+  void buildAdjacency(const std::vector<std::uint64_t>& keys);
   void computeNormals();
 
   double voxel_size_ = 0.005;

@@ -14,11 +14,7 @@ constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
 
 // One hash for a cell of one capture; capture 0 hashes as the key alone.
 inline std::uint64_t slotHash(std::uint64_t k, std::uint32_t view) {
-  k ^= std::uint64_t(view) * 0x9E3779B97F4A7C15ULL;
-  k ^= k >> 33;
-  k *= 0xff51afd7ed558ccdULL;
-  k ^= k >> 33;
-  return k;
+  return mixCellKey(k ^ (std::uint64_t(view) * 0x9E3779B97F4A7C15ULL));
 }
 
 // The cells of one range of points, numbered in the order met: open
