@@ -117,6 +117,8 @@ find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
 seamline_add_test(test_session_file app/test_session_file.cpp ${PROJECT_SOURCE_DIR}/src/app/session_file.cpp
                   ${PROJECT_SOURCE_DIR}/src/app/weld_settings_json.cpp)
 target_link_libraries(test_session_file PRIVATE seamline_edit seamline_poses Qt5::Core Qt5::Widgets nlohmann_json::nlohmann_json)
+# What the workbench keeps for fast re-runs: its memory rule alone, no Qt.
+seamline_add_test(test_rerun_memory app/test_rerun_memory.cpp ${PROJECT_SOURCE_DIR}/src/app/jobs/rerun_memory.cpp)
 
 # Benchmarks are no tests: the sanitizer build leaves them out.
 option(SEAMLINE_BUILD_BENCHMARKS "Build the benchmarks (tests/bench)" ON)

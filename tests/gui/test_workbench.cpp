@@ -367,10 +367,18 @@ class WorkbenchTest : public QObject {
     QVERIFY(!session().result()->rerun->kept);
     QVERIFY(!first->rerun->grid && !second->rerun->grid);  // the undo history's too
     const std::vector<edit::EditableLine> survivors = session().lines().lines();
+    // Still short: dropped again, said once as a warning, then as an info line.
+    spin->setValue(shortest + 0.003);
+    waitIdle(w());
+    QVERIFY(!session().result()->rerun->grid);
+    QCOMPARE(w().logPanel()->text().count("Memory is short ("), 1);
+    QVERIFY2(w().logPanel()->text().contains("Memory is still short (1 MiB available"),
+             qPrintable(w().logPanel()->text()));
 
-    memory.setProbe([] { return std::optional<std::uint64_t>(); });  // unknown: nothing is dropped
+    memory.setProbe([] { return std::optional<std::uint64_t>(std::uint64_t(1) << 40); });
     spin->setValue(0.02);
     waitIdle(w());
+    QVERIFY2(w().logPanel()->text().contains("Memory is available again"), qPrintable(w().logPanel()->text()));
     QVERIFY2(
         w().logPanel()->text().contains(QRegularExpression("Change lines.min_length [^\\n]* -> 0.02: [^\\n]*; ran in")),
         qPrintable(w().logPanel()->text()));
@@ -384,7 +392,7 @@ class WorkbenchTest : public QObject {
       QVERIFY2(now, qPrintable(QString("line uid %1 is gone").arg(l.uid)));
       QVERIFY((now->p0 - l.p0).norm() < 1e-9 && (now->p1 - l.p1).norm() < 1e-9);
     }
-    for (int k = 0; k < 3; ++k) session().undoStack()->undo();
+    for (int k = 0; k < 4; ++k) session().undoStack()->undo();
     QCOMPARE(session().result(), first);
   }
 

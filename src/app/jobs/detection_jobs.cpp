@@ -255,7 +255,11 @@ void DetectionJobs::start(const Config& config, const QString& title, EdgeStage 
           d.config.seam = session_->config().seam;
           d.result = next;
           land(d, *next);
-          reportDropped(rerun_memory_.landed(*next));
+          const bool wasShort = rerun_memory_.memoryIsShort();
+          const auto dropped = rerun_memory_.landed(*next);
+          reportDropped(dropped);
+          if (wasShort && !dropped && !rerun_memory_.memoryIsShort())
+            notices_->info(tr("Memory is available again: the data for fast re-runs is kept"));
         }
         emit displayedConfigChanged();
         emit finished(outcome.ok());
@@ -296,11 +300,20 @@ void DetectionJobs::logRun(const QString& title, EdgeStage from, const edges::Ed
 
 void DetectionJobs::reportDropped(const std::optional<RerunMemory::Dropped>& dropped) {
   if (!dropped) return;
+  const double mib = 1 << 20;
+  if (dropped->still_short) {  // said after the first drop; no warning per run
+    notices_->info(tr("Memory is still short (%1 MiB available, %2 MiB to keep the data for fast re-runs again): "
+                      "%3 MiB freed")
+                       .arg(double(dropped->available) / mib, 0, 'f', 0)
+                       .arg(double(dropped->needed) / mib, 0, 'f', 0)
+                       .arg(double(dropped->bytes) / mib, 0, 'f', 1));
+    return;
+  }
   notices_->warning(tr("Memory is short (%1 MiB available): the data kept for fast re-runs (%2 MiB: the kept points "
                        "and the voxel grids of this detection and of the undo history's) is freed; the next "
                        "parameter change runs the whole detection again (a corners-only change does not)")
-                        .arg(double(dropped->available) / (1 << 20), 0, 'f', 0)
-                        .arg(double(dropped->bytes) / (1 << 20), 0, 'f', 1));
+                        .arg(double(dropped->available) / mib, 0, 'f', 0)
+                        .arg(double(dropped->bytes) / mib, 0, 'f', 1));
 }
 
 void DetectionJobs::cancel() {

@@ -36,8 +36,14 @@ std::optional<RerunMemory::Dropped> RerunMemory::landed(const edges::EdgeResult&
     held_.push_back(result.rerun);
   const std::uint64_t mine = edges::rerunDataBytes(result);
   const std::optional<std::uint64_t> available = probe_ ? probe_() : std::nullopt;
-  if (mine == 0 || !available || *available >= 2 * mine) return std::nullopt;
-  Dropped out{heldBytes(), *available};
+  if (mine == 0 || !available) return std::nullopt;
+  const std::uint64_t needed = (short_ ? 4 : 2) * mine;
+  if (*available >= needed) {
+    short_ = false;
+    return std::nullopt;
+  }
+  Dropped out{heldBytes(), *available, needed, short_};
+  short_ = true;
   for (const auto& weak : held_)
     if (const auto data = weak.lock()) data->drop();
   held_.clear();
