@@ -198,6 +198,54 @@ struct PlanePoints {
   }
 };
 
+// A lap's seam across the boundary: the upper plate's edge, from its points on
+// either side of its plane. Seen from the lower plate's side, the upper plate's
+// edge face pushes both plates' edges over it, the two the opposite ways: when
+// they lie within two voxels, their middle.
+double lapSeamEdge(const Boundary& bd, bool bUpper, double voxel) {
+  if (std::abs(bd.edgeBs - bd.edgeAs) < 2 * voxel) return 0.5 * (bd.edgeAs + bd.edgeBs);
+  return bUpper ? bd.edgeBs : bd.edgeAs;
+}
+
+// A line's slope fitted to pieces' positions, and its residual.
+struct SlopeFit {
+  double slope = 0, at0 = 0, sse = 0;
+  int n = 0;                                                    // the pieces fitted
+  double variance() const { return sse / std::max(1, n - 2); }  // of a piece about the line
+};
+
+// The least-squares slope of four pieces' positions (x, y), without the piece
+// left out of the three that lie best on a line, when it lies more than
+// `tolerance` off that line: a piece whose edge estimate missed (a gap in its
+// points, the end of a plate's outline) tilts a line fitted to all four by up
+// to 2 deg. (The worst residual of a fit to all four, or of a piece to the line
+// of the other three, can point at a good end piece: the bad one levers the
+// line.)
+SlopeFit robustSlope(const std::array<double, 4>& x, const std::array<double, 4>& y, double tolerance) {
+  auto fit = [&](int skip) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (k == skip) continue;
+      n += 1, sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
+    }
+    SlopeFit f;
+    f.n = static_cast<int>(n);
+    f.slope = (n * sxy - sx * sy) / std::max(1e-12, n * sxx - sx * sx);
+    f.at0 = (sy - f.slope * sx) / n;
+    for (int k = 0; k < 4; ++k)
+      if (k != skip) f.sse += std::pow(y[k] - (f.at0 + f.slope * x[k]), 2);
+    return f;
+  };
+  int best = 0;
+  SlopeFit three = fit(0);
+  for (int k = 1; k < 4; ++k) {
+    const SlopeFit f = fit(k);
+    if (f.sse < three.sse) best = k, three = f;
+  }
+  if (std::abs(y[best] - (three.at0 + three.slope * x[best])) > tolerance) return three;
+  return fit(-1);
+}
+
 class PlatePair {
  public:
   PlatePair(const PointCloud& cloud, const VoxelGrid& grid, const std::vector<Plane>& planes, std::size_t ia,
@@ -221,6 +269,7 @@ class PlatePair {
  private:
   bool measure(const Side& side, Boundary& bd);
   void edges(Boundary& bd, double sa, double sb) const;
+  void refineDirection(Boundary& bd, double sa, double sb) const;
   // The 3D point at (s, u) of the frame on plane p.
   Eigen::Vector3d lift(const Boundary& bd, double s, double u, const Plane& p) const {
     const Eigen::Vector2d q = bd.origin + s * bd.d + u * bd.u;
@@ -338,12 +387,24 @@ bool PlatePair::measure(const Side& side, Boundary& bd) {
     if (s > bd.s0 - margin && s < bd.s1 + margin && u > sa - reach - 6 * v_ && u < sb + reach + 6 * v_)
       candidates_.push_back(v);
   }
-  // The boundary's direction refined: the middle of the two plates' edges in
-  // four pieces along it, a least-squares slope. The middle two of a piece's
-  // four edge estimates, not their mean: in a short piece one of them often
-  // misses its edge by half a centimetre (a gap in the points, the side face's
-  // points piling up), and one such piece tilted a lap's seam by 1.5 deg.
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  refineDirection(bd, sa, sb);
+  edges(bd, sa, sb);
+  return true;
+}
+
+// The boundary's direction refined on four pieces along it, a slope over the
+// pieces without one that lies half a voxel off the others' line. A butt's
+// piece is the middle two of its four edge estimates (in a short piece one of
+// them often misses its edge by half a centimetre). A lap's seam is placed by
+// the edges from each plate's points on either side of its plane (add), and
+// those are steadier than the top points' (the top holds half the noise band,
+// so half the points): each plate's series is fitted alone and the steadier
+// one gives the slope. Mixing the four, as butts do, let one plate's misses in
+// two pieces tilt a lap by up to 1.9 deg (8 of 180 lap seams over 1 deg).
+void PlatePair::refineDirection(Boundary& bd, double sa, double sb) const {
+  const double step = a_.model.signedDistance(lift(bd, 0.5 * (bd.s0 + bd.s1), sb, b_));
+  const bool lap = std::abs(step) > p_.lap_min_step;
+  std::array<double, 4> x{}, middle{}, ya{}, yb{};
   for (int k = 0; k < 4; ++k) {
     Boundary piece = bd;
     piece.s0 = bd.s0 + (bd.s1 - bd.s0) * k / 4;
@@ -351,14 +412,22 @@ bool PlatePair::measure(const Side& side, Boundary& bd) {
     edges(piece, sa, sb);
     std::array<double, 4> e = {piece.edgeA, piece.edgeB, piece.edgeAs, piece.edgeBs};
     std::sort(e.begin(), e.end());
-    const double x = 0.5 * (piece.s0 + piece.s1), y = 0.5 * (e[1] + e[2]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
+    x[k] = 0.5 * (piece.s0 + piece.s1);
+    middle[k] = 0.5 * (e[1] + e[2]);
+    ya[k] = piece.edgeAs;
+    yb[k] = piece.edgeBs;
   }
-  const double turn = std::atan((4 * sxy - sx * sy) / std::max(1e-12, 4 * sxx - sx * sx));
+  const double tolerance = 0.5 * v_;
+  double slope = 0;
+  if (lap) {
+    const SlopeFit fa = robustSlope(x, ya, tolerance), fb = robustSlope(x, yb, tolerance);
+    slope = fa.variance() < fb.variance() ? fa.slope : fb.slope;
+  } else {
+    slope = robustSlope(x, middle, tolerance).slope;
+  }
+  const double turn = std::atan(slope);
   bd.d = Eigen::Rotation2Dd(turn) * bd.d;
   bd.u = Eigen::Rotation2Dd(turn) * bd.u;
-  edges(bd, sa, sb);
-  return true;
 }
 
 // Two straight sides of one outline meet at a corner, at the outline's angle.
@@ -415,14 +484,10 @@ void PlatePair::add(std::vector<EdgeLine>& out) {
     e.concave = true;
     e.support = static_cast<int>(std::min(side.a.size(), side.b.size()));
     if (std::abs(step) > p_.lap_min_step) {
-      // The upper plate's edge, down on the lower plate. The upper plate's
-      // edge face is seen from the lower plate's side: its points, within the
-      // noise of both plates' planes, push each plate's edge over it, the two
-      // the opposite ways; their middle is the seam when they lie together.
+      // The upper plate's edge, down on the lower plate.
       const bool bUpper = step > 0;
       const Plane& lower = bUpper ? a_ : b_;
-      double edge = bUpper ? bd.edgeBs : bd.edgeAs;
-      if (std::abs(bd.edgeBs - bd.edgeAs) < 2 * v_) edge = 0.5 * (bd.edgeAs + bd.edgeBs);
+      const double edge = lapSeamEdge(bd, bUpper, v_);
       e.joint = JointKind::Lap;
       e.p0 = lift(bd, best.t0, edge, lower);
       e.p1 = lift(bd, best.t1, edge, lower);

@@ -119,6 +119,11 @@ std::vector<PartCase> cases() {
   out.push_back({"lap8_table_seed320", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 320; }, nullptr});
   out.push_back({"lap8_table_seed204", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 204; }, nullptr});
   out.push_back({"lap10", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 52; }, nullptr});
+  // The slope over the four pieces mixed both plates' edge estimates: one
+  // plate's misses in two pieces tilted these by 1.3, 1.9 and 1.8 deg.
+  out.push_back({"lap8_table_seed118", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.008; p.distance = 0.6; p.seed = 118; }, nullptr});
+  out.push_back({"lap10_seed119", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 119; }, nullptr});
+  out.push_back({"lap10_seed214", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 214; }, nullptr});
   out.push_back({"bevel45", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 53; }, nullptr});
   // Sensor artefacts on the T joint (docs/simulator.md): each seam once, no
   // plane of the sensor's own (the window's ramps across depth edges).
@@ -142,8 +147,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RealParts, ::testing::ValuesIn(cases()),
 // the two tops: the lap's boundaries lay too far apart for a seam, and the
 // strip's line with the lower plate, 6 mm off, was reported instead. A strip
 // nearer the plates than square is a slope, no edge face: taken out as a step
-// ramp. The seam is then found, 1.4 mm off (outside the 1 mm of the suite
-// above: docs/edge-pipeline.md, Known limits).
+// ramp. The seam is then found, 0.85 mm off (1.4 mm, outside the suite's 1 mm,
+// while its direction came from both plates' edge estimates mixed).
 TEST(RealParts, ASlopeOnALapsStepIsNoEdgeFace) {
   const PartCase c{"lap8_table_seed219", "lapjoint",
                    [](SimParams& p) {
@@ -160,7 +165,7 @@ TEST(RealParts, ASlopeOnALapsStepIsNoEdgeFace) {
   ASSERT_TRUE(score.seams[0].geometry.found);
   EXPECT_TRUE(score.seams[0].type_right);
   EXPECT_LT(score.seams[0].geometry.angle_deg, 1.0);
-  EXPECT_LT(score.seams[0].geometry.position_mm, 2.0);
+  EXPECT_LT(score.seams[0].geometry.position_mm, 1.0);
   EXPECT_EQ(score.seams[0].lines_on_it, 1);
   EXPECT_EQ(score.extra, 0);
 }
