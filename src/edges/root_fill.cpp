@@ -107,8 +107,11 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
         between += da <= step + p.threshold && db <= step + p.threshold;
       }
       if (between * 10 < S.voxels.size() * 9) continue;
-      // It joins them: each has voxels next to the strip's (a bevel down to a
-      // root on the table is no ramp: the table is not there).
+      // It joins them along its length: each has voxels next to the strip's,
+      // at least a quarter as many as the other. A bevel down to a root on the
+      // table is no ramp: the table meets it at the root only, if at all (a
+      // 25 mm bevel had 8 table voxels beside it against the top's 73, and was
+      // taken out; smeared steps have 0.65 and more).
       if (nearS.empty()) {
         nearS.assign(grid.size(), 0);
         for (std::uint32_t v : S.voxels)
@@ -117,7 +120,7 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
       int na = 0, nb = 0;
       for (std::uint32_t v : a.voxels) na += nearS[v];
       for (std::uint32_t v : b.voxels) nb += nearS[v];
-      if (na >= p.min_points && nb >= p.min_points) return true;
+      if (std::min(na, nb) >= std::max(p.min_points, std::max(na, nb) / 4)) return true;
     }
   return false;
 }

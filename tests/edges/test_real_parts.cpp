@@ -125,6 +125,9 @@ std::vector<PartCase> cases() {
   out.push_back({"lap10_seed119", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 119; }, nullptr});
   out.push_back({"lap10_seed214", "lapjoint", [](SimParams& p) { p.plate_thickness = 0.010; p.distance = 0.6; p.table = false; p.seed = 214; }, nullptr});
   out.push_back({"bevel45", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 53; }, nullptr});
+  // The bevel's face, a 45 deg strip between the plate's top and the table 25 mm
+  // below, was taken out as a smeared step: the table had 8 voxels beside it.
+  out.push_back({"bevel45_seed236", "bevel", [](SimParams& p) { p.distance = 0.6; p.elevation_deg = 60; p.seed = 236; }, nullptr});
   // Sensor artefacts on the T joint (docs/simulator.md): each seam once, no
   // plane of the sensor's own (the window's ramps across depth edges).
   for (std::uint64_t seed : {62u, 63u})
