@@ -17,9 +17,10 @@ app_packages=(
   # (capture images), Eigen, OpenNI2 and libfreenect (capture), yaml-cpp, JSON, CLI11,
   # nanoflann (the torch clearance check's k-d tree); Mesa draws the view where there
   # is no GPU driver, Xvfb runs the workbench without a display (the README's
-  # --screenshot variant)
+  # --screenshot variant); libpng and libjpeg read and write the images
+  # (core/image_file.h)
   libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libqt5svg5
-  libopencv-dev libeigen3-dev libopenni2-dev libfreenect-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libpng-dev libjpeg-dev libopencv-dev libeigen3-dev libopenni2-dev libfreenect-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libnanoflann-dev libgl1-mesa-dri xvfb xauth
 )
 test_packages=(

@@ -44,7 +44,12 @@ else()
 endif()
 
 seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core/test_config.cpp core/test_heap_setup.cpp
-                  core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp core/test_viewpoint_fields.cpp)
+                  core/test_atomic_file.cpp core/test_output_set.cpp core/test_progress.cpp core/test_viewpoint_fields.cpp
+                  core/test_image_file.cpp)
+# OpenCV's imgcodecs, which the programs no longer link, is the reference for core/image_file.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+target_include_directories(test_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(test_core PRIVATE ${OpenCV_LIBS})
 seamline_add_test(test_sim sim/test_simulator.cpp sim/test_real_parts.cpp sim/test_sensor_artefacts.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp

@@ -1,6 +1,6 @@
 # OpenCV (calib3d) for the hand-eye closed forms and the chessboard; it stays
 # inside the .cpp files: no public header of this library includes it.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 
 add_library(seamline_calib
   board_detection.cpp

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <dirent.h>
@@ -19,6 +18,7 @@
 #include "calib/pose_math.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/image_file.h"
 
 namespace seamline::calib {
 
@@ -61,7 +61,7 @@ bool isImageName(const std::string& name) {
   if (dot == std::string::npos) return false;
   std::string ext = name.substr(dot + 1);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "bmp" || ext == "tif" || ext == "tiff";
+  return ext == "png" || ext == "jpg" || ext == "jpeg";
 }
 
 // The mean grey level in a 3x3 window around image point p (clamped to the image).
@@ -171,7 +171,7 @@ std::vector<std::string> listImages(const std::string& folder) {
     if (isImageName(e->d_name)) names.push_back(e->d_name);
   closedir(d);
   std::sort(names.begin(), names.end(), naturalLess);
-  if (names.empty()) throw Error("the folder '" + dir + "' has no images (png, jpg, bmp, tif)");
+  if (names.empty()) throw Error("the folder '" + dir + "' has no images (png, jpg, jpeg)");
   for (auto& n : names) n = dir + "/" + n;
   return names;
 }
@@ -230,15 +230,9 @@ BoardView detectBoard(const std::vector<Rgb>& pixels, int width, int height, con
 }
 
 BoardView detectBoardInFile(const std::string& path, const Board& board, const CameraIntrinsics& k) {
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw Error("cannot read the image '" + path + "' (missing, or not an image)");
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  std::vector<Rgb> pixels(static_cast<std::size_t>(rgb.cols) * rgb.rows);
-  for (int y = 0; y < rgb.rows; ++y)
-    std::memcpy(&pixels[std::size_t(y) * rgb.cols], rgb.ptr(y), std::size_t(rgb.cols) * 3);
+  const RgbImage rgb = readRgbImage(path);  // its Error names the file and what is wrong
   try {
-    BoardView v = detectBoard(pixels, rgb.cols, rgb.rows, board, k);
+    BoardView v = detectBoard(rgb.pixels, rgb.width, rgb.height, board, k);
     v.image = path;
     return v;
   } catch (const Error& e) {

@@ -36,7 +36,7 @@ struct CameraIntrinsics {
 CameraIntrinsics parseIntrinsicsText(const std::string& text, const std::string& name);
 CameraIntrinsics readIntrinsicsFile(const std::string& path);
 
-// The images of a folder (png, jpg, jpeg, bmp, tif, tiff), in natural order of
+// The images of a folder (png, jpg, jpeg: what core/image_file reads), in natural order of
 // their names (2.png before 10.png). A recording folder (with rgb/) gives its
 // rgb/ images. Throws Error when there are none.
 std::vector<std::string> listImages(const std::string& folder);

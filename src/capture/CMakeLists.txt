@@ -1,4 +1,3 @@
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_path(OPENNI2_INCLUDE_DIR OpenNI.h PATH_SUFFIXES openni2 REQUIRED)
 find_library(OPENNI2_LIBRARY OpenNI2 REQUIRED)
 find_package(realsense2 QUIET)
@@ -13,10 +12,10 @@ add_library(seamline_capture
   sim/sim_source.cpp
   source_factory.cpp
 )
-target_include_directories(seamline_capture SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_include_directories(seamline_capture SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIR})
 target_link_libraries(seamline_capture
   PUBLIC seamline_sim seamline_core
-  PRIVATE seamline_warnings ${OPENNI2_LIBRARY} ${OpenCV_LIBS} yaml-cpp Threads::Threads)
+  PRIVATE seamline_warnings ${OPENNI2_LIBRARY} yaml-cpp Threads::Threads)
 if(realsense2_FOUND)
   message(STATUS "librealsense2 found: building the RealSense backend")
   target_sources(seamline_capture PRIVATE realsense/realsense_source.cpp)

@@ -9,12 +9,11 @@
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "capture/frame_processing.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/image_file.h"
 
 namespace seamline::capture {
 
@@ -31,9 +30,7 @@ std::string frameName(std::size_t i) {
   return buf;
 }
 
-void writePng(const std::string& path, const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw Error("cannot encode '" + path + "' as PNG");
+void writePng(const std::string& path, const std::vector<unsigned char>& bytes) {
   writeFileAtomically(
       path,
       [&](std::ostream& o) {
@@ -87,14 +84,10 @@ void Recorder::write(const RgbdFrame& f) {
     writeFileAtomically(folder_ + "/intrinsics.yaml", [&](std::ostream& o) { o << text; });
   }
   const std::string name = frameName(count_);
-  cv::Mat depth(d.height, d.width, CV_16UC1, const_cast<std::uint16_t*>(f.depth.data()));
-  writePng(folder_ + "/depth/" + name, depth);
+  writePng(folder_ + "/depth/" + name, encodeDepthPng(f.depth.data(), d.width, d.height));
   if (!f.color.empty()) {
     const Intrinsics& c = f.color_intrinsics;
-    cv::Mat bgr(c.height, c.width, CV_8UC3);
-    for (int i = 0; i < c.width * c.height; ++i)
-      bgr.at<cv::Vec3b>(i / c.width, i % c.width) = cv::Vec3b(f.color[i].b, f.color[i].g, f.color[i].r);
-    writePng(folder_ + "/rgb/" + name, bgr);
+    writePng(folder_ + "/rgb/" + name, encodeRgbPng(f.color.data(), c.width, c.height));
   }
   char line[128];
   std::snprintf(line, sizeof line, "%.6f %s %s\n", f.timestamp_us * 1e-6,
@@ -183,24 +176,30 @@ GrabResult PlaybackSource::grab(RgbdFrame& f) {
   const std::string depthPath = folder_ + "/" + e.depth;
   struct stat st {};
   if (stat(depthPath.c_str(), &st) != 0) return {false, which + "'" + e.depth + "' is missing"};
-  const cv::Mat depth = cv::imread(depthPath, cv::IMREAD_UNCHANGED);
   const Intrinsics& d = f.depth_intrinsics;
-  if (depth.empty() || depth.type() != CV_16UC1 || depth.cols != d.width || depth.rows != d.height)
+  DepthImage depth;
+  try {
+    depth = readDepthPng(depthPath);
+  } catch (const Error&) {
+    depth = DepthImage{};  // said below, with the size the recording needs
+  }
+  if (depth.depth.empty() || depth.width != d.width || depth.height != d.height)
     return {false, which + "'" + e.depth + "' is not a " + std::to_string(d.width) + "x" + std::to_string(d.height) +
                        " 16-bit PNG"};
-  f.depth.assign(depth.begin<std::uint16_t>(), depth.end<std::uint16_t>());
+  f.depth = std::move(depth.depth);
   f.color.clear();
   if (e.rgb != "-") {
-    const cv::Mat bgr = cv::imread(folder_ + "/" + e.rgb, cv::IMREAD_COLOR);
     const Intrinsics& c = f.color_intrinsics;
-    if (bgr.empty() || bgr.cols != c.width || bgr.rows != c.height)
+    RgbImage rgb;
+    try {
+      rgb = readRgbImage(folder_ + "/" + e.rgb);
+    } catch (const Error&) {
+      rgb = RgbImage{};
+    }
+    if (rgb.pixels.empty() || rgb.width != c.width || rgb.height != c.height)
       return {false, which + "'" + e.rgb + "' is missing or not a " + std::to_string(c.width) + "x" +
                          std::to_string(c.height) + " colour PNG"};
-    f.color.resize(static_cast<std::size_t>(c.width) * c.height);
-    for (int i = 0; i < c.width * c.height; ++i) {
-      const cv::Vec3b px = bgr.at<cv::Vec3b>(i / c.width, i % c.width);
-      f.color[i] = Rgb{px[2], px[1], px[0]};
-    }
+    f.color = std::move(rgb.pixels);
   }
   f.timestamp_us = static_cast<std::uint64_t>(std::llround(e.timestamp * 1e6));
   return {};
