@@ -49,7 +49,8 @@ seamline_add_test(test_core core/test_cloud_io.cpp core/test_lines_file.cpp core
 # OpenCV's imgcodecs, which the programs no longer link, is the reference for core/image_file.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 target_include_directories(test_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(test_core PRIVATE ${OpenCV_LIBS})
+find_package(PNG REQUIRED)
+target_link_libraries(test_core PRIVATE ${OpenCV_LIBS} PNG::PNG)
 seamline_add_test(test_sim sim/test_simulator.cpp sim/test_real_parts.cpp sim/test_sensor_artefacts.cpp)
 seamline_add_test(test_edges edges/test_plane_extraction.cpp edges/test_intersection_lines.cpp
                   edges/test_edge_accuracy.cpp edges/test_edge_rerun.cpp edges/test_cloud_scale.cpp

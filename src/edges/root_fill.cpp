@@ -120,7 +120,7 @@ bool isStepRamp(const VoxelGrid& grid, const std::vector<Plane>& planes, std::si
       int na = 0, nb = 0;
       for (std::uint32_t v : a.voxels) na += nearS[v];
       for (std::uint32_t v : b.voxels) nb += nearS[v];
-      if (std::min(na, nb) >= std::max(p.min_points, std::max(na, nb) / 4)) return true;
+      if (std::min(na, nb) >= p.min_points && 4 * std::min(na, nb) >= std::max(na, nb)) return true;
     }
   return false;
 }

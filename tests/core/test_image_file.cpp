@@ -2,10 +2,12 @@
 // the same values read and written, and a clear error for what is no image.
 #include <gtest/gtest.h>
 
+#include <png.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <string>
@@ -81,6 +83,22 @@ TEST(ImageFile, ColourPngBothWays) {
   EXPECT_EQ(cv::norm(cv::imread(ourPath, cv::IMREAD_COLOR), bgr, cv::NORM_INF), 0.0);
 }
 
+// Noise does not compress: the encoder's worst-case buffer holds it.
+TEST(ImageFile, IncompressibleImagesFitTheBuffer) {
+  std::mt19937 rng(7);
+  std::vector<Rgb> noise(1200 * 900);
+  for (auto& p : noise) p = Rgb{std::uint8_t(rng()), std::uint8_t(rng()), std::uint8_t(rng())};
+  const std::string path = tempPath("noise.png");
+  writeBytes(path, encodeRgbPng(noise.data(), 1200, 900));
+  const RgbImage back = readRgbImage(path);
+  ASSERT_EQ(back.pixels.size(), noise.size());
+  EXPECT_EQ(0, std::memcmp(back.pixels.data(), noise.data(), noise.size() * 3));
+  std::vector<std::uint16_t> depth(640 * 480);
+  for (auto& d : depth) d = std::uint16_t(rng());
+  writeBytes(path, encodeDepthPng(depth.data(), 640, 480));
+  EXPECT_EQ(readDepthPng(path).depth, depth);
+}
+
 // A grey PNG becomes grey RGB; a JPEG decodes as OpenCV decodes it (the same
 // libjpeg: within one level).
 TEST(ImageFile, GreyPngAndJpegAsOpenCvReadsThem) {
@@ -111,6 +129,51 @@ TEST(ImageFile, GreyPngAndJpegAsOpenCvReadsThem) {
   EXPECT_LE(worst, 1);
 }
 
+// A 16-bit grey PNG with a gAMA chunk (image tools write one): the depths as
+// stored, not converted to linear light (libpng's simplified reader did).
+TEST(ImageFile, DepthWithAGammaChunkKeepsItsValues) {
+  const std::string path = tempPath("depth_gamma.png");
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_TRUE(f);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, f);
+  png_set_IHDR(png, info, 3, 2, 16, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_gAMA(png, info, 0.45455);
+  png_write_info(png, info);
+  const std::uint16_t values[6] = {0, 1000, 12345, 30000, 50000, 65535};
+  for (int y = 0; y < 2; ++y) {
+    unsigned char row[6];
+    for (int x = 0; x < 3; ++x) {
+      row[2 * x] = static_cast<unsigned char>(values[3 * y + x] >> 8);
+      row[2 * x + 1] = static_cast<unsigned char>(values[3 * y + x] & 0xFF);
+    }
+    png_write_row(png, row);
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(f);
+  const DepthImage d = readDepthPng(path);
+  EXPECT_EQ(d.depth, std::vector<std::uint16_t>(values, values + 6));
+}
+
+// Alpha is dropped, as OpenCV's IMREAD_COLOR drops it: a transparent pixel
+// keeps its colour (not blended onto black).
+TEST(ImageFile, AlphaIsDroppedNotBlended) {
+  cv::Mat bgra(6, 5, CV_8UC4);
+  cv::randu(bgra, cv::Scalar::all(0), cv::Scalar::all(256));
+  bgra.at<cv::Vec4b>(0, 0)[3] = 0;
+  const std::string path = tempPath("rgba.png");
+  ASSERT_TRUE(cv::imwrite(path, bgra));
+  const cv::Mat ref = cv::imread(path, cv::IMREAD_COLOR);
+  const RgbImage img = readRgbImage(path);
+  for (int k = 0; k < 30; ++k) {
+    const cv::Vec3b p = ref.at<cv::Vec3b>(k / 5, k % 5);
+    ASSERT_TRUE(img.pixels[k].r == p[2] && img.pixels[k].g == p[1] && img.pixels[k].b == p[0]) << k;
+  }
+}
+
 TEST(ImageFile, WhatIsNoImageIsAClearError) {
   auto rgb = [](const std::string& p) { readRgbImage(p); };
   auto depth = [](const std::string& p) { readDepthPng(p); };
@@ -127,6 +190,13 @@ TEST(ImageFile, WhatIsNoImageIsAClearError) {
   const std::string cut = tempPath("cut.png");
   writeBytes(cut, png);
   EXPECT_NE(errorOf(rgb, cut).find("cannot read the image"), std::string::npos) << errorOf(rgb, cut);
+  // A JPEG cut short decodes as grey with a warning only: an error here.
+  std::vector<unsigned char> jpg;
+  ASSERT_TRUE(cv::imencode(".jpg", bgr, jpg));
+  jpg.resize(jpg.size() / 2);
+  const std::string cutJpg = tempPath("cut.jpg");
+  writeBytes(cutJpg, jpg);
+  EXPECT_NE(errorOf(rgb, cutJpg).find("cannot decode the JPEG image"), std::string::npos) << errorOf(rgb, cutJpg);
   // An 8-bit PNG is no depth image: its values were never depths.
   const std::string eight = tempPath("eight.png");
   ASSERT_TRUE(cv::imwrite(eight, cv::Mat(4, 4, CV_8UC1, cv::Scalar(9))));

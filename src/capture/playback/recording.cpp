@@ -177,28 +177,28 @@ GrabResult PlaybackSource::grab(RgbdFrame& f) {
   struct stat st {};
   if (stat(depthPath.c_str(), &st) != 0) return {false, which + "'" + e.depth + "' is missing"};
   const Intrinsics& d = f.depth_intrinsics;
+  const std::string depthNeeded =
+      which + "'" + e.depth + "' is not a " + std::to_string(d.width) + "x" + std::to_string(d.height) + " 16-bit PNG";
   DepthImage depth;
   try {
     depth = readDepthPng(depthPath);
-  } catch (const Error&) {
-    depth = DepthImage{};  // said below, with the size the recording needs
+  } catch (const Error& err) {
+    return {false, depthNeeded + " (" + err.what() + ")"};
   }
-  if (depth.depth.empty() || depth.width != d.width || depth.height != d.height)
-    return {false, which + "'" + e.depth + "' is not a " + std::to_string(d.width) + "x" + std::to_string(d.height) +
-                       " 16-bit PNG"};
+  if (depth.width != d.width || depth.height != d.height) return {false, depthNeeded};
   f.depth = std::move(depth.depth);
   f.color.clear();
   if (e.rgb != "-") {
     const Intrinsics& c = f.color_intrinsics;
+    const std::string colourNeeded = which + "'" + e.rgb + "' is missing or not a " + std::to_string(c.width) + "x" +
+                                     std::to_string(c.height) + " colour PNG";
     RgbImage rgb;
     try {
       rgb = readRgbImage(folder_ + "/" + e.rgb);
-    } catch (const Error&) {
-      rgb = RgbImage{};
+    } catch (const Error& err) {
+      return {false, colourNeeded + " (" + err.what() + ")"};
     }
-    if (rgb.pixels.empty() || rgb.width != c.width || rgb.height != c.height)
-      return {false, which + "'" + e.rgb + "' is missing or not a " + std::to_string(c.width) + "x" +
-                         std::to_string(c.height) + " colour PNG"};
+    if (rgb.width != c.width || rgb.height != c.height) return {false, colourNeeded};
     f.color = std::move(rgb.pixels);
   }
   f.timestamp_us = static_cast<std::uint64_t>(std::llround(e.timestamp * 1e6));
